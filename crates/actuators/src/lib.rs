@@ -1,0 +1,2 @@
+//! Pneumatic artificial muscles (Festo DMSP-20) acting along the leg's force lines.
+#![warn(missing_docs)]

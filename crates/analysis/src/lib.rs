@@ -1,0 +1,5 @@
+//! Analysis of recorded channels: statistics, spectra, transmissibility.
+#![warn(missing_docs)]
+
+pub mod psd;
+pub mod stats;

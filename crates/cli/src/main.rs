@@ -1,0 +1,2 @@
+//! The `kangaroo` command line: wires flags to the library crates.
+fn main() {}

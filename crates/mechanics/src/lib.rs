@@ -1,0 +1,2 @@
+//! Planar multibody mechanics in minimal coordinates.
+#![warn(missing_docs)]

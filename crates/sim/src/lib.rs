@@ -1,0 +1,2 @@
+//! Simulation: integrators, the plant, the driver loop and recorded channels.
+#![warn(missing_docs)]
