@@ -1,0 +1,134 @@
+//! Forward kinematics of the planar tree: positions, Jacobians and velocity-product
+//! accelerations of body frames and points, for absolute-angle coordinates.
+//!
+//! For a point `p = o_b + R(φ_b) r` on body `b` whose angle is coordinate `k`:
+//! `∂p/∂q_k = R(φ_b + 90°) r` and the velocity-product ("bias") acceleration is
+//! `−φ̇_b² R(φ_b) r`, so `p̈ = J q̈ + a_bias` (e.g. Shabana, *Computational Dynamics*, §3).
+//! Summing these terms down the tree gives every Jacobian without symbolic algebra.
+
+use crate::body::{Body, Joint, Local, PointRef};
+use crate::linalg::MAX_COORDS;
+
+/// Position, Jacobian and bias acceleration of one point (or one body frame origin).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PointKin {
+    /// World position [m].
+    pub p: [f64; 2],
+    /// Rows `∂x/∂q` and `∂z/∂q`.
+    pub j: [[f64; MAX_COORDS]; 2],
+    /// Velocity-product acceleration [m/s²].
+    pub bias: [f64; 2],
+}
+
+impl PointKin {
+    const ZERO: Self = Self {
+        p: [0.0; 2],
+        j: [[0.0; MAX_COORDS]; 2],
+        bias: [0.0; 2],
+    };
+
+    /// Velocity `J q̇` [m/s].
+    pub fn velocity(&self, qd: &[f64]) -> [f64; 2] {
+        let mut v = [0.0; 2];
+        for (k, &w) in qd.iter().enumerate() {
+            v[0] += self.j[0][k] * w;
+            v[1] += self.j[1][k] * w;
+        }
+        v
+    }
+}
+
+/// Kinematic state of one body frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BodyKin {
+    /// Frame origin.
+    pub origin: PointKin,
+    /// Absolute angle [rad].
+    pub angle: f64,
+    /// `(cos φ, sin φ)`.
+    pub cs: [f64; 2],
+    /// Coordinate that the angle follows one-to-one, if it turns.
+    pub angle_coord: Option<usize>,
+    /// Angular velocity [rad/s].
+    pub omega: f64,
+}
+
+impl BodyKin {
+    /// The ground frame: at the origin, not turning.
+    pub const GROUND: Self = Self {
+        origin: PointKin::ZERO,
+        angle: 0.0,
+        cs: [1.0, 0.0],
+        angle_coord: None,
+        omega: 0.0,
+    };
+
+    /// Rotates a body-frame vector into the world frame.
+    pub fn rotate(&self, r: Local) -> [f64; 2] {
+        let [c, s] = self.cs;
+        [c * r[0] - s * r[1], s * r[0] + c * r[1]]
+    }
+
+    /// Kinematics of the point `r` (body frame) of this body.
+    pub fn point(&self, r: Local) -> PointKin {
+        let mut out = self.origin;
+        let w = self.rotate(r);
+        out.p[0] += w[0];
+        out.p[1] += w[1];
+        if let Some(k) = self.angle_coord {
+            out.j[0][k] -= w[1];
+            out.j[1][k] += w[0];
+        }
+        let w2 = self.omega * self.omega;
+        out.bias[0] -= w2 * w[0];
+        out.bias[1] -= w2 * w[1];
+        out
+    }
+}
+
+/// Computes every body frame's kinematics at `(q, q̇)` into `out` (one entry per body).
+/// Parents must precede children (checked when the system is built).
+pub fn bodies(bodies: &[Body], q: &[f64], qd: &[f64], out: &mut [BodyKin]) {
+    for (i, body) in bodies.iter().enumerate() {
+        let parent = match body.parent {
+            Some(p) => out[p],
+            None => BodyKin::GROUND,
+        };
+        let mut kin = parent;
+        match body.joint {
+            Joint::Revolute { at, coord } => {
+                kin.origin = parent.point(at);
+                kin.angle = q[coord];
+                kin.angle_coord = Some(coord);
+                kin.omega = qd[coord];
+            }
+            Joint::Prismatic {
+                at,
+                axis,
+                coord,
+                angle,
+            } => {
+                kin.origin = parent.point(at);
+                kin.origin.p[0] += axis[0] * q[coord];
+                kin.origin.p[1] += axis[1] * q[coord];
+                kin.origin.j[0][coord] += axis[0];
+                kin.origin.j[1][coord] += axis[1];
+                kin.angle = parent.angle + angle;
+            }
+            Joint::Locked { at, angle } => {
+                kin.origin = parent.point(at);
+                kin.angle = parent.angle + angle;
+            }
+        }
+        kin.cs = [kin.angle.cos(), kin.angle.sin()];
+        out[i] = kin;
+    }
+}
+
+/// Kinematics of a point given the body frames.
+pub fn point(frames: &[BodyKin], point: &PointRef) -> PointKin {
+    match point.body {
+        Some(b) => frames[b].point(point.local),
+        None => BodyKin::GROUND.point(point.local),
+    }
+}

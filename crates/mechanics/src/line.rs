@@ -1,0 +1,67 @@
+//! Force elements acting along the line between two attachment points: a linear spring with a
+//! preload, a linear damper and an actuator, in parallel (the paper's bionic tendon, muscle
+//! damper and PAM on one line, section 2 and Eq. 5–6).
+
+use crate::body::PointRef;
+
+/// A spring, damper and actuator in parallel between two points.
+///
+/// Tension is positive (it pulls the two points together). With `L` the current length and
+/// `L̇` its rate, the line tension is
+/// `T = T₀ + k (L − L_ref) + c L̇ + F_act`, so the spring's potential is
+/// `V = T₀ (L − L_ref) + ½ k (L − L_ref)²` (Eq. 5 with the preload written as a force) and the
+/// damper's dissipation function is `½ c L̇²` (Eq. 6).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Line {
+    /// Name (`foot`, `calf`, `thigh`, `strut`).
+    pub name: String,
+    /// First attachment point.
+    pub from: PointRef,
+    /// Second attachment point.
+    pub to: PointRef,
+    /// Spring rate k [N/m].
+    pub stiffness: f64,
+    /// Damping coefficient c [N·s/m].
+    pub damping: f64,
+    /// Reference length L_ref, the length at the static posture [m].
+    pub reference_length: f64,
+    /// Spring tension at the reference length T₀ [N] (negative: compression).
+    pub preload: f64,
+    /// Index into the actuator-force input, if an actuator acts on this line.
+    pub actuator: Option<usize>,
+}
+
+/// The state of one line after an evaluation.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct LineState {
+    /// Current length L [m].
+    pub length: f64,
+    /// Length rate L̇ [m/s].
+    pub rate: f64,
+    /// Spring tension `T₀ + k (L − L_ref)` [N].
+    pub spring: f64,
+    /// Damper tension `c L̇` [N].
+    pub damper: f64,
+    /// Actuator tension [N].
+    pub actuator: f64,
+}
+
+impl LineState {
+    /// Total tension [N].
+    pub fn tension(&self) -> f64 {
+        self.spring + self.damper + self.actuator
+    }
+
+    /// Deflection from the static length, `L − L_ref` [m] (positive: stretched).
+    pub fn deflection(&self, line: &Line) -> f64 {
+        self.length - line.reference_length
+    }
+}
+
+impl Line {
+    /// Spring potential energy at length `length` [J] (zero at the reference length).
+    pub fn potential(&self, length: f64) -> f64 {
+        let e = length - self.reference_length;
+        self.preload * e + 0.5 * self.stiffness * e * e
+    }
+}

@@ -1,0 +1,553 @@
+//! A planar multibody system in minimal coordinates and its equations of motion.
+//!
+//! Lagrange's equations (paper Eq. 1) for a tree of rigid bodies with absolute-angle
+//! coordinates reduce to `M(q) q̈ + h(q, q̇) = Q(q, q̇, t)` with
+//! `M = Σ m Jcᵀ Jc + I eₖ eₖᵀ`, `h = Σ m Jcᵀ a_bias` and `Q = Σ Jᵀ F` over gravity, line
+//! forces, the tyre and the bump stops (virtual work; e.g. Shabana, *Computational Dynamics*,
+//! ch. 5). Loop closures `Φ(q) = 0` (a hip pinned to a guided body) are handled by coordinate
+//! partitioning (Wehage & Haug 1982): the dependent coordinates are solved from `Φ = 0` by
+//! Newton's method, `q̇ = S q̇_u`, `q̈ = S q̈_u + s₀`, and the independent accelerations solve
+//! `Sᵀ M S q̈_u = Sᵀ (Q − h − M s₀)`.
+
+use crate::body::{Body, Coord, Joint, PointRef};
+use crate::error::MechError;
+use crate::kinematics::{self, BodyKin, PointKin};
+use crate::linalg::{MAX_COORDS, SmallMat};
+use crate::line::{Line, LineState};
+use crate::stop::{AngleStop, StopState};
+use crate::tyre::{Tyre, TyreState};
+
+/// Two points that must coincide (a loop-closing pin): two scalar constraint equations.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Coincidence {
+    /// Point on one side of the loop.
+    pub a: PointRef,
+    /// Point on the other side.
+    pub b: PointRef,
+}
+
+/// A complete planar multibody model.
+#[derive(Debug, Clone, PartialEq)]
+pub struct System {
+    /// Generalized coordinates.
+    pub coords: Vec<Coord>,
+    /// Bodies, parents first.
+    pub bodies: Vec<Body>,
+    /// Line force elements.
+    pub lines: Vec<Line>,
+    /// The tyre, if any.
+    pub tyre: Option<Tyre>,
+    /// Bump stops.
+    pub stops: Vec<AngleStop>,
+    /// Loop closures.
+    pub loops: Vec<Coincidence>,
+    /// Gravitational acceleration [m/s²].
+    pub gravity: f64,
+    indep: Vec<usize>,
+    dep: Vec<usize>,
+}
+
+/// What the environment imposes at one instant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct External<'a> {
+    /// Road height under the tyre [m].
+    pub road_z: f64,
+    /// Road vertical velocity [m/s].
+    pub road_vz: f64,
+    /// Actuator tensions, indexed by [`Line::actuator`] [N].
+    pub actuator: &'a [f64],
+}
+
+impl External<'_> {
+    /// A flat road and no actuator force.
+    pub const PASSIVE: External<'static> = External {
+        road_z: 0.0,
+        road_vz: 0.0,
+        actuator: &[],
+    };
+}
+
+/// Power flows at one instant, for the energy balance.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Powers {
+    /// Power dissipated by dampers, tyre and stops [W].
+    pub dissipation: f64,
+    /// Power put in by the road through the tyre [W].
+    pub road: f64,
+    /// Power put in by the actuators [W].
+    pub actuator: f64,
+}
+
+/// Scratch space and results of one evaluation; allocate once per system, reuse every step.
+#[derive(Debug, Clone)]
+pub struct Workspace {
+    /// All coordinates (dependent ones solved).
+    pub q: [f64; MAX_COORDS],
+    /// All coordinate rates.
+    pub qd: [f64; MAX_COORDS],
+    /// All coordinate accelerations.
+    pub qdd: [f64; MAX_COORDS],
+    /// Body frames.
+    pub frames: Vec<BodyKin>,
+    /// Line states.
+    pub lines: Vec<LineState>,
+    /// Tyre state.
+    pub tyre: TyreState,
+    /// Stop states.
+    pub stops: Vec<StopState>,
+    /// Power flows.
+    pub powers: Powers,
+    mass: SmallMat,
+    force: [f64; MAX_COORDS],
+    s: [[f64; MAX_COORDS]; MAX_COORDS],
+    s0: [f64; MAX_COORDS],
+}
+
+impl System {
+    /// Builds and checks a system. Dependent coordinates must match the loop equations
+    /// (two per [`Coincidence`]), parents must precede children, prismatic joints need a
+    /// non-rotating parent, and each coordinate drives exactly one joint.
+    pub fn new(
+        coords: Vec<Coord>,
+        bodies: Vec<Body>,
+        lines: Vec<Line>,
+        tyre: Option<Tyre>,
+        stops: Vec<AngleStop>,
+        loops: Vec<Coincidence>,
+        gravity: f64,
+    ) -> Result<Self, MechError> {
+        let n = coords.len();
+        let bad = |s: String| Err(MechError::Invalid(s));
+        if n == 0 || n > MAX_COORDS {
+            return bad(format!(
+                "{n} coordinates; between 1 and {MAX_COORDS} are supported"
+            ));
+        }
+        let mut used = vec![0usize; n];
+        let mut rotates = vec![false; bodies.len()];
+        for (i, b) in bodies.iter().enumerate() {
+            if let Some(p) = b.parent
+                && p >= i
+            {
+                return bad(format!("body `{}` comes before its parent", b.name));
+            }
+            if !(b.mass >= 0.0 && b.inertia >= 0.0) {
+                return bad(format!("body `{}` has negative mass or inertia", b.name));
+            }
+            let parent_rotates = b.parent.is_some_and(|p| rotates[p]);
+            match b.joint {
+                Joint::Revolute { coord, .. } => {
+                    if coord >= n {
+                        return bad(format!("body `{}` uses coordinate {coord}", b.name));
+                    }
+                    used[coord] += 1;
+                    rotates[i] = true;
+                }
+                Joint::Prismatic { coord, axis, .. } => {
+                    if coord >= n {
+                        return bad(format!("body `{}` uses coordinate {coord}", b.name));
+                    }
+                    if parent_rotates {
+                        return bad(format!("prismatic body `{}` has a rotating parent", b.name));
+                    }
+                    if ((axis[0].hypot(axis[1])) - 1.0).abs() > 1e-12 {
+                        return bad(format!(
+                            "prismatic axis of `{}` is not a unit vector",
+                            b.name
+                        ));
+                    }
+                    used[coord] += 1;
+                }
+                Joint::Locked { .. } => rotates[i] = parent_rotates,
+            }
+        }
+        if let Some(k) = used.iter().position(|&u| u != 1) {
+            return bad(format!(
+                "coordinate `{}` drives {} joints, not 1",
+                coords[k].name, used[k]
+            ));
+        }
+        let check_point = |p: &PointRef| p.body.is_none_or(|b| b < bodies.len());
+        for l in &lines {
+            if !check_point(&l.from) || !check_point(&l.to) {
+                return bad(format!("line `{}` attaches to a missing body", l.name));
+            }
+        }
+        for s in &stops {
+            if s.body >= bodies.len() {
+                return bad(format!("stop `{}` is on a missing body", s.name));
+            }
+        }
+        let dep: Vec<usize> = (0..n).filter(|&k| coords[k].dependent).collect();
+        let indep: Vec<usize> = (0..n).filter(|&k| !coords[k].dependent).collect();
+        if dep.len() != 2 * loops.len() {
+            return bad(format!(
+                "{} dependent coordinates for {} loop equations",
+                dep.len(),
+                2 * loops.len()
+            ));
+        }
+        if indep.is_empty() {
+            return bad("no independent coordinate".into());
+        }
+        Ok(Self {
+            coords,
+            bodies,
+            lines,
+            tyre,
+            stops,
+            loops,
+            gravity,
+            indep,
+            dep,
+        })
+    }
+
+    /// Number of independent coordinates (degrees of freedom).
+    pub fn dof(&self) -> usize {
+        self.indep.len()
+    }
+
+    /// Indices of the independent coordinates, in state order.
+    pub fn independent(&self) -> &[usize] {
+        &self.indep
+    }
+
+    /// Reference values of the independent coordinates.
+    pub fn reference_state(&self) -> Vec<f64> {
+        self.indep
+            .iter()
+            .map(|&k| self.coords[k].reference)
+            .collect()
+    }
+
+    /// A workspace sized for this system, holding the reference posture.
+    pub fn workspace(&self) -> Workspace {
+        let mut q = [0.0; MAX_COORDS];
+        for (k, c) in self.coords.iter().enumerate() {
+            q[k] = c.reference;
+        }
+        Workspace {
+            q,
+            qd: [0.0; MAX_COORDS],
+            qdd: [0.0; MAX_COORDS],
+            frames: vec![BodyKin::GROUND; self.bodies.len()],
+            lines: vec![LineState::default(); self.lines.len()],
+            tyre: TyreState::default(),
+            stops: vec![StopState::default(); self.stops.len()],
+            powers: Powers::default(),
+            mass: SmallMat::zeros(self.coords.len()),
+            force: [0.0; MAX_COORDS],
+            s: [[0.0; MAX_COORDS]; MAX_COORDS],
+            s0: [0.0; MAX_COORDS],
+        }
+    }
+
+    /// Sets the posture from independent coordinates `qu` and rates `qdu`, solving the loop
+    /// closures, and leaves frames with velocities in `ws`.
+    pub fn set_state(&self, ws: &mut Workspace, qu: &[f64], qdu: &[f64]) -> Result<(), MechError> {
+        let n = self.coords.len();
+        for (i, &k) in self.indep.iter().enumerate() {
+            ws.q[k] = qu[i];
+            ws.qd[k] = qdu[i];
+        }
+        if !self.loops.is_empty() {
+            self.close_loops(ws)?;
+        }
+        kinematics::bodies(&self.bodies, &ws.q[..n], &ws.qd[..n], &mut ws.frames);
+        Ok(())
+    }
+
+    /// Newton iteration on the dependent coordinates, then their rates from `Φ_q q̇ = 0`.
+    fn close_loops(&self, ws: &mut Workspace) -> Result<(), MechError> {
+        let n = self.coords.len();
+        let m = self.dep.len();
+        let zero = [0.0; MAX_COORDS];
+        let mut residual = f64::INFINITY;
+        for it in 0..30 {
+            kinematics::bodies(&self.bodies, &ws.q[..n], &zero[..n], &mut ws.frames);
+            let mut jac = SmallMat::zeros(m);
+            let mut rhs = [0.0; MAX_COORDS];
+            residual = 0.0;
+            for (c, lp) in self.loops.iter().enumerate() {
+                let (a, b) = (
+                    kinematics::point(&ws.frames, &lp.a),
+                    kinematics::point(&ws.frames, &lp.b),
+                );
+                for r in 0..2 {
+                    let row = 2 * c + r;
+                    rhs[row] = -(a.p[r] - b.p[r]);
+                    residual = f64::max(residual, rhs[row].abs());
+                    for (j, &k) in self.dep.iter().enumerate() {
+                        jac.a[row][j] = a.j[r][k] - b.j[r][k];
+                    }
+                }
+            }
+            if residual < 1e-13 {
+                break;
+            }
+            if !residual.is_finite() || it == 29 {
+                return Err(MechError::LoopClosure {
+                    residual,
+                    iterations: it + 1,
+                });
+            }
+            if !jac.solve_in_place(&mut rhs[..m]) {
+                return Err(MechError::Singular {
+                    what: "loop-closure Jacobian",
+                });
+            }
+            for (j, &k) in self.dep.iter().enumerate() {
+                ws.q[k] += rhs[j];
+            }
+        }
+        debug_assert!(residual < 1e-13);
+        // Velocities and the partition S = [I; −Φ_v⁻¹ Φ_u] (stored in ws.s, columns = indep).
+        let (jv, ju) = self.loop_jacobians(&ws.frames);
+        let nu = self.indep.len();
+        for col in 0..nu {
+            let mut b = [0.0; MAX_COORDS];
+            for (row, br) in b.iter_mut().enumerate().take(m) {
+                *br = -ju[row][col];
+            }
+            let mut lu = jv;
+            if !lu.solve_in_place(&mut b[..m]) {
+                return Err(MechError::Singular {
+                    what: "loop-closure Jacobian",
+                });
+            }
+            for k in 0..n {
+                ws.s[k][col] = 0.0;
+            }
+            ws.s[self.indep[col]][col] = 1.0;
+            for (j, &k) in self.dep.iter().enumerate() {
+                ws.s[k][col] = b[j];
+            }
+        }
+        for &k in &self.dep {
+            ws.qd[k] = (0..nu).map(|c| ws.s[k][c] * ws.qd[self.indep[c]]).sum();
+        }
+        Ok(())
+    }
+
+    /// Loop Jacobian split into dependent (square) and independent columns.
+    fn loop_jacobians(&self, frames: &[BodyKin]) -> (SmallMat, [[f64; MAX_COORDS]; MAX_COORDS]) {
+        let m = self.dep.len();
+        let mut jv = SmallMat::zeros(m);
+        let mut ju = [[0.0; MAX_COORDS]; MAX_COORDS];
+        for (c, lp) in self.loops.iter().enumerate() {
+            let (a, b) = (
+                kinematics::point(frames, &lp.a),
+                kinematics::point(frames, &lp.b),
+            );
+            for r in 0..2 {
+                let row = 2 * c + r;
+                for (j, &k) in self.dep.iter().enumerate() {
+                    jv.a[row][j] = a.j[r][k] - b.j[r][k];
+                }
+                for (j, &k) in self.indep.iter().enumerate() {
+                    ju[row][j] = a.j[r][k] - b.j[r][k];
+                }
+            }
+        }
+        (jv, ju)
+    }
+
+    /// Kinematics of a point at the workspace's current state.
+    pub fn point(&self, ws: &Workspace, p: &PointRef) -> PointKin {
+        kinematics::point(&ws.frames, p)
+    }
+
+    /// Evaluates the equations of motion at `(qu, qdu)`: writes the independent accelerations
+    /// into `qddu` and leaves every force, state and power in `ws`. Allocation-free.
+    pub fn evaluate(
+        &self,
+        ws: &mut Workspace,
+        qu: &[f64],
+        qdu: &[f64],
+        ext: &External<'_>,
+        qddu: &mut [f64],
+    ) -> Result<(), MechError> {
+        let (mut mr, mut rhs) = self.reduced(ws, qu, qdu, ext)?;
+        let n = self.coords.len();
+        let nu = self.indep.len();
+        if !mr.solve_in_place(&mut rhs[..nu]) {
+            return Err(MechError::Singular { what: "mass" });
+        }
+        if self.loops.is_empty() {
+            ws.qdd[..n].copy_from_slice(&rhs[..n]);
+        } else {
+            for k in 0..n {
+                ws.qdd[k] = ws.s0[k] + (0..nu).map(|c| ws.s[k][c] * rhs[c]).sum::<f64>();
+            }
+        }
+        for (i, &k) in self.indep.iter().enumerate() {
+            qddu[i] = ws.qdd[k];
+        }
+        Ok(())
+    }
+
+    /// The reduced equations `M_r q̈_u = f_r` at `(qu, qdu)`: returns `(M_r, f_r)` with
+    /// `M_r = Sᵀ M S` and `f_r = Sᵀ (Q − h − M s₀)` (just `M` and `Q − h` without loops).
+    pub fn reduced(
+        &self,
+        ws: &mut Workspace,
+        qu: &[f64],
+        qdu: &[f64],
+        ext: &External<'_>,
+    ) -> Result<(SmallMat, [f64; MAX_COORDS]), MechError> {
+        self.set_state(ws, qu, qdu)?;
+        let n = self.coords.len();
+        self.assemble(ws, ext);
+        if self.loops.is_empty() {
+            return Ok((ws.mass, ws.force));
+        }
+        let nu = self.indep.len();
+        // s₀ = [0; Φ_v⁻¹ γ] with γ = −(a_bias,a − a_bias,b).
+        let m = self.dep.len();
+        let (mut jv, _) = self.loop_jacobians(&ws.frames);
+        let mut gamma = [0.0; MAX_COORDS];
+        for (c, lp) in self.loops.iter().enumerate() {
+            let (a, b) = (self.point(ws, &lp.a), self.point(ws, &lp.b));
+            gamma[2 * c] = -(a.bias[0] - b.bias[0]);
+            gamma[2 * c + 1] = -(a.bias[1] - b.bias[1]);
+        }
+        if !jv.solve_in_place(&mut gamma[..m]) {
+            return Err(MechError::Singular {
+                what: "loop-closure Jacobian",
+            });
+        }
+        ws.s0 = [0.0; MAX_COORDS];
+        for (j, &k) in self.dep.iter().enumerate() {
+            ws.s0[k] = gamma[j];
+        }
+        let mut ms = [[0.0; MAX_COORDS]; MAX_COORDS]; // M S
+        let mut ms0 = [0.0; MAX_COORDS];
+        for i in 0..n {
+            for c in 0..nu {
+                ms[i][c] = (0..n).map(|k| ws.mass.a[i][k] * ws.s[k][c]).sum();
+            }
+            ms0[i] = (0..n).map(|k| ws.mass.a[i][k] * ws.s0[k]).sum();
+        }
+        let mut mr = SmallMat::zeros(nu);
+        let mut rhs = [0.0; MAX_COORDS];
+        for r in 0..nu {
+            for c in 0..nu {
+                mr.a[r][c] = (0..n).map(|k| ws.s[k][r] * ms[k][c]).sum();
+            }
+            rhs[r] = (0..n).map(|k| ws.s[k][r] * (ws.force[k] - ms0[k])).sum();
+        }
+        Ok((mr, rhs))
+    }
+
+    /// Assembles the full mass matrix and `Q − h` at the frames in `ws`.
+    fn assemble(&self, ws: &mut Workspace, ext: &External<'_>) {
+        let n = self.coords.len();
+        ws.mass = SmallMat::zeros(n);
+        ws.force = [0.0; MAX_COORDS];
+        for (b, body) in self.bodies.iter().enumerate() {
+            if body.mass == 0.0 && body.inertia == 0.0 {
+                continue;
+            }
+            let c = ws.frames[b].point(body.centroid);
+            for i in 0..n {
+                for k in 0..n {
+                    ws.mass.a[i][k] += body.mass * (c.j[0][i] * c.j[0][k] + c.j[1][i] * c.j[1][k]);
+                }
+                // Q − h: gravity minus the velocity-product inertia terms.
+                ws.force[i] +=
+                    body.mass * (c.j[1][i] * (-self.gravity - c.bias[1]) - c.j[0][i] * c.bias[0]);
+            }
+            if let Some(k) = ws.frames[b].angle_coord {
+                ws.mass.a[k][k] += body.inertia;
+            }
+        }
+        let mut powers = Powers::default();
+        for (i, line) in self.lines.iter().enumerate() {
+            let a = kinematics::point(&ws.frames, &line.from);
+            let b = kinematics::point(&ws.frames, &line.to);
+            let d = [b.p[0] - a.p[0], b.p[1] - a.p[1]];
+            let length = d[0].hypot(d[1]);
+            let u = [d[0] / length, d[1] / length];
+            // ∂L/∂q = uᵀ (J_b − J_a)
+            let mut dl = [0.0; MAX_COORDS];
+            for (k, dlk) in dl.iter_mut().enumerate().take(n) {
+                *dlk = u[0] * (b.j[0][k] - a.j[0][k]) + u[1] * (b.j[1][k] - a.j[1][k]);
+            }
+            let rate: f64 = (0..n).map(|k| dl[k] * ws.qd[k]).sum();
+            let st = LineState {
+                length,
+                rate,
+                spring: line.preload + line.stiffness * (length - line.reference_length),
+                damper: line.damping * rate,
+                actuator: line
+                    .actuator
+                    .and_then(|a| ext.actuator.get(a))
+                    .copied()
+                    .unwrap_or(0.0),
+            };
+            let t = st.tension();
+            for k in 0..n {
+                ws.force[k] -= t * dl[k];
+            }
+            powers.dissipation += st.damper * rate;
+            powers.actuator -= st.actuator * rate;
+            ws.lines[i] = st;
+        }
+        if let Some(tyre) = &self.tyre {
+            let w = kinematics::point(&ws.frames, &tyre.at);
+            let vz: f64 = (0..n).map(|k| w.j[1][k] * ws.qd[k]).sum();
+            let st = tyre.state(w.p[1], vz, ext.road_z, ext.road_vz);
+            for k in 0..n {
+                ws.force[k] += st.force * w.j[1][k];
+            }
+            let elastic = tyre.stiffness * st.compression.max(0.0);
+            powers.road += st.force * ext.road_vz;
+            powers.dissipation += (st.force - elastic) * st.rate;
+            ws.tyre = st;
+        }
+        for (i, stop) in self.stops.iter().enumerate() {
+            let f = &ws.frames[stop.body];
+            let st = stop.state(f.angle, f.omega);
+            if let Some(k) = f.angle_coord {
+                ws.force[k] += st.torque;
+            }
+            let sign = if f.angle > stop.max { -1.0 } else { 1.0 };
+            let elastic = sign * stop.stiffness * st.penetration;
+            powers.dissipation -= (st.torque - elastic) * f.omega;
+            ws.stops[i] = st;
+        }
+        ws.powers = powers;
+    }
+
+    /// Kinetic energy `½ q̇ᵀ M q̇` at the last evaluation [J].
+    pub fn kinetic_energy(&self, ws: &Workspace) -> f64 {
+        let n = self.coords.len();
+        let mut e = 0.0;
+        for i in 0..n {
+            for k in 0..n {
+                e += ws.qd[i] * ws.mass.a[i][k] * ws.qd[k];
+            }
+        }
+        0.5 * e
+    }
+
+    /// Potential energy (gravity, springs, tyre, stops) at the last evaluation [J], with
+    /// gravity measured from z = 0 and elastic energies from the reference lengths.
+    pub fn potential_energy(&self, ws: &Workspace) -> f64 {
+        let mut e = 0.0;
+        for (b, body) in self.bodies.iter().enumerate() {
+            e += body.mass * self.gravity * ws.frames[b].point(body.centroid).p[1];
+        }
+        for (line, st) in self.lines.iter().zip(&ws.lines) {
+            e += line.potential(st.length);
+        }
+        if let Some(t) = &self.tyre {
+            e += t.potential(&ws.tyre);
+        }
+        for (s, st) in self.stops.iter().zip(&ws.stops) {
+            e += s.potential(st);
+        }
+        e
+    }
+}

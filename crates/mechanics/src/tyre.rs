@@ -1,0 +1,58 @@
+//! The tyre: a vertical spring-damper between the wheel centre and the road that cannot pull
+//! (lift-off). The paper uses k_t and a tyre mass in Eq. 4–5 without giving values.
+
+use crate::body::PointRef;
+
+/// A point-contact tyre acting vertically on the wheel centre.
+///
+/// With `δ = δ₀ + z_road − Δz_w` the compression (δ₀ the static deflection, Δz_w the wheel
+/// centre's rise from the reference posture), the upward force on the wheel is
+/// `F = max(0, k δ + c δ̇)` while `δ > 0` and zero otherwise.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Tyre {
+    /// Wheel centre.
+    pub at: PointRef,
+    /// Radial stiffness k_t [N/m].
+    pub stiffness: f64,
+    /// Damping c_t [N·s/m].
+    pub damping: f64,
+    /// Static compression δ₀ under the vehicle's weight [m] (solved).
+    pub static_deflection: f64,
+    /// Wheel-centre height at the reference posture [m].
+    pub reference_height: f64,
+}
+
+/// The tyre's state after an evaluation.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct TyreState {
+    /// Compression δ [m] (negative: off the ground).
+    pub compression: f64,
+    /// Compression rate δ̇ [m/s].
+    pub rate: f64,
+    /// Upward force on the wheel [N].
+    pub force: f64,
+}
+
+impl Tyre {
+    /// Force law, given the wheel-centre height `z` and velocity `vz` and the road's `zr`, `vr`.
+    pub fn state(&self, z: f64, vz: f64, zr: f64, vr: f64) -> TyreState {
+        let compression = self.static_deflection + zr - (z - self.reference_height);
+        let rate = vr - vz;
+        let force = if compression > 0.0 {
+            (self.stiffness * compression + self.damping * rate).max(0.0)
+        } else {
+            0.0
+        };
+        TyreState {
+            compression,
+            rate,
+            force,
+        }
+    }
+
+    /// Elastic energy stored in the tyre [J].
+    pub fn potential(&self, state: &TyreState) -> f64 {
+        let d = state.compression.max(0.0);
+        0.5 * self.stiffness * d * d
+    }
+}
