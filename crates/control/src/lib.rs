@@ -1,5 +1,59 @@
 //! Controllers for the three PAM lines of the kangaroo leg.
+//!
+//! - [`Passive`]: no force (the paper's passive mode);
+//! - [`PaperFuzzy`]: the Mamdani fuzzy controller of section 4.2 (Eqs. 10–13, Table 2), built on
+//!   a general [`Mamdani`] engine that also reads and writes MATLAB `.fis` files ([`fis`]);
+//! - [`PaperPid`]: one discrete PID per line, section 4.3 (Eqs. 14, 15, Table 3);
+//! - [`Sensed`]: wraps any controller with seeded sensor noise and a measurement delay.
+//!
+//! The simulator owns the loop: it calls [`Controller::update`] once per sample period and holds
+//! the commands until the next call (zero-order hold).
+//!
+//! ```
+//! use kangaroo_control::{Controller, PaperFuzzy, PaperFuzzyParams, Sensors};
+//!
+//! let mut c = PaperFuzzy::new(PaperFuzzyParams::default())?;
+//! let f = c.update(&Sensors { body_acc: -5.0, ..Sensors::default() });
+//! // Body accelerating downwards: all three lines pull (Table 2, E = NM, EC = ZE).
+//! assert!(f.iter().all(|&x| x > 0.0));
+//! # Ok::<(), kangaroo_control::ControlError>(())
+//! ```
 #![warn(missing_docs)]
+// Units are written in brackets ([N], [s]) as everywhere in the project; they are not links.
+#![allow(rustdoc::broken_intra_doc_links)]
+
+mod defuzz;
+mod error;
+pub mod fis;
+mod fuzzy;
+mod mamdani;
+mod membership;
+mod operators;
+mod paper_fuzzy;
+mod paper_pid;
+mod paper_table;
+mod passive;
+mod pid;
+mod rule;
+mod sensor;
+mod spec;
+mod surface;
+
+pub use defuzz::Defuzz;
+pub use error::ControlError;
+pub use fuzzy::{FuzzyController, FuzzyScaling};
+pub use mamdani::Mamdani;
+pub use membership::{MembershipFn, Term, Variable};
+pub use operators::{AggMethod, AndMethod, Connective, ImpMethod, OrMethod};
+pub use paper_fuzzy::{PaperFuzzy, PaperFuzzyParams, paper_fis, paper_input_sigma, paper_spec};
+pub use paper_pid::{PaperPid, PidParams};
+pub use paper_table::{Linguistic, TABLE2};
+pub use passive::Passive;
+pub use pid::{AntiWindup, Pid, PidGains};
+pub use rule::Rule;
+pub use sensor::{MAX_DELAY_SAMPLES, Sensed, SensorOptions, SplitMix64};
+pub use spec::{DEFAULT_RESOLUTION, MAX_RESOLUTION, MamdaniSpec};
+pub use surface::Surface;
 
 /// What a controller can measure at a sampling instant. All SI units.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -23,4 +77,32 @@ pub type Commands = [f64; 3];
 pub trait Controller: Send {
     /// Computes the three line-force commands from the sensors at one sampling instant.
     fn update(&mut self, sensors: &Sensors) -> Commands;
+
+    /// Reports the line forces actually delivered after the last command (e.g. after actuator
+    /// saturation). Optional; the default ignores it. [`PaperPid`] uses it for back-calculation.
+    fn observe_delivered(&mut self, _delivered: &Commands) {}
+
+    /// Returns the controller to its initial state so that it can be reused for another run.
+    fn reset(&mut self) {}
+
+    /// The sample period the controller was designed for [s], if it depends on one; a simulator
+    /// should call `update` at exactly this period.
+    fn sample_period(&self) -> Option<f64> {
+        None
+    }
+}
+
+impl<C: Controller + ?Sized> Controller for Box<C> {
+    fn update(&mut self, sensors: &Sensors) -> Commands {
+        (**self).update(sensors)
+    }
+    fn observe_delivered(&mut self, delivered: &Commands) {
+        (**self).observe_delivered(delivered);
+    }
+    fn reset(&mut self) {
+        (**self).reset();
+    }
+    fn sample_period(&self) -> Option<f64> {
+        (**self).sample_period()
+    }
 }

@@ -1,2 +1,33 @@
-//! Simulation: integrators, the plant, the driver loop and recorded channels.
+//! Simulation: the model file, integrators, the plant, the driver loop with a sampled
+//! controller, recorded channels and run summaries.
+//!
+//! ```
+//! use kangaroo_sim::{Model, Scenario, run};
+//! let model = Model::default();
+//! let scenario = Scenario { duration: 0.1, ..Scenario::default() };
+//! let out = run(&model, &scenario, &mut kangaroo_control::Passive).unwrap();
+//! assert_eq!(out.trajectory.len(), 101);
+//! ```
 #![warn(missing_docs)]
+// Index loops read like the numerical recipes they implement.
+#![allow(clippy::needless_range_loop)]
+
+pub mod error;
+pub mod guard;
+pub mod integrator;
+pub mod mode;
+pub mod model;
+pub mod output;
+pub mod plant;
+pub mod run;
+pub mod scenario;
+pub mod summary;
+pub mod tableau;
+pub mod trajectory;
+mod validate;
+
+pub use error::{ModelError, RunError};
+pub use mode::Mode;
+pub use model::Model;
+pub use run::{RunOutput, run};
+pub use scenario::Scenario;

@@ -1,0 +1,138 @@
+//! Command realisation: the pressure that makes Eq. 9 deliver a commanded line force.
+
+use serde::{Deserialize, Serialize};
+
+use crate::pam::clamp_pressure;
+use crate::{ActuatorError, BAR, Pam, PamParams};
+
+/// How a commanded line force, which the controllers may make negative, becomes a pressure.
+///
+/// A muscle only pulls, so a push can only be realised as less pull than some standing tension.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub enum RealisationMode {
+    /// The muscle idles at a bias pressure \[Pa\] and the command is a change of force around it.
+    ///
+    /// The bias tension `F_bias(l) = F(l, 0, p_bias)` is part of the static balance (the
+    /// simulator's spring preloads must account for it); the delivered tension is
+    /// `F_bias + ΔF` with `ΔF` the command, clamped to `[F(0 bar) − F_bias, F(p_max) − F_bias]`
+    /// at the current contraction. Positive and negative commands are realised alike, which is
+    /// what a controller that was designed with a two-sided force (as the paper's are) expects.
+    /// The default, 3 bar, is the middle of the 0–6 bar range, so both directions have room.
+    Bias {
+        /// Bias gauge pressure \[Pa\], within `[0, max_pressure]`.
+        pressure: f64,
+    },
+    /// The command is the tension itself; negative commands give 0 bar and are flagged.
+    ///
+    /// There is no standing tension, and no push: the paper's "release the gas" reading of
+    /// section 4.1, with the loss of the negative half of every command.
+    PullOnly,
+}
+
+impl Default for RealisationMode {
+    fn default() -> Self {
+        Self::Bias {
+            pressure: 3.0 * BAR,
+        }
+    }
+}
+
+impl RealisationMode {
+    /// Checks the bias pressure against the muscle's pressure range.
+    pub fn validate(&self, params: &PamParams) -> Result<(), ActuatorError> {
+        match *self {
+            Self::Bias { pressure } => ActuatorError::check(
+                "pressure",
+                pressure,
+                "Pa",
+                (0.0, params.max_pressure),
+                true,
+                "the bias pressure of RealisationMode::Bias must lie within 0 to max_pressure; 3e5 Pa is the default",
+            ),
+            Self::PullOnly => Ok(()),
+        }
+    }
+}
+
+/// The outcome of one command realisation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Realisation {
+    /// Gauge pressure to command \[Pa\], within `[0, max_pressure]`.
+    pub pressure: f64,
+    /// Whether the command was outside what the muscle can deliver and was clamped.
+    pub saturated: bool,
+    /// Tension the muscle delivers at `pressure` \[N\]: `bias + ` the clamped command.
+    pub delivered: f64,
+    /// Standing tension the command is relative to \[N\] (0 in [`RealisationMode::PullOnly`]).
+    pub bias: f64,
+    /// Smallest command the muscle can deliver here \[N\].
+    pub command_min: f64,
+    /// Largest command the muscle can deliver here \[N\].
+    pub command_max: f64,
+}
+
+impl Pam {
+    /// Gauge pressure \[Pa\] realising `force_cmd` \[N\] at `length` \[m\] and `length_rate` [m/s],
+    /// and whether the command saturated. See [`realise`](Self::realise).
+    pub fn pressure_for(&self, force_cmd: f64, length: f64, length_rate: f64) -> (f64, bool) {
+        let r = self.realise(force_cmd, length, length_rate);
+        (r.pressure, r.saturated)
+    }
+
+    /// Static tension \[N\] the command is relative to at `length` \[m\]: `F(l, 0, p_bias)`.
+    pub fn bias_force(&self, length: f64) -> f64 {
+        match self.mode() {
+            RealisationMode::Bias { pressure } => self.static_force(length, pressure),
+            RealisationMode::PullOnly => 0.0,
+        }
+    }
+
+    /// Inverts Eq. 9 for the pressure: `force(length, length_rate, p)` equals the target
+    /// `bias + force_cmd` unless the command saturates.
+    ///
+    /// Eq. 9 is affine in p, `F = g(ε) p − f_t(ε) + F_fr(dl/dt)`, because friction does not
+    /// depend on pressure, so `p = (F_target + f_t − F_fr)/g`. The target includes friction:
+    /// the paper controls the muscle's final output force, so the valve compensates friction
+    /// when it can. Targets at or below `F(0 bar)` give 0 bar (the least pressure that delivers
+    /// them); targets above `F(p_max)` give `p_max`. Either clamp sets `saturated` when the
+    /// command is strictly outside `[command_min, command_max]`. A NaN input gives a NaN
+    /// pressure with `saturated` set.
+    pub fn realise(&self, force_cmd: f64, length: f64, length_rate: f64) -> Realisation {
+        let max_p = self.params().max_pressure;
+        let eps = self.contraction(length).value;
+        let bias = self.bias_force(length);
+        let at_zero = self.force(length, length_rate, 0.0);
+        let at_max = self.force(length, length_rate, max_p);
+        let (command_min, command_max) = (at_zero - bias, at_max - bias);
+        if force_cmd.is_nan() || eps.is_nan() || length_rate.is_nan() {
+            return Realisation {
+                pressure: f64::NAN,
+                saturated: true,
+                delivered: f64::NAN,
+                bias,
+                command_min,
+                command_max,
+            };
+        }
+        let saturated = force_cmd < command_min || force_cmd > command_max;
+        let target = bias + force_cmd.max(command_min).min(command_max);
+        let law = self.law();
+        let pressure = if target <= at_zero {
+            0.0
+        } else if target >= at_max {
+            max_p
+        } else {
+            let offset = law.raw_force(eps, 0.0, length_rate);
+            clamp_pressure((target - offset) / law.pressure_gain(eps), max_p)
+        };
+        Realisation {
+            pressure,
+            saturated,
+            delivered: self.force(length, length_rate, pressure),
+            bias,
+            command_min,
+            command_max,
+        }
+    }
+}

@@ -1,0 +1,92 @@
+//! Command-line flags.
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use std::path::PathBuf;
+
+/// Simulator of the PAM bionic kangaroo-leg suspension and of the suspensions it is compared with.
+#[derive(Debug, Parser)]
+#[command(name = "kangaroo", version, about)]
+pub struct Cli {
+    /// Options for every subcommand.
+    #[command(flatten)]
+    pub global: Global,
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// Options for every subcommand.
+#[derive(Debug, Args)]
+pub struct Global {
+    /// Model file (TOML); keys it leaves out keep the paper's values.
+    #[arg(long, global = true, value_name = "FILE")]
+    pub model: Option<PathBuf>,
+    /// Override one model parameter, e.g. `--set leg.tyre.stiffness=250000` (repeatable).
+    #[arg(long = "set", global = true, value_name = "KEY=VALUE")]
+    pub sets: Vec<String>,
+}
+
+/// Subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Print the model (the embedded paper model unless --model or --set change it).
+    Model(ModelArgs),
+    /// Linearised natural frequencies, damping ratios and mode shapes at equilibrium.
+    Modes(ModesArgs),
+    /// Simulate a run and write DIR/trajectory.csv and DIR/summary.json.
+    Simulate(SimulateArgs),
+}
+
+/// Output format of `model`.
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub enum Format {
+    /// TOML.
+    Toml,
+    /// JSON.
+    Json,
+}
+
+/// `kangaroo model`.
+#[derive(Debug, Args)]
+pub struct ModelArgs {
+    /// Include the solved static balance (spring preloads, tyre deflection, residuals).
+    #[arg(long)]
+    pub resolved: bool,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "toml")]
+    pub format: Format,
+}
+
+/// `kangaroo modes`.
+#[derive(Debug, Args)]
+pub struct ModesArgs {
+    /// Every variant of how the leg is held, not only the model's.
+    #[arg(long)]
+    pub all: bool,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `kangaroo simulate`.
+#[derive(Debug, Args)]
+pub struct SimulateArgs {
+    /// Road, as `kind:key=value,...` (e.g. `sine:amplitude=0.01,frequency=1.5`); `--road help` lists them.
+    #[arg(long, default_value = "flat")]
+    pub road: String,
+    /// Vehicle speed [km/h].
+    #[arg(long, default_value_t = 36.0)]
+    pub speed: f64,
+    /// Simulated time [s].
+    #[arg(long, default_value_t = 5.0)]
+    pub duration: f64,
+    /// Controller mode.
+    #[arg(long, default_value = "passive")]
+    pub mode: String,
+    /// Record every n-th controller sample.
+    #[arg(long, default_value_t = 1)]
+    pub record_every: usize,
+    /// Output directory (created if missing).
+    #[arg(long, default_value = "out")]
+    pub out: PathBuf,
+}

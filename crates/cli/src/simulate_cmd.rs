@@ -1,0 +1,71 @@
+//! `kangaroo simulate`: one run, written to `DIR/trajectory.csv` and `DIR/summary.json`.
+
+use crate::Failure;
+use crate::args::{Global, SimulateArgs};
+use crate::model_cmd::resolve;
+use anyhow::{Context, anyhow};
+use kangaroo_road::RoadSpec;
+use kangaroo_sim::output::write_atomic;
+use kangaroo_sim::summary::Summary;
+use kangaroo_sim::{RunError, Scenario};
+use std::time::Instant;
+
+/// Runs `kangaroo simulate`.
+pub fn run(g: &Global, a: &SimulateArgs) -> Result<(), Failure> {
+    let model = resolve(g)?;
+    if a.road == "help" {
+        println!("{}", kangaroo_road::grammar_help());
+        return Ok(());
+    }
+    let road = RoadSpec::parse(&a.road).map_err(|e| anyhow!("--road `{}`: {e}", a.road))?;
+    let scenario = Scenario {
+        road,
+        speed_kmh: a.speed,
+        duration: a.duration,
+        record_every: a.record_every,
+    };
+    scenario.validate(model.control.sample_period)?;
+    let mut controller: Box<dyn kangaroo_control::Controller> = match a.mode.as_str() {
+        "passive" => Box::new(kangaroo_control::Passive),
+        other => {
+            return Err(anyhow!("--mode `{other}` is not available; valid modes: passive").into());
+        }
+    };
+    let start = Instant::now();
+    let out = kangaroo_sim::run(&model, &scenario, controller.as_mut()).map_err(|e| match e {
+        RunError::Model(m) => Failure::Input(m.into()),
+        other => Failure::Run(other.into()),
+    })?;
+    let wall = start.elapsed().as_secs_f64();
+    std::fs::create_dir_all(&a.out)
+        .with_context(|| format!("creating output directory {}", a.out.display()))?;
+    let summary = Summary::new(&a.mode, &model, &scenario, &out, wall);
+    write_atomic(&a.out.join("trajectory.csv"), |w| {
+        out.trajectory.write_csv(w)
+    })
+    .with_context(|| format!("writing {}", a.out.join("trajectory.csv").display()))
+    .map_err(Failure::Run)?;
+    write_atomic(&a.out.join("summary.json"), |w| {
+        serde_json::to_writer_pretty(&mut *w, &summary)?;
+        writeln!(w)
+    })
+    .with_context(|| format!("writing {}", a.out.join("summary.json").display()))
+    .map_err(Failure::Run)?;
+    let body = summary
+        .channels
+        .get("body_acc_mps2")
+        .and_then(|v| v["rms"].as_f64())
+        .unwrap_or(f64::NAN);
+    println!(
+        "simulated {} s of `{}` at {} km/h in {:.3} s ({} steps, {} right-hand sides); body acceleration RMS {:.4} m/s²; wrote {}",
+        scenario.duration,
+        scenario.road,
+        scenario.speed_kmh,
+        wall,
+        out.stats.steps,
+        out.stats.rhs_evaluations,
+        body,
+        a.out.display()
+    );
+    Ok(())
+}

@@ -1,0 +1,189 @@
+//! A general Mamdani inference engine that does not allocate when evaluated.
+
+use crate::error::ControlError;
+use crate::operators::Connective;
+use crate::spec::MamdaniSpec;
+
+/// A validated Mamdani system with preallocated scratch buffers.
+///
+/// Evaluation of one sample:
+/// 1. each input is clamped to its universe [min, max] (MATLAB instead evaluates the membership
+///    functions outside the universe and warns; clamping makes the end sets act as shoulders);
+/// 2. each rule's firing strength is `weight · (μ₁ AND μ₂ …)` (or OR), skipping "don't care"
+///    antecedents and using 1 − μ for negated ones;
+/// 3. each rule's consequent set is implied (clipped or scaled) by its firing strength and the
+///    results are aggregated per output on `resolution` evenly spaced points;
+/// 4. the aggregated set is defuzzified. If no rule fires for an output (empty set), the output is
+///    the midpoint of its universe, as in MATLAB; it is never NaN.
+#[derive(Debug, Clone)]
+pub struct Mamdani {
+    spec: MamdaniSpec,
+    /// Sample points, `resolution` per output.
+    xs: Vec<f64>,
+    /// Output membership values on the sample points, `resolution` per output term.
+    out_mu: Vec<f64>,
+    /// Index of each output's first term in the flat output-term list.
+    out_first: Vec<usize>,
+    /// Index of each input's first term in the flat input-term list.
+    in_first: Vec<usize>,
+    /// Scratch: membership degree of every input term.
+    in_mu: Vec<f64>,
+    /// Scratch: aggregated set, `resolution` per output.
+    agg: Vec<f64>,
+}
+
+impl Mamdani {
+    /// Validates `spec` and preallocates everything evaluation needs.
+    pub fn new(spec: MamdaniSpec) -> Result<Self, ControlError> {
+        spec.validate()?;
+        let res = spec.resolution;
+        let first = |vars: &[crate::Variable]| {
+            let mut acc = 0;
+            vars.iter()
+                .map(|v| {
+                    let f = acc;
+                    acc += v.terms.len();
+                    f
+                })
+                .collect::<Vec<_>>()
+        };
+        let in_first = first(&spec.inputs);
+        let out_first = first(&spec.outputs);
+        let n_in_terms: usize = spec.inputs.iter().map(|v| v.terms.len()).sum();
+        let mut xs = Vec::with_capacity(res * spec.outputs.len());
+        let mut out_mu = Vec::new();
+        for v in &spec.outputs {
+            let [lo, hi] = v.range;
+            let step = (hi - lo) / (res - 1) as f64;
+            let start = xs.len();
+            xs.extend((0..res).map(|j| {
+                if j + 1 == res {
+                    hi
+                } else {
+                    lo + step * j as f64
+                }
+            }));
+            for t in &v.terms {
+                out_mu.extend(xs[start..].iter().map(|&x| t.mf.eval(x)));
+            }
+        }
+        Ok(Self {
+            agg: vec![0.0; res * spec.outputs.len()],
+            in_mu: vec![0.0; n_in_terms],
+            spec,
+            xs,
+            out_mu,
+            out_first,
+            in_first,
+        })
+    }
+
+    /// The system this engine evaluates.
+    pub fn spec(&self) -> &MamdaniSpec {
+        &self.spec
+    }
+
+    /// Number of inputs.
+    pub fn num_inputs(&self) -> usize {
+        self.spec.inputs.len()
+    }
+
+    /// Number of outputs.
+    pub fn num_outputs(&self) -> usize {
+        self.spec.outputs.len()
+    }
+
+    /// Sample points and aggregated set of output `o` from the last evaluation (for plots).
+    pub fn aggregated(&self, o: usize) -> (&[f64], &[f64]) {
+        let r = self.spec.resolution;
+        let span = o * r..(o + 1) * r;
+        (&self.xs[span.clone()], &self.agg[span])
+    }
+
+    /// Evaluates the system: `inputs` (one per input, NaN rejected) into `outputs` (one per
+    /// output). Does not allocate unless it returns an error.
+    pub fn evaluate(&mut self, inputs: &[f64], outputs: &mut [f64]) -> Result<(), ControlError> {
+        self.check_lengths(inputs.len(), outputs.len())?;
+        for (i, (v, &x)) in self.spec.inputs.iter().zip(inputs).enumerate() {
+            if x.is_nan() {
+                return Err(ControlError::invalid(
+                    format!("input '{}' value", v.name),
+                    x,
+                    "a number (values outside the universe are clamped)",
+                    "check the sensor signal",
+                ));
+            }
+            let x = x.clamp(v.range[0], v.range[1]);
+            for (k, t) in v.terms.iter().enumerate() {
+                self.in_mu[self.in_first[i] + k] = t.mf.eval(x);
+            }
+        }
+        self.agg.fill(0.0);
+        let res = self.spec.resolution;
+        for rule in &self.spec.rules {
+            let w = rule.weight * self.firing(&rule.antecedents, rule.connective);
+            if w <= 0.0 {
+                continue;
+            }
+            for (o, &k) in rule.consequents.iter().enumerate() {
+                if k == 0 {
+                    continue;
+                }
+                let term = self.out_first[o] + k.unsigned_abs() as usize - 1;
+                let set = &self.out_mu[term * res..(term + 1) * res];
+                let agg = &mut self.agg[o * res..(o + 1) * res];
+                for (a, &m) in agg.iter_mut().zip(set) {
+                    let m = if k > 0 { m } else { 1.0 - m };
+                    *a = self
+                        .spec
+                        .agg_method
+                        .apply(*a, self.spec.imp_method.apply(w, m));
+                }
+            }
+        }
+        for (o, out) in outputs.iter_mut().enumerate() {
+            let (xs, mu) = self.aggregated(o);
+            let [lo, hi] = self.spec.outputs[o].range;
+            let crisp = self.spec.defuzz.apply(xs, mu).filter(|v| v.is_finite());
+            *out = crisp.unwrap_or(0.5 * lo + 0.5 * hi);
+        }
+        Ok(())
+    }
+
+    /// Combined antecedent degree of one rule, before its weight.
+    fn firing(&self, antecedents: &[i32], connective: Connective) -> f64 {
+        let mut acc = match connective {
+            Connective::And => 1.0,
+            Connective::Or => 0.0,
+        };
+        for (i, &k) in antecedents.iter().enumerate() {
+            if k == 0 {
+                continue;
+            }
+            let mu = self.in_mu[self.in_first[i] + k.unsigned_abs() as usize - 1];
+            let deg = if k > 0 { mu } else { 1.0 - mu };
+            acc = match connective {
+                Connective::And => self.spec.and_method.apply(acc, deg),
+                Connective::Or => self.spec.or_method.apply(acc, deg),
+            };
+        }
+        acc
+    }
+
+    fn check_lengths(&self, n_in: usize, n_out: usize) -> Result<(), ControlError> {
+        for (what, got, want) in [
+            ("number of input values", n_in, self.num_inputs()),
+            ("number of output slots", n_out, self.num_outputs()),
+        ] {
+            if got != want {
+                return Err(ControlError::invalid(
+                    what,
+                    got,
+                    format!("exactly {want}"),
+                    "pass one value per variable",
+                ));
+            }
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,121 @@
+//! Errors raised while parsing, validating or building a road.
+
+use thiserror::Error;
+
+/// Everything that can go wrong turning user input into a [`crate::Road`].
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum RoadError {
+    /// The spec is empty or not of the form `kind:key=value,…`.
+    #[error("malformed road spec `{spec}`: {reason}\n\n{help}")]
+    Malformed {
+        /// The spec as given.
+        spec: String,
+        /// What is wrong with it.
+        reason: String,
+        /// The grammar of valid specs ([`crate::grammar_help`]).
+        help: String,
+    },
+    /// The kind before the `:` is not one we know.
+    #[error("unknown road kind `{kind}`{}\n\n{help}", suggest(.suggestion))]
+    UnknownKind {
+        /// The kind as given.
+        kind: String,
+        /// The closest valid kind, if any is close.
+        suggestion: Option<String>,
+        /// The grammar of valid specs ([`crate::grammar_help`]).
+        help: String,
+    },
+    /// A key that the kind does not take.
+    #[error("unknown key `{key}` for road `{kind}`{}; valid keys: {valid}", suggest(.suggestion))]
+    UnknownKey {
+        /// The road kind.
+        kind: String,
+        /// The key as given.
+        key: String,
+        /// The closest valid key, if any is close.
+        suggestion: Option<String>,
+        /// The kind's valid keys, comma separated.
+        valid: String,
+    },
+    /// The same key given twice.
+    #[error("key `{key}` given more than once for road `{kind}`")]
+    DuplicateKey {
+        /// The road kind.
+        kind: String,
+        /// The repeated key.
+        key: String,
+    },
+    /// A key the kind cannot do without.
+    #[error("road `{kind}` needs key `{key}` ({what})")]
+    MissingKey {
+        /// The road kind.
+        kind: String,
+        /// The missing key.
+        key: String,
+        /// What the key means.
+        what: String,
+    },
+    /// A value that does not parse, or lies outside its allowed range.
+    #[error("bad value for `{key}`: `{value}`; allowed: {allowed} [{unit}]")]
+    BadValue {
+        /// The key (or parameter) name.
+        key: String,
+        /// The value as given.
+        value: String,
+        /// What is allowed, e.g. "a number > 0" or "one of A…H".
+        allowed: String,
+        /// The unit of the value ("-" when dimensionless).
+        unit: String,
+    },
+    /// A profile file could not be read.
+    #[error("cannot read road profile `{path}`: {message}")]
+    Io {
+        /// The file path as given.
+        path: String,
+        /// The operating system's message.
+        message: String,
+    },
+    /// A profile file was read but its content is unusable.
+    #[error("road profile `{source_name}` line {line}: {message}")]
+    Profile {
+        /// The file path (or "<string>").
+        source_name: String,
+        /// 1-based line number of the offending line (0 when it is about the whole file).
+        line: usize,
+        /// What is wrong and how to fix it.
+        message: String,
+    },
+}
+
+fn suggest(s: &Option<String>) -> String {
+    match s {
+        Some(s) => format!(" (did you mean `{s}`?)"),
+        None => String::new(),
+    }
+}
+
+impl RoadError {
+    /// A [`RoadError::BadValue`] from displayable parts.
+    pub fn bad_value(key: &str, value: impl ToString, allowed: &str, unit: &str) -> Self {
+        RoadError::BadValue {
+            key: key.to_string(),
+            value: value.to_string(),
+            allowed: allowed.to_string(),
+            unit: unit.to_string(),
+        }
+    }
+}
+
+/// Checks that `speed` is a usable vehicle speed [m/s].
+pub(crate) fn check_speed(speed: f64) -> Result<(), RoadError> {
+    if speed.is_finite() && speed > 0.0 {
+        Ok(())
+    } else {
+        Err(RoadError::bad_value(
+            "speed",
+            speed,
+            "a finite number > 0",
+            "m/s",
+        ))
+    }
+}

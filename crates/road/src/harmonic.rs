@@ -1,0 +1,164 @@
+//! ISO 8608 random road by harmonic superposition (method (a)).
+//!
+//! `z(x) = Σᵢ Aᵢ cos(2π nᵢ x + φᵢ)` with `x = v t` and seeded uniform phases `φᵢ ∈ [0, 2π)`.
+//! The band `[n_min, n_max]` is cut into `N` intervals; harmonic `i` sits in the middle of its
+//! interval and carries that interval's exact variance, `Aᵢ²/2 = ∫ Gd(n) dn`
+//! (ISO 8608:2016 Annex F; Cebon & Newland's sum of sinusoids). The derivatives in time are
+//! exact: `ż = −Σ Aᵢ ωᵢ sin(·)`, `z̈ = −Σ Aᵢ ωᵢ² cos(·)`, `ωᵢ = 2π nᵢ v`.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::check_speed;
+use crate::rng::Stream;
+use crate::{Road, RoadError, RoadPsd, RoadSample};
+
+/// How the harmonics are placed in the band.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Spacing {
+    /// Equal ratios `e_{j+1}/e_j`, harmonic at the geometric centre. The default: every octave
+    /// gets the same number of harmonics (200 over 0.011–2.83 cycles/m: 25 per octave).
+    #[default]
+    Log,
+    /// Equal widths, harmonic at the arithmetic centre. With few harmonics the low octaves, which
+    /// hold most of the displacement variance, get none or one.
+    Linear,
+}
+
+impl Spacing {
+    /// The spacing's name in road specs.
+    pub fn name(self) -> &'static str {
+        match self {
+            Spacing::Log => "log",
+            Spacing::Linear => "linear",
+        }
+    }
+
+    /// The spacing named `name`, if any.
+    pub fn from_name(name: &str) -> Option<Self> {
+        [Spacing::Log, Spacing::Linear]
+            .into_iter()
+            .find(|s| s.name() == name)
+    }
+}
+
+/// The spatial band and the number of harmonics of a [`HarmonicRoad`].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct HarmonicParams {
+    /// Lowest spatial frequency [cycles/m] (0.011, the usual lower cut-off n₀₀).
+    pub n_min: f64,
+    /// Highest spatial frequency [cycles/m] (2.83, the upper end of ISO 8608's band).
+    pub n_max: f64,
+    /// Number of harmonics N [-] (200).
+    pub harmonics: usize,
+    /// Placement of the harmonics.
+    pub spacing: Spacing,
+}
+
+impl Default for HarmonicParams {
+    fn default() -> Self {
+        HarmonicParams {
+            n_min: 0.011,
+            n_max: 2.83,
+            harmonics: 200,
+            spacing: Spacing::Log,
+        }
+    }
+}
+
+impl HarmonicParams {
+    /// Checks that every field is usable.
+    pub fn validate(&self) -> Result<(), RoadError> {
+        if !(self.n_min.is_finite() && self.n_min > 0.0) {
+            return Err(RoadError::bad_value(
+                "n_min",
+                self.n_min,
+                "a finite number > 0",
+                "cycles/m",
+            ));
+        }
+        if !(self.n_max.is_finite() && self.n_max > self.n_min) {
+            return Err(RoadError::bad_value(
+                "n_max",
+                self.n_max,
+                &format!("a finite number > n_min = {}", self.n_min),
+                "cycles/m",
+            ));
+        }
+        if !(1..=100_000).contains(&self.harmonics) {
+            return Err(RoadError::bad_value(
+                "harmonics",
+                self.harmonics,
+                "an integer in 1..=100000",
+                "-",
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// A sum-of-cosines random road met at a fixed speed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HarmonicRoad {
+    /// Amplitudes Aᵢ [m].
+    amplitudes: Vec<f64>,
+    /// Temporal angular frequencies ωᵢ = 2π nᵢ v [rad/s].
+    omegas: Vec<f64>,
+    /// Phases φᵢ [rad].
+    phases: Vec<f64>,
+}
+
+impl HarmonicRoad {
+    /// The road with spectrum `psd` over `params`' band, phases from `seed`, at `speed` [m/s].
+    pub fn new(
+        psd: &RoadPsd,
+        params: &HarmonicParams,
+        seed: u64,
+        speed: f64,
+    ) -> Result<Self, RoadError> {
+        psd.validate()?;
+        params.validate()?;
+        check_speed(speed)?;
+        let n = params.harmonics;
+        let (lo, hi) = (params.n_min, params.n_max);
+        let edge = |j: usize| match params.spacing {
+            Spacing::Log => lo * (hi / lo).powf(j as f64 / n as f64),
+            Spacing::Linear => lo + (hi - lo) * j as f64 / n as f64,
+        };
+        let mut stream = Stream::new(seed);
+        let mut road = HarmonicRoad {
+            amplitudes: Vec::with_capacity(n),
+            omegas: Vec::with_capacity(n),
+            phases: Vec::with_capacity(n),
+        };
+        for j in 0..n {
+            let (a, b) = (edge(j), edge(j + 1));
+            let centre = match params.spacing {
+                Spacing::Log => (a * b).sqrt(),
+                Spacing::Linear => 0.5 * (a + b),
+            };
+            road.amplitudes.push((2.0 * psd.band_variance(a, b)).sqrt());
+            road.omegas.push(std::f64::consts::TAU * centre * speed);
+            road.phases.push(std::f64::consts::TAU * stream.uniform());
+        }
+        Ok(road)
+    }
+
+    /// The exact variance of the profile, `Σ Aᵢ²/2` [m²].
+    pub fn variance(&self) -> f64 {
+        self.amplitudes.iter().map(|a| a * a / 2.0).sum()
+    }
+}
+
+impl Road for HarmonicRoad {
+    fn sample(&self, t: f64) -> RoadSample {
+        let mut out = RoadSample::default();
+        for ((a, w), p) in self.amplitudes.iter().zip(&self.omegas).zip(&self.phases) {
+            let (s, c) = (w * t + p).sin_cos();
+            out.z += a * c;
+            out.vz -= a * w * s;
+            out.az -= a * w * w * c;
+        }
+        out
+    }
+}

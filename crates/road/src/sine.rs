@@ -1,0 +1,71 @@
+//! Sinusoidal road input, the excitation of the paper's frequency-response method.
+
+use serde::{Deserialize, Serialize};
+
+use crate::{Road, RoadError, RoadSample};
+
+/// `z(t) = A sin(2π f t + φ)` (paper Eq. 16, with an optional phase φ).
+///
+/// The time profile does not depend on the vehicle speed.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Sine {
+    /// Amplitude A [m] (section 5.2: A = 1 cm).
+    pub amplitude: f64,
+    /// Frequency f [Hz] (section 5.2 sweeps 0.1–25 Hz).
+    pub frequency: f64,
+    /// Phase φ [rad] (0: the road starts at z = 0 rising).
+    pub phase: f64,
+}
+
+impl Default for Sine {
+    fn default() -> Self {
+        Sine {
+            amplitude: 0.01,
+            frequency: 1.0,
+            phase: 0.0,
+        }
+    }
+}
+
+impl Sine {
+    /// Checks that every field is usable.
+    pub fn validate(&self) -> Result<(), RoadError> {
+        if !(self.amplitude.is_finite() && self.amplitude >= 0.0) {
+            return Err(RoadError::bad_value(
+                "amplitude",
+                self.amplitude,
+                "a finite number >= 0",
+                "m",
+            ));
+        }
+        if !(self.frequency.is_finite() && self.frequency > 0.0) {
+            return Err(RoadError::bad_value(
+                "frequency",
+                self.frequency,
+                "a finite number > 0",
+                "Hz",
+            ));
+        }
+        if !self.phase.is_finite() {
+            return Err(RoadError::bad_value(
+                "phase",
+                self.phase,
+                "a finite number",
+                "rad",
+            ));
+        }
+        Ok(())
+    }
+}
+
+impl Road for Sine {
+    fn sample(&self, t: f64) -> RoadSample {
+        let w = std::f64::consts::TAU * self.frequency;
+        let (s, c) = (w * t + self.phase).sin_cos();
+        RoadSample {
+            z: self.amplitude * s,
+            vz: self.amplitude * w * c,
+            az: -self.amplitude * w * w * s,
+        }
+    }
+}

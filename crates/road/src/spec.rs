@@ -1,0 +1,252 @@
+//! The `--road` spec: `kind:key=value,key=value`, parsed into a [`RoadSpec`] and built into a
+//! [`Road`] at a vehicle speed. [`crate::grammar_help`] lists the kinds and keys.
+
+use std::fmt;
+use std::str::FromStr;
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::check_speed;
+use crate::spec_parse::Pairs;
+use crate::{Bump, Flat, Iso8608, IsoClass, MeasuredProfile, Road, RoadError, Sine, Step, Sweep};
+
+/// A parsed road spec: what road to build, independent of the vehicle speed.
+///
+/// Serialises (serde) as an object tagged by `kind`; [`fmt::Display`] writes the spec string,
+/// which [`RoadSpec::parse`] reads back to an equal value (keys at their default are omitted).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(transparent)]
+pub struct RoadSpec {
+    /// The road and its parameters.
+    pub kind: RoadKind,
+}
+
+/// The road kinds and their parameters.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "lowercase")]
+pub enum RoadKind {
+    /// `flat`.
+    #[default]
+    Flat,
+    /// `sine`.
+    Sine(Sine),
+    /// `sweep`.
+    Sweep(Sweep),
+    /// `bump` (height > 0) or `pothole` (height < 0, written as `depth`).
+    Bump(Bump),
+    /// `step`.
+    Step(Step),
+    /// `iso8608`.
+    Iso8608(Iso8608),
+    /// `measured`.
+    Measured {
+        /// Path of the CSV profile, relative to the working directory.
+        file: String,
+    },
+}
+
+impl From<RoadKind> for RoadSpec {
+    fn from(kind: RoadKind) -> Self {
+        RoadSpec { kind }
+    }
+}
+
+impl RoadSpec {
+    /// Parses a spec such as `iso8608:class=D,seed=2` (kind and keys are case-insensitive).
+    pub fn parse(spec: &str) -> Result<Self, RoadError> {
+        let mut p = Pairs::new(spec)?;
+        let kind = match p.kind() {
+            "flat" => RoadKind::Flat,
+            "sine" => {
+                let d = Sine::default();
+                let s = Sine {
+                    amplitude: p.f64("amplitude")?.unwrap_or(d.amplitude),
+                    frequency: p.f64("frequency")?.unwrap_or(d.frequency),
+                    phase: p.f64("phase")?.unwrap_or(d.phase),
+                };
+                s.validate()?;
+                RoadKind::Sine(s)
+            }
+            "sweep" => {
+                let d = Sweep::default();
+                let s = Sweep {
+                    amplitude: p.f64("amplitude")?.unwrap_or(d.amplitude),
+                    f_start: p.f64("f_start")?.unwrap_or(d.f_start),
+                    f_end: p.f64("f_end")?.unwrap_or(d.f_end),
+                    duration: p.f64("duration")?.unwrap_or(d.duration),
+                    law: p
+                        .choice("law", crate::spec_parse::sweep_law)?
+                        .unwrap_or(d.law),
+                };
+                s.validate()?;
+                RoadKind::Sweep(s)
+            }
+            "bump" | "pothole" => {
+                let pothole = p.kind() == "pothole";
+                let d = Bump::default();
+                let (key, what) = if pothole {
+                    ("depth", "> 0")
+                } else {
+                    ("height", "> 0 (use pothole for a dip)")
+                };
+                let size = p.f64(key)?.unwrap_or(d.height);
+                if !(size.is_finite() && size > 0.0) {
+                    return Err(RoadError::bad_value(key, size, what, "m"));
+                }
+                let b = Bump {
+                    height: if pothole { -size } else { size },
+                    length: p.f64("length")?.unwrap_or(d.length),
+                    start: p.f64("start")?.unwrap_or(d.start),
+                    shape: p
+                        .choice("shape", crate::EventShape::from_name)?
+                        .unwrap_or(d.shape),
+                };
+                b.validate()?;
+                RoadKind::Bump(b)
+            }
+            "step" => {
+                let d = Step::default();
+                let s = Step {
+                    height: p.f64("height")?.unwrap_or(d.height),
+                    length: p.f64("length")?.unwrap_or(d.length),
+                    start: p.f64("start")?.unwrap_or(d.start),
+                    shape: p
+                        .choice("shape", crate::EventShape::from_name)?
+                        .unwrap_or(d.shape),
+                };
+                s.validate()?;
+                RoadKind::Step(s)
+            }
+            "iso8608" => RoadKind::Iso8608(crate::spec_parse::iso8608(&mut p)?),
+            "measured" => RoadKind::Measured {
+                file: p.string("file")?.ok_or_else(|| RoadError::MissingKey {
+                    kind: "measured".into(),
+                    key: "file".into(),
+                    what: "path to a CSV of distance [m], elevation [m]".into(),
+                })?,
+            },
+            other => {
+                return Err(RoadError::UnknownKind {
+                    kind: other.to_string(),
+                    suggestion: None,
+                    help: crate::grammar_help(),
+                });
+            }
+        };
+        Ok(RoadSpec { kind })
+    }
+
+    /// The kind's name as written in a spec (`bump` and `pothole` by the sign of the height).
+    pub fn kind_name(&self) -> &'static str {
+        match &self.kind {
+            RoadKind::Flat => "flat",
+            RoadKind::Sine(_) => "sine",
+            RoadKind::Sweep(_) => "sweep",
+            RoadKind::Bump(b) if b.height < 0.0 => "pothole",
+            RoadKind::Bump(_) => "bump",
+            RoadKind::Step(_) => "step",
+            RoadKind::Iso8608(_) => "iso8608",
+            RoadKind::Measured { .. } => "measured",
+        }
+    }
+
+    /// The road at `speed_mps` [m/s]; a filtered random road covers its spec's `duration`.
+    pub fn build(&self, speed_mps: f64) -> Result<Box<dyn Road>, RoadError> {
+        let duration = match &self.kind {
+            RoadKind::Iso8608(r) => r.duration,
+            _ => 0.0,
+        };
+        self.build_for(speed_mps, duration)
+    }
+
+    /// The road at `speed_mps` [m/s], valid over at least `[0, duration_s]` [s].
+    ///
+    /// Only the filtered random road depends on `duration_s` (its pre-generated span, which must
+    /// be > 0); every other road is defined for all t and ignores it.
+    pub fn build_for(&self, speed_mps: f64, duration_s: f64) -> Result<Box<dyn Road>, RoadError> {
+        check_speed(speed_mps)?;
+        Ok(match &self.kind {
+            RoadKind::Flat => Box::new(Flat),
+            RoadKind::Sine(s) => {
+                s.validate()?;
+                Box::new(*s)
+            }
+            RoadKind::Sweep(s) => {
+                s.validate()?;
+                Box::new(*s)
+            }
+            RoadKind::Bump(b) => Box::new(b.at_speed(speed_mps)?),
+            RoadKind::Step(s) => Box::new(s.at_speed(speed_mps)?),
+            RoadKind::Iso8608(r) => r.build(speed_mps, duration_s)?,
+            RoadKind::Measured { file } => {
+                Box::new(MeasuredProfile::from_file(file)?.at_speed(speed_mps)?)
+            }
+        })
+    }
+}
+
+impl FromStr for RoadSpec {
+    type Err = RoadError;
+    fn from_str(s: &str) -> Result<Self, RoadError> {
+        RoadSpec::parse(s)
+    }
+}
+
+impl fmt::Display for RoadSpec {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let mut keys: Vec<(&str, String)> = Vec::new();
+        let mut num = |k: &'static str, v: f64, d: f64| {
+            if v.to_bits() != d.to_bits() {
+                keys.push((k, v.to_string()));
+            }
+        };
+        match &self.kind {
+            RoadKind::Flat => {}
+            RoadKind::Sine(s) => {
+                let d = Sine::default();
+                num("amplitude", s.amplitude, d.amplitude);
+                num("frequency", s.frequency, d.frequency);
+                num("phase", s.phase, d.phase);
+            }
+            RoadKind::Sweep(s) => {
+                let d = Sweep::default();
+                num("amplitude", s.amplitude, d.amplitude);
+                num("f_start", s.f_start, d.f_start);
+                num("f_end", s.f_end, d.f_end);
+                num("duration", s.duration, d.duration);
+                keys.push(("law", crate::spec_parse::law_name(s.law).into()));
+            }
+            RoadKind::Bump(b) => {
+                let d = Bump::default();
+                if b.height < 0.0 {
+                    num("depth", -b.height, d.height);
+                } else {
+                    num("height", b.height, d.height);
+                }
+                num("length", b.length, d.length);
+                num("start", b.start, d.start);
+                keys.push(("shape", b.shape.name().into()));
+            }
+            RoadKind::Step(s) => {
+                let d = Step::default();
+                num("height", s.height, d.height);
+                num("length", s.length, d.length);
+                num("start", s.start, d.start);
+                keys.push(("shape", s.shape.name().into()));
+            }
+            RoadKind::Iso8608(r) => return crate::spec_parse::write_iso8608(f, r),
+            RoadKind::Measured { file } => keys.push(("file", file.clone())),
+        }
+        keys.retain(|(k, v)| !((*k == "shape" && v == "cosine") || (*k == "law" && v == "log")));
+        f.write_str(self.kind_name())?;
+        for (i, (k, v)) in keys.iter().enumerate() {
+            write!(f, "{}{k}={v}", if i == 0 { ':' } else { ',' })?;
+        }
+        Ok(())
+    }
+}
+
+/// The spec of an ISO 8608 road of `class` with default parameters.
+pub fn iso8608_spec(class: IsoClass) -> RoadSpec {
+    RoadKind::Iso8608(Iso8608::class(class)).into()
+}

@@ -1,0 +1,91 @@
+//! Errors of the simulation layer.
+
+use kangaroo_mechanics::MechError;
+
+/// A model or scenario that cannot be run as given.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ModelError {
+    /// Malformed TOML.
+    #[error("{origin}: {message}")]
+    Toml {
+        /// Where the text came from.
+        origin: String,
+        /// The parser's message.
+        message: String,
+    },
+    /// A key that the model does not have.
+    #[error("unknown model key `{key}`{}; valid keys here: {valid}", suggestion.as_ref().map(|s| format!(" (did you mean `{s}`?)")).unwrap_or_default())]
+    UnknownKey {
+        /// The dotted key as given.
+        key: String,
+        /// The closest valid key.
+        suggestion: Option<String>,
+        /// Valid keys at that level.
+        valid: String,
+    },
+    /// A malformed `--set`.
+    #[error("--set `{set}`: {why}")]
+    Set {
+        /// The override as given.
+        set: String,
+        /// What is wrong.
+        why: String,
+    },
+    /// A value outside what is allowed.
+    #[error("`{key}` = {value} is not allowed: expected {allowed}")]
+    Invalid {
+        /// Dotted key.
+        key: String,
+        /// The value as given.
+        value: String,
+        /// What is allowed, with the unit.
+        allowed: String,
+    },
+    /// The mechanics rejected the model (e.g. no static balance).
+    #[error("model: {0}")]
+    Mechanics(#[from] MechError),
+}
+
+/// A run that started but could not finish.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum RunError {
+    /// The model or scenario is invalid.
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    /// The equations of motion failed (loop closure, singular matrix).
+    #[error("simulation failed at t = {t:.6} s (sample {sample}): {source}")]
+    Mechanics {
+        /// Time [s].
+        t: f64,
+        /// Sampling instant index.
+        sample: u64,
+        /// What failed.
+        source: MechError,
+    },
+    /// The state became non-finite or left the physically possible range.
+    #[error(
+        "simulation diverged at t = {t:.6} s (sample {sample}): coordinate `{coord}` = {value} {why}"
+    )]
+    Diverged {
+        /// Time [s].
+        t: f64,
+        /// Sampling instant index.
+        sample: u64,
+        /// Coordinate name (a rate ends in `_rate`).
+        coord: String,
+        /// Its value.
+        value: f64,
+        /// Which bound was crossed.
+        why: String,
+    },
+    /// The adaptive step fell below its minimum.
+    #[error(
+        "adaptive step fell to {h:.3e} s at t = {t:.6} s, below solver.min_step; loosen solver.rtol/atol or use solver.method = \"rk4\""
+    )]
+    StepTooSmall {
+        /// Time [s].
+        t: f64,
+        /// Step [s].
+        h: f64,
+    },
+}

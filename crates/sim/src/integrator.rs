@@ -1,0 +1,314 @@
+//! Runge–Kutta integration with fixed steps or embedded error control, advancing exactly to
+//! caller-given instants (the sampling instants of a controller).
+
+use crate::tableau::Tableau;
+use serde::{Deserialize, Serialize};
+
+/// A first-order system `ẏ = f(t, y)`.
+pub trait OdeSystem {
+    /// Error raised by the right-hand side.
+    type Error;
+    /// Writes `f(t, y)` into `dy`.
+    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Self::Error>;
+}
+
+/// Integration method and its settings.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SolverParams {
+    /// `rk4` (fixed step) or `dopri5` (adaptive).
+    pub method: Method,
+    /// Fixed step for `rk4`; initial step for `dopri5` [s].
+    pub step: f64,
+    /// Relative tolerance (`dopri5`).
+    pub rtol: f64,
+    /// Absolute tolerance (`dopri5`), in the state's units.
+    pub atol: f64,
+    /// Largest step (`dopri5`) [s].
+    pub max_step: f64,
+    /// Smallest step before the run is stopped as failing (`dopri5`) [s].
+    pub min_step: f64,
+}
+
+impl Default for SolverParams {
+    fn default() -> Self {
+        Self {
+            method: Method::Rk4,
+            step: 1.0e-4,
+            rtol: 1.0e-6,
+            atol: 1.0e-9,
+            max_step: 1.0e-3,
+            min_step: 1.0e-10,
+        }
+    }
+}
+
+/// The integration method.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Method {
+    /// Classical Runge–Kutta, fixed step.
+    Rk4,
+    /// Dormand–Prince 5(4) with error control.
+    Dopri5,
+}
+
+/// Counters of work done.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+pub struct Stats {
+    /// Accepted steps.
+    pub steps: u64,
+    /// Rejected steps.
+    pub rejected: u64,
+    /// Right-hand-side evaluations.
+    pub rhs_evaluations: u64,
+}
+
+/// Why an advance failed.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StepError<E> {
+    /// The right-hand side failed.
+    Rhs(E),
+    /// The adaptive step fell below `min_step`.
+    StepTooSmall {
+        /// Time reached [s].
+        t: f64,
+        /// Step size when given up [s].
+        h: f64,
+    },
+}
+
+/// An integrator with preallocated stage storage.
+#[derive(Debug, Clone)]
+pub struct Integrator {
+    tableau: Tableau,
+    params: SolverParams,
+    k: Vec<Vec<f64>>,
+    tmp: Vec<f64>,
+    y_new: Vec<f64>,
+    h: f64,
+    fsal_valid: bool,
+    /// Work counters.
+    pub stats: Stats,
+}
+
+impl Integrator {
+    /// An integrator for states of dimension `dim`.
+    pub fn new(params: SolverParams, dim: usize) -> Self {
+        let tableau = match params.method {
+            Method::Rk4 => Tableau::rk4(),
+            Method::Dopri5 => Tableau::dopri5(),
+        };
+        Self {
+            k: vec![vec![0.0; dim]; tableau.stages()],
+            tableau,
+            params,
+            tmp: vec![0.0; dim],
+            y_new: vec![0.0; dim],
+            h: params.step,
+            fsal_valid: false,
+            stats: Stats::default(),
+        }
+    }
+
+    /// Advances `y` from `t` to exactly `t_end`. The right-hand side may change at `t`
+    /// (a new controller output), so no stage is reused across calls.
+    pub fn advance<S: OdeSystem>(
+        &mut self,
+        sys: &mut S,
+        t: f64,
+        t_end: f64,
+        y: &mut [f64],
+    ) -> Result<(), StepError<S::Error>> {
+        self.fsal_valid = false;
+        match self.params.method {
+            Method::Rk4 => {
+                let span = t_end - t;
+                let n = (span / self.params.step - 1e-9).ceil().max(1.0) as u64;
+                let h = span / n as f64;
+                for i in 0..n {
+                    self.step(sys, t + i as f64 * h, h, y)
+                        .map_err(StepError::Rhs)?;
+                    y.copy_from_slice(&self.y_new);
+                    self.stats.steps += 1;
+                }
+                Ok(())
+            }
+            Method::Dopri5 => self.advance_adaptive(sys, t, t_end, y),
+        }
+    }
+
+    fn advance_adaptive<S: OdeSystem>(
+        &mut self,
+        sys: &mut S,
+        mut t: f64,
+        t_end: f64,
+        y: &mut [f64],
+    ) -> Result<(), StepError<S::Error>> {
+        let p = self.params;
+        let q = self.tableau.order.min(4) as f64 + 1.0; // error order of the embedded pair
+        while t < t_end {
+            let remaining = t_end - t;
+            let mut h = self.h.min(p.max_step);
+            // Land exactly on t_end; avoid a sliver of a last step.
+            if h >= remaining * (1.0 - 1e-12) {
+                h = remaining;
+            } else if h > 0.5 * remaining {
+                h = 0.5 * remaining;
+            }
+            let err = self.step(sys, t, h, y).map_err(StepError::Rhs)?;
+            let factor = if err == 0.0 {
+                5.0
+            } else {
+                (0.9 * err.powf(-1.0 / q)).clamp(0.2, 5.0)
+            };
+            if err <= 1.0 {
+                t = if h == remaining { t_end } else { t + h };
+                y.copy_from_slice(&self.y_new);
+                self.stats.steps += 1;
+                self.fsal_valid = self.tableau.fsal;
+                if self.fsal_valid {
+                    let last = self.k.len() - 1;
+                    self.k.swap(0, last);
+                }
+                // Keep the controller's step size, not the clipped one, for the next call.
+                if h < remaining || factor < 1.0 {
+                    self.h = (h * factor).min(p.max_step);
+                }
+            } else {
+                self.stats.rejected += 1;
+                // y is unchanged, so the first stage f(t, y) is still valid.
+                self.fsal_valid = true;
+                self.h = h * factor.min(1.0);
+                if self.h < p.min_step {
+                    return Err(StepError::StepTooSmall { t, h: self.h });
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// One step of size `h` from `(t, y)` into `self.y_new`; returns the scaled error norm
+    /// (zero without an embedded solution).
+    fn step<S: OdeSystem>(
+        &mut self,
+        sys: &mut S,
+        t: f64,
+        h: f64,
+        y: &[f64],
+    ) -> Result<f64, S::Error> {
+        let tab = &self.tableau;
+        for s in 0..tab.stages() {
+            if s == 0 && self.fsal_valid {
+                continue;
+            }
+            self.tmp.copy_from_slice(y);
+            for (j, &a) in tab.a[s].iter().enumerate() {
+                if a != 0.0 {
+                    for (x, kj) in self.tmp.iter_mut().zip(&self.k[j]) {
+                        *x += h * a * kj;
+                    }
+                }
+            }
+            sys.rhs(t + tab.c[s] * h, &self.tmp, &mut self.k[s])?;
+            self.stats.rhs_evaluations += 1;
+        }
+        self.y_new.copy_from_slice(y);
+        for (s, &b) in tab.b.iter().enumerate() {
+            if b != 0.0 {
+                for (x, ks) in self.y_new.iter_mut().zip(&self.k[s]) {
+                    *x += h * b * ks;
+                }
+            }
+        }
+        let Some(bh) = tab.b_hat else { return Ok(0.0) };
+        let p = self.params;
+        let mut sum = 0.0;
+        for i in 0..y.len() {
+            let e: f64 = (0..tab.stages())
+                .map(|s| (tab.b[s] - bh[s]) * self.k[s][i])
+                .sum::<f64>()
+                * h;
+            let sc = p.atol + p.rtol * y[i].abs().max(self.y_new[i].abs());
+            sum += (e / sc).powi(2);
+        }
+        let err = (sum / y.len() as f64).sqrt();
+        Ok(if err.is_finite() { err } else { f64::INFINITY })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Harmonic oscillator ẍ = −ω² x.
+    struct Oscillator(f64);
+    impl OdeSystem for Oscillator {
+        type Error = ();
+        fn rhs(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), ()> {
+            dy[0] = y[1];
+            dy[1] = -self.0 * self.0 * y[0];
+            Ok(())
+        }
+    }
+
+    fn error_after(params: SolverParams, t_end: f64, sample: f64) -> (f64, Stats) {
+        let w = 2.0 * std::f64::consts::PI;
+        let mut y = [1.0, 0.0];
+        let mut int = Integrator::new(params, 2);
+        let mut sys = Oscillator(w);
+        // Advance in "sample periods", as the driver does.
+        let n = (t_end / sample).round() as usize;
+        for i in 0..n {
+            int.advance(&mut sys, i as f64 * sample, (i + 1) as f64 * sample, &mut y)
+                .unwrap();
+        }
+        let (x, v) = ((w * t_end).cos(), -w * (w * t_end).sin());
+        ((y[0] - x).hypot((y[1] - v) / w), int.stats)
+    }
+
+    #[test]
+    fn rk4_converges_at_fourth_order() {
+        let p = SolverParams {
+            method: Method::Rk4,
+            ..Default::default()
+        };
+        let (e1, _) = error_after(SolverParams { step: 0.02, ..p }, 1.0, 0.04);
+        let (e2, _) = error_after(SolverParams { step: 0.01, ..p }, 1.0, 0.04);
+        let ratio = e1 / e2;
+        assert!((ratio - 16.0).abs() < 1.5, "error ratio {ratio}");
+    }
+
+    #[test]
+    fn dopri5_meets_its_tolerance_and_lands_on_samples() {
+        let p = SolverParams {
+            method: Method::Dopri5,
+            rtol: 1e-8,
+            atol: 1e-10,
+            max_step: 1e-3,
+            ..Default::default()
+        };
+        let (e, stats) = error_after(p, 2.0, 1e-3);
+        assert!(e < 1e-7, "error {e}");
+        assert!(stats.steps >= 2000, "one step at least per sample period");
+    }
+
+    #[test]
+    fn dopri5_rejects_and_recovers() {
+        // A large first step on a fast oscillator must be rejected then succeed.
+        let p = SolverParams {
+            method: Method::Dopri5,
+            step: 0.5,
+            max_step: 0.5,
+            rtol: 1e-9,
+            atol: 1e-12,
+            ..Default::default()
+        };
+        let mut y = [1.0, 0.0];
+        let mut int = Integrator::new(p, 2);
+        let w = 20.0;
+        int.advance(&mut Oscillator(w), 0.0, 1.0, &mut y).unwrap();
+        assert!(int.stats.rejected > 0);
+        assert!((y[0] - w.cos()).abs() < 1e-6);
+    }
+}

@@ -1,0 +1,209 @@
+//! The model file: every parameter of a run's plant and solver, in TOML, with the paper's
+//! model embedded as the default (`models/paper.toml`).
+//!
+//! A model is resolved in layers: the embedded default, then an optional user file (only the
+//! keys it sets), then `--set dotted.key=value` overrides. Every layer is checked against the
+//! default's key tree, so a misspelt key is an error that names it and suggests the nearest
+//! valid key.
+
+use crate::error::ModelError;
+use crate::integrator::SolverParams;
+use kangaroo_mechanics::{LegParams, PreloadMethod, Variant};
+use serde::{Deserialize, Serialize};
+use toml::Value;
+
+/// The paper's model as shipped: the documented default model file.
+pub const PAPER_MODEL: &str = include_str!("../models/paper.toml");
+
+/// Controller sampling.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ControlSettings {
+    /// Sample period of the controller, with zero-order hold [s] (default 1 ms).
+    pub sample_period: f64,
+}
+
+impl Default for ControlSettings {
+    fn default() -> Self {
+        Self {
+            sample_period: 1.0e-3,
+        }
+    }
+}
+
+/// Everything that defines the simulated system.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Model {
+    /// Mechanical parameters (Table 4, Table 5).
+    pub leg: LegParams,
+    /// How the leg is held at both ends.
+    pub variant: Variant,
+    /// How the spring preloads are solved.
+    pub preload: PreloadMethod,
+    /// Integration method.
+    pub solver: SolverParams,
+    /// Controller sampling.
+    pub control: ControlSettings,
+}
+
+impl Default for Model {
+    fn default() -> Self {
+        Self {
+            leg: LegParams::default(),
+            variant: Variant::default(),
+            preload: PreloadMethod::JointBalance,
+            solver: SolverParams::default(),
+            control: ControlSettings::default(),
+        }
+    }
+}
+
+impl Model {
+    /// Resolves a model from the embedded default, an optional model file's text and
+    /// `key=value` overrides, then validates it.
+    pub fn resolve(file: Option<(&str, &str)>, sets: &[String]) -> Result<Self, ModelError> {
+        let default: Value = toml::from_str(PAPER_MODEL).map_err(|e| ModelError::Toml {
+            origin: "embedded model".into(),
+            message: e.to_string(),
+        })?;
+        let mut merged = default.clone();
+        if let Some((name, text)) = file {
+            let user: Value = toml::from_str(text).map_err(|e| ModelError::Toml {
+                origin: name.into(),
+                message: e.to_string(),
+            })?;
+            merge(&mut merged, &default, user, "")?;
+        }
+        for set in sets {
+            let (key, value) = parse_set(set)?;
+            let mut patch = value;
+            for part in key.rsplit('.') {
+                let mut t = toml::map::Map::new();
+                t.insert(part.to_string(), patch);
+                patch = Value::Table(t);
+            }
+            merge(&mut merged, &default, patch, "")?;
+        }
+        let model = Model::deserialize(merged).map_err(|e| ModelError::Toml {
+            origin: "model".into(),
+            message: e.to_string(),
+        })?;
+        model.validate()?;
+        Ok(model)
+    }
+
+    /// This model as TOML.
+    pub fn to_toml(&self) -> String {
+        toml::to_string(self).unwrap_or_default()
+    }
+}
+
+/// Splits `a.b.c=value`, reading the value as TOML (a bare word is a string).
+fn parse_set(set: &str) -> Result<(String, Value), ModelError> {
+    let Some((key, raw)) = set.split_once('=') else {
+        return Err(ModelError::Set {
+            set: set.into(),
+            why: "expected `dotted.key=value`".into(),
+        });
+    };
+    let key = key.trim();
+    if key.is_empty() || key.split('.').any(|p| p.trim().is_empty()) {
+        return Err(ModelError::Set {
+            set: set.into(),
+            why: "the key has an empty part".into(),
+        });
+    }
+    let raw = raw.trim();
+    let value = match toml::from_str::<toml::Table>(&format!("v = {raw}")) {
+        Ok(mut t) => t.remove("v").unwrap_or(Value::String(raw.into())),
+        Err(_) => Value::String(raw.into()),
+    };
+    Ok((key.to_string(), value))
+}
+
+/// Merges `patch` into `into`, checking each key against `schema` (the default model).
+/// Integers are accepted where the default is a float.
+fn merge(into: &mut Value, schema: &Value, patch: Value, path: &str) -> Result<(), ModelError> {
+    let (Value::Table(into_t), Value::Table(schema_t)) = (into, schema) else {
+        return Err(ModelError::Invalid {
+            key: path.into(),
+            value: patch.to_string(),
+            allowed: "a value, not a table".into(),
+        });
+    };
+    let Value::Table(patch_t) = patch else {
+        return Err(ModelError::Invalid {
+            key: path.into(),
+            value: patch.to_string(),
+            allowed: "a table of keys".into(),
+        });
+    };
+    for (k, v) in patch_t {
+        let full = if path.is_empty() {
+            k.clone()
+        } else {
+            format!("{path}.{k}")
+        };
+        let Some(expected) = schema_t.get(&k) else {
+            let names: Vec<&str> = schema_t.keys().map(String::as_str).collect();
+            return Err(ModelError::UnknownKey {
+                suggestion: nearest(&k, &names).map(|s| {
+                    if path.is_empty() {
+                        s.to_string()
+                    } else {
+                        format!("{path}.{s}")
+                    }
+                }),
+                valid: names.join(", "),
+                key: full,
+            });
+        };
+        let v = match (expected, v) {
+            (Value::Float(_), Value::Integer(i)) => Value::Float(i as f64),
+            (Value::Table(_), v @ Value::Table(_)) => {
+                merge(
+                    into_t.get_mut(&k).expect("schema and merged share keys"),
+                    expected,
+                    v,
+                    &full,
+                )?;
+                continue;
+            }
+            (e, v) if std::mem::discriminant(e) == std::mem::discriminant(&v) => v,
+            (e, v) => {
+                return Err(ModelError::Invalid {
+                    key: full,
+                    value: v.to_string(),
+                    allowed: format!("a {} (like {e})", e.type_str()),
+                });
+            }
+        };
+        into_t.insert(k, v);
+    }
+    Ok(())
+}
+
+/// The candidate closest to `word` by edit distance, if reasonably close.
+pub fn nearest<'a>(word: &str, candidates: &[&'a str]) -> Option<&'a str> {
+    let dist = |a: &str, b: &str| {
+        let b: Vec<char> = b.chars().collect();
+        let mut row: Vec<usize> = (0..=b.len()).collect();
+        for (i, ca) in a.chars().enumerate() {
+            let mut prev = row[0];
+            row[0] = i + 1;
+            for (j, cb) in b.iter().enumerate() {
+                let cur = row[j + 1];
+                row[j + 1] = (prev + usize::from(ca != *cb)).min(row[j] + 1).min(cur + 1);
+                prev = cur;
+            }
+        }
+        row[b.len()]
+    };
+    candidates
+        .iter()
+        .map(|c| (dist(word, c), *c))
+        .min()
+        .filter(|(d, c)| *d <= (c.len().max(word.len()) / 2).max(2))
+        .map(|(_, c)| c)
+}

@@ -1,0 +1,71 @@
+//! What a run drives the model with: the road, the speed, the duration, the recording.
+
+use crate::error::ModelError;
+use kangaroo_road::RoadSpec;
+use serde::Serialize;
+
+/// A run's excitation and length.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Scenario {
+    /// The road (the `--road` spec).
+    pub road: RoadSpec,
+    /// Vehicle speed [km/h].
+    pub speed_kmh: f64,
+    /// Simulated time [s].
+    pub duration: f64,
+    /// Record every n-th controller sample (1: every sample).
+    pub record_every: usize,
+}
+
+impl Default for Scenario {
+    fn default() -> Self {
+        Self {
+            road: RoadSpec::default(),
+            speed_kmh: 36.0,
+            duration: 5.0,
+            record_every: 1,
+        }
+    }
+}
+
+impl Scenario {
+    /// Checks the scenario against the model's sample period.
+    pub fn validate(&self, sample_period: f64) -> Result<(), ModelError> {
+        let bad = |key: &str, value: f64, allowed: String| {
+            Err(ModelError::Invalid {
+                key: key.into(),
+                value: value.to_string(),
+                allowed,
+            })
+        };
+        if !(self.speed_kmh > 0.0 && self.speed_kmh.is_finite() && self.speed_kmh <= 400.0) {
+            return bad(
+                "--speed",
+                self.speed_kmh,
+                "a speed in (0, 400] [km/h]".into(),
+            );
+        }
+        if !(self.duration.is_finite() && self.duration > sample_period && self.duration <= 1.0e5) {
+            return bad(
+                "--duration",
+                self.duration,
+                format!(
+                    "a time longer than control.sample_period = {sample_period} s and at most 1e5 [s]"
+                ),
+            );
+        }
+        if self.record_every == 0 {
+            return bad(
+                "--record-every",
+                0.0,
+                "a whole number of samples, 1 or more".into(),
+            );
+        }
+        Ok(())
+    }
+
+    /// Speed [m/s].
+    pub fn speed_mps(&self) -> f64 {
+        self.speed_kmh / 3.6
+    }
+}

@@ -1,0 +1,111 @@
+//! Recorded channels: a table of named columns in SI units, written as CSV.
+
+use kangaroo_analysis::stats::ChannelStats;
+use std::io::Write;
+
+/// The recorded channels, in column order. Angles in degrees; the unit is in each name.
+pub const COLUMNS: &[&str] = &[
+    "t_s",
+    "road_z_m",
+    "road_vz_mps",
+    "road_acc_mps2",
+    "body_z_m",
+    "body_vel_mps",
+    "body_acc_mps2",
+    "wheel_z_m",
+    "theta1_deg",
+    "theta2_deg",
+    "theta3_deg",
+    "theta4_deg",
+    "foot_deflection_m",
+    "calf_deflection_m",
+    "thigh_deflection_m",
+    "foot_force_n",
+    "calf_force_n",
+    "thigh_force_n",
+    "pam1_force_n",
+    "pam2_force_n",
+    "pam3_force_n",
+    "tyre_force_n",
+    "suspension_deflection_m",
+    "kinetic_energy_j",
+    "potential_energy_j",
+    "dissipated_energy_j",
+    "road_work_j",
+    "actuator_work_j",
+    "energy_error_j",
+];
+
+/// Index of a column by name.
+pub fn column(name: &str) -> Option<usize> {
+    COLUMNS.iter().position(|c| *c == name)
+}
+
+/// A table of samples, one row per recorded instant.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Trajectory {
+    data: Vec<f64>,
+}
+
+impl Trajectory {
+    /// An empty trajectory with room for `rows` rows.
+    pub fn with_capacity(rows: usize) -> Self {
+        Self {
+            data: Vec::with_capacity(rows * COLUMNS.len()),
+        }
+    }
+
+    /// Appends one row (in [`COLUMNS`] order).
+    pub fn push(&mut self, row: &[f64; COLUMNS.len()]) {
+        self.data.extend_from_slice(row);
+    }
+
+    /// Number of rows.
+    pub fn len(&self) -> usize {
+        self.data.len() / COLUMNS.len()
+    }
+
+    /// `true` when no row was recorded.
+    pub fn is_empty(&self) -> bool {
+        self.data.is_empty()
+    }
+
+    /// One column, copied out.
+    pub fn channel(&self, name: &str) -> Option<Vec<f64>> {
+        let c = column(name)?;
+        Some(
+            self.data
+                .chunks_exact(COLUMNS.len())
+                .map(|r| r[c])
+                .collect(),
+        )
+    }
+
+    /// Statistics of every column but time, in column order.
+    pub fn stats(&self) -> Vec<(&'static str, ChannelStats)> {
+        COLUMNS[1..]
+            .iter()
+            .filter_map(|&name| Some((name, ChannelStats::of(&self.channel(name)?)?)))
+            .collect()
+    }
+
+    /// Writes the table as CSV with a header row. Numbers use Rust's shortest round-trip
+    /// formatting, so the file is identical on every machine.
+    pub fn write_csv(&self, mut w: impl Write) -> std::io::Result<()> {
+        writeln!(w, "{}", COLUMNS.join(","))?;
+        let mut line = String::new();
+        for row in self.data.chunks_exact(COLUMNS.len()) {
+            line.clear();
+            for (i, v) in row.iter().enumerate() {
+                if i > 0 {
+                    line.push(',');
+                }
+                use std::fmt::Write as _;
+                let _ = write!(line, "{v}");
+            }
+            line.push('\n');
+            w.write_all(line.as_bytes())?;
+        }
+        Ok(())
+    }
+}

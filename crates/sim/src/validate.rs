@@ -1,0 +1,112 @@
+//! Range and consistency checks of a resolved model, in one place. Each failure names the
+//! dotted key, the value and what is allowed.
+
+use crate::error::ModelError;
+use crate::integrator::Method;
+use crate::model::Model;
+
+struct Check(Vec<ModelError>);
+
+impl Check {
+    fn rule(&mut self, ok: bool, key: &str, value: f64, allowed: &str) {
+        if !ok || !value.is_finite() {
+            self.0.push(ModelError::Invalid {
+                key: key.into(),
+                value: value.to_string(),
+                allowed: allowed.into(),
+            });
+        }
+    }
+    fn positive(&mut self, key: &str, v: f64, unit: &str) {
+        self.rule(v > 0.0, key, v, &format!("a positive number [{unit}]"));
+    }
+    fn non_negative(&mut self, key: &str, v: f64, unit: &str) {
+        self.rule(v >= 0.0, key, v, &format!("zero or more [{unit}]"));
+    }
+}
+
+impl Model {
+    /// Checks every key's range and the keys' consistency; returns the first violation.
+    pub fn validate(&self) -> Result<(), ModelError> {
+        let mut c = Check(Vec::new());
+        let l = &self.leg;
+        for (name, rod) in [
+            ("metatarsal", &l.metatarsal),
+            ("tibia", &l.tibia),
+            ("femur", &l.femur),
+            ("body", &l.body),
+        ] {
+            c.positive(&format!("leg.{name}.length"), rod.length, "m");
+            c.positive(&format!("leg.{name}.mass"), rod.mass, "kg");
+            c.non_negative(&format!("leg.{name}.inertia"), rod.inertia, "kg·m²");
+            c.rule(
+                rod.angle_deg.abs() <= 360.0,
+                &format!("leg.{name}.angle_deg"),
+                rod.angle_deg,
+                "an angle within ±360 [deg]",
+            );
+        }
+        c.rule(
+            l.ankle_ratio > 0.0 && l.ankle_ratio <= 1.0,
+            "leg.ankle_ratio",
+            l.ankle_ratio,
+            "a fraction of rod 1 in (0, 1] [-]",
+        );
+        for (name, line) in [("foot", &l.foot), ("calf", &l.calf), ("thigh", &l.thigh)] {
+            c.non_negative(&format!("leg.{name}.stiffness"), line.stiffness, "N/m");
+            c.non_negative(&format!("leg.{name}.damping"), line.damping, "N·s/m");
+        }
+        c.positive("leg.tyre.mass", l.tyre.mass, "kg");
+        c.positive("leg.tyre.stiffness", l.tyre.stiffness, "N/m");
+        c.non_negative("leg.tyre.damping", l.tyre.damping, "N·s/m");
+        c.non_negative("leg.stops.stiffness", l.stops.stiffness, "N·m/rad");
+        c.non_negative("leg.stops.damping", l.stops.damping, "N·m·s/rad");
+        for (name, t, rod) in [
+            ("theta1", &l.stops.theta1, &l.metatarsal),
+            ("theta2", &l.stops.theta2, &l.tibia),
+            ("theta3", &l.stops.theta3, &l.femur),
+        ] {
+            let key = format!("leg.stops.{name}");
+            c.rule(
+                t.min_deg < t.max_deg,
+                &format!("{key}.min_deg"),
+                t.min_deg,
+                &format!("less than {key}.max_deg = {} [deg]", t.max_deg),
+            );
+            c.rule(
+                rod.angle_deg > t.min_deg && rod.angle_deg < t.max_deg,
+                &format!("{key}.min_deg"),
+                t.min_deg,
+                &format!(
+                    "a travel range [{}, {}] that contains the static angle {} [deg]",
+                    t.min_deg, t.max_deg, rod.angle_deg
+                ),
+            );
+        }
+        c.positive("leg.gravity", l.gravity, "m/s²");
+        let s = &self.solver;
+        let ts = self.control.sample_period;
+        c.positive("control.sample_period", ts, "s");
+        c.rule(
+            s.step > 0.0 && s.step <= ts,
+            "solver.step",
+            s.step,
+            &format!("a step in (0, control.sample_period = {ts}] [s]"),
+        );
+        if s.method == Method::Dopri5 {
+            c.positive("solver.rtol", s.rtol, "-");
+            c.positive("solver.atol", s.atol, "state units");
+            c.rule(
+                s.min_step > 0.0 && s.min_step < s.max_step,
+                "solver.min_step",
+                s.min_step,
+                &format!("a step in (0, solver.max_step = {}) [s]", s.max_step),
+            );
+            c.positive("solver.max_step", s.max_step, "s");
+        }
+        match c.0.into_iter().next() {
+            Some(e) => Err(e),
+            None => Ok(()),
+        }
+    }
+}
