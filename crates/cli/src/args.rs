@@ -35,6 +35,8 @@ pub enum Command {
     Modes(ModesArgs),
     /// Simulate a run and write DIR/trajectory.csv and DIR/summary.json.
     Simulate(SimulateArgs),
+    /// Write a road profile (t, x, z, vz, az) or compare the Table 6 road statistics.
+    Road(crate::road_cmd::RoadArgs),
 }
 
 /// Output format of `model`.

@@ -4,6 +4,7 @@
 mod args;
 mod model_cmd;
 mod modes_cmd;
+mod road_cmd;
 mod simulate_cmd;
 
 use clap::Parser;
@@ -29,6 +30,7 @@ fn main() -> ExitCode {
         args::Command::Model(a) => model_cmd::run(&cli.global, a),
         args::Command::Modes(a) => modes_cmd::run(&cli.global, a),
         args::Command::Simulate(a) => simulate_cmd::run(&cli.global, a),
+        args::Command::Road(a) => road_cmd::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

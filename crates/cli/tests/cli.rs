@@ -1,0 +1,106 @@
+//! The binary end to end: subcommands, output files and exit codes.
+
+use std::process::Command;
+
+fn kangaroo(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_kangaroo"))
+        .args(args)
+        .output()
+        .expect("binary runs")
+}
+
+#[test]
+fn model_resolved_includes_the_solved_preloads() {
+    let out = kangaroo(&["model", "--resolved", "--format", "json"]);
+    assert!(out.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(v["equilibrium"]["preloads"]["foot"].as_f64().unwrap() > 0.0);
+    assert_eq!(v["leg"]["body"]["mass"].as_f64(), Some(450.0));
+    let toml_out = kangaroo(&["model", "--resolved"]);
+    let text = String::from_utf8(toml_out.stdout).unwrap();
+    assert!(text.contains("[equilibrium.preloads]"), "{text}");
+}
+
+#[test]
+fn modes_reports_the_default_stable_and_the_paper_form_unstable() {
+    let out = kangaroo(&["modes", "--all", "--json"]);
+    assert!(out.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let items = v.as_array().unwrap();
+    assert_eq!(items.len(), 12);
+    for item in items {
+        let stable = item["modes"]["stable"].as_bool().unwrap();
+        assert_eq!(
+            stable,
+            item["default"].as_bool().unwrap(),
+            "{}",
+            item["label"]
+        );
+    }
+}
+
+#[test]
+fn simulate_writes_trajectory_and_summary() {
+    let dir = std::env::temp_dir().join(format!("kangaroo-cli-{}", std::process::id()));
+    let out = kangaroo(&[
+        "simulate",
+        "--road",
+        "sine:amplitude=0.01,frequency=1.5",
+        "--duration",
+        "0.5",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let csv = std::fs::read_to_string(dir.join("trajectory.csv")).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    for col in [
+        "t_s",
+        "road_z_m",
+        "road_acc_mps2",
+        "body_z_m",
+        "body_acc_mps2",
+        "wheel_z_m",
+        "theta1_deg",
+        "theta4_deg",
+        "foot_deflection_m",
+        "thigh_force_n",
+        "pam3_force_n",
+        "tyre_force_n",
+        "suspension_deflection_m",
+        "kinetic_energy_j",
+        "potential_energy_j",
+        "dissipated_energy_j",
+    ] {
+        assert!(header.contains(&col), "missing column {col}");
+    }
+    assert_eq!(csv.lines().count(), 1 + 501);
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
+    assert!(
+        summary["channels"]["body_acc_mps2"]["rms"]
+            .as_f64()
+            .unwrap()
+            > 0.0
+    );
+    assert!(summary["solver"]["rhs_evaluations"].as_u64().unwrap() > 0);
+    assert!(summary["solver"]["wall_time_s"].as_f64().is_some());
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn bad_input_exits_with_code_2_and_names_the_key() {
+    let out = kangaroo(&["--set", "leg.tyre.stifness=1", "modes"]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("leg.tyre.stiffness"), "{err}");
+    let out = kangaroo(&["simulate", "--road", "sine:amplitude=x"]);
+    assert_eq!(out.status.code(), Some(2));
+    let out = kangaroo(&["simulate", "--duration=-1"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--duration"));
+}
