@@ -64,6 +64,7 @@ mod spline;
 mod step;
 mod sweep;
 mod table6;
+mod tabulated;
 
 pub use bump::{Bump, BumpRoad};
 pub use error::RoadError;
@@ -79,6 +80,7 @@ pub use sine::Sine;
 pub use spec::{RoadKind, RoadSpec, iso8608_spec};
 pub use step::{Step, StepRoad};
 pub use sweep::{Sweep, SweepLaw};
+pub use tabulated::Tabulated;
 pub use table6::{
     PaperTable6Row, RoadStats, Table6Case, Table6Options, Table6Row, paper_table6, road_stats,
     table6_cases, table6_comparison,

@@ -185,6 +185,26 @@ impl RoadSpec {
     }
 }
 
+impl RoadSpec {
+    /// Like [`RoadSpec::build_for`], but roads that are costly to evaluate (ISO 8608 harmonic
+    /// sums) are tabulated over `[0, duration_s]` with step `table_step_s` [s] and interpolated
+    /// by C² quintic Hermite polynomials ([`crate::Tabulated`]); `table_step_s = 0` keeps every
+    /// road exact.
+    pub fn build_tabulated(
+        &self,
+        speed_mps: f64,
+        duration_s: f64,
+        table_step_s: f64,
+    ) -> Result<Box<dyn Road>, RoadError> {
+        let road = self.build_for(speed_mps, duration_s)?;
+        let costly = matches!(&self.kind, RoadKind::Iso8608(r) if r.method == crate::IsoMethod::Harmonic);
+        if table_step_s == 0.0 || !costly {
+            return Ok(road);
+        }
+        Ok(Box::new(crate::Tabulated::new(road, duration_s, table_step_s)?))
+    }
+}
+
 impl FromStr for RoadSpec {
     type Err = RoadError;
     fn from_str(s: &str) -> Result<Self, RoadError> {
