@@ -125,6 +125,34 @@ pub fn bodies(bodies: &[Body], q: &[f64], qd: &[f64], out: &mut [BodyKin]) {
     }
 }
 
+/// Recomputes only the rate-dependent parts of `frames` (angular velocities and
+/// velocity-product accelerations) for new rates `qd`; positions and Jacobians are kept.
+pub fn rates(bodies: &[Body], qd: &[f64], frames: &mut [BodyKin]) {
+    for (i, body) in bodies.iter().enumerate() {
+        let (pb, pw, pomega) = match body.parent {
+            Some(p) => (
+                frames[p].origin.bias,
+                frames[p].rotate(joint_at(&body.joint)),
+                frames[p].omega,
+            ),
+            None => ([0.0; 2], joint_at(&body.joint), 0.0),
+        };
+        let w2 = pomega * pomega;
+        let f = &mut frames[i];
+        f.origin.bias = [pb[0] - w2 * pw[0], pb[1] - w2 * pw[1]];
+        f.omega = match body.joint {
+            Joint::Revolute { coord, .. } => qd[coord],
+            _ => pomega,
+        };
+    }
+}
+
+fn joint_at(joint: &Joint) -> Local {
+    match *joint {
+        Joint::Revolute { at, .. } | Joint::Prismatic { at, .. } | Joint::Locked { at, .. } => at,
+    }
+}
+
 /// Kinematics of a point given the body frames.
 pub fn point(frames: &[BodyKin], point: &PointRef) -> PointKin {
     match point.body {

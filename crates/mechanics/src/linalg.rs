@@ -5,7 +5,7 @@
 //! uses `nalgebra`.
 
 /// The largest number of coordinates a [`crate::System`] may have.
-pub const MAX_COORDS: usize = 10;
+pub const MAX_COORDS: usize = 8;
 
 /// A square matrix of up to `MAX_COORDS` rows, row-major, with its active size.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -263,8 +263,8 @@ impl Default for LegParams {
                 damping: 500.0,
             },
             stops: StopParams {
-                stiffness: 2.0e4,
-                damping: 50.0,
+                stiffness: 2.0e5,
+                damping: 500.0,
                 theta1: travel(137.0, 168.5),
                 theta2: travel(52.8, 64.2),
                 theta3: travel(138.0, 162.7),

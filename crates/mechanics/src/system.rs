@@ -101,6 +101,8 @@ pub struct Workspace {
     force: [f64; MAX_COORDS],
     s: [[f64; MAX_COORDS]; MAX_COORDS],
     s0: [f64; MAX_COORDS],
+    /// Coordinates of the last loop closure, for the first-order predictor.
+    q_last: Option<[f64; MAX_COORDS]>,
 }
 
 impl System {
@@ -240,6 +242,7 @@ impl System {
             force: [0.0; MAX_COORDS],
             s: [[0.0; MAX_COORDS]; MAX_COORDS],
             s0: [0.0; MAX_COORDS],
+            q_last: None,
         }
     }
 
@@ -251,21 +254,33 @@ impl System {
             ws.q[k] = qu[i];
             ws.qd[k] = qdu[i];
         }
-        if !self.loops.is_empty() {
-            self.close_loops(ws)?;
+        if self.loops.is_empty() {
+            kinematics::bodies(&self.bodies, &ws.q[..n], &ws.qd[..n], &mut ws.frames);
+            Ok(())
+        } else {
+            self.close_loops(ws)
         }
-        kinematics::bodies(&self.bodies, &ws.q[..n], &ws.qd[..n], &mut ws.frames);
-        Ok(())
     }
 
     /// Newton iteration on the dependent coordinates, then their rates from `Φ_q q̇ = 0`.
+    /// The dependent coordinates start from a first-order prediction off the last closure,
+    /// `q_v ≈ q_v,last + S (q_u − q_u,last)`, so one Newton step usually suffices.
     fn close_loops(&self, ws: &mut Workspace) -> Result<(), MechError> {
         let n = self.coords.len();
         let m = self.dep.len();
-        let zero = [0.0; MAX_COORDS];
+        if let Some(last) = ws.q_last {
+            for &k in &self.dep {
+                let mut q = last[k];
+                for (c, &u) in self.indep.iter().enumerate() {
+                    q += ws.s[k][c] * (ws.q[u] - last[u]);
+                }
+                ws.q[k] = q;
+            }
+        }
         let mut residual = f64::INFINITY;
         for it in 0..30 {
-            kinematics::bodies(&self.bodies, &ws.q[..n], &zero[..n], &mut ws.frames);
+            // Positions and Jacobians do not depend on the rates; those are fixed up below.
+            kinematics::bodies(&self.bodies, &ws.q[..n], &ws.qd[..n], &mut ws.frames);
             let mut jac = SmallMat::zeros(m);
             let mut rhs = [0.0; MAX_COORDS];
             residual = 0.0;
@@ -327,6 +342,8 @@ impl System {
         for &k in &self.dep {
             ws.qd[k] = (0..nu).map(|c| ws.s[k][c] * ws.qd[self.indep[c]]).sum();
         }
+        kinematics::rates(&self.bodies, &ws.qd[..n], &mut ws.frames);
+        ws.q_last = Some(ws.q);
         Ok(())
     }
 
