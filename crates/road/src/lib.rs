@@ -80,11 +80,11 @@ pub use sine::Sine;
 pub use spec::{RoadKind, RoadSpec, iso8608_spec};
 pub use step::{Step, StepRoad};
 pub use sweep::{Sweep, SweepLaw};
-pub use tabulated::Tabulated;
 pub use table6::{
     PaperTable6Row, RoadStats, Table6Case, Table6Options, Table6Row, paper_table6, road_stats,
     table6_cases, table6_comparison,
 };
+pub use tabulated::Tabulated;
 
 /// The road under the tyre at one instant: displacement and its exact time derivatives.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]

@@ -197,11 +197,16 @@ impl RoadSpec {
         table_step_s: f64,
     ) -> Result<Box<dyn Road>, RoadError> {
         let road = self.build_for(speed_mps, duration_s)?;
-        let costly = matches!(&self.kind, RoadKind::Iso8608(r) if r.method == crate::IsoMethod::Harmonic);
+        let costly =
+            matches!(&self.kind, RoadKind::Iso8608(r) if r.method == crate::IsoMethod::Harmonic);
         if table_step_s == 0.0 || !costly {
             return Ok(road);
         }
-        Ok(Box::new(crate::Tabulated::new(road, duration_s, table_step_s)?))
+        Ok(Box::new(crate::Tabulated::new(
+            road,
+            duration_s,
+            table_step_s,
+        )?))
     }
 }
 

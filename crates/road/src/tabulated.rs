@@ -25,7 +25,12 @@ impl<R: Road> Tabulated<R> {
             return Err(RoadError::bad_value("table_step", step, "> 0", "s"));
         }
         if !(duration > 0.0 && duration.is_finite() && duration / step <= 1.0e8) {
-            return Err(RoadError::bad_value("duration", duration, "> 0 and at most 1e8 table steps", "s"));
+            return Err(RoadError::bad_value(
+                "duration",
+                duration,
+                "> 0 and at most 1e8 table steps",
+                "s",
+            ));
         }
         let cells = (duration / step).ceil() as usize;
         let mut coef = Vec::with_capacity(cells);
@@ -35,7 +40,12 @@ impl<R: Road> Tabulated<R> {
             coef.push(quintic(a, b, step));
             a = b;
         }
-        Ok(Self { road, step, end: cells as f64 * step, coef })
+        Ok(Self {
+            road,
+            step,
+            end: cells as f64 * step,
+            coef,
+        })
     }
 }
 
@@ -68,7 +78,11 @@ impl<R: Road> Road for Tabulated<R> {
         let z = c[0] + s * (c[1] + s * (c[2] + s * (c[3] + s * (c[4] + s * c[5]))));
         let dz = c[1] + s * (2.0 * c[2] + s * (3.0 * c[3] + s * (4.0 * c[4] + s * 5.0 * c[5])));
         let ddz = 2.0 * c[2] + s * (6.0 * c[3] + s * (12.0 * c[4] + s * 20.0 * c[5]));
-        RoadSample { z, vz: dz / h, az: ddz / (h * h) }
+        RoadSample {
+            z,
+            vz: dz / h,
+            az: ddz / (h * h),
+        }
     }
 }
 
@@ -112,7 +126,11 @@ mod tests {
         let table = Tabulated::new(Poly, 1.0, 0.1).unwrap();
         for t in [0.0, 0.033, 0.5, 0.77, 0.9999] {
             let (e, p) = (Poly.sample(t), table.sample(t));
-            assert!((e.z - p.z).abs() < 1e-13 && (e.vz - p.vz).abs() < 1e-11 && (e.az - p.az).abs() < 1e-9);
+            assert!(
+                (e.z - p.z).abs() < 1e-13
+                    && (e.vz - p.vz).abs() < 1e-11
+                    && (e.az - p.az).abs() < 1e-9
+            );
         }
     }
 
