@@ -30,6 +30,10 @@ pub struct Mamdani {
     in_mu: Vec<f64>,
     /// Scratch: aggregated set, `resolution` per output.
     agg: Vec<f64>,
+    /// Scratch: strongest firing of each output term (max-aggregation path).
+    term_w: Vec<f64>,
+    /// Max aggregation and no negated consequent: aggregate per output term, not per rule.
+    per_term: bool,
 }
 
 impl Mamdani {
@@ -67,8 +71,13 @@ impl Mamdani {
                 out_mu.extend(xs[start..].iter().map(|&x| t.mf.eval(x)));
             }
         }
+        let n_out_terms: usize = spec.outputs.iter().map(|v| v.terms.len()).sum();
+        let per_term = spec.agg_method == crate::AggMethod::Max
+            && spec.rules.iter().all(|r| r.consequents.iter().all(|&k| k >= 0));
         Ok(Self {
             agg: vec![0.0; res * spec.outputs.len()],
+            term_w: vec![0.0; n_out_terms],
+            per_term,
             in_mu: vec![0.0; n_in_terms],
             spec,
             xs,
@@ -119,6 +128,22 @@ impl Mamdani {
             }
         }
         self.agg.fill(0.0);
+        if self.per_term {
+            self.aggregate_per_term();
+        } else {
+            self.aggregate_per_rule();
+        }
+        for (o, out) in outputs.iter_mut().enumerate() {
+            let (xs, mu) = self.aggregated(o);
+            let [lo, hi] = self.spec.outputs[o].range;
+            let crisp = self.spec.defuzz.apply(xs, mu).filter(|v| v.is_finite());
+            *out = crisp.unwrap_or(0.5 * lo + 0.5 * hi);
+        }
+        Ok(())
+    }
+
+    /// Generic aggregation: every rule's implied set into the aggregate, point by point.
+    fn aggregate_per_rule(&mut self) {
         let res = self.spec.resolution;
         for rule in &self.spec.rules {
             let w = rule.weight * self.firing(&rule.antecedents, rule.connective);
@@ -141,13 +166,41 @@ impl Mamdani {
                 }
             }
         }
-        for (o, out) in outputs.iter_mut().enumerate() {
-            let (xs, mu) = self.aggregated(o);
-            let [lo, hi] = self.spec.outputs[o].range;
-            let crisp = self.spec.defuzz.apply(xs, mu).filter(|v| v.is_finite());
-            *out = crisp.unwrap_or(0.5 * lo + 0.5 * hi);
+    }
+
+    /// Max aggregation with min or product implication, both monotone in the firing strength:
+    /// `max_r imp(w_r, μ_c(x)) = imp(max_r w_r, μ_c(x))` over the rules sharing consequent c,
+    /// exactly also in floating point. So each output term is implied once, by its strongest
+    /// rule: 7 sets per output instead of 49 for the paper's table, with identical results.
+    fn aggregate_per_term(&mut self) {
+        let res = self.spec.resolution;
+        self.term_w.fill(0.0);
+        for rule in &self.spec.rules {
+            let w = rule.weight * self.firing(&rule.antecedents, rule.connective);
+            if w <= 0.0 {
+                continue;
+            }
+            for (o, &k) in rule.consequents.iter().enumerate() {
+                if k > 0 {
+                    let term = self.out_first[o] + k as usize - 1;
+                    self.term_w[term] = self.term_w[term].max(w);
+                }
+            }
         }
-        Ok(())
+        for (o, v) in self.spec.outputs.iter().enumerate() {
+            let agg = &mut self.agg[o * res..(o + 1) * res];
+            for t in 0..v.terms.len() {
+                let term = self.out_first[o] + t;
+                let w = self.term_w[term];
+                if w <= 0.0 {
+                    continue;
+                }
+                let set = &self.out_mu[term * res..(term + 1) * res];
+                for (a, &m) in agg.iter_mut().zip(set) {
+                    *a = a.max(self.spec.imp_method.apply(w, m));
+                }
+            }
+        }
     }
 
     /// Combined antecedent degree of one rule, before its weight.
@@ -185,5 +238,32 @@ impl Mamdani {
             }
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The per-term path gives bit-identical outputs to the per-rule path.
+    #[test]
+    fn per_term_aggregation_is_exact() {
+        for imp in [crate::ImpMethod::Min, crate::ImpMethod::Prod] {
+            let mut spec = crate::paper_spec(101).unwrap();
+            spec.imp_method = imp;
+            let mut fast = Mamdani::new(spec).unwrap();
+            assert!(fast.per_term);
+            let mut slow = fast.clone();
+            slow.per_term = false;
+            let (mut a, mut b) = ([0.0; 3], [0.0; 3]);
+            for i in 0..=40 {
+                for j in 0..=40 {
+                    let x = [-3.5 + 7.0 * i as f64 / 40.0, -3.5 + 7.0 * j as f64 / 40.0];
+                    fast.evaluate(&x, &mut a).unwrap();
+                    slow.evaluate(&x, &mut b).unwrap();
+                    assert_eq!(a.map(f64::to_bits), b.map(f64::to_bits), "at {x:?}");
+                }
+            }
+        }
     }
 }
