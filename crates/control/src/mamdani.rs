@@ -73,7 +73,10 @@ impl Mamdani {
         }
         let n_out_terms: usize = spec.outputs.iter().map(|v| v.terms.len()).sum();
         let per_term = spec.agg_method == crate::AggMethod::Max
-            && spec.rules.iter().all(|r| r.consequents.iter().all(|&k| k >= 0));
+            && spec
+                .rules
+                .iter()
+                .all(|r| r.consequents.iter().all(|&k| k >= 0));
         Ok(Self {
             agg: vec![0.0; res * spec.outputs.len()],
             term_w: vec![0.0; n_out_terms],
