@@ -35,8 +35,13 @@ pub enum Command {
     Modes(ModesArgs),
     /// Simulate a run and write DIR/trajectory.csv and DIR/summary.json.
     Simulate(SimulateArgs),
+    /// Write the fuzzy controller's control surfaces (CSV) or export it as a MATLAB .fis file.
+    Fuzzy(crate::fuzzy_cmd::FuzzyArgs),
     /// Write a road profile (t, x, z, vz, az) or compare the Table 6 road statistics.
     Road(crate::road_cmd::RoadArgs),
+    /// Reproduce every table and figure of the paper's section 5 beside the paper's values,
+    /// with a conventional quarter-car baseline (DIR/report.html, report.md, CSV, JSON, plots).
+    Reproduce(crate::reproduce_cmd::ReproduceArgs),
 }
 
 /// Output format of `model`.
@@ -82,7 +87,7 @@ pub struct SimulateArgs {
     /// Simulated time [s].
     #[arg(long, default_value_t = 5.0)]
     pub duration: f64,
-    /// Controller mode.
+    /// Controller mode: passive, fuzzy or pid.
     #[arg(long, default_value = "passive")]
     pub mode: String,
     /// Record every n-th controller sample.

@@ -2,8 +2,10 @@
 //! library crates. Exit codes: 0 success, 2 bad input, 1 a run that failed.
 
 mod args;
+mod fuzzy_cmd;
 mod model_cmd;
 mod modes_cmd;
+mod reproduce_cmd;
 mod road_cmd;
 mod simulate_cmd;
 
@@ -30,7 +32,9 @@ fn main() -> ExitCode {
         args::Command::Model(a) => model_cmd::run(&cli.global, a),
         args::Command::Modes(a) => modes_cmd::run(&cli.global, a),
         args::Command::Simulate(a) => simulate_cmd::run(&cli.global, a),
+        args::Command::Fuzzy(a) => fuzzy_cmd::run(&cli.global, a),
         args::Command::Road(a) => road_cmd::run(a),
+        args::Command::Reproduce(a) => reproduce_cmd::run(&cli.global, a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -29,7 +29,7 @@ pub fn resolve(g: &Global) -> Result<Model, Failure> {
 /// Runs `kangaroo model`.
 pub fn run(g: &Global, a: &ModelArgs) -> Result<(), Failure> {
     let model = resolve(g)?;
-    let mut value = serde_json::to_value(model)?;
+    let mut value = serde_json::to_value(&model)?;
     if a.resolved {
         let (_, eq) = build_leg(&model)?;
         value["equilibrium"] = serde_json::to_value(&eq)?;

@@ -18,7 +18,7 @@ pub fn run(g: &Global, a: &ModesArgs) -> Result<(), Failure> {
     for v in variants {
         let m = kangaroo_sim::Model {
             variant: v,
-            ..model
+            ..model.clone()
         };
         let (leg, eq) = build_leg(&m)?;
         let modes = modes(&leg.system)?;

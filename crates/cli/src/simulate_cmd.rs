@@ -7,7 +7,7 @@ use anyhow::{Context, anyhow};
 use kangaroo_road::RoadSpec;
 use kangaroo_sim::output::write_atomic;
 use kangaroo_sim::summary::Summary;
-use kangaroo_sim::{RunError, Scenario};
+use kangaroo_sim::{Mode, RunError, Scenario};
 use std::time::Instant;
 
 /// Runs `kangaroo simulate`.
@@ -25,12 +25,8 @@ pub fn run(g: &Global, a: &SimulateArgs) -> Result<(), Failure> {
         record_every: a.record_every,
     };
     scenario.validate(model.control.sample_period)?;
-    let mut controller: Box<dyn kangaroo_control::Controller> = match a.mode.as_str() {
-        "passive" => Box::new(kangaroo_control::Passive),
-        other => {
-            return Err(anyhow!("--mode `{other}` is not available; valid modes: passive").into());
-        }
-    };
+    let mode = Mode::parse(&a.mode)?;
+    let mut controller = mode.controller(&model)?;
     let start = Instant::now();
     let out = kangaroo_sim::run(&model, &scenario, controller.as_mut()).map_err(|e| match e {
         RunError::Model(m) => Failure::Input(m.into()),
@@ -39,7 +35,7 @@ pub fn run(g: &Global, a: &SimulateArgs) -> Result<(), Failure> {
     let wall = start.elapsed().as_secs_f64();
     std::fs::create_dir_all(&a.out)
         .with_context(|| format!("creating output directory {}", a.out.display()))?;
-    let summary = Summary::new(&a.mode, &model, &scenario, &out, wall);
+    let summary = Summary::new(mode.name(), &model, &scenario, &out, wall);
     write_atomic(&a.out.join("trajectory.csv"), |w| {
         out.trajectory.write_csv(w)
     })
@@ -67,5 +63,15 @@ pub fn run(g: &Global, a: &SimulateArgs) -> Result<(), Failure> {
         body,
         a.out.display()
     );
+    for p in out.events.pams.iter().filter(|_| controller.is_active()) {
+        println!(
+            "  PAM {:<5} saturated {:.3} s ({:.1} %), max pressure {:.2} bar, max tension {:.0} N",
+            p.name,
+            p.saturated_time_s,
+            100.0 * p.saturated_fraction,
+            p.max_pressure_bar,
+            p.max_force_n
+        );
+    }
     Ok(())
 }

@@ -90,6 +90,12 @@ pub trait Controller: Send {
     fn sample_period(&self) -> Option<f64> {
         None
     }
+
+    /// Whether the commands drive the PAMs. `false` ([`Passive`]) means the muscles are not
+    /// pressurised and the PAM lines carry no force; the default is `true`.
+    fn is_active(&self) -> bool {
+        true
+    }
 }
 
 impl<C: Controller + ?Sized> Controller for Box<C> {
@@ -104,5 +110,8 @@ impl<C: Controller + ?Sized> Controller for Box<C> {
     }
     fn sample_period(&self) -> Option<f64> {
         (**self).sample_period()
+    }
+    fn is_active(&self) -> bool {
+        (**self).is_active()
     }
 }

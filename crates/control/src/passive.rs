@@ -10,4 +10,8 @@ impl Controller for Passive {
     fn update(&mut self, _sensors: &Sensors) -> Commands {
         [0.0; 3]
     }
+
+    fn is_active(&self) -> bool {
+        false
+    }
 }

@@ -166,4 +166,8 @@ impl<C: Controller> Controller for Sensed<C> {
     fn sample_period(&self) -> Option<f64> {
         self.inner.sample_period()
     }
+
+    fn is_active(&self) -> bool {
+        self.inner.is_active()
+    }
 }

@@ -12,13 +12,17 @@
 // Index loops read like the numerical recipes they implement.
 #![allow(clippy::needless_range_loop)]
 
+pub mod controller_settings;
 pub mod error;
 pub mod guard;
 pub mod integrator;
 pub mod mode;
 pub mod model;
 pub mod output;
+pub mod pam_bank;
+pub mod pams;
 pub mod plant;
+mod recorder;
 pub mod run;
 pub mod scenario;
 pub mod summary;
@@ -29,5 +33,5 @@ mod validate;
 pub use error::{ModelError, RunError};
 pub use mode::Mode;
 pub use model::Model;
-pub use run::{RunOutput, run};
+pub use run::{RunOutput, run, run_mode};
 pub use scenario::Scenario;

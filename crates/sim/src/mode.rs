@@ -2,18 +2,24 @@
 
 use crate::error::ModelError;
 use crate::model::Model;
-use kangaroo_control::{Controller, PaperFuzzy, PaperFuzzyParams, PaperPid, Passive, PidParams};
+use crate::pam_bank::PamBank;
+use crate::run::build_leg;
+use kangaroo_control::fis::from_fis;
+use kangaroo_control::{
+    Commands, ControlError, Controller, FuzzyController, Mamdani, PaperPid, Passive, Sensors,
+    paper_spec,
+};
 use serde::{Deserialize, Serialize};
 
 /// How the three PAM lines are commanded.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Mode {
-    /// No actuator force.
+    /// No muscles: the lines carry no actuator force.
     Passive,
-    /// The Mamdani fuzzy controller of section 4.2.
+    /// The Mamdani fuzzy controller of section 4.2, realised by the muscles.
     Fuzzy,
-    /// One PID per line, section 4.3.
+    /// One PID per line, section 4.3, realised by the muscles.
     Pid,
 }
 
@@ -44,26 +50,102 @@ impl Mode {
 
     /// A fresh controller for this mode, sampled at the model's period.
     pub fn controller(self, model: &Model) -> Result<Box<dyn Controller>, ModelError> {
-        let ts = model.control.sample_period;
-        let bad = |e: kangaroo_control::ControlError| ModelError::Invalid {
-            key: "control".into(),
-            value: self.name().into(),
-            allowed: e.to_string(),
-        };
         Ok(match self {
             Mode::Passive => Box::new(Passive),
             Mode::Fuzzy => {
-                let mut p = PaperFuzzyParams::default();
-                p.scaling.sample_period = ts;
-                Box::new(PaperFuzzy::new(p).map_err(bad)?)
+                let fuzzy = fuzzy_controller(model)?;
+                if model.fuzzy.zero_at_rest {
+                    Box::new(ZeroAtRest::new(fuzzy))
+                } else {
+                    Box::new(fuzzy)
+                }
             }
-            Mode::Pid => Box::new(
-                PaperPid::new(PidParams {
-                    sample_period: ts,
-                    ..PidParams::default()
-                })
-                .map_err(bad)?,
-            ),
+            Mode::Pid => Box::new(pid_controller(model)?),
         })
     }
+}
+
+/// The model's fuzzy controller: the paper's Table 2 system, or the `.fis` file named by
+/// `fuzzy.fis_file`, with the `[fuzzy]` scaling factors and resolution.
+pub fn fuzzy_controller(model: &Model) -> Result<FuzzyController, ModelError> {
+    let f = &model.fuzzy;
+    let bad = |key: &str, value: &str, e: ControlError| ModelError::Invalid {
+        key: key.into(),
+        value: value.into(),
+        allowed: e.to_string(),
+    };
+    let spec = if f.fis_file.is_empty() {
+        paper_spec(f.resolution).map_err(|e| bad("fuzzy.resolution", "", e))?
+    } else {
+        let text = std::fs::read_to_string(&f.fis_file).map_err(|e| ModelError::Invalid {
+            key: "fuzzy.fis_file".into(),
+            value: f.fis_file.clone(),
+            allowed: format!("a readable MATLAB .fis file ({e})"),
+        })?;
+        let mut spec = from_fis(&text).map_err(|e| bad("fuzzy.fis_file", &f.fis_file, e))?;
+        spec.resolution = f.resolution;
+        spec
+    };
+    let engine = Mamdani::new(spec).map_err(|e| bad("fuzzy", &f.fis_file, e))?;
+    let params = f.params(model.control.sample_period);
+    FuzzyController::new(engine, params.scaling).map_err(|e| bad("fuzzy", "", e))
+}
+
+/// A fuzzy controller with its output at `E = EC = 0` subtracted, so that it commands no force
+/// at rest (`fuzzy.zero_at_rest`).
+///
+/// Table 2 is not odd-symmetric: with the paper's sets the centroid at `E = EC = 0` is about
+/// +21.6 N on the foot line, a standing command that would move the leg off the Table 4 posture.
+#[derive(Debug, Clone)]
+pub struct ZeroAtRest {
+    inner: FuzzyController,
+    offset: [f64; 3],
+}
+
+impl ZeroAtRest {
+    /// Wraps `inner`, taking its output at `E = EC = 0` as the offset.
+    pub fn new(mut inner: FuzzyController) -> Self {
+        let offset = inner.forces(0.0, 0.0);
+        Self { inner, offset }
+    }
+
+    /// The subtracted output [N] (foot, calf, thigh).
+    pub fn offset(&self) -> [f64; 3] {
+        self.offset
+    }
+}
+
+impl Controller for ZeroAtRest {
+    fn update(&mut self, sensors: &Sensors) -> Commands {
+        let u = self.inner.update(sensors);
+        std::array::from_fn(|i| u[i] - self.offset[i])
+    }
+    fn reset(&mut self) {
+        self.inner.reset();
+    }
+    fn sample_period(&self) -> Option<f64> {
+        self.inner.sample_period()
+    }
+}
+
+/// The model's PID controller, its output limits from the muscles if `pid.limits_from_pam`.
+pub fn pid_controller(model: &Model) -> Result<PaperPid, ModelError> {
+    let limits = if model.pid.limits_from_pam {
+        pam_command_range(model)?
+    } else {
+        model.pid.output_limits
+    };
+    let params = model.pid.params(model.control.sample_period, limits);
+    PaperPid::new(params).map_err(|e| ModelError::Invalid {
+        key: "pid".into(),
+        value: "".into(),
+        allowed: e.to_string(),
+    })
+}
+
+/// The force commands [min, max] each muscle can deliver at rest at the static posture [N]
+/// (foot, calf, thigh).
+pub fn pam_command_range(model: &Model) -> Result<[[f64; 2]; 3], ModelError> {
+    let (mut leg, _) = build_leg(model)?;
+    Ok(PamBank::fit(&model.pam, &mut leg.system)?.command_range())
 }

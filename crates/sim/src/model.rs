@@ -6,8 +6,10 @@
 //! default's key tree, so a misspelt key is an error that names it and suggests the nearest
 //! valid key.
 
+use crate::controller_settings::{FuzzySettings, PidSettings};
 use crate::error::ModelError;
 use crate::integrator::SolverParams;
+use crate::pams::PamSettings;
 use kangaroo_mechanics::{LegParams, PreloadMethod, Variant};
 use serde::{Deserialize, Serialize};
 use toml::Value;
@@ -32,7 +34,7 @@ impl Default for ControlSettings {
 }
 
 /// Everything that defines the simulated system.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Model {
     /// Mechanical parameters (Table 4, Table 5).
@@ -45,6 +47,12 @@ pub struct Model {
     pub solver: SolverParams,
     /// Controller sampling.
     pub control: ControlSettings,
+    /// The muscles on the foot, calf and thigh lines (fuzzy and PID modes).
+    pub pam: PamSettings,
+    /// The fuzzy controller.
+    pub fuzzy: FuzzySettings,
+    /// The PID controllers.
+    pub pid: PidSettings,
 }
 
 impl Default for Model {
@@ -55,6 +63,9 @@ impl Default for Model {
             preload: PreloadMethod::JointBalance,
             solver: SolverParams::default(),
             control: ControlSettings::default(),
+            pam: PamSettings::default(),
+            fuzzy: FuzzySettings::default(),
+            pid: PidSettings::default(),
         }
     }
 }

@@ -1,9 +1,15 @@
-//! The plant: a mechanical system driven by a road and held actuator commands, as a
-//! first-order ODE with the energy-balance integrals appended to its state.
+//! The plant: a mechanical system driven by a road and by its actuators, as a first-order ODE
+//! with the energy-balance integrals appended to its state.
 //!
-//! State layout: `[q_u (n), q̇_u (n), E_dissipated, W_road, W_actuator]`.
+//! State layout: `[q_u (n), q̇_u (n), E_dissipated, W_road, W_actuator, p (3, only with PAMs
+//! and a pressure lag τ > 0)]`.
+//!
+//! Without muscles the actuator tensions are the held commands (zero in passive mode). With
+//! muscles ([`PamBank`]) they are Eq. 9 at the current line length and rate and the actual
+//! pressure: the held commanded pressure (τ = 0) or the lag state `ṗ = (p_cmd − p)/τ`.
 
 use crate::integrator::OdeSystem;
+use crate::pam_bank::{PAMS, PamBank, line_kinematics};
 use kangaroo_mechanics::{External, MechError, System, Workspace};
 use kangaroo_road::Road;
 
@@ -18,8 +24,14 @@ pub struct Plant<'a> {
     pub ws: Workspace,
     /// The road.
     pub road: &'a dyn Road,
-    /// Actuator tensions held since the last sampling instant [N].
+    /// Actuator tensions of the last evaluation [N]; without muscles, the held commands.
     pub actuator: [f64; 3],
+    /// The controller's commands held since the last sampling instant [N].
+    pub commands: [f64; 3],
+    /// The muscles, if fitted (fuzzy and PID modes).
+    pub pams: Option<PamBank>,
+    /// Actual gauge pressures of the last evaluation [Pa] (0 without muscles).
+    pub pressure: [f64; PAMS],
     dof: usize,
 }
 
@@ -31,7 +43,20 @@ impl<'a> Plant<'a> {
             ws: system.workspace(),
             road,
             actuator: [0.0; 3],
+            commands: [0.0; 3],
+            pams: None,
+            pressure: [0.0; PAMS],
             dof: system.dof(),
+        }
+    }
+
+    /// A plant whose actuated lines carry the muscles of `pams` (fitted to `system` with
+    /// [`PamBank::fit`]).
+    pub fn with_pams(system: &'a System, road: &'a dyn Road, pams: PamBank) -> Self {
+        Self {
+            pressure: pams.pressure_cmd,
+            pams: Some(pams),
+            ..Self::new(system, road)
         }
     }
 
@@ -40,16 +65,59 @@ impl<'a> Plant<'a> {
         self.dof
     }
 
-    /// State dimension.
-    pub fn dim(&self) -> usize {
-        2 * self.dof + ENERGY_STATES
+    /// Index of the first pressure state, if the pressures are states.
+    pub fn pressure_states(&self) -> Option<usize> {
+        self.pams
+            .as_ref()
+            .filter(|b| !b.lag.is_instant())
+            .map(|_| 2 * self.dof + ENERGY_STATES)
     }
 
-    /// The initial state: reference posture, at rest, no energy exchanged.
+    /// State dimension.
+    pub fn dim(&self) -> usize {
+        2 * self.dof
+            + ENERGY_STATES
+            + if self.pressure_states().is_some() {
+                PAMS
+            } else {
+                0
+            }
+    }
+
+    /// The initial state: reference posture, at rest, no energy exchanged, the muscles at their
+    /// initial (bias) pressures.
     pub fn initial_state(&self) -> Vec<f64> {
         let mut y = self.system.reference_state();
         y.resize(self.dim(), 0.0);
+        if let (Some(k), Some(b)) = (self.pressure_states(), &self.pams) {
+            y[k..k + PAMS].copy_from_slice(&b.pressure_cmd);
+        }
         y
+    }
+
+    /// Sets `self.actuator` (and the pressure derivatives) from the muscles at `(q, q̇)`.
+    fn pam_forces(&mut self, y: &[f64], dy: &mut [f64]) -> Result<(), MechError> {
+        let ps = self.pressure_states();
+        let Some(bank) = &self.pams else {
+            self.actuator = self.commands;
+            return Ok(());
+        };
+        let n = self.dof;
+        self.system.set_state(&mut self.ws, &y[..n], &y[n..2 * n])?;
+        for i in 0..PAMS {
+            let line = &self.system.lines[bank.lines[i]];
+            let (l, rate) = line_kinematics(self.system, &self.ws, line);
+            let p = match ps {
+                Some(k) => {
+                    dy[k + i] = bank.lag.derivative(y[k + i], bank.pressure_cmd[i]);
+                    y[k + i]
+                }
+                None => bank.pressure_cmd[i],
+            };
+            self.pressure[i] = p;
+            self.actuator[i] = bank.pams[i].force(l, rate, p);
+        }
+        Ok(())
     }
 }
 
@@ -58,6 +126,7 @@ impl OdeSystem for Plant<'_> {
 
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), MechError> {
         let n = self.dof;
+        self.pam_forces(y, dy)?;
         let r = self.road.sample(t);
         let ext = External {
             road_z: r.z,

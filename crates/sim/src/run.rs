@@ -5,13 +5,21 @@ use crate::error::{ModelError, RunError};
 use crate::guard::Guard;
 use crate::integrator::OdeSystem;
 use crate::integrator::{Integrator, Stats, StepError};
+use crate::mode::Mode;
 use crate::model::Model;
+use crate::pam_bank::{PAMS, PamBank};
 use crate::plant::Plant;
+use crate::recorder::Recorder;
 use crate::scenario::Scenario;
-use crate::trajectory::{COLUMNS, Trajectory};
-use kangaroo_control::{Controller, Sensors};
+use crate::trajectory::Trajectory;
+use kangaroo_control::Controller;
 use kangaroo_mechanics::{Balance, Leg, Preloads, equilibrium_leg};
 use serde::Serialize;
+
+/// Time step of the quintic Hermite table that stands in for costly roads (ISO 8608 harmonic
+/// sums) [s]: at 0.25 ms it reproduces the exact road's body response to ~1e-13 m/s² on a class D
+/// road at 60 km/h and cuts the run time by 2.5× (`kangaroo_road::Tabulated`).
+pub const ROAD_TABLE_STEP: f64 = 2.5e-4;
 
 /// Contacts with one bump stop.
 #[derive(Debug, Clone, Default, PartialEq, Serialize)]
@@ -26,11 +34,28 @@ pub struct ContactStats {
     pub max_penetration_deg: f64,
 }
 
+/// How one muscle fared over a run (all zero in passive mode).
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct PamStats {
+    /// Line name (`foot`, `calf`, `thigh`).
+    pub name: String,
+    /// Time during which the held command was beyond what the muscle could deliver [s].
+    pub saturated_time_s: f64,
+    /// `saturated_time_s` as a fraction of the run [-].
+    pub saturated_fraction: f64,
+    /// Highest actual gauge pressure, at the sampling instants [bar].
+    pub max_pressure_bar: f64,
+    /// Highest delivered tension, at the sampling instants [N].
+    pub max_force_n: f64,
+}
+
 /// Discrete events of a run, sampled at every controller instant.
 #[derive(Debug, Clone, Default, PartialEq, Serialize)]
 pub struct Events {
     /// Bump-stop contacts, per stop.
     pub bump_stops: Vec<ContactStats>,
+    /// Muscle saturation and peaks, per muscle (foot, calf, thigh).
+    pub pams: Vec<PamStats>,
     /// Tyre lift-offs (force reaching zero).
     pub lift_offs: u64,
     /// Time with the tyre off the ground [s].
@@ -40,8 +65,11 @@ pub struct Events {
 /// The static balance a run starts from.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct EquilibriumReport {
-    /// Solved spring preloads and tyre force [N].
+    /// Solved static line tensions and tyre force [N]: spring preload plus muscle tension.
     pub preloads: Preloads,
+    /// Static tension of each muscle (foot, calf, thigh), taken off its line's spring preload
+    /// [N] (0 in passive mode).
+    pub pam_static_tension_n: [f64; PAMS],
     /// Static tyre compression [m].
     pub tyre_deflection_m: f64,
     /// Remaining generalized force per independent coordinate [N or N·m].
@@ -75,12 +103,22 @@ fn report(leg: &Leg, b: &Balance, model: &Model) -> EquilibriumReport {
         .map(|&k| leg.system.coords[k].name.clone());
     EquilibriumReport {
         preloads: Preloads::from_slice(&b.x),
+        pam_static_tension_n: [0.0; PAMS],
         tyre_deflection_m: b.x[3] / model.leg.tyre.stiffness,
         residual: names.zip(b.residual.iter().copied()).collect(),
     }
 }
 
+/// Runs `scenario` on `model` in `mode`, with the mode's controller built from the model.
+pub fn run_mode(model: &Model, scenario: &Scenario, mode: Mode) -> Result<RunOutput, RunError> {
+    let mut controller = mode.controller(model)?;
+    run(model, scenario, controller.as_mut())
+}
+
 /// Runs `scenario` on `model` under `controller`.
+///
+/// An active controller ([`Controller::is_active`]) has its commands realised by the muscles
+/// of `model.pam` ([`PamBank`]); a passive one leaves the lines without muscle force.
 pub fn run(
     model: &Model,
     scenario: &Scenario,
@@ -88,7 +126,14 @@ pub fn run(
 ) -> Result<RunOutput, RunError> {
     model.validate()?;
     scenario.validate(model.control.sample_period)?;
-    let (leg, equilibrium) = build_leg(model)?;
+    let (mut leg, mut equilibrium) = build_leg(model)?;
+    let bank = if controller.is_active() {
+        let bank = PamBank::fit(&model.pam, &mut leg.system)?;
+        equilibrium.pam_static_tension_n = bank.static_force;
+        Some(bank)
+    } else {
+        None
+    };
     let road = scenario
         .road
         .build_for(scenario.speed_mps(), scenario.duration)
@@ -98,7 +143,10 @@ pub fn run(
             allowed: e.to_string(),
         })?;
     let sys = &leg.system;
-    let mut plant = Plant::new(sys, road.as_ref());
+    let mut plant = match bank {
+        Some(bank) => Plant::with_pams(sys, road.as_ref(), bank),
+        None => Plant::new(sys, road.as_ref()),
+    };
     let n = plant.dof();
     let mut y = plant.initial_state();
     let mut dy = vec![0.0; y.len()];
@@ -106,17 +154,6 @@ pub fn run(
     let ts = model.control.sample_period;
     let samples = (scenario.duration / ts).round() as u64;
     let mut traj = Trajectory::with_capacity((samples as usize) / scenario.record_every + 1);
-    let mut events = Events {
-        bump_stops: sys
-            .stops
-            .iter()
-            .map(|s| ContactStats {
-                name: s.name.clone(),
-                ..Default::default()
-            })
-            .collect(),
-        ..Default::default()
-    };
     let guard = Guard::new(sys);
     let mech = |t: f64, k: u64| {
         move |source| RunError::Mechanics {
@@ -127,11 +164,17 @@ pub fn run(
     };
     let mut t = 0.0;
     plant.rhs(t, &y, &mut dy).map_err(mech(t, 0))?;
-    let mut rec = Recorder::new(&leg, &plant);
+    let mut rec = Recorder::new(&leg, &plant, model);
+    let mut events = rec.empty_events();
     traj.push(&rec.row(&plant, t, &y));
     for k in 0..samples {
-        let sensors = rec.sensors(&plant, t, &y);
-        plant.actuator = controller.update(&sensors);
+        let sensors = rec.sensors(&plant, t);
+        plant.commands = controller.update(&sensors);
+        if let Some(bank) = plant.pams.as_mut() {
+            let r = bank.command(&plant.commands, &plant.ws);
+            controller.observe_delivered(&r.map(|r| r.delivered - r.bias));
+            rec.saturation(&r, ts, &mut events);
+        }
         let t_next = (k + 1) as f64 * ts;
         integrator
             .advance(&mut plant, t, t_next, &mut y)
@@ -161,127 +204,18 @@ pub fn run(
             traj.push(&rec.row(&plant, t, &y));
         }
     }
+    let duration = samples as f64 * ts;
+    for p in &mut events.pams {
+        p.saturated_fraction = if duration > 0.0 {
+            p.saturated_time_s / duration
+        } else {
+            0.0
+        };
+    }
     Ok(RunOutput {
         trajectory: traj,
         stats: integrator.stats,
         events,
         equilibrium,
     })
-}
-
-/// Turns plant evaluations into recorded rows, sensors and events.
-struct Recorder<'a> {
-    leg: &'a Leg,
-    body0: f64,
-    wheel0: f64,
-    energy0: f64,
-    in_contact: Vec<bool>,
-    airborne: bool,
-}
-
-impl<'a> Recorder<'a> {
-    /// Takes the reference values from the plant's first evaluation.
-    fn new(leg: &'a Leg, plant: &Plant<'_>) -> Self {
-        let sys = &leg.system;
-        Self {
-            leg,
-            body0: sys.point(&plant.ws, &leg.body_centroid).p[1],
-            wheel0: sys.point(&plant.ws, &leg.wheel_centre).p[1],
-            energy0: sys.potential_energy(&plant.ws),
-            in_contact: vec![false; sys.stops.len()],
-            airborne: false,
-        }
-    }
-
-    /// Body centroid height, velocity and acceleration after the last evaluation.
-    fn body(&self, plant: &Plant<'_>) -> [f64; 3] {
-        let sys = &self.leg.system;
-        let ws = &plant.ws;
-        let nc = sys.coords.len();
-        let c = sys.point(ws, &self.leg.body_centroid);
-        let v = c.velocity(&ws.qd[..nc])[1];
-        let a: f64 = (0..nc).map(|k| c.j[1][k] * ws.qdd[k]).sum::<f64>() + c.bias[1];
-        [c.p[1] - self.body0, v, a]
-    }
-
-    fn sensors(&self, plant: &Plant<'_>, t: f64, _y: &[f64]) -> Sensors {
-        let [z, v, a] = self.body(plant);
-        let wheel = self.leg.system.point(&plant.ws, &self.leg.wheel_centre).p[1] - self.wheel0;
-        Sensors {
-            t,
-            body_acc: a,
-            body_vel: v,
-            body_z: z,
-            suspension_deflection: z - wheel,
-        }
-    }
-
-    fn events(&mut self, plant: &Plant<'_>, dt: f64, ev: &mut Events) {
-        for (i, st) in plant.ws.stops.iter().enumerate() {
-            let touching = st.penetration > 0.0;
-            let c = &mut ev.bump_stops[i];
-            if touching {
-                if !self.in_contact[i] {
-                    c.contacts += 1;
-                }
-                c.time_s += dt;
-                c.max_penetration_deg = c.max_penetration_deg.max(st.penetration.to_degrees());
-            }
-            self.in_contact[i] = touching;
-        }
-        let off = plant.ws.tyre.force <= 0.0;
-        if off {
-            if !self.airborne {
-                ev.lift_offs += 1;
-            }
-            ev.lift_off_time_s += dt;
-        }
-        self.airborne = off;
-    }
-
-    fn row(&self, plant: &Plant<'_>, t: f64, y: &[f64]) -> [f64; COLUMNS.len()] {
-        let sys = &self.leg.system;
-        let ws = &plant.ws;
-        let n = sys.dof();
-        let r = plant.road.sample(t);
-        let [bz, bv, ba] = self.body(plant);
-        let wz = sys.point(ws, &self.leg.wheel_centre).p[1] - self.wheel0;
-        let idx = self.leg.index;
-        let ang = |b: usize| ws.frames[b].angle.to_degrees();
-        let l = &ws.lines;
-        let ke = sys.kinetic_energy(ws);
-        let pe = sys.potential_energy(ws) - self.energy0;
-        let (diss, road, act) = (y[2 * n], y[2 * n + 1], y[2 * n + 2]);
-        [
-            t,
-            r.z,
-            r.vz,
-            r.az,
-            bz,
-            bv,
-            ba,
-            wz,
-            ang(idx.rods[0]),
-            ang(idx.rods[1]),
-            ang(idx.rods[2]),
-            ang(idx.body),
-            l[0].deflection(&sys.lines[0]),
-            l[1].deflection(&sys.lines[1]),
-            l[2].deflection(&sys.lines[2]),
-            l[0].spring + l[0].damper,
-            l[1].spring + l[1].damper,
-            l[2].spring + l[2].damper,
-            l[0].actuator,
-            l[1].actuator,
-            l[2].actuator,
-            ws.tyre.force,
-            bz - wz,
-            ke,
-            pe,
-            diss,
-            road,
-            act,
-            ke + pe + diss - road - act,
-        ]
-    }
 }

@@ -58,7 +58,7 @@ impl Summary {
         Self {
             mode: mode.into(),
             scenario: scenario.clone(),
-            model: *model,
+            model: model.clone(),
             equilibrium: out.equilibrium.clone(),
             channels,
             events: out.events.clone(),

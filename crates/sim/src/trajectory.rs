@@ -4,6 +4,12 @@ use kangaroo_analysis::stats::ChannelStats;
 use std::io::Write;
 
 /// The recorded channels, in column order. Angles in degrees; the unit is in each name.
+///
+/// PAM channels, per muscle 1 foot, 2 calf, 3 thigh: `pamN_force_n` is the tension the muscle
+/// delivers (0 in passive mode), `pamN_command_n` the controller's held command (a change
+/// around the bias tension in the `bias` realisation), `pamN_pressure_bar` the actual gauge
+/// pressure, `pamN_contraction` the geometric contraction `(l0 − l)/l0` of the line (not
+/// clamped to the datasheet range).
 pub const COLUMNS: &[&str] = &[
     "t_s",
     "road_z_m",
@@ -34,6 +40,15 @@ pub const COLUMNS: &[&str] = &[
     "road_work_j",
     "actuator_work_j",
     "energy_error_j",
+    "pam1_command_n",
+    "pam2_command_n",
+    "pam3_command_n",
+    "pam1_pressure_bar",
+    "pam2_pressure_bar",
+    "pam3_pressure_bar",
+    "pam1_contraction",
+    "pam2_contraction",
+    "pam3_contraction",
 ];
 
 /// Index of a column by name.

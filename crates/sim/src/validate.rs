@@ -4,6 +4,7 @@
 use crate::error::ModelError;
 use crate::integrator::Method;
 use crate::model::Model;
+use kangaroo_control::MAX_RESOLUTION;
 
 struct Check(Vec<ModelError>);
 
@@ -104,9 +105,63 @@ impl Model {
             );
             c.positive("solver.max_step", s.max_step, "s");
         }
-        match c.0.into_iter().next() {
-            Some(e) => Err(e),
-            None => Ok(()),
+        let f = &self.fuzzy;
+        c.positive("fuzzy.k_e", f.k_e, "s²/m");
+        c.positive("fuzzy.k_ec", f.k_ec, "s³/m");
+        for (i, k) in f.k_u.iter().enumerate() {
+            c.rule(
+                *k != 0.0,
+                &format!("fuzzy.k_u[{i}]"),
+                *k,
+                "a non-zero factor, its sign the line's sign convention [N]",
+            );
         }
+        c.non_negative(
+            "fuzzy.ec_filter_time_constant",
+            f.ec_filter_time_constant,
+            "s",
+        );
+        c.rule(
+            true,
+            "fuzzy.desired_body_acc",
+            f.desired_body_acc,
+            "a finite number [m/s²]",
+        );
+        c.rule(
+            (2..=MAX_RESOLUTION).contains(&f.resolution),
+            "fuzzy.resolution",
+            f.resolution as f64,
+            &format!("a whole number of points in [2, {MAX_RESOLUTION}] [-]"),
+        );
+        let p = &self.pid;
+        for (name, g) in [("foot", &p.foot), ("calf", &p.calf), ("thigh", &p.thigh)] {
+            for (k, v) in [("kp", g.kp), ("ki", g.ki), ("kd", g.kd)] {
+                c.rule(true, &format!("pid.{name}.{k}"), v, "a finite gain");
+            }
+        }
+        c.non_negative(
+            "pid.derivative_filter_time_constant",
+            p.derivative_filter_time_constant,
+            "s",
+        );
+        c.non_negative("pid.back_calculation_gain", p.back_calculation_gain, "1/s");
+        for (i, [lo, hi]) in p.output_limits.iter().enumerate() {
+            c.rule(
+                lo < hi,
+                &format!("pid.output_limits[{i}]"),
+                *lo,
+                &format!("a lower limit below the upper limit {hi} [N]"),
+            );
+        }
+        c.rule(
+            true,
+            "pid.desired_body_acc",
+            p.desired_body_acc,
+            "a finite number [m/s²]",
+        );
+        if let Some(e) = c.0.into_iter().next() {
+            return Err(e);
+        }
+        self.pam.validate()
     }
 }

@@ -1,0 +1,72 @@
+//! `kangaroo reproduce`: every case of the paper's section 5 with the resolved model, written to
+//! `DIR` as tables, curves, plots and a report beside the paper's values.
+
+use crate::Failure;
+use crate::args::Global;
+use crate::model_cmd::resolve;
+use anyhow::Context;
+use clap::Args;
+use kangaroo_report::{ReportError, ReproduceConfig, reproduce};
+use std::path::PathBuf;
+use std::time::Instant;
+
+/// `kangaroo reproduce`.
+#[derive(Debug, Args)]
+pub struct ReproduceArgs {
+    /// Output directory (created if missing).
+    #[arg(long, default_value = "results")]
+    pub out: PathBuf,
+    /// No progress bar (there is none either when stderr is not a terminal).
+    #[arg(long)]
+    pub quiet: bool,
+    /// Worker threads (default: one per core); the results do not depend on it.
+    #[arg(long, value_name = "N")]
+    pub threads: Option<usize>,
+    /// A reduced grid for a quick look: short runs, six frequencies, three measured periods.
+    #[arg(long)]
+    pub quick: bool,
+    /// Integrate with the model's own solver settings instead of RK4 at the controller period.
+    #[arg(long)]
+    pub model_solver: bool,
+}
+
+/// Turns the flags into a validated configuration.
+fn config(a: &ReproduceArgs) -> Result<ReproduceConfig, ReportError> {
+    let mut c = if a.quick {
+        ReproduceConfig::quick()
+    } else {
+        ReproduceConfig::default()
+    };
+    c.threads = a.threads;
+    c.progress = !a.quiet;
+    if a.model_solver {
+        c.solver = None;
+    }
+    c.validate()?;
+    Ok(c)
+}
+
+/// Runs `kangaroo reproduce`.
+pub fn run(g: &Global, a: &ReproduceArgs) -> Result<(), Failure> {
+    let model = resolve(g)?;
+    let cfg = config(a)?;
+    let start = Instant::now();
+    let rep = reproduce(&model, &cfg).map_err(|e| match e {
+        ReportError::Config { .. } | ReportError::Model(_) => Failure::Input(e.into()),
+        other => Failure::Run(other.into()),
+    })?;
+    let files = rep
+        .write(&a.out)
+        .with_context(|| format!("writing the reproduction to {}", a.out.display()))
+        .map_err(Failure::Run)?;
+    println!(
+        "reproduced section 5: {} simulations in {:.2} s ({:.2} s with the files); wrote {} files to {} (open {})",
+        rep.jobs,
+        rep.wall_time_s,
+        start.elapsed().as_secs_f64(),
+        files.len(),
+        a.out.display(),
+        a.out.join("report.html").display()
+    );
+    Ok(())
+}

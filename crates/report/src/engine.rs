@@ -1,0 +1,74 @@
+//! Runs independent jobs on a local thread pool, with an optional progress bar, and returns
+//! their results in job order: the results do not depend on the number of threads.
+
+use crate::error::ReportError;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use rayon::prelude::*;
+use std::io::IsTerminal;
+
+/// A job's result with the seconds it took.
+type Timed<T> = Result<(T, f64), ReportError>;
+
+/// Runs `work(i)` for `i` in `0..count`, heaviest first by `cost(i)`, on `threads` threads
+/// (`None`: one per core). Results come back in index order, each with the seconds its job
+/// took (for the timing breakdown only: results never depend on it).
+pub fn run_all<T: Send>(
+    count: usize,
+    cost: impl Fn(usize) -> f64 + Sync,
+    work: impl Fn(usize) -> Result<T, ReportError> + Sync,
+    threads: Option<usize>,
+    progress: bool,
+) -> Result<Vec<(T, f64)>, ReportError> {
+    let mut order: Vec<usize> = (0..count).collect();
+    order.sort_by(|&a, &b| cost(b).total_cmp(&cost(a)).then(a.cmp(&b)));
+    let bar = progress_bar(count as u64, progress);
+    let mut builder = rayon::ThreadPoolBuilder::new();
+    if let Some(n) = threads {
+        builder = builder.num_threads(n);
+    }
+    let pool = builder.build().map_err(|e| ReportError::Config {
+        field: "threads".into(),
+        value: format!("{threads:?}"),
+        allowed: format!("a thread count the system can start ({e})"),
+    })?;
+    let done: Vec<(usize, Timed<T>)> = pool.install(|| {
+        order
+            .par_iter()
+            .with_max_len(1)
+            .map(|&i| {
+                let start = std::time::Instant::now();
+                let r = work(i).map(|v| (v, start.elapsed().as_secs_f64()));
+                bar.inc(1);
+                (i, r)
+            })
+            .collect()
+    });
+    bar.finish_and_clear();
+    let mut slots: Vec<Option<(T, f64)>> = (0..count).map(|_| None).collect();
+    // Report the first failure in job order, whatever order the jobs finished in.
+    let mut failures: Vec<(usize, ReportError)> = Vec::new();
+    for (i, r) in done {
+        match r {
+            Ok(v) => slots[i] = Some(v),
+            Err(e) => failures.push((i, e)),
+        }
+    }
+    if let Some((_, e)) = failures.into_iter().min_by_key(|(i, _)| *i) {
+        return Err(e);
+    }
+    Ok(slots.into_iter().flatten().collect())
+}
+
+/// A bar on stderr when it is a terminal and `show` is set; hidden otherwise.
+fn progress_bar(len: u64, show: bool) -> ProgressBar {
+    if !(show && std::io::stderr().is_terminal()) {
+        return ProgressBar::with_draw_target(Some(len), ProgressDrawTarget::hidden());
+    }
+    let bar = ProgressBar::new(len);
+    if let Ok(style) =
+        ProgressStyle::with_template("{spinner} reproducing [{bar:40}] {pos}/{len} runs {elapsed}")
+    {
+        bar.set_style(style.progress_chars("=> "));
+    }
+    bar
+}

@@ -1,0 +1,70 @@
+//! What can go wrong in a reproduction.
+
+use kangaroo_mechanics::MechError;
+use kangaroo_sim::{ModelError, RunError};
+
+/// A reproduction error, naming the case and how to fix the input where it can.
+#[derive(Debug, thiserror::Error)]
+pub enum ReportError {
+    /// A configuration field is out of range.
+    #[error("reproduce configuration `{field}` = {value}: expected {allowed}")]
+    Config {
+        /// The field.
+        field: String,
+        /// Its value.
+        value: String,
+        /// What is accepted.
+        allowed: String,
+    },
+    /// The model could not be built.
+    #[error("model: {0}")]
+    Model(#[from] ModelError),
+    /// The linearisation or the baseline could not be built.
+    #[error("{what}: {source}")]
+    Mechanics {
+        /// What was being built.
+        what: String,
+        /// Why it failed.
+        source: MechError,
+    },
+    /// A simulation failed.
+    #[error("case `{case}`: {source}")]
+    Run {
+        /// The case.
+        case: String,
+        /// Why it failed.
+        source: RunError,
+    },
+    /// The baseline's matching of the leg's first mode did not converge.
+    #[error("baseline tuning: {0}")]
+    Baseline(String),
+    /// A reference data file could not be read.
+    #[error("reference data {file} line {line}: {message}")]
+    Reference {
+        /// The file.
+        file: String,
+        /// The line (1-based).
+        line: usize,
+        /// What is wrong.
+        message: String,
+    },
+    /// A road could not be built.
+    #[error("road: {0}")]
+    Road(#[from] kangaroo_road::RoadError),
+    /// Writing an output failed.
+    #[error("writing {path}: {source}")]
+    Io {
+        /// The file.
+        path: String,
+        /// Why.
+        source: std::io::Error,
+    },
+    /// Drawing a plot failed.
+    #[error("plot {name}: {message}")]
+    Plot {
+        /// The figure.
+        name: String,
+        /// Why.
+        message: String,
+    },
+}

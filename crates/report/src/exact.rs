@@ -1,0 +1,122 @@
+//! The exact frequency response of a passive model linearised about its static equilibrium.
+//!
+//! With `x = q_u − q_u,ref`, the reduced equations linearise to
+//! `M ẍ + C ẋ + K x = b_z z_r + b_v ż_r`, where `M, C, K` are those of
+//! [`kangaroo_mechanics::modes`] and `b_z = ∂f_r/∂z_r`, `b_v = ∂f_r/∂ż_r` are central differences
+//! of the reduced force in the road height and velocity. For `z_r = Z e^{iωt}`:
+//!
+//! `X = (K − ω² M + iω C)⁻¹ (b_z + iω b_v) Z`,
+//!
+//! and an output `y = j·x` (a point's height, `j` its Jacobian row) has `Y/Z = j·X/Z`. In steady
+//! state the RMS ratio of Eq. 17 is `|Y/Z|`; body acceleration over road acceleration gives the
+//! same ratio, since both carry `−ω²`.
+
+use crate::error::ReportError;
+use kangaroo_mechanics::body::PointRef;
+use kangaroo_mechanics::{External, MechError, Modes, System};
+use nalgebra::{Complex, DMatrix, DVector};
+
+/// The linearised road-to-output map of a passive model.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LinearResponse {
+    m: DMatrix<f64>,
+    c: DMatrix<f64>,
+    k: DMatrix<f64>,
+    b_z: DVector<f64>,
+    b_v: DVector<f64>,
+    body: DVector<f64>,
+    wheel: DVector<f64>,
+}
+
+/// Transmissibilities at one frequency [-].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Transmissibility {
+    /// Body acceleration over road acceleration (= body over road displacement).
+    pub body_acc: f64,
+    /// Suspension deflection (body minus wheel) over road displacement.
+    pub deflection: f64,
+}
+
+fn mech(what: &str) -> impl Fn(MechError) -> ReportError + '_ {
+    move |source| ReportError::Mechanics {
+        what: what.into(),
+        source,
+    }
+}
+
+impl LinearResponse {
+    /// Builds the map for `system` (with `lin = modes(system)`), observing the heights of
+    /// `body` and `wheel`.
+    pub fn new(
+        system: &System,
+        lin: &Modes,
+        body: &PointRef,
+        wheel: &PointRef,
+    ) -> Result<Self, ReportError> {
+        let n = system.dof();
+        let mat = |rows: &Vec<Vec<f64>>| DMatrix::from_fn(n, n, |i, j| rows[i][j]);
+        let q0 = system.reference_state();
+        let zero = vec![0.0; n];
+        let mut ws = system.workspace();
+        let mut force = |z: f64, v: f64| -> Result<Vec<f64>, ReportError> {
+            let ext = External {
+                road_z: z,
+                road_vz: v,
+                ..External::PASSIVE
+            };
+            let (_, f) = system
+                .reduced(&mut ws, &q0, &zero, &ext)
+                .map_err(mech("road input"))?;
+            Ok(f[..n].to_vec())
+        };
+        let (hz, hv) = (1e-6, 1e-4);
+        let (zp, zm) = (force(hz, 0.0)?, force(-hz, 0.0)?);
+        let (vp, vm) = (force(0.0, hv)?, force(0.0, -hv)?);
+        let b_z = DVector::from_fn(n, |i, _| (zp[i] - zm[i]) / (2.0 * hz));
+        let b_v = DVector::from_fn(n, |i, _| (vp[i] - vm[i]) / (2.0 * hv));
+        let mut height = |p: &PointRef| -> Result<DVector<f64>, ReportError> {
+            let h = 1e-7;
+            let mut row = DVector::zeros(n);
+            for j in 0..n {
+                let mut at = |d: f64| -> Result<f64, ReportError> {
+                    let mut q = q0.clone();
+                    q[j] += d;
+                    system
+                        .set_state(&mut ws, &q, &zero)
+                        .map_err(mech("output Jacobian"))?;
+                    Ok(system.point(&ws, p).p[1])
+                };
+                row[j] = (at(h)? - at(-h)?) / (2.0 * h);
+            }
+            Ok(row)
+        };
+        let (body, wheel) = (height(body)?, height(wheel)?);
+        Ok(Self {
+            m: mat(&lin.mass),
+            c: mat(&lin.damping),
+            k: mat(&lin.stiffness),
+            b_z,
+            b_v,
+            body,
+            wheel,
+        })
+    }
+
+    /// Transmissibilities at frequency `f_hz` [Hz]; `None` if the dynamic stiffness is singular.
+    pub fn at(&self, f_hz: f64) -> Option<Transmissibility> {
+        let w = std::f64::consts::TAU * f_hz;
+        let c = |re: f64, im: f64| Complex::new(re, im);
+        let n = self.m.nrows();
+        let a = DMatrix::from_fn(n, n, |i, j| {
+            c(self.k[(i, j)] - w * w * self.m[(i, j)], w * self.c[(i, j)])
+        });
+        let rhs = DVector::from_fn(n, |i, _| c(self.b_z[i], w * self.b_v[i]));
+        let x = a.lu().solve(&rhs)?;
+        let dot = |j: &DVector<f64>| (0..n).fold(c(0.0, 0.0), |s, i| s + x[i] * j[i]);
+        let (zb, zw) = (dot(&self.body), dot(&self.wheel));
+        Some(Transmissibility {
+            body_acc: zb.norm(),
+            deflection: (zb - zw).norm(),
+        })
+    }
+}

@@ -1,0 +1,138 @@
+//! Drawing panels with plotters, as SVG text (inlined in the HTML report) and as PNG files,
+//! labelled with the embedded DejaVu Sans (registered once; no system font is needed).
+
+use super::panel::{Panel, Stroke, decimate};
+use crate::error::ReportError;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use plotters::style::{FontStyle, register_font};
+use std::path::Path;
+use std::sync::OnceLock;
+
+/// DejaVu Sans (see `assets/LICENSE-DejaVu.txt`).
+const FONT: &[u8] = include_bytes!("../../assets/DejaVuSans.ttf");
+
+/// Line colours: passive, fuzzy, PID, baseline, then extras.
+const PALETTE: [RGBColor; 6] = [
+    RGBColor(0, 0, 0),
+    RGBColor(214, 39, 40),
+    RGBColor(31, 119, 180),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+    RGBColor(255, 127, 14),
+];
+
+/// Registers the font once per process.
+fn font() -> Result<(), ReportError> {
+    static DONE: OnceLock<bool> = OnceLock::new();
+    if *DONE.get_or_init(|| register_font("sans-serif", FontStyle::Normal, FONT).is_ok()) {
+        Ok(())
+    } else {
+        Err(ReportError::Plot {
+            name: "font".into(),
+            message: "the embedded DejaVu Sans could not be registered".into(),
+        })
+    }
+}
+
+/// The layout of a figure: panels in a grid of `cols` columns, each `panel_px` pixels.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Layout {
+    /// Columns of panels.
+    pub cols: usize,
+    /// Size of one panel (width, height) [px].
+    pub panel_px: (u32, u32),
+    /// Largest number of points drawn per series.
+    pub max_points: usize,
+}
+
+impl Layout {
+    fn size(&self, panels: usize) -> (u32, u32) {
+        let rows = panels.div_ceil(self.cols.max(1)) as u32;
+        (self.panel_px.0 * self.cols as u32, self.panel_px.1 * rows)
+    }
+}
+
+fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    panels: &[Panel],
+    layout: &Layout,
+) -> Result<(), String>
+where
+    DB::ErrorType: 'static,
+{
+    let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
+    root.fill(&WHITE).map_err(e)?;
+    let rows = panels.len().div_ceil(layout.cols.max(1));
+    let areas = root.split_evenly((rows, layout.cols.max(1)));
+    for (p, area) in panels.iter().zip(areas.iter()) {
+        let x0 = p.x.first().copied().unwrap_or(0.0);
+        let x1 = p.x.last().copied().unwrap_or(1.0).max(x0 + 1e-9);
+        let (y0, y1) = p.y_range();
+        let mut chart = ChartBuilder::on(area)
+            .caption(&p.title, ("sans-serif", 15))
+            .margin(10)
+            .x_label_area_size(34)
+            .y_label_area_size(62)
+            .build_cartesian_2d(x0..x1, y0..y1)
+            .map_err(e)?;
+        chart
+            .configure_mesh()
+            .x_desc(&p.x_label)
+            .y_desc(&p.y_label)
+            .label_style(("sans-serif", 12))
+            .light_line_style(RGBColor(235, 235, 235))
+            .draw()
+            .map_err(e)?;
+        for s in &p.series {
+            let pts: Vec<(f64, f64)> = decimate(&p.x, &s.y, layout.max_points)
+                .into_iter()
+                .filter(|(_, y)| y.is_finite())
+                .map(|(x, y)| (x, y.clamp(y0, y1)))
+                .collect();
+            let style = PALETTE[s.colour % PALETTE.len()].stroke_width(1);
+            let legend =
+                move |(x, y): (i32, i32)| PathElement::new(vec![(x, y), (x + 18, y)], style);
+            match s.stroke {
+                Stroke::Solid => chart.draw_series(LineSeries::new(pts, style)),
+                Stroke::Dashed => chart.draw_series(DashedLineSeries::new(pts, 6, 4, style)),
+            }
+            .map_err(e)?
+            .label(&s.label)
+            .legend(legend);
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK.mix(0.4))
+            .label_font(("sans-serif", 11))
+            .draw()
+            .map_err(e)?;
+    }
+    root.present().map_err(e)
+}
+
+/// The panels as an SVG document.
+pub fn svg(name: &str, panels: &[Panel], layout: &Layout) -> Result<String, ReportError> {
+    font()?;
+    let mut out = String::new();
+    {
+        let root = SVGBackend::with_string(&mut out, layout.size(panels.len())).into_drawing_area();
+        draw(&root, panels, layout).map_err(|message| ReportError::Plot {
+            name: name.into(),
+            message,
+        })?;
+    }
+    Ok(out)
+}
+
+/// The panels as a PNG file at `path`.
+pub fn png(path: &Path, panels: &[Panel], layout: &Layout) -> Result<(), ReportError> {
+    font()?;
+    let root = BitMapBackend::new(path, layout.size(panels.len())).into_drawing_area();
+    draw(&root, panels, layout).map_err(|message| ReportError::Plot {
+        name: path.display().to_string(),
+        message,
+    })
+}

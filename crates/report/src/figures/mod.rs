@@ -1,0 +1,9 @@
+//! The paper's figures as data panels (Fig. 12 a–j, Fig. 13 a–b and the baseline comparison),
+//! and their drawing with plotters.
+
+pub mod draw;
+pub mod fig12;
+pub mod fig13;
+pub mod panel;
+
+pub use panel::{Panel, Series};

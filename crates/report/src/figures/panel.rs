@@ -1,0 +1,126 @@
+//! One plotted panel: an x axis and named series on it, written as CSV and JSON and drawn.
+
+use serde::Serialize;
+use std::fmt::Write as _;
+
+/// How a series is drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Stroke {
+    /// A solid line.
+    Solid,
+    /// A dashed line (exact or reference curves).
+    Dashed,
+}
+
+/// A named curve.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Series {
+    /// Column and legend name, with its unit (`passive_body_z_m`).
+    pub name: String,
+    /// Legend label.
+    pub label: String,
+    /// Values, one per x.
+    pub y: Vec<f64>,
+    /// Colour index into the figure palette.
+    pub colour: usize,
+    /// Line style.
+    pub stroke: Stroke,
+}
+
+/// A panel of a figure.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Panel {
+    /// Identifier, also the file stem (`fig12a`).
+    pub id: String,
+    /// Title as in the paper's caption.
+    pub title: String,
+    /// Column name of x, with its unit (`t_s`, `f_hz`).
+    pub x_name: String,
+    /// Axis label of x.
+    pub x_label: String,
+    /// Axis label of y.
+    pub y_label: String,
+    /// The x values.
+    pub x: Vec<f64>,
+    /// The curves.
+    pub series: Vec<Series>,
+    /// Upper end of the drawn y axis, if curves beyond it are clipped (the CSV keeps them).
+    pub y_cap: Option<f64>,
+}
+
+impl Panel {
+    /// The panel as CSV: a header of column names, then one row per x, numbers in Rust's
+    /// shortest round-trip form (identical on every machine).
+    pub fn to_csv(&self) -> String {
+        let mut s = self.x_name.clone();
+        for c in &self.series {
+            s.push(',');
+            s.push_str(&c.name);
+        }
+        s.push('\n');
+        for (i, x) in self.x.iter().enumerate() {
+            let _ = write!(s, "{x}");
+            for c in &self.series {
+                let _ = write!(s, ",{}", c.y.get(i).copied().unwrap_or(f64::NAN));
+            }
+            s.push('\n');
+        }
+        s
+    }
+
+    /// Finite range of every series [min, max], padded by 5 % (a unit range if flat).
+    pub fn y_range(&self) -> (f64, f64) {
+        let (lo, hi) = self
+            .series
+            .iter()
+            .flat_map(|s| s.y.iter().copied())
+            .filter(|v| v.is_finite())
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                (a.min(v), b.max(v))
+            });
+        if !lo.is_finite() || hi - lo <= 0.0 {
+            let c = if lo.is_finite() { lo } else { 0.0 };
+            return (c - 1.0, c + 1.0);
+        }
+        let hi = self.y_cap.map_or(hi, |c| hi.min(c));
+        let pad = 0.05 * (hi - lo);
+        (lo - pad, hi + pad)
+    }
+}
+
+/// At most `max_points` points of `(x, y)` in order, keeping each bucket's minimum and maximum
+/// so that peaks survive the decimation.
+pub fn decimate(x: &[f64], y: &[f64], max_points: usize) -> Vec<(f64, f64)> {
+    let n = x.len().min(y.len());
+    if n <= max_points || max_points < 4 {
+        return (0..n).map(|i| (x[i], y[i])).collect();
+    }
+    let buckets = max_points / 2;
+    let mut out = Vec::with_capacity(2 * buckets);
+    for b in 0..buckets {
+        let (lo, hi) = (
+            b * n / buckets,
+            ((b + 1) * n / buckets).max(b * n / buckets + 1),
+        );
+        let (mut imin, mut imax) = (lo, lo);
+        for i in lo..hi.min(n) {
+            if y[i] < y[imin] {
+                imin = i;
+            }
+            if y[i] > y[imax] {
+                imax = i;
+            }
+        }
+        let (a, c) = if imin <= imax {
+            (imin, imax)
+        } else {
+            (imax, imin)
+        };
+        out.push((x[a], y[a]));
+        if c != a {
+            out.push((x[c], y[c]));
+        }
+    }
+    out
+}

@@ -1,0 +1,46 @@
+//! Runs of the kangaroo leg through the simulator, in any controller mode.
+
+use crate::config::ReproduceConfig;
+use crate::error::ReportError;
+use crate::trace::Trace;
+use kangaroo_road::RoadSpec;
+use kangaroo_sim::{Mode, Model, RunError, Scenario, run};
+
+/// The model as a reproduction integrates it: the configured solver, if any, replaces the
+/// model's own.
+pub fn reproduction_model(model: &Model, config: &ReproduceConfig) -> Model {
+    let mut m = model.clone();
+    if let Some(s) = config.solver {
+        m.solver = s;
+    }
+    m
+}
+
+/// One run of the leg: `road` at `speed_kmh` [km/h] for `duration_s` [s] under `mode`,
+/// recording every `record_every`-th controller sample.
+pub fn leg_run(
+    model: &Model,
+    road: &RoadSpec,
+    speed_kmh: f64,
+    duration_s: f64,
+    mode: Mode,
+    record_every: usize,
+    case: &str,
+) -> Result<Trace, ReportError> {
+    let scenario = Scenario {
+        road: road.clone(),
+        speed_kmh,
+        duration: duration_s,
+        record_every,
+    };
+    let err = |source: RunError| ReportError::Run {
+        case: format!("{case}, {} mode", mode.name()),
+        source,
+    };
+    let mut controller = mode.controller(model).map_err(|e| err(e.into()))?;
+    let out = run(model, &scenario, controller.as_mut()).map_err(err)?;
+    let mut trace = Trace::from_trajectory(&out.trajectory);
+    trace.stop_contacts = out.events.bump_stops.iter().map(|s| s.contacts).sum();
+    trace.lift_offs = out.events.lift_offs;
+    Ok(trace)
+}

@@ -1,0 +1,37 @@
+//! `kangaroo reproduce`: every table and figure of the paper's section 5 computed with the
+//! project's model, beside the paper's own values, plus a conventional quarter-car baseline.
+//!
+//! ```no_run
+//! use kangaroo_report::{ReproduceConfig, reproduce};
+//! let model = kangaroo_sim::Model::default();
+//! let result = reproduce(&model, &ReproduceConfig::quick()).unwrap();
+//! let files = result.write(std::path::Path::new("results")).unwrap();
+//! assert!(!files.is_empty());
+//! ```
+#![warn(missing_docs)]
+
+pub mod baseline;
+pub mod cases;
+pub mod claims;
+pub mod config;
+pub mod document;
+mod engine;
+pub mod error;
+pub mod exact;
+pub mod figures;
+pub mod leg_run;
+mod output;
+pub mod paper;
+pub mod quarter_car_run;
+pub mod report_doc;
+pub mod report_tables;
+pub mod reproduction;
+pub mod response;
+pub mod sweep;
+pub mod table6;
+pub mod table7;
+pub mod trace;
+
+pub use config::{FrequencyGrid, ReproduceConfig, SweepConfig};
+pub use error::ReportError;
+pub use reproduction::{Reproduction, reproduce};

@@ -1,0 +1,187 @@
+//! Writing a reproduction: CSV and JSON for every table and curve, SVG and PNG figures, and the
+//! Markdown and HTML reports. CSV numbers use Rust's shortest round-trip form, so the files are
+//! byte-identical for identical results.
+
+use crate::claims::claims;
+use crate::document::{html, markdown};
+use crate::error::ReportError;
+use crate::figures::Panel;
+use crate::figures::draw::{Layout, png, svg};
+use crate::figures::fig12::fig12;
+use crate::figures::fig13::{baseline_panels, fig13};
+use crate::report_doc::{Figures, document};
+use crate::reproduction::Reproduction;
+use kangaroo_sim::output::write_atomic;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+fn opt(x: Option<f64>) -> String {
+    x.map_or(String::new(), |v| v.to_string())
+}
+
+fn table6_csv(rep: &Reproduction) -> String {
+    let mut s = String::from(
+        "road,speed_kmh,z_min_m,z_max_m,z_rms_m,a_min_mps2,a_max_mps2,a_rms_mps2,\
+         paper_z_min_m,paper_z_max_m,paper_z_rms_m,paper_a_min_mps2,paper_a_max_mps2,paper_a_rms_mps2\n",
+    );
+    for r in &rep.table6 {
+        let _ = write!(s, "{},{}", r.road, r.speed_kmh);
+        for v in r.z.iter().chain(&r.a) {
+            let _ = write!(s, ",{v}");
+        }
+        for v in r.paper_z.iter().chain(&r.paper_a) {
+            let _ = write!(s, ",{}", opt(*v));
+        }
+        s.push('\n');
+    }
+    s
+}
+
+/// Column names of `table7.csv`.
+pub const TABLE7_COLUMNS: &str = "model,case,road,speed_kmh,mode,z_min_m,z_max_m,z_rms_m,\
+z_decrease_pct,a_min_mps2,a_max_mps2,a_rms_mps2,a_decrease_pct,paper_z_min_m,paper_z_max_m,\
+paper_z_rms_m,paper_z_decrease_pct,paper_a_min_mps2,paper_a_max_mps2,paper_a_rms_mps2,\
+paper_a_decrease_pct,stop_contacts,lift_offs";
+
+fn table7_csv(rep: &Reproduction) -> String {
+    let mut s = format!("{TABLE7_COLUMNS}\n");
+    for r in &rep.table7 {
+        let _ = write!(
+            s,
+            "{},{},{},{},{}",
+            r.model, r.case, r.road, r.speed_kmh, r.mode
+        );
+        for v in r.z.iter().chain(&r.a) {
+            let _ = write!(s, ",{v}");
+        }
+        let p = r.paper.as_ref();
+        for i in 0..8 {
+            let v = p.and_then(|p| if i < 4 { p.z[i] } else { p.a[i - 4] });
+            let _ = write!(s, ",{}", opt(v));
+        }
+        let _ = writeln!(s, ",{},{}", r.stop_contacts, r.lift_offs);
+    }
+    s
+}
+
+fn claims_csv(checks: &[crate::claims::ClaimCheck]) -> String {
+    let q = |s: &str| format!("\"{}\"", s.replace('"', "'"));
+    let mut s = String::from("id,figure,claim,paper_value,unit,ours\n");
+    for c in checks {
+        let p = &c.paper;
+        let _ = writeln!(
+            s,
+            "{},{},{},{},{},{}",
+            p.id,
+            p.figure,
+            q(&p.claim),
+            p.value,
+            p.unit,
+            q(&c.ours)
+        );
+    }
+    s
+}
+
+impl Reproduction {
+    /// Writes every output file into `dir` (created if missing); returns the paths written.
+    pub fn write(&self, dir: &Path) -> Result<Vec<PathBuf>, ReportError> {
+        let io = |p: &Path| {
+            let path = p.display().to_string();
+            move |source| ReportError::Io { path, source }
+        };
+        std::fs::create_dir_all(dir).map_err(io(dir))?;
+        let mut written = Vec::new();
+        let mut put = |name: &str, text: &str| -> Result<(), ReportError> {
+            let p = dir.join(name);
+            write_atomic(&p, |w| w.write_all(text.as_bytes())).map_err(io(&p))?;
+            written.push(p);
+            Ok(())
+        };
+        let json = |v: &dyn erased::Json| v.json();
+        let checks = claims(self)?;
+        put("table6.csv", &table6_csv(self))?;
+        put("table6.json", &json(&self.table6))?;
+        put("table7.csv", &table7_csv(self))?;
+        put("table7.json", &json(&self.table7))?;
+        put("claims.csv", &claims_csv(&checks))?;
+        put("claims.json", &json(&checks))?;
+        put("baseline.json", &json(&self.baseline))?;
+        put("fig13.json", &json(&self.response))?;
+        let f12 = fig12(self);
+        let f13 = fig13(&self.response);
+        let base = baseline_panels(&self.response);
+        for p in f12.iter().chain(&f13).chain(&base) {
+            put(&format!("{}.csv", p.id), &p.to_csv())?;
+        }
+        put("fig12.json", &json(&f12))?;
+        put("baseline_fr.json", &json(&base))?;
+        let points = self.config.plot_points;
+        let grid = |cols, px| Layout {
+            cols,
+            panel_px: px,
+            max_points: points,
+        };
+        let specs: [(&str, &str, &[Panel], Layout); 3] = [
+            (
+                "fig12",
+                "Fig. 12: vertical response of the suspension (ours)",
+                &f12,
+                grid(2, (600, 340)),
+            ),
+            (
+                "fig13",
+                "Fig. 13: frequency response of the suspension (ours; dashed: exact linearised passive leg; the y axis stops at three times the exact peak, the CSV has every value)",
+                &f13,
+                grid(2, (640, 440)),
+            ),
+            (
+                "baseline",
+                "Passive kangaroo leg against the conventional quarter car, swept (solid) and exact linearised (dashed)",
+                &base,
+                grid(2, (640, 440)),
+            ),
+        ];
+        let mut figs: Figures = Vec::new();
+        let mut pngs = Vec::new();
+        for (stem, caption, panels, layout) in specs {
+            let text = svg(stem, panels, &layout)?;
+            put(&format!("{stem}.svg"), &text)?;
+            let p = dir.join(format!("{stem}.png"));
+            png(&p, panels, &layout)?;
+            pngs.push(p);
+            figs.push((stem.into(), caption.into(), text));
+        }
+        let doc = document(self, &figs, &checks);
+        put("report.md", &markdown(&doc))?;
+        put(
+            "report.html",
+            &html("Reproduction of the paper's section 5", &doc),
+        )?;
+        let run = serde_json::json!({
+            "config": self.config,
+            "model": self.model,
+            "jobs": self.jobs,
+            "wall_time_s": self.wall_time_s,
+            "timing_s": self.timing,
+        });
+        put("run.json", &format!("{run:#}\n"))?;
+        written.extend(pngs);
+        Ok(written)
+    }
+}
+
+/// Pretty JSON of any serialisable value (a trait object so one closure serves every type).
+mod erased {
+    /// A value that can be written as pretty JSON.
+    pub trait Json {
+        /// The JSON text, with a final newline.
+        fn json(&self) -> String;
+    }
+    impl<T: serde::Serialize> Json for T {
+        fn json(&self) -> String {
+            serde_json::to_string_pretty(self)
+                .map_or_else(|e| format!("{{\"error\": \"{e}\"}}"), |s| s + "\n")
+        }
+    }
+}

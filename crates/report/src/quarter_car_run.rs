@@ -1,0 +1,71 @@
+//! Runs of the conventional quarter car (the baseline): the simulator's plant and integrator
+//! driving `mechanics::quarter_car`, sampled like the leg's runs.
+//!
+//! Coordinates: `z_wheel` (0) and `z_body` (1), displacements from static equilibrium.
+
+use crate::error::ReportError;
+use crate::trace::Trace;
+use kangaroo_mechanics::System;
+use kangaroo_road::Road;
+use kangaroo_sim::integrator::{Integrator, OdeSystem, SolverParams, StepError};
+use kangaroo_sim::plant::Plant;
+
+/// How a quarter-car run is sampled and integrated.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sampling {
+    /// Sample period, as the leg's controller period [s].
+    pub period_s: f64,
+    /// Record every n-th sample.
+    pub record_every: usize,
+    /// Integration method.
+    pub solver: SolverParams,
+}
+
+/// Runs the quarter car `system` on `road` for `duration_s` [s].
+pub fn quarter_car_run(
+    system: &System,
+    road: &dyn Road,
+    duration_s: f64,
+    sampling: &Sampling,
+    case: &str,
+) -> Result<Trace, ReportError> {
+    let fail = |t: f64, why: String| ReportError::Baseline(format!("{case} at t = {t} s: {why}"));
+    let mut plant = Plant::new(system, road);
+    let n = plant.dof();
+    let mut y = plant.initial_state();
+    let mut dy = vec![0.0; y.len()];
+    let mut int = Integrator::new(sampling.solver, y.len());
+    let samples = (duration_s / sampling.period_s).round() as usize;
+    let mut trace = Trace::default();
+    let record = |t: f64, y: &[f64], dy: &[f64], road: &dyn Road, tr: &mut Trace| {
+        let r = road.sample(t);
+        tr.t.push(t);
+        tr.road_z.push(r.z);
+        tr.road_acc.push(r.az);
+        tr.body_z.push(y[1]);
+        tr.body_acc.push(dy[n + 1]);
+        tr.deflection.push(y[1] - y[0]);
+    };
+    plant
+        .rhs(0.0, &y, &mut dy)
+        .map_err(|e| fail(0.0, e.to_string()))?;
+    record(0.0, &y, &dy, road, &mut trace);
+    for k in 0..samples {
+        let (t0, t1) = (
+            k as f64 * sampling.period_s,
+            (k + 1) as f64 * sampling.period_s,
+        );
+        int.advance(&mut plant, t0, t1, &mut y)
+            .map_err(|e| match e {
+                StepError::Rhs(e) => fail(t0, e.to_string()),
+                StepError::StepTooSmall { t, h } => fail(t, format!("step fell to {h} s")),
+            })?;
+        if (k + 1) % sampling.record_every == 0 {
+            plant
+                .rhs(t1, &y, &mut dy)
+                .map_err(|e| fail(t1, e.to_string()))?;
+            record(t1, &y, &dy, road, &mut trace);
+        }
+    }
+    Ok(trace)
+}

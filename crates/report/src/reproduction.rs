@@ -1,0 +1,223 @@
+//! A whole reproduction: every case of section 5 on the leg in its three modes and on the
+//! baseline quarter car, the swept and exact frequency responses, and the tables built from them.
+
+use crate::baseline::{Baseline, quarter_car_system, tune};
+use crate::cases::{Case, cases};
+use crate::config::ReproduceConfig;
+use crate::engine::run_all;
+use crate::error::ReportError;
+use crate::exact::LinearResponse;
+use crate::leg_run::{leg_run, reproduction_model};
+use crate::quarter_car_run::{Sampling, quarter_car_run};
+use crate::response::FrequencyResponse;
+use crate::sweep::{SweepPoint, SweepRun, slowest_time_constant};
+use crate::table6::{Table6Out, table6};
+use crate::table7::{Table7Row, table7};
+use crate::trace::Trace;
+use kangaroo_mechanics::body::PointRef;
+use kangaroo_mechanics::modes;
+use kangaroo_sim::run::build_leg;
+use kangaroo_sim::{Mode, Model};
+use std::time::Instant;
+
+/// Everything a reproduction computed.
+#[derive(Debug, Clone)]
+pub struct Reproduction {
+    /// The configuration.
+    pub config: ReproduceConfig,
+    /// The model as integrated (the configured solver in place of its own).
+    pub model: Model,
+    /// The time-domain cases.
+    pub cases: Vec<Case>,
+    /// Leg runs: `[case][run][mode]`, modes in [`Mode::ALL`] order.
+    pub leg: Vec<Vec<Vec<Trace>>>,
+    /// Baseline runs: `[case][run]`.
+    pub baseline_runs: Vec<Vec<Trace>>,
+    /// The tuned baseline quarter car.
+    pub baseline: Baseline,
+    /// Table 6, ours beside the paper's.
+    pub table6: Vec<Table6Out>,
+    /// Table 7 rows: the leg's (case × mode), then the baseline's (case, passive).
+    pub table7: Vec<Table7Row>,
+    /// Fig. 13: swept and exact frequency responses.
+    pub response: FrequencyResponse,
+    /// Wall time of the simulations and tables [s] (files are written afterwards).
+    pub wall_time_s: f64,
+    /// Simulation jobs run.
+    pub jobs: usize,
+    /// Seconds of computation per group of jobs, summed over threads (not deterministic: never
+    /// written to a CSV).
+    pub timing: Vec<(String, f64)>,
+}
+
+/// One unit of parallel work.
+#[derive(Debug, Clone, Copy)]
+enum Job {
+    Leg { case: usize, run: usize, mode: Mode },
+    Baseline { case: usize, run: usize },
+    LegSweep { f: usize, mode: Mode },
+    BaselineSweep { f: usize },
+}
+
+enum Done {
+    Trace(Trace),
+    Point(SweepPoint),
+}
+
+/// Runs the reproduction of `model` with `config`.
+pub fn reproduce(model: &Model, config: &ReproduceConfig) -> Result<Reproduction, ReportError> {
+    let start = Instant::now();
+    config.validate()?;
+    let model = reproduction_model(model, config);
+    model.validate()?;
+    let mech = |what: &str| {
+        let what = what.to_string();
+        move |source| ReportError::Mechanics { what, source }
+    };
+    let (leg_sys, _) = build_leg(&model)?;
+    let leg_lin = modes(&leg_sys.system).map_err(mech("leg modes"))?;
+    let baseline = tune(&model, &leg_lin)?;
+    let qc = quarter_car_system(&baseline.params)?;
+    let qc_lin = modes(&qc).map_err(mech("quarter car modes"))?;
+    let leg_exact = LinearResponse::new(
+        &leg_sys.system,
+        &leg_lin,
+        &leg_sys.body_centroid,
+        &leg_sys.wheel_centre,
+    )?;
+    let qc_exact = LinearResponse::new(
+        &qc,
+        &qc_lin,
+        &PointRef::on(1, [0.0; 2]),
+        &PointRef::on(0, [0.0; 2]),
+    )?;
+    let (tau_leg, tau_qc) = (
+        slowest_time_constant(&leg_lin.eigenvalues),
+        slowest_time_constant(&qc_lin.eigenvalues),
+    );
+    let cases = cases(config);
+    let freqs = config.sweep.grid.frequencies();
+    let ts = model.control.sample_period;
+    let sampling = |record_every| Sampling {
+        period_s: ts,
+        record_every,
+        solver: model.solver,
+    };
+
+    let mut jobs = Vec::new();
+    for (c, case) in cases.iter().enumerate() {
+        for run in 0..case.runs.len() {
+            jobs.extend(Mode::ALL.map(|mode| Job::Leg { case: c, run, mode }));
+            jobs.push(Job::Baseline { case: c, run });
+        }
+    }
+    for f in 0..freqs.len() {
+        jobs.extend(Mode::ALL.map(|mode| Job::LegSweep { f, mode }));
+        jobs.push(Job::BaselineSweep { f });
+    }
+    // Relative cost: simulated seconds, the quarter car being far cheaper per second.
+    let cost = |i: usize| match jobs[i] {
+        Job::Leg { case, .. } => cases[case].duration_s,
+        Job::Baseline { case, .. } => 0.1 * cases[case].duration_s,
+        Job::LegSweep { f, .. } => SweepRun::new(&config.sweep, freqs[f], ts, tau_leg).duration_s,
+        Job::BaselineSweep { f } => {
+            0.1 * SweepRun::new(&config.sweep, freqs[f], ts, tau_qc).duration_s
+        }
+    };
+    let work = |i: usize| -> Result<Done, ReportError> {
+        match jobs[i] {
+            Job::Leg { case, run, mode } => {
+                let c = &cases[case];
+                let (name, spec) = &c.runs[run];
+                let label = format!("{} {name}", c.key);
+                leg_run(&model, spec, c.speed_kmh, c.duration_s, mode, 1, &label).map(Done::Trace)
+            }
+            Job::Baseline { case, run } => {
+                let c = &cases[case];
+                let (name, spec) = &c.runs[run];
+                let road = spec.build_for(c.speed_kmh / 3.6, c.duration_s)?;
+                let label = format!("baseline {} {name}", c.key);
+                quarter_car_run(&qc, road.as_ref(), c.duration_s, &sampling(1), &label)
+                    .map(Done::Trace)
+            }
+            Job::LegSweep { f, mode } => {
+                let s = SweepRun::new(&config.sweep, freqs[f], ts, tau_leg);
+                let label = format!("sweep {} Hz", freqs[f]);
+                let tr = leg_run(
+                    &model,
+                    &s.road,
+                    36.0,
+                    s.duration_s,
+                    mode,
+                    s.record_every,
+                    &label,
+                )?;
+                Ok(Done::Point(s.measure(freqs[f], &tr)))
+            }
+            Job::BaselineSweep { f } => {
+                let s = SweepRun::new(&config.sweep, freqs[f], ts, tau_qc);
+                let road = s.road.build_for(10.0, s.duration_s)?;
+                let label = format!("baseline sweep {} Hz", freqs[f]);
+                let tr = quarter_car_run(
+                    &qc,
+                    road.as_ref(),
+                    s.duration_s,
+                    &sampling(s.record_every),
+                    &label,
+                )?;
+                Ok(Done::Point(s.measure(freqs[f], &tr)))
+            }
+        }
+    };
+    let done = run_all(jobs.len(), cost, work, config.threads, config.progress)?;
+
+    let mut leg: Vec<Vec<Vec<Trace>>> = cases
+        .iter()
+        .map(|c| vec![Vec::new(); c.runs.len()])
+        .collect();
+    let mut baseline_runs: Vec<Vec<Trace>> = cases.iter().map(|_| Vec::new()).collect();
+    let mut response = FrequencyResponse::new(freqs.clone());
+    let mut timing: Vec<(String, f64)> = Vec::new();
+    for (job, (_, secs)) in jobs.iter().zip(&done) {
+        let group = match job {
+            Job::Leg { mode, .. } => format!("time domain, leg, {}", mode.name()),
+            Job::Baseline { .. } => "time domain, quarter car".to_string(),
+            Job::LegSweep { mode, .. } => format!("sweep, leg, {}", mode.name()),
+            Job::BaselineSweep { .. } => "sweep, quarter car".to_string(),
+        };
+        match timing.iter_mut().find(|(g, _)| *g == group) {
+            Some((_, t)) => *t += secs,
+            None => timing.push((group, *secs)),
+        }
+    }
+    for (job, (out, _)) in jobs.iter().zip(done) {
+        match (*job, out) {
+            (Job::Leg { case, run, .. }, Done::Trace(t)) => leg[case][run].push(t),
+            (Job::Baseline { case, .. }, Done::Trace(t)) => baseline_runs[case].push(t),
+            (Job::LegSweep { mode, .. }, Done::Point(p)) => response.leg[mode as usize].push(p),
+            (Job::BaselineSweep { .. }, Done::Point(p)) => response.baseline.push(p),
+            _ => unreachable!("each job returns its own kind of result"),
+        }
+    }
+    response.fill_exact(&leg_exact, &qc_exact);
+    response.settle_s = [
+        config.sweep.settle_time_constants * tau_leg,
+        config.sweep.settle_time_constants * tau_qc,
+    ];
+    let table6 = table6(config)?;
+    let table7 = table7(&cases, &leg, &baseline_runs)?;
+    Ok(Reproduction {
+        config: config.clone(),
+        model,
+        cases,
+        leg,
+        baseline_runs,
+        baseline,
+        table6,
+        table7,
+        response,
+        wall_time_s: start.elapsed().as_secs_f64(),
+        jobs: jobs.len(),
+        timing,
+    })
+}

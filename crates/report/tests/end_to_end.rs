@@ -1,0 +1,154 @@
+//! The reproduction on a reduced grid, end to end: every output file exists and parses with the
+//! expected rows and columns, and the CSVs are byte-identical with 1 and 2 threads.
+
+use kangaroo_report::{FrequencyGrid, ReproduceConfig, SweepConfig, reproduce};
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+fn tiny() -> ReproduceConfig {
+    let d = ReproduceConfig::quick();
+    ReproduceConfig {
+        event_duration_s: 1.0,
+        random_duration_s: 1.0,
+        sweep: SweepConfig {
+            measure_periods: 2.0,
+            settle_time_constants: 3.0,
+            grid: FrequencyGrid {
+                explicit_hz: vec![2.0, 9.0, 20.0],
+                ..FrequencyGrid::default()
+            },
+            ..d.sweep
+        },
+        plot_points: 200,
+        progress: false,
+        ..d
+    }
+}
+
+fn out_dir(tag: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("kangaroo-report-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+fn csvs(dir: &Path) -> BTreeMap<String, Vec<u8>> {
+    std::fs::read_dir(dir)
+        .unwrap()
+        .filter_map(|e| {
+            let p = e.ok()?.path();
+            (p.extension()? == "csv").then(|| {
+                let name = p.file_name().unwrap().to_string_lossy().to_string();
+                (name, std::fs::read(&p).unwrap())
+            })
+        })
+        .collect()
+}
+
+/// Header and data rows of a CSV; every row has the header's number of fields.
+fn table(dir: &Path, name: &str) -> (Vec<String>, usize) {
+    let text = std::fs::read_to_string(dir.join(name)).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<String> = lines.next().unwrap().split(',').map(String::from).collect();
+    let mut rows = 0;
+    for l in lines {
+        // Quoted fields (claims.csv) may hold commas: count outside quotes.
+        let (mut n, mut q) = (1, false);
+        for c in l.chars() {
+            match c {
+                '"' => q = !q,
+                ',' if !q => n += 1,
+                _ => {}
+            }
+        }
+        assert_eq!(n, header.len(), "{name}: row `{l}`");
+        rows += 1;
+    }
+    (header, rows)
+}
+
+#[test]
+fn reduced_reproduction_writes_every_file_and_is_thread_count_independent() {
+    let model = kangaroo_sim::Model::default();
+    let one = ReproduceConfig {
+        threads: Some(1),
+        ..tiny()
+    };
+    let two = ReproduceConfig {
+        threads: Some(2),
+        ..tiny()
+    };
+    let (d1, d2) = (out_dir("t1"), out_dir("t2"));
+    let files = reproduce(&model, &one).unwrap().write(&d1).unwrap();
+    reproduce(&model, &two).unwrap().write(&d2).unwrap();
+
+    for f in &files {
+        assert!(f.exists(), "{} missing", f.display());
+    }
+    let (h, rows) = table(&d1, "table7.csv");
+    assert_eq!(h.len(), 23);
+    assert_eq!(rows, 5 * 3 + 5, "15 leg rows and 5 baseline rows");
+    assert_eq!(table(&d1, "table6.csv").1, 5);
+    assert_eq!(table(&d1, "table6.csv").0.len(), 14);
+    for p in [
+        "fig13a.csv",
+        "fig13b.csv",
+        "baseline_a.csv",
+        "baseline_b.csv",
+    ] {
+        let (h, rows) = table(&d1, p);
+        assert_eq!(rows, 3, "{p}");
+        assert_eq!(h[0], "f_hz");
+        assert_eq!(h.len(), 5, "{p}: f and four curves");
+    }
+    for p in [
+        "fig12a", "fig12b", "fig12c", "fig12d", "fig12e", "fig12f", "fig12g", "fig12h", "fig12i",
+        "fig12j",
+    ] {
+        let (h, rows) = table(&d1, &format!("{p}.csv"));
+        assert_eq!(h[0], "t_s", "{p}");
+        assert_eq!(rows, 1001, "{p}: 1 s at 1 ms and t = 0");
+    }
+    assert_eq!(
+        table(&d1, "fig12e.csv").0.len(),
+        1 + 2 * 4,
+        "2 steps × (3 modes + baseline)"
+    );
+    assert_eq!(table(&d1, "claims.csv").1, 10);
+    for j in [
+        "table6",
+        "table7",
+        "claims",
+        "baseline",
+        "fig13",
+        "fig12",
+        "baseline_fr",
+        "run",
+    ] {
+        let text = std::fs::read_to_string(d1.join(format!("{j}.json"))).unwrap();
+        serde_json::from_str::<serde_json::Value>(&text).unwrap_or_else(|e| panic!("{j}: {e}"));
+    }
+    for s in ["fig12", "fig13", "baseline"] {
+        let svg = std::fs::read_to_string(d1.join(format!("{s}.svg"))).unwrap();
+        assert!(
+            svg.contains("<svg") && svg.trim_end().ends_with("</svg>"),
+            "{s}.svg"
+        );
+        let png = std::fs::read(d1.join(format!("{s}.png"))).unwrap();
+        assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n", "{s}.png");
+    }
+    let html = std::fs::read_to_string(d1.join("report.html")).unwrap();
+    assert_eq!(html.matches("<svg").count(), 3, "three inlined figures");
+    assert!(
+        !html.contains("<script") && !html.contains("<link"),
+        "self-contained"
+    );
+    let md = std::fs::read_to_string(d1.join("report.md")).unwrap();
+    assert!(md.contains("Table 7") && md.contains("paper"));
+
+    let (c1, c2) = (csvs(&d1), csvs(&d2));
+    assert_eq!(c1.keys().collect::<Vec<_>>(), c2.keys().collect::<Vec<_>>());
+    for (name, bytes) in &c1 {
+        assert!(bytes == &c2[name], "{name} differs between 1 and 2 threads");
+    }
+    let _ = (std::fs::remove_dir_all(&d1), std::fs::remove_dir_all(&d2));
+}

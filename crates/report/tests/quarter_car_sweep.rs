@@ -1,0 +1,51 @@
+//! Known answer: the swept-sine transmissibility (Eqs. 16, 17) of the linear quarter car matches
+//! its exact frequency response within 2 % at every frequency of the paper's grid.
+
+use kangaroo_mechanics::body::PointRef;
+use kangaroo_mechanics::modes;
+use kangaroo_mechanics::quarter_car::QuarterCarParams;
+use kangaroo_report::baseline::quarter_car_system;
+use kangaroo_report::exact::LinearResponse;
+use kangaroo_report::quarter_car_run::{Sampling, quarter_car_run};
+use kangaroo_report::sweep::{SweepRun, slowest_time_constant};
+use kangaroo_report::{ReproduceConfig, SweepConfig};
+
+#[test]
+fn swept_quarter_car_matches_exact_response_within_two_percent() {
+    let qc = quarter_car_system(&QuarterCarParams::default()).unwrap();
+    let lin = modes(&qc).unwrap();
+    let exact = LinearResponse::new(
+        &qc,
+        &lin,
+        &PointRef::on(1, [0.0; 2]),
+        &PointRef::on(0, [0.0; 2]),
+    )
+    .unwrap();
+    let tau = slowest_time_constant(&lin.eigenvalues);
+    let cfg = SweepConfig::default();
+    let solver = ReproduceConfig::default().solver.unwrap();
+    let freqs = cfg.grid.frequencies();
+    assert_eq!(freqs.len(), 115);
+    let mut worst: f64 = 0.0;
+    for &f in &freqs {
+        let run = SweepRun::new(&cfg, f, 1e-3, tau);
+        let road = run.road.build_for(10.0, run.duration_s).unwrap();
+        let sampling = Sampling {
+            period_s: 1e-3,
+            record_every: run.record_every,
+            solver,
+        };
+        let tr = quarter_car_run(&qc, road.as_ref(), run.duration_s, &sampling, "test").unwrap();
+        let swept = run.measure(f, &tr);
+        let e = exact.at(f).unwrap();
+        for (s, x, what) in [
+            (swept.body_acc, e.body_acc, "H_a"),
+            (swept.deflection, e.deflection, "H_d"),
+        ] {
+            let rel = (s / x - 1.0).abs();
+            worst = worst.max(rel);
+            assert!(rel < 0.02, "{what} at {f} Hz: swept {s}, exact {x}");
+        }
+    }
+    println!("worst relative difference {worst:.2e}");
+}

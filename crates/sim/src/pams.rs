@@ -1,0 +1,192 @@
+//! The three pneumatic artificial muscles (Festo DMSP-20) on the foot, calf and thigh lines:
+//! their model-file parameters (`[pam]`) and the bank the plant uses to turn controller
+//! commands into pressures (Eq. 9 inverted) and pressures into line tensions (Eq. 9).
+
+use crate::error::ModelError;
+use kangaroo_actuators::{ActuatorError, Pam, PamParams, PressureLag, RealisationMode};
+use serde::{Deserialize, Serialize};
+
+/// Names of the three PAM lines, in actuator-index order.
+pub const PAM_LINES: [&str; 3] = ["foot", "calf", "thigh"];
+
+/// How a controller's force command becomes a pressure (`pam.realisation`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RealisationKind {
+    /// The muscle idles at `pam.bias_pressure`; a command is a change of tension around the
+    /// bias tension, so negative commands are realised as less pull.
+    Bias,
+    /// The command is the tension itself; negative commands give 0 bar.
+    PullOnly,
+}
+
+/// DMSP-20 parameters shared by the three muscles (Eq. 8, 9, Table 1): [`PamParams`] without
+/// the nominal length, which is per line.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MuscleParams {
+    /// Inner tube radius r0 [m] (section 4.1: 0.010).
+    pub radius: f64,
+    /// Initial braid angle θ0 from the muscle axis [deg] (Table 1 prints 68° from the radial
+    /// direction; 90° − 68° = 22°).
+    pub braid_angle_deg: f64,
+    /// Force correction factor k0 of Eq. 9 [-] (0.7984).
+    pub k0: f64,
+    /// Contraction correction factor k1 of Eq. 9 [-] (1.2942).
+    pub k1: f64,
+    /// Coulomb friction F_r of Eq. 9 [N] (Table 1: 54.5).
+    pub friction: f64,
+    /// Length rate at which the smoothed friction reaches tanh 1 of F_r [m/s] (1e-3).
+    pub friction_velocity: f64,
+    /// Rubber wall thickness t_p [m] (Table 1: 0.003).
+    pub wall_thickness: f64,
+    /// Rubber elastic modulus E_p [Pa] (Table 1: 7.84e6).
+    pub wall_modulus: f64,
+    /// Highest gauge pressure [Pa] (DMSP-20: 6e5).
+    pub max_pressure: f64,
+    /// Smallest contraction the force law is evaluated at [-] (0).
+    pub min_contraction: f64,
+    /// Largest contraction the force law is evaluated at [-] (DMSP-20: 0.25).
+    pub max_contraction: f64,
+}
+
+impl Default for MuscleParams {
+    fn default() -> Self {
+        let p = PamParams::default();
+        Self {
+            radius: p.radius,
+            braid_angle_deg: p.braid_angle_deg,
+            k0: p.k0,
+            k1: p.k1,
+            friction: p.friction,
+            friction_velocity: p.friction_velocity,
+            wall_thickness: p.wall_thickness,
+            wall_modulus: p.wall_modulus,
+            max_pressure: p.max_pressure,
+            min_contraction: p.min_contraction,
+            max_contraction: p.max_contraction,
+        }
+    }
+}
+
+/// What differs between the three muscles.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PamLineParams {
+    /// Relaxed, unpressurised length l0 [m] (section 4.1: foot 0.250, calf 0.220, thigh 0.120).
+    pub nominal_length: f64,
+}
+
+/// The `[pam]` section: the muscles and how commands are realised.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PamSettings {
+    /// How a force command becomes a pressure (default `bias`).
+    pub realisation: RealisationKind,
+    /// Bias gauge pressure of the `bias` realisation [Pa] (default 3e5, mid-range).
+    pub bias_pressure: f64,
+    /// Time constant τ of the first-order valve and volume lag [s] (default 0.03, the
+    /// [`PressureLag`] estimate for a DMSP-20 on a proportional valve); 0 is the paper's ideal,
+    /// instant pressure.
+    pub pressure_time_constant: f64,
+    /// DMSP-20 parameters shared by the three muscles.
+    pub muscle: MuscleParams,
+    /// The foot (gastrocnemius) muscle.
+    pub foot: PamLineParams,
+    /// The calf muscle.
+    pub calf: PamLineParams,
+    /// The thigh muscle.
+    pub thigh: PamLineParams,
+}
+
+impl Default for PamSettings {
+    fn default() -> Self {
+        let line = |p: PamParams| PamLineParams {
+            nominal_length: p.nominal_length,
+        };
+        Self {
+            realisation: RealisationKind::Bias,
+            bias_pressure: 3.0e5,
+            pressure_time_constant: PressureLag::default().time_constant,
+            muscle: MuscleParams::default(),
+            foot: line(PamParams::foot()),
+            calf: line(PamParams::calf()),
+            thigh: line(PamParams::thigh()),
+        }
+    }
+}
+
+impl PamSettings {
+    /// The full parameters of the muscle on line `i` (0 foot, 1 calf, 2 thigh).
+    pub fn params(&self, i: usize) -> PamParams {
+        let m = &self.muscle;
+        let l0 = [self.foot, self.calf, self.thigh][i.min(2)].nominal_length;
+        PamParams {
+            radius: m.radius,
+            nominal_length: l0,
+            braid_angle_deg: m.braid_angle_deg,
+            k0: m.k0,
+            k1: m.k1,
+            friction: m.friction,
+            friction_velocity: m.friction_velocity,
+            wall_thickness: m.wall_thickness,
+            wall_modulus: m.wall_modulus,
+            max_pressure: m.max_pressure,
+            min_contraction: m.min_contraction,
+            max_contraction: m.max_contraction,
+        }
+    }
+
+    /// The realisation mode of the actuator layer.
+    pub fn mode(&self) -> RealisationMode {
+        match self.realisation {
+            RealisationKind::Bias => RealisationMode::Bias {
+                pressure: self.bias_pressure,
+            },
+            RealisationKind::PullOnly => RealisationMode::PullOnly,
+        }
+    }
+
+    /// The valve lag.
+    pub fn lag(&self) -> PressureLag {
+        PressureLag {
+            time_constant: self.pressure_time_constant,
+        }
+    }
+
+    /// The three muscles, validated; errors name the model key.
+    pub fn pams(&self) -> Result<[Pam; 3], ModelError> {
+        let one = |i: usize| {
+            Pam::new(self.params(i), self.mode()).map_err(|e| self.key_error(e, Some(i)))
+        };
+        Ok([one(0)?, one(1)?, one(2)?])
+    }
+
+    /// Checks every `[pam]` key.
+    pub fn validate(&self) -> Result<(), ModelError> {
+        self.pams()?;
+        self.lag().validate().map_err(|e| self.key_error(e, None))
+    }
+
+    /// Maps an actuator error onto the model key it came from.
+    fn key_error(&self, e: ActuatorError, line: Option<usize>) -> ModelError {
+        let ActuatorError::OutOfRange {
+            field,
+            value,
+            unit,
+            range,
+            fix,
+        } = e;
+        let key = match (field, line) {
+            ("nominal_length", Some(i)) => format!("pam.{}.nominal_length", PAM_LINES[i]),
+            ("pressure", _) => "pam.bias_pressure".into(),
+            ("time_constant", _) => "pam.pressure_time_constant".into(),
+            (f, _) => format!("pam.muscle.{f}"),
+        };
+        ModelError::Invalid {
+            key,
+            value: value.to_string(),
+            allowed: format!("a value in {range} [{unit}] ({fix})"),
+        }
+    }
+}

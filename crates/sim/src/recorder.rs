@@ -1,0 +1,195 @@
+//! Turns plant evaluations into recorded rows, the controller's sensors and event counts.
+
+use crate::model::Model;
+use crate::pam_bank::PAMS;
+use crate::pams::PAM_LINES;
+use crate::plant::Plant;
+use crate::run::{ContactStats, Events, PamStats};
+use crate::trajectory::COLUMNS;
+use kangaroo_actuators::{BAR, Realisation};
+use kangaroo_control::Sensors;
+use kangaroo_mechanics::Leg;
+
+/// Reference values of the first evaluation and the state of the event counters.
+pub(crate) struct Recorder<'a> {
+    leg: &'a Leg,
+    body0: f64,
+    wheel0: f64,
+    energy0: f64,
+    /// Index in `System::lines` of the line of each muscle.
+    pam_lines: [usize; PAMS],
+    /// Nominal muscle lengths [m].
+    pam_l0: [f64; PAMS],
+    in_contact: Vec<bool>,
+    airborne: bool,
+}
+
+impl<'a> Recorder<'a> {
+    /// Takes the reference values from the plant's first evaluation.
+    pub(crate) fn new(leg: &'a Leg, plant: &Plant<'_>, model: &Model) -> Self {
+        let sys = &leg.system;
+        let pam_lines = std::array::from_fn(|i| {
+            sys.lines
+                .iter()
+                .position(|l| l.actuator == Some(i))
+                .unwrap_or(i.min(sys.lines.len().saturating_sub(1)))
+        });
+        Self {
+            leg,
+            body0: sys.point(&plant.ws, &leg.body_centroid).p[1],
+            wheel0: sys.point(&plant.ws, &leg.wheel_centre).p[1],
+            energy0: sys.potential_energy(&plant.ws),
+            pam_lines,
+            pam_l0: std::array::from_fn(|i| model.pam.params(i).nominal_length),
+            in_contact: vec![false; sys.stops.len()],
+            airborne: false,
+        }
+    }
+
+    /// Empty event counters for this leg.
+    pub(crate) fn empty_events(&self) -> Events {
+        Events {
+            bump_stops: self
+                .leg
+                .system
+                .stops
+                .iter()
+                .map(|s| ContactStats {
+                    name: s.name.clone(),
+                    ..Default::default()
+                })
+                .collect(),
+            pams: PAM_LINES
+                .iter()
+                .map(|n| PamStats {
+                    name: (*n).into(),
+                    ..Default::default()
+                })
+                .collect(),
+            ..Default::default()
+        }
+    }
+
+    /// Body centroid height, velocity and acceleration after the last evaluation.
+    fn body(&self, plant: &Plant<'_>) -> [f64; 3] {
+        let sys = &self.leg.system;
+        let ws = &plant.ws;
+        let nc = sys.coords.len();
+        let c = sys.point(ws, &self.leg.body_centroid);
+        let v = c.velocity(&ws.qd[..nc])[1];
+        let a: f64 = (0..nc).map(|k| c.j[1][k] * ws.qdd[k]).sum::<f64>() + c.bias[1];
+        [c.p[1] - self.body0, v, a]
+    }
+
+    /// What the controller measures at this instant.
+    pub(crate) fn sensors(&self, plant: &Plant<'_>, t: f64) -> Sensors {
+        let [z, v, a] = self.body(plant);
+        let wheel = self.leg.system.point(&plant.ws, &self.leg.wheel_centre).p[1] - self.wheel0;
+        Sensors {
+            t,
+            body_acc: a,
+            body_vel: v,
+            body_z: z,
+            suspension_deflection: z - wheel,
+        }
+    }
+
+    /// Counts saturated command realisations over one sample period `dt` [s].
+    pub(crate) fn saturation(&self, r: &[Realisation; PAMS], dt: f64, ev: &mut Events) {
+        for (s, r) in ev.pams.iter_mut().zip(r) {
+            if r.saturated {
+                s.saturated_time_s += dt;
+            }
+        }
+    }
+
+    /// Updates bump-stop, lift-off and muscle counters after the evaluation ending a period
+    /// `dt` [s].
+    pub(crate) fn events(&mut self, plant: &Plant<'_>, dt: f64, ev: &mut Events) {
+        for (i, st) in plant.ws.stops.iter().enumerate() {
+            let touching = st.penetration > 0.0;
+            let c = &mut ev.bump_stops[i];
+            if touching {
+                if !self.in_contact[i] {
+                    c.contacts += 1;
+                }
+                c.time_s += dt;
+                c.max_penetration_deg = c.max_penetration_deg.max(st.penetration.to_degrees());
+            }
+            self.in_contact[i] = touching;
+        }
+        let off = plant.ws.tyre.force <= 0.0;
+        if off {
+            if !self.airborne {
+                ev.lift_offs += 1;
+            }
+            ev.lift_off_time_s += dt;
+        }
+        self.airborne = off;
+        for (i, s) in ev.pams.iter_mut().enumerate() {
+            s.max_pressure_bar = s.max_pressure_bar.max(plant.pressure[i] / BAR);
+            s.max_force_n = s.max_force_n.max(plant.actuator[i]);
+        }
+    }
+
+    /// One row of [`COLUMNS`] at time `t` with state `y`.
+    pub(crate) fn row(&self, plant: &Plant<'_>, t: f64, y: &[f64]) -> [f64; COLUMNS.len()] {
+        let sys = &self.leg.system;
+        let ws = &plant.ws;
+        let n = sys.dof();
+        let r = plant.road.sample(t);
+        let [bz, bv, ba] = self.body(plant);
+        let wz = sys.point(ws, &self.leg.wheel_centre).p[1] - self.wheel0;
+        let idx = self.leg.index;
+        let ang = |b: usize| ws.frames[b].angle.to_degrees();
+        let l = &ws.lines;
+        let ke = sys.kinetic_energy(ws);
+        let pe = sys.potential_energy(ws) - self.energy0;
+        let (diss, road, act) = (y[2 * n], y[2 * n + 1], y[2 * n + 2]);
+        let cmd = plant.commands;
+        let bar = plant.pressure.map(|p| p / BAR);
+        let eps: [f64; PAMS] = std::array::from_fn(|i| {
+            (self.pam_l0[i] - l[self.pam_lines[i]].length) / self.pam_l0[i]
+        });
+        [
+            t,
+            r.z,
+            r.vz,
+            r.az,
+            bz,
+            bv,
+            ba,
+            wz,
+            ang(idx.rods[0]),
+            ang(idx.rods[1]),
+            ang(idx.rods[2]),
+            ang(idx.body),
+            l[0].deflection(&sys.lines[0]),
+            l[1].deflection(&sys.lines[1]),
+            l[2].deflection(&sys.lines[2]),
+            l[0].spring + l[0].damper,
+            l[1].spring + l[1].damper,
+            l[2].spring + l[2].damper,
+            l[self.pam_lines[0]].actuator,
+            l[self.pam_lines[1]].actuator,
+            l[self.pam_lines[2]].actuator,
+            ws.tyre.force,
+            bz - wz,
+            ke,
+            pe,
+            diss,
+            road,
+            act,
+            ke + pe + diss - road - act,
+            cmd[0],
+            cmd[1],
+            cmd[2],
+            bar[0],
+            bar[1],
+            bar[2],
+            eps[0],
+            eps[1],
+            eps[2],
+        ]
+    }
+}
