@@ -26,7 +26,27 @@ impl<E: Into<anyhow::Error>> From<E> for Failure {
     }
 }
 
+/// Restores the default action of SIGPIPE, so that `kangaroo modes | head` ends quietly when
+/// the reader closes the pipe, as other command-line tools do (Rust's runtime ignores the
+/// signal, which turns every later `println!` into a panic).
+#[cfg(unix)]
+fn default_sigpipe() {
+    unsafe extern "C" {
+        fn signal(signum: i32, handler: usize) -> usize;
+    }
+    const SIGPIPE: i32 = 13;
+    const SIG_DFL: usize = 0;
+    // SAFETY: called once at start-up, before any thread exists; SIG_DFL is always valid.
+    unsafe {
+        signal(SIGPIPE, SIG_DFL);
+    }
+}
+
+#[cfg(not(unix))]
+fn default_sigpipe() {}
+
 fn main() -> ExitCode {
+    default_sigpipe();
     let cli = args::Cli::parse();
     let result = match &cli.command {
         args::Command::Model(a) => model_cmd::run(&cli.global, a),
