@@ -103,6 +103,8 @@ pub struct Workspace {
     s0: [f64; MAX_COORDS],
     /// Coordinates of the last loop closure, for the first-order predictor.
     q_last: Option<[f64; MAX_COORDS]>,
+    /// Loop-closure Jacobian over the dependent coordinates at the last closure.
+    jv: SmallMat,
 }
 
 impl System {
@@ -243,6 +245,7 @@ impl System {
             s: [[0.0; MAX_COORDS]; MAX_COORDS],
             s0: [0.0; MAX_COORDS],
             q_last: None,
+            jv: SmallMat::zeros(0),
         }
     }
 
@@ -319,6 +322,7 @@ impl System {
         debug_assert!(residual < 1e-13);
         // Velocities and the partition S = [I; −Φ_v⁻¹ Φ_u] (stored in ws.s, columns = indep).
         let (jv, ju) = self.loop_jacobians(&ws.frames);
+        ws.jv = jv;
         let nu = self.indep.len();
         for col in 0..nu {
             let mut b = [0.0; MAX_COORDS];
@@ -422,7 +426,7 @@ impl System {
         let nu = self.indep.len();
         // s₀ = [0; Φ_v⁻¹ γ] with γ = −(a_bias,a − a_bias,b).
         let m = self.dep.len();
-        let (mut jv, _) = self.loop_jacobians(&ws.frames);
+        let mut jv = ws.jv;
         let mut gamma = [0.0; MAX_COORDS];
         for (c, lp) in self.loops.iter().enumerate() {
             let (a, b) = (self.point(ws, &lp.a), self.point(ws, &lp.b));

@@ -16,6 +16,7 @@ use crate::table7::{Table7Row, table7};
 use crate::trace::Trace;
 use kangaroo_mechanics::body::PointRef;
 use kangaroo_mechanics::modes;
+use kangaroo_sim::run::ROAD_TABLE_STEP;
 use kangaroo_sim::run::build_leg;
 use kangaroo_sim::{Mode, Model};
 use std::time::Instant;
@@ -135,7 +136,8 @@ pub fn reproduce(model: &Model, config: &ReproduceConfig) -> Result<Reproduction
             Job::Baseline { case, run } => {
                 let c = &cases[case];
                 let (name, spec) = &c.runs[run];
-                let road = spec.build_for(c.speed_kmh / 3.6, c.duration_s)?;
+                let road =
+                    spec.build_tabulated(c.speed_kmh / 3.6, c.duration_s, ROAD_TABLE_STEP)?;
                 let label = format!("baseline {} {name}", c.key);
                 quarter_car_run(&qc, road.as_ref(), c.duration_s, &sampling(1), &label)
                     .map(Done::Trace)

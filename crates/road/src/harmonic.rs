@@ -150,6 +150,42 @@ impl HarmonicRoad {
     }
 }
 
+/// Steps between exact re-evaluations of the phasors in [`HarmonicRoad::grid`].
+const REANCHOR: usize = 1024;
+
+impl HarmonicRoad {
+    /// The road at `t_k = k · step`, `k = 0 … count − 1`, by rotating each harmonic's phasor
+    /// `e^{i(ωt + φ)}` by `e^{iωΔt}` from one grid point to the next (two complex products per
+    /// harmonic instead of a `sin_cos`), re-anchored exactly every 1024 points so that rounding
+    /// cannot accumulate beyond ~1e-13 relative. Pure arithmetic: the same on every platform.
+    pub fn grid(&self, step: f64, count: usize) -> Vec<RoadSample> {
+        let n = self.amplitudes.len();
+        let rot: Vec<(f64, f64)> = self.omegas.iter().map(|w| (w * step).sin_cos()).collect();
+        let mut ph = vec![(0.0, 0.0); n];
+        let mut out = Vec::with_capacity(count);
+        for k in 0..count {
+            if k % REANCHOR == 0 {
+                let t = k as f64 * step;
+                for (i, p) in ph.iter_mut().enumerate() {
+                    *p = (self.omegas[i] * t + self.phases[i]).sin_cos();
+                }
+            }
+            let mut r = RoadSample::default();
+            for i in 0..n {
+                let (s, c) = ph[i];
+                let (a, w) = (self.amplitudes[i], self.omegas[i]);
+                r.z += a * c;
+                r.vz -= a * w * s;
+                r.az -= a * w * w * c;
+                let (sr, cr) = rot[i];
+                ph[i] = (s * cr + c * sr, c * cr - s * sr);
+            }
+            out.push(r);
+        }
+        out
+    }
+}
+
 impl Road for HarmonicRoad {
     fn sample(&self, t: f64) -> RoadSample {
         let mut out = RoadSample::default();
@@ -160,5 +196,30 @@ impl Road for HarmonicRoad {
             out.az -= a * w * w * c;
         }
         out
+    }
+}
+
+#[cfg(test)]
+mod grid_tests {
+    use super::*;
+
+    #[test]
+    fn grid_matches_direct_sampling() {
+        let psd = RoadPsd::class(crate::IsoClass::D);
+        let road = HarmonicRoad::new(&psd, &HarmonicParams::default(), 7, 25.0).unwrap();
+        let step = 2.5e-4;
+        let grid = road.grid(step, 5000);
+        let (mut ez, mut ea, mut sz, mut sa) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+        for (k, g) in grid.iter().enumerate() {
+            let e = road.sample(k as f64 * step);
+            ez = ez.max((e.z - g.z).abs());
+            ea = ea.max((e.az - g.az).abs());
+            sz = sz.max(e.z.abs());
+            sa = sa.max(e.az.abs());
+        }
+        assert!(
+            ez < 1e-12 * sz && ea < 1e-12 * sa,
+            "{ez} of {sz}, {ea} of {sa}"
+        );
     }
 }

@@ -196,17 +196,22 @@ impl RoadSpec {
         duration_s: f64,
         table_step_s: f64,
     ) -> Result<Box<dyn Road>, RoadError> {
-        let road = self.build_for(speed_mps, duration_s)?;
-        let costly =
-            matches!(&self.kind, RoadKind::Iso8608(r) if r.method == crate::IsoMethod::Harmonic);
-        if table_step_s == 0.0 || !costly {
-            return Ok(road);
+        match &self.kind {
+            RoadKind::Iso8608(r)
+                if table_step_s != 0.0 && r.method == crate::IsoMethod::Harmonic =>
+            {
+                let road = crate::HarmonicRoad::new(&r.psd, &r.harmonic, r.seed, speed_mps)?;
+                let cells =
+                    crate::Tabulated::<crate::HarmonicRoad>::cells(duration_s, table_step_s)?;
+                let grid = road.grid(table_step_s, cells + 1);
+                Ok(Box::new(crate::Tabulated::from_grid(
+                    road,
+                    table_step_s,
+                    &grid,
+                )?))
+            }
+            _ => self.build_for(speed_mps, duration_s),
         }
-        Ok(Box::new(crate::Tabulated::new(
-            road,
-            duration_s,
-            table_step_s,
-        )?))
     }
 }
 

@@ -21,6 +21,36 @@ pub struct Tabulated<R> {
 impl<R: Road> Tabulated<R> {
     /// Tabulates `road` over `[0, duration]` [s] with step `step` [s].
     pub fn new(road: R, duration: f64, step: f64) -> Result<Self, RoadError> {
+        let cells = Self::cells(duration, step)?;
+        let samples: Vec<RoadSample> = (0..=cells).map(|k| road.sample(k as f64 * step)).collect();
+        Self::from_grid(road, step, &samples)
+    }
+
+    /// A table from `samples` of `road` at `t_k = k · step` (at least two), e.g. computed by a
+    /// faster recurrence than [`Road::sample`].
+    pub fn from_grid(road: R, step: f64, samples: &[RoadSample]) -> Result<Self, RoadError> {
+        if samples.len() < 2 {
+            return Err(RoadError::bad_value(
+                "samples",
+                samples.len(),
+                "at least 2",
+                "-",
+            ));
+        }
+        let coef = samples
+            .windows(2)
+            .map(|w| quintic(w[0], w[1], step))
+            .collect::<Vec<_>>();
+        Ok(Self {
+            road,
+            step,
+            end: coef.len() as f64 * step,
+            coef,
+        })
+    }
+
+    /// Number of cells covering `[0, duration]`, with the arguments checked.
+    pub fn cells(duration: f64, step: f64) -> Result<usize, RoadError> {
         if !(step > 0.0 && step.is_finite()) {
             return Err(RoadError::bad_value("table_step", step, "> 0", "s"));
         }
@@ -32,20 +62,7 @@ impl<R: Road> Tabulated<R> {
                 "s",
             ));
         }
-        let cells = (duration / step).ceil() as usize;
-        let mut coef = Vec::with_capacity(cells);
-        let mut a = road.sample(0.0);
-        for k in 0..cells {
-            let b = road.sample((k + 1) as f64 * step);
-            coef.push(quintic(a, b, step));
-            a = b;
-        }
-        Ok(Self {
-            road,
-            step,
-            end: cells as f64 * step,
-            coef,
-        })
+        Ok(((duration / step).ceil() as usize).max(1))
     }
 }
 

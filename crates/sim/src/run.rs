@@ -136,7 +136,7 @@ pub fn run(
     };
     let road = scenario
         .road
-        .build_for(scenario.speed_mps(), scenario.duration)
+        .build_tabulated(scenario.speed_mps(), scenario.duration, ROAD_TABLE_STEP)
         .map_err(|e| ModelError::Invalid {
             key: "--road".into(),
             value: scenario.road.to_string(),

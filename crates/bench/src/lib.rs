@@ -1,0 +1,133 @@
+//! Fixtures shared by the benchmarks, the allocation test and the cost/accuracy examples:
+//! the systems at their static equilibrium, a plant on a class-D road and a state in motion.
+//!
+//! ```
+//! let f = kangaroo_bench::LegFixture::new(kangaroo_mechanics::Variant::default());
+//! let mut acc = vec![0.0; f.system().dof()];
+//! f.evaluate_once(&mut f.system().workspace(), &mut acc).unwrap();
+//! assert!(acc.iter().all(|a| a.is_finite()));
+//! ```
+#![warn(missing_docs)]
+
+use kangaroo_mechanics::body::CoordKind;
+use kangaroo_mechanics::{
+    External, Leg, LegParams, MechError, PreloadMethod, System, Variant, Workspace,
+    equilibrium_leg, quarter_car,
+};
+use kangaroo_road::{Road, RoadSpec};
+use kangaroo_sim::integrator::{Integrator, SolverParams};
+use kangaroo_sim::plant::Plant;
+use kangaroo_sim::{Model, Scenario};
+
+/// The class-D road of the benchmarks: `iso8608:class=D` (seed 1).
+pub const CLASS_D: &str = "iso8608:class=D";
+
+/// Vehicle speed of the benchmark runs [km/h].
+pub const SPEED_KMH: f64 = 60.0;
+
+/// A mechanical system with a state away from equilibrium (a bounce in progress), so that
+/// every force element is active when evaluated.
+pub struct LegFixture {
+    system: System,
+    qu: Vec<f64>,
+    qdu: Vec<f64>,
+}
+
+impl LegFixture {
+    /// The kangaroo leg in `variant`, preloads solved by joint balance, displaced by 5 mm
+    /// (slides) or 0.5° (angles) and moving at 0.1 m/s or 0.1 rad/s per coordinate.
+    pub fn new(variant: Variant) -> Self {
+        let (leg, _) = equilibrium_leg(&LegParams::default(), variant, PreloadMethod::JointBalance)
+            .expect("the paper's leg has an equilibrium");
+        Self::from_system(leg.system)
+    }
+
+    /// The conventional quarter car at its static equilibrium, displaced the same way.
+    pub fn quarter_car() -> Self {
+        let system = quarter_car::equilibrium(&quarter_car::QuarterCarParams::default())
+            .expect("default quarter car balances");
+        Self::from_system(system)
+    }
+
+    fn from_system(system: System) -> Self {
+        let mut qu = system.reference_state();
+        for (q, &k) in qu.iter_mut().zip(system.independent()) {
+            *q += match system.coords[k].kind {
+                CoordKind::Length => 0.005,
+                CoordKind::Angle => 0.5f64.to_radians(),
+            };
+        }
+        let qdu = vec![0.1; qu.len()];
+        Self { system, qu, qdu }
+    }
+
+    /// The system.
+    pub fn system(&self) -> &System {
+        &self.system
+    }
+
+    /// One evaluation of the equations of motion at the fixture state, on a road 1 cm up and
+    /// rising at 0.2 m/s.
+    pub fn evaluate_once(&self, ws: &mut Workspace, qddu: &mut [f64]) -> Result<(), MechError> {
+        let ext = External {
+            road_z: 0.01,
+            road_vz: 0.2,
+            actuator: &[0.0; 3],
+        };
+        self.system.evaluate(ws, &self.qu, &self.qdu, &ext, qddu)
+    }
+}
+
+/// The default model's leg, its class-D road at 60 km/h and an integrator, ready to step.
+pub struct PlantFixture {
+    /// The leg at equilibrium.
+    pub leg: Leg,
+    /// The road.
+    pub road: Box<dyn Road>,
+}
+
+impl PlantFixture {
+    /// The default model on the class-D road, built for `duration` [s].
+    pub fn new(duration: f64) -> Self {
+        let model = Model::default();
+        let (leg, _) = kangaroo_sim::run::build_leg(&model).expect("default leg builds");
+        let road = RoadSpec::parse(CLASS_D)
+            .expect("valid spec")
+            .build_for(SPEED_KMH / 3.6, duration)
+            .expect("class-D road builds");
+        Self { leg, road }
+    }
+
+    /// A plant on the road and its initial state.
+    pub fn plant(&self) -> (Plant<'_>, Vec<f64>) {
+        let plant = Plant::new(&self.leg.system, self.road.as_ref());
+        let y = plant.initial_state();
+        (plant, y)
+    }
+
+    /// An integrator for the plant's state.
+    pub fn integrator(&self, params: SolverParams) -> Integrator {
+        let (plant, _) = self.plant();
+        Integrator::new(params, plant.dim())
+    }
+}
+
+/// The benchmark scenario: the class-D road at 60 km/h for `duration` [s], recording every
+/// sample.
+pub fn class_d_scenario(duration: f64) -> Scenario {
+    Scenario {
+        road: RoadSpec::parse(CLASS_D).expect("valid spec"),
+        speed_kmh: SPEED_KMH,
+        duration,
+        record_every: 1,
+    }
+}
+
+/// CPU time this thread has run [s], from `/proc/thread-self/schedstat` (Linux), so that
+/// figures measured beside other load are not inflated by waiting for a core; `None`
+/// elsewhere.
+pub fn thread_cpu_time() -> Option<f64> {
+    let text = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    let ns: f64 = text.split_whitespace().next()?.parse().ok()?;
+    Some(ns * 1e-9)
+}

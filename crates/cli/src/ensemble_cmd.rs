@@ -1,0 +1,109 @@
+//! `kangaroo ensemble`: seeded random roads × modes × a parameter grid, in parallel, written to
+//! `DIR/runs.csv`, `DIR/distribution.csv` and `DIR/distribution.json`; or `--merge` of shard
+//! directories into one study.
+
+use crate::Failure;
+use crate::args::Global;
+use anyhow::Context;
+use clap::Args;
+use kangaroo_study::{Bar, Plan, PlanArgs, StudyError, merge, run_study};
+use std::path::PathBuf;
+
+/// `kangaroo ensemble`.
+#[derive(Debug, Args)]
+pub struct EnsembleArgs {
+    /// Random road; the seed is replaced by --seed-start … --seed-start + --count − 1.
+    #[arg(long, default_value = "iso8608:class=D")]
+    pub road: String,
+    /// Number of roads N.
+    #[arg(long, default_value_t = 100)]
+    pub count: u64,
+    /// Seed of the first road.
+    #[arg(long, default_value_t = 1)]
+    pub seed_start: u64,
+    /// Comma-separated controller modes.
+    #[arg(long, default_value = "passive,fuzzy,pid")]
+    pub modes: String,
+    /// A parameter axis, `dotted.key=v1,v2,...` (repeatable; every combination is run).
+    #[arg(long, value_name = "KEY=V1,V2,...")]
+    pub grid: Vec<String>,
+    /// Vehicle speed [km/h].
+    #[arg(long, default_value_t = 60.0)]
+    pub speed: f64,
+    /// Simulated time of each run [s].
+    #[arg(long, default_value_t = 10.0)]
+    pub duration: f64,
+    /// Worker threads (0: one per core).
+    #[arg(long, default_value_t = 0)]
+    pub threads: usize,
+    /// Run only the runs with index % n == i, for a job array (`i/n`).
+    #[arg(long, value_name = "I/N")]
+    pub shard: Option<String>,
+    /// Merge these shard directories into --out instead of running.
+    #[arg(long, num_args = 1.., value_name = "DIR")]
+    pub merge: Vec<PathBuf>,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+    /// Output directory (created if missing).
+    #[arg(long, default_value = "ensemble")]
+    pub out: PathBuf,
+}
+
+fn failure(e: StudyError) -> Failure {
+    if e.is_input() {
+        Failure::Input(e.into())
+    } else {
+        Failure::Run(e.into())
+    }
+}
+
+/// Runs `kangaroo ensemble`.
+pub fn run(g: &Global, a: &EnsembleArgs) -> Result<(), Failure> {
+    if !a.merge.is_empty() {
+        let m = merge(&a.merge, &a.out).map_err(failure)?;
+        println!(
+            "merged {} shards, {} runs, into {}",
+            a.merge.len(),
+            m.runs,
+            m.dir.display()
+        );
+        return Ok(());
+    }
+    let text = match &g.model {
+        Some(p) => Some(
+            std::fs::read_to_string(p)
+                .with_context(|| format!("reading model file {}", p.display()))?,
+        ),
+        None => None,
+    };
+    let name = g
+        .model
+        .as_ref()
+        .map(|p| p.display().to_string())
+        .unwrap_or_default();
+    let args = PlanArgs {
+        road: a.road.clone(),
+        count: a.count,
+        seed_start: a.seed_start,
+        modes: a.modes.clone(),
+        grid: a.grid.clone(),
+        speed_kmh: a.speed,
+        duration: a.duration,
+        shard: a.shard.clone(),
+    };
+    let plan =
+        Plan::new(&args, text.as_deref().map(|t| (name.as_str(), t)), &g.sets).map_err(failure)?;
+    let bar = Bar::new(plan.shard_runs(), !a.quiet);
+    let done = run_study(&plan, &a.out, a.threads, &bar).map_err(failure)?;
+    println!(
+        "{} runs ({} failed) in {:.2} s, {:.1} runs/s, {} right-hand sides; wrote {}",
+        done.runs,
+        done.failed,
+        done.wall_time_s,
+        done.runs as f64 / done.wall_time_s.max(1e-9),
+        done.rhs_evaluations,
+        done.dir.display()
+    );
+    Ok(())
+}

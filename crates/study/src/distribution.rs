@@ -1,0 +1,229 @@
+//! The distribution of each metric over the roads, per mode and grid point: count, mean,
+//! sample standard deviation and the 5th, 50th and 95th percentiles (linear interpolation
+//! between order statistics, Hyndman & Fan type 7), written to `distribution.csv` and
+//! `distribution.json`.
+//!
+//! Computed from `runs.csv` alone, one metric at a time, so a merged study and an unsharded
+//! one give the same bytes and memory holds one number per run, not one row.
+
+use crate::error::StudyError;
+use crate::table::{LEADING, RUNS};
+use serde::Serialize;
+use std::collections::HashMap;
+use std::fs;
+use std::io::{BufRead, BufReader};
+use std::path::Path;
+
+/// CSV output.
+pub const CSV: &str = "distribution.csv";
+/// JSON output.
+pub const JSON: &str = "distribution.json";
+
+/// Statistics of one metric in one group. Failed runs (empty cells) are left out.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Stats {
+    /// Runs that completed.
+    pub n: u64,
+    /// Mean.
+    pub mean: f64,
+    /// Sample standard deviation (zero for one run).
+    pub std: f64,
+    /// 5th percentile.
+    pub p5: f64,
+    /// Median.
+    pub p50: f64,
+    /// 95th percentile.
+    pub p95: f64,
+}
+
+impl Stats {
+    /// Statistics of `x` (sorted in place); NaN statistics when `x` is empty.
+    pub fn of(x: &mut [f64]) -> Self {
+        let n = x.len();
+        if n == 0 {
+            return Self {
+                n: 0,
+                mean: f64::NAN,
+                std: f64::NAN,
+                p5: f64::NAN,
+                p50: f64::NAN,
+                p95: f64::NAN,
+            };
+        }
+        let mean = x.iter().sum::<f64>() / n as f64;
+        let ss: f64 = x.iter().map(|v| (v - mean) * (v - mean)).sum();
+        let std = if n > 1 {
+            (ss / (n - 1) as f64).sqrt()
+        } else {
+            0.0
+        };
+        x.sort_by(f64::total_cmp);
+        let q = |p: f64| {
+            let h = (n - 1) as f64 * p;
+            let (lo, frac) = (h.floor() as usize, h - h.floor());
+            let hi = (lo + 1).min(n - 1);
+            x[lo] + frac * (x[hi] - x[lo])
+        };
+        Self {
+            n: n as u64,
+            mean,
+            std,
+            p5: q(0.05),
+            p50: q(0.5),
+            p95: q(0.95),
+        }
+    }
+}
+
+/// One mode at one grid point.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Group {
+    /// Grid values by key, in axis order.
+    pub grid: Vec<(String, String)>,
+    /// Controller mode.
+    pub mode: String,
+    /// Runs in the group, failed ones included.
+    pub runs: u64,
+    /// Per metric, in column order.
+    pub metrics: Vec<(String, Stats)>,
+}
+
+/// Reads `dir/runs.csv` and writes `dir/distribution.csv` and `dir/distribution.json`.
+pub fn write(dir: &Path) -> Result<Vec<Group>, StudyError> {
+    let groups = compute(&dir.join(RUNS))?;
+    let keys: Vec<String> = groups
+        .first()
+        .map(|g| g.grid.iter().map(|(k, _)| k.clone()).collect())
+        .unwrap_or_default();
+    let mut csv = keys.join(",");
+    if !keys.is_empty() {
+        csv.push(',');
+    }
+    csv.push_str("mode,metric,n,mean,std,p5,p50,p95\n");
+    for g in &groups {
+        for (name, s) in &g.metrics {
+            for (_, v) in &g.grid {
+                csv.push_str(v);
+                csv.push(',');
+            }
+            csv.push_str(&format!(
+                "{},{name},{},{},{},{},{},{}\n",
+                g.mode, s.n, s.mean, s.std, s.p5, s.p50, s.p95
+            ));
+        }
+    }
+    let path = dir.join(CSV);
+    fs::write(&path, csv).map_err(StudyError::writing(&path))?;
+    let json: Vec<serde_json::Value> = groups
+        .iter()
+        .map(|g| {
+            let grid: serde_json::Map<_, _> = g
+                .grid
+                .iter()
+                .map(|(k, v)| (k.clone(), v.clone().into()))
+                .collect();
+            let metrics: serde_json::Map<_, _> = g
+                .metrics
+                .iter()
+                .map(|(k, s)| (k.clone(), serde_json::to_value(s).expect("stats serialise")))
+                .collect();
+            serde_json::json!({"grid": grid, "mode": g.mode, "runs": g.runs, "metrics": metrics})
+        })
+        .collect();
+    let path = dir.join(JSON);
+    let text = serde_json::to_string_pretty(&serde_json::json!({ "groups": json }))
+        .expect("a JSON value serialises");
+    fs::write(&path, text + "\n").map_err(StudyError::writing(&path))?;
+    Ok(groups)
+}
+
+/// The groups of `runs.csv` in order of first appearance (run order), with their statistics.
+pub fn compute(runs: &Path) -> Result<Vec<Group>, StudyError> {
+    let header = {
+        let f = fs::File::open(runs).map_err(StudyError::reading(runs))?;
+        BufReader::new(f)
+            .lines()
+            .next()
+            .transpose()
+            .map_err(StudyError::reading(runs))?
+            .unwrap_or_default()
+    };
+    let cols: Vec<&str> = header.split(',').collect();
+    let Some(status) = cols.iter().position(|c| *c == "status") else {
+        return Err(StudyError::Merge {
+            dir: runs.to_path_buf(),
+            why: "no `status` column".into(),
+        });
+    };
+    let keys: Vec<String> = cols[LEADING.len()..status]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+    let metrics: Vec<String> = cols[status + 1..].iter().map(|s| s.to_string()).collect();
+    let mut groups: Vec<Group> = Vec::new();
+    let mut index: HashMap<String, usize> = HashMap::new();
+    // One pass per metric: one number per run in memory at a time.
+    for (m, name) in metrics.iter().enumerate() {
+        let mut values: Vec<Vec<f64>> = vec![Vec::new(); groups.len()];
+        let f = fs::File::open(runs).map_err(StudyError::reading(runs))?;
+        for line in BufReader::new(f).lines().skip(1) {
+            let line = line.map_err(StudyError::reading(runs))?;
+            let cells: Vec<&str> = line.split(',').collect();
+            if cells.len() != cols.len() {
+                return Err(StudyError::Merge {
+                    dir: runs.to_path_buf(),
+                    why: format!(
+                        "a row with {} cells, not {}: `{line}`",
+                        cells.len(),
+                        cols.len()
+                    ),
+                });
+            }
+            let key = cells[2..status].join(",");
+            let g = match index.get(&key) {
+                Some(&g) => g,
+                None => {
+                    groups.push(Group {
+                        grid: keys
+                            .iter()
+                            .cloned()
+                            .zip(cells[3..status].iter().map(|s| s.to_string()))
+                            .collect(),
+                        mode: cells[2].to_string(),
+                        runs: 0,
+                        metrics: Vec::new(),
+                    });
+                    values.push(Vec::new());
+                    index.insert(key, groups.len() - 1);
+                    groups.len() - 1
+                }
+            };
+            if m == 0 {
+                groups[g].runs += 1;
+            }
+            if let Ok(v) = cells[status + 1 + m].parse::<f64>() {
+                values[g].push(v);
+            }
+        }
+        for (g, mut v) in values.into_iter().enumerate() {
+            groups[g].metrics.push((name.clone(), Stats::of(&mut v)));
+        }
+    }
+    Ok(groups)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn percentiles_interpolate_between_order_statistics() {
+        let mut x: Vec<f64> = (1..=11).rev().map(f64::from).collect();
+        let s = Stats::of(&mut x);
+        assert_eq!((s.n, s.mean, s.p50), (11, 6.0, 6.0));
+        assert!((s.p5 - 1.5).abs() < 1e-12 && (s.p95 - 10.5).abs() < 1e-12);
+        assert!((s.std - 11f64.sqrt()).abs() < 1e-12);
+        assert_eq!(Stats::of(&mut [2.5]).std, 0.0);
+        assert!(Stats::of(&mut []).mean.is_nan());
+    }
+}

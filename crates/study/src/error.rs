@@ -1,0 +1,69 @@
+//! What can go wrong in a study: bad input (a flag and its value) or a failure to read or
+//! write the study's files.
+
+use std::path::PathBuf;
+
+/// A study error.
+#[derive(Debug, thiserror::Error)]
+pub enum StudyError {
+    /// A flag has a value that cannot be used.
+    #[error("{flag} `{value}`: {why}")]
+    Input {
+        /// The flag, e.g. `--shard`.
+        flag: String,
+        /// The value given.
+        value: String,
+        /// What is wrong and what is accepted.
+        why: String,
+    },
+    /// Shard outputs that do not merge into one study.
+    #[error("cannot merge {dir}: {why}")]
+    Merge {
+        /// The shard directory at fault.
+        dir: PathBuf,
+        /// Why.
+        why: String,
+    },
+    /// Reading or writing a study file failed.
+    #[error("{what} {path}: {source}")]
+    Io {
+        /// `reading` or `writing`.
+        what: &'static str,
+        /// The file.
+        path: PathBuf,
+        /// The I/O error.
+        source: std::io::Error,
+    },
+}
+
+impl StudyError {
+    /// Bad input: `flag` had `value`, and `why` says what is accepted.
+    pub fn input(flag: &str, value: impl ToString, why: impl ToString) -> Self {
+        StudyError::Input {
+            flag: flag.into(),
+            value: value.to_string(),
+            why: why.to_string(),
+        }
+    }
+
+    /// `true` for errors caused by the user's input (exit code 2 on the command line).
+    pub fn is_input(&self) -> bool {
+        matches!(self, StudyError::Input { .. } | StudyError::Merge { .. })
+    }
+
+    pub(crate) fn reading(path: &std::path::Path) -> impl FnOnce(std::io::Error) -> Self + '_ {
+        move |source| StudyError::Io {
+            what: "reading",
+            path: path.to_path_buf(),
+            source,
+        }
+    }
+
+    pub(crate) fn writing(path: &std::path::Path) -> impl FnOnce(std::io::Error) -> Self + '_ {
+        move |source| StudyError::Io {
+            what: "writing",
+            path: path.to_path_buf(),
+            source,
+        }
+    }
+}

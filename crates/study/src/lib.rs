@@ -1,0 +1,39 @@
+//! Ensemble studies: N seeded random roads × controller modes × an optional grid of model
+//! parameters, run in parallel, one summary row per run streamed to `runs.csv` in run order,
+//! and the distribution of each metric (mean, std, percentiles) per mode and grid point.
+//!
+//! A study can be split into shards (`run index % n == i`) that run anywhere and merge into
+//! exactly the files one unsharded study writes.
+//!
+//! ```
+//! use kangaroo_study::{Plan, PlanArgs, run_study, Quiet};
+//! let args = PlanArgs {
+//!     count: 2,
+//!     modes: "passive".into(),
+//!     duration: 0.05,
+//!     ..PlanArgs::default()
+//! };
+//! let plan = Plan::new(&args, None, &[]).unwrap();
+//! let dir = std::env::temp_dir().join(format!("kangaroo-study-doc-{}", std::process::id()));
+//! let done = run_study(&plan, &dir, 1, &Quiet).unwrap();
+//! assert_eq!(done.runs, 2);
+//! assert!(dir.join("runs.csv").exists() && dir.join("distribution.json").exists());
+//! # std::fs::remove_dir_all(&dir).unwrap();
+//! ```
+#![warn(missing_docs)]
+
+pub mod distribution;
+pub mod error;
+pub mod metrics;
+pub mod plan;
+pub mod progress;
+pub mod runner;
+pub mod shard;
+pub mod table;
+
+pub use error::StudyError;
+pub use metrics::RunMetrics;
+pub use plan::{Plan, PlanArgs, RunSpec};
+pub use progress::{Bar, Progress, Quiet};
+pub use runner::{StudyDone, run_study};
+pub use shard::{Shard, merge};
