@@ -6,7 +6,7 @@ use crate::Failure;
 use crate::args::Global;
 use anyhow::Context;
 use clap::Args;
-use kangaroo_study::{Bar, Plan, PlanArgs, StudyError, merge, run_study};
+use kangaroo_study::{Bar, Plan, PlanArgs, StudyError, merge, resume_study, run_study};
 use std::path::PathBuf;
 
 /// `kangaroo ensemble`.
@@ -45,6 +45,10 @@ pub struct EnsembleArgs {
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
+    /// Keep the complete runs an interrupted study with the same flags and model left in
+    /// --out, and run only the rest.
+    #[arg(long, conflicts_with = "merge")]
+    pub resume: bool,
     /// Output directory (created if missing).
     #[arg(long, default_value = "ensemble")]
     pub out: PathBuf,
@@ -95,13 +99,19 @@ pub fn run(g: &Global, a: &EnsembleArgs) -> Result<(), Failure> {
     let plan =
         Plan::new(&args, text.as_deref().map(|t| (name.as_str(), t)), &g.sets).map_err(failure)?;
     let bar = Bar::new(plan.shard_runs(), !a.quiet);
-    let done = run_study(&plan, &a.out, a.threads, &bar).map_err(failure)?;
+    let study = if a.resume { resume_study } else { run_study };
+    let done = study(&plan, &a.out, a.threads, &bar).map_err(failure)?;
+    let resumed = if done.resumed > 0 {
+        format!("{} kept from the interrupted study, ", done.resumed)
+    } else {
+        String::new()
+    };
     println!(
-        "{} runs ({} failed) in {:.2} s, {:.1} runs/s, {} right-hand sides; wrote {}",
+        "{} runs ({resumed}{} failed) in {:.2} s, {:.1} runs/s, {} right-hand sides; wrote {}",
         done.runs,
         done.failed,
         done.wall_time_s,
-        done.runs as f64 / done.wall_time_s.max(1e-9),
+        (done.runs - done.resumed) as f64 / done.wall_time_s.max(1e-9),
         done.rhs_evaluations,
         done.dir.display()
     );

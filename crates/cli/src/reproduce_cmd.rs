@@ -6,7 +6,7 @@ use crate::args::Global;
 use crate::model_cmd::resolve;
 use anyhow::Context;
 use clap::Args;
-use kangaroo_report::{ReportError, ReproduceConfig, reproduce};
+use kangaroo_report::{CacheDir, ReportError, ReproduceConfig, reproduce_cached};
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -28,6 +28,10 @@ pub struct ReproduceArgs {
     /// Integrate with the model's own solver settings instead of RK4 at the controller period.
     #[arg(long)]
     pub model_solver: bool,
+    /// Reuse the simulations an interrupted run with the same model and flags finished (kept
+    /// in DIR/.cache) and run only the rest; the files are the same as an uninterrupted run's.
+    #[arg(long)]
+    pub resume: bool,
 }
 
 /// Turns the flags into a validated configuration.
@@ -51,7 +55,12 @@ pub fn run(g: &Global, a: &ReproduceArgs) -> Result<(), Failure> {
     let model = resolve(g)?;
     let cfg = config(a)?;
     let start = Instant::now();
-    let rep = reproduce(&model, &cfg).map_err(|e| match e {
+    // Every finished simulation is kept, so that a killed run can be resumed.
+    let cache = CacheDir {
+        dir: a.out.join(".cache"),
+        resume: a.resume,
+    };
+    let rep = reproduce_cached(&model, &cfg, Some(&cache)).map_err(|e| match e {
         ReportError::Config { .. } | ReportError::Model(_) => Failure::Input(e.into()),
         other => Failure::Run(other.into()),
     })?;
@@ -59,8 +68,13 @@ pub fn run(g: &Global, a: &ReproduceArgs) -> Result<(), Failure> {
         .write(&a.out)
         .with_context(|| format!("writing the reproduction to {}", a.out.display()))
         .map_err(Failure::Run)?;
+    let resumed = if rep.resumed > 0 {
+        format!(" ({} kept from the interrupted run)", rep.resumed)
+    } else {
+        String::new()
+    };
     println!(
-        "reproduced section 5: {} simulations in {:.2} s ({:.2} s with the files); wrote {} files to {} (open {})",
+        "reproduced section 5: {} simulations{resumed} in {:.2} s ({:.2} s with the files); wrote {} files to {} (open {})",
         rep.jobs,
         rep.wall_time_s,
         start.elapsed().as_secs_f64(),

@@ -10,12 +10,12 @@ use std::io::IsTerminal;
 type Timed<T> = Result<(T, f64), ReportError>;
 
 /// Runs `work(i)` for `i` in `0..count`, heaviest first by `cost(i)`, on `threads` threads
-/// (`None`: one per core). Results come back in index order, each with the seconds its job
-/// took (for the timing breakdown only: results never depend on it).
+/// (`None`: one per core). Each job returns its result with the seconds it took (for the
+/// timing breakdown only: results never depend on it); they come back in index order.
 pub fn run_all<T: Send>(
     count: usize,
     cost: impl Fn(usize) -> f64 + Sync,
-    work: impl Fn(usize) -> Result<T, ReportError> + Sync,
+    work: impl Fn(usize) -> Timed<T> + Sync,
     threads: Option<usize>,
     progress: bool,
 ) -> Result<Vec<(T, f64)>, ReportError> {
@@ -36,8 +36,7 @@ pub fn run_all<T: Send>(
             .par_iter()
             .with_max_len(1)
             .map(|&i| {
-                let start = std::time::Instant::now();
-                let r = work(i).map(|v| (v, start.elapsed().as_secs_f64()));
+                let r = work(i);
                 bar.inc(1);
                 (i, r)
             })

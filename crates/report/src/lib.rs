@@ -19,6 +19,7 @@ mod engine;
 pub mod error;
 pub mod exact;
 pub mod figures;
+pub mod job_cache;
 pub mod leg_run;
 mod output;
 pub mod paper;
@@ -34,4 +35,5 @@ pub mod trace;
 
 pub use config::{FrequencyGrid, ReproduceConfig, SweepConfig};
 pub use error::ReportError;
-pub use reproduction::{Reproduction, reproduce};
+pub use job_cache::CacheDir;
+pub use reproduction::{Reproduction, reproduce, reproduce_cached};

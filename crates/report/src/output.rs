@@ -147,8 +147,12 @@ impl Reproduction {
         for (stem, caption, panels, layout) in specs {
             let text = svg(stem, panels, &layout)?;
             put(&format!("{stem}.svg"), &text)?;
+            // Drawn under a temporary name (with the extension that picks the encoder) and
+            // renamed when complete, like every other file.
             let p = dir.join(format!("{stem}.png"));
-            png(&p, panels, &layout)?;
+            let tmp = dir.join(format!(".{stem}.partial.png"));
+            png(&tmp, panels, &layout)?;
+            std::fs::rename(&tmp, &p).map_err(io(&p))?;
             pngs.push(p);
             figs.push((stem.into(), caption.into(), text));
         }

@@ -7,10 +7,11 @@ use crate::config::ReproduceConfig;
 use crate::engine::run_all;
 use crate::error::ReportError;
 use crate::exact::LinearResponse;
+use crate::job_cache::{CacheDir, JobCache, JobResult as Done};
 use crate::leg_run::{leg_run, reproduction_model};
 use crate::quarter_car_run::{Sampling, quarter_car_run};
 use crate::response::FrequencyResponse;
-use crate::sweep::{SweepPoint, SweepRun, slowest_time_constant};
+use crate::sweep::{SweepRun, slowest_time_constant};
 use crate::table6::{Table6Out, table6};
 use crate::table7::{Table7Row, table7};
 use crate::trace::Trace;
@@ -19,6 +20,7 @@ use kangaroo_mechanics::modes;
 use kangaroo_sim::run::ROAD_TABLE_STEP;
 use kangaroo_sim::run::build_leg;
 use kangaroo_sim::{Mode, Model};
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
 /// Everything a reproduction computed.
@@ -44,8 +46,10 @@ pub struct Reproduction {
     pub response: FrequencyResponse,
     /// Wall time of the simulations and tables [s] (files are written afterwards).
     pub wall_time_s: f64,
-    /// Simulation jobs run.
+    /// Simulation jobs, run or reused.
     pub jobs: usize,
+    /// Jobs whose results were reused from the cache of an interrupted run.
+    pub resumed: usize,
     /// Seconds of computation per group of jobs, summed over threads (not deterministic: never
     /// written to a CSV).
     pub timing: Vec<(String, f64)>,
@@ -60,17 +64,26 @@ enum Job {
     BaselineSweep { f: usize },
 }
 
-enum Done {
-    Trace(Trace),
-    Point(SweepPoint),
-}
-
 /// Runs the reproduction of `model` with `config`.
 pub fn reproduce(model: &Model, config: &ReproduceConfig) -> Result<Reproduction, ReportError> {
+    reproduce_cached(model, config, None)
+}
+
+/// As [`reproduce`], keeping each job's result in `cache` as soon as it finishes and, when
+/// resuming, reusing those of an interrupted run with the same model and configuration: the
+/// reproduction is the same, bit for bit, as an uninterrupted one.
+pub fn reproduce_cached(
+    model: &Model,
+    config: &ReproduceConfig,
+    cache: Option<&CacheDir>,
+) -> Result<Reproduction, ReportError> {
     let start = Instant::now();
     config.validate()?;
     let model = reproduction_model(model, config);
     model.validate()?;
+    let cache = cache
+        .map(|c| JobCache::open(c, &model, config))
+        .transpose()?;
     let mech = |what: &str| {
         let what = what.to_string();
         move |source| ReportError::Mechanics { what, source }
@@ -125,7 +138,20 @@ pub fn reproduce(model: &Model, config: &ReproduceConfig) -> Result<Reproduction
             0.1 * SweepRun::new(&config.sweep, freqs[f], ts, tau_qc).duration_s
         }
     };
-    let work = |i: usize| -> Result<Done, ReportError> {
+    // A name for each job, unique within the reproduction (the cache's file names).
+    let name = |i: usize| match jobs[i] {
+        Job::Leg { case, run, mode } => {
+            let c = &cases[case];
+            format!("leg {} {run} {} {}", c.key, c.runs[run].0, mode.name())
+        }
+        Job::Baseline { case, run } => {
+            let c = &cases[case];
+            format!("baseline {} {run} {}", c.key, c.runs[run].0)
+        }
+        Job::LegSweep { f, mode } => format!("sweep leg {} {f}", mode.name()),
+        Job::BaselineSweep { f } => format!("sweep baseline {f}"),
+    };
+    let compute = |i: usize| -> Result<Done, ReportError> {
         match jobs[i] {
             Job::Leg { case, run, mode } => {
                 let c = &cases[case];
@@ -170,6 +196,23 @@ pub fn reproduce(model: &Model, config: &ReproduceConfig) -> Result<Reproduction
                 Ok(Done::Point(s.measure(freqs[f], &tr)))
             }
         }
+    };
+    let resumed = AtomicUsize::new(0);
+    let work = |i: usize| -> Result<(Done, f64), ReportError> {
+        let Some(cache) = &cache else {
+            let start = Instant::now();
+            return compute(i).map(|d| (d, start.elapsed().as_secs_f64()));
+        };
+        let key = name(i);
+        if let Some(hit) = cache.load(&key) {
+            resumed.fetch_add(1, Ordering::Relaxed);
+            return Ok(hit);
+        }
+        let start = Instant::now();
+        let done = compute(i)?;
+        let secs = start.elapsed().as_secs_f64();
+        cache.store(&key, &done, secs)?;
+        Ok((done, secs))
     };
     let done = run_all(jobs.len(), cost, work, config.threads, config.progress)?;
 
@@ -220,6 +263,7 @@ pub fn reproduce(model: &Model, config: &ReproduceConfig) -> Result<Reproduction
         response,
         wall_time_s: start.elapsed().as_secs_f64(),
         jobs: jobs.len(),
+        resumed: resumed.into_inner(),
         timing,
     })
 }

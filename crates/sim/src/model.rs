@@ -186,7 +186,15 @@ fn merge(into: &mut Value, schema: &Value, patch: Value, path: &str) -> Result<(
                 return Err(ModelError::Invalid {
                     key: full,
                     value: v.to_string(),
-                    allowed: format!("a {} (like {e})", e.type_str()),
+                    allowed: {
+                        let t = e.type_str();
+                        let a = if t.starts_with(['a', 'e', 'i', 'o', 'u']) {
+                            "an"
+                        } else {
+                            "a"
+                        };
+                        format!("{a} {t} (like {e})")
+                    },
                 });
             }
         };

@@ -74,14 +74,22 @@ impl Model {
                 t.min_deg,
                 &format!("less than {key}.max_deg = {} [deg]", t.max_deg),
             );
+            // The limit on the wrong side of the static angle is the one named.
+            let contains = format!(
+                "a travel range [{}, {}] that contains the static angle {} [deg]",
+                t.min_deg, t.max_deg, rod.angle_deg
+            );
             c.rule(
-                rod.angle_deg > t.min_deg && rod.angle_deg < t.max_deg,
+                rod.angle_deg > t.min_deg,
                 &format!("{key}.min_deg"),
                 t.min_deg,
-                &format!(
-                    "a travel range [{}, {}] that contains the static angle {} [deg]",
-                    t.min_deg, t.max_deg, rod.angle_deg
-                ),
+                &contains,
+            );
+            c.rule(
+                rod.angle_deg < t.max_deg,
+                &format!("{key}.max_deg"),
+                t.max_deg,
+                &contains,
             );
         }
         c.positive("leg.gravity", l.gravity, "m/s²");
@@ -97,13 +105,13 @@ impl Model {
         if s.method == Method::Dopri5 {
             c.positive("solver.rtol", s.rtol, "-");
             c.positive("solver.atol", s.atol, "state units");
+            c.positive("solver.max_step", s.max_step, "s");
             c.rule(
                 s.min_step > 0.0 && s.min_step < s.max_step,
                 "solver.min_step",
                 s.min_step,
                 &format!("a step in (0, solver.max_step = {}) [s]", s.max_step),
             );
-            c.positive("solver.max_step", s.max_step, "s");
         }
         let f = &self.fuzzy;
         c.positive("fuzzy.k_e", f.k_e, "s²/m");

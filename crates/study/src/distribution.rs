@@ -8,6 +8,7 @@
 
 use crate::error::StudyError;
 use crate::table::{LEADING, RUNS};
+use kangaroo_sim::output::write_atomic;
 use serde::Serialize;
 use std::collections::HashMap;
 use std::fs;
@@ -18,6 +19,8 @@ use std::path::Path;
 pub const CSV: &str = "distribution.csv";
 /// JSON output.
 pub const JSON: &str = "distribution.json";
+/// Both distribution files.
+pub const FILES: [&str; 2] = [CSV, JSON];
 
 /// Statistics of one metric in one group. Failed runs (empty cells) are left out.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -113,7 +116,7 @@ pub fn write(dir: &Path) -> Result<Vec<Group>, StudyError> {
         }
     }
     let path = dir.join(CSV);
-    fs::write(&path, csv).map_err(StudyError::writing(&path))?;
+    write_atomic(&path, |w| w.write_all(csv.as_bytes())).map_err(StudyError::writing(&path))?;
     let json: Vec<serde_json::Value> = groups
         .iter()
         .map(|g| {
@@ -133,7 +136,7 @@ pub fn write(dir: &Path) -> Result<Vec<Group>, StudyError> {
     let path = dir.join(JSON);
     let text = serde_json::to_string_pretty(&serde_json::json!({ "groups": json }))
         .expect("a JSON value serialises");
-    fs::write(&path, text + "\n").map_err(StudyError::writing(&path))?;
+    write_atomic(&path, |w| writeln!(w, "{text}")).map_err(StudyError::writing(&path))?;
     Ok(groups)
 }
 

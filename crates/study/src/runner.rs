@@ -1,16 +1,18 @@
 //! Running a study: the shard's runs in parallel on a pool of `threads`, in chunks whose
 //! results are written in run order as each chunk completes, so memory stays flat however
-//! many runs there are and an interrupted study leaves only `.partial` files.
+//! many runs there are and an interrupted study leaves only complete files under their final
+//! names (the streamed tables are `.partial` until the last run), from which it can resume.
 
 use crate::distribution;
 use crate::error::StudyError;
 use crate::metrics::RunMetrics;
 use crate::plan::{Plan, RunSpec};
 use crate::progress::Progress;
-use crate::table::{self, RUNS, Status, TIMING, TIMING_HEADER};
+use crate::resume::{self, Tables};
+use crate::table::{self, RUNS, Status, TIMING};
 use rayon::prelude::*;
 use std::fs;
-use std::io::{BufWriter, Write};
+use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -20,8 +22,10 @@ const CHUNK_PER_THREAD: usize = 32;
 /// What a study did.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StudyDone {
-    /// Runs made (this shard's).
+    /// Runs in `runs.csv` (this shard's), resumed ones included.
     pub runs: u64,
+    /// Runs kept from an interrupted study rather than run again.
+    pub resumed: u64,
     /// Runs that did not complete (empty metrics in `runs.csv`).
     pub failed: u64,
     /// Wall time of the whole study [s].
@@ -40,13 +44,37 @@ struct Outcome {
     rhs_evaluations: u64,
 }
 
-/// Runs `plan` (its shard) on `threads` threads (0: one per core), writing `runs.csv`,
-/// `timing.csv`, `plan.json` and the distributions into `dir`.
+/// Runs `plan` (its shard) on `threads` threads (0: one per core), writing `plan.json`,
+/// `runs.csv`, `timing.csv` and the distributions into `dir`, and removing the outputs of any
+/// earlier study there.
 pub fn run_study(
     plan: &Plan,
     dir: &Path,
     threads: usize,
     progress: &dyn Progress,
+) -> Result<StudyDone, StudyError> {
+    run(plan, dir, threads, progress, false)
+}
+
+/// As [`run_study`], but keeps the complete rows that an interrupted run of the same plan left
+/// in `dir` and runs only the rest: the files are the same bytes as those of an uninterrupted
+/// study (`timing.csv` aside, which holds wall times). A directory without a study is run
+/// from the start; one holding another study (another `plan.json`) is an input error.
+pub fn resume_study(
+    plan: &Plan,
+    dir: &Path,
+    threads: usize,
+    progress: &dyn Progress,
+) -> Result<StudyDone, StudyError> {
+    run(plan, dir, threads, progress, true)
+}
+
+fn run(
+    plan: &Plan,
+    dir: &Path,
+    threads: usize,
+    progress: &dyn Progress,
+    resume: bool,
 ) -> Result<StudyDone, StudyError> {
     let start = Instant::now();
     let pool = rayon::ThreadPoolBuilder::new()
@@ -54,26 +82,24 @@ pub fn run_study(
         .build()
         .map_err(|e| StudyError::input("--threads", threads, e))?;
     fs::create_dir_all(dir).map_err(StudyError::writing(dir))?;
-    let runs_path = dir.join(RUNS);
-    let timing_path = dir.join(TIMING);
-    let (runs_tmp, timing_tmp) = (table::partial(&runs_path), table::partial(&timing_path));
-    let create = |p: &Path| {
-        fs::File::create(p)
-            .map(BufWriter::new)
-            .map_err(StudyError::writing(p))
-    };
-    let (mut runs_w, mut timing_w) = (create(&runs_tmp)?, create(&timing_tmp)?);
-    writeln!(runs_w, "{}", table::runs_header(plan)).map_err(StudyError::writing(&runs_tmp))?;
-    writeln!(timing_w, "{TIMING_HEADER}").map_err(StudyError::writing(&timing_tmp))?;
+    let Tables {
+        runs: (runs_tmp, mut runs_w),
+        timing: (timing_tmp, mut timing_w),
+        kept,
+    } = resume::open(plan, dir, resume)?;
     let chunk = CHUNK_PER_THREAD * pool.current_num_threads();
     let mut done = StudyDone {
-        runs: 0,
-        failed: 0,
+        runs: kept.rows,
+        resumed: kept.rows,
+        failed: kept.failed,
         wall_time_s: 0.0,
-        rhs_evaluations: 0,
+        rhs_evaluations: kept.rhs_evaluations,
         dir: dir.to_path_buf(),
     };
-    let mut specs = plan.runs().peekable();
+    for _ in 0..kept.rows {
+        progress.run_done();
+    }
+    let mut specs = plan.runs().skip(kept.rows as usize).peekable();
     let mut batch: Vec<RunSpec> = Vec::with_capacity(chunk);
     while specs.peek().is_some() {
         batch.clear();
@@ -101,17 +127,19 @@ pub fn run_study(
             done.failed += u64::from(o.status != Status::Ok);
             done.rhs_evaluations += o.rhs_evaluations;
         }
+        // Whole chunks reach the disk, for a resume to keep.
+        runs_w.flush().map_err(StudyError::writing(&runs_tmp))?;
+        timing_w.flush().map_err(StudyError::writing(&timing_tmp))?;
     }
     progress.finish();
-    for (mut w, tmp, path) in [
-        (runs_w, runs_tmp, runs_path),
-        (timing_w, timing_tmp, timing_path),
-    ] {
-        w.flush().map_err(StudyError::writing(&tmp))?;
-        drop(w);
-        fs::rename(&tmp, &path).map_err(StudyError::writing(&path))?;
+    for (w, tmp) in [(runs_w, &runs_tmp), (timing_w, &timing_tmp)] {
+        w.into_inner()
+            .map_err(|e| StudyError::writing(tmp)(e.into_error()))?
+            .sync_all()
+            .map_err(StudyError::writing(tmp))?;
     }
-    table::write_plan(dir, &plan.record())?;
+    fs::rename(&runs_tmp, dir.join(RUNS)).map_err(StudyError::writing(&runs_tmp))?;
+    fs::rename(&timing_tmp, dir.join(TIMING)).map_err(StudyError::writing(&timing_tmp))?;
     distribution::write(dir)?;
     done.wall_time_s = start.elapsed().as_secs_f64();
     Ok(done)

@@ -92,5 +92,6 @@ pub fn partial(path: &Path) -> PathBuf {
 pub fn write_plan(dir: &Path, record: &serde_json::Value) -> Result<(), StudyError> {
     let path = dir.join(PLAN);
     let text = serde_json::to_string_pretty(record).expect("a JSON value serialises");
-    std::fs::write(&path, text + "\n").map_err(StudyError::writing(&path))
+    kangaroo_sim::output::write_atomic(&path, |w| writeln!(w, "{text}"))
+        .map_err(StudyError::writing(&path))
 }

@@ -1,0 +1,224 @@
+//! A `reproduce` or `ensemble` killed mid-run (SIGKILL) leaves only complete files under final
+//! names, and `--resume` finishes the rest with the same files as an uninterrupted run.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Output, Stdio};
+use std::time::{Duration, Instant};
+
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("kangaroo-resume-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+/// `base`, `--out dir`, then `extra`.
+fn command(base: &[&str], dir: &Path, extra: &[&str]) -> Vec<String> {
+    let out = ["--out", dir.to_str().unwrap()];
+    base.iter()
+        .chain(&out)
+        .chain(extra)
+        .map(|s| s.to_string())
+        .collect()
+}
+
+fn kangaroo(args: &[String]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_kangaroo"))
+        .args(args)
+        .output()
+        .expect("binary runs")
+}
+
+fn spawn(args: &[String]) -> Child {
+    Command::new(env!("CARGO_BIN_EXE_kangaroo"))
+        .args(args)
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("binary starts")
+}
+
+/// Polls `ready` until it holds, then kills `child` with SIGKILL. Fails if the child ends
+/// first, so that the test never passes without an interruption.
+fn kill_when(mut child: Child, what: &str, ready: impl Fn() -> bool) {
+    let start = Instant::now();
+    while !ready() {
+        if let Some(status) = child.try_wait().expect("child status") {
+            panic!("the run ended ({status}) before {what}: make it longer");
+        }
+        assert!(
+            start.elapsed() < Duration::from_secs(120),
+            "no {what} after 120 s"
+        );
+        std::thread::sleep(Duration::from_millis(2));
+    }
+    child.kill().expect("SIGKILL");
+    let status = child.wait().expect("child reaped");
+    assert!(!status.success(), "the killed run reported success");
+}
+
+/// Fields of a CSV line, commas inside double quotes not counting.
+fn fields(line: &str) -> usize {
+    let mut quoted = false;
+    1 + line
+        .chars()
+        .filter(|&c| {
+            if c == '"' {
+                quoted = !quoted;
+            }
+            c == ',' && !quoted
+        })
+        .count()
+}
+
+/// Every file of `dir` not hidden, by name.
+fn visible(dir: &Path) -> BTreeMap<String, Vec<u8>> {
+    std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.is_file())
+        .map(|p| (p.file_name().unwrap().to_string_lossy().into_owned(), p))
+        .filter(|(n, _)| !n.starts_with('.'))
+        .map(|(n, p)| (n, std::fs::read(p).unwrap()))
+        .collect()
+}
+
+/// Every visible file of `dir` is whole: CSV with a header and rows of its field count ending
+/// in a newline, JSON that parses, PNG ending in its IEND chunk, SVG closed.
+fn assert_complete(dir: &Path) {
+    for (name, bytes) in visible(dir) {
+        let text = || String::from_utf8(bytes.clone()).expect("UTF-8");
+        match name.rsplit('.').next().unwrap_or("") {
+            "csv" => {
+                let t = text();
+                assert!(t.ends_with('\n'), "{name} does not end with a newline");
+                let mut lines = t.lines();
+                let header = lines.next().unwrap_or_else(|| panic!("{name} is empty"));
+                for l in lines {
+                    assert_eq!(fields(l), fields(header), "{name}: row `{l}`");
+                }
+            }
+            "json" => {
+                serde_json::from_slice::<serde_json::Value>(&bytes)
+                    .unwrap_or_else(|e| panic!("{name} does not parse: {e}"));
+            }
+            "png" => assert!(bytes.ends_with(&[0xae, 0x42, 0x60, 0x82]), "{name} is cut"),
+            "svg" => assert!(text().trim_end().ends_with("</svg>"), "{name} is cut"),
+            _ => assert!(!bytes.is_empty(), "{name} is empty"),
+        }
+    }
+}
+
+fn cache_entries(dir: &Path) -> usize {
+    let Ok(fps) = std::fs::read_dir(dir.join(".cache")) else {
+        return 0;
+    };
+    fps.filter_map(|e| std::fs::read_dir(e.ok()?.path()).ok())
+        .flatten()
+        .filter(|e| {
+            e.as_ref()
+                .is_ok_and(|e| e.file_name().to_string_lossy().ends_with(".bin"))
+        })
+        .count()
+}
+
+#[test]
+fn killed_reproduce_leaves_complete_files_and_resumes_to_the_same_results() {
+    let (cut, whole) = (scratch("reproduce-cut"), scratch("reproduce-whole"));
+    const BASE: [&str; 3] = ["reproduce", "--quick", "--quiet"];
+    let args = command(&BASE, &cut, &["--threads", "1"]);
+    kill_when(spawn(&args), "the first finished simulation", || {
+        cache_entries(&cut) >= 1
+    });
+    assert!(
+        !cut.join("report.html").exists() && !cut.join("run.json").exists(),
+        "the kill came after the reproduction was written"
+    );
+    assert_complete(&cut);
+
+    let o = kangaroo(&command(&BASE, &cut, &["--threads", "1", "--resume"]));
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(stdout.contains("kept from the interrupted run"), "{stdout}");
+    assert_complete(&cut);
+
+    let o = kangaroo(&command(&BASE, &whole, &["--threads", "2"]));
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let (a, b) = (visible(&cut), visible(&whole));
+    assert_eq!(a.keys().collect::<Vec<_>>(), b.keys().collect::<Vec<_>>());
+    // run.json and the reports hold wall times; everything else is the same bytes.
+    for (name, bytes) in &a {
+        if !["run.json", "report.md", "report.html"].contains(&name.as_str()) {
+            assert!(bytes == &b[name], "{name} differs after the resume");
+        }
+    }
+    assert!(a.keys().filter(|n| n.ends_with(".csv")).count() >= 10);
+    let _ = std::fs::remove_dir_all(&cut);
+    let _ = std::fs::remove_dir_all(&whole);
+}
+
+#[test]
+fn killed_ensemble_leaves_complete_files_and_resumes_to_the_same_results() {
+    let (cut, whole) = (scratch("ensemble-cut"), scratch("ensemble-whole"));
+    const BASE: [&str; 8] = [
+        "ensemble",
+        "--count",
+        "120",
+        "--duration",
+        "0.2",
+        "--modes",
+        "passive",
+        "--quiet",
+    ];
+    let args = command(&BASE, &cut, &["--threads", "1"]);
+    let partial = cut.join(".runs.csv.partial");
+    kill_when(spawn(&args), "the first chunk of rows", || {
+        std::fs::read(&partial).is_ok_and(|b| b.iter().filter(|&&c| c == b'\n').count() >= 2)
+    });
+    assert!(
+        !cut.join("runs.csv").exists() && !cut.join("distribution.csv").exists(),
+        "the kill came after the study was written"
+    );
+    assert!(cut.join("plan.json").exists());
+    assert_complete(&cut);
+
+    // Another study in the same directory is refused, naming the flag.
+    let mut other = command(&BASE, &cut, &["--resume"]);
+    other[2] = "121".into();
+    let o = kangaroo(&other);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--resume"));
+
+    let o = kangaroo(&command(&BASE, &cut, &["--threads", "1", "--resume"]));
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(
+        stdout.contains("kept from the interrupted study"),
+        "{stdout}"
+    );
+    assert_complete(&cut);
+
+    let o = kangaroo(&command(&BASE, &whole, &["--threads", "2"]));
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let (a, b) = (visible(&cut), visible(&whole));
+    assert_eq!(a.keys().collect::<Vec<_>>(), b.keys().collect::<Vec<_>>());
+    for name in [
+        "runs.csv",
+        "distribution.csv",
+        "distribution.json",
+        "plan.json",
+    ] {
+        assert!(a[name] == b[name], "{name} differs after the resume");
+    }
+    let runs = |m: &BTreeMap<String, Vec<u8>>, f: &str| {
+        String::from_utf8_lossy(&m[f])
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').next().unwrap().to_string())
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(runs(&a, "timing.csv"), runs(&b, "timing.csv"));
+    assert_eq!(runs(&a, "runs.csv").len(), 120);
+    let _ = std::fs::remove_dir_all(&cut);
+    let _ = std::fs::remove_dir_all(&whole);
+}

@@ -1,0 +1,277 @@
+//! Finished jobs of a reproduction kept on disk, so that an interrupted `kangaroo reproduce`
+//! can resume with results identical to an uninterrupted run.
+//!
+//! Each job's result is written, atomically, to `<dir>/<fingerprint>/<job>.bin` as soon as the
+//! job finishes. The fingerprint hashes the crate version, the model as integrated and the
+//! configuration (less the thread count and the progress bar, on which no result depends), so
+//! a result of another model or configuration is never reused; each file repeats it and its
+//! job's name. Numbers are stored as their IEEE-754 bits, so a loaded result is exactly the
+//! computed one; a file that does not decode is ignored and its job run again.
+
+use crate::config::ReproduceConfig;
+use crate::error::ReportError;
+use crate::sweep::SweepPoint;
+use crate::trace::Trace;
+use kangaroo_sim::Model;
+use kangaroo_sim::output::write_atomic;
+use std::fs;
+use std::path::{Path, PathBuf};
+
+/// Where a reproduction keeps its finished jobs, and whether it reuses those already there.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct CacheDir {
+    /// The cache directory (`kangaroo reproduce` uses `DIR/.cache`).
+    pub dir: PathBuf,
+    /// Reuse the results of jobs already finished with the same fingerprint; without it the
+    /// directory is emptied first.
+    pub resume: bool,
+}
+
+/// The result of one job.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) enum JobResult {
+    /// A recorded run.
+    Trace(Trace),
+    /// One frequency of a swept response.
+    Point(SweepPoint),
+}
+
+/// An open cache: the directory of one fingerprint.
+#[derive(Debug)]
+pub(crate) struct JobCache {
+    dir: PathBuf,
+    fingerprint: u64,
+    resume: bool,
+}
+
+const MAGIC: &[u8; 16] = b"kangaroo-job-v1\n";
+
+impl JobCache {
+    /// Opens the cache of `model` (as integrated) under `config`, removing the results of every
+    /// other fingerprint, and every result when not resuming.
+    pub fn open(
+        at: &CacheDir,
+        model: &Model,
+        config: &ReproduceConfig,
+    ) -> Result<Self, ReportError> {
+        let io = |p: &Path| {
+            let path = p.display().to_string();
+            move |source| ReportError::Io { path, source }
+        };
+        let fingerprint = fingerprint(model, config);
+        let dir = at.dir.join(format!("{fingerprint:016x}"));
+        if at.dir.is_dir() {
+            for entry in fs::read_dir(&at.dir).map_err(io(&at.dir))? {
+                let p = entry.map_err(io(&at.dir))?.path();
+                if !(at.resume && p == dir) {
+                    let gone = if p.is_dir() {
+                        fs::remove_dir_all(&p)
+                    } else {
+                        fs::remove_file(&p)
+                    };
+                    gone.map_err(io(&p))?;
+                }
+            }
+        }
+        fs::create_dir_all(&dir).map_err(io(&dir))?;
+        Ok(Self {
+            dir,
+            fingerprint,
+            resume: at.resume,
+        })
+    }
+
+    fn path(&self, job: &str) -> PathBuf {
+        let name: String = job
+            .chars()
+            .map(|c| if c.is_ascii_alphanumeric() { c } else { '_' })
+            .collect();
+        self.dir.join(format!("{name}.bin"))
+    }
+
+    /// The result of `job` and the seconds it took, if it finished before (and resuming).
+    pub fn load(&self, job: &str) -> Option<(JobResult, f64)> {
+        if !self.resume {
+            return None;
+        }
+        let bytes = fs::read(self.path(job)).ok()?;
+        decode(&bytes, self.fingerprint, job)
+    }
+
+    /// Keeps the result of `job`, which took `secs` seconds.
+    pub fn store(&self, job: &str, result: &JobResult, secs: f64) -> Result<(), ReportError> {
+        let p = self.path(job);
+        let bytes = encode(self.fingerprint, job, result, secs);
+        write_atomic(&p, |w| w.write_all(&bytes)).map_err(|source| ReportError::Io {
+            path: p.display().to_string(),
+            source,
+        })
+    }
+}
+
+/// FNV-1a (64 bit) of the crate version, the model and the configuration as JSON.
+fn fingerprint(model: &Model, config: &ReproduceConfig) -> u64 {
+    let config = ReproduceConfig {
+        threads: None,
+        progress: false,
+        ..config.clone()
+    };
+    let text = format!(
+        "{}\n{}\n{}",
+        env!("CARGO_PKG_VERSION"),
+        serde_json::to_string(model).unwrap_or_default(),
+        serde_json::to_string(&config).unwrap_or_default()
+    );
+    text.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
+    })
+}
+
+fn encode(fingerprint: u64, job: &str, result: &JobResult, secs: f64) -> Vec<u8> {
+    let mut b = MAGIC.to_vec();
+    let u = |b: &mut Vec<u8>, v: u64| b.extend_from_slice(&v.to_le_bytes());
+    let f = |b: &mut Vec<u8>, v: f64| b.extend_from_slice(&v.to_bits().to_le_bytes());
+    let vec = |b: &mut Vec<u8>, v: &[f64]| {
+        u(b, v.len() as u64);
+        v.iter().for_each(|&x| f(b, x));
+    };
+    u(&mut b, fingerprint);
+    u(&mut b, job.len() as u64);
+    b.extend_from_slice(job.as_bytes());
+    f(&mut b, secs);
+    match result {
+        JobResult::Trace(tr) => {
+            // Destructured so that a new field cannot be forgotten here.
+            let Trace {
+                t,
+                road_z,
+                road_acc,
+                body_z,
+                body_acc,
+                deflection,
+                springs,
+                angles,
+                stop_contacts,
+                lift_offs,
+            } = tr;
+            b.push(0);
+            for v in [t, road_z, road_acc, body_z, body_acc, deflection] {
+                vec(&mut b, v);
+            }
+            for group in [springs, angles] {
+                u(&mut b, group.len() as u64);
+                group.iter().for_each(|v| vec(&mut b, v));
+            }
+            u(&mut b, *stop_contacts);
+            u(&mut b, *lift_offs);
+        }
+        JobResult::Point(SweepPoint {
+            f_hz,
+            body_acc,
+            deflection,
+        }) => {
+            b.push(1);
+            [*f_hz, *body_acc, *deflection]
+                .into_iter()
+                .for_each(|x| f(&mut b, x));
+        }
+    }
+    b
+}
+
+/// Reads the bytes of [`encode`] back, checking the fingerprint and the job.
+struct Reader<'a>(&'a [u8]);
+
+impl Reader<'_> {
+    fn take(&mut self, n: usize) -> Option<&[u8]> {
+        if n > self.0.len() {
+            return None;
+        }
+        let (head, rest) = self.0.split_at(n);
+        self.0 = rest;
+        Some(head)
+    }
+    fn u(&mut self) -> Option<u64> {
+        Some(u64::from_le_bytes(self.take(8)?.try_into().ok()?))
+    }
+    fn f(&mut self) -> Option<f64> {
+        self.u().map(f64::from_bits)
+    }
+    fn len(&mut self) -> Option<usize> {
+        let n = usize::try_from(self.u()?).ok()?;
+        // No length longer than the bytes left, so a corrupt file cannot allocate much.
+        (n <= self.0.len()).then_some(n)
+    }
+    fn vec(&mut self) -> Option<Vec<f64>> {
+        (0..self.len()?).map(|_| self.f()).collect()
+    }
+    fn vecs(&mut self) -> Option<Vec<Vec<f64>>> {
+        (0..self.len()?).map(|_| self.vec()).collect()
+    }
+}
+
+fn decode(bytes: &[u8], fingerprint: u64, job: &str) -> Option<(JobResult, f64)> {
+    let mut r = Reader(bytes);
+    if r.take(MAGIC.len())? != MAGIC || r.u()? != fingerprint {
+        return None;
+    }
+    let n = r.len()?;
+    if r.take(n)? != job.as_bytes() {
+        return None;
+    }
+    let secs = r.f()?;
+    let result = match r.take(1)?[0] {
+        0 => JobResult::Trace(Trace {
+            t: r.vec()?,
+            road_z: r.vec()?,
+            road_acc: r.vec()?,
+            body_z: r.vec()?,
+            body_acc: r.vec()?,
+            deflection: r.vec()?,
+            springs: r.vecs()?,
+            angles: r.vecs()?,
+            stop_contacts: r.u()?,
+            lift_offs: r.u()?,
+        }),
+        1 => JobResult::Point(SweepPoint {
+            f_hz: r.f()?,
+            body_acc: r.f()?,
+            deflection: r.f()?,
+        }),
+        _ => return None,
+    };
+    r.0.is_empty().then_some((result, secs))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn results_read_back_bit_for_bit_and_only_for_their_job() {
+        let trace = Trace {
+            t: vec![0.0, 1e-3, f64::NAN],
+            body_acc: vec![-0.0, f64::MIN_POSITIVE, 0.1 + 0.2],
+            springs: vec![vec![1.0], vec![], vec![f64::INFINITY]],
+            stop_contacts: 3,
+            lift_offs: 1,
+            ..Trace::default()
+        };
+        let point = JobResult::Point(SweepPoint {
+            f_hz: 0.3,
+            body_acc: 1.0 / 3.0,
+            deflection: 2.5e-300,
+        });
+        for result in [JobResult::Trace(trace), point] {
+            let bytes = encode(7, "leg impulse bump", &result, 0.25);
+            let (back, secs) = decode(&bytes, 7, "leg impulse bump").unwrap();
+            assert_eq!(encode(7, "leg impulse bump", &back, secs), bytes);
+            assert_eq!(secs, 0.25);
+            assert!(decode(&bytes, 8, "leg impulse bump").is_none());
+            assert!(decode(&bytes, 7, "leg impulse pothole").is_none());
+            for cut in [0, 20, bytes.len() - 1] {
+                assert!(decode(&bytes[..cut], 7, "leg impulse bump").is_none());
+            }
+        }
+    }
+}
