@@ -4,7 +4,6 @@
 
 use crate::Failure;
 use crate::args::Global;
-use anyhow::Context;
 use clap::Args;
 use kangaroo_study::{Bar, Plan, PlanArgs, StudyError, merge, resume_study, run_study};
 use std::path::PathBuf;
@@ -74,18 +73,7 @@ pub fn run(g: &Global, a: &EnsembleArgs) -> Result<(), Failure> {
         );
         return Ok(());
     }
-    let text = match &g.model {
-        Some(p) => Some(
-            std::fs::read_to_string(p)
-                .with_context(|| format!("reading model file {}", p.display()))?,
-        ),
-        None => None,
-    };
-    let name = g
-        .model
-        .as_ref()
-        .map(|p| p.display().to_string())
-        .unwrap_or_default();
+    let file = crate::model_cmd::model_file(g)?;
     let args = PlanArgs {
         road: a.road.clone(),
         count: a.count,
@@ -96,8 +84,12 @@ pub fn run(g: &Global, a: &EnsembleArgs) -> Result<(), Failure> {
         duration: a.duration,
         shard: a.shard.clone(),
     };
-    let plan =
-        Plan::new(&args, text.as_deref().map(|t| (name.as_str(), t)), &g.sets).map_err(failure)?;
+    let plan = Plan::new(
+        &args,
+        file.as_ref().map(|(n, t)| (n.as_str(), t.as_str())),
+        &g.sets,
+    )
+    .map_err(failure)?;
     let bar = Bar::new(plan.shard_runs(), !a.quiet);
     let study = if a.resume { resume_study } else { run_study };
     let done = study(&plan, &a.out, a.threads, &bar).map_err(failure)?;

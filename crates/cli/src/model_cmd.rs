@@ -6,22 +6,19 @@ use anyhow::Context;
 use kangaroo_sim::Model;
 use kangaroo_sim::run::build_leg;
 
+/// The model file named by `--model`, as `(name, text)`, if any.
+pub fn model_file(g: &Global) -> Result<Option<(String, String)>, Failure> {
+    let Some(p) = &g.model else { return Ok(None) };
+    let text = std::fs::read_to_string(p)
+        .with_context(|| format!("reading model file {}", p.display()))?;
+    Ok(Some((p.display().to_string(), text)))
+}
+
 /// Resolves the model from the global options.
 pub fn resolve(g: &Global) -> Result<Model, Failure> {
-    let text = match &g.model {
-        Some(p) => Some(
-            std::fs::read_to_string(p)
-                .with_context(|| format!("reading model file {}", p.display()))?,
-        ),
-        None => None,
-    };
-    let name = g
-        .model
-        .as_ref()
-        .map(|p| p.display().to_string())
-        .unwrap_or_default();
+    let file = model_file(g)?;
     Ok(Model::resolve(
-        text.as_deref().map(|t| (name.as_str(), t)),
+        file.as_ref().map(|(n, t)| (n.as_str(), t.as_str())),
         &g.sets,
     )?)
 }
