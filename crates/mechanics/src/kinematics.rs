@@ -69,9 +69,34 @@ impl BodyKin {
         [c * r[0] - s * r[1], s * r[0] + c * r[1]]
     }
 
+    /// World position of the point `r` (body frame) of this body.
+    pub fn position(&self, r: Local) -> [f64; 2] {
+        let w = self.rotate(r);
+        [self.origin.p[0] + w[0], self.origin.p[1] + w[1]]
+    }
+
+    /// Adds `scale · uᵀ ∂p/∂q` of the point `r` into `out` (one entry per coordinate), without
+    /// building the point's full Jacobian.
+    pub fn add_projected_jacobian(&self, r: Local, u: [f64; 2], scale: f64, out: &mut [f64]) {
+        for (k, o) in out.iter_mut().enumerate() {
+            *o += scale * (u[0] * self.origin.j[0][k] + u[1] * self.origin.j[1][k]);
+        }
+        if let Some(k) = self.angle_coord {
+            let w = self.rotate(r);
+            out[k] += scale * (u[1] * w[0] - u[0] * w[1]);
+        }
+    }
+
     /// Kinematics of the point `r` (body frame) of this body.
     pub fn point(&self, r: Local) -> PointKin {
-        let mut out = self.origin;
+        let mut out = PointKin::ZERO;
+        self.point_into(r, &mut out);
+        out
+    }
+
+    /// Kinematics of the point `r` (body frame) of this body, written into `out`.
+    pub fn point_into(&self, r: Local, out: &mut PointKin) {
+        *out = self.origin;
         let w = self.rotate(r);
         out.p[0] += w[0];
         out.p[1] += w[1];
@@ -82,7 +107,6 @@ impl BodyKin {
         let w2 = self.omega * self.omega;
         out.bias[0] -= w2 * w[0];
         out.bias[1] -= w2 * w[1];
-        out
     }
 }
 
@@ -90,38 +114,37 @@ impl BodyKin {
 /// Parents must precede children (checked when the system is built).
 pub fn bodies(bodies: &[Body], q: &[f64], qd: &[f64], out: &mut [BodyKin]) {
     for (i, body) in bodies.iter().enumerate() {
+        // Parents come first: split so the parent is read while the child is written in place.
+        let (done, rest) = out.split_at_mut(i);
         let parent = match body.parent {
-            Some(p) => out[p],
-            None => BodyKin::GROUND,
+            Some(p) => &done[p],
+            None => &BodyKin::GROUND,
         };
-        let mut kin = parent;
+        let kin = &mut rest[0];
+        let at = joint_at(&body.joint);
+        parent.point_into(at, &mut kin.origin);
+        kin.angle_coord = parent.angle_coord;
+        kin.omega = parent.omega;
         match body.joint {
-            Joint::Revolute { at, coord } => {
-                kin.origin = parent.point(at);
+            Joint::Revolute { coord, .. } => {
                 kin.angle = q[coord];
                 kin.angle_coord = Some(coord);
                 kin.omega = qd[coord];
             }
             Joint::Prismatic {
-                at,
-                axis,
-                coord,
-                angle,
+                axis, coord, angle, ..
             } => {
-                kin.origin = parent.point(at);
                 kin.origin.p[0] += axis[0] * q[coord];
                 kin.origin.p[1] += axis[1] * q[coord];
                 kin.origin.j[0][coord] += axis[0];
                 kin.origin.j[1][coord] += axis[1];
                 kin.angle = parent.angle + angle;
             }
-            Joint::Locked { at, angle } => {
-                kin.origin = parent.point(at);
+            Joint::Locked { angle, .. } => {
                 kin.angle = parent.angle + angle;
             }
         }
         kin.cs = [kin.angle.cos(), kin.angle.sin()];
-        out[i] = kin;
     }
 }
 
@@ -150,6 +173,14 @@ pub fn rates(bodies: &[Body], qd: &[f64], frames: &mut [BodyKin]) {
 fn joint_at(joint: &Joint) -> Local {
     match *joint {
         Joint::Revolute { at, .. } | Joint::Prismatic { at, .. } | Joint::Locked { at, .. } => at,
+    }
+}
+
+/// The frame a point is fixed in, and its position there.
+pub fn frame<'a>(frames: &'a [BodyKin], point: &PointRef) -> (&'a BodyKin, Local) {
+    match point.body {
+        Some(b) => (&frames[b], point.local),
+        None => (&BodyKin::GROUND, point.local),
     }
 }
 

@@ -103,8 +103,13 @@ pub struct Workspace {
     s0: [f64; MAX_COORDS],
     /// Coordinates of the last loop closure, for the first-order predictor.
     q_last: Option<[f64; MAX_COORDS]>,
-    /// Loop-closure Jacobian over the dependent coordinates at the last closure.
+    /// Loop-closure Jacobian over the dependent coordinates at the last closure (factorised
+    /// in place by the acceleration solve).
     jv: SmallMat,
+    /// Reduced mass matrix of the last evaluation (factorised in place by the solve).
+    mr: SmallMat,
+    /// Reduced force of the last evaluation (the accelerations after the solve).
+    fr: [f64; MAX_COORDS],
 }
 
 impl System {
@@ -246,6 +251,8 @@ impl System {
             s0: [0.0; MAX_COORDS],
             q_last: None,
             jv: SmallMat::zeros(0),
+            mr: SmallMat::zeros(0),
+            fr: [0.0; MAX_COORDS],
         }
     }
 
@@ -389,17 +396,18 @@ impl System {
         ext: &External<'_>,
         qddu: &mut [f64],
     ) -> Result<(), MechError> {
-        let (mut mr, mut rhs) = self.reduced(ws, qu, qdu, ext)?;
+        self.reduce(ws, qu, qdu, ext)?;
         let n = self.coords.len();
         let nu = self.indep.len();
-        if !mr.solve_in_place(&mut rhs[..nu]) {
+        let Workspace { mr, fr, .. } = ws;
+        if !mr.solve_in_place(&mut fr[..nu]) {
             return Err(MechError::Singular { what: "mass" });
         }
         if self.loops.is_empty() {
-            ws.qdd[..n].copy_from_slice(&rhs[..n]);
+            ws.qdd[..n].copy_from_slice(&ws.fr[..n]);
         } else {
             for k in 0..n {
-                ws.qdd[k] = ws.s0[k] + (0..nu).map(|c| ws.s[k][c] * rhs[c]).sum::<f64>();
+                ws.qdd[k] = ws.s0[k] + (0..nu).map(|c| ws.s[k][c] * ws.fr[c]).sum::<f64>();
             }
         }
         for (i, &k) in self.indep.iter().enumerate() {
@@ -417,23 +425,36 @@ impl System {
         qdu: &[f64],
         ext: &External<'_>,
     ) -> Result<(SmallMat, [f64; MAX_COORDS]), MechError> {
+        self.reduce(ws, qu, qdu, ext)?;
+        Ok((ws.mr, ws.fr))
+    }
+
+    /// Fills `ws.mr` and `ws.fr` with the reduced equations at `(qu, qdu)`.
+    fn reduce(
+        &self,
+        ws: &mut Workspace,
+        qu: &[f64],
+        qdu: &[f64],
+        ext: &External<'_>,
+    ) -> Result<(), MechError> {
         self.set_state(ws, qu, qdu)?;
         let n = self.coords.len();
         self.assemble(ws, ext);
         if self.loops.is_empty() {
-            return Ok((ws.mass, ws.force));
+            ws.mr = ws.mass;
+            ws.fr = ws.force;
+            return Ok(());
         }
         let nu = self.indep.len();
         // s₀ = [0; Φ_v⁻¹ γ] with γ = −(a_bias,a − a_bias,b).
         let m = self.dep.len();
-        let mut jv = ws.jv;
         let mut gamma = [0.0; MAX_COORDS];
         for (c, lp) in self.loops.iter().enumerate() {
             let (a, b) = (self.point(ws, &lp.a), self.point(ws, &lp.b));
             gamma[2 * c] = -(a.bias[0] - b.bias[0]);
             gamma[2 * c + 1] = -(a.bias[1] - b.bias[1]);
         }
-        if !jv.solve_in_place(&mut gamma[..m]) {
+        if !ws.jv.solve_in_place(&mut gamma[..m]) {
             return Err(MechError::Singular {
                 what: "loop-closure Jacobian",
             });
@@ -442,23 +463,24 @@ impl System {
         for (j, &k) in self.dep.iter().enumerate() {
             ws.s0[k] = gamma[j];
         }
-        let mut ms = [[0.0; MAX_COORDS]; MAX_COORDS]; // M S
-        let mut ms0 = [0.0; MAX_COORDS];
+        // M_r = Sᵀ (M S), one column of M S at a time; f_r = Sᵀ (Q − h − M s₀).
+        ws.mr.n = nu;
+        let mut col = [0.0; MAX_COORDS];
+        for c in 0..nu {
+            for i in 0..n {
+                col[i] = (0..n).map(|k| ws.mass.a[i][k] * ws.s[k][c]).sum();
+            }
+            for r in 0..nu {
+                ws.mr.a[r][c] = (0..n).map(|k| ws.s[k][r] * col[k]).sum();
+            }
+        }
         for i in 0..n {
-            for c in 0..nu {
-                ms[i][c] = (0..n).map(|k| ws.mass.a[i][k] * ws.s[k][c]).sum();
-            }
-            ms0[i] = (0..n).map(|k| ws.mass.a[i][k] * ws.s0[k]).sum();
+            col[i] = ws.force[i] - (0..n).map(|k| ws.mass.a[i][k] * ws.s0[k]).sum::<f64>();
         }
-        let mut mr = SmallMat::zeros(nu);
-        let mut rhs = [0.0; MAX_COORDS];
         for r in 0..nu {
-            for c in 0..nu {
-                mr.a[r][c] = (0..n).map(|k| ws.s[k][r] * ms[k][c]).sum();
-            }
-            rhs[r] = (0..n).map(|k| ws.s[k][r] * (ws.force[k] - ms0[k])).sum();
+            ws.fr[r] = (0..n).map(|k| ws.s[k][r] * col[k]).sum();
         }
-        Ok((mr, rhs))
+        Ok(())
     }
 
     /// Assembles the full mass matrix and `Q − h` at the frames in `ws`.
@@ -485,16 +507,16 @@ impl System {
         }
         let mut powers = Powers::default();
         for (i, line) in self.lines.iter().enumerate() {
-            let a = kinematics::point(&ws.frames, &line.from);
-            let b = kinematics::point(&ws.frames, &line.to);
-            let d = [b.p[0] - a.p[0], b.p[1] - a.p[1]];
+            let (fa, ra) = kinematics::frame(&ws.frames, &line.from);
+            let (fb, rb) = kinematics::frame(&ws.frames, &line.to);
+            let (pa, pb) = (fa.position(ra), fb.position(rb));
+            let d = [pb[0] - pa[0], pb[1] - pa[1]];
             let length = d[0].hypot(d[1]);
             let u = [d[0] / length, d[1] / length];
             // ∂L/∂q = uᵀ (J_b − J_a)
             let mut dl = [0.0; MAX_COORDS];
-            for (k, dlk) in dl.iter_mut().enumerate().take(n) {
-                *dlk = u[0] * (b.j[0][k] - a.j[0][k]) + u[1] * (b.j[1][k] - a.j[1][k]);
-            }
+            fb.add_projected_jacobian(rb, u, 1.0, &mut dl[..n]);
+            fa.add_projected_jacobian(ra, u, -1.0, &mut dl[..n]);
             let rate: f64 = (0..n).map(|k| dl[k] * ws.qd[k]).sum();
             let st = LineState {
                 length,
@@ -516,11 +538,13 @@ impl System {
             ws.lines[i] = st;
         }
         if let Some(tyre) = &self.tyre {
-            let w = kinematics::point(&ws.frames, &tyre.at);
-            let vz: f64 = (0..n).map(|k| w.j[1][k] * ws.qd[k]).sum();
-            let st = tyre.state(w.p[1], vz, ext.road_z, ext.road_vz);
+            let (f, r) = kinematics::frame(&ws.frames, &tyre.at);
+            let mut jz = [0.0; MAX_COORDS];
+            f.add_projected_jacobian(r, [0.0, 1.0], 1.0, &mut jz[..n]);
+            let vz: f64 = (0..n).map(|k| jz[k] * ws.qd[k]).sum();
+            let st = tyre.state(f.position(r)[1], vz, ext.road_z, ext.road_vz);
             for k in 0..n {
-                ws.force[k] += st.force * w.j[1][k];
+                ws.force[k] += st.force * jz[k];
             }
             let elastic = tyre.stiffness * st.compression.max(0.0);
             powers.road += st.force * ext.road_vz;
