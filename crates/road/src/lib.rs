@@ -48,6 +48,7 @@
 
 mod bump;
 mod error;
+mod fade;
 mod filtered;
 mod flat;
 mod harmonic;
@@ -68,6 +69,7 @@ mod tabulated;
 
 pub use bump::{Bump, BumpRoad};
 pub use error::RoadError;
+pub use fade::FadeIn;
 pub use filtered::{FilteredNoiseRoad, FilteredParams};
 pub use flat::Flat;
 pub use harmonic::{HarmonicParams, HarmonicRoad, Spacing};

@@ -128,6 +128,7 @@ pub(crate) fn iso8608(p: &mut Pairs) -> Result<Iso8608, RoadError> {
             .choice("seed", |v| v.parse::<u64>().ok())?
             .unwrap_or(d.seed),
         duration: p.f64("duration")?.unwrap_or(d.duration),
+        fade: p.f64("fade")?.unwrap_or(d.fade),
         ..d
     };
     let h = &mut r.harmonic;
@@ -168,6 +169,7 @@ pub(crate) fn write_iso8608(f: &mut fmt::Formatter<'_>, r: &Iso8608) -> fmt::Res
     num("n00", r.filtered.n00, d.filtered.n00)?;
     num("dt", r.filtered.dt, d.filtered.dt)?;
     num("duration", r.duration, d.duration)?;
+    num("fade", r.fade, d.fade)?;
     if r.harmonic.harmonics != d.harmonic.harmonics {
         write!(f, ",harmonics={}", r.harmonic.harmonics)?;
     }
