@@ -70,4 +70,19 @@ mod tests {
         };
         assert_eq!(road.sample(0.7), s.sample(0.7));
     }
+
+    #[test]
+    fn iso8608_fade_key_round_trips_and_starts_flat() {
+        let spec = crate::RoadSpec::parse("iso8608:class=D,fade=1").unwrap();
+        assert!(spec.to_string().contains("fade=1"), "{spec}");
+        assert_eq!(crate::RoadSpec::parse(&spec.to_string()).unwrap(), spec);
+        let exact = spec.build_for(16.7, 5.0).unwrap();
+        let table = spec.build_tabulated(16.7, 5.0, 2.5e-4).unwrap();
+        for road in [&exact, &table] {
+            assert_eq!(road.sample(0.0), RoadSample::default());
+            assert!(road.sample(2.0).z != 0.0);
+        }
+        assert!((exact.sample(0.3).z - table.sample(0.3).z).abs() < 1e-9);
+        assert!(crate::RoadSpec::parse("iso8608:fade=-1").is_err());
+    }
 }

@@ -203,12 +203,10 @@ impl RoadSpec {
                 let road = crate::HarmonicRoad::new(&r.psd, &r.harmonic, r.seed, speed_mps)?;
                 let cells =
                     crate::Tabulated::<crate::HarmonicRoad>::cells(duration_s, table_step_s)?;
+                r.validate()?;
                 let grid = road.grid(table_step_s, cells + 1);
-                Ok(Box::new(crate::Tabulated::from_grid(
-                    road,
-                    table_step_s,
-                    &grid,
-                )?))
+                let table = crate::Tabulated::from_grid(road, table_step_s, &grid)?;
+                Ok(r.faded(Box::new(table)))
             }
             _ => self.build_for(speed_mps, duration_s),
         }
