@@ -1,7 +1,4 @@
 #!/usr/bin/env bash
-# What CI does, runnable locally: format, lint with warnings as errors, tests.
+# What CI does, runnable locally: the same script CI runs.
 set -euo pipefail
-cd "$(dirname "$0")/.."
-cargo fmt --all --check
-cargo clippy --workspace --all-targets --locked -- -D warnings
-cargo test --workspace --locked
+exec "$(dirname "$0")/../.ci/run"

@@ -6,8 +6,8 @@ use crate::pam_bank::PamBank;
 use crate::run::build_leg;
 use kangaroo_control::fis::from_fis;
 use kangaroo_control::{
-    Commands, ControlError, Controller, FuzzyController, Mamdani, PaperPid, Passive, Sensors,
-    paper_spec,
+    Commands, ControlError, Controller, FuzzyController, Mamdani, PaperPid, Passive, Sensed,
+    SensorOptions, Sensors, paper_spec,
 };
 use serde::{Deserialize, Serialize};
 
@@ -48,8 +48,24 @@ impl Mode {
             })
     }
 
-    /// A fresh controller for this mode, sampled at the model's period.
+    /// A fresh controller for this mode, sampled at the model's period, behind the model's
+    /// sensor noise and delay (`control.sensors`) when any is set.
     pub fn controller(self, model: &Model) -> Result<Box<dyn Controller>, ModelError> {
+        let controller = self.ideal_controller(model)?;
+        let sensors = model.control.sensors;
+        if self == Mode::Passive || ideal_sensors(&sensors) {
+            return Ok(controller);
+        }
+        let sensed = Sensed::new(controller, sensors).map_err(|e| ModelError::Invalid {
+            key: "control.sensors".into(),
+            value: format!("{sensors:?}"),
+            allowed: e.to_string(),
+        })?;
+        Ok(Box::new(sensed))
+    }
+
+    /// This mode's controller with ideal sensors.
+    fn ideal_controller(self, model: &Model) -> Result<Box<dyn Controller>, ModelError> {
         Ok(match self {
             Mode::Passive => Box::new(Passive),
             Mode::Fuzzy => {
@@ -148,4 +164,12 @@ pub fn pid_controller(model: &Model) -> Result<PaperPid, ModelError> {
 pub fn pam_command_range(model: &Model) -> Result<[[f64; 2]; 3], ModelError> {
     let (mut leg, _) = build_leg(model)?;
     Ok(PamBank::fit(&model.pam, &mut leg.system)?.command_range())
+}
+
+/// `true` when `s` adds neither noise nor delay (its seed then does not matter).
+fn ideal_sensors(s: &SensorOptions) -> bool {
+    *s == SensorOptions {
+        seed: s.seed,
+        ..SensorOptions::default()
+    }
 }

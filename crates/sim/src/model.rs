@@ -23,12 +23,15 @@ pub const PAPER_MODEL: &str = include_str!("../models/paper.toml");
 pub struct ControlSettings {
     /// Sample period of the controller, with zero-order hold [s] (default 1 ms).
     pub sample_period: f64,
+    /// Noise and delay of what the controller measures (default: ideal sensors).
+    pub sensors: kangaroo_control::SensorOptions,
 }
 
 impl Default for ControlSettings {
     fn default() -> Self {
         Self {
             sample_period: 1.0e-3,
+            sensors: kangaroo_control::SensorOptions::default(),
         }
     }
 }

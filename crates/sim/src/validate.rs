@@ -96,6 +96,24 @@ impl Model {
         let s = &self.solver;
         let ts = self.control.sample_period;
         c.positive("control.sample_period", ts, "s");
+        let so = &self.control.sensors;
+        for (key, v, unit) in [
+            ("body_acc_std", so.body_acc_std, "m/s²"),
+            ("body_vel_std", so.body_vel_std, "m/s"),
+            ("body_z_std", so.body_z_std, "m"),
+            ("deflection_std", so.deflection_std, "m"),
+        ] {
+            c.non_negative(&format!("control.sensors.{key}"), v, unit);
+        }
+        c.rule(
+            so.delay_samples <= kangaroo_control::MAX_DELAY_SAMPLES,
+            "control.sensors.delay_samples",
+            so.delay_samples as f64,
+            &format!(
+                "0 … {} whole samples [-]",
+                kangaroo_control::MAX_DELAY_SAMPLES
+            ),
+        );
         c.rule(
             s.step > 0.0 && s.step <= ts,
             "solver.step",

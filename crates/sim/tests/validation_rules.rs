@@ -208,6 +208,31 @@ const MODEL_RULES: &[Rule] = &[
         "a positive number [s]",
     ),
     (
+        &["control.sensors.body_acc_std=-0.1"],
+        "control.sensors.body_acc_std",
+        "zero or more [m/s²]",
+    ),
+    (
+        &["control.sensors.body_vel_std=-0.1"],
+        "control.sensors.body_vel_std",
+        "zero or more [m/s]",
+    ),
+    (
+        &["control.sensors.body_z_std=-0.1"],
+        "control.sensors.body_z_std",
+        "zero or more [m]",
+    ),
+    (
+        &["control.sensors.deflection_std=-0.1"],
+        "control.sensors.deflection_std",
+        "zero or more [m]",
+    ),
+    (
+        &["control.sensors.delay_samples=2000000"],
+        "control.sensors.delay_samples",
+        "whole samples [-]",
+    ),
+    (
         &["solver.step=0.01"],
         "solver.step",
         "a step in (0, control.sample_period = 0.001] [s]",
