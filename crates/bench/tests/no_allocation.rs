@@ -59,7 +59,7 @@ fn count(method: Method, mode: Mode, samples: u64) -> (u64, u64) {
             suspension_deflection: y[1] - y[0],
         };
         let before = allocations();
-        plant.actuator = ctl.update(&sensors);
+        plant.commands = ctl.update(&sensors);
         let mid = allocations();
         int.advance(&mut plant, t, t + ts, &mut y)
             .expect("advances");

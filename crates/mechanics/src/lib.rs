@@ -31,7 +31,7 @@ pub use error::MechError;
 pub use kangaroo::{Leg, Preloads};
 pub use modes::{Modes, modes};
 pub use params::{LegParams, PreloadMethod, Variant};
-pub use system::{External, System, Workspace};
+pub use system::{External, LineActuators, System, Workspace};
 
 /// Builds the leg in `variant` with its preloads solved by `method`, returning the leg and the
 /// static balance in `variant` (residual per independent coordinate).

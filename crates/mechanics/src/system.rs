@@ -47,15 +47,31 @@ pub struct System {
     dep: Vec<usize>,
 }
 
+/// The actuators on the lines: each one's tension given its line's current state, so that an
+/// actuator whose force depends on length and rate (a pneumatic muscle) is evaluated on the
+/// same kinematics as the line's spring and damper.
+pub trait LineActuators {
+    /// Tension [N] of actuator `index` ([`Line::actuator`]) on a line of length `length` [m]
+    /// lengthening at `rate` [m/s].
+    fn tension(&self, index: usize, length: f64, rate: f64) -> f64;
+}
+
+/// Tensions held whatever the line's state, indexed by [`Line::actuator`] (zero past the end).
+impl<const N: usize> LineActuators for [f64; N] {
+    fn tension(&self, index: usize, _length: f64, _rate: f64) -> f64 {
+        self.get(index).copied().unwrap_or(0.0)
+    }
+}
+
 /// What the environment imposes at one instant.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Clone, Copy)]
 pub struct External<'a> {
     /// Road height under the tyre [m].
     pub road_z: f64,
     /// Road vertical velocity [m/s].
     pub road_vz: f64,
-    /// Actuator tensions, indexed by [`Line::actuator`] [N].
-    pub actuator: &'a [f64],
+    /// The line actuators.
+    pub actuator: &'a dyn LineActuators,
 }
 
 impl External<'_> {
@@ -63,7 +79,7 @@ impl External<'_> {
     pub const PASSIVE: External<'static> = External {
         road_z: 0.0,
         road_vz: 0.0,
-        actuator: &[],
+        actuator: &[0.0; 0],
     };
 }
 
@@ -525,9 +541,7 @@ impl System {
                 damper: line.damping * rate,
                 actuator: line
                     .actuator
-                    .and_then(|a| ext.actuator.get(a))
-                    .copied()
-                    .unwrap_or(0.0),
+                    .map_or(0.0, |a| ext.actuator.tension(a, length, rate)),
             };
             let t = st.tension();
             for k in 0..n {

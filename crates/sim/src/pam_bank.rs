@@ -16,8 +16,7 @@
 use crate::error::ModelError;
 use crate::pams::{PAM_LINES, PamSettings};
 use kangaroo_actuators::{Pam, PressureLag, Realisation};
-use kangaroo_mechanics::line::Line;
-use kangaroo_mechanics::{MechError, System, Workspace};
+use kangaroo_mechanics::{System, Workspace};
 
 /// Number of muscles (foot, calf, thigh).
 pub const PAMS: usize = 3;
@@ -57,7 +56,7 @@ impl PamBank {
                     allowed: format!("a leg with an actuated {} line", PAM_LINES[i]),
                 })?;
         }
-        let lengths = static_lengths(system, &lines)?;
+        let lengths = lines.map(|k| system.lines[k].reference_length);
         let mut static_force = [0.0; PAMS];
         let mut pressure_cmd = [0.0; PAMS];
         for i in 0..PAMS {
@@ -94,25 +93,4 @@ impl PamBank {
             r
         })
     }
-}
-
-/// Length [m] and length rate [m/s] of `line` at the state held in `ws` (after
-/// [`System::set_state`]), as the mechanics computes them.
-pub fn line_kinematics(system: &System, ws: &Workspace, line: &Line) -> (f64, f64) {
-    let nc = system.coords.len();
-    let a = system.point(ws, &line.from);
-    let b = system.point(ws, &line.to);
-    let d = [b.p[0] - a.p[0], b.p[1] - a.p[1]];
-    let length = d[0].hypot(d[1]);
-    let (va, vb) = (a.velocity(&ws.qd[..nc]), b.velocity(&ws.qd[..nc]));
-    let rate = (d[0] * (vb[0] - va[0]) + d[1] * (vb[1] - va[1])) / length;
-    (length, rate)
-}
-
-/// Lengths of `lines` at the reference posture [m].
-fn static_lengths(system: &System, lines: &[usize; PAMS]) -> Result<[f64; PAMS], MechError> {
-    let mut ws = system.workspace();
-    let q = system.reference_state();
-    system.set_state(&mut ws, &q, &vec![0.0; q.len()])?;
-    Ok(lines.map(|k| line_kinematics(system, &ws, &system.lines[k]).0))
 }

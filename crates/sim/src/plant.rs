@@ -9,8 +9,8 @@
 //! pressure: the held commanded pressure (τ = 0) or the lag state `ṗ = (p_cmd − p)/τ`.
 
 use crate::integrator::OdeSystem;
-use crate::pam_bank::{PAMS, PamBank, line_kinematics};
-use kangaroo_mechanics::{External, MechError, System, Workspace};
+use crate::pam_bank::{PAMS, PamBank};
+use kangaroo_mechanics::{External, LineActuators, MechError, System, Workspace};
 use kangaroo_road::Road;
 
 /// Number of energy integrals appended to the mechanical state.
@@ -24,8 +24,6 @@ pub struct Plant<'a> {
     pub ws: Workspace,
     /// The road.
     pub road: &'a dyn Road,
-    /// Actuator tensions of the last evaluation [N]; without muscles, the held commands.
-    pub actuator: [f64; 3],
     /// The controller's commands held since the last sampling instant [N].
     pub commands: [f64; 3],
     /// The muscles, if fitted (fuzzy and PID modes).
@@ -42,7 +40,6 @@ impl<'a> Plant<'a> {
             system,
             ws: system.workspace(),
             road,
-            actuator: [0.0; 3],
             commands: [0.0; 3],
             pams: None,
             pressure: [0.0; PAMS],
@@ -95,29 +92,35 @@ impl<'a> Plant<'a> {
         y
     }
 
-    /// Sets `self.actuator` (and the pressure derivatives) from the muscles at `(q, q̇)`.
-    fn pam_forces(&mut self, y: &[f64], dy: &mut [f64]) -> Result<(), MechError> {
+    /// The muscles' actual pressures at state `y`, with the lag's derivatives into `dy`.
+    fn pressures(&mut self, y: &[f64], dy: &mut [f64]) {
         let ps = self.pressure_states();
-        let Some(bank) = &self.pams else {
-            self.actuator = self.commands;
-            return Ok(());
-        };
-        let n = self.dof;
-        self.system.set_state(&mut self.ws, &y[..n], &y[n..2 * n])?;
+        let Some(bank) = &self.pams else { return };
         for i in 0..PAMS {
-            let line = &self.system.lines[bank.lines[i]];
-            let (l, rate) = line_kinematics(self.system, &self.ws, line);
-            let p = match ps {
+            self.pressure[i] = match ps {
                 Some(k) => {
                     dy[k + i] = bank.lag.derivative(y[k + i], bank.pressure_cmd[i]);
                     y[k + i]
                 }
                 None => bank.pressure_cmd[i],
             };
-            self.pressure[i] = p;
-            self.actuator[i] = bank.pams[i].force(l, rate, p);
         }
-        Ok(())
+    }
+}
+
+/// The muscles at their current pressures as the mechanics' line actuators: Eq. 9 at the line
+/// length and rate of the evaluation itself.
+struct Muscles<'b> {
+    bank: &'b PamBank,
+    pressure: &'b [f64; PAMS],
+}
+
+impl LineActuators for Muscles<'_> {
+    fn tension(&self, index: usize, length: f64, rate: f64) -> f64 {
+        match self.bank.pams.get(index) {
+            Some(pam) => pam.force(length, rate, self.pressure[index]),
+            None => 0.0,
+        }
     }
 }
 
@@ -126,12 +129,23 @@ impl OdeSystem for Plant<'_> {
 
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), MechError> {
         let n = self.dof;
-        self.pam_forces(y, dy)?;
+        self.pressures(y, dy);
         let r = self.road.sample(t);
+        let muscles;
+        let actuator: &dyn LineActuators = match &self.pams {
+            Some(bank) => {
+                muscles = Muscles {
+                    bank,
+                    pressure: &self.pressure,
+                };
+                &muscles
+            }
+            None => &self.commands,
+        };
         let ext = External {
             road_z: r.z,
             road_vz: r.vz,
-            actuator: &self.actuator,
+            actuator,
         };
         let (q, rest) = y.split_at(n);
         let qd = &rest[..n];

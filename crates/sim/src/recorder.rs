@@ -128,7 +128,9 @@ impl<'a> Recorder<'a> {
         self.airborne = off;
         for (i, s) in ev.pams.iter_mut().enumerate() {
             s.max_pressure_bar = s.max_pressure_bar.max(plant.pressure[i] / BAR);
-            s.max_force_n = s.max_force_n.max(plant.actuator[i]);
+            s.max_force_n = s
+                .max_force_n
+                .max(plant.ws.lines[self.pam_lines[i]].actuator);
         }
     }
 
