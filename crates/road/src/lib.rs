@@ -75,7 +75,7 @@ pub use flat::Flat;
 pub use harmonic::{HarmonicParams, HarmonicRoad, Spacing};
 pub use iso8608::{IsoClass, IsoMethod, N0, RoadPsd};
 pub use iso8608_road::Iso8608;
-pub use keys::{KINDS, KeyDoc, grammar_help};
+pub use keys::{KINDS, KeyDoc, edit_distance, grammar_help};
 pub use measured::{MIN_POINTS, MeasuredProfile, MeasuredRoad};
 pub use shape::EventShape;
 pub use sine::Sine;

@@ -208,23 +208,9 @@ fn merge(into: &mut Value, schema: &Value, patch: Value, path: &str) -> Result<(
 
 /// The candidate closest to `word` by edit distance, if reasonably close.
 pub fn nearest<'a>(word: &str, candidates: &[&'a str]) -> Option<&'a str> {
-    let dist = |a: &str, b: &str| {
-        let b: Vec<char> = b.chars().collect();
-        let mut row: Vec<usize> = (0..=b.len()).collect();
-        for (i, ca) in a.chars().enumerate() {
-            let mut prev = row[0];
-            row[0] = i + 1;
-            for (j, cb) in b.iter().enumerate() {
-                let cur = row[j + 1];
-                row[j + 1] = (prev + usize::from(ca != *cb)).min(row[j] + 1).min(cur + 1);
-                prev = cur;
-            }
-        }
-        row[b.len()]
-    };
     candidates
         .iter()
-        .map(|c| (dist(word, c), *c))
+        .map(|c| (kangaroo_road::edit_distance(word, c), *c))
         .min()
         .filter(|(d, c)| *d <= (c.len().max(word.len()) / 2).max(2))
         .map(|(_, c)| c)
