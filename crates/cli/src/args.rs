@@ -84,18 +84,25 @@ pub struct SimulateArgs {
     /// Road, as `kind:key=value,...` (e.g. `sine:amplitude=0.01,frequency=1.5`); `--road help` lists them.
     #[arg(long, default_value = "flat")]
     pub road: String,
-    /// Vehicle speed [km/h].
-    #[arg(long, default_value_t = 36.0)]
+    /// Vehicle speed [km/h] (used by roads defined over distance; time-based roads ignore it).
+    #[arg(long, default_value_t = 36.0, allow_negative_numbers = true)]
     pub speed: f64,
     /// Simulated time [s].
-    #[arg(long, default_value_t = 5.0)]
+    #[arg(long, default_value_t = 5.0, allow_negative_numbers = true)]
     pub duration: f64,
-    /// Controller mode: passive, fuzzy or pid.
+    /// Seed of a random road (overrides the spec's `seed`).
+    #[arg(long, allow_negative_numbers = true)]
+    pub seed: Option<u64>,
+    /// Controller mode: passive, fuzzy or pid (any case).
     #[arg(long, default_value = "passive")]
     pub mode: String,
-    /// Record every n-th controller sample.
-    #[arg(long, default_value_t = 1)]
+    /// Record every n-th controller sample (the summary's statistics use the recorded rows).
+    #[arg(long, default_value_t = 1, allow_negative_numbers = true)]
     pub record_every: usize,
+    /// Run even when the start is not a stable equilibrium (the run is then marked so in
+    /// summary.json and on the console).
+    #[arg(long)]
+    pub allow_unstable: bool,
     /// Output directory (created if missing).
     #[arg(long, default_value = "out")]
     pub out: PathBuf,

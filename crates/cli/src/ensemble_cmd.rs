@@ -15,10 +15,10 @@ pub struct EnsembleArgs {
     #[arg(long, default_value = "iso8608:class=D")]
     pub road: String,
     /// Number of roads N.
-    #[arg(long, default_value_t = 100)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 100)]
     pub count: u64,
     /// Seed of the first road.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 1)]
     pub seed_start: u64,
     /// Comma-separated controller modes.
     #[arg(long, default_value = "passive,fuzzy,pid")]
@@ -27,13 +27,13 @@ pub struct EnsembleArgs {
     #[arg(long, value_name = "KEY=V1,V2,...")]
     pub grid: Vec<String>,
     /// Vehicle speed [km/h].
-    #[arg(long, default_value_t = 60.0)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 60.0)]
     pub speed: f64,
     /// Simulated time of each run [s].
-    #[arg(long, default_value_t = 10.0)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 10.0)]
     pub duration: f64,
     /// Worker threads (0: one per core).
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 0)]
     pub threads: usize,
     /// Run only the runs with index % n == i, for a job array (`i/n`).
     #[arg(long, value_name = "I/N")]
@@ -63,6 +63,7 @@ fn failure(e: StudyError) -> Failure {
 
 /// Runs `kangaroo ensemble`.
 pub fn run(g: &Global, a: &EnsembleArgs) -> Result<(), Failure> {
+    crate::out_path::out_dir("--out", &a.out)?;
     if !a.merge.is_empty() {
         let m = merge(&a.merge, &a.out).map_err(failure)?;
         println!(

@@ -6,12 +6,21 @@ mod ensemble_cmd;
 mod fuzzy_cmd;
 mod model_cmd;
 mod modes_cmd;
+mod out_path;
 mod reproduce_cmd;
 mod road_cmd;
 mod simulate_cmd;
 
 use clap::Parser;
 use std::process::ExitCode;
+
+/// The commit this binary was built from, where the build knew it.
+pub const GIT_COMMIT: Option<&str> = option_env!("KANGAROO_GIT_COMMIT");
+
+/// The provenance block of an output of `model` made by this process.
+pub fn provenance(model: &kangaroo_sim::Model) -> kangaroo_sim::provenance::Provenance {
+    kangaroo_sim::provenance::Provenance::new(model, GIT_COMMIT)
+}
 
 /// A failure, classified for the exit code.
 pub enum Failure {

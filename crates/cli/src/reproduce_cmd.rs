@@ -20,7 +20,7 @@ pub struct ReproduceArgs {
     #[arg(long)]
     pub quiet: bool,
     /// Worker threads (default: one per core); the results do not depend on it.
-    #[arg(long, value_name = "N")]
+    #[arg(long, allow_negative_numbers = true, value_name = "N")]
     pub threads: Option<usize>,
     /// A reduced grid for a quick look: short runs, six frequencies, three measured periods.
     #[arg(long)]
@@ -54,6 +54,9 @@ fn config(a: &ReproduceArgs) -> Result<ReproduceConfig, ReportError> {
 pub fn run(g: &Global, a: &ReproduceArgs) -> Result<(), Failure> {
     let model = resolve(g)?;
     let cfg = config(a)?;
+    crate::out_path::out_dir("--out", &a.out)?;
+    let _lock = kangaroo_sim::output::DirLock::acquire(&a.out)
+        .map_err(|e| Failure::Input(anyhow::anyhow!("--out {}: {e}", a.out.display())))?;
     let start = Instant::now();
     // Every finished simulation is kept, so that a killed run can be resumed.
     let cache = CacheDir {

@@ -3,9 +3,12 @@
 use crate::Failure;
 use anyhow::{Context, anyhow};
 use clap::Args;
-use kangaroo_road::{IsoMethod, RoadKind, RoadSpec, Table6Options, table6_comparison};
+use kangaroo_road::{IsoMethod, RoadSpec, Table6Options, table6_comparison};
 use kangaroo_sim::output::write_atomic;
 use std::path::PathBuf;
+
+/// Most rows `kangaroo road` writes to one profile.
+pub const MAX_PROFILE_ROWS: u64 = 10_000_000;
 
 /// `kangaroo road`.
 #[derive(Debug, Args)]
@@ -14,16 +17,16 @@ pub struct RoadArgs {
     #[arg(long, default_value = "iso8608:class=C")]
     pub road: String,
     /// Vehicle speed [km/h].
-    #[arg(long, default_value_t = 60.0)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 60.0)]
     pub speed: f64,
     /// Length of the profile in time [s].
-    #[arg(long, default_value_t = 20.0)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 20.0)]
     pub duration: f64,
     /// Sample interval [s].
-    #[arg(long, default_value_t = 1e-3)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 1e-3)]
     pub dt: f64,
     /// Seed of a random road (overrides the spec's `seed`).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub seed: Option<u64>,
     /// Output CSV file (`t_s, x_m, z_m, vz_mps, az_mps2`).
     #[arg(long, default_value = "road.csv")]
@@ -43,8 +46,13 @@ pub fn run(a: &RoadArgs) -> Result<(), Failure> {
         return table6(a.seed.unwrap_or(1));
     }
     let mut spec = RoadSpec::parse(&a.road).map_err(|e| anyhow!("--road `{}`: {e}", a.road))?;
-    if let (RoadKind::Iso8608(r), Some(seed)) = (&mut spec.kind, a.seed) {
-        r.seed = seed;
+    if let Some(seed) = a.seed
+        && !spec.set_seed(seed)
+    {
+        return Err(Failure::Input(anyhow!(
+            "--seed {seed}: the road `{}` is not random and has no seed; drop --seed or use an iso8608 road",
+            a.road
+        )));
     }
     let bad = |flag: &str, v: f64, allowed: &str| {
         Failure::Input(anyhow!("{flag} = {v} is not allowed: expected {allowed}"))
@@ -62,6 +70,19 @@ pub fn run(a: &RoadArgs) -> Result<(), Failure> {
             "a positive interval no longer than --duration [s]",
         ));
     }
+    let rows = (a.duration / a.dt).round() + 1.0;
+    if rows > MAX_PROFILE_ROWS as f64 {
+        return Err(bad(
+            "--dt",
+            a.dt,
+            &format!(
+                "an interval of at least {:.3e} s for --duration {} s: the profile may have at most {MAX_PROFILE_ROWS} rows (≈ 0.7 GB of CSV); this one would have {rows:.3e}",
+                a.duration / (MAX_PROFILE_ROWS - 1) as f64,
+                a.duration
+            ),
+        ));
+    }
+    crate::out_path::out_file("--out", &a.out)?;
     let v = a.speed / 3.6;
     let road = spec
         .build_for(v, a.duration)

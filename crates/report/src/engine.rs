@@ -22,6 +22,8 @@ pub fn run_all<T: Send>(
     let mut order: Vec<usize> = (0..count).collect();
     order.sort_by(|&a, &b| cost(b).total_cmp(&cost(a)).then(a.cmp(&b)));
     let bar = progress_bar(count as u64, progress);
+    let lines = (progress && !std::io::stderr().is_terminal())
+        .then(|| kangaroo_sim::progress::PlainLines::new("simulations", count as u64));
     let mut builder = rayon::ThreadPoolBuilder::new();
     if let Some(n) = threads {
         builder = builder.num_threads(n);
@@ -38,11 +40,17 @@ pub fn run_all<T: Send>(
             .map(|&i| {
                 let r = work(i);
                 bar.inc(1);
+                if let Some(l) = &lines {
+                    l.inc();
+                }
                 (i, r)
             })
             .collect()
     });
     bar.finish_and_clear();
+    if let Some(l) = &lines {
+        l.finish();
+    }
     let mut slots: Vec<Option<(T, f64)>> = (0..count).map(|_| None).collect();
     // Report the first failure in job order, whatever order the jobs finished in.
     let mut failures: Vec<(usize, ReportError)> = Vec::new();
@@ -58,15 +66,16 @@ pub fn run_all<T: Send>(
     Ok(slots.into_iter().flatten().collect())
 }
 
-/// A bar on stderr when it is a terminal and `show` is set; hidden otherwise.
+/// A bar on stderr when it is a terminal and `show` is set; hidden otherwise (plain lines
+/// take its place in a log: [`kangaroo_sim::progress::PlainLines`]).
 fn progress_bar(len: u64, show: bool) -> ProgressBar {
     if !(show && std::io::stderr().is_terminal()) {
         return ProgressBar::with_draw_target(Some(len), ProgressDrawTarget::hidden());
     }
     let bar = ProgressBar::new(len);
-    if let Ok(style) =
-        ProgressStyle::with_template("{spinner} reproducing [{bar:40}] {pos}/{len} runs {elapsed}")
-    {
+    if let Ok(style) = ProgressStyle::with_template(
+        "{spinner} reproducing [{bar:40}] {pos}/{len} runs, {elapsed} elapsed, eta {eta}",
+    ) {
         bar.set_style(style.progress_chars("=> "));
     }
     bar

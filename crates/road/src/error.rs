@@ -75,6 +75,32 @@ pub enum RoadError {
         /// The operating system's message.
         message: String,
     },
+    /// A profile file has fewer than [`crate::MIN_POINTS`] data points.
+    #[error(
+        "road profile `{source_name}` has {points} data point(s); a profile needs at least {} (distance, elevation) rows",
+        crate::MIN_POINTS
+    )]
+    ProfileTooShort {
+        /// The file path (or "<string>").
+        source_name: String,
+        /// Data points found.
+        points: usize,
+    },
+    /// A run that would drive past the end of a measured profile.
+    #[error(
+        "the measured profile covers {length_m} m but {duration_s} s at {speed_mps:.4} m/s drives {driven_m:.3} m; shorten --duration to at most {:.4} s, lower --speed, or say what lies beyond the end with `extend=hold` (last height held) or `extend=repeat` (driven again from the start)",
+        length_m / speed_mps
+    )]
+    ProfileEnds {
+        /// Distance the profile covers [m].
+        length_m: f64,
+        /// Distance the run would drive [m].
+        driven_m: f64,
+        /// The run's duration [s].
+        duration_s: f64,
+        /// Vehicle speed [m/s].
+        speed_mps: f64,
+    },
     /// A profile file was read but its content is unusable.
     #[error("road profile `{source_name}` line {line}: {message}")]
     Profile {

@@ -141,13 +141,21 @@ pub const KINDS: &[(&str, &str, &[KeyDoc])] = &[
     ),
     (
         "measured",
-        "CSV profile: distance [m], elevation [m]; natural cubic spline",
-        &[key(
-            "file",
-            "-",
-            "required",
-            "path to the CSV (no commas in the path)",
-        )],
+        "CSV profile: distance and elevation, units from the header (x_m,z_mm; no header: metres); natural cubic spline",
+        &[
+            key(
+                "file",
+                "-",
+                "required",
+                "path to the CSV (no commas in the path)",
+            ),
+            key(
+                "extend",
+                "-",
+                "error",
+                "beyond the profile's end: error (refuse the run) | hold (last height) | repeat (from the start again)",
+            ),
+        ],
     ),
 ];
 

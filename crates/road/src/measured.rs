@@ -1,18 +1,54 @@
 //! Measured road profiles: elevation against distance, read from a CSV file.
 //!
-//! The file has two columns, distance [m] and elevation [m], separated by a comma (or
-//! semicolon, tab or spaces). The first line may be a header; lines that are empty or start
-//! with `#` are skipped. Distances must increase strictly; at least 4 points are needed.
-//! The profile is a natural cubic spline in distance (C²), met at `x = x_first + v t`:
-//! `ż = v dz/dx` and `z̈ = v² d²z/dx²` exactly. Before the first and after the last point the
-//! road holds the end elevation.
+//! The file has a distance and an elevation column, separated by commas (or semicolons, tabs
+//! or spaces). A header names the columns with their units (`x_m,z_mm`, or the output of
+//! `kangaroo road` as it is: [`crate::profile_columns`]); without one, the two columns are
+//! metres. Lines that are empty or start with `#` are skipped. Distances must increase
+//! strictly; at least 4 points are needed. The profile is a natural cubic spline in distance
+//! (C²), met at `x = x_first + v t`: `ż = v dz/dx` and `z̈ = v² d²z/dx²` exactly.
+//!
+//! A run longer than the profile is an error unless the spec says what lies beyond its end
+//! ([`Extend`]): the last height held, or the profile driven again from its start.
 
 use crate::error::check_speed;
+use crate::profile_columns::Columns;
 use crate::spline::CubicSpline;
 use crate::{Road, RoadError, RoadSample};
+use serde::{Deserialize, Serialize};
 
 /// Fewest points a profile may have.
 pub const MIN_POINTS: usize = 4;
+
+/// What a measured road is beyond the end of its profile (`extend` key).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Extend {
+    /// A run that drives past the end is refused before it starts.
+    #[default]
+    Error,
+    /// The last elevation is held (a level road from the end on).
+    Hold,
+    /// The profile is driven again from its start (a step where its ends differ in height).
+    Repeat,
+}
+
+impl Extend {
+    /// The name in a spec.
+    pub fn name(self) -> &'static str {
+        match self {
+            Extend::Error => "error",
+            Extend::Hold => "hold",
+            Extend::Repeat => "repeat",
+        }
+    }
+
+    /// Parses a spec value.
+    pub fn from_name(s: &str) -> Option<Self> {
+        [Extend::Error, Extend::Hold, Extend::Repeat]
+            .into_iter()
+            .find(|e| e.name() == s)
+    }
+}
 
 /// A measured profile, elevation against distance.
 #[derive(Debug, Clone, PartialEq)]
@@ -40,7 +76,7 @@ impl MeasuredProfile {
         };
         let mut xs: Vec<f64> = Vec::new();
         let mut ys: Vec<f64> = Vec::new();
-        let mut first_content = true;
+        let mut columns: Option<Columns> = None;
         for (idx, raw) in text.lines().enumerate() {
             let line_no = idx + 1;
             let line = raw.trim();
@@ -52,25 +88,47 @@ impl MeasuredProfile {
                 .filter(|f| !f.is_empty())
                 .collect();
             let parsed: Option<Vec<f64>> = fields.iter().map(|f| f.parse::<f64>().ok()).collect();
-            let is_header = first_content && parsed.is_none();
-            first_content = false;
-            if is_header {
-                continue;
-            }
+            let cols = match (columns, &parsed) {
+                (None, None) => {
+                    // A header's names may hold spaces (`distance [m]`) where a separator
+                    // other than a space is used.
+                    let names: Vec<&str> = if line.contains([',', ';', '\t']) {
+                        line.split([',', ';', '\t']).collect()
+                    } else {
+                        fields
+                    };
+                    columns = Some(Columns::from_header(&names).map_err(|m| err(line_no, m))?);
+                    continue;
+                }
+                (None, Some(_)) => *columns.insert(Columns::PLAIN),
+                (Some(c), _) => c,
+            };
             let values = match parsed {
-                Some(v) if v.len() == 2 => v,
+                Some(v) if v.len() == cols.count => v,
                 Some(v) => {
                     return Err(err(
                         line_no,
                         format!(
-                            "expected 2 columns (distance [m], elevation [m]), found {}",
+                            "expected {} columns, as {}, found {}",
+                            cols.count,
+                            if cols == Columns::PLAIN {
+                                "distance [m] and elevation [m] (a file without a header)"
+                            } else {
+                                "the header names"
+                            },
                             v.len()
                         ),
                     ));
                 }
-                None => return Err(err(line_no, format!("`{line}` is not two numbers"))),
+                None => {
+                    return Err(err(
+                        line_no,
+                        format!("`{line}` is not {} numbers", cols.count),
+                    ));
+                }
             };
-            let (x, y) = (values[0], values[1]);
+            let x = values[cols.distance] * cols.distance_scale;
+            let y = values[cols.elevation] * cols.elevation_scale;
             if !x.is_finite() || !y.is_finite() {
                 return Err(err(
                     line_no,
@@ -87,10 +145,10 @@ impl MeasuredProfile {
             ys.push(y);
         }
         if xs.len() < MIN_POINTS {
-            return Err(err(
-                0,
-                format!("{} data points, at least {MIN_POINTS} are needed", xs.len()),
-            ));
+            return Err(RoadError::ProfileTooShort {
+                source_name: source_name.to_string(),
+                points: xs.len(),
+            });
         }
         let points = xs.len();
         Ok(MeasuredProfile {
@@ -119,12 +177,28 @@ impl MeasuredProfile {
         self.spline.eval(self.spline.start() + x)
     }
 
-    /// This profile driven at `speed` [m/s].
-    pub fn at_speed(self, speed: f64) -> Result<MeasuredRoad, RoadError> {
+    /// This profile driven at `speed` [m/s] for `duration` [s], `extend` saying what lies
+    /// beyond its end; with [`Extend::Error`] a run that would pass the end is refused.
+    pub fn drive(
+        self,
+        speed: f64,
+        extend: Extend,
+        duration: f64,
+    ) -> Result<MeasuredRoad, RoadError> {
         check_speed(speed)?;
+        let driven = speed * duration;
+        if extend == Extend::Error && driven > self.length() * (1.0 + 1e-12) {
+            return Err(RoadError::ProfileEnds {
+                length_m: self.length(),
+                driven_m: driven,
+                duration_s: duration,
+                speed_mps: speed,
+            });
+        }
         Ok(MeasuredRoad {
             profile: self,
             speed,
+            extend,
         })
     }
 }
@@ -136,12 +210,19 @@ pub struct MeasuredRoad {
     pub profile: MeasuredProfile,
     /// Vehicle speed v [m/s].
     pub speed: f64,
+    /// What the road is beyond the profile's end.
+    pub extend: Extend,
 }
 
 impl Road for MeasuredRoad {
     fn sample(&self, t: f64) -> RoadSample {
         let v = self.speed;
-        let (z, dz, d2z) = self.profile.at_distance(v * t);
+        let length = self.profile.length();
+        let x = match self.extend {
+            Extend::Repeat if length > 0.0 => (v * t).rem_euclid(length),
+            _ => v * t,
+        };
+        let (z, dz, d2z) = self.profile.at_distance(x);
         RoadSample {
             z,
             vz: v * dz,

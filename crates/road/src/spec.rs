@@ -42,6 +42,9 @@ pub enum RoadKind {
     Measured {
         /// Path of the CSV profile, relative to the working directory.
         file: String,
+        /// What the road is beyond the profile's end.
+        #[serde(default)]
+        extend: crate::Extend,
     },
 }
 
@@ -122,8 +125,11 @@ impl RoadSpec {
                 file: p.string("file")?.ok_or_else(|| RoadError::MissingKey {
                     kind: "measured".into(),
                     key: "file".into(),
-                    what: "path to a CSV of distance [m], elevation [m]".into(),
+                    what: "path to a CSV of distance and elevation, e.g. columns x_m,z_mm".into(),
                 })?,
+                extend: p
+                    .choice("extend", crate::Extend::from_name)?
+                    .unwrap_or_default(),
             },
             other => {
                 return Err(RoadError::UnknownKind {
@@ -148,6 +154,26 @@ impl RoadSpec {
             RoadKind::Iso8608(_) => "iso8608",
             RoadKind::Measured { .. } => "measured",
         }
+    }
+
+    /// Sets the seed of a random road; `false` (and no change) for a road that has none.
+    pub fn set_seed(&mut self, seed: u64) -> bool {
+        match &mut self.kind {
+            RoadKind::Iso8608(r) => {
+                r.seed = seed;
+                true
+            }
+            _ => false,
+        }
+    }
+
+    /// `true` for a road defined over time (`flat`, `sine`, `sweep`), which the vehicle speed
+    /// does not change.
+    pub fn is_time_based(&self) -> bool {
+        matches!(
+            self.kind,
+            RoadKind::Flat | RoadKind::Sine(_) | RoadKind::Sweep(_)
+        )
     }
 
     /// The road at `speed_mps` [m/s]; a filtered random road covers its spec's `duration`.
@@ -178,8 +204,8 @@ impl RoadSpec {
             RoadKind::Bump(b) => Box::new(b.at_speed(speed_mps)?),
             RoadKind::Step(s) => Box::new(s.at_speed(speed_mps)?),
             RoadKind::Iso8608(r) => r.build(speed_mps, duration_s)?,
-            RoadKind::Measured { file } => {
-                Box::new(MeasuredProfile::from_file(file)?.at_speed(speed_mps)?)
+            RoadKind::Measured { file, extend } => {
+                Box::new(MeasuredProfile::from_file(file)?.drive(speed_mps, *extend, duration_s)?)
             }
         })
     }
@@ -263,7 +289,12 @@ impl fmt::Display for RoadSpec {
                 keys.push(("shape", s.shape.name().into()));
             }
             RoadKind::Iso8608(r) => return crate::spec_parse::write_iso8608(f, r),
-            RoadKind::Measured { file } => keys.push(("file", file.clone())),
+            RoadKind::Measured { file, extend } => {
+                keys.push(("file", file.clone()));
+                if *extend != crate::Extend::default() {
+                    keys.push(("extend", extend.name().into()));
+                }
+            }
         }
         keys.retain(|(k, v)| !((*k == "shape" && v == "cosine") || (*k == "law" && v == "log")));
         f.write_str(self.kind_name())?;

@@ -59,7 +59,7 @@ fn measured_profile_derivatives_follow_the_chain_rule() {
     let profile = MeasuredProfile::from_csv(&csv, "test").unwrap();
     let (z0, dz0, d2z0) = profile.at_distance(3.3);
     let v = 12.0;
-    let road = profile.at_speed(v).unwrap();
+    let road = profile.drive(v, kangaroo_road::Extend::Error, 2.0).unwrap();
     let s = road.sample(3.3 / v);
     assert!(
         (s.z - z0).abs() < 1e-15

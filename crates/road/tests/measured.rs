@@ -31,21 +31,28 @@ fn line_of(csv: &str) -> (usize, String) {
 
 #[test]
 fn bad_files_name_the_line() {
-    let (line, msg) = line_of("x,z\n0,0\n1,0\n1,0.1\n2,0\n3,0\n");
+    let (line, msg) = line_of("x_m,z_m\n0,0\n1,0\n1,0.1\n2,0\n3,0\n");
     assert_eq!(line, 4);
     assert!(msg.contains("does not increase"), "{msg}");
     let (line, msg) = line_of("0,0\n1,0\n2,NaN\n3,0\n");
     assert_eq!(line, 3);
     assert!(msg.contains("finite"), "{msg}");
-    let (line, msg) = line_of("0,0\n1,0\n2,0\n");
-    assert_eq!(line, 0);
-    assert!(msg.contains("at least 4"), "{msg}");
+    match MeasuredProfile::from_csv("0,0\n1,0\n2,0\n", "bad.csv") {
+        Err(e @ RoadError::ProfileTooShort { points: 3, .. }) => {
+            let msg = e.to_string();
+            assert!(
+                msg.contains("at least 4") && !msg.contains("line 0"),
+                "{msg}"
+            );
+        }
+        other => panic!("{other:?}"),
+    }
     let (line, msg) = line_of("0,0\n1,0,3\n2,0\n3,0\n");
     assert_eq!(line, 2);
     assert!(msg.contains("2 columns"), "{msg}");
-    let (line, msg) = line_of("x,z\n0,0\nabc,1\n2,0\n3,0\n");
+    let (line, msg) = line_of("x_m,z_m\n0,0\nabc,1\n2,0\n3,0\n");
     assert_eq!(line, 3);
-    assert!(msg.contains("not two numbers"), "{msg}");
+    assert!(msg.contains("not 2 numbers"), "{msg}");
     let text = RoadError::Profile {
         source_name: "bad.csv".into(),
         line: 3,
@@ -59,9 +66,90 @@ fn bad_files_name_the_line() {
 fn spec_builds_from_a_file() {
     let path =
         std::env::temp_dir().join(format!("kangaroo_road_measured_{}.csv", std::process::id()));
-    std::fs::write(&path, "d,z\n0,0\n1,0.01\n2,0\n3,-0.01\n4,0\n").unwrap();
+    std::fs::write(&path, "x_m,z_m\n0,0\n1,0.01\n2,0\n3,-0.01\n4,0\n").unwrap();
     let spec = RoadSpec::parse(&format!("measured:file={}", path.display())).unwrap();
     let road = spec.build(2.0).unwrap();
     assert!((road.sample(0.5).z - 0.01).abs() < 1e-15);
     std::fs::remove_file(&path).unwrap();
+}
+
+#[test]
+fn header_units_scale_the_columns() {
+    // Was: an `elevation_mm` column read as metres.
+    for (header, z) in [
+        ("x_m,z_mm", 1e-3),
+        ("distance [m],elevation [mm]", 1e-3),
+        ("x_mm,z_m", 1.0),
+        ("s_km;h_cm", 0.01),
+    ] {
+        let x_scale = if header.starts_with("x_mm") {
+            1e-3
+        } else if header.starts_with("s_km") {
+            1e3
+        } else {
+            1.0
+        };
+        let sep = if header.contains(';') { ";" } else { "," };
+        let csv = format!("{header}\n0{sep}0\n1{sep}10\n2{sep}0\n3{sep}-10\n4{sep}0\n");
+        let p = MeasuredProfile::from_csv(&csv, "u.csv").unwrap();
+        assert!((p.length() - 4.0 * x_scale).abs() < 1e-12, "{header}");
+        assert!(
+            (p.at_distance(x_scale).0 - 10.0 * z).abs() < 1e-12,
+            "{header}"
+        );
+    }
+}
+
+#[test]
+fn the_profile_kangaroo_road_writes_reads_back() {
+    let csv =
+        "t_s,x_m,z_m,vz_mps,az_mps2\n0,0,0,0,0\n0.1,1,0.01,0,0\n0.2,2,0,0,0\n0.3,3,-0.01,0,0\n";
+    let p = MeasuredProfile::from_csv(csv, "road.csv").unwrap();
+    assert_eq!(p.len(), 4);
+    assert!((p.at_distance(1.0).0 - 0.01).abs() < 1e-15);
+}
+
+#[test]
+fn headers_without_units_or_with_unknown_ones_are_refused() {
+    for (header, words) in [
+        ("x,z", vec!["no unit", "x_m"]),
+        ("x_m,elevation_in", vec!["unit `in`", "mm"]),
+        ("x_m,grade_pct", vec!["not a profile column", "x_m,z_mm"]),
+        ("x_m,z_m,z_mm", vec!["more than one elevation"]),
+        (
+            "x_m,t_s",
+            vec!["needs a distance column", "and an elevation column"],
+        ),
+    ] {
+        let (line, msg) = line_of(&format!("{header}\n0,0\n1,0\n2,0\n3,0\n"));
+        assert_eq!(line, 1, "{header}");
+        for w in words {
+            assert!(msg.contains(w), "{header}: `{w}` missing from {msg}");
+        }
+    }
+}
+
+#[test]
+fn a_run_past_the_end_is_refused_unless_the_spec_says_what_follows() {
+    use kangaroo_road::Extend;
+    let csv = "x_m,z_m\n0,0\n1,0.01\n2,0\n3,-0.01\n4,0.02\n";
+    let p = MeasuredProfile::from_csv(csv, "e.csv").unwrap();
+    match p.clone().drive(2.0, Extend::Error, 2.5) {
+        Err(e @ RoadError::ProfileEnds { .. }) => {
+            let msg = e.to_string();
+            assert!(
+                msg.contains("covers 4 m") && msg.contains("at most 2"),
+                "{msg}"
+            );
+        }
+        other => panic!("{other:?}"),
+    }
+    assert!(p.clone().drive(2.0, Extend::Error, 2.0).is_ok());
+    let hold = p.clone().drive(2.0, Extend::Hold, 10.0).unwrap();
+    assert_eq!(hold.sample(3.0).z, 0.02);
+    let repeat = p.drive(2.0, Extend::Repeat, 10.0).unwrap();
+    assert!(
+        (repeat.sample(2.5).z - 0.01).abs() < 1e-15,
+        "x = 5 m is x = 1 m again"
+    );
 }

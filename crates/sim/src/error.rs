@@ -41,6 +41,17 @@ pub enum ModelError {
         /// What is allowed, with the unit.
         allowed: String,
     },
+    /// The road cannot be built for this run (e.g. a profile shorter than the run).
+    #[error("--road `{spec}`: {message}")]
+    Road {
+        /// The road spec.
+        spec: String,
+        /// What is wrong, from the road layer.
+        message: String,
+    },
+    /// The run would start away from a stable equilibrium ([`crate::start_check`]).
+    #[error("{0}")]
+    UnstableStart(String),
     /// The mechanics rejected the model (e.g. no static balance).
     #[error("model: {0}")]
     Mechanics(#[from] MechError),

@@ -36,15 +36,26 @@ impl Mode {
         }
     }
 
-    /// Parses a `--mode` value.
+    /// Parses a `--mode` value, ignoring case (`Fuzzy` is `fuzzy`); an unknown name is an error
+    /// that lists the modes and suggests the nearest one.
     pub fn parse(s: &str) -> Result<Self, ModelError> {
+        let given = s.trim().to_ascii_lowercase();
         Self::ALL
             .into_iter()
-            .find(|m| m.name() == s)
-            .ok_or_else(|| ModelError::Invalid {
-                key: "--mode".into(),
-                value: s.into(),
-                allowed: "one of passive, fuzzy, pid".into(),
+            .find(|m| m.name() == given)
+            .ok_or_else(|| {
+                let names: Vec<&str> = Self::ALL.iter().map(|m| m.name()).collect();
+                let hint = names
+                    .iter()
+                    .min_by_key(|n| kangaroo_road::edit_distance(&given, n))
+                    .filter(|n| kangaroo_road::edit_distance(&given, n) <= 2)
+                    .map(|n| format!(" (did you mean `{n}`?)"))
+                    .unwrap_or_default();
+                ModelError::Invalid {
+                    key: "--mode".into(),
+                    value: s.into(),
+                    allowed: format!("one of {}{hint}", names.join(", ")),
+                }
             })
     }
 

@@ -29,3 +29,48 @@ pub fn write_atomic(
         }
     }
 }
+
+/// An exclusive hold on an output directory, so that two processes never write one study or
+/// report at once. The operating system releases it when the holder exits, however it exits
+/// (a killed run leaves no stale lock behind, and `--resume` can take the directory over).
+#[derive(Debug)]
+pub struct DirLock {
+    _file: fs::File,
+}
+
+/// Name of the lock file inside a locked directory.
+pub const LOCK_FILE: &str = ".kangaroo.lock";
+
+impl DirLock {
+    /// Takes the lock on `dir` (which must exist); an error that says which process to wait for
+    /// when another holds it.
+    pub fn acquire(dir: &Path) -> io::Result<Self> {
+        let path = dir.join(LOCK_FILE);
+        let file = fs::OpenOptions::new()
+            .create(true)
+            .truncate(false)
+            .read(true)
+            .write(true)
+            .open(&path)?;
+        match file.try_lock() {
+            Ok(()) => {
+                file.set_len(0)?;
+                let mut f = &file;
+                writeln!(f, "{}", std::process::id())?;
+                Ok(Self { _file: file })
+            }
+            Err(fs::TryLockError::WouldBlock) => {
+                let holder = fs::read_to_string(&path).unwrap_or_default();
+                Err(io::Error::new(
+                    io::ErrorKind::WouldBlock,
+                    format!(
+                        "{} is in use by another kangaroo process (pid {}); wait for it to finish or give another --out",
+                        dir.display(),
+                        holder.trim()
+                    ),
+                ))
+            }
+            Err(fs::TryLockError::Error(e)) => Err(e),
+        }
+    }
+}

@@ -123,7 +123,7 @@ impl<'a> Recorder<'a> {
             if !self.airborne {
                 ev.lift_offs += 1;
             }
-            ev.lift_off_time_s += dt;
+            ev.airborne_time_s += dt;
         }
         self.airborne = off;
         for (i, s) in ev.pams.iter_mut().enumerate() {

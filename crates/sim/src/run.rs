@@ -58,8 +58,9 @@ pub struct Events {
     pub pams: Vec<PamStats>,
     /// Tyre lift-offs (force reaching zero).
     pub lift_offs: u64,
-    /// Time with the tyre off the ground [s].
-    pub lift_off_time_s: f64,
+    /// Total time with the tyre off the ground, summed over the lift-offs [s] (a duration, not
+    /// the instant of a lift-off).
+    pub airborne_time_s: f64,
 }
 
 /// The static balance a run starts from.
@@ -89,10 +90,39 @@ pub struct RunOutput {
     pub equilibrium: EquilibriumReport,
 }
 
+/// Largest static tyre compression a model may have [m]: a passenger-car tyre's section height
+/// is about 0.1–0.15 m, so a static deflection beyond 0.1 m puts the rim on the road (the paper's
+/// model, with the tyre of `docs/model.md`, has 0.025 m).
+pub const MAX_STATIC_TYRE_DEFLECTION: f64 = 0.1;
+
 /// Builds the leg of `model` at its static equilibrium.
+///
+/// A balance that no tyre could carry is refused: a tyre force that is not a compression (the
+/// wheel would hang in the air at rest) or a static tyre deflection beyond
+/// [`MAX_STATIC_TYRE_DEFLECTION`].
 pub fn build_leg(model: &Model) -> Result<(Leg, EquilibriumReport), ModelError> {
     let (leg, balance) = equilibrium_leg(&model.leg, model.variant, model.preload)?;
-    Ok((leg.clone(), report(&leg, &balance, model)))
+    let report = report(&leg, &balance, model);
+    let (force, k) = (report.preloads.tyre, model.leg.tyre.stiffness);
+    if force.is_nan() || force <= 0.0 {
+        return Err(ModelError::Invalid {
+            key: "leg".into(),
+            value: format!("static tyre force {force} N"),
+            allowed: "a leg whose static balance presses the tyre on the road (a positive tyre force); check the masses and leg.gravity".into(),
+        });
+    }
+    if report.tyre_deflection_m > MAX_STATIC_TYRE_DEFLECTION {
+        return Err(ModelError::Invalid {
+            key: "leg.tyre.stiffness".into(),
+            value: k.to_string(),
+            allowed: format!(
+                "a stiffness of at least {:.0} N/m: with {k} N/m the static tyre deflection under {force:.0} N is {:.4} m, more than {MAX_STATIC_TYRE_DEFLECTION} m (a tyre's section height; the rim would be on the road)",
+                force / MAX_STATIC_TYRE_DEFLECTION,
+                report.tyre_deflection_m
+            ),
+        });
+    }
+    Ok((leg.clone(), report))
 }
 
 fn report(leg: &Leg, b: &Balance, model: &Model) -> EquilibriumReport {
@@ -137,10 +167,9 @@ pub fn run(
     let road = scenario
         .road
         .build_tabulated(scenario.speed_mps(), scenario.duration, ROAD_TABLE_STEP)
-        .map_err(|e| ModelError::Invalid {
-            key: "--road".into(),
-            value: scenario.road.to_string(),
-            allowed: e.to_string(),
+        .map_err(|e| ModelError::Road {
+            spec: scenario.road.to_string(),
+            message: e.to_string(),
         })?;
     let sys = &leg.system;
     let mut plant = match bank {

@@ -4,6 +4,10 @@ use crate::error::ModelError;
 use kangaroo_road::RoadSpec;
 use serde::Serialize;
 
+/// Most rows a run may record (≈ 1.5 GB of channels in memory, ≈ 2 GB of CSV): 5000 s at the
+/// paper's 1 ms controller period, or longer with `--record-every`.
+pub const MAX_RECORDED_ROWS: u64 = 5_000_000;
+
 /// A run's excitation and length.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Scenario {
@@ -61,7 +65,31 @@ impl Scenario {
                 "a whole number of samples, 1 or more".into(),
             );
         }
+        let rows = self.recorded_rows(sample_period);
+        if rows > MAX_RECORDED_ROWS {
+            let every = (self.duration / sample_period / MAX_RECORDED_ROWS as f64).ceil();
+            let longest = MAX_RECORDED_ROWS as f64 * sample_period * self.record_every as f64;
+            return bad(
+                "--duration",
+                self.duration,
+                format!(
+                    "a run that records at most {MAX_RECORDED_ROWS} rows: at --record-every {} it would record {rows} rows ({:.1} GB in memory); use --record-every {every} or more, or a --duration of at most {longest} s",
+                    self.record_every,
+                    rows as f64 * (crate::trajectory::COLUMNS.len() * 8) as f64 / 1e9,
+                ),
+            );
+        }
         Ok(())
+    }
+
+    /// Rows the run records: the start and every `record_every`-th controller sample.
+    pub fn recorded_rows(&self, sample_period: f64) -> u64 {
+        let samples = (self.duration / sample_period).round();
+        if samples.is_finite() && samples >= 0.0 {
+            samples as u64 / self.record_every.max(1) as u64 + 1
+        } else {
+            u64::MAX
+        }
     }
 
     /// Speed [m/s].

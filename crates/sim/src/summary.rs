@@ -3,8 +3,10 @@
 
 use crate::integrator::Stats;
 use crate::model::Model;
+use crate::provenance::Provenance;
 use crate::run::{EquilibriumReport, Events, RunOutput};
 use crate::scenario::Scenario;
+use crate::start_check::StartCheck;
 use kangaroo_analysis::stats::ChannelStats;
 use serde::Serialize;
 
@@ -23,6 +25,13 @@ pub struct SolverReport {
 /// Everything `summary.json` holds.
 #[derive(Debug, Clone, Serialize)]
 pub struct Summary {
+    /// Where this output came from.
+    pub provenance: Provenance,
+    /// Everything about the run a reader should not miss (an unstable start, a measured road
+    /// that ran out, …); empty when there is nothing.
+    pub warnings: Vec<String>,
+    /// Whether the run started from a stable static equilibrium.
+    pub start: StartCheck,
     /// The controller mode.
     pub mode: String,
     /// The scenario.
@@ -40,12 +49,14 @@ pub struct Summary {
 }
 
 impl Summary {
-    /// Summarises a run.
+    /// Summarises a run that started as `start` says.
     pub fn new(
         mode: &str,
         model: &Model,
         scenario: &Scenario,
         out: &RunOutput,
+        start: StartCheck,
+        provenance: Provenance,
         wall_time_s: f64,
     ) -> Self {
         let mut channels = serde_json::Map::new();
@@ -56,6 +67,9 @@ impl Summary {
             );
         }
         Self {
+            provenance,
+            warnings: start.warning().into_iter().collect(),
+            start,
             mode: mode.into(),
             scenario: scenario.clone(),
             model: model.clone(),

@@ -68,7 +68,7 @@ fn bump_stop_contacts_and_lift_off_are_counted() {
         contacts > 0,
         "the 0.1 m impulse drives a joint to its Table 5 limit"
     );
-    assert!(out.events.lift_offs > 0 && out.events.lift_off_time_s > 0.0);
+    assert!(out.events.lift_offs > 0 && out.events.airborne_time_s > 0.0);
     // None on a flat road.
     let flat = Scenario {
         road: RoadSpec::parse("flat").unwrap(),

@@ -1,5 +1,6 @@
-//! Observing a study's progress: a terminal progress bar, or nothing.
+//! Observing a study's progress: a terminal progress bar, plain lines in a log, or nothing.
 
+use kangaroo_sim::progress::PlainLines;
 use std::io::IsTerminal;
 
 /// Told each time a run completes; called from the worker threads.
@@ -19,15 +20,19 @@ impl Progress for Quiet {
     fn run_done(&self) {}
 }
 
-/// A progress bar on standard error (drawn only when it is a terminal).
+/// Progress on standard error: a bar on a terminal, plain lines every
+/// [`kangaroo_sim::progress::PLAIN_LINE_INTERVAL`] otherwise (cluster logs, pipes), nothing when disabled.
 #[derive(Debug)]
-pub struct Bar(indicatif::ProgressBar);
+pub struct Bar {
+    bar: indicatif::ProgressBar,
+    lines: Option<PlainLines>,
+}
 
 impl Bar {
-    /// A bar for `total` runs; hidden when `enabled` is false or standard error is not a
-    /// terminal.
+    /// Progress of `total` runs; silent when `enabled` is false.
     pub fn new(total: u64, enabled: bool) -> Self {
-        let bar = if enabled && std::io::stderr().is_terminal() {
+        let terminal = std::io::stderr().is_terminal();
+        let bar = if enabled && terminal {
             indicatif::ProgressBar::new(total)
         } else {
             indicatif::ProgressBar::hidden()
@@ -39,16 +44,23 @@ impl Bar {
             .expect("valid template")
             .progress_chars("=> "),
         );
-        Self(bar)
+        let lines = (enabled && !terminal).then(|| PlainLines::new("runs", total));
+        Self { bar, lines }
     }
 }
 
 impl Progress for Bar {
     fn run_done(&self) {
-        self.0.inc(1);
+        self.bar.inc(1);
+        if let Some(l) = &self.lines {
+            l.inc();
+        }
     }
 
     fn finish(&self) {
-        self.0.finish_and_clear();
+        self.bar.finish_and_clear();
+        if let Some(l) = &self.lines {
+            l.finish();
+        }
     }
 }

@@ -1,7 +1,9 @@
-//! Running a study: the shard's runs in parallel on a pool of `threads`, in chunks whose
-//! results are written in run order as each chunk completes, so memory stays flat however
-//! many runs there are and an interrupted study leaves only complete files under their final
-//! names (the streamed tables are `.partial` until the last run), from which it can resume.
+//! Running a study: the shard's runs in parallel on a pool of `threads`, taken in order from
+//! one queue, their rows written in run order and flushed as each one completes, so memory
+//! stays flat however many runs there are, a finished run is on disk within about one run's
+//! time, and an interrupted study leaves only complete files under their final names (the
+//! streamed tables are `.partial` until the last run), from which it can resume. The output
+//! directory is locked ([`DirLock`]) for the study's lifetime.
 
 use crate::distribution;
 use crate::error::StudyError;
@@ -10,14 +12,13 @@ use crate::plan::{Plan, RunSpec};
 use crate::progress::Progress;
 use crate::resume::{self, Tables};
 use crate::table::{self, RUNS, Status, TIMING};
-use rayon::prelude::*;
+use kangaroo_sim::output::DirLock;
+use std::collections::BTreeMap;
 use std::fs;
 use std::io::Write;
 use std::path::{Path, PathBuf};
+use std::sync::{Mutex, mpsc};
 use std::time::Instant;
-
-/// Runs per chunk, per thread: a chunk is the unit written to disk in order.
-const CHUNK_PER_THREAD: usize = 32;
 
 /// What a study did.
 #[derive(Debug, Clone, PartialEq)]
@@ -82,12 +83,12 @@ fn run(
         .build()
         .map_err(|e| StudyError::input("--threads", threads, e))?;
     fs::create_dir_all(dir).map_err(StudyError::writing(dir))?;
+    let _lock = DirLock::acquire(dir).map_err(|e| StudyError::input("--out", dir.display(), e))?;
     let Tables {
         runs: (runs_tmp, mut runs_w),
         timing: (timing_tmp, mut timing_w),
         kept,
     } = resume::open(plan, dir, resume)?;
-    let chunk = CHUNK_PER_THREAD * pool.current_num_threads();
     let mut done = StudyDone {
         runs: kept.rows,
         resumed: kept.rows,
@@ -99,38 +100,61 @@ fn run(
     for _ in 0..kept.rows {
         progress.run_done();
     }
-    let mut specs = plan.runs().skip(kept.rows as usize).peekable();
-    let mut batch: Vec<RunSpec> = Vec::with_capacity(chunk);
-    while specs.peek().is_some() {
-        batch.clear();
-        batch.extend(specs.by_ref().take(chunk));
-        let outcomes: Vec<Outcome> = pool.install(|| {
-            batch
-                .par_iter()
-                .map(|spec| {
-                    let o = execute(plan, spec);
-                    progress.run_done();
-                    o
-                })
-                .collect()
-        });
-        for (spec, o) in batch.iter().zip(&outcomes) {
-            let row = table::runs_row(plan, spec, o.status, o.metrics.as_ref());
-            writeln!(runs_w, "{row}").map_err(StudyError::writing(&runs_tmp))?;
-            writeln!(
-                timing_w,
-                "{},{},{}",
-                spec.index, o.wall_time_s, o.rhs_evaluations
-            )
-            .map_err(StudyError::writing(&timing_tmp))?;
-            done.runs += 1;
-            done.failed += u64::from(o.status != Status::Ok);
-            done.rhs_evaluations += o.rhs_evaluations;
+    // Workers take runs in order from one queue and hand each outcome to this thread, which
+    // writes the rows in run order as soon as they are contiguous and flushes each one: a
+    // finished run reaches the disk within about one run's time, and the reorder buffer holds
+    // about one outcome per worker.
+    let queue = Mutex::new(plan.runs().skip(kept.rows as usize).enumerate());
+    let (tx, rx) = mpsc::channel::<(usize, RunSpec, Outcome)>();
+    let mut written: Result<(), StudyError> = Ok(());
+    pool.in_place_scope(|scope| {
+        for _ in 0..pool.current_num_threads() {
+            let (tx, queue) = (tx.clone(), &queue);
+            scope.spawn(move |_| {
+                while let Some((k, spec)) = queue.lock().ok().and_then(|mut q| q.next()) {
+                    let o = execute(plan, &spec);
+                    if tx.send((k, spec, o)).is_err() {
+                        break;
+                    }
+                }
+            });
         }
-        // Whole chunks reach the disk, for a resume to keep.
-        runs_w.flush().map_err(StudyError::writing(&runs_tmp))?;
-        timing_w.flush().map_err(StudyError::writing(&timing_tmp))?;
-    }
+        drop(tx);
+        let mut next = 0;
+        let mut pending: BTreeMap<usize, (RunSpec, Outcome)> = BTreeMap::new();
+        for (k, spec, o) in rx {
+            pending.insert(k, (spec, o));
+            while let Some((spec, o)) = pending.remove(&next) {
+                next += 1;
+                progress.run_done();
+                if written.is_ok() {
+                    let row = table::runs_row(plan, &spec, o.status, o.metrics.as_ref());
+                    written = writeln!(runs_w, "{row}")
+                        .and_then(|()| runs_w.flush())
+                        .map_err(StudyError::writing(&runs_tmp))
+                        .and_then(|()| {
+                            writeln!(
+                                timing_w,
+                                "{},{},{}",
+                                spec.index, o.wall_time_s, o.rhs_evaluations
+                            )
+                            .and_then(|()| timing_w.flush())
+                            .map_err(StudyError::writing(&timing_tmp))
+                        });
+                }
+                done.runs += 1;
+                done.failed += u64::from(o.status != Status::Ok);
+                done.rhs_evaluations += o.rhs_evaluations;
+            }
+            if written.is_err() {
+                // Hand out no more work: the runs in flight finish and are dropped.
+                if let Ok(mut q) = queue.lock() {
+                    q.by_ref().for_each(drop);
+                }
+            }
+        }
+    });
+    written?;
     progress.finish();
     for (w, tmp) in [(runs_w, &runs_tmp), (timing_w, &timing_tmp)] {
         w.into_inner()

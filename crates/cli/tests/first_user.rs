@@ -1,0 +1,332 @@
+//! What a first-time user hit, one regression test per item: crashes on large inputs, runs that
+//! were nonsense but exited 0, flags that could not take negative values, output paths with
+//! different exit codes, measured roads that ran off their end in silence.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn kangaroo(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_kangaroo"))
+        .args(args)
+        .output()
+        .expect("binary runs")
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("kangaroo-first-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+/// Exit code 2 and a message that contains every one of `words`.
+fn refused(o: &Output, words: &[&str]) {
+    let err = stderr(o);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    for w in words {
+        assert!(err.contains(w), "`{w}` missing from: {err}");
+    }
+}
+
+#[test]
+fn a_long_duration_is_refused_up_front_with_the_limit_and_the_fix() {
+    // Was: "memory allocation of 30400000304 bytes failed", exit 134.
+    let o = kangaroo(&["simulate", "--duration", "100000"]);
+    refused(&o, &["--duration", "5000000 rows", "--record-every 20"]);
+    // The fix it names is accepted by the check.
+    let o = kangaroo(&["simulate", "--duration", "100000", "--record-every", "0"]);
+    refused(&o, &["--record-every"]);
+}
+
+#[test]
+fn a_road_profile_with_too_many_rows_is_refused() {
+    let out = scratch("road-rows");
+    let o = kangaroo(&[
+        "road",
+        "--duration",
+        "100000",
+        "--dt",
+        "1e-6",
+        "--out",
+        out.join("r.csv").to_str().unwrap(),
+    ]);
+    refused(&o, &["--dt", "10000000 rows"]);
+    assert!(!out.exists(), "nothing is written");
+}
+
+#[test]
+fn negative_numbers_reach_the_range_check() {
+    // Was: "unexpected argument '-6' found".
+    for (cmd, flag, value) in [
+        ("simulate", "--speed", "-60"),
+        ("simulate", "--duration", "-0.5"),
+        ("road", "--speed", "-60"),
+        ("road", "--duration", "-1"),
+        ("ensemble", "--speed", "-60"),
+    ] {
+        let o = kangaroo(&[cmd, flag, value, "--out", "/nonexistent-never-written"]);
+        refused(&o, &[flag, value]);
+        assert!(
+            !stderr(&o).contains("unexpected argument"),
+            "{}",
+            stderr(&o)
+        );
+    }
+    for (cmd, flag) in [
+        ("simulate", "--seed"),
+        ("ensemble", "--count"),
+        ("road", "--seed"),
+    ] {
+        let o = kangaroo(&[cmd, flag, "-3"]);
+        refused(&o, &[flag, "-3"]);
+        assert!(
+            !stderr(&o).contains("unexpected argument"),
+            "{}",
+            stderr(&o)
+        );
+    }
+}
+
+#[test]
+fn an_output_path_under_a_file_is_bad_input_for_every_subcommand() {
+    let dir = scratch("outfile");
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("a-file");
+    std::fs::write(&file, "x").unwrap();
+    let under = file.join("sub");
+    let under = under.to_str().unwrap();
+    for args in [
+        vec!["simulate", "--duration", "0.01", "--out", under],
+        vec![
+            "road",
+            "--duration",
+            "0.1",
+            "--out",
+            &format!("{under}/r.csv"),
+        ],
+        vec![
+            "ensemble",
+            "--count",
+            "1",
+            "--duration",
+            "0.1",
+            "--out",
+            under,
+        ],
+        vec!["reproduce", "--quick", "--out", under],
+    ] {
+        let o = kangaroo(&args);
+        refused(&o, &["--out"]);
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn modes_are_read_in_any_case_and_a_typo_gets_a_suggestion() {
+    let out = scratch("mode-case");
+    let o = kangaroo(&[
+        "simulate",
+        "--mode",
+        "Fuzzy",
+        "--duration",
+        "0.01",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = kangaroo(&["simulate", "--mode", "fuzy"]);
+    refused(&o, &["--mode", "did you mean `fuzzy`"]);
+    std::fs::remove_dir_all(&out).ok();
+}
+
+#[test]
+fn simulate_takes_a_seed_and_echoes_the_road_as_typed() {
+    let out = scratch("seed");
+    let run = |seed: &str| {
+        let o = kangaroo(&[
+            "simulate",
+            "--road",
+            "iso8608:class=C",
+            "--seed",
+            seed,
+            "--duration",
+            "0.2",
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        std::fs::read_to_string(out.join("trajectory.csv")).unwrap()
+    };
+    assert_ne!(run("1"), run("2"), "the seed changes the road");
+    let o = kangaroo(&["simulate", "--road", "sine", "--seed", "2"]);
+    refused(&o, &["--seed", "not random"]);
+    let o = kangaroo(&[
+        "simulate",
+        "--road",
+        "sine:amplitude=0.01,frequency=1.5",
+        "--duration",
+        "0.05",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let text = stdout(&o);
+    assert!(text.contains("sine:amplitude=0.01,frequency=1.5"), "{text}");
+    assert!(
+        text.contains("time-based") && !text.contains("km/h"),
+        "{text}"
+    );
+    std::fs::remove_dir_all(&out).ok();
+}
+
+#[test]
+fn an_unstable_start_is_refused_unless_allowed_and_then_flagged() {
+    // Was: the body pitched to −59° and fell 0.175 m, exit 0, printing only an RMS.
+    let out = scratch("unstable");
+    let o = kangaroo(&[
+        "--set",
+        "variant.body=vertical_pitch",
+        "simulate",
+        "--road",
+        "bump",
+        "--duration",
+        "0.2",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    refused(
+        &o,
+        &["not a static equilibrium", "unstable", "--allow-unstable"],
+    );
+    assert!(!out.join("summary.json").exists());
+    let o = kangaroo(&[
+        "--set",
+        "variant.body=vertical_pitch",
+        "simulate",
+        "--road",
+        "bump",
+        "--duration",
+        "0.2",
+        "--allow-unstable",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stderr(&o).contains("warning: the start"), "{}", stderr(&o));
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(s["start"]["stable"], false);
+    assert_eq!(s["warnings"].as_array().unwrap().len(), 1);
+    std::fs::remove_dir_all(&out).ok();
+}
+
+#[test]
+fn an_unphysical_tyre_is_refused_with_the_bound() {
+    // Was: accepted, with a static tyre deflection of 4983 m.
+    let o = kangaroo(&["--set", "leg.tyre.stiffness=1", "simulate"]);
+    refused(&o, &["leg.tyre.stiffness", "at least 49835 N/m", "0.1 m"]);
+}
+
+#[test]
+fn a_muscle_that_would_rest_outside_its_stroke_is_refused() {
+    let o = kangaroo(&[
+        "--set",
+        "pam.thigh.nominal_length=0.3",
+        "simulate",
+        "--mode",
+        "pid",
+    ]);
+    refused(&o, &["pam.thigh.nominal_length", "contraction"]);
+}
+
+#[test]
+fn the_console_summary_shows_stop_contacts_and_lift_off() {
+    let out = scratch("events");
+    let o = kangaroo(&[
+        "simulate",
+        "--road",
+        "sine:amplitude=0.5",
+        "--duration",
+        "2",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    assert!(text.contains("bump stops: theta"), "{text}");
+    assert!(text.contains("tyre lift-offs:"), "{text}");
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert!(s["events"]["airborne_time_s"].as_f64().unwrap() > 0.0);
+    assert!(s["events"].get("lift_off_time_s").is_none());
+    std::fs::remove_dir_all(&out).ok();
+}
+
+#[test]
+fn summary_carries_its_provenance() {
+    let out = scratch("provenance");
+    let o = kangaroo(&[
+        "simulate",
+        "--duration",
+        "0.01",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let p = &s["provenance"];
+    assert!(p["tool"].as_str().unwrap().starts_with("kangaroo "));
+    assert!(p["date_utc"].as_str().unwrap().ends_with('Z'));
+    assert_eq!(p["model_fingerprint"].as_str().unwrap().len(), 16);
+    let args: Vec<&str> = p["command_line"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_str().unwrap())
+        .collect();
+    assert_eq!(&args[1..3], &["simulate", "--duration"]);
+    std::fs::remove_dir_all(&out).ok();
+}
+
+#[test]
+fn a_measured_road_driven_past_its_end_is_refused_unless_extended() {
+    // Was: a 100 m profile driven for 250 m was frozen at its last height from t = 4 s.
+    let dir = scratch("measured");
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv = dir.join("p.csv");
+    let mut text = String::from("x_m,z_mm\n");
+    for i in 0..=100 {
+        text.push_str(&format!("{i},{}\n", 10.0 * (i as f64 * 0.3).sin()));
+    }
+    std::fs::write(&csv, text).unwrap();
+    let road = format!("measured:file={}", csv.display());
+    let out = dir.join("out");
+    let run = |road: &str| {
+        kangaroo(&[
+            "simulate",
+            "--road",
+            road,
+            "--speed",
+            "90",
+            "--duration",
+            "10",
+            "--record-every",
+            "100",
+            "--out",
+            out.to_str().unwrap(),
+        ])
+    };
+    refused(&run(&road), &["covers 100 m", "extend=hold", "at most 4"]);
+    for extend in ["hold", "repeat"] {
+        let o = run(&format!("{road},extend={extend}"));
+        assert!(o.status.success(), "{extend}: {}", stderr(&o));
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
