@@ -222,3 +222,111 @@ fn killed_ensemble_leaves_complete_files_and_resumes_to_the_same_results() {
     let _ = std::fs::remove_dir_all(&cut);
     let _ = std::fs::remove_dir_all(&whole);
 }
+
+#[test]
+fn an_interrupted_ensemble_keeps_every_run_it_finished() {
+    // Was: rows buffered in chunks of 32 per thread; ≈ 25 runs done, the partial file was
+    // empty, and `--resume` ran everything again.
+    let cut = scratch("ensemble-prompt");
+    const BASE: [&str; 8] = [
+        "ensemble",
+        "--count",
+        "40",
+        "--duration",
+        "1",
+        "--modes",
+        "passive",
+        "--quiet",
+    ];
+    let partial = cut.join(".runs.csv.partial");
+    let rows = || {
+        std::fs::read(&partial)
+            .map_or(0, |b| b.iter().filter(|&&c| c == b'\n').count())
+            .saturating_sub(1)
+    };
+    kill_when(
+        spawn(&command(&BASE, &cut, &["--threads", "2"])),
+        "five finished runs on disk",
+        || rows() >= 5,
+    );
+    let kept = rows();
+    assert_complete(&cut);
+    let o = kangaroo(&command(&BASE, &cut, &["--threads", "2", "--resume"]));
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let resumed: usize = stdout
+        .split(" kept from the interrupted study")
+        .next()
+        .and_then(|s| s.rsplit('(').next())
+        .and_then(|s| s.trim().parse().ok())
+        .unwrap_or_else(|| panic!("no kept count in {stdout}"));
+    assert!(resumed >= kept, "kept {resumed} of the {kept} rows on disk");
+    let _ = std::fs::remove_dir_all(&cut);
+}
+
+#[test]
+fn a_second_process_on_the_same_output_is_refused_at_once() {
+    // Was: the second failed after 37 s with "No such file or directory (os error 2)".
+    let dir = scratch("ensemble-lock");
+    const BASE: [&str; 8] = [
+        "ensemble",
+        "--count",
+        "400",
+        "--duration",
+        "1",
+        "--modes",
+        "passive",
+        "--quiet",
+    ];
+    let first = spawn(&command(&BASE, &dir, &["--threads", "1"]));
+    let started = Instant::now();
+    while !dir.join("plan.json").exists() {
+        assert!(started.elapsed() < Duration::from_secs(60), "no plan.json");
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    let o = kangaroo(&command(&BASE, &dir, &["--threads", "1"]));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("in use by another kangaroo process"), "{err}");
+    kill_when(first, "the refusal", || true);
+    // The killed holder leaves no stale lock: a resume takes the directory over.
+    let o = kangaroo(&command(
+        &[
+            "ensemble",
+            "--count",
+            "2",
+            "--duration",
+            "0.1",
+            "--modes",
+            "passive",
+            "--quiet",
+        ],
+        &dir,
+        &[],
+    ));
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn progress_is_printed_as_plain_lines_when_stderr_is_not_a_terminal() {
+    // Was: nothing at all in a log; the README's ensemble example ran 238 s in silence.
+    let dir = scratch("ensemble-lines");
+    let o = kangaroo(&command(
+        &[
+            "ensemble",
+            "--count",
+            "3",
+            "--duration",
+            "0.1",
+            "--modes",
+            "passive",
+        ],
+        &dir,
+        &[],
+    ));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    assert!(err.contains("3/3 runs (100.0 %)"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
