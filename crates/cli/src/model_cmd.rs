@@ -29,7 +29,9 @@ pub fn run(g: &Global, a: &ModelArgs) -> Result<(), Failure> {
     let mut value = serde_json::to_value(&model)?;
     if a.resolved {
         let (_, eq) = build_leg(&model)?;
-        value["equilibrium"] = serde_json::to_value(&eq)?;
+        let mut eq = serde_json::to_value(&eq)?;
+        kangaroo_sim::output::round_json(&mut eq);
+        value["equilibrium"] = eq;
     }
     match a.format {
         Format::Json => println!("{}", serde_json::to_string_pretty(&value)?),
@@ -38,9 +40,80 @@ pub fn run(g: &Global, a: &ModelArgs) -> Result<(), Failure> {
                 print!("{}", kangaroo_sim::model::PAPER_MODEL);
             } else {
                 let v: toml::Value = serde_json::from_value(value)?;
-                print!("{}", toml::to_string(&v)?);
+                print!("{}", with_comments(&toml::to_string(&v)?));
             }
         }
     }
     Ok(())
+}
+
+/// Comments of the resolved model's output that the embedded model does not have (the
+/// solved balance), by dotted key.
+const EQUILIBRIUM_COMMENTS: &[(&str, &str)] = &[
+    (
+        "equilibrium",
+        "solved static balance: an output, ignored when this file is read back",
+    ),
+    (
+        "equilibrium.pam_static_tension_n",
+        "[N] foot, calf, thigh (0 in passive mode)",
+    ),
+    ("equilibrium.tyre_deflection_m", "[m]"),
+    (
+        "equilibrium.residual",
+        "remaining generalized force per independent coordinate [N or N·m]",
+    ),
+    (
+        "equilibrium.preloads",
+        "static line tensions and tyre force [N]",
+    ),
+];
+
+/// `text` (TOML as the serializer writes it) with each key's comment from the embedded model
+/// (units, sources) appended, so a resolved model reads like the paper model.
+fn with_comments(text: &str) -> String {
+    let mut comments: std::collections::HashMap<String, String> = EQUILIBRIUM_COMMENTS
+        .iter()
+        .map(|(k, c)| (k.to_string(), c.to_string()))
+        .collect();
+    let mut section = String::new();
+    for line in kangaroo_sim::model::PAPER_MODEL.lines() {
+        let (code, comment) = line.split_once('#').unwrap_or((line, ""));
+        let code = code.trim();
+        let key = if let Some(s) = code.strip_prefix('[').and_then(|c| c.strip_suffix(']')) {
+            section = s.trim().to_string();
+            section.clone()
+        } else if let Some((k, _)) = code.split_once('=') {
+            format!("{section}.{}", k.trim())
+        } else {
+            continue;
+        };
+        if !comment.trim().is_empty() {
+            comments
+                .entry(key)
+                .or_insert_with(|| comment.trim().to_string());
+        }
+    }
+    let mut out = String::new();
+    section.clear();
+    for line in text.lines() {
+        let key = if let Some(s) = line.strip_prefix('[').and_then(|c| c.strip_suffix(']')) {
+            section = s.trim().to_string();
+            section.clone()
+        } else if let Some((k, _)) = line.split_once(" = ") {
+            if section.is_empty() {
+                k.trim().to_string()
+            } else {
+                format!("{section}.{}", k.trim())
+            }
+        } else {
+            String::new()
+        };
+        out.push_str(line);
+        if let Some(c) = comments.get(&key) {
+            out.push_str(&format!("  # {c}"));
+        }
+        out.push('\n');
+    }
+    out
 }

@@ -330,3 +330,62 @@ fn a_measured_road_driven_past_its_end_is_refused_unless_extended() {
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn every_model_output_loads_back_through_model() {
+    // Was: only plain `model` output loaded; `--resolved`, JSON and summary.json did not.
+    let dir = scratch("model-back");
+    std::fs::create_dir_all(&dir).unwrap();
+    let sets = ["--set", "leg.tyre.stiffness=210000"];
+    let reference = kangaroo(&[sets[0], sets[1], "model"]);
+    assert!(reference.status.success());
+    for (name, args) in [
+        ("resolved.toml", vec!["model", "--resolved"]),
+        ("model.json", vec!["model", "--format", "json"]),
+        (
+            "resolved.json",
+            vec!["model", "--resolved", "--format", "json"],
+        ),
+    ] {
+        let mut all = vec![sets[0], sets[1]];
+        all.extend(&args);
+        let o = kangaroo(&all);
+        assert!(o.status.success(), "{name}: {}", stderr(&o));
+        let path = dir.join(name);
+        std::fs::write(&path, &o.stdout).unwrap();
+        let back = kangaroo(&["--model", path.to_str().unwrap(), "model"]);
+        assert!(back.status.success(), "{name}: {}", stderr(&back));
+        assert_eq!(stdout(&back), stdout(&reference), "{name}");
+    }
+    let resolved = String::from_utf8(kangaroo(&["model", "--resolved"]).stdout).unwrap();
+    assert!(
+        resolved.contains("tyre_deflection_m = 0.0249174  # [m]"),
+        "{resolved}"
+    );
+    assert!(
+        resolved.contains("stiffness = 200000.0  # [N/m]"),
+        "{resolved}"
+    );
+    // The model block of summary.json, extracted, is a model file too.
+    let out = dir.join("run");
+    let o = kangaroo(&[
+        sets[0],
+        sets[1],
+        "simulate",
+        "--duration",
+        "0.01",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let block = dir.join("block.json");
+    std::fs::write(&block, s["model"].to_string()).unwrap();
+    let back = kangaroo(&["--model", block.to_str().unwrap(), "model"]);
+    assert_eq!(stdout(&back), stdout(&reference));
+    // Times in the trajectory are short: 0.009, not 0.009000000000000001.
+    let csv = std::fs::read_to_string(out.join("trajectory.csv")).unwrap();
+    assert!(csv.lines().nth(10).unwrap().starts_with("0.009,"), "{csv}");
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -83,10 +83,12 @@ impl Model {
         })?;
         let mut merged = default.clone();
         if let Some((name, text)) = file {
-            let user: Value = toml::from_str(text).map_err(|e| ModelError::Toml {
-                origin: name.into(),
-                message: e.to_string(),
-            })?;
+            let mut user = read_model_text(name, text)?;
+            if let Value::Table(t) = &mut user {
+                // `kangaroo model --resolved` adds the solved static balance: an output,
+                // derived from the rest, which is solved again on every run.
+                t.remove("equilibrium");
+            }
             merge(&mut merged, &default, user, "")?;
         }
         for set in sets {
@@ -110,6 +112,20 @@ impl Model {
     /// This model as TOML.
     pub fn to_toml(&self) -> String {
         toml::to_string(self).unwrap_or_default()
+    }
+}
+
+/// A model file's text as a TOML value: JSON when `name` ends in `.json` or the text is a JSON
+/// object (`kangaroo model --format json`, the `model` block of `summary.json`), TOML otherwise.
+fn read_model_text(name: &str, text: &str) -> Result<Value, ModelError> {
+    let err = |message: String| ModelError::Toml {
+        origin: name.into(),
+        message,
+    };
+    if name.ends_with(".json") || text.trim_start().starts_with('{') {
+        serde_json::from_str::<Value>(text).map_err(|e| err(format!("JSON: {e}")))
+    } else {
+        toml::from_str(text).map_err(|e| err(e.to_string()))
     }
 }
 

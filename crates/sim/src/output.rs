@@ -74,3 +74,52 @@ impl DirLock {
         }
     }
 }
+
+/// Significant digits of a computed number written to a result file: twelve, well beyond any
+/// model's accuracy, and few enough that 9 × 0.001 prints as `0.009`, not
+/// `0.009000000000000001`.
+pub const SIGNIFICANT_DIGITS: usize = 12;
+
+/// `x` rounded to [`SIGNIFICANT_DIGITS`], for writing (`0.0249174`, not `0.024917400000000017`).
+/// Non-finite values and zero pass unchanged.
+pub fn rounded(x: f64) -> f64 {
+    if !x.is_finite() || x == 0.0 {
+        return x;
+    }
+    format!("{x:.prec$e}", prec = SIGNIFICANT_DIGITS - 1)
+        .parse()
+        .unwrap_or(x)
+}
+
+/// Every number in `v` [`rounded`], in place.
+pub fn round_json(v: &mut serde_json::Value) {
+    match v {
+        serde_json::Value::Number(n) if n.is_f64() => {
+            if let Some(x) = n
+                .as_f64()
+                .and_then(|x| serde_json::Number::from_f64(rounded(x)))
+            {
+                *n = x;
+            }
+        }
+        serde_json::Value::Array(a) => a.iter_mut().for_each(round_json),
+        serde_json::Value::Object(o) => o.values_mut().for_each(round_json),
+        _ => {}
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn computed_numbers_print_short_and_round_trip_their_digits() {
+        assert_eq!(rounded(9.0 * 0.001).to_string(), "0.009");
+        assert_eq!(rounded(4983.48 / 200_000.0).to_string(), "0.0249174");
+        assert_eq!(rounded(-1.0 / 3.0).to_string(), "-0.333333333333");
+        assert_eq!(rounded(1e-300), 1e-300);
+        assert!(rounded(f64::NAN).is_nan());
+        let x = 123_456.789_012_345_6;
+        assert!((rounded(x) - x).abs() <= x * 5e-12);
+    }
+}

@@ -104,8 +104,9 @@ impl Trajectory {
             .collect()
     }
 
-    /// Writes the table as CSV with a header row. Numbers use Rust's shortest round-trip
-    /// formatting, so the file is identical on every machine.
+    /// Writes the table as CSV with a header row. Numbers are rounded to
+    /// [`crate::output::SIGNIFICANT_DIGITS`] and written in Rust's shortest round-trip form, so
+    /// the file is identical on every machine and a time reads `0.009`.
     pub fn write_csv(&self, mut w: impl Write) -> std::io::Result<()> {
         writeln!(w, "{}", COLUMNS.join(","))?;
         let mut line = String::new();
@@ -116,7 +117,7 @@ impl Trajectory {
                     line.push(',');
                 }
                 use std::fmt::Write as _;
-                let _ = write!(line, "{v}");
+                let _ = write!(line, "{}", crate::output::rounded(*v));
             }
             line.push('\n');
             w.write_all(line.as_bytes())?;
