@@ -37,6 +37,7 @@ pub fn run(g: &Global, a: &ModesArgs) -> Result<(), Failure> {
         println!("{}", serde_json::to_string_pretty(&items)?);
         return Ok(());
     }
+    println!("{LEGEND}\n");
     for (v, eq, m) in &out {
         print_table(
             v,
@@ -50,6 +51,29 @@ pub fn run(g: &Global, a: &ModesArgs) -> Result<(), Failure> {
     Ok(())
 }
 
+/// How a mode reads: `(f [Hz] or "-", zeta or "-", what it is)`.
+fn kind(mode: &kangaroo_mechanics::VibrationMode) -> (String, String, String) {
+    let (f, z) = (mode.frequency_hz, mode.damping_ratio);
+    if (z.abs() - 1.0).abs() < 1e-12 {
+        // A real root λ: |λ| = 2π f is its rate, the sign of −ζ its direction.
+        let rate = 2.0 * std::f64::consts::PI * f;
+        let what = if z > 0.0 {
+            format!("real root, decays at {rate:.3} 1/s")
+        } else {
+            format!("real root, GROWS at {rate:.3} 1/s (unstable)")
+        };
+        ("-".into(), "-".into(), what)
+    } else if z < 0.0 {
+        (
+            format!("{f:.4}"),
+            format!("{z:.4}"),
+            "growing oscillation (unstable)".into(),
+        )
+    } else {
+        (format!("{f:.4}"), format!("{z:.4}"), "oscillation".into())
+    }
+}
+
 fn print_table(v: &Variant, residual: f64, m: &Modes) {
     let tag = if *v == Variant::default() {
         " (default)"
@@ -59,7 +83,7 @@ fn print_table(v: &Variant, residual: f64, m: &Modes) {
     println!("{}{tag}", v.label());
     println!(
         "  static equilibrium: {} (largest residual {residual:.3e} N or N·m); linearised: {}",
-        if residual < 1e-6 {
+        if residual < kangaroo_sim::start_check::RESIDUAL_TOLERANCE {
             "exact"
         } else {
             "none exact"
@@ -72,25 +96,44 @@ fn print_table(v: &Variant, residual: f64, m: &Modes) {
             .collect::<Vec<_>>()
             .join(", ")
     };
-    println!("  stiffness eigenvalues: {}", fmt(&m.stiffness_eigenvalues));
     println!(
-        "  {:>10} {:>10} {:>12}  shape over ({})",
+        "  stiffness eigenvalues [N/m, N·m/rad, mixed over coordinates; < 0 folds]: {}",
+        fmt(&m.stiffness_eigenvalues)
+    );
+    println!(
+        "  {:>10} {:>8} {:>12}  {:<42} shape over ({})",
         "f [Hz]",
         "zeta",
         "f_undamped",
+        "kind",
         m.coords.join(", ")
     );
-    for mode in &m.modes {
+    let mut modes: Vec<&kangaroo_mechanics::VibrationMode> = m.modes.iter().collect();
+    let real = |m: &kangaroo_mechanics::VibrationMode| (m.damping_ratio.abs() - 1.0).abs() < 1e-12;
+    modes.sort_by(|a, b| {
+        real(b)
+            .cmp(&real(a))
+            .then(a.frequency_hz.total_cmp(&b.frequency_hz))
+    });
+    for mode in modes {
         let shape = mode
             .shape
             .iter()
             .map(|x| format!("{x:+.3}"))
             .collect::<Vec<_>>()
             .join(" ");
-        println!(
-            "  {:>10.4} {:>10.4} {:>12.4}  {shape}",
-            mode.frequency_hz, mode.damping_ratio, mode.undamped_hz
-        );
+        let (f, z, what) = kind(mode);
+        let undamped = if mode.undamped_hz.is_nan() {
+            "folds".to_string()
+        } else {
+            format!("{:.4}", mode.undamped_hz)
+        };
+        println!("  {f:>10} {z:>8} {undamped:>12}  {what:<42} {shape}");
     }
     println!();
 }
+
+/// What the columns mean, printed once above the tables.
+const LEGEND: &str = "f: damped natural frequency; zeta: damping ratio (< 0: a growing oscillation); \
+f_undamped: frequency of the matching undamped mode (\"folds\": its stiffness is negative); \
+a real root is a motion that does not oscillate, given by its rate. Real roots first, then by frequency.";

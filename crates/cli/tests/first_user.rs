@@ -389,3 +389,18 @@ fn every_model_output_loads_back_through_model() {
     assert!(csv.lines().nth(10).unwrap().starts_with("0.009,"), "{csv}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn modes_tables_explain_real_and_unstable_roots() {
+    // Was: bare ±1.0000 damping ratios and NaN frequencies, no units on the eigenvalues.
+    let o = kangaroo(&["modes", "--all"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    assert!(!text.contains("NaN") && !text.contains("1.0000 "), "{text}");
+    assert!(
+        text.contains("real root, GROWS") && text.contains("folds"),
+        "{text}"
+    );
+    assert!(text.contains("stiffness eigenvalues [N/m"), "{text}");
+    assert_eq!(text.matches("(default)").count(), 1, "{text}");
+}

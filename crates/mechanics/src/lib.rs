@@ -29,7 +29,7 @@ pub mod tyre;
 pub use equilibrium::Balance;
 pub use error::MechError;
 pub use kangaroo::{Leg, Preloads};
-pub use modes::{Modes, modes};
+pub use modes::{Mode as VibrationMode, Modes, modes};
 pub use params::{LegParams, PreloadMethod, Variant};
 pub use system::{External, LineActuators, System, Workspace};
 
