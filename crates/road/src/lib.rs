@@ -80,7 +80,7 @@ pub use keys::{KINDS, KeyDoc, edit_distance, grammar_help};
 pub use measured::{Extend, MIN_POINTS, MeasuredProfile, MeasuredRoad};
 pub use shape::EventShape;
 pub use sine::Sine;
-pub use spec::{RoadKind, RoadSpec, iso8608_spec};
+pub use spec::{MAX_TABLE_CELLS, RoadKind, RoadSpec, iso8608_spec};
 pub use step::{Step, StepRoad};
 pub use sweep::{Sweep, SweepLaw};
 pub use table6::{

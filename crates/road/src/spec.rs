@@ -215,7 +215,8 @@ impl RoadSpec {
     /// Like [`RoadSpec::build_for`], but roads that are costly to evaluate (ISO 8608 harmonic
     /// sums) are tabulated over `[0, duration_s]` with step `table_step_s` [s] and interpolated
     /// by C² quintic Hermite polynomials ([`crate::Tabulated`]); `table_step_s = 0` keeps every
-    /// road exact.
+    /// road exact, and so does a table that would have more than [`MAX_TABLE_CELLS`] cells (the
+    /// exact road costs more time per sample but no memory).
     pub fn build_tabulated(
         &self,
         speed_mps: f64,
@@ -224,7 +225,9 @@ impl RoadSpec {
     ) -> Result<Box<dyn Road>, RoadError> {
         match &self.kind {
             RoadKind::Iso8608(r)
-                if table_step_s != 0.0 && r.method == crate::IsoMethod::Harmonic =>
+                if table_step_s != 0.0
+                    && r.method == crate::IsoMethod::Harmonic
+                    && duration_s / table_step_s <= MAX_TABLE_CELLS as f64 =>
             {
                 let road = crate::HarmonicRoad::new(&r.psd, &r.harmonic, r.seed, speed_mps)?;
                 let cells =
@@ -238,6 +241,9 @@ impl RoadSpec {
         }
     }
 }
+
+/// Most cells of a road table (48 bytes each: ≈ 1 GB, 5000 s at a 0.25 ms step).
+pub const MAX_TABLE_CELLS: usize = 20_000_000;
 
 impl FromStr for RoadSpec {
     type Err = RoadError;

@@ -193,3 +193,15 @@ fn garbage_specs_give_errors_not_panics() {
             .is_err()
     );
 }
+
+#[test]
+fn a_table_too_large_for_memory_falls_back_to_the_exact_road() {
+    // A 1e5 s harmonic road at a 0.25 ms step would need 4e8 cells (19 GB): building it would
+    // abort the test process; the exact road is bit-identical to it everywhere instead.
+    let spec = RoadSpec::parse("iso8608:class=D,harmonics=20").unwrap();
+    let long = spec.build_tabulated(16.7, 1.0e5, 2.5e-4).unwrap();
+    let exact = spec.build_for(16.7, 1.0e5).unwrap();
+    for t in [0.0, 1.234, 9.9e4] {
+        assert_eq!(long.sample(t), exact.sample(t));
+    }
+}
