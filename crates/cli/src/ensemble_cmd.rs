@@ -66,6 +66,7 @@ pub fn run(g: &Global, a: &EnsembleArgs) -> Result<(), Failure> {
     crate::out_path::out_dir("--out", &a.out)?;
     if !a.merge.is_empty() {
         let m = merge(&a.merge, &a.out).map_err(failure)?;
+        write_provenance(&a.out, &crate::model_cmd::resolve(g)?)?;
         println!(
             "merged {} shards, {} runs, into {}",
             a.merge.len(),
@@ -91,9 +92,11 @@ pub fn run(g: &Global, a: &EnsembleArgs) -> Result<(), Failure> {
         &g.sets,
     )
     .map_err(failure)?;
+    let model = crate::model_cmd::resolve(g)?;
     let bar = Bar::new(plan.shard_runs(), !a.quiet);
     let study = if a.resume { resume_study } else { run_study };
     let done = study(&plan, &a.out, a.threads, &bar).map_err(failure)?;
+    write_provenance(&a.out, &model)?;
     let resumed = if done.resumed > 0 {
         format!("{} kept from the interrupted study, ", done.resumed)
     } else {
@@ -109,4 +112,20 @@ pub fn run(g: &Global, a: &EnsembleArgs) -> Result<(), Failure> {
         done.dir.display()
     );
     Ok(())
+}
+
+/// `DIR/provenance.json`: who made the study's files, when, with what (kept apart from
+/// `plan.json`, which a resumed study must match byte for byte).
+fn write_provenance(dir: &std::path::Path, model: &kangaroo_sim::Model) -> Result<(), Failure> {
+    let p = crate::provenance(model);
+    kangaroo_sim::output::write_atomic(&dir.join("provenance.json"), |w| {
+        serde_json::to_writer_pretty(&mut *w, &p)?;
+        writeln!(w)
+    })
+    .map_err(|e| {
+        Failure::Run(anyhow::anyhow!(
+            "writing {}: {e}",
+            dir.join("provenance.json").display()
+        ))
+    })
 }

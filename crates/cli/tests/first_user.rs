@@ -404,3 +404,27 @@ fn modes_tables_explain_real_and_unstable_roots() {
     assert!(text.contains("stiffness eigenvalues [N/m"), "{text}");
     assert_eq!(text.matches("(default)").count(), 1, "{text}");
 }
+
+#[test]
+fn ensembles_carry_their_provenance() {
+    let out = scratch("ens-provenance");
+    let o = kangaroo(&[
+        "ensemble",
+        "--count",
+        "1",
+        "--duration",
+        "0.05",
+        "--modes",
+        "passive",
+        "--quiet",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let p: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("provenance.json")).unwrap())
+            .unwrap();
+    assert_eq!(p["command_line"][1], "ensemble");
+    assert!(p["model_fingerprint"].is_string() && p["date_utc"].is_string());
+    std::fs::remove_dir_all(&out).ok();
+}
