@@ -22,10 +22,12 @@
 // Units are written in brackets ([N], [s]) as everywhere in the project; they are not links.
 #![allow(rustdoc::broken_intra_doc_links)]
 
+mod bias;
 mod defuzz;
 mod error;
 pub mod fis;
 mod fuzzy;
+mod hybrid_damper;
 mod mamdani;
 mod membership;
 mod operators;
@@ -39,9 +41,11 @@ mod sensor;
 mod spec;
 mod surface;
 
+pub use bias::Bias;
 pub use defuzz::Defuzz;
 pub use error::ControlError;
 pub use fuzzy::{FuzzyController, FuzzyScaling};
+pub use hybrid_damper::{HybridDamper, HybridParams, VelocityEstimate};
 pub use mamdani::Mamdani;
 pub use membership::{MembershipFn, Term, Variable};
 pub use operators::{AggMethod, AndMethod, Connective, ImpMethod, OrMethod};
@@ -68,6 +72,8 @@ pub struct Sensors {
     pub body_z: f64,
     /// Suspension deflection (body minus wheel displacement) [m].
     pub suspension_deflection: f64,
+    /// Wheel-centre vertical velocity [m/s].
+    pub wheel_vel: f64,
 }
 
 /// Force commands for the three PAM lines (foot, calf, thigh) [N], tension positive.

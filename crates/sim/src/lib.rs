@@ -12,6 +12,7 @@
 // Index loops read like the numerical recipes they implement.
 #![allow(clippy::needless_range_loop)]
 
+pub mod allocation;
 pub mod controller_settings;
 pub mod error;
 pub mod guard;
@@ -27,6 +28,7 @@ pub mod provenance;
 mod recorder;
 pub mod run;
 pub mod scenario;
+pub mod skyhook_settings;
 pub mod start_check;
 pub mod summary;
 pub mod tableau;

@@ -1,4 +1,5 @@
-//! The controller modes of a run: passive, the paper's fuzzy controller, the paper's PID.
+//! The controller modes of a run: passive, the paper's fuzzy controller and PID, the `bias`
+//! baseline, and skyhook, groundhook and hybrid damping; one registry line each ([`REGISTRY`]).
 
 use crate::error::ModelError;
 use crate::model::Model;
@@ -6,8 +7,8 @@ use crate::pam_bank::PamBank;
 use crate::run::build_leg;
 use kangaroo_control::fis::from_fis;
 use kangaroo_control::{
-    Commands, ControlError, Controller, FuzzyController, Mamdani, PaperPid, Passive, Sensed,
-    SensorOptions, Sensors, paper_spec,
+    Bias, Commands, ControlError, Controller, FuzzyController, HybridDamper, HybridParams, Mamdani,
+    PaperPid, Passive, Sensed, SensorOptions, Sensors, paper_spec,
 };
 use serde::{Deserialize, Serialize};
 
@@ -21,30 +22,108 @@ pub enum Mode {
     Fuzzy,
     /// One PID per line, section 4.3, realised by the muscles.
     Pid,
+    /// Muscles fitted and held at their bias pressure, never commanded: the plant every active
+    /// mode controls.
+    Bias,
+    /// Skyhook damping of the body's absolute velocity (`[skyhook]`).
+    Skyhook,
+    /// Groundhook damping of the wheel's absolute velocity (`[skyhook]`).
+    Groundhook,
+    /// The blend of skyhook and groundhook (`[skyhook]`).
+    Hybrid,
 }
 
+/// Builds a mode's controller with ideal sensors from the model.
+type Build = fn(&Model) -> Result<Box<dyn Controller>, ModelError>;
+
+/// Every mode: its name on the command line, what it is, and how its controller is built.
+/// A new mode is a variant of [`Mode`] and one line here.
+const REGISTRY: &[(Mode, &str, &str, Build)] = &[
+    (
+        Mode::Passive,
+        "passive",
+        "springs and dampers, no muscles",
+        |_| Ok(Box::new(Passive)),
+    ),
+    (
+        Mode::Fuzzy,
+        "fuzzy",
+        "the paper's fuzzy controller (section 4.2)",
+        fuzzy_mode,
+    ),
+    (
+        Mode::Pid,
+        "pid",
+        "the paper's PID controllers (section 4.3)",
+        |m| Ok(Box::new(pid_controller(m)?)),
+    ),
+    (
+        Mode::Bias,
+        "bias",
+        "muscles at their bias pressure, no command (baseline of the active modes)",
+        |_| Ok(Box::new(Bias)),
+    ),
+    (
+        Mode::Skyhook,
+        "skyhook",
+        "skyhook damping of the body velocity",
+        |m| hybrid_mode(m, 1.0),
+    ),
+    (
+        Mode::Groundhook,
+        "groundhook",
+        "groundhook damping of the wheel velocity",
+        |m| hybrid_mode(m, 0.0),
+    ),
+    (
+        Mode::Hybrid,
+        "hybrid",
+        "skyhook and groundhook blended by skyhook.blend",
+        |m| hybrid_mode(m, m.skyhook.blend),
+    ),
+];
+
 impl Mode {
-    /// Every mode, in the paper's order.
+    /// The paper's modes, in its order: what `reproduce` runs.
     pub const ALL: [Mode; 3] = [Mode::Passive, Mode::Fuzzy, Mode::Pid];
+
+    /// Every mode the project has, the paper's first.
+    pub const EVERY: [Mode; 7] = [
+        Mode::Passive,
+        Mode::Fuzzy,
+        Mode::Pid,
+        Mode::Bias,
+        Mode::Skyhook,
+        Mode::Groundhook,
+        Mode::Hybrid,
+    ];
+
+    fn entry(self) -> &'static (Mode, &'static str, &'static str, Build) {
+        REGISTRY
+            .iter()
+            .find(|e| e.0 == self)
+            .expect("every mode is registered")
+    }
 
     /// The name used on the command line.
     pub fn name(self) -> &'static str {
-        match self {
-            Mode::Passive => "passive",
-            Mode::Fuzzy => "fuzzy",
-            Mode::Pid => "pid",
-        }
+        self.entry().1
+    }
+
+    /// What the mode is, in a few words.
+    pub fn description(self) -> &'static str {
+        self.entry().2
     }
 
     /// Parses a `--mode` value, ignoring case (`Fuzzy` is `fuzzy`); an unknown name is an error
     /// that lists the modes and suggests the nearest one.
     pub fn parse(s: &str) -> Result<Self, ModelError> {
         let given = s.trim().to_ascii_lowercase();
-        Self::ALL
+        Self::EVERY
             .into_iter()
             .find(|m| m.name() == given)
             .ok_or_else(|| {
-                let names: Vec<&str> = Self::ALL.iter().map(|m| m.name()).collect();
+                let names: Vec<&str> = Self::EVERY.iter().map(|m| m.name()).collect();
                 let hint = names
                     .iter()
                     .min_by_key(|n| kangaroo_road::edit_distance(&given, n))
@@ -77,19 +156,40 @@ impl Mode {
 
     /// This mode's controller with ideal sensors.
     fn ideal_controller(self, model: &Model) -> Result<Box<dyn Controller>, ModelError> {
-        Ok(match self {
-            Mode::Passive => Box::new(Passive),
-            Mode::Fuzzy => {
-                let fuzzy = fuzzy_controller(model)?;
-                if model.fuzzy.zero_at_rest {
-                    Box::new(ZeroAtRest::new(fuzzy))
-                } else {
-                    Box::new(fuzzy)
-                }
-            }
-            Mode::Pid => Box::new(pid_controller(model)?),
-        })
+        (self.entry().3)(model)
     }
+}
+
+/// The fuzzy mode: the model's fuzzy controller, its output at rest subtracted if
+/// `fuzzy.zero_at_rest`.
+fn fuzzy_mode(model: &Model) -> Result<Box<dyn Controller>, ModelError> {
+    let fuzzy = fuzzy_controller(model)?;
+    Ok(if model.fuzzy.zero_at_rest {
+        Box::new(ZeroAtRest::new(fuzzy))
+    } else {
+        Box::new(fuzzy)
+    })
+}
+
+/// The skyhook family at blend `alpha` (1 skyhook, 0 groundhook), its body force shared
+/// between the lines by their leverage ([`crate::allocation`]).
+fn hybrid_mode(model: &Model, alpha: f64) -> Result<Box<dyn Controller>, ModelError> {
+    let s = &model.skyhook;
+    let params = HybridParams {
+        c_sky: s.c_sky,
+        c_ground: s.c_ground,
+        blend: alpha,
+        allocation: crate::allocation::body_force_allocation(model)?,
+        velocity: s.velocity_estimate(),
+        sample_period: model.control.sample_period,
+    };
+    HybridDamper::new(params)
+        .map(|c| Box::new(c) as Box<dyn Controller>)
+        .map_err(|e| ModelError::Invalid {
+            key: "skyhook".into(),
+            value: format!("{s:?}"),
+            allowed: e.to_string(),
+        })
 }
 
 /// The model's fuzzy controller: the paper's Table 2 system, or the `.fis` file named by

@@ -10,6 +10,7 @@ use crate::controller_settings::{FuzzySettings, PidSettings};
 use crate::error::ModelError;
 use crate::integrator::SolverParams;
 use crate::pams::PamSettings;
+use crate::skyhook_settings::SkyhookSettings;
 use kangaroo_mechanics::{LegParams, PreloadMethod, Variant};
 use serde::{Deserialize, Serialize};
 use toml::Value;
@@ -56,6 +57,8 @@ pub struct Model {
     pub fuzzy: FuzzySettings,
     /// The PID controllers.
     pub pid: PidSettings,
+    /// The skyhook, groundhook and hybrid modes.
+    pub skyhook: SkyhookSettings,
 }
 
 impl Default for Model {
@@ -69,6 +72,7 @@ impl Default for Model {
             pam: PamSettings::default(),
             fuzzy: FuzzySettings::default(),
             pid: PidSettings::default(),
+            skyhook: SkyhookSettings::default(),
         }
     }
 }

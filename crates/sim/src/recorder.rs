@@ -84,13 +84,16 @@ impl<'a> Recorder<'a> {
     /// What the controller measures at this instant.
     pub(crate) fn sensors(&self, plant: &Plant<'_>, t: f64) -> Sensors {
         let [z, v, a] = self.body(plant);
-        let wheel = self.leg.system.point(&plant.ws, &self.leg.wheel_centre).p[1] - self.wheel0;
+        let sys = &self.leg.system;
+        let w = sys.point(&plant.ws, &self.leg.wheel_centre);
+        let nc = sys.coords.len();
         Sensors {
             t,
             body_acc: a,
             body_vel: v,
             body_z: z,
-            suspension_deflection: z - wheel,
+            suspension_deflection: z - (w.p[1] - self.wheel0),
+            wheel_vel: w.velocity(&plant.ws.qd[..nc])[1],
         }
     }
 

@@ -185,6 +185,16 @@ impl Model {
             p.desired_body_acc,
             "a finite number [m/s²]",
         );
+        let k = &self.skyhook;
+        c.non_negative("skyhook.c_sky", k.c_sky, "N·s/m");
+        c.non_negative("skyhook.c_ground", k.c_ground, "N·s/m");
+        c.rule(
+            (0.0..=1.0).contains(&k.blend),
+            "skyhook.blend",
+            k.blend,
+            "a blend in [0, 1] (1 skyhook, 0 groundhook) [-]",
+        );
+        c.positive("skyhook.cutoff_hz", k.cutoff_hz, "Hz");
         if let Some(e) = c.0.into_iter().next() {
             return Err(e);
         }

@@ -31,7 +31,7 @@ fn max_tension(model: &Model, i: usize) -> f64 {
 #[test]
 fn every_mode_rests_at_the_table4_posture_on_a_flat_road() {
     let model = Model::default();
-    for mode in Mode::ALL {
+    for mode in Mode::EVERY {
         let out = run_mode(&model, &scenario("flat", 36.0, 1.0), mode).unwrap();
         for name in ["body_z_m", "wheel_z_m", "suspension_deflection_m"] {
             let w = worst(&out, name);

@@ -342,6 +342,22 @@ const MODEL_RULES: &[Rule] = &[
         "pid.desired_body_acc",
         "a finite number [m/s²]",
     ),
+    (
+        &["skyhook.c_sky=-1"],
+        "skyhook.c_sky",
+        "zero or more [N·s/m]",
+    ),
+    (
+        &["skyhook.c_ground=-5"],
+        "skyhook.c_ground",
+        "zero or more [N·s/m]",
+    ),
+    (&["skyhook.blend=1.5"], "skyhook.blend", "a blend in [0, 1]"),
+    (
+        &["skyhook.cutoff_hz=0"],
+        "skyhook.cutoff_hz",
+        "a positive number [Hz]",
+    ),
 ];
 
 /// Every `[pam]` rule (`PamSettings::validate` mapping the actuator checks onto model keys).
