@@ -42,6 +42,25 @@ fn shipped_fis_file_is_the_paper_controller() {
     );
 }
 
+/// The shapes beyond the paper's, each with parameters that need all their digits.
+fn matlab_only_shapes() -> Vec<(&'static str, MembershipFn)> {
+    let third = 1.0 / 3.0;
+    let shapes: [(&str, &[f64]); 8] = [
+        ("gauss2mf", &[0.1 + third, -0.5, 0.2, 0.25]),
+        ("gbellmf", &[0.3, 2.5 + third, 0.1]),
+        ("sigmf", &[-7.0 - third, 0.2]),
+        ("dsigmf", &[5.0, -0.6, 5.0 + third, 0.4]),
+        ("psigmf", &[4.0, -0.5, -4.0 - third, 0.5]),
+        ("smf", &[-0.9, 0.1 + third]),
+        ("zmf", &[-0.2, 0.9 - third]),
+        ("pimf", &[-1.0, -third, third, 1.0]),
+    ];
+    shapes
+        .into_iter()
+        .map(|(kind, p): (&str, &[f64])| (kind, MembershipFn::from_matlab(kind, p).unwrap()))
+        .collect()
+}
+
 /// Every MF shape, every method, NOT, don't care, OR and fractional weights.
 fn exotic() -> MamdaniSpec {
     let t = |name: &str, mf| Term {
@@ -70,7 +89,10 @@ fn exotic() -> MamdaniSpec {
                         d: 0.7,
                     },
                 ),
-            ],
+            ]
+            .into_iter()
+            .chain(matlab_only_shapes().into_iter().map(|(n, mf)| t(n, mf)))
+            .collect(),
         },
         Variable {
             name: "b".into(),

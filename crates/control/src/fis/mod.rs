@@ -30,7 +30,12 @@
 //!
 //! A rule line lists one membership-function index per input, a comma, one per output, the
 //! weight in parentheses and the connective after the colon (1 = AND, 2 = OR). Index 0 is
-//! "don't care", a negative index is NOT. Numbers are written with Rust's shortest round-trip
+//! "don't care", a negative index is NOT. The reader takes what MATLAB's `readfis` takes: the
+//! punctuation of a rule line only separates numbers, numbers may be written `1.000`, `.5`,
+//! `1e-3` or `1d-3`, `%` starts a comment, `Version=` and other unknown keys are skipped, and
+//! parameter vectors may carry MATLAB's trailing zero padding. Membership functions: `trimf`,
+//! `trapmf`, `gaussmf`, `gauss2mf`, `gbellmf`, `sigmf`, `dsigmf`, `psigmf`, `smf`, `zmf`,
+//! `pimf`. Numbers are written with Rust's shortest round-trip
 //! formatting, so export followed by import reproduces the system bit for bit. The defuzzification
 //! resolution is not part of the format: import uses [`DEFAULT_RESOLUTION`](crate::DEFAULT_RESOLUTION).
 

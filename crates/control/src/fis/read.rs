@@ -5,7 +5,6 @@ use crate::defuzz::Defuzz;
 use crate::error::ControlError;
 use crate::membership::{Term, Variable};
 use crate::operators::{AggMethod, AndMethod, ImpMethod, OrMethod};
-use crate::rule::Rule;
 use crate::spec::MamdaniSpec;
 use std::collections::BTreeMap;
 
@@ -29,15 +28,19 @@ struct RawVar<'a> {
     mfs: BTreeMap<usize, (Line<'a>, Term)>,
 }
 
-/// Parses `.fis` text. Errors give the line number and what was expected there; lines starting
-/// with `%` or `#` and blank lines are ignored, as are unknown keys. Missing method keys take
-/// MATLAB's Mamdani defaults; `Num…` counts are optional but must match when present.
+/// Parses `.fis` text as MATLAB's `readfis` does, for Mamdani systems. Errors give the line
+/// number and what was expected there. Blank lines, lines starting with `#` (fuzzylite's
+/// header) and `%` comments (MATLAB's, to the end of the line, outside quotes) are ignored, as
+/// are unknown keys such as `Version=`; spaces around `=` are allowed and numbers take MATLAB's
+/// literal forms (`1.000`, `.5`, `1e-3`, `1d-3`). Missing method keys take MATLAB's Mamdani
+/// defaults; `Num…` counts are optional but must match when present. Rule lines are read once
+/// the variables are known, in MATLAB's indexed form.
 pub fn from_fis(text: &str) -> Result<MamdaniSpec, ControlError> {
     let mut spec = MamdaniSpec::new("");
     let mut sys: BTreeMap<&str, (Line, &str)> = BTreeMap::new();
     let mut inputs: BTreeMap<usize, RawVar> = BTreeMap::new();
     let mut outputs: BTreeMap<usize, RawVar> = BTreeMap::new();
-    let mut rules: Vec<(Line, Rule)> = Vec::new();
+    let mut rule_lines: Vec<Line> = Vec::new();
     let mut section = Section::Start;
     // Old MATLAB versions separate lines with a bare carriage return.
     let lines: Box<dyn Iterator<Item = &str>> = if text.contains('\n') {
@@ -48,9 +51,9 @@ pub fn from_fis(text: &str) -> Result<MamdaniSpec, ControlError> {
     for (i, raw) in lines.enumerate() {
         let line = Line {
             no: i + 1,
-            text: raw.trim(),
+            text: fields::strip_comment(raw.trim()),
         };
-        if line.text.is_empty() || line.text.starts_with(['%', '#']) {
+        if line.text.is_empty() || line.text.starts_with('#') {
             continue;
         }
         if line.text.starts_with('[') && !line.text.contains('=') {
@@ -76,7 +79,7 @@ pub fn from_fis(text: &str) -> Result<MamdaniSpec, ControlError> {
         }
         match section {
             Section::Start => return Err(line.err("the [System] section first")),
-            Section::Rules => rules.push((line, fields::rule(line)?)),
+            Section::Rules => rule_lines.push(line),
             Section::System => {
                 let (k, v) = key_value(line)?;
                 sys.insert(k, (line, v));
@@ -124,6 +127,11 @@ pub fn from_fis(text: &str) -> Result<MamdaniSpec, ControlError> {
     }
     spec.inputs = finish_vars("Input", inputs, at("NumInputs"))?;
     spec.outputs = finish_vars("Output", outputs, at("NumOutputs"))?;
+    let (n_in, n_out) = (spec.inputs.len(), spec.outputs.len());
+    let rules = rule_lines
+        .into_iter()
+        .map(|l| Ok((l, fields::rule(l, n_in, n_out)?)))
+        .collect::<Result<Vec<_>, ControlError>>()?;
     if let Some((l, v)) = at("NumRules")
         && fields::count(l, v)? != rules.len()
     {
