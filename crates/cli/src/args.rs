@@ -37,6 +37,8 @@ pub enum Command {
     Simulate(SimulateArgs),
     /// Write the fuzzy controller's control surfaces (CSV) or export it as a MATLAB .fis file.
     Fuzzy(crate::fuzzy_cmd::FuzzyArgs),
+    /// Evaluate any Mamdani .fis file (MATLAB's, fuzzylite's) at CSV points or on a grid.
+    Fis(crate::fis_cmd::FisArgs),
     /// Write a road profile (t, x, z, vz, az) or compare the Table 6 road statistics.
     Road(crate::road_cmd::RoadArgs),
     /// Run N seeded random roads × modes × a parameter grid in parallel; write one summary row

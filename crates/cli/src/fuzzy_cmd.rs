@@ -6,6 +6,7 @@ use crate::args::Global;
 use crate::model_cmd::resolve;
 use anyhow::{Context, anyhow};
 use clap::Args;
+use kangaroo_control::Surface;
 use kangaroo_control::fis::to_fis;
 use kangaroo_sim::mode::fuzzy_controller;
 use kangaroo_sim::output::write_atomic;
@@ -17,7 +18,7 @@ pub struct FuzzyArgs {
     /// Write the control surfaces F_p1, F_p2, F_p3 [N] over the E [m/s²] × EC [m/s³] grid as CSV.
     #[arg(long, value_name = "FILE.csv")]
     pub surface: Option<PathBuf>,
-    /// Grid points along each of E and EC for --surface (at least 2).
+    /// Grid points along each of E and EC for --surface (2 ..= 1001).
     #[arg(long, default_value_t = 41)]
     pub points: usize,
     /// Write the fuzzy system as a MATLAB `.fis` file (the scaling factors stay in the model).
@@ -30,6 +31,7 @@ pub fn run(g: &Global, a: &FuzzyArgs) -> Result<(), Failure> {
     if a.surface.is_none() && a.export_fis.is_none() {
         return Err(anyhow!("give --surface FILE.csv and/or --export-fis FILE").into());
     }
+    Surface::check_points("--points", a.points)?;
     let model = resolve(g)?;
     let mut fuzzy = fuzzy_controller(&model)?;
     if let Some(path) = &a.surface {

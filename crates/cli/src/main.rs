@@ -3,6 +3,7 @@
 
 mod args;
 mod ensemble_cmd;
+mod fis_cmd;
 mod fuzzy_cmd;
 mod model_cmd;
 mod modes_cmd;
@@ -54,6 +55,7 @@ fn main() -> ExitCode {
         args::Command::Modes(a) => modes_cmd::run(&cli.global, a),
         args::Command::Simulate(a) => simulate_cmd::run(&cli.global, a),
         args::Command::Fuzzy(a) => fuzzy_cmd::run(&cli.global, a),
+        args::Command::Fis(a) => fis_cmd::run(a),
         args::Command::Road(a) => road_cmd::run(a),
         args::Command::Ensemble(a) => ensemble_cmd::run(&cli.global, a),
         args::Command::Reproduce(a) => reproduce_cmd::run(&cli.global, a),

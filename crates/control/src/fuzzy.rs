@@ -3,6 +3,7 @@
 use crate::error::{ControlError, finite, positive};
 use crate::fis::from_fis;
 use crate::mamdani::Mamdani;
+use crate::spec::MamdaniSpec;
 use crate::surface::Surface;
 use crate::{Commands, Controller, Sensors};
 use serde::{Deserialize, Serialize};
@@ -77,6 +78,29 @@ impl FuzzyScaling {
     }
 }
 
+/// Inputs and outputs a fuzzy system needs to drive the leg: (E, EC) in, (F_p1, F_p2, F_p3) out.
+pub const LOOP_SHAPE: (usize, usize) = (2, 3);
+
+/// Checks that `spec` has the shape [`LOOP_SHAPE`] the leg's loop needs; the error says which
+/// count differs. Systems of any other shape can still be evaluated with [`Mamdani`].
+pub fn check_loop_shape(spec: &MamdaniSpec) -> Result<(), ControlError> {
+    let (n_in, n_out) = LOOP_SHAPE;
+    for (what, n, want, names) in [
+        ("inputs", spec.inputs.len(), n_in, "E, EC"),
+        ("outputs", spec.outputs.len(), n_out, "F_p1, F_p2, F_p3"),
+    ] {
+        if n != want {
+            return Err(ControlError::invalid(
+                format!("fuzzy system '{}' number of {what}", spec.name),
+                n,
+                format!("{want} ({what} {names}) to drive the leg's PAM lines"),
+                format!("load a system with {n_in} inputs and {n_out} outputs"),
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// Fuzzy controller of the paper's structure (Fig. 5): E and EC in, three PAM forces out.
 ///
 /// Each sample: `E_k = a_b,k − a_desired`; `EC_k = (E_k − E_{k−1}) / T_s` (0 at the first sample),
@@ -96,20 +120,7 @@ impl FuzzyController {
     /// Wraps an engine with 2 inputs (E, EC) and 3 outputs (F_p1, F_p2, F_p3).
     pub fn new(engine: Mamdani, scaling: FuzzyScaling) -> Result<Self, ControlError> {
         scaling.validate()?;
-        for (what, n) in [
-            ("inputs", engine.num_inputs()),
-            ("outputs", engine.num_outputs()),
-        ] {
-            let want = if what == "inputs" { 2 } else { 3 };
-            if n != want {
-                return Err(ControlError::invalid(
-                    format!("fuzzy system '{}' number of {what}", engine.spec().name),
-                    n,
-                    format!("{want} (inputs E, EC; outputs F_p1, F_p2, F_p3)"),
-                    "load a system with 2 inputs and 3 outputs",
-                ));
-            }
-        }
+        check_loop_shape(engine.spec())?;
         Ok(Self {
             engine,
             scaling,

@@ -41,9 +41,9 @@ mod surface;
 
 pub use defuzz::Defuzz;
 pub use error::ControlError;
-pub use fuzzy::{FuzzyController, FuzzyScaling};
+pub use fuzzy::{FuzzyController, FuzzyScaling, LOOP_SHAPE, check_loop_shape};
 pub use mamdani::Mamdani;
-pub use membership::{MembershipFn, Term, Variable};
+pub use membership::{MATLAB_SHAPES, MembershipFn, Term, Variable};
 pub use operators::{AggMethod, AndMethod, Connective, ImpMethod, OrMethod};
 pub use paper_fuzzy::{PaperFuzzy, PaperFuzzyParams, paper_fis, paper_input_sigma, paper_spec};
 pub use paper_pid::{PaperPid, PidParams};
@@ -53,7 +53,7 @@ pub use pid::{AntiWindup, Pid, PidGains};
 pub use rule::Rule;
 pub use sensor::{MAX_DELAY_SAMPLES, Sensed, SensorOptions, SplitMix64};
 pub use spec::{DEFAULT_RESOLUTION, MAX_RESOLUTION, MamdaniSpec};
-pub use surface::Surface;
+pub use surface::{MAX_SURFACE_POINTS, Surface};
 
 /// What a controller can measure at a sampling instant. All SI units.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]

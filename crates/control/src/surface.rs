@@ -2,6 +2,10 @@
 
 use crate::error::ControlError;
 
+/// Largest number of grid points along one axis of a surface (1001 × 1001 nodes at most for
+/// two inputs; keeps a mistyped size from exhausting memory).
+pub const MAX_SURFACE_POINTS: usize = 1001;
+
 /// The three output forces on a grid of (E, EC), row-major: E outer, EC inner.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Surface {
@@ -14,17 +18,24 @@ pub struct Surface {
 }
 
 impl Surface {
-    /// `n` evenly spaced points from `range[0]` to `range[1]` inclusive (n ≥ 2); `field` names
-    /// the count in errors.
-    pub fn linspace(field: &str, range: [f64; 2], n: usize) -> Result<Vec<f64>, ControlError> {
-        if n < 2 {
-            return Err(ControlError::invalid(
+    /// Checks a grid size: 2 ≤ n ≤ [`MAX_SURFACE_POINTS`]; `field` names the count in errors.
+    pub fn check_points(field: &str, n: usize) -> Result<(), ControlError> {
+        if (2..=MAX_SURFACE_POINTS).contains(&n) {
+            Ok(())
+        } else {
+            Err(ControlError::invalid(
                 field,
                 n,
-                "at least 2 grid points",
+                format!("2 ..= {MAX_SURFACE_POINTS} grid points"),
                 "use e.g. 41",
-            ));
+            ))
         }
+    }
+
+    /// `n` evenly spaced points from `range[0]` to `range[1]` inclusive
+    /// (2 ≤ n ≤ [`MAX_SURFACE_POINTS`]); `field` names the count in errors.
+    pub fn linspace(field: &str, range: [f64; 2], n: usize) -> Result<Vec<f64>, ControlError> {
+        Self::check_points(field, n)?;
         let step = (range[1] - range[0]) / (n - 1) as f64;
         Ok((0..n)
             .map(|i| {
