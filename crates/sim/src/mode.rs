@@ -7,7 +7,7 @@ use crate::run::build_leg;
 use kangaroo_control::fis::from_fis;
 use kangaroo_control::{
     Commands, ControlError, Controller, FuzzyController, Mamdani, PaperPid, Passive, Sensed,
-    SensorOptions, Sensors, paper_spec,
+    SensorOptions, Sensors, check_loop_shape, paper_spec,
 };
 use serde::{Deserialize, Serialize};
 
@@ -99,6 +99,7 @@ pub fn fuzzy_controller(model: &Model) -> Result<FuzzyController, ModelError> {
             allowed: format!("a readable MATLAB .fis file ({e})"),
         })?;
         let mut spec = from_fis(&text).map_err(|e| bad("fuzzy.fis_file", &f.fis_file, e))?;
+        check_loop_shape(&spec).map_err(|e| bad("fuzzy.fis_file", &f.fis_file, e))?;
         spec.resolution = f.resolution;
         spec
     };

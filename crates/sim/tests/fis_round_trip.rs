@@ -49,6 +49,23 @@ fn a_missing_fis_file_names_the_key() {
     );
 }
 
+#[test]
+fn a_fis_file_of_another_shape_names_the_key_and_the_counts() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../data/fis/examples/fuzzylite/tipper.fis"
+    );
+    let set = format!("fuzzy.fis_file={}", toml_string(path));
+    let m = Model::resolve(None, &[set]).unwrap();
+    let e = Mode::Fuzzy.controller(&m).err().unwrap().to_string();
+    assert!(
+        e.contains("fuzzy.fis_file")
+            && e.contains("tipper.fis")
+            && e.contains("number of outputs = 1"),
+        "{e}"
+    );
+}
+
 /// A path as a quoted TOML string (backslashes on Windows).
 fn toml_string(s: &str) -> String {
     format!("'{s}'")
