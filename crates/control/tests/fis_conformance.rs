@@ -58,6 +58,8 @@ fn largest_error(spec: &MamdaniSpec, rows: &[Vec<f64>], resolution: usize) -> f6
 
 #[test]
 fn classic_examples_match_the_published_outputs() {
+    let docs = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/model.md"))
+        .unwrap();
     println!("| example | points | largest error / output range (101 points) | (10001 points) |");
     println!("| --- | --- | --- | --- |");
     for name in EXAMPLES {
@@ -66,7 +68,12 @@ fn classic_examples_match_the_published_outputs() {
         assert!(rows.len() >= 20, "{name}");
         let coarse = largest_error(&spec, &rows, DEFAULT_RESOLUTION);
         let fine = largest_error(&spec, &rows, 10_001);
-        println!("| {name} | {} | {coarse:.2e} | {fine:.2e} |", rows.len());
+        let row = format!("| {name} | {} | {coarse:.2e} | {fine:.2e} |", rows.len());
+        println!("{row}");
+        assert!(
+            docs.contains(&row),
+            "docs/model.md should have the row\n{row}"
+        );
         assert!(coarse <= 5e-3, "{name}: {coarse} at 101 points");
         assert!(fine <= 2e-4, "{name}: {fine} at 10001 points");
     }
