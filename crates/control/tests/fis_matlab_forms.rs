@@ -106,6 +106,10 @@ fn header_and_number_forms_are_equivalent() {
         let text = edit(from, to);
         assert_eq!(from_fis(&text), Ok(base()), "{from} → {to}");
     }
+    // MATLAB's defaults for left-out keys.
+    assert_eq!(from_fis(&edit("Type='mamdani'\n", "")), Ok(base()));
+    let untitled = from_fis(&edit("Name='tipper'\n", "")).unwrap();
+    assert_eq!(untitled.name, "Untitled");
     // A quoted % is part of the name, not a comment.
     let spec = from_fis(&edit("Name='tip'", "Name='tip %'")).unwrap();
     assert_eq!(spec.outputs[0].name, "tip %");

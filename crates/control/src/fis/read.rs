@@ -32,9 +32,10 @@ struct RawVar<'a> {
 /// number and what was expected there. Blank lines, lines starting with `#` (fuzzylite's
 /// header) and `%` comments (MATLAB's, to the end of the line, outside quotes) are ignored, as
 /// are unknown keys such as `Version=`; spaces around `=` are allowed and numbers take MATLAB's
-/// literal forms (`1.000`, `.5`, `1e-3`, `1d-3`). Missing method keys take MATLAB's Mamdani
-/// defaults; `Num…` counts are optional but must match when present. Rule lines are read once
-/// the variables are known, in MATLAB's indexed form.
+/// literal forms (`1.000`, `.5`, `1e-3`, `1d-3`). Missing `Type`, `Name` and method keys take
+/// MATLAB's defaults (`mamdani`, `Untitled`, min, max, min, max, centroid); `Num…` counts are
+/// optional but must match when present. Rule lines are read once the variables are known, in
+/// MATLAB's indexed form.
 pub fn from_fis(text: &str) -> Result<MamdaniSpec, ControlError> {
     let mut spec = MamdaniSpec::new("");
     let mut sys: BTreeMap<&str, (Line, &str)> = BTreeMap::new();
@@ -96,14 +97,16 @@ pub fn from_fis(text: &str) -> Result<MamdaniSpec, ControlError> {
         }
     }
     let at = |k: &str| sys.get(k).copied();
-    let (l, v) =
-        at("Type").ok_or_else(|| ControlError::fis(0, "Type='mamdani' in [System]", ""))?;
-    if fields::quoted(l, v)? != "mamdani" {
+    // MATLAB's defaults when the keys are left out: Type='mamdani', Name='Untitled'.
+    if let Some((l, v)) = at("Type")
+        && fields::quoted(l, v)? != "mamdani"
+    {
         return Err(l.err("Type='mamdani' (other types are not supported)"));
     }
-    if let Some((l, v)) = at("Name") {
-        spec.name = fields::quoted(l, v)?.to_string();
-    }
+    spec.name = match at("Name") {
+        Some((l, v)) => fields::quoted(l, v)?.to_string(),
+        None => "Untitled".to_string(),
+    };
     let method = |key: &str| -> Result<Option<(Line, &str)>, ControlError> {
         at(key)
             .map(|(l, v)| Ok((l, fields::quoted(l, v)?)))
