@@ -128,6 +128,7 @@ fn size_flags_are_bounded() {
     let tipper = example("fuzzylite/tipper.fis");
     let points = format!("2 ..= {MAX_SURFACE_POINTS}");
     let samples = format!("2 ..= {MAX_RESOLUTION}");
+    let resolution = format!("[2, {MAX_RESOLUTION}]");
     let help = String::from_utf8(kangaroo(&["fis", "surface", "--help"]).stdout).unwrap();
     assert!(help.contains(&points) && help.contains(&samples), "{help}");
     let help = String::from_utf8(kangaroo(&["fuzzy", "--help"]).stdout).unwrap();
@@ -175,6 +176,16 @@ fn size_flags_are_bounded() {
         (
             vec!["fuzzy", "--surface", out.to_str().unwrap(), "--points", "1"],
             &points,
+        ),
+        (
+            vec![
+                "fuzzy",
+                "--surface",
+                out.to_str().unwrap(),
+                "--set",
+                "fuzzy.resolution=100000000",
+            ],
+            &resolution,
         ),
     ];
     for (args, bound) in cases {
