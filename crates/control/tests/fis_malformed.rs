@@ -172,7 +172,23 @@ fn whole_file_problems_are_errors() {
 
 #[test]
 fn every_prefix_and_random_corruption_is_handled() {
-    let text = paper_fis();
+    corrupt(&paper_fis(), 3000);
+    // MATLAB's and fuzzylite's layouts, with the bell and Gaussian shapes.
+    for name in [
+        "matlab/mam22.fis",
+        "fuzzylite/shower.fis",
+        "fuzzylite/tank.fis",
+    ] {
+        let path = format!(
+            "{}/../../data/fis/examples/{name}",
+            env!("CARGO_MANIFEST_DIR")
+        );
+        corrupt(&std::fs::read_to_string(path).unwrap(), 1000);
+    }
+}
+
+/// Every 7th prefix of `text` and `n` copies with 1–3 characters replaced.
+fn corrupt(text: &str, n: usize) {
     for cut in (0..text.len())
         .filter(|&i| text.is_char_boundary(i))
         .step_by(7)
@@ -181,7 +197,7 @@ fn every_prefix_and_random_corruption_is_handled() {
     }
     let alphabet: Vec<char> = "[]=',:()0123456789 .-eE\nx%".chars().collect();
     let mut rng = SplitMix64::new(7);
-    for _ in 0..3000 {
+    for _ in 0..n {
         let mut chars: Vec<char> = text.chars().collect();
         for _ in 0..1 + rng.next_u64() % 3 {
             let at = (rng.next_u64() % chars.len() as u64) as usize;
