@@ -143,13 +143,16 @@ pub(super) fn membership(line: Line, value: &str, owner: &str) -> Result<Term, C
 /// `)` `:` `#` only separates: the line must hold `n_in` input MF indices, `n_out` output MF
 /// indices, the weight and the connective, in this order (`1 2, 1 (1) : 1`, `1 2 1 1 1` and
 /// fuzzylite's `1.000 2.000 , 1.000 (1.000) : 1` are the same rule). Index ranges are checked
-/// later against the variables.
-pub(super) fn rule(line: Line, n_in: usize, n_out: usize) -> Result<Rule, ControlError> {
+/// later against the variables. A line of punctuation only is no rule (`None`), as in MATLAB.
+pub(super) fn rule(line: Line, n_in: usize, n_out: usize) -> Result<Option<Rule>, ControlError> {
     let tokens: Vec<&str> = strip_comment(line.text)
         .split(|c: char| c.is_whitespace() || matches!(c, ',' | '(' | ')' | ':' | '#'))
         .filter(|t| !t.is_empty())
         .collect();
     let want = n_in + n_out + 2;
+    if tokens.is_empty() {
+        return Ok(None);
+    }
     if tokens.len() != want {
         let example = |k: usize| vec!["1"; k].join(" ");
         return Err(line.err(format!(
@@ -191,10 +194,10 @@ pub(super) fn rule(line: Line, n_in: usize, n_out: usize) -> Result<Rule, Contro
         Some(2) => Connective::Or,
         _ => return Err(line.err("connective 1 (AND) or 2 (OR) as the last number")),
     };
-    Ok(Rule {
+    Ok(Some(Rule {
         antecedents,
         consequents,
         weight,
         connective,
-    })
+    }))
 }

@@ -133,7 +133,11 @@ pub fn from_fis(text: &str) -> Result<MamdaniSpec, ControlError> {
     let (n_in, n_out) = (spec.inputs.len(), spec.outputs.len());
     let rules = rule_lines
         .into_iter()
-        .map(|l| Ok((l, fields::rule(l, n_in, n_out)?)))
+        .filter_map(|l| {
+            fields::rule(l, n_in, n_out)
+                .map(|r| r.map(|r| (l, r)))
+                .transpose()
+        })
         .collect::<Result<Vec<_>, ControlError>>()?;
     if let Some((l, v)) = at("NumRules")
         && fields::count(l, v)? != rules.len()
