@@ -23,7 +23,7 @@ fn bad_flags_exit_with_code_2_naming_the_flag() {
     let out = out.to_str().unwrap();
     for (flag, value) in [
         ("--shard", "3/2"),
-        ("--modes", "passive,skyhook"),
+        ("--modes", "passive,skyhok"),
         ("--grid", "leg.tyre.stifness=1,2"),
     ] {
         let o = kangaroo(&[

@@ -172,19 +172,20 @@ mod tests {
         let mut h =
             HybridDamper::new(params(VelocityEstimate::Integrated { cutoff_hz: 0.05 })).unwrap();
         let mut worst: f64 = 0.0;
-        for k in 0..20_000 {
+        for k in 0..40_000 {
             let t = k as f64 * 1e-3;
             let s = Sensors {
                 body_acc: -w * (w * t).sin(),
                 ..Sensors::default()
             };
             h.update(&s);
-            if t > 15.0 {
-                // True velocity cos(ωt); the estimate lags by ≈ f_c/f = 0.05 rad.
+            if t > 30.0 {
+                // True velocity cos(ωt); once the start transient (time constant 3.2 s) is
+                // gone, the estimate lags by atan(f_c/f) ≈ 0.05 rad, an error of ≈ 0.05.
                 worst = worst.max((h.v_body - (w * t).cos()).abs());
             }
         }
-        assert!(worst < 0.06, "{worst}");
+        assert!(worst < 0.055, "{worst}");
     }
 
     #[test]

@@ -56,17 +56,34 @@ fn errors_give_the_offending_line() {
             10,
         ),
         (file(HEAD, &IN.replace("MF1=", "MF2="), OUT, ok_rule), 11),
+        (
+            file(HEAD, &IN.replace("[0 0.5 1]", "[0 0.5 1 2]"), OUT, ok_rule),
+            11,
+        ),
+        (
+            file(HEAD, &IN.replace("NumMFs=1", "NumMFs=1.5"), OUT, ok_rule),
+            10,
+        ),
+        (
+            file(HEAD, &IN.replace("Name='a'", "Name='a\""), OUT, ok_rule),
+            8,
+        ),
         (file(HEAD, &IN.replace("Name='a'\n", ""), OUT, ok_rule), 7),
         (file(HEAD, IN, OUT, "2, 1 (1) : 1\n"), 20),
         (file(HEAD, IN, OUT, "1, -2 (1) : 1\n"), 20),
         (file(HEAD, IN, OUT, "1 1, 1 (1) : 1\n"), 20),
         (file(HEAD, IN, OUT, "0, 1 (1) : 1\n"), 20),
-        (file(HEAD, IN, OUT, "1 1 (1) : 1\n"), 20),
-        (file(HEAD, IN, OUT, "1, 1 1 : 1\n"), 20),
+        (file(HEAD, IN, OUT, "1 (1) : 1\n"), 20),
+        (file(HEAD, IN, OUT, "1, 1 1 1 : 1\n"), 20),
+        (file(HEAD, IN, OUT, "1, x (1) : 1\n"), 20),
+        (file(HEAD, IN, OUT, "1, 1 (1) : 1.5\n"), 20),
+        (file(HEAD, IN, OUT, "1, 1 (one) : 1\n"), 20),
+        (file(HEAD, IN, OUT, "1, 1e (1) : 1\n"), 20),
         (file(HEAD, IN, OUT, "1, 1 (2) : 1\n"), 20),
         (file(HEAD, IN, OUT, "1, 1 (1) : 3\n"), 20),
         (file(HEAD, IN, OUT, "1, 1 (1)\n"), 20),
         (file(HEAD, IN, OUT, "1.5, 1 (1) : 1\n"), 20),
+        (file(HEAD, IN, OUT, "1, 1 (nan) : 1\n"), 20),
         (file(HEAD, IN, OUT, "99999999999, 1 (1) : 1\n"), 20),
         (
             file(&HEAD.replace("mamdani", "sugeno"), IN, OUT, ok_rule),
@@ -155,7 +172,23 @@ fn whole_file_problems_are_errors() {
 
 #[test]
 fn every_prefix_and_random_corruption_is_handled() {
-    let text = paper_fis();
+    corrupt(&paper_fis(), 3000);
+    // MATLAB's and fuzzylite's layouts, with the bell and Gaussian shapes.
+    for name in [
+        "matlab/mam22.fis",
+        "fuzzylite/shower.fis",
+        "fuzzylite/tank.fis",
+    ] {
+        let path = format!(
+            "{}/../../data/fis/examples/{name}",
+            env!("CARGO_MANIFEST_DIR")
+        );
+        corrupt(&std::fs::read_to_string(path).unwrap(), 1000);
+    }
+}
+
+/// Every 7th prefix of `text` and `n` copies with 1–3 characters replaced.
+fn corrupt(text: &str, n: usize) {
     for cut in (0..text.len())
         .filter(|&i| text.is_char_boundary(i))
         .step_by(7)
@@ -164,7 +197,7 @@ fn every_prefix_and_random_corruption_is_handled() {
     }
     let alphabet: Vec<char> = "[]=',:()0123456789 .-eE\nx%".chars().collect();
     let mut rng = SplitMix64::new(7);
-    for _ in 0..3000 {
+    for _ in 0..n {
         let mut chars: Vec<char> = text.chars().collect();
         for _ in 0..1 + rng.next_u64() % 3 {
             let at = (rng.next_u64() % chars.len() as u64) as usize;
