@@ -428,3 +428,35 @@ fn ensembles_carry_their_provenance() {
     assert!(p["model_fingerprint"].is_string() && p["date_utc"].is_string());
     std::fs::remove_dir_all(&out).ok();
 }
+
+#[test]
+fn summary_gives_the_dynamic_part_of_every_force() {
+    let out = scratch("dynamic");
+    let o = kangaroo(&[
+        "simulate",
+        "--road",
+        "bump",
+        "--duration",
+        "1.5",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let absolute = &s["channels"]["tyre_force_n"];
+    let dynamic = &s["dynamic_forces"]["tyre_force_n"];
+    let static_load = s["equilibrium"]["preloads"]["tyre"].as_f64().unwrap();
+    for k in ["min", "max", "mean"] {
+        let (a, d) = (absolute[k].as_f64().unwrap(), dynamic[k].as_f64().unwrap());
+        assert!((a - static_load - d).abs() < 1e-6, "{k}: {a} vs {d}");
+    }
+    assert!(dynamic["rms"].as_f64().unwrap() > 100.0);
+    for line in ["foot_force_n", "calf_force_n", "thigh_force_n"] {
+        assert!(
+            s["dynamic_forces"][line]["rms"].as_f64().unwrap() > 0.0,
+            "{line}"
+        );
+    }
+    std::fs::remove_dir_all(&out).ok();
+}

@@ -42,6 +42,10 @@ pub struct Summary {
     pub equilibrium: EquilibriumReport,
     /// Min, max, mean and RMS of every channel, by channel name (in trajectory order).
     pub channels: serde_json::Map<String, serde_json::Value>,
+    /// The dynamic part of every force channel (`*_force_n`): its statistics after the
+    /// static value at the start (the preload, the bias tension, the static tyre load) is taken
+    /// off, by channel name.
+    pub dynamic_forces: serde_json::Map<String, serde_json::Value>,
     /// Bump-stop contacts and tyre lift-off.
     pub events: Events,
     /// Solver work.
@@ -66,7 +70,25 @@ impl Summary {
                 serde_json::to_value::<ChannelStats>(s).unwrap_or_default(),
             );
         }
+        let mut dynamic_forces = serde_json::Map::new();
+        for name in crate::trajectory::COLUMNS
+            .iter()
+            .filter(|c| c.ends_with("_force_n"))
+        {
+            let Some(x) = out.trajectory.channel(name) else {
+                continue;
+            };
+            let start = x.first().copied().unwrap_or(0.0);
+            let dynamic: Vec<f64> = x.iter().map(|v| v - start).collect();
+            if let Some(s) = ChannelStats::of(&dynamic) {
+                dynamic_forces.insert(
+                    name.to_string(),
+                    serde_json::to_value(s).unwrap_or_default(),
+                );
+            }
+        }
         Self {
+            dynamic_forces,
             provenance,
             warnings: start.warning().into_iter().collect(),
             start,

@@ -21,10 +21,10 @@ fn each_bad_flag_is_named_with_its_value() {
         ),
         (
             PlanArgs {
-                modes: "passive,skyhook".into(),
+                modes: "passive,skyhok".into(),
                 ..d()
             },
-            "--modes `passive,skyhook`",
+            "--modes `passive,skyhok`",
         ),
         (
             PlanArgs {
