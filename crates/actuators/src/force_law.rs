@@ -37,7 +37,8 @@ pub struct ForceLaw {
 
 impl ForceLaw {
     /// Works out the coefficients of Eq. 8 and Eq. 9 from the parameters.
-    pub fn new(p: &PamParams) -> Self {
+    pub fn new(params: &PamParams) -> Self {
+        let p = &params.muscle;
         let (a, b) = (p.a(), p.b());
         let area = PI * p.radius * p.radius;
         Self {
@@ -47,7 +48,7 @@ impl ForceLaw {
             corrected_area: p.k0 * area,
             k1: p.k1,
             wall: (3.0 * a).sqrt()
-                * p.nominal_length
+                * params.nominal_length
                 * PI
                 * p.radius
                 * p.wall_thickness

@@ -38,6 +38,6 @@ mod realise;
 pub use error::ActuatorError;
 pub use force_law::ForceLaw;
 pub use pam::{Contraction, ForceSample, Pam};
-pub use params::{BAR, PamParams};
+pub use params::{BAR, MuscleParams, PamParams};
 pub use pressure::PressureLag;
 pub use realise::{Realisation, RealisationMode};

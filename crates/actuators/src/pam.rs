@@ -67,14 +67,14 @@ impl Pam {
     pub fn contraction(&self, length: f64) -> Contraction {
         let p = &self.params;
         let eps = (p.nominal_length - length) / p.nominal_length;
-        if eps < p.min_contraction {
+        if eps < p.muscle.min_contraction {
             Contraction {
-                value: p.min_contraction,
+                value: p.muscle.min_contraction,
                 clamped: true,
             }
-        } else if eps > p.max_contraction {
+        } else if eps > p.muscle.max_contraction {
             Contraction {
-                value: p.max_contraction,
+                value: p.muscle.max_contraction,
                 clamped: true,
             }
         } else {
@@ -93,7 +93,7 @@ impl Pam {
     /// [`force`](Self::force) with the clamping flags.
     pub fn sample(&self, length: f64, length_rate: f64, pressure: f64) -> ForceSample {
         let contraction = self.contraction(length);
-        let p = clamp_pressure(pressure, self.params.max_pressure);
+        let p = clamp_pressure(pressure, self.params.muscle.max_pressure);
         let raw = self.law.raw_force(contraction.value, p, length_rate);
         ForceSample {
             force: pull_only(raw),
@@ -113,7 +113,7 @@ impl Pam {
             return f64::NAN;
         }
         let c = self.contraction(length);
-        let p = clamp_pressure(pressure, self.params.max_pressure);
+        let p = clamp_pressure(pressure, self.params.muscle.max_pressure);
         let slack = self.law.raw_force(c.value, p, 0.0) < 0.0;
         if c.clamped || slack {
             return 0.0;
@@ -128,16 +128,16 @@ impl Pam {
 
     /// Full contraction at `pressure` \[Pa\]: the ε where the static force of Eq. 9 reaches 0 [-].
     ///
-    /// Found by bisection on `[0, ε*]`, ε* = [`PamParams::pressure_free_contraction`], where the
+    /// Found by bisection on `[0, ε*]`, ε* = [`crate::MuscleParams::pressure_free_contraction`], where the
     /// force goes from ≥ 0 to ≤ 0. It is not clamped to `max_contraction`: for the 120 mm
     /// thigh muscle at 6 bar it lies just beyond 0.25. Returns 0 for pressures ≤ 0 (the wall
     /// term makes an empty muscle slack at any contraction) and NaN for a NaN pressure.
     pub fn full_contraction(&self, pressure: f64) -> f64 {
-        let p = clamp_pressure(pressure, self.params.max_pressure);
+        let p = clamp_pressure(pressure, self.params.muscle.max_pressure);
         if p.is_nan() {
             return p;
         }
-        let (mut lo, mut hi) = (0.0, self.params.pressure_free_contraction());
+        let (mut lo, mut hi) = (0.0, self.params.muscle.pressure_free_contraction());
         if self.law.raw_force(lo, p, 0.0) <= 0.0 {
             return 0.0;
         }

@@ -1,4 +1,5 @@
-//! Parameters of one Festo DMSP-20 pneumatic artificial muscle (section 4.1, Table 1).
+//! Parameters of the Festo DMSP-20 pneumatic artificial muscle (section 4.1, Table 1): the
+//! muscle type ([`MuscleParams`]) and one muscle of it ([`PamParams`]).
 
 use serde::{Deserialize, Serialize};
 
@@ -7,10 +8,9 @@ use crate::ActuatorError;
 /// One bar in pascal: pressures in this crate are gauge pressures in Pa.
 pub const BAR: f64 = 1.0e5;
 
-/// Parameters of one pneumatic artificial muscle (Eq. 8, Eq. 9, Table 1; Festo DMSP-20).
-///
-/// `Default` is the paper's DMSP-20 on the foot (gastrocnemius) line; [`PamParams::calf`] and
-/// [`PamParams::thigh`] change only the nominal length, as section 4.1 says.
+/// The parameters of the muscle type, shared by every muscle of that type (Eq. 8, Eq. 9,
+/// Table 1; Festo DMSP-20): everything but the nominal length, which is per muscle
+/// ([`PamParams`]). `Default` is the paper's DMSP-20.
 ///
 /// The braid angle is the one place where the defaults depart from Table 1. The Chou–Hannaford
 /// coefficients `a = 3/tan²θ0` and `b = 1/sin²θ0` need `θ0` measured from the muscle axis.
@@ -21,12 +21,9 @@ pub const BAR: f64 = 1.0e5;
 /// [`braid_angle_deg`](Self::braid_angle_deg) and are not parameters.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
-pub struct PamParams {
+pub struct MuscleParams {
     /// Inner radius r0 of the tube \[m\] (section 4.1: 10 mm, the DMSP-20's 20 mm bore).
     pub radius: f64,
-    /// Nominal (relaxed, unpressurised) length l0 \[m\] (section 4.1: foot 0.250, calf 0.220,
-    /// thigh 0.120).
-    pub nominal_length: f64,
     /// Initial braid angle θ0 from the muscle axis [°] (Table 1 prints 68° from the radial
     /// direction; we use 90° − 68° = 22°). Must be below the magic angle 54.74°, where `a = b`.
     pub braid_angle_deg: f64,
@@ -54,11 +51,10 @@ pub struct PamParams {
     pub max_contraction: f64,
 }
 
-impl Default for PamParams {
+impl Default for MuscleParams {
     fn default() -> Self {
         Self {
             radius: 0.010,
-            nominal_length: 0.250,
             braid_angle_deg: 22.0,
             k0: 0.7984,
             k1: 1.2942,
@@ -69,6 +65,28 @@ impl Default for PamParams {
             max_pressure: 6.0 * BAR,
             min_contraction: 0.0,
             max_contraction: 0.25,
+        }
+    }
+}
+
+/// One pneumatic artificial muscle: its type's parameters and its nominal length.
+///
+/// `Default` is the paper's DMSP-20 on the foot (gastrocnemius) line; [`PamParams::calf`] and
+/// [`PamParams::thigh`] change only the nominal length, as section 4.1 says.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PamParams {
+    /// The muscle type.
+    pub muscle: MuscleParams,
+    /// Nominal (relaxed, unpressurised) length l0 \[m\] (section 4.1: foot 0.250, calf 0.220,
+    /// thigh 0.120).
+    pub nominal_length: f64,
+}
+
+impl Default for PamParams {
+    fn default() -> Self {
+        Self {
+            muscle: MuscleParams::default(),
+            nominal_length: 0.250,
         }
     }
 }
@@ -97,6 +115,21 @@ impl PamParams {
         }
     }
 
+    /// Checks every field; the error names the field, its value, unit, range and a fix.
+    pub fn validate(&self) -> Result<(), ActuatorError> {
+        ActuatorError::check(
+            "nominal_length",
+            self.nominal_length,
+            "m",
+            (0.0, 10.0),
+            false,
+            "give the relaxed muscle length: 0.250, 0.220 or 0.120 m on foot, calf, thigh",
+        )?;
+        self.muscle.validate()
+    }
+}
+
+impl MuscleParams {
     /// Chou–Hannaford coefficient `a = 3/tan²θ0` [-] (Eq. 8).
     pub fn a(&self) -> f64 {
         3.0 / self.braid_angle_deg.to_radians().tan().powi(2)
@@ -126,14 +159,6 @@ impl PamParams {
             (0.0, 0.1),
             false,
             "give the inner tube radius, 0.010 m for a DMSP-20",
-        )?;
-        E::check(
-            "nominal_length",
-            self.nominal_length,
-            "m",
-            (0.0, 10.0),
-            false,
-            "give the relaxed muscle length: 0.250, 0.220 or 0.120 m on foot, calf, thigh",
         )?;
         E::check(
             "braid_angle_deg",

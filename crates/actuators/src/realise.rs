@@ -46,7 +46,7 @@ impl RealisationMode {
                 "pressure",
                 pressure,
                 "Pa",
-                (0.0, params.max_pressure),
+                (0.0, params.muscle.max_pressure),
                 true,
                 "the bias pressure of RealisationMode::Bias must lie within 0 to max_pressure; 3e5 Pa is the default",
             ),
@@ -99,7 +99,7 @@ impl Pam {
     /// command is strictly outside `[command_min, command_max]`. A NaN input gives a NaN
     /// pressure with `saturated` set.
     pub fn realise(&self, force_cmd: f64, length: f64, length_rate: f64) -> Realisation {
-        let max_p = self.params().max_pressure;
+        let max_p = self.params().muscle.max_pressure;
         let eps = self.contraction(length).value;
         let bias = self.bias_force(length);
         let at_zero = self.force(length, length_rate, 0.0);

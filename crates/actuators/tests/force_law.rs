@@ -1,6 +1,6 @@
 //! Known answers and monotonicity of the DMSP-20 force law (Eq. 8, Eq. 9).
 
-use kangaroo_actuators::{BAR, ForceLaw, Pam, PamParams, RealisationMode};
+use kangaroo_actuators::{BAR, ForceLaw, MuscleParams, Pam, PamParams, RealisationMode};
 
 fn lines() -> [(&'static str, Pam); 3] {
     let pam = |p| Pam::new(p, RealisationMode::default()).unwrap();
@@ -31,10 +31,10 @@ fn zero_force_at_full_contraction() {
         for bar in [1.0, 2.0, 3.0, 4.5, 6.0] {
             let p = bar * BAR;
             let full = pam.full_contraction(p);
-            assert!(full > 0.0 && full < pam.params().pressure_free_contraction());
+            assert!(full > 0.0 && full < pam.params().muscle.pressure_free_contraction());
             let raw = pam.law().raw_force(full, p, 0.0);
             assert!(raw.abs() < 1e-6, "{name} {bar} bar: {raw} N at ε = {full}");
-            if full <= pam.params().max_contraction {
+            if full <= pam.params().muscle.max_contraction {
                 assert_eq!(pam.force(length(&pam, full + 1e-6), 0.0, p), 0.0);
                 assert!(pam.force(length(&pam, full - 1e-3), 0.0, p) > 0.0);
             }
@@ -56,7 +56,9 @@ fn force_falls_with_contraction_and_rises_with_pressure() {
     for (name, pam) in lines() {
         for bar in [0.5, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0] {
             let p = bar * BAR;
-            let end = pam.full_contraction(p).min(pam.params().max_contraction);
+            let end = pam
+                .full_contraction(p)
+                .min(pam.params().muscle.max_contraction);
             let mut previous = f64::INFINITY;
             for i in 0..=200 {
                 let eps = end * f64::from(i) / 200.0 * (1.0 - 1e-9);
@@ -121,10 +123,13 @@ fn friction_resists_motion() {
 #[test]
 fn eq8_is_chou_hannaford_without_the_corrections() {
     let p = PamParams {
-        k0: 1.0,
-        k1: 1.0,
-        wall_modulus: 0.0,
-        friction: 0.0,
+        muscle: MuscleParams {
+            k0: 1.0,
+            k1: 1.0,
+            wall_modulus: 0.0,
+            friction: 0.0,
+            ..MuscleParams::default()
+        },
         ..PamParams::foot()
     };
     let law = ForceLaw::new(&p);
@@ -142,14 +147,14 @@ fn eq8_is_chou_hannaford_without_the_corrections() {
 #[test]
 fn table1_coefficients_would_make_the_muscle_push() {
     // Table 1 prints θ0 = 68°, a = 0.6523, b = 1.1632: a < b, so a(1 − ε)² − b < 0 always.
-    let table1 = PamParams {
+    let table1 = MuscleParams {
         braid_angle_deg: 68.0,
-        ..PamParams::foot()
+        ..MuscleParams::default()
     };
     assert!((table1.b() - 1.1632).abs() < 1e-3);
     assert!(table1.a() < table1.b());
     assert!(table1.validate().is_err());
-    let ours = PamParams::foot();
+    let ours = MuscleParams::default();
     assert!((ours.a() - 18.378).abs() < 1e-3 && (ours.b() - 7.126).abs() < 1e-3);
 }
 

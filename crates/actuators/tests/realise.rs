@@ -29,7 +29,7 @@ fn round_trip_when_not_saturated() {
                         let r = pam.realise(cmd, length, rate);
                         let (p, saturated) = pam.pressure_for(cmd, length, rate);
                         assert_eq!((p, saturated), (r.pressure, r.saturated));
-                        assert!((0.0..=params.max_pressure).contains(&p));
+                        assert!((0.0..=params.muscle.max_pressure).contains(&p));
                         let delivered = pam.force(length, rate, p) - pam.bias_force(length);
                         assert!(close(delivered + r.bias, r.delivered));
                         if saturated {

@@ -19,7 +19,7 @@ fn stiffness_is_the_derivative_of_force() {
         let pam = Pam::new(params, RealisationMode::default()).unwrap();
         for bar in [0.5, 1.0, 3.0, 6.0] {
             let p = bar * BAR;
-            let end = pam.full_contraction(p).min(params.max_contraction);
+            let end = pam.full_contraction(p).min(params.muscle.max_contraction);
             for i in 1..40 {
                 let eps = end * f64::from(i) / 40.0;
                 check(&pam, params.nominal_length * (1.0 - eps), p);

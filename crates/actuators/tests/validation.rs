@@ -1,6 +1,8 @@
 //! Validation: defaults pass, and every rejected field is named in the message.
 
-use kangaroo_actuators::{ActuatorError, BAR, Pam, PamParams, PressureLag, RealisationMode};
+use kangaroo_actuators::{
+    ActuatorError, BAR, MuscleParams, Pam, PamParams, PressureLag, RealisationMode,
+};
 
 fn message(result: Result<(), ActuatorError>) -> String {
     result.expect_err("should be rejected").to_string()
@@ -25,18 +27,20 @@ fn defaults_are_valid() {
 fn messages_name_the_field() {
     type Edit = fn(&mut PamParams);
     let cases: [(&str, Edit); 12] = [
-        ("radius", |p| p.radius = 0.0),
+        ("radius", |p| p.muscle.radius = 0.0),
         ("nominal_length", |p| p.nominal_length = -0.25),
-        ("braid_angle_deg", |p| p.braid_angle_deg = 68.0),
-        ("k0", |p| p.k0 = f64::NAN),
-        ("k1", |p| p.k1 = 0.0),
-        ("friction", |p| p.friction = -1.0),
-        ("friction_velocity", |p| p.friction_velocity = f64::INFINITY),
-        ("wall_thickness", |p| p.wall_thickness = -0.003),
-        ("wall_modulus", |p| p.wall_modulus = f64::NAN),
-        ("max_pressure", |p| p.max_pressure = 8.0 * BAR),
-        ("min_contraction", |p| p.min_contraction = 0.1),
-        ("max_contraction", |p| p.max_contraction = 0.35),
+        ("braid_angle_deg", |p| p.muscle.braid_angle_deg = 68.0),
+        ("k0", |p| p.muscle.k0 = f64::NAN),
+        ("k1", |p| p.muscle.k1 = 0.0),
+        ("friction", |p| p.muscle.friction = -1.0),
+        ("friction_velocity", |p| {
+            p.muscle.friction_velocity = f64::INFINITY
+        }),
+        ("wall_thickness", |p| p.muscle.wall_thickness = -0.003),
+        ("wall_modulus", |p| p.muscle.wall_modulus = f64::NAN),
+        ("max_pressure", |p| p.muscle.max_pressure = 8.0 * BAR),
+        ("min_contraction", |p| p.muscle.min_contraction = 0.1),
+        ("max_contraction", |p| p.muscle.max_contraction = 0.35),
     ];
     for (field, edit) in cases {
         let mut p = PamParams::default();
@@ -51,7 +55,10 @@ fn messages_name_the_field() {
 #[test]
 fn message_carries_value_unit_and_range() {
     let p = PamParams {
-        braid_angle_deg: 68.0,
+        muscle: MuscleParams {
+            braid_angle_deg: 68.0,
+            ..MuscleParams::default()
+        },
         ..PamParams::default()
     };
     let msg = message(p.validate());

@@ -60,19 +60,19 @@ impl PamBank {
         for i in 0..PAMS {
             let p = pams[i].params();
             let eps = (p.nominal_length - lengths[i]) / p.nominal_length;
-            if !(p.min_contraction..=p.max_contraction).contains(&eps) {
+            if !(p.muscle.min_contraction..=p.muscle.max_contraction).contains(&eps) {
                 return Err(ModelError::Invalid {
                     key: format!("pam.{}.nominal_length", PAM_LINES[i]),
                     value: p.nominal_length.to_string(),
                     allowed: format!(
                         "a nominal length in [{:.4}, {:.4}] m: the {} line is {:.4} m long at the static posture, so this muscle would rest at a contraction of {:.1} %, outside its working range [{}, {}] %",
-                        lengths[i] / (1.0 - p.min_contraction),
-                        lengths[i] / (1.0 - p.max_contraction),
+                        lengths[i] / (1.0 - p.muscle.min_contraction),
+                        lengths[i] / (1.0 - p.muscle.max_contraction),
                         PAM_LINES[i],
                         lengths[i],
                         100.0 * eps,
-                        100.0 * p.min_contraction,
-                        100.0 * p.max_contraction
+                        100.0 * p.muscle.min_contraction,
+                        100.0 * p.muscle.max_contraction
                     ),
                 });
             }

@@ -3,7 +3,9 @@
 //! commands into pressures (Eq. 9 inverted) and pressures into line tensions (Eq. 9).
 
 use crate::error::ModelError;
-use kangaroo_actuators::{ActuatorError, Pam, PamParams, PressureLag, RealisationMode};
+use kangaroo_actuators::{
+    ActuatorError, MuscleParams, Pam, PamParams, PressureLag, RealisationMode,
+};
 use serde::{Deserialize, Serialize};
 
 /// Names of the three PAM lines, in actuator-index order.
@@ -18,55 +20,6 @@ pub enum RealisationKind {
     Bias,
     /// The command is the tension itself; negative commands give 0 bar.
     PullOnly,
-}
-
-/// DMSP-20 parameters shared by the three muscles (Eq. 8, 9, Table 1): [`PamParams`] without
-/// the nominal length, which is per line.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct MuscleParams {
-    /// Inner tube radius r0 [m] (section 4.1: 0.010).
-    pub radius: f64,
-    /// Initial braid angle θ0 from the muscle axis [deg] (Table 1 prints 68° from the radial
-    /// direction; 90° − 68° = 22°).
-    pub braid_angle_deg: f64,
-    /// Force correction factor k0 of Eq. 9 [-] (0.7984).
-    pub k0: f64,
-    /// Contraction correction factor k1 of Eq. 9 [-] (1.2942).
-    pub k1: f64,
-    /// Coulomb friction F_r of Eq. 9 [N] (Table 1: 54.5).
-    pub friction: f64,
-    /// Length rate at which the smoothed friction reaches tanh 1 of F_r [m/s] (1e-3).
-    pub friction_velocity: f64,
-    /// Rubber wall thickness t_p [m] (Table 1: 0.003).
-    pub wall_thickness: f64,
-    /// Rubber elastic modulus E_p [Pa] (Table 1: 7.84e6).
-    pub wall_modulus: f64,
-    /// Highest gauge pressure [Pa] (DMSP-20: 6e5).
-    pub max_pressure: f64,
-    /// Smallest contraction the force law is evaluated at [-] (0).
-    pub min_contraction: f64,
-    /// Largest contraction the force law is evaluated at [-] (DMSP-20: 0.25).
-    pub max_contraction: f64,
-}
-
-impl Default for MuscleParams {
-    fn default() -> Self {
-        let p = PamParams::default();
-        Self {
-            radius: p.radius,
-            braid_angle_deg: p.braid_angle_deg,
-            k0: p.k0,
-            k1: p.k1,
-            friction: p.friction,
-            friction_velocity: p.friction_velocity,
-            wall_thickness: p.wall_thickness,
-            wall_modulus: p.wall_modulus,
-            max_pressure: p.max_pressure,
-            min_contraction: p.min_contraction,
-            max_contraction: p.max_contraction,
-        }
-    }
 }
 
 /// What differs between the three muscles.
@@ -89,7 +42,7 @@ pub struct PamSettings {
     /// [`PressureLag`] estimate for a DMSP-20 on a proportional valve); 0 is the paper's ideal,
     /// instant pressure.
     pub pressure_time_constant: f64,
-    /// DMSP-20 parameters shared by the three muscles.
+    /// DMSP-20 parameters shared by the three muscles (`[pam.muscle]`).
     pub muscle: MuscleParams,
     /// The foot (gastrocnemius) muscle.
     pub foot: PamLineParams,
@@ -119,21 +72,9 @@ impl Default for PamSettings {
 impl PamSettings {
     /// The full parameters of the muscle on line `i` (0 foot, 1 calf, 2 thigh).
     pub fn params(&self, i: usize) -> PamParams {
-        let m = &self.muscle;
-        let l0 = [self.foot, self.calf, self.thigh][i.min(2)].nominal_length;
         PamParams {
-            radius: m.radius,
-            nominal_length: l0,
-            braid_angle_deg: m.braid_angle_deg,
-            k0: m.k0,
-            k1: m.k1,
-            friction: m.friction,
-            friction_velocity: m.friction_velocity,
-            wall_thickness: m.wall_thickness,
-            wall_modulus: m.wall_modulus,
-            max_pressure: m.max_pressure,
-            min_contraction: m.min_contraction,
-            max_contraction: m.max_contraction,
+            muscle: self.muscle,
+            nominal_length: [self.foot, self.calf, self.thigh][i.min(2)].nominal_length,
         }
     }
 

@@ -25,7 +25,11 @@ fn worst(out: &RunOutput, name: &str) -> f64 {
 /// The largest tension a muscle can deliver: no contraction, full pressure, friction adding.
 fn max_tension(model: &Model, i: usize) -> f64 {
     let pam = Pam::new(model.pam.params(i), model.pam.mode()).unwrap();
-    pam.force(pam.params().nominal_length, 1.0, pam.params().max_pressure)
+    pam.force(
+        pam.params().nominal_length,
+        1.0,
+        pam.params().muscle.max_pressure,
+    )
 }
 
 #[test]
