@@ -22,7 +22,8 @@ pub struct ReproduceArgs {
     /// Worker threads (default: one per core); the results do not depend on it.
     #[arg(long, value_name = "N")]
     pub threads: Option<usize>,
-    /// A reduced grid for a quick look: short runs, six frequencies, three measured periods.
+    /// A reduced grid for a quick look: short runs, three seeds, six frequencies, three
+    /// measured periods (the report and the console say it is quick).
     #[arg(long)]
     pub quick: bool,
     /// Integrate with the model's own solver settings instead of RK4 at the controller period.
@@ -68,6 +69,7 @@ pub fn run(g: &Global, a: &ReproduceArgs) -> Result<(), Failure> {
         .write(&a.out)
         .with_context(|| format!("writing the reproduction to {}", a.out.display()))
         .map_err(Failure::Run)?;
+    println!("{}", cfg.describe());
     let resumed = if rep.resumed > 0 {
         format!(" ({} kept from the interrupted run)", rep.resumed)
     } else {

@@ -3,7 +3,7 @@
 use crate::Failure;
 use anyhow::{Context, anyhow};
 use clap::Args;
-use kangaroo_road::{IsoMethod, RoadKind, RoadSpec, Table6Options, table6_comparison};
+use kangaroo_road::{Band, RoadKind, RoadSpec, Table6Options, table6_comparison};
 use kangaroo_sim::output::write_atomic;
 use std::path::PathBuf;
 
@@ -28,7 +28,8 @@ pub struct RoadArgs {
     /// Output CSV file (`t_s, x_m, z_m, vz_mps, az_mps2`).
     #[arg(long, default_value = "road.csv")]
     pub out: PathBuf,
-    /// Print the Table 6 road statistics beside the paper's instead of writing a profile.
+    /// Print the Table 6 road statistics beside the paper's, under both band readings of the
+    /// random roads, instead of writing a profile (`--seed` sets the first of the ten seeds).
     #[arg(long)]
     pub table6: bool,
 }
@@ -91,47 +92,62 @@ fn cell(v: Option<f64>, digits: usize) -> String {
     v.map_or("*".into(), |v| format!("{v:.digits$}"))
 }
 
-/// Prints every Table 6 row: our statistics beside the paper's, for both random-road methods.
+/// Prints every Table 6 row: our statistics (mean ± sd over the seeds, with the closed-form
+/// RMS) beside the paper's, under the paper's band reading and the ISO spatial band.
 fn table6(seed: u64) -> Result<(), Failure> {
-    for method in [IsoMethod::Harmonic, IsoMethod::Filtered] {
+    for band in Band::ALL {
         let opts = Table6Options {
-            method,
-            seed,
+            band,
+            first_seed: seed,
             ..Table6Options::default()
         };
         let rows = table6_comparison(&opts).map_err(|e| Failure::Run(e.into()))?;
-        println!(
-            "ISO 8608 method: {} (seed {seed}; the paper's values are references, not inputs)",
-            method.name()
-        );
-        println!(
-            "{:<10} {:>5} | {:^29} | {:^29} | {:^29} | {:^29}",
-            "road",
-            "km/h",
-            "paper: z min/max/RMS [m]",
-            "ours: z min/max/RMS [m]",
-            "paper: a min/max/RMS [m/s²]",
-            "ours: a min/max/RMS [m/s²]"
-        );
-        for r in rows {
-            let (p, o) = (&r.paper, &r.ours);
+        println!("band={}: {}", band.name(), opts.describe());
+        println!("(the paper's values are references, not inputs)");
+        for (what, unit, digits) in [("z", "m", 4), ("a", "m/s²", 2)] {
             println!(
-                "{:<10} {:>5} | {:>9} {:>9} {:>9} | {:>9.4} {:>9.4} {:>9.4} | {:>9} {:>9} {:>9} | {:>9.2} {:>9.2} {:>9.2}",
-                r.case.label,
-                r.case.speed_kmh,
-                cell(p.z[0], 4),
-                cell(p.z[1], 4),
-                cell(p.z[2], 4),
-                o.z[0],
-                o.z[1],
-                o.z[2],
-                cell(p.a[0], 2),
-                cell(p.a[1], 2),
-                cell(p.a[2], 2),
-                o.a[0],
-                o.a[1],
-                o.a[2],
+                "{:<14} {:>9} | {:>17} {:>17} {:>17} {:>9} | {:>27}",
+                "road",
+                "record",
+                format!("{what} min [{unit}]"),
+                format!("{what} max [{unit}]"),
+                format!("{what} RMS [{unit}]"),
+                "expected",
+                "paper min / max / RMS"
             );
+            for r in &rows {
+                let (o, sd, p, e) = if what == "z" {
+                    (
+                        r.ours.z,
+                        r.sd.z,
+                        r.paper.z,
+                        r.expected_rms.and_then(|e| e[0]),
+                    )
+                } else {
+                    (
+                        r.ours.a,
+                        r.sd.a,
+                        r.paper.a,
+                        r.expected_rms.and_then(|e| e[1]),
+                    )
+                };
+                let ms = |i: usize| format!("{:.digits$} ± {:.digits$}", o[i], sd[i]);
+                println!(
+                    "{:<14} {:>9} | {:>17} {:>17} {:>17} {:>9} | {:>27}",
+                    format!("{} {}", r.case.label, r.case.speed_kmh),
+                    format!("{} s ×{}", r.record_s, r.records),
+                    ms(0),
+                    ms(1),
+                    ms(2),
+                    cell(e, digits),
+                    format!(
+                        "{} / {} / {}",
+                        cell(p[0], digits),
+                        cell(p[1], digits),
+                        cell(p[2], digits)
+                    ),
+                );
+            }
         }
         println!();
     }

@@ -1,6 +1,8 @@
 //! Every knob of a reproduction, with the value used by default and why.
 
 use crate::error::ReportError;
+use kangaroo_road::{Band, Table6Options};
+use kangaroo_sim::Mode;
 use kangaroo_sim::integrator::{Method, SolverParams};
 use serde::Serialize;
 
@@ -88,14 +90,29 @@ impl Default for SweepConfig {
 /// Everything a reproduction depends on besides the model.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ReproduceConfig {
-    /// Simulated time of each impulse and step run [s] (3: the event starts at 0.5 s and the
-    /// body has ≈ 5 time constants to settle after it). The paper does not give its record
-    /// length, which sets the RMS of an event.
+    /// Simulated time of each impulse and step run [s] (3, Table 6's event record: the event
+    /// starts at 0.5 s and the body has ≈ 5 time constants to settle after it). The paper does
+    /// not give its record length, which sets the RMS of an event.
     pub event_duration_s: f64,
-    /// Simulated time of each random-road run [s] (10; the paper does not say).
+    /// Simulated time of each random-road run [s] (10, Table 6's random record; the paper
+    /// does not say).
     pub random_duration_s: f64,
-    /// Seed of the random roads (1, as the road crate's Table 6 comparison).
+    /// First seed of the random roads (1).
     pub seed: u64,
+    /// Number of seeds, `seed … seed + seeds − 1` (10): the random rows of Tables 6 and 7 are
+    /// the mean ± standard deviation over them, so that one record's luck does not decide an
+    /// agreement; Fig. 12 shows the first seed's time histories.
+    pub seeds: u64,
+    /// Band readings of the random roads ([`Band::Paper`], then [`Band::Iso`]). The first is
+    /// the reproduction's (Table 7 in every mode, Fig. 12); the others run beside it in
+    /// `beside_modes`, so that both readings are visible.
+    pub bands: Vec<Band>,
+    /// Modes run on the random roads of the band readings after the first (passive: the
+    /// reading changes the input, which the passive leg shows at a third of the cost of all
+    /// three modes).
+    pub beside_modes: Vec<Mode>,
+    /// A reduced configuration ([`ReproduceConfig::quick`]); the reports say so.
+    pub quick: bool,
     /// The swept-sine frequency response.
     pub sweep: SweepConfig,
     /// Integration of every run; `None` uses the model's own solver. Default: RK4 with one
@@ -113,10 +130,15 @@ pub struct ReproduceConfig {
 
 impl Default for ReproduceConfig {
     fn default() -> Self {
+        let t6 = Table6Options::default();
         Self {
-            event_duration_s: 3.0,
-            random_duration_s: 10.0,
-            seed: 1,
+            event_duration_s: t6.event_duration_s,
+            random_duration_s: t6.random_duration_s,
+            seed: t6.first_seed,
+            seeds: t6.seeds,
+            bands: Band::ALL.to_vec(),
+            beside_modes: vec![Mode::Passive],
+            quick: false,
             sweep: SweepConfig::default(),
             solver: Some(SolverParams {
                 method: Method::Rk4,
@@ -131,13 +153,16 @@ impl Default for ReproduceConfig {
 }
 
 impl ReproduceConfig {
-    /// A reduced grid for a quick look and for tests: short runs, a few frequencies, 3
-    /// measured periods.
+    /// A reduced grid for a quick look and for tests: short runs, three seeds, a few
+    /// frequencies, 3 measured periods. Table 6 keeps its one definition
+    /// ([`Table6Options`]); Table 7 comes from the short runs.
     pub fn quick() -> Self {
         let d = Self::default();
         Self {
             event_duration_s: 1.5,
             random_duration_s: 1.5,
+            seeds: 3,
+            quick: true,
             sweep: SweepConfig {
                 measure_periods: 3.0,
                 settle_time_constants: 5.0,
@@ -150,6 +175,23 @@ impl ReproduceConfig {
             plot_points: 400,
             ..d
         }
+    }
+
+    /// One line saying what this configuration is, for the reports and the console.
+    pub fn describe(&self) -> String {
+        let what = if self.quick {
+            "QUICK reproduction (--quick: short runs, a reduced frequency grid; not the \
+             reproduction's results)"
+        } else {
+            "full reproduction"
+        };
+        format!(
+            "{what}; Table 7 records: events {} s, random roads {} s, seeds {}–{}",
+            self.event_duration_s,
+            self.random_duration_s,
+            self.seed,
+            self.seed + self.seeds.saturating_sub(1)
+        )
     }
 
     /// Checks every field.
@@ -189,6 +231,21 @@ impl ReproduceConfig {
                 field: "sweep.samples_per_period / plot_points".into(),
                 value: format!("{} / {}", self.sweep.samples_per_period, self.plot_points),
                 allowed: "at least 4 / at least 10".into(),
+            });
+        }
+        if !(1..=1000).contains(&self.seeds) {
+            return Err(ReportError::Config {
+                field: "seeds".into(),
+                value: self.seeds.to_string(),
+                allowed: "1 to 1000 seeds".into(),
+            });
+        }
+        let dup = |i: usize| self.bands[..i].contains(&self.bands[i]);
+        if self.bands.is_empty() || (0..self.bands.len()).any(dup) {
+            return Err(ReportError::Config {
+                field: "bands".into(),
+                value: format!("{:?}", self.bands),
+                allowed: "one or more distinct band readings (paper, iso)".into(),
             });
         }
         if self.threads == Some(0) {

@@ -19,17 +19,24 @@ fn opt(x: Option<f64>) -> String {
     x.map_or(String::new(), |v| v.to_string())
 }
 
+/// Column names of `table6.csv`.
+pub const TABLE6_COLUMNS: &str = "road,speed_kmh,band,record_s,records,z_min_m,z_max_m,z_rms_m,\
+a_min_mps2,a_max_mps2,a_rms_mps2,z_min_sd_m,z_max_sd_m,z_rms_sd_m,a_min_sd_mps2,a_max_sd_mps2,\
+a_rms_sd_mps2,expected_z_rms_m,expected_a_rms_mps2,paper_z_min_m,paper_z_max_m,paper_z_rms_m,\
+paper_a_min_mps2,paper_a_max_mps2,paper_a_rms_mps2";
+
 fn table6_csv(rep: &Reproduction) -> String {
-    let mut s = String::from(
-        "road,speed_kmh,z_min_m,z_max_m,z_rms_m,a_min_mps2,a_max_mps2,a_rms_mps2,\
-         paper_z_min_m,paper_z_max_m,paper_z_rms_m,paper_a_min_mps2,paper_a_max_mps2,paper_a_rms_mps2\n",
-    );
+    let mut s = format!("{TABLE6_COLUMNS}\n");
     for r in &rep.table6 {
-        let _ = write!(s, "{},{}", r.road, r.speed_kmh);
-        for v in r.z.iter().chain(&r.a) {
+        let _ = write!(
+            s,
+            "{},{},{},{},{}",
+            r.road, r.speed_kmh, r.band, r.record_s, r.records
+        );
+        for v in r.z.iter().chain(&r.a).chain(&r.z_sd).chain(&r.a_sd) {
             let _ = write!(s, ",{v}");
         }
-        for v in r.paper_z.iter().chain(&r.paper_a) {
+        for v in r.expected_rms.iter().chain(&r.paper_z).chain(&r.paper_a) {
             let _ = write!(s, ",{}", opt(*v));
         }
         s.push('\n');
@@ -37,21 +44,23 @@ fn table6_csv(rep: &Reproduction) -> String {
     s
 }
 
-/// Column names of `table7.csv`.
-pub const TABLE7_COLUMNS: &str = "model,case,road,speed_kmh,mode,z_min_m,z_max_m,z_rms_m,\
-z_decrease_pct,a_min_mps2,a_max_mps2,a_rms_mps2,a_decrease_pct,paper_z_min_m,paper_z_max_m,\
-paper_z_rms_m,paper_z_decrease_pct,paper_a_min_mps2,paper_a_max_mps2,paper_a_rms_mps2,\
-paper_a_decrease_pct,stop_contacts,lift_offs";
+/// Column names of `table7.csv`: the means over the records, then their standard deviations.
+pub const TABLE7_COLUMNS: &str = "model,case,road,speed_kmh,band,mode,records,record_s,z_min_m,\
+z_max_m,z_rms_m,z_decrease_pct,a_min_mps2,a_max_mps2,a_rms_mps2,a_decrease_pct,z_min_sd_m,\
+z_max_sd_m,z_rms_sd_m,z_decrease_sd_pct,a_min_sd_mps2,a_max_sd_mps2,a_rms_sd_mps2,\
+a_decrease_sd_pct,paper_z_min_m,paper_z_max_m,paper_z_rms_m,paper_z_decrease_pct,\
+paper_a_min_mps2,paper_a_max_mps2,paper_a_rms_mps2,paper_a_decrease_pct,beyond_limits_fraction,\
+max_beyond_limit_deg,stop_contacts,lift_offs";
 
 fn table7_csv(rep: &Reproduction) -> String {
     let mut s = format!("{TABLE7_COLUMNS}\n");
     for r in &rep.table7 {
         let _ = write!(
             s,
-            "{},{},{},{},{}",
-            r.model, r.case, r.road, r.speed_kmh, r.mode
+            "{},{},{},{},{},{},{},{}",
+            r.model, r.case, r.road, r.speed_kmh, r.band, r.mode, r.records, r.record_s
         );
-        for v in r.z.iter().chain(&r.a) {
+        for v in r.z.iter().chain(&r.a).chain(&r.z_sd).chain(&r.a_sd) {
             let _ = write!(s, ",{v}");
         }
         let p = r.paper.as_ref();
@@ -59,7 +68,11 @@ fn table7_csv(rep: &Reproduction) -> String {
             let v = p.and_then(|p| if i < 4 { p.z[i] } else { p.a[i - 4] });
             let _ = write!(s, ",{}", opt(v));
         }
-        let _ = writeln!(s, ",{},{}", r.stop_contacts, r.lift_offs);
+        let _ = writeln!(
+            s,
+            ",{},{},{},{}",
+            r.beyond_limits, r.max_beyond_deg, r.stop_contacts, r.lift_offs
+        );
     }
     s
 }
@@ -107,6 +120,7 @@ impl Reproduction {
         put("claims.csv", &claims_csv(&checks))?;
         put("claims.json", &json(&checks))?;
         put("baseline.json", &json(&self.baseline))?;
+        put("linear.json", &json(&self.linear))?;
         put("fig13.json", &json(&self.response))?;
         let f12 = fig12(self);
         let f13 = fig13(&self.response);

@@ -6,6 +6,8 @@ use crate::document::Block;
 use crate::report_tables as t;
 use crate::reproduction::Reproduction;
 use crate::response::FrequencyResponse;
+use crate::table6::table6_options;
+use crate::table7::LEG;
 
 /// Drawn figures: (file stem, caption, SVG text).
 pub type Figures = Vec<(String, String, String)>;
@@ -20,30 +22,138 @@ fn para(s: impl Into<String>) -> Block {
     Block::Para(s.into())
 }
 
+/// Largest |ours/paper − 1| of the random rows of Table 6 in `band`, displacement and
+/// acceleration RMS, and the range of ours/paper.
+fn table6_agreement(rep: &Reproduction, band: &str) -> (f64, f64, f64) {
+    let mut ratios = Vec::new();
+    for r in rep.table6.iter().filter(|r| r.band == band) {
+        ratios.extend(r.paper_z[2].map(|p| r.z[2] / p));
+        ratios.extend(r.paper_a[2].map(|p| r.a[2] / p));
+    }
+    let worst = ratios.iter().fold(0.0f64, |w, x| w.max((x - 1.0).abs()));
+    let lo = ratios.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = ratios.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    (worst, lo, hi)
+}
+
+/// Where Table 7 still disagrees on the reproduction's band, with the measured cause.
+fn failures(rep: &Reproduction) -> Vec<String> {
+    let mut out = Vec::new();
+    let passive = |key: &str| {
+        rep.table7
+            .iter()
+            .find(|r| r.model == LEG && r.case == key && r.mode == "passive")
+    };
+    let mut acc = Vec::new();
+    let mut disp = Vec::new();
+    let mut share = f64::NAN;
+    let mut paper_decrease = Vec::new();
+    for lin in &rep.linear {
+        let Some(r) = passive(&lin.case).filter(|r| r.band == primary_band(rep)) else {
+            continue;
+        };
+        let Some(p) = r.paper.as_ref() else { continue };
+        let name = format!("{} {} km/h", r.road, r.speed_kmh);
+        acc.push(format!(
+            "{name}: simulated {} m/s², linearised leg {} m/s², paper {} m/s²; joint angles \
+             beyond Table 5 {:.1} % of the time (deepest {:.1}°), {:.1} stop contacts per record",
+            t::pm(r.a[2], r.a_sd[2], r.records),
+            t::num(lin.body_acc_rms),
+            t::paper(p.a[2]),
+            100.0 * r.beyond_limits,
+            r.max_beyond_deg,
+            r.stop_contacts as f64 / r.records.max(1) as f64
+        ));
+        disp.push(format!(
+            "{name}: simulated {} m, linearised leg {} m, paper {} m",
+            t::pm(r.z[2], r.z_sd[2], r.records),
+            t::num(lin.body_z_rms),
+            t::paper(p.z[2])
+        ));
+        share = lin.amplified_share;
+        paper_decrease.extend(p.z[3]);
+    }
+    let lo = paper_decrease.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = paper_decrease
+        .iter()
+        .copied()
+        .fold(f64::NEG_INFINITY, f64::max);
+    let body_hz = rep
+        .baseline
+        .leg_modes
+        .first()
+        .map_or(f64::NAN, |m| m.frequency_hz);
+    if !acc.is_empty() {
+        out.push(format!(
+            "Body acceleration on the random roads, passive (the linearised leg is the exact \
+             linear response integrated over the road's spectrum, `linear.json`). Where the \
+             simulation departs from the linearised leg, the joint angles leave the Table 5 \
+             travel range and the leg rides its bump stops: {}.",
+            acc.join("; ")
+        ));
+        out.push(format!(
+            "Body displacement RMS, passive: {}. {:.0} % of the road's displacement variance \
+             lies where the linear transmissibility |T| is at least 1 (below ≈ √2 × the {:.2} Hz \
+             body mode), so a linear suspension keeps at least √{:.2} = {:.2} of the road's \
+             displacement RMS: a decrease of at most {:.0} %, against the paper's {lo:.0}–{hi:.0} %. No \
+             band and no suspension with a body mode near 1 Hz reaches the paper's values, so \
+             its displacement statistic must be defined otherwise (for instance about a moving \
+             mean, or high-pass filtered); ours is the body height from static equilibrium.",
+            disp.join("; "),
+            100.0 * share,
+            body_hz,
+            share,
+            share.sqrt(),
+            100.0 * (1.0 - share.sqrt())
+        ));
+    }
+    out
+}
+
+/// The name of the reproduction's band reading.
+fn primary_band(rep: &Reproduction) -> &'static str {
+    rep.config.bands.first().map_or("", |b| b.name())
+}
+
 /// Why our numbers and the paper's differ, with the numbers that show it.
 fn discussion(rep: &Reproduction) -> Vec<String> {
-    let road_ratio = |row: usize| {
-        rep.table6
-            .get(row)
-            .and_then(|r| r.paper_z[2].map(|p| r.z[2] / p))
-            .unwrap_or(f64::NAN)
-    };
     let r = &rep.response;
     let qc_err = FrequencyResponse::worst_relative_error(&r.baseline, &r.baseline_exact);
     let leg_err = FrequencyResponse::worst_relative_error(&r.leg[0], &r.leg_exact);
     let low = |m: usize| FrequencyResponse::band_mean(&r.leg[m], 0.0, 1.0, |p| p.body_acc);
-    vec![
-        format!(
-            "Road generation. The paper does not say how its random roads were made. Ours are ISO \
-             8608 harmonic superpositions (200 harmonics over 0.011–2.83 cycles/m, seed {}): their \
-             displacement RMS is {:.1}× the paper's for class C at 60 km/h, and it does not grow with \
-             speed as the paper's does. The long wavelengths pass to the body almost unchanged \
-             (transmissibility ≈ 1 below 0.5 Hz), so our body-displacement RMS, and the decrease \
-             relative to the road, differ most; the acceleration decrease, dominated by short \
-             wavelengths, is closer.",
-            rep.config.seed,
-            road_ratio(2)
-        ),
+    let agree = table6_agreement(rep, primary_band(rep));
+    let mut roads = format!(
+        "Road generation. The paper does not say how its random roads were made. The reproduction \
+         reads them as the ISO 8608 spectrum of the class limited to `band={1}` ({0}, Fig. 13's \
+         frequency range, not a fitted parameter): the seed means of our \
+         Table 6 random RMS values are within {2:.1} % of the paper's (ours/paper {3:.3}–{4:.3}).",
+        rep.config
+            .bands
+            .first()
+            .map_or(String::new(), |b| b.describe()),
+        primary_band(rep),
+        100.0 * agree.0,
+        agree.1,
+        agree.2,
+    );
+    for b in rep.config.bands.iter().skip(1) {
+        let (_, lo, hi) = table6_agreement(rep, b.name());
+        roads.push_str(&format!(
+            " Beside it, `band={}` ({}) gives {lo:.2}–{hi:.2}× the paper's RMS; it is run in {} \
+             mode.",
+            b.name(),
+            b.describe(),
+            rep.config
+                .beside_modes
+                .iter()
+                .map(|m| m.name())
+                .collect::<Vec<_>>()
+                .join(", ")
+        ));
+    }
+    let mut out = vec![roads];
+    out.extend(failures(rep));
+    out.extend([
         "Event shapes and record length. The bump, pothole and steps are raised cosines sized to give \
          Table 6's ±0.1 m and ±80 m/s² at 36 km/h; the paper gives neither their shape nor its \
          record length, and an event's RMS depends on the record length. The paper's step RMS \
@@ -83,13 +193,24 @@ fn discussion(rep: &Reproduction) -> Vec<String> {
             100.0 * qc_err,
             100.0 * leg_err
         ),
-    ]
+    ]);
+    out
 }
 
 /// The whole report.
 pub fn document(rep: &Reproduction, figs: &Figures, checks: &[ClaimCheck]) -> Vec<Block> {
-    let mut b = vec![
-        Block::Heading(1, "Reproduction of the paper's section 5".into()),
+    let mut b = vec![Block::Heading(
+        1,
+        "Reproduction of the paper's section 5".into(),
+    )];
+    if rep.config.quick {
+        b.push(para(format!(
+            "{}. Table 6 keeps its one definition.",
+            rep.config.describe()
+        )));
+    }
+    b.extend([
+
         para(format!(
             "Generated by `kangaroo reproduce`. {} simulations in {:.2} s (wall, {} threads), the \
              model's own parameters with the solver of the reproduction ({:?}, step {} s, controller \
@@ -103,11 +224,23 @@ pub fn document(rep: &Reproduction, figs: &Figures, checks: &[ClaimCheck]) -> Ve
             rep.model.control.sample_period
         )),
         Block::Heading(2, "Table 6: road excitations (ours / paper)".into()),
+        para(format!(
+            "One definition, the same in `kangaroo road --table6` and in every report, quick or \
+             not: {}. \"expected\" is the closed-form RMS of the band (docs/model.md); min and \
+             max are the means of each record's extremes.",
+            table6_options(&rep.config).records()
+        )),
         t::table6(rep),
         Block::Heading(2, "Table 7: body dynamic displacement".into()),
-        para(
-            "Decrease: 100 (1 − RMS(body)/RMS(road)). Impulse and step pool the bump and the pothole, the rising and the falling step, as Table 6 gives them together as ±0.1 m.",
-        ),
+        para(format!(
+            "{}. Random rows: mean ± standard deviation over the seeds of each record's \
+             statistics; Fig. 12 shows seed {}. Decrease: 100 (1 − RMS(body)/RMS(road)). Impulse \
+             and step pool the bump and the pothole, the rising and the falling step, as Table 6 \
+             gives them together as ±0.1 m. Time beyond Table 5: share of the time some joint \
+             angle θ1…θ3 is past its travel limit, i.e. on a bump stop.",
+            rep.config.describe(),
+            rep.config.seed
+        )),
         t::table7(rep, false),
         Block::Heading(2, "Table 7: body acceleration".into()),
         t::table7(rep, true),
@@ -117,7 +250,7 @@ pub fn document(rep: &Reproduction, figs: &Figures, checks: &[ClaimCheck]) -> Ve
         ),
         t::baseline_tuning(rep),
         t::baseline_comparison(rep),
-    ];
+    ]);
     b.extend(figure(figs, "baseline"));
     b.push(Block::Heading(2, "Fig. 12: time histories".into()));
     b.extend(figure(figs, "fig12"));

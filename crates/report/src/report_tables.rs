@@ -32,30 +32,70 @@ fn ratio(ours: f64, p: Option<f64>) -> String {
         .map_or("—".into(), |v| format!("{:.2}", ours / v))
 }
 
-/// Table 6: road statistics, ours / paper.
+/// `mean ± sd` for several records, the mean alone for one.
+pub fn pm(mean: f64, sd: f64, records: usize) -> String {
+    let m = num(mean);
+    if records > 1 {
+        let digits = m.split('.').nth(1).map_or(0, str::len);
+        format!("{m} ± {sd:.digits$}")
+    } else {
+        m
+    }
+}
+
+/// The row label of a case: road, speed and (random roads) band reading.
+fn label(road: &str, speed_kmh: f64, band: &str) -> String {
+    if band.is_empty() {
+        format!("{road} {speed_kmh} km/h")
+    } else {
+        format!("{road} {speed_kmh} km/h, band={band}")
+    }
+}
+
+/// Table 6: road statistics, ours (mean ± sd over the records, closed form) beside the paper's.
 pub fn table6(rep: &Reproduction) -> Block {
     let h = [
         "road",
-        "km/h",
-        "z min [m]",
-        "z max [m]",
+        "records",
         "z RMS [m]",
-        "a min [m/s²]",
-        "a max [m/s²]",
+        "expected",
+        "paper",
         "a RMS [m/s²]",
+        "expected",
+        "paper",
+        "z min / max [m]",
+        "paper",
+        "a min / max [m/s²]",
+        "paper",
     ];
     let rows = rep
         .table6
         .iter()
         .map(|r| {
-            let mut row = vec![r.road.clone(), num(r.speed_kmh)];
-            for i in 0..3 {
-                row.push(format!("{} / {}", num(r.z[i]), paper(r.paper_z[i])));
-            }
-            for i in 0..3 {
-                row.push(format!("{} / {}", num(r.a[i]), paper(r.paper_a[i])));
-            }
-            row
+            let n = r.records;
+            let e = |i: usize| r.expected_rms[i].map_or("—".into(), num);
+            vec![
+                label(&r.road, r.speed_kmh, &r.band),
+                format!("{n} × {} s", r.record_s),
+                pm(r.z[2], r.z_sd[2], n),
+                e(0),
+                paper(r.paper_z[2]),
+                pm(r.a[2], r.a_sd[2], n),
+                e(1),
+                paper(r.paper_a[2]),
+                format!(
+                    "{} / {}",
+                    pm(r.z[0], r.z_sd[0], n),
+                    pm(r.z[1], r.z_sd[1], n)
+                ),
+                format!("{} / {}", paper(r.paper_z[0]), paper(r.paper_z[1])),
+                format!(
+                    "{} / {}",
+                    pm(r.a[0], r.a_sd[0], n),
+                    pm(r.a[1], r.a_sd[1], n)
+                ),
+                format!("{} / {}", paper(r.paper_a[0]), paper(r.paper_a[1])),
+            ]
         })
         .collect();
     Block::Table(h.iter().map(|s| s.to_string()).collect(), rows)
@@ -67,6 +107,7 @@ pub fn table7(rep: &Reproduction, acc: bool) -> Block {
     let h = vec![
         "road".to_string(),
         "mode".into(),
+        "records".into(),
         format!("min [{u}]"),
         "paper".into(),
         format!("max [{u}]"),
@@ -76,31 +117,35 @@ pub fn table7(rep: &Reproduction, acc: bool) -> Block {
         "RMS ours/paper".into(),
         "decrease [%]".into(),
         "paper".into(),
-        "stop contacts / lift-offs".into(),
+        "time beyond Table 5 [%]".into(),
+        "stop contacts / lift-offs (all records)".into(),
     ];
     let rows = rep
         .table7
         .iter()
         .filter(|r| r.model == LEG)
         .map(|r: &Table7Row| {
-            let (v, p) = if acc {
-                (r.a, r.paper.as_ref().map(|p| p.a))
+            let (v, sd, p) = if acc {
+                (r.a, r.a_sd, r.paper.as_ref().map(|p| p.a))
             } else {
-                (r.z, r.paper.as_ref().map(|p| p.z))
+                (r.z, r.z_sd, r.paper.as_ref().map(|p| p.z))
             };
             let p = p.unwrap_or([None; 4]);
+            let n = r.records;
             vec![
-                format!("{} {} km/h", r.road, num(r.speed_kmh)),
+                label(&r.road, r.speed_kmh, &r.band),
                 r.mode.clone(),
-                num(v[0]),
+                format!("{n} × {} s", r.record_s),
+                pm(v[0], sd[0], n),
                 paper(p[0]),
-                num(v[1]),
+                pm(v[1], sd[1], n),
                 paper(p[1]),
-                num(v[2]),
+                pm(v[2], sd[2], n),
                 paper(p[2]),
                 ratio(v[2], p[2]),
-                num(v[3]),
+                pm(v[3], sd[3], n),
                 paper(p[3]),
+                format!("{:.1}", 100.0 * r.beyond_limits),
                 format!("{} / {}", r.stop_contacts, r.lift_offs),
             ]
         })
@@ -169,7 +214,7 @@ pub fn baseline_comparison(rep: &Reproduction) -> Block {
         if let (Some(l), Some(q)) = (leg(&c.key), qc(&c.key)) {
             let peak = |r: &Table7Row| r.a[0].abs().max(r.a[1].abs());
             rows.push(vec![
-                format!("{} {} km/h", c.label, num(c.speed_kmh)),
+                label(&c.label, c.speed_kmh, c.band.map_or("", |b| b.name())),
                 format!("{} / {} ({:.2})", num(l.z[2]), num(q.z[2]), l.z[2] / q.z[2]),
                 format!("{} / {} ({:.2})", num(l.a[2]), num(q.a[2]), l.a[2] / q.a[2]),
                 format!(

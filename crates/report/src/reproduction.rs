@@ -9,6 +9,7 @@ use crate::error::ReportError;
 use crate::exact::LinearResponse;
 use crate::job_cache::{CacheDir, JobCache, JobResult as Done};
 use crate::leg_run::{leg_run, reproduction_model};
+use crate::linear_prediction::{LinearPrediction, linear_predictions};
 use crate::quarter_car_run::{Sampling, quarter_car_run};
 use crate::response::FrequencyResponse;
 use crate::sweep::{SweepRun, slowest_time_constant};
@@ -32,7 +33,7 @@ pub struct Reproduction {
     pub model: Model,
     /// The time-domain cases.
     pub cases: Vec<Case>,
-    /// Leg runs: `[case][run][mode]`, modes in [`Mode::ALL`] order.
+    /// Leg runs: `[case][run][mode]`, modes in the case's `modes` order.
     pub leg: Vec<Vec<Vec<Trace>>>,
     /// Baseline runs: `[case][run]`.
     pub baseline_runs: Vec<Vec<Trace>>,
@@ -42,6 +43,8 @@ pub struct Reproduction {
     pub table6: Vec<Table6Out>,
     /// Table 7 rows: the leg's (case × mode), then the baseline's (case, passive).
     pub table7: Vec<Table7Row>,
+    /// The linearised passive leg on each random case's road spectrum.
+    pub linear: Vec<LinearPrediction>,
     /// Fig. 13: swept and exact frequency responses.
     pub response: FrequencyResponse,
     /// Wall time of the simulations and tables [s] (files are written afterwards).
@@ -121,7 +124,11 @@ pub fn reproduce_cached(
     let mut jobs = Vec::new();
     for (c, case) in cases.iter().enumerate() {
         for run in 0..case.runs.len() {
-            jobs.extend(Mode::ALL.map(|mode| Job::Leg { case: c, run, mode }));
+            jobs.extend(
+                case.modes
+                    .iter()
+                    .map(|&mode| Job::Leg { case: c, run, mode }),
+            );
             jobs.push(Job::Baseline { case: c, run });
         }
     }
@@ -250,7 +257,10 @@ pub fn reproduce_cached(
         config.sweep.settle_time_constants * tau_qc,
     ];
     let table6 = table6(config)?;
-    let table7 = table7(&cases, &leg, &baseline_runs)?;
+    let s = &model.leg.stops;
+    let limits = [s.theta1, s.theta2, s.theta3].map(|t| [t.min_deg, t.max_deg]);
+    let table7 = table7(&cases, &leg, &baseline_runs, &limits)?;
+    let linear = linear_predictions(&cases, &leg_exact);
     Ok(Reproduction {
         config: config.clone(),
         model,
@@ -260,6 +270,7 @@ pub fn reproduce_cached(
         baseline,
         table6,
         table7,
+        linear,
         response,
         wall_time_s: start.elapsed().as_secs_f64(),
         jobs: jobs.len(),

@@ -10,6 +10,7 @@ fn tiny() -> ReproduceConfig {
     ReproduceConfig {
         event_duration_s: 1.0,
         random_duration_s: 1.0,
+        seeds: 2,
         sweep: SweepConfig {
             measure_periods: 2.0,
             settle_time_constants: 3.0,
@@ -85,10 +86,18 @@ fn reduced_reproduction_writes_every_file_and_is_thread_count_independent() {
         assert!(f.exists(), "{} missing", f.display());
     }
     let (h, rows) = table(&d1, "table7.csv");
-    assert_eq!(h.len(), 23);
-    assert_eq!(rows, 5 * 3 + 5, "15 leg rows and 5 baseline rows");
-    assert_eq!(table(&d1, "table6.csv").1, 5);
-    assert_eq!(table(&d1, "table6.csv").0.len(), 14);
+    assert_eq!(h.len(), 36);
+    assert_eq!(
+        rows,
+        5 * 3 + 3 + 8,
+        "15 leg rows on the paper band, 3 passive on the ISO band, 8 baseline rows"
+    );
+    assert_eq!(
+        table(&d1, "table6.csv").1,
+        2 + 3 + 3,
+        "events once, random per band"
+    );
+    assert_eq!(table(&d1, "table6.csv").0.len(), 25);
     for p in [
         "fig13a.csv",
         "fig13b.csv",
@@ -123,6 +132,7 @@ fn reduced_reproduction_writes_every_file_and_is_thread_count_independent() {
         "fig12",
         "baseline_fr",
         "run",
+        "linear",
     ] {
         let text = std::fs::read_to_string(d1.join(format!("{j}.json"))).unwrap();
         serde_json::from_str::<serde_json::Value>(&text).unwrap_or_else(|e| panic!("{j}: {e}"));
@@ -144,6 +154,11 @@ fn reduced_reproduction_writes_every_file_and_is_thread_count_independent() {
     );
     let md = std::fs::read_to_string(d1.join("report.md")).unwrap();
     assert!(md.contains("Table 7") && md.contains("paper"));
+    assert!(md.contains("QUICK reproduction"), "a quick report says so");
+    assert!(
+        md.contains("band=iso") && md.contains("10 × 10 s"),
+        "both readings, records"
+    );
 
     let (c1, c2) = (csvs(&d1), csvs(&d2));
     assert_eq!(c1.keys().collect::<Vec<_>>(), c2.keys().collect::<Vec<_>>());

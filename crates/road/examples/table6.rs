@@ -1,47 +1,51 @@
-//! Prints our statistics of the paper's Table 6 road inputs beside the printed values,
-//! for both ISO 8608 generation methods: `cargo run -p kangaroo-road --example table6`.
+//! Prints our statistics of the paper's Table 6 road inputs beside the printed values, for both
+//! band readings of the harmonic road and for the filtered road:
+//! `cargo run --release -p kangaroo-road --example table6`.
 
-use kangaroo_road::{IsoMethod, RoadError, Table6Options, table6_comparison};
+use kangaroo_road::{Band, IsoMethod, RoadError, Table6Options, table6_comparison};
 
 fn cell(v: Option<f64>) -> String {
     v.map_or("*".to_string(), |v| format!("{v:.4}"))
 }
 
 fn main() -> Result<(), RoadError> {
-    for method in [IsoMethod::Harmonic, IsoMethod::Filtered] {
+    let runs = [
+        (Band::Paper, IsoMethod::Harmonic),
+        (Band::Iso, IsoMethod::Harmonic),
+        (Band::Iso, IsoMethod::Filtered),
+    ];
+    for (band, method) in runs {
         let opts = Table6Options {
+            band,
             method,
             ..Table6Options::default()
         };
-        println!("method = {}", method.name());
+        println!("{}", opts.describe());
         println!(
-            "{:<8} {:>5} | {:>26} | {:>26} | {:>30} | {:>30}",
+            "{:<8} {:>5} | {:>17} | {:>17} | {:>8} | {:>17} | {:>17} | {:>8}",
             "road",
             "km/h",
-            "z min/max/rms paper [m]",
-            "z min/max/rms ours [m]",
-            "a min/max/rms paper [m/s2]",
-            "a min/max/rms ours [m/s2]"
+            "z RMS paper [m]",
+            "ours mean ± sd",
+            "expected",
+            "a RMS paper",
+            "ours mean ± sd",
+            "expected"
         );
         for row in table6_comparison(&opts)? {
-            let p = &row.paper;
-            let o = &row.ours;
+            let e = row.expected_rms.unwrap_or([None, None]);
             println!(
-                "{:<8} {:>5} | {:>8} {:>8} {:>8} | {:>8.4} {:>8.4} {:>8.4} | {:>9} {:>9} {:>9} | {:>9.2} {:>9.2} {:>9.2}",
+                "{:<8} {:>5} | {:>17} | {:>8.4} ± {:<6.4} | {:>8} | {:>17} | {:>8.2} ± {:<6.2} | {:>8}",
                 row.case.label,
                 row.case.speed_kmh,
-                cell(p.z[0]),
-                cell(p.z[1]),
-                cell(p.z[2]),
-                o.z[0],
-                o.z[1],
-                o.z[2],
-                cell(p.a[0]),
-                cell(p.a[1]),
-                cell(p.a[2]),
-                o.a[0],
-                o.a[1],
-                o.a[2]
+                cell(row.paper.z[2]),
+                row.ours.z[2],
+                row.sd.z[2],
+                cell(e[0]),
+                cell(row.paper.a[2]),
+                row.ours.a[2],
+                row.sd.a[2],
+                cell(e[1]),
             );
         }
         println!();

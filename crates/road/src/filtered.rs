@@ -1,16 +1,17 @@
 //! ISO 8608 random road as first-order filtered white noise in time (method (b)).
 //!
 //! The time-domain model common in vehicle dynamics (e.g. Yu Zhisheng, *Automobile Theory*):
-//! `ż = −2π n₀₀ v z + 2π n₀ √(Gd(n₀) v) w(t)`, with `w` unit-intensity white noise
-//! (`E[w(t) w(s)] = δ(t − s)`) and lower cut-off spatial frequency `n₀₀`.
+//! `ż = −2π n₀₀ v z + 2π n₀ √(Gd(n₀) v) w(t)`, with `w` white noise of *one-sided* spectral
+//! density 1 (`E[w(t) w(s)] = ½ δ(t − s)`), the convention under which the formula has ISO
+//! 8608's level, and lower cut-off spatial frequency `n₀₀`.
 //! It is an Ornstein–Uhlenbeck process with `a = 2π n₀₀ v` and `b = 2π n₀ √(Gd(n₀) v)`:
 //!
-//! * stationary variance `σ² = b²/(2a) = π n₀² Gd(n₀)/n₀₀`, independent of the speed;
-//! * one-sided spatial spectrum `2 Gd(n₀) n₀²/(n² + n₀₀²)`, twice ISO 8608's `Gd(n)` for `n ≫ n₀₀`
-//!   (with unit two-sided noise the gain in the formula carries this factor √2 in RMS).
+//! * one-sided spatial spectrum `Gd(n₀) n₀²/(n² + n₀₀²)`: ISO 8608's `Gd(n)` for `n ≫ n₀₀`
+//!   (`|H(f)|² = b²/(a² + (2πf)²)` in time, times v from time to space);
+//! * stationary variance `σ² = b²/(4a) = π n₀² Gd(n₀)/(2 n₀₀)`, independent of the speed.
 //!
 //! With a fixed *temporal* cut-off `f₀` instead (`a = 2π f₀`, an option here) the variance
-//! becomes `π n₀² Gd(n₀) v/f₀`, growing with speed as Table 6's RMS does.
+//! becomes `π n₀² Gd(n₀) v/(2 f₀)`, growing with speed as Table 6's RMS does.
 //!
 //! To be a deterministic function of `t`, the process is pre-generated on the grid `t_k = k Δt`
 //! with its exact discretisation `z_{k+1} = e^{−aΔt} z_k + σ √(1 − e^{−2aΔt}) ξ_k`
@@ -78,11 +79,12 @@ impl FilteredParams {
         std::f64::consts::TAU * self.f0.unwrap_or(self.n00 * speed)
     }
 
-    /// Closed-form stationary variance `b²/(2a)` [m²] for `psd` at `speed` [m/s]:
-    /// `π n₀² Gd(n₀)/n₀₀` (no speed dependence), or `π n₀² Gd(n₀) v/f₀` with a fixed `f₀`.
+    /// Closed-form stationary variance `b²/(4a)` [m²] for `psd` at `speed` [m/s] (noise of
+    /// one-sided density 1): `π n₀² Gd(n₀)/(2 n₀₀)` (no speed dependence), or
+    /// `π n₀² Gd(n₀) v/(2 f₀)` with a fixed `f₀`.
     pub fn stationary_variance(&self, psd: &RoadPsd, speed: f64) -> f64 {
         let b = std::f64::consts::TAU * N0 * (psd.gd_n0 * speed).sqrt();
-        b * b / (2.0 * self.pole(speed))
+        b * b / (4.0 * self.pole(speed))
     }
 }
 

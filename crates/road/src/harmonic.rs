@@ -1,7 +1,8 @@
 //! ISO 8608 random road by harmonic superposition (method (a)).
 //!
 //! `z(x) = Σᵢ Aᵢ cos(2π nᵢ x + φᵢ)` with `x = v t` and seeded uniform phases `φᵢ ∈ [0, 2π)`.
-//! The band `[n_min, n_max]` is cut into `N` intervals; harmonic `i` sits in the middle of its
+//! The band `[n_min, n_max]` (or the temporal band `[f_min, f_max]` met at speed v, i.e.
+//! `[f_min/v, f_max/v]`) is cut into `N` intervals; harmonic `i` sits in the middle of its
 //! interval and carries that interval's exact variance, `Aᵢ²/2 = ∫ Gd(n) dn`
 //! (ISO 8608:2016 Annex F; Cebon & Newland's sum of sinusoids). The derivatives in time are
 //! exact: `ż = −Σ Aᵢ ωᵢ sin(·)`, `z̈ = −Σ Aᵢ ωᵢ² cos(·)`, `ωᵢ = 2π nᵢ v`.
@@ -42,13 +43,20 @@ impl Spacing {
     }
 }
 
-/// The spatial band and the number of harmonics of a [`HarmonicRoad`].
+/// The band and the number of harmonics of a [`HarmonicRoad`].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct HarmonicParams {
     /// Lowest spatial frequency [cycles/m] (0.011, the usual lower cut-off n₀₀).
     pub n_min: f64,
     /// Highest spatial frequency [cycles/m] (2.83, the upper end of ISO 8608's band).
     pub n_max: f64,
+    /// Lowest temporal frequency [Hz]; with `f_max` it replaces `[n_min, n_max]` by
+    /// `[f_min/v, f_max/v]` at speed v (none).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub f_min: Option<f64>,
+    /// Highest temporal frequency [Hz], given together with `f_min` (none).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub f_max: Option<f64>,
     /// Number of harmonics N [-] (200).
     pub harmonics: usize,
     /// Placement of the harmonics.
@@ -60,6 +68,8 @@ impl Default for HarmonicParams {
         HarmonicParams {
             n_min: 0.011,
             n_max: 2.83,
+            f_min: None,
+            f_max: None,
             harmonics: 200,
             spacing: Spacing::Log,
         }
@@ -85,6 +95,40 @@ impl HarmonicParams {
                 "cycles/m",
             ));
         }
+        match (self.f_min, self.f_max) {
+            (None, None) => {}
+            (Some(lo), Some(hi)) => {
+                if !(lo.is_finite() && lo > 0.0) {
+                    return Err(RoadError::bad_value(
+                        "f_min",
+                        lo,
+                        "a finite number > 0",
+                        "Hz",
+                    ));
+                }
+                if !(hi.is_finite() && hi > lo) {
+                    return Err(RoadError::bad_value(
+                        "f_max",
+                        hi,
+                        &format!("a finite number > f_min = {lo}"),
+                        "Hz",
+                    ));
+                }
+            }
+            (Some(v), None) | (None, Some(v)) => {
+                let (key, other) = if self.f_min.is_some() {
+                    ("f_min", "f_max")
+                } else {
+                    ("f_max", "f_min")
+                };
+                return Err(RoadError::bad_value(
+                    key,
+                    v,
+                    &format!("a temporal band: give {other} too (or band=paper)"),
+                    "Hz",
+                ));
+            }
+        }
         if !(1..=100_000).contains(&self.harmonics) {
             return Err(RoadError::bad_value(
                 "harmonics",
@@ -94,6 +138,15 @@ impl HarmonicParams {
             ));
         }
         Ok(())
+    }
+
+    /// The spatial band `[n_lo, n_hi]` [cycles/m] met at `speed` [m/s]: `[f_min/v, f_max/v]`
+    /// for a temporal band, else `[n_min, n_max]`.
+    pub fn band(&self, speed: f64) -> (f64, f64) {
+        match (self.f_min, self.f_max) {
+            (Some(lo), Some(hi)) => (lo / speed, hi / speed),
+            _ => (self.n_min, self.n_max),
+        }
     }
 }
 
@@ -120,7 +173,7 @@ impl HarmonicRoad {
         params.validate()?;
         check_speed(speed)?;
         let n = params.harmonics;
-        let (lo, hi) = (params.n_min, params.n_max);
+        let (lo, hi) = params.band(speed);
         let edge = |j: usize| match params.spacing {
             Spacing::Log => lo * (hi / lo).powf(j as f64 / n as f64),
             Spacing::Linear => lo + (hi - lo) * j as f64 / n as f64,

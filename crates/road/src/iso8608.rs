@@ -146,12 +146,19 @@ impl RoadPsd {
 
     /// `∫ Gd(n) dn` over `[n_lo, n_hi]` [m²], in closed form: the variance in that band.
     pub fn band_variance(&self, n_lo: f64, n_hi: f64) -> f64 {
-        let w = self.waviness;
-        let c = self.gd_n0 * N0.powf(w);
-        if (w - 1.0).abs() < 1e-12 {
+        self.band_moment(n_lo, n_hi, 0)
+    }
+
+    /// `∫ nᵏ Gd(n) dn` over `[n_lo, n_hi]` [m² (cycles/m)ᵏ], in closed form. With `k = 4` and
+    /// `n = f/v` it gives the acceleration variance of a profile met at speed v:
+    /// `σa² = (2π v)⁴ ∫ n⁴ Gd(n) dn` (each harmonic's acceleration is `ω²` times its height).
+    pub fn band_moment(&self, n_lo: f64, n_hi: f64, k: i32) -> f64 {
+        let p = k as f64 - self.waviness;
+        let c = self.gd_n0 * N0.powf(self.waviness);
+        if (p + 1.0).abs() < 1e-12 {
             c * (n_hi / n_lo).ln()
         } else {
-            c * (n_hi.powf(1.0 - w) - n_lo.powf(1.0 - w)) / (1.0 - w)
+            c * (n_hi.powf(p + 1.0) - n_lo.powf(p + 1.0)) / (p + 1.0)
         }
     }
 }

@@ -114,14 +114,30 @@ impl Iso8608 {
         }
     }
 
-    /// Closed-form displacement variance [m²] at `speed` [m/s]:
-    /// `∫ Gd dn` over the band for the harmonic road, `b²/(2a)` for the filtered one.
+    /// Closed-form displacement variance [m²] at `speed` [m/s]: `∫ Gd dn` over the band met at
+    /// that speed for the harmonic road (for a temporal band `[f₁, f₂]` and w = 2,
+    /// `Gd(n₀) n₀² v (1/f₁ − 1/f₂)`), `π n₀² Gd(n₀)/(2 n₀₀)` for the filtered one.
     pub fn variance(&self, speed: f64) -> f64 {
         match self.method {
-            IsoMethod::Harmonic => self
-                .psd
-                .band_variance(self.harmonic.n_min, self.harmonic.n_max),
+            IsoMethod::Harmonic => {
+                let (lo, hi) = self.harmonic.band(speed);
+                self.psd.band_variance(lo, hi)
+            }
             IsoMethod::Filtered => self.filtered.stationary_variance(&self.psd, speed),
+        }
+    }
+
+    /// Closed-form acceleration variance [m²/s⁴] at `speed` [m/s] of the harmonic road,
+    /// `(2π v)⁴ ∫ n⁴ Gd dn` over its band (for a temporal band `[f₁, f₂]` and w = 2,
+    /// `(2π)⁴ Gd(n₀) n₀² v (f₂³ − f₁³)/3`). `None` for the filtered road, whose acceleration is
+    /// that of its interpolant.
+    pub fn acceleration_variance(&self, speed: f64) -> Option<f64> {
+        match self.method {
+            IsoMethod::Harmonic => {
+                let (lo, hi) = self.harmonic.band(speed);
+                Some((std::f64::consts::TAU * speed).powi(4) * self.psd.band_moment(lo, hi, 4))
+            }
+            IsoMethod::Filtered => None,
         }
     }
 }

@@ -111,6 +111,24 @@ pub const KINDS: &[(&str, &str, &[KeyDoc])] = &[
                 "harmonic: highest spatial frequency, > n_min",
             ),
             key(
+                "f_min",
+                "Hz",
+                "none",
+                "harmonic: lowest temporal frequency, > 0; with f_max replaces n_min, n_max by f_min/v, f_max/v at speed v",
+            ),
+            key(
+                "f_max",
+                "Hz",
+                "none",
+                "harmonic: highest temporal frequency, > f_min; given with f_min",
+            ),
+            key(
+                "band",
+                "-",
+                "iso",
+                "harmonic: iso (n_min–n_max, 0.011–2.83 cycles/m) | paper (f_min–f_max = 0.5–25 Hz, the paper's Fig. 13 range); not with the edge keys",
+            ),
+            key(
                 "harmonics",
                 "-",
                 "200",

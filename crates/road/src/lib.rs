@@ -19,33 +19,36 @@
 //! Kinds: [`Flat`], [`Sine`], [`Sweep`], [`Bump`] (and potholes), [`Step`], ISO 8608 random
 //! roads ([`Iso8608`]: [`HarmonicRoad`] or [`FilteredNoiseRoad`]) and [`MeasuredProfile`]s.
 //! [`grammar_help`] lists every key with unit and default. [`table6_comparison`] puts our
-//! statistics of the paper's Table 6 inputs beside the printed ones.
+//! statistics of the paper's Table 6 inputs beside the printed ones ([`Table6Options`] says
+//! how they are sampled).
 //!
 //! # Which random-road model is the default, against Table 6
 //!
-//! Sampled at 1 ms over 20 s, seed 1 (`cargo run -p kangaroo-road --example table6`), RMS of
-//! road displacement [m] / acceleration [m/s²]:
+//! Table 6 is the paper's *input* table. Sampled at 1 ms over 10 s records, mean ± sd over seeds
+//! 1–10 (`cargo run --release -p kangaroo-road --example table6`), RMS of road displacement [m]
+//! / acceleration [m/s²]:
 //!
-//! | row | paper | harmonic (default) | filtered, Δt = 1 ms |
-//! | --- | --- | --- | --- |
-//! | class C, 60 km/h | 0.0093 / 18.5 | 0.0170 / 48.2 | 0.0339 / 4219 |
-//! | class D, 60 km/h | 0.0186 / 37.0 | 0.0340 / 96.3 | 0.0679 / 8439 |
-//! | class D, 90 km/h | 0.0228 / 45.3 | 0.0305 / 216.9 | 0.0652 / 10335 |
+//! | row | paper | harmonic, `band=paper` (0.5–25 Hz) | harmonic, ISO band (default) | filtered |
+//! | --- | --- | --- | --- | --- |
+//! | class C, 60 km/h | 0.0093 / 18.5 | 0.0089 ± 0.0012 / 18.6 ± 0.2 | 0.0150 ± 0.0025 / 48.2 | 0.0206 / 2953 |
+//! | class D, 60 km/h | 0.0186 / 37.0 | 0.0178 ± 0.0023 / 37.2 ± 0.3 | 0.0300 ± 0.0049 / 96.3 | 0.0412 / 5907 |
+//! | class D, 90 km/h | 0.0228 / 45.3 | 0.0218 ± 0.0029 / 45.6 ± 0.4 | 0.0291 ± 0.0042 / 217.1 | 0.0410 / 7234 |
 //!
-//! In closed form the harmonic road has `σ_z² = ∫ Gd dn` over 0.011–2.83 cycles/m
-//! (C: 0.0152 m) and `σ_a² = Gd(n₀) n₀² (2πv)⁴ (n_max³ − n_min³)/3` (C, 60 km/h: 48.2 m/s²);
-//! the filtered road has `σ_z² = π n₀² Gd(n₀)/n₀₀` (C: 0.0270 m) and an acceleration that only
-//! exists through its interpolant and scales as `Δt^−3/2`. Both give a displacement RMS that does
-//! not depend on speed, and both overestimate the paper's; the harmonic road is closer in
-//! displacement and far closer in acceleration, so it is the default. The paper's class D rows
-//! at 60 and 90 km/h differ by √(90/60) in all six statistics, minima and maxima included: its
-//! generator produced one time history scaled by `√(Gd v)`, as a filter with a fixed temporal
-//! cut-off does ([`FilteredParams::f0`], variance `π n₀² Gd(n₀) v/f₀`).
+//! The harmonic road over a spatial band has `σ_z² = ∫ Gd dn` (C: 0.0152 m over 0.011–2.83
+//! cycles/m) and `σ_a² = Gd(n₀) n₀² (2πv)⁴ (n_max³ − n_min³)/3` (C, 60 km/h: 48.2 m/s²), the
+//! displacement independent of speed. Over the paper's fixed temporal band ([`Band::Paper`],
+//! keys `f_min`, `f_max` or `band=paper`) it has `σ_z² = Gd(n₀) n₀² v (1/f₁ − 1/f₂)` and
+//! `σ_a² = (2π)⁴ Gd(n₀) n₀² v (f₂³ − f₁³)/3` (C, 60 km/h: 0.0091 m, 18.6 m/s²): within 3 % of
+//! all six printed RMS values, and RMS ∝ √v as the paper's D 60 and D 90 rows are. The filtered
+//! road has `σ_z² = π n₀² Gd(n₀)/(2 n₀₀)` (C: 0.0191 m) and an acceleration that only exists
+//! through its interpolant and scales as `Δt^−3/2`. The harmonic road with the ISO band stays
+//! the spec default (it is the standard's band); `kangaroo reproduce` uses `band=paper`.
 //!
 //! Random roads are reproducible: the same seed gives the same random numbers bit for bit
 //! (ChaCha8 seeded with `seed_from_u64`, uniforms and Box–Muller Gaussians made here).
 #![warn(missing_docs)]
 
+mod band;
 mod bump;
 mod error;
 mod fade;
@@ -57,6 +60,7 @@ mod iso8608_road;
 mod keys;
 mod measured;
 mod rng;
+mod road_stats;
 mod shape;
 mod sine;
 mod spec;
@@ -65,8 +69,10 @@ mod spline;
 mod step;
 mod sweep;
 mod table6;
+mod table6_comparison;
 mod tabulated;
 
+pub use band::{Band, PAPER_BAND_HZ};
 pub use bump::{Bump, BumpRoad};
 pub use error::RoadError;
 pub use fade::FadeIn;
@@ -77,15 +83,14 @@ pub use iso8608::{IsoClass, IsoMethod, N0, RoadPsd};
 pub use iso8608_road::Iso8608;
 pub use keys::{KINDS, KeyDoc, edit_distance, grammar_help};
 pub use measured::{MIN_POINTS, MeasuredProfile, MeasuredRoad};
+pub use road_stats::{RoadStats, road_record, road_stats};
 pub use shape::EventShape;
 pub use sine::Sine;
 pub use spec::{RoadKind, RoadSpec, iso8608_spec};
 pub use step::{Step, StepRoad};
 pub use sweep::{Sweep, SweepLaw};
-pub use table6::{
-    PaperTable6Row, RoadStats, Table6Case, Table6Options, Table6Row, paper_table6, road_stats,
-    table6_cases, table6_comparison,
-};
+pub use table6::{PaperTable6Row, Table6Case, paper_table6, table6_cases};
+pub use table6_comparison::{Table6Options, Table6Row, table6_comparison};
 pub use tabulated::Tabulated;
 
 /// The road under the tyre at one instant: displacement and its exact time derivatives.

@@ -3,7 +3,7 @@
 use std::fmt;
 
 use crate::keys::{KINDS, KeyDoc, closest, grammar_help};
-use crate::{Iso8608, IsoClass, IsoMethod, RoadError, RoadPsd, Spacing, SweepLaw};
+use crate::{Band, Iso8608, IsoClass, IsoMethod, RoadError, RoadPsd, Spacing, SweepLaw};
 
 /// The pairs of one spec, checked against its kind's keys; each is taken at most once.
 pub(crate) struct Pairs {
@@ -131,9 +131,35 @@ pub(crate) fn iso8608(p: &mut Pairs) -> Result<Iso8608, RoadError> {
         fade: p.f64("fade")?.unwrap_or(d.fade),
         ..d
     };
+    let band = p.choice("band", Band::from_name)?;
+    let (n_min, n_max) = (p.f64("n_min")?, p.f64("n_max")?);
+    let (f_min, f_max) = (p.f64("f_min")?, p.f64("f_max")?);
+    let spatial = n_min.is_some() || n_max.is_some();
+    let temporal = f_min.is_some() || f_max.is_some();
+    if let Some(b) = band.filter(|_| spatial || temporal) {
+        return Err(RoadError::bad_value(
+            "band",
+            b.name(),
+            "either band or the band's edges (n_min, n_max or f_min, f_max), not both",
+            "-",
+        ));
+    }
+    if spatial && temporal {
+        return Err(RoadError::bad_value(
+            if f_min.is_some() { "f_min" } else { "f_max" },
+            f_min.or(f_max).unwrap_or_default(),
+            "a temporal band replaces n_min and n_max: give f_min and f_max, or n_min and n_max",
+            "Hz",
+        ));
+    }
     let h = &mut r.harmonic;
-    h.n_min = p.f64("n_min")?.unwrap_or(h.n_min);
-    h.n_max = p.f64("n_max")?.unwrap_or(h.n_max);
+    if let Some(b) = band {
+        *h = b.apply(h);
+    }
+    h.n_min = n_min.unwrap_or(h.n_min);
+    h.n_max = n_max.unwrap_or(h.n_max);
+    h.f_min = f_min.or(h.f_min);
+    h.f_max = f_max.or(h.f_max);
     h.harmonics = p
         .choice("harmonics", |v| v.parse::<usize>().ok())?
         .unwrap_or(h.harmonics);
@@ -170,6 +196,11 @@ pub(crate) fn write_iso8608(f: &mut fmt::Formatter<'_>, r: &Iso8608) -> fmt::Res
     num("dt", r.filtered.dt, d.filtered.dt)?;
     num("duration", r.duration, d.duration)?;
     num("fade", r.fade, d.fade)?;
+    if Band::of(&r.harmonic) == Some(Band::Paper) {
+        write!(f, ",band=paper")?;
+    } else if let (Some(lo), Some(hi)) = (r.harmonic.f_min, r.harmonic.f_max) {
+        write!(f, ",f_min={lo},f_max={hi}")?;
+    }
     if r.harmonic.harmonics != d.harmonic.harmonics {
         write!(f, ",harmonics={}", r.harmonic.harmonics)?;
     }

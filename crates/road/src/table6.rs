@@ -3,7 +3,7 @@
 //! The printed values live in `data/paper/table6.csv`, embedded at compile time. They are for
 //! comparison only: no road is fitted to them.
 
-use crate::{Bump, IsoClass, IsoMethod, Road, RoadError, RoadKind, RoadSpec, Step, iso8608_spec};
+use crate::{Band, Bump, IsoClass, RoadError, RoadKind, RoadSpec, Step, iso8608_spec};
 
 const TABLE6_CSV: &str = include_str!("../../../data/paper/table6.csv");
 
@@ -24,10 +24,25 @@ impl Table6Case {
     pub fn speed_mps(&self) -> f64 {
         self.speed_kmh / 3.6
     }
+
+    /// `true` for the random-road rows.
+    pub fn is_random(&self) -> bool {
+        self.roads
+            .iter()
+            .any(|s| matches!(s.kind, RoadKind::Iso8608(_)))
+    }
 }
 
-/// The rows of Table 6 in the paper's order, with our default roads for each.
-pub fn table6_cases() -> Vec<Table6Case> {
+/// The rows of Table 6 in the paper's order, with our default roads for each, the random roads
+/// in the band reading `band`.
+pub fn table6_cases(band: Band) -> Vec<Table6Case> {
+    let random = |class| {
+        let mut kind = iso8608_spec(class).kind;
+        if let RoadKind::Iso8608(r) = &mut kind {
+            r.harmonic = band.apply(&r.harmonic);
+        }
+        kind
+    };
     let case = |label, speed_kmh, roads: Vec<RoadKind>| Table6Case {
         label,
         speed_kmh,
@@ -51,9 +66,9 @@ pub fn table6_cases() -> Vec<Table6Case> {
             36.0,
             vec![RoadKind::Step(Step::default()), RoadKind::Step(falling)],
         ),
-        case("class C", 60.0, vec![iso8608_spec(IsoClass::C).kind]),
-        case("class D", 60.0, vec![iso8608_spec(IsoClass::D).kind]),
-        case("class D", 90.0, vec![iso8608_spec(IsoClass::D).kind]),
+        case("class C", 60.0, vec![random(IsoClass::C)]),
+        case("class D", 60.0, vec![random(IsoClass::D)]),
+        case("class D", 90.0, vec![random(IsoClass::D)]),
     ]
 }
 
@@ -103,112 +118,4 @@ pub fn paper_table6() -> Result<Vec<PaperTable6Row>, RoadError> {
         });
     }
     Ok(rows)
-}
-
-/// Minimum, maximum and RMS (about zero) of road displacement and acceleration.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct RoadStats {
-    /// Displacement minimum, maximum, RMS [m].
-    pub z: [f64; 3],
-    /// Acceleration minimum, maximum, RMS [m/s²].
-    pub a: [f64; 3],
-    /// Number of samples pooled.
-    pub samples: usize,
-}
-
-/// Statistics of `roads` pooled, each sampled at `t = k dt` for `0 ≤ t < duration` [s].
-pub fn road_stats(roads: &[&dyn Road], duration_s: f64, dt_s: f64) -> Result<RoadStats, RoadError> {
-    if !(dt_s.is_finite() && dt_s > 0.0) {
-        return Err(RoadError::bad_value("dt", dt_s, "a finite number > 0", "s"));
-    }
-    let n = duration_s / dt_s;
-    if !(1.0..=1e9).contains(&n) {
-        return Err(RoadError::bad_value(
-            "duration",
-            duration_s,
-            "a number with 1 <= duration/dt <= 1e9",
-            "s",
-        ));
-    }
-    let n = n as usize;
-    let mut z = [f64::INFINITY, f64::NEG_INFINITY, 0.0];
-    let mut a = z;
-    for road in roads {
-        for k in 0..n {
-            let s = road.sample(k as f64 * dt_s);
-            for (acc, v) in [(&mut z, s.z), (&mut a, s.az)] {
-                acc[0] = acc[0].min(v);
-                acc[1] = acc[1].max(v);
-                acc[2] += v * v;
-            }
-        }
-    }
-    let samples = n * roads.len();
-    for acc in [&mut z, &mut a] {
-        acc[2] = (acc[2] / samples.max(1) as f64).sqrt();
-    }
-    Ok(RoadStats { z, a, samples })
-}
-
-/// How [`table6_comparison`] samples the roads.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Table6Options {
-    /// Method for the random rows (harmonic, the crate default).
-    pub method: IsoMethod,
-    /// Seed for the random rows (1).
-    pub seed: u64,
-    /// Sampled span of the random rows [s] (20).
-    pub random_duration_s: f64,
-    /// Sampled span of the event rows [s] (2: the event at 0.5 s and the rest after).
-    pub event_duration_s: f64,
-    /// Sampling step [s] (0.001).
-    pub dt_s: f64,
-}
-
-impl Default for Table6Options {
-    fn default() -> Self {
-        Table6Options {
-            method: IsoMethod::Harmonic,
-            seed: 1,
-            random_duration_s: 20.0,
-            event_duration_s: 2.0,
-            dt_s: 1e-3,
-        }
-    }
-}
-
-/// Our statistics of one Table 6 row beside the paper's.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Table6Row {
-    /// The row's roads and speed (random roads with the chosen method and seed).
-    pub case: Table6Case,
-    /// The paper's printed values.
-    pub paper: PaperTable6Row,
-    /// Ours, over the roads of the row pooled.
-    pub ours: RoadStats,
-}
-
-/// Every Table 6 row: our min/max/RMS of road displacement and acceleration beside the paper's.
-pub fn table6_comparison(opts: &Table6Options) -> Result<Vec<Table6Row>, RoadError> {
-    let paper = paper_table6()?;
-    let mut out = Vec::new();
-    for (mut case, paper) in table6_cases().into_iter().zip(paper) {
-        let mut duration = opts.event_duration_s;
-        for spec in &mut case.roads {
-            if let RoadKind::Iso8608(r) = &mut spec.kind {
-                r.method = opts.method;
-                r.seed = opts.seed;
-                duration = opts.random_duration_s;
-            }
-        }
-        let built = case
-            .roads
-            .iter()
-            .map(|s| s.build_for(case.speed_mps(), duration))
-            .collect::<Result<Vec<_>, _>>()?;
-        let refs: Vec<&dyn Road> = built.iter().map(|b| b.as_ref()).collect();
-        let ours = road_stats(&refs, duration, opts.dt_s)?;
-        out.push(Table6Row { case, paper, ours });
-    }
-    Ok(out)
 }

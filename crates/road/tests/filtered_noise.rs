@@ -27,8 +27,8 @@ fn variance_matches_closed_form_and_does_not_depend_on_speed() {
         ..FilteredParams::default()
     };
     let psd = RoadPsd::class(IsoClass::D);
-    // σ² = π n0² Gd(n0) / n00, whatever the speed.
-    let closed = std::f64::consts::PI * 0.01 * 1024e-6 / 0.011;
+    // σ² = π n0² Gd(n0) / (2 n00), whatever the speed.
+    let closed = std::f64::consts::PI * 0.01 * 1024e-6 / (2.0 * 0.011);
     for speed in [10.0, 25.0] {
         assert!((params.stationary_variance(&psd, speed) - closed).abs() < 1e-12 * closed);
         // Correlation time 1/(2π n00 v) ≤ 1.5 s; 4 × 2000 s gives a sampling error of a few %.
@@ -47,7 +47,7 @@ fn fixed_temporal_cutoff_makes_rms_grow_with_the_root_of_speed() {
     };
     let psd = RoadPsd::class(IsoClass::D);
     let (v1, v2) = (60.0 / 3.6, 90.0 / 3.6);
-    let closed = |v: f64| std::f64::consts::PI * 0.01 * 1024e-6 * v / 0.5;
+    let closed = |v: f64| std::f64::consts::PI * 0.01 * 1024e-6 * v / (2.0 * 0.5);
     assert!((params.stationary_variance(&psd, v1) - closed(v1)).abs() < 1e-12 * closed(v1));
     let r1 = sample_variance(&params, v1, 1000.0).sqrt();
     let r2 = sample_variance(&params, v2, 1000.0).sqrt();

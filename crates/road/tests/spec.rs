@@ -22,6 +22,9 @@ fn display_round_trips_for_every_kind() {
         "iso8608:class=H,method=filtered,seed=18446744073709551615,n00=0.02,dt=0.002,duration=12,f0=0.3",
         "iso8608:gd_n0=3.3e-5,w=2.5,n_min=0.02,n_max=5,harmonics=64,spacing=linear,seed=0",
         "measured:file=profiles/a road.csv",
+        "iso8608:class=D,band=paper",
+        "iso8608:class=C,f_min=0.3,f_max=30,harmonics=64",
+        "iso8608:class=C,band=iso",
     ];
     for s in specs {
         let spec = RoadSpec::parse(s).unwrap_or_else(|e| panic!("{s}: {e}"));
@@ -94,6 +97,28 @@ fn errors_name_the_key_value_and_what_is_allowed() {
     assert!(e.contains("`file`"), "{e}");
     let e = err("iso8608:method=filtered,w=2.5");
     assert!(e.contains("`w`") && e.contains("2.5"), "{e}");
+    assert_eq!(
+        RoadSpec::parse("iso8608:class=D,f_min=0.5,f_max=25")
+            .unwrap()
+            .to_string(),
+        "iso8608:class=D,method=harmonic,seed=1,band=paper"
+    );
+    let e = err("iso8608:band=paper,n_min=0.1");
+    assert!(e.contains("`band`") && e.contains("not both"), "{e}");
+    let e = err("iso8608:f_min=0.5");
+    assert!(e.contains("`f_min`") && e.contains("f_max too"), "{e}");
+    let e = err("iso8608:f_min=1,f_max=20,n_max=2");
+    assert!(e.contains("`f_min`") && e.contains("replaces n_min"), "{e}");
+    let e = err("iso8608:f_min=5,f_max=2");
+    assert!(
+        e.contains("`f_max`") && e.contains("> f_min = 5") && e.contains("[Hz]"),
+        "{e}"
+    );
+    let e = err("iso8608:band=spatial");
+    assert!(
+        e.contains("`band`") && e.contains("iso") && e.contains("paper"),
+        "{e}"
+    );
     let e = err("flat:x=1");
     assert!(e.contains("valid keys: none"), "{e}");
     assert!(matches!(

@@ -1,12 +1,14 @@
-//! Table 6: the embedded paper values parse, match our case list, and our event rows reproduce
-//! the paper's ±0.1 m and ±80 m/s².
+//! Table 6: the embedded paper values parse, match our case list, our event rows reproduce the
+//! paper's ±0.1 m and ±80 m/s², and the paper's band reading reproduces its random rows.
 
-use kangaroo_road::{IsoMethod, Table6Options, paper_table6, table6_cases, table6_comparison};
+use kangaroo_road::{
+    Band, IsoMethod, Table6Options, paper_table6, table6_cases, table6_comparison,
+};
 
 #[test]
 fn paper_table_matches_our_case_list() {
     let paper = paper_table6().unwrap();
-    let cases = table6_cases();
+    let cases = table6_cases(Band::Paper);
     assert_eq!(paper.len(), 5);
     for (p, c) in paper.iter().zip(&cases) {
         assert_eq!(p.road, c.label);
@@ -18,9 +20,14 @@ fn paper_table_matches_our_case_list() {
 
 #[test]
 fn event_rows_reproduce_the_paper_and_random_rows_scale_with_class() {
-    for method in [IsoMethod::Harmonic, IsoMethod::Filtered] {
+    for (band, method) in [
+        (Band::Iso, IsoMethod::Harmonic),
+        (Band::Iso, IsoMethod::Filtered),
+    ] {
         let rows = table6_comparison(&Table6Options {
+            band,
             method,
+            seeds: 2,
             ..Table6Options::default()
         })
         .unwrap();
@@ -36,9 +43,45 @@ fn event_rows_reproduce_the_paper_and_random_rows_scale_with_class() {
                 "{:?}",
                 o
             );
+            assert_eq!((row.records, row.record_s), (1, 3.0));
         }
-        // Same seed and speed: class D is class C scaled by √(1024/256) = 2.
+        // Same seeds and speed: class D is class C scaled by √(1024/256) = 2.
         let ratio = rows[3].ours.z[2] / rows[2].ours.z[2];
         assert!((ratio - 2.0).abs() < 1e-9, "{method:?}: {ratio}");
+        assert_eq!((rows[2].records, rows[2].record_s), (2, 10.0));
+    }
+}
+
+/// Table 6 is the paper's *input* table: under the paper's band reading (ISO 8608 of the class
+/// in a fixed 0.5–25 Hz band) the seed mean of our RMS is within 5 % of the printed RMS in
+/// every random row, displacement and acceleration. Nothing is fitted: the band is Fig. 13's.
+#[test]
+fn paper_band_reproduces_the_random_rows_of_table6() {
+    let opts = Table6Options::default();
+    assert_eq!(
+        (opts.band, opts.seeds, opts.random_duration_s),
+        (Band::Paper, 10, 10.0)
+    );
+    for row in table6_comparison(&opts)
+        .unwrap()
+        .iter()
+        .filter(|r| r.case.is_random())
+    {
+        let (pz, pa) = (row.paper.z[2].unwrap(), row.paper.a[2].unwrap());
+        let (z, a) = (row.ours.z[2], row.ours.a[2]);
+        println!(
+            "{} {}: z {z:.4} ± {:.4} / {pz}, a {a:.2} ± {:.2} / {pa}",
+            row.case.label, row.case.speed_kmh, row.sd.z[2], row.sd.a[2]
+        );
+        assert!(
+            (z / pz - 1.0).abs() < 0.05,
+            "{}: z {z} against {pz}",
+            row.case.label
+        );
+        assert!(
+            (a / pa - 1.0).abs() < 0.05,
+            "{}: a {a} against {pa}",
+            row.case.label
+        );
     }
 }

@@ -146,13 +146,16 @@ pub fn fig12(rep: &Reproduction) -> Vec<Panel> {
             }
         };
         let mut s = Vec::new();
-        for (r, (name, _)) in rep.cases[c].runs.iter().enumerate() {
+        // The first realisation only: seed 1 of a random road, both signs of an event.
+        let first = rep.cases[c].realisation(0);
+        let several = first.len() > 1;
+        for (r, (name, _)) in rep.cases[c].runs[first].iter().enumerate() {
             let stroke = if r == 0 {
                 Stroke::Solid
             } else {
                 Stroke::Dashed
             };
-            let prefix = if rep.cases[c].runs.len() > 1 {
+            let prefix = if several {
                 format!("{name}_")
             } else {
                 String::new()
