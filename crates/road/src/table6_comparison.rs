@@ -59,7 +59,7 @@ impl Table6Options {
     /// How the records are taken (lengths, seeds, step), whatever the band.
     pub fn records(&self) -> String {
         format!(
-            "random rows: {} s records sampled every {} ms, seeds {}–{}, mean ± sd over the              seeds; events: one {} s record per road, both signs pooled",
+            "random rows: {} s records sampled every {} ms, seeds {}–{}, mean ± sd over the seeds; events: one {} s record per road, both signs pooled",
             self.random_duration_s,
             self.dt_s * 1e3,
             self.first_seed,

@@ -62,11 +62,15 @@ fn paper_band_reproduces_the_random_rows_of_table6() {
         (opts.band, opts.seeds, opts.random_duration_s),
         (Band::Paper, 10, 10.0)
     );
-    for row in table6_comparison(&opts)
-        .unwrap()
-        .iter()
-        .filter(|r| r.case.is_random())
-    {
+    // The closed forms quoted in docs/model.md and README.
+    let quoted = [("0.0091", "18.6"), ("0.0183", "37.2"), ("0.0224", "45.6")];
+    let rows = table6_comparison(&opts).unwrap();
+    for (row, (qz, qa)) in rows.iter().filter(|r| r.case.is_random()).zip(quoted) {
+        let e = row.expected_rms.unwrap();
+        assert_eq!(format!("{:.4}", e[0].unwrap()), qz);
+        assert_eq!(format!("{:.1}", e[1].unwrap()), qa);
+    }
+    for row in rows.iter().filter(|r| r.case.is_random()) {
         let (pz, pa) = (row.paper.z[2].unwrap(), row.paper.a[2].unwrap());
         let (z, a) = (row.ours.z[2], row.ours.a[2]);
         println!(
