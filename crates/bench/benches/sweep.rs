@@ -39,6 +39,7 @@ fn bench(c: &mut Criterion) {
                     let tr = leg_run(
                         &model,
                         &r.road,
+                        None,
                         36.0,
                         r.duration_s,
                         mode,

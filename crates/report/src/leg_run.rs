@@ -3,8 +3,8 @@
 use crate::config::ReproduceConfig;
 use crate::error::ReportError;
 use crate::trace::Trace;
-use kangaroo_road::RoadSpec;
-use kangaroo_sim::{Mode, Model, RunError, Scenario, run};
+use kangaroo_road::{Road, RoadSpec};
+use kangaroo_sim::{Mode, Model, RunError, Scenario, run, run_on_road};
 
 /// The model as a reproduction integrates it: the configured solver, if any, replaces the
 /// model's own.
@@ -17,10 +17,14 @@ pub fn reproduction_model(model: &Model, config: &ReproduceConfig) -> Model {
 }
 
 /// One run of the leg: `road` at `speed_kmh` [km/h] for `duration_s` [s] under `mode`,
-/// recording every `record_every`-th controller sample.
+/// recording every `record_every`-th controller sample. `built` is the road already built from
+/// `road` as [`kangaroo_sim::run`] builds it (shared between the modes of one road), or `None`
+/// to build it here.
+#[allow(clippy::too_many_arguments)]
 pub fn leg_run(
     model: &Model,
     road: &RoadSpec,
+    built: Option<&dyn Road>,
     speed_kmh: f64,
     duration_s: f64,
     mode: Mode,
@@ -38,7 +42,11 @@ pub fn leg_run(
         source,
     };
     let mut controller = mode.controller(model).map_err(|e| err(e.into()))?;
-    let out = run(model, &scenario, controller.as_mut()).map_err(err)?;
+    let out = match built {
+        Some(r) => run_on_road(model, &scenario, r, controller.as_mut()),
+        None => run(model, &scenario, controller.as_mut()),
+    }
+    .map_err(err)?;
     let mut trace = Trace::from_trajectory(&out.trajectory);
     trace.stop_contacts = out.events.bump_stops.iter().map(|s| s.contacts).sum();
     trace.lift_offs = out.events.lift_offs;

@@ -18,9 +18,11 @@ use crate::table7::{Table7Row, table7};
 use crate::trace::Trace;
 use kangaroo_mechanics::body::PointRef;
 use kangaroo_mechanics::modes;
+use kangaroo_road::{Road, RoadError};
 use kangaroo_sim::run::ROAD_TABLE_STEP;
 use kangaroo_sim::run::build_leg;
 use kangaroo_sim::{Mode, Model};
+use std::sync::OnceLock;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
@@ -57,6 +59,9 @@ pub struct Reproduction {
     /// written to a CSV).
     pub timing: Vec<(String, f64)>,
 }
+
+/// A time-domain road, tabulated by the first job that needs it.
+type SharedRoad = OnceLock<Result<Box<dyn Road>, RoadError>>;
 
 /// One unit of parallel work.
 #[derive(Debug, Clone, Copy)]
@@ -158,21 +163,48 @@ pub fn reproduce_cached(
         Job::LegSweep { f, mode } => format!("sweep leg {} {f}", mode.name()),
         Job::BaselineSweep { f } => format!("sweep baseline {f}"),
     };
+    // Each time-domain road is tabulated once and shared by its runs in every mode and by the
+    // baseline (the same table each would build: the results do not change).
+    let roads: Vec<Vec<SharedRoad>> = cases
+        .iter()
+        .map(|c| c.runs.iter().map(|_| OnceLock::new()).collect())
+        .collect();
+    let road = |case: usize, run: usize| -> Result<&dyn Road, ReportError> {
+        let c = &cases[case];
+        roads[case][run]
+            .get_or_init(|| {
+                c.runs[run]
+                    .1
+                    .build_tabulated(c.speed_kmh / 3.6, c.duration_s, ROAD_TABLE_STEP)
+            })
+            .as_ref()
+            .map(|r| r.as_ref())
+            .map_err(|e| e.clone().into())
+    };
     let compute = |i: usize| -> Result<Done, ReportError> {
         match jobs[i] {
             Job::Leg { case, run, mode } => {
                 let c = &cases[case];
                 let (name, spec) = &c.runs[run];
                 let label = format!("{} {name}", c.key);
-                leg_run(&model, spec, c.speed_kmh, c.duration_s, mode, 1, &label).map(Done::Trace)
+                let built = Some(road(case, run)?);
+                leg_run(
+                    &model,
+                    spec,
+                    built,
+                    c.speed_kmh,
+                    c.duration_s,
+                    mode,
+                    1,
+                    &label,
+                )
+                .map(Done::Trace)
             }
             Job::Baseline { case, run } => {
                 let c = &cases[case];
-                let (name, spec) = &c.runs[run];
-                let road =
-                    spec.build_tabulated(c.speed_kmh / 3.6, c.duration_s, ROAD_TABLE_STEP)?;
+                let name = &c.runs[run].0;
                 let label = format!("baseline {} {name}", c.key);
-                quarter_car_run(&qc, road.as_ref(), c.duration_s, &sampling(1), &label)
+                quarter_car_run(&qc, road(case, run)?, c.duration_s, &sampling(1), &label)
                     .map(Done::Trace)
             }
             Job::LegSweep { f, mode } => {
@@ -181,6 +213,7 @@ pub fn reproduce_cached(
                 let tr = leg_run(
                     &model,
                     &s.road,
+                    None,
                     36.0,
                     s.duration_s,
                     mode,

@@ -33,5 +33,5 @@ mod validate;
 pub use error::{ModelError, RunError};
 pub use mode::Mode;
 pub use model::Model;
-pub use run::{RunOutput, run, run_mode};
+pub use run::{RunOutput, run, run_mode, run_on_road};
 pub use scenario::Scenario;

@@ -14,6 +14,7 @@ use crate::scenario::Scenario;
 use crate::trajectory::Trajectory;
 use kangaroo_control::Controller;
 use kangaroo_mechanics::{Balance, Leg, Preloads, equilibrium_leg};
+use kangaroo_road::Road;
 use serde::Serialize;
 
 /// Time step of the quintic Hermite table that stands in for costly roads (ISO 8608 harmonic
@@ -124,6 +125,26 @@ pub fn run(
     scenario: &Scenario,
     controller: &mut dyn Controller,
 ) -> Result<RunOutput, RunError> {
+    let road = scenario
+        .road
+        .build_tabulated(scenario.speed_mps(), scenario.duration, ROAD_TABLE_STEP)
+        .map_err(|e| ModelError::Invalid {
+            key: "--road".into(),
+            value: scenario.road.to_string(),
+            allowed: e.to_string(),
+        })?;
+    run_on_road(model, scenario, road.as_ref(), controller)
+}
+
+/// As [`run`], on `road` already built from `scenario.road` (as [`run`] builds it: tabulated
+/// with [`ROAD_TABLE_STEP`] over the scenario's duration), so that runs of one road in several
+/// modes can share it. The results are those of [`run`] when `road` is built that way.
+pub fn run_on_road(
+    model: &Model,
+    scenario: &Scenario,
+    road: &dyn Road,
+    controller: &mut dyn Controller,
+) -> Result<RunOutput, RunError> {
     model.validate()?;
     scenario.validate(model.control.sample_period)?;
     let (mut leg, mut equilibrium) = build_leg(model)?;
@@ -134,18 +155,10 @@ pub fn run(
     } else {
         None
     };
-    let road = scenario
-        .road
-        .build_tabulated(scenario.speed_mps(), scenario.duration, ROAD_TABLE_STEP)
-        .map_err(|e| ModelError::Invalid {
-            key: "--road".into(),
-            value: scenario.road.to_string(),
-            allowed: e.to_string(),
-        })?;
     let sys = &leg.system;
     let mut plant = match bank {
-        Some(bank) => Plant::with_pams(sys, road.as_ref(), bank),
-        None => Plant::new(sys, road.as_ref()),
+        Some(bank) => Plant::with_pams(sys, road, bank),
+        None => Plant::new(sys, road),
     };
     let n = plant.dof();
     let mut y = plant.initial_state();
