@@ -95,7 +95,8 @@ pub struct SimulateArgs {
     /// Seed of a random road (overrides the spec's `seed`).
     #[arg(long, allow_negative_numbers = true)]
     pub seed: Option<u64>,
-    /// Controller mode: passive, fuzzy or pid (any case).
+    /// Controller mode (any case): passive, fuzzy, pid (the paper's), bias (muscles held at
+    /// their bias pressure, no control), skyhook, groundhook, hybrid (`[skyhook]` in the model).
     #[arg(long, default_value = "passive")]
     pub mode: String,
     /// Record every n-th controller sample (the summary's statistics use the recorded rows).

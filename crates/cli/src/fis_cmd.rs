@@ -75,6 +75,13 @@ pub struct SurfaceArgs {
 
 /// Runs `kangaroo fis`.
 pub fn run(a: &FisArgs) -> Result<(), Failure> {
+    let out = match &a.command {
+        FisCommand::Eval(e) => &e.system.out,
+        FisCommand::Surface(s) => &s.system.out,
+    };
+    if let Some(p) = out {
+        crate::out_path::out_file("--out", p)?;
+    }
     match &a.command {
         FisCommand::Eval(e) => eval(e),
         FisCommand::Surface(s) => surface(s),
@@ -198,7 +205,11 @@ fn emit<P: AsRef<[f64]>>(
         for x in points {
             let x = x.as_ref();
             m.evaluate(x, &mut y).map_err(io::Error::other)?;
-            let row: Vec<String> = x.iter().chain(&y).map(f64::to_string).collect();
+            let row: Vec<String> = x
+                .iter()
+                .chain(&y)
+                .map(|v| kangaroo_sim::output::number(*v))
+                .collect();
             writeln!(w, "{}", row.join(","))?;
         }
         Ok(())

@@ -32,6 +32,12 @@ pub fn run(g: &Global, a: &FuzzyArgs) -> Result<(), Failure> {
         return Err(anyhow!("give --surface FILE.csv and/or --export-fis FILE").into());
     }
     Surface::check_points("--points", a.points)?;
+    if let Some(p) = &a.surface {
+        crate::out_path::out_file("--surface", p)?;
+    }
+    if let Some(p) = &a.export_fis {
+        crate::out_path::out_file("--export-fis", p)?;
+    }
     let model = resolve(g)?;
     let mut fuzzy = fuzzy_controller(&model)?;
     if let Some(path) = &a.surface {

@@ -17,7 +17,7 @@ pub struct RoadArgs {
     #[arg(long, default_value = "iso8608:class=C")]
     pub road: String,
     /// Vehicle speed [km/h].
-    #[arg(long, allow_negative_numbers = true, default_value_t = 60.0)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 36.0)]
     pub speed: f64,
     /// Length of the profile in time [s].
     #[arg(long, allow_negative_numbers = true, default_value_t = 20.0)]
@@ -29,10 +29,11 @@ pub struct RoadArgs {
     #[arg(long, allow_negative_numbers = true)]
     pub seed: Option<u64>,
     /// Output CSV file (`t_s, x_m, z_m, vz_mps, az_mps2`).
-    #[arg(long, default_value = "road.csv")]
+    #[arg(long, default_value = "road.csv", conflicts_with = "table6")]
     pub out: PathBuf,
     /// Print the Table 6 road statistics beside the paper's, under both band readings of the
-    /// random roads, instead of writing a profile (`--seed` sets the first of the ten seeds).
+    /// random roads, instead of writing a profile (`--seed` sets the first of the ten seeds;
+    /// `kangaroo reproduce` writes them as table6.csv).
     #[arg(long)]
     pub table6: bool,
 }

@@ -37,6 +37,8 @@ pub fn run(g: &Global, a: &SimulateArgs) -> Result<(), Failure> {
     let start = StartCheck::of(&model)?;
     start.require(a.allow_unstable)?;
     crate::out_path::out_dir("--out", &a.out)?;
+    let _lock = kangaroo_sim::output::DirLock::acquire(&a.out)
+        .map_err(|e| Failure::Input(anyhow!("--out: {e}")))?;
     let mut controller = mode.controller(&model)?;
     let clock = Instant::now();
     let out = kangaroo_sim::run(&model, &scenario, controller.as_mut()).map_err(|e| match e {
@@ -59,8 +61,16 @@ pub fn run(g: &Global, a: &SimulateArgs) -> Result<(), Failure> {
     })
     .with_context(|| format!("writing {}", a.out.join("trajectory.csv").display()))
     .map_err(Failure::Run)?;
+    // Computed numbers are rounded for reading; the model block keeps its inputs exactly, so
+    // that it loads back as the same model.
+    let mut json = serde_json::to_value(&summary).map_err(|e| Failure::Run(e.into()))?;
+    if let serde_json::Value::Object(o) = &mut json {
+        o.iter_mut()
+            .filter(|(k, _)| k.as_str() != "model")
+            .for_each(|(_, v)| kangaroo_sim::output::round_json(v));
+    }
     write_atomic(&a.out.join("summary.json"), |w| {
-        serde_json::to_writer_pretty(&mut *w, &summary)?;
+        serde_json::to_writer_pretty(&mut *w, &json)?;
         writeln!(w)
     })
     .with_context(|| format!("writing {}", a.out.join("summary.json").display()))

@@ -460,3 +460,191 @@ fn summary_gives_the_dynamic_part_of_every_force() {
     }
     std::fs::remove_dir_all(&out).ok();
 }
+
+#[test]
+fn simulate_takes_the_output_lock_too() {
+    // Was: two `simulate` runs, or a `simulate` inside a running ensemble's directory, both
+    // wrote the same directory and exited 0.
+    let out = scratch("sim-lock");
+    let first = Command::new(env!("CARGO_BIN_EXE_kangaroo"))
+        .args([
+            "simulate",
+            "--road",
+            "iso8608:class=C",
+            "--duration",
+            "200",
+            "--record-every",
+            "1000",
+            "--out",
+            out.to_str().unwrap(),
+        ])
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let lock = out.join(".kangaroo.lock");
+    let start = std::time::Instant::now();
+    while !lock.exists() {
+        assert!(start.elapsed().as_secs() < 60, "no lock taken");
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    let o = kangaroo(&[
+        "simulate",
+        "--duration",
+        "0.01",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let mut first = first;
+    first.kill().ok();
+    first.wait().ok();
+    refused(&o, &["in use by another kangaroo process"]);
+    std::fs::remove_dir_all(&out).ok();
+}
+
+#[test]
+fn decimated_records_are_bounded_and_flagged() {
+    // Was: --record-every 5000 on a 3 s run recorded one row and reported an RMS of 0.
+    let out = scratch("decimated");
+    let o = kangaroo(&[
+        "simulate",
+        "--road",
+        "bump",
+        "--duration",
+        "3",
+        "--record-every",
+        "5000",
+    ]);
+    refused(&o, &["--record-every", "3000 controller samples"]);
+    let o = kangaroo(&[
+        "simulate",
+        "--road",
+        "bump",
+        "--duration",
+        "1",
+        "--record-every",
+        "10",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("one per 10 controller samples"),
+        "{}",
+        stderr(&o)
+    );
+    std::fs::remove_dir_all(&out).ok();
+}
+
+#[test]
+fn a_muscle_driven_outside_its_stroke_is_flagged() {
+    // Was: the thigh line stretched 48 % past the muscle's relaxed length without a word.
+    let out = scratch("stroke");
+    let o = kangaroo(&[
+        "simulate",
+        "--mode",
+        "bias",
+        "--road",
+        "bump",
+        "--duration",
+        "2",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("outside its working stroke"),
+        "{}",
+        stderr(&o)
+    );
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let thigh = &s["events"]["pams"][2];
+    assert!(thigh["outside_stroke_s"].as_f64().unwrap() > 0.0);
+    assert!(thigh["contraction_range"][0].as_f64().unwrap() < 0.0);
+    // The bias baseline holds the bias pressure.
+    for p in s["events"]["pams"].as_array().unwrap() {
+        assert_eq!(p["max_pressure_bar"].as_f64(), Some(3.0), "{p}");
+    }
+    std::fs::remove_dir_all(&out).ok();
+}
+
+#[test]
+fn ensemble_refuses_what_it_would_only_fail_later() {
+    // Was: a grid value the leg cannot carry became `run_failed` rows, exit 0, no reason.
+    let out = scratch("ens-grid");
+    let base = ["ensemble", "--count", "1", "--duration", "0.1", "--out"];
+    let run = |extra: &[&str]| {
+        let mut a: Vec<&str> = base.to_vec();
+        a.push(out.to_str().unwrap());
+        a.extend(extra);
+        kangaroo(&a)
+    };
+    refused(
+        &run(&["--grid", "leg.tyre.stiffness=150000,250"]),
+        &["--grid", "value `250`", "at least"],
+    );
+    refused(
+        &run(&["--grid", "leg.tyre.stiffness=150000,150000"]),
+        &["listed twice"],
+    );
+    refused(
+        &run(&["--modes", "passive,fuzy"]),
+        &["skyhook", "did you mean `fuzzy`"],
+    );
+    std::fs::remove_dir_all(&out).ok();
+}
+
+#[test]
+fn output_files_of_fuzzy_and_fis_are_checked_up_front() {
+    // Was: exit 1 after writing the first file.
+    let dir = scratch("fis-out");
+    std::fs::create_dir_all(&dir).unwrap();
+    let fis = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../data/fis/examples/matlab/tipper.fis"
+    );
+    let o = kangaroo(&[
+        "fis",
+        "surface",
+        fis,
+        "--points",
+        "3",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    refused(&o, &["--out", "is a directory"]);
+    let s1 = dir.join("s1.csv");
+    std::fs::write(dir.join("a-file"), "x").unwrap();
+    let o = kangaroo(&[
+        "fuzzy",
+        "--surface",
+        s1.to_str().unwrap(),
+        "--export-fis",
+        dir.join("a-file/x.fis").to_str().unwrap(),
+    ]);
+    refused(&o, &["--export-fis"]);
+    assert!(!s1.exists(), "nothing is written before the check");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn a_whole_summary_loads_as_the_model_it_ran() {
+    let out = scratch("summary-model");
+    let o = kangaroo(&[
+        "--set",
+        "leg.tyre.damping=600",
+        "simulate",
+        "--duration",
+        "0.01",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let summary = out.join("summary.json");
+    let back = kangaroo(&["--model", summary.to_str().unwrap(), "model"]);
+    assert!(back.status.success(), "{}", stderr(&back));
+    let want = kangaroo(&["--set", "leg.tyre.damping=600", "model"]);
+    assert_eq!(stdout(&back), stdout(&want));
+    std::fs::remove_dir_all(&out).ok();
+}

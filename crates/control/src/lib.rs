@@ -102,6 +102,12 @@ pub trait Controller: Send {
     fn is_active(&self) -> bool {
         true
     }
+
+    /// Whether the muscles are held at the pressure they were fitted at (the bias) and the
+    /// commands are not realised at all ([`Bias`]); the default is `false`.
+    fn holds_pressure(&self) -> bool {
+        false
+    }
 }
 
 impl<C: Controller + ?Sized> Controller for Box<C> {
@@ -119,5 +125,8 @@ impl<C: Controller + ?Sized> Controller for Box<C> {
     }
     fn is_active(&self) -> bool {
         (**self).is_active()
+    }
+    fn holds_pressure(&self) -> bool {
+        (**self).holds_pressure()
     }
 }

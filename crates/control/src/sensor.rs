@@ -170,4 +170,7 @@ impl<C: Controller> Controller for Sensed<C> {
     fn is_active(&self) -> bool {
         self.inner.is_active()
     }
+    fn holds_pressure(&self) -> bool {
+        self.inner.holds_pressure()
+    }
 }

@@ -77,6 +77,8 @@ impl MeasuredProfile {
         let mut xs: Vec<f64> = Vec::new();
         let mut ys: Vec<f64> = Vec::new();
         let mut columns: Option<Columns> = None;
+        // A byte-order mark (spreadsheets write one) is not part of the first header name.
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         for (idx, raw) in text.lines().enumerate() {
             let line_no = idx + 1;
             let line = raw.trim();

@@ -153,3 +153,10 @@ fn a_run_past_the_end_is_refused_unless_the_spec_says_what_follows() {
         "x = 5 m is x = 1 m again"
     );
 }
+
+#[test]
+fn a_byte_order_mark_before_the_header_is_ignored() {
+    let csv = "\u{feff}x_m,z_mm\n0,0\n1,10\n2,0\n3,-10\n";
+    let p = MeasuredProfile::from_csv(csv, "bom.csv").unwrap();
+    assert!((p.at_distance(1.0).0 - 0.01).abs() < 1e-15);
+}

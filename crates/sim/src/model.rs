@@ -127,7 +127,15 @@ fn read_model_text(name: &str, text: &str) -> Result<Value, ModelError> {
         message,
     };
     if name.ends_with(".json") || text.trim_start().starts_with('{') {
-        serde_json::from_str::<Value>(text).map_err(|e| err(format!("JSON: {e}")))
+        let mut v: Value = serde_json::from_str(text).map_err(|e| err(format!("JSON: {e}")))?;
+        // A whole `summary.json`: its `model` block is the model it ran.
+        if let Value::Table(t) = &mut v
+            && t.contains_key("provenance")
+            && let Some(model) = t.remove("model")
+        {
+            v = model;
+        }
+        Ok(v)
     } else {
         toml::from_str(text).map_err(|e| err(e.to_string()))
     }

@@ -91,6 +91,20 @@ pub fn rounded(x: f64) -> f64 {
         .unwrap_or(x)
 }
 
+/// `x` [`rounded`] and written shortest: plain decimals from 1e-5 to 1e15, exponent form
+/// outside (`5.13216814769e-15`, not `0.00000000000000513216814769`), `0` for −0.
+pub fn number(x: f64) -> String {
+    let r = rounded(x);
+    if r == 0.0 {
+        return "0".into();
+    }
+    if r.is_finite() && !(1e-5..1e15).contains(&r.abs()) {
+        format!("{r:e}")
+    } else {
+        r.to_string()
+    }
+}
+
 /// Every number in `v` [`rounded`], in place.
 pub fn round_json(v: &mut serde_json::Value) {
     match v {
@@ -121,5 +135,9 @@ mod tests {
         assert!(rounded(f64::NAN).is_nan());
         let x = 123_456.789_012_345_6;
         assert!((rounded(x) - x).abs() <= x * 5e-12);
+        assert_eq!(number(5.132168147694e-15), "5.13216814769e-15");
+        assert_eq!(number(-0.0), "0");
+        assert_eq!(number(0.009000000000000001), "0.009");
+        assert_eq!(number(2.5e20), "2.5e20");
     }
 }

@@ -20,6 +20,8 @@ pub(crate) struct Recorder<'a> {
     pam_lines: [usize; PAMS],
     /// Nominal muscle lengths [m].
     pam_l0: [f64; PAMS],
+    /// The muscles' working contraction range [min, max] [-].
+    pam_stroke: [f64; 2],
     in_contact: Vec<bool>,
     airborne: bool,
 }
@@ -41,6 +43,10 @@ impl<'a> Recorder<'a> {
             energy0: sys.potential_energy(&plant.ws),
             pam_lines,
             pam_l0: std::array::from_fn(|i| model.pam.params(i).nominal_length),
+            pam_stroke: [
+                model.pam.muscle.min_contraction,
+                model.pam.muscle.max_contraction,
+            ],
             in_contact: vec![false; sys.stops.len()],
             airborne: false,
         }
@@ -63,6 +69,7 @@ impl<'a> Recorder<'a> {
                 .iter()
                 .map(|n| PamStats {
                     name: (*n).into(),
+                    contraction_range: [f64::INFINITY, f64::NEG_INFINITY],
                     ..Default::default()
                 })
                 .collect(),
@@ -130,6 +137,13 @@ impl<'a> Recorder<'a> {
         }
         self.airborne = off;
         for (i, s) in ev.pams.iter_mut().enumerate() {
+            let length = plant.ws.lines[self.pam_lines[i]].length;
+            let eps = (self.pam_l0[i] - length) / self.pam_l0[i];
+            let [lo, hi] = &mut s.contraction_range;
+            (*lo, *hi) = (lo.min(eps), hi.max(eps));
+            if !(self.pam_stroke[0]..=self.pam_stroke[1]).contains(&eps) {
+                s.outside_stroke_s += dt;
+            }
             s.max_pressure_bar = s.max_pressure_bar.max(plant.pressure[i] / BAR);
             s.max_force_n = s
                 .max_force_n

@@ -48,6 +48,11 @@ pub struct PamStats {
     pub max_pressure_bar: f64,
     /// Highest delivered tension, at the sampling instants [N].
     pub max_force_n: f64,
+    /// Time during which the line was shorter or longer than the muscle's working range
+    /// (`pam.muscle.min_contraction` … `max_contraction`), where the force law is clamped [s].
+    pub outside_stroke_s: f64,
+    /// Smallest and largest geometric contraction `(l0 − l)/l0` of the line [-].
+    pub contraction_range: [f64; 2],
 }
 
 /// Discrete events of a run, sampled at every controller instant.
@@ -214,7 +219,9 @@ pub fn run_on_road(
     for k in 0..samples {
         let sensors = rec.sensors(&plant, t);
         plant.commands = controller.update(&sensors);
-        if let Some(bank) = plant.pams.as_mut() {
+        if let Some(bank) = plant.pams.as_mut()
+            && !controller.holds_pressure()
+        {
             let r = bank.command(&plant.commands, &plant.ws);
             controller.observe_delivered(&r.map(|r| r.delivered - r.bias));
             rec.saturation(&r, ts, &mut events);

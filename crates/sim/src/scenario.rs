@@ -65,6 +65,16 @@ impl Scenario {
                 "a whole number of samples, 1 or more".into(),
             );
         }
+        let samples = (self.duration / sample_period).round();
+        if self.record_every as f64 > samples {
+            return bad(
+                "--record-every",
+                self.record_every as f64,
+                format!(
+                    "at most the run's {samples} controller samples (--duration / control.sample_period)"
+                ),
+            );
+        }
         let rows = self.recorded_rows(sample_period);
         if rows > MAX_RECORDED_ROWS {
             let every = (self.duration / sample_period / MAX_RECORDED_ROWS as f64).ceil();

@@ -87,10 +87,12 @@ impl Summary {
                 );
             }
         }
+        let mut warnings: Vec<String> = start.warning().into_iter().collect();
+        warnings.extend(run_warnings(mode, scenario, out));
         Self {
             dynamic_forces,
             provenance,
-            warnings: start.warning().into_iter().collect(),
+            warnings,
             start,
             mode: mode.into(),
             scenario: scenario.clone(),
@@ -105,4 +107,45 @@ impl Summary {
             },
         }
     }
+}
+
+/// Deepest bump-stop penetration the stop model is made for [deg]: at the default stop
+/// stiffness the paper's impulse drives θ3 1.2° past its limit (`docs/model.md`).
+pub const STOP_PENETRATION_RESOLVED_DEG: f64 = 2.0;
+
+/// What a reader of a finished run should not miss: muscles driven outside their stroke, stops
+/// hit harder than their model resolves, statistics over decimated rows. (Lift-off is modelled
+/// and printed with every run; it is not a warning.)
+fn run_warnings(mode: &str, scenario: &Scenario, out: &RunOutput) -> Vec<String> {
+    let mut w = Vec::new();
+    let ev = &out.events;
+    if mode != "passive" {
+        for p in ev.pams.iter().filter(|p| p.outside_stroke_s > 0.0) {
+            w.push(format!(
+                "the {} muscle was outside its working stroke for {:.3} s (contraction {:.1} … {:.1} %), where its force law is clamped: the leg moves further than a muscle of this length can follow",
+                p.name,
+                p.outside_stroke_s,
+                100.0 * p.contraction_range[0],
+                100.0 * p.contraction_range[1]
+            ));
+        }
+    }
+    for s in ev
+        .bump_stops
+        .iter()
+        .filter(|s| s.max_penetration_deg > STOP_PENETRATION_RESOLVED_DEG)
+    {
+        w.push(format!(
+            "bump stop {} was penetrated {:.2}°, more than the {STOP_PENETRATION_RESOLVED_DEG}° its stiff linear model is made for: motion on the stops is only qualitative",
+            s.name, s.max_penetration_deg
+        ));
+    }
+    if scenario.record_every > 1 {
+        w.push(format!(
+            "channel statistics use the {} recorded rows (one per {} controller samples), not every sample: peaks between rows are missed",
+            out.trajectory.len(),
+            scenario.record_every
+        ));
+    }
+    w
 }

@@ -116,8 +116,7 @@ impl Trajectory {
                 if i > 0 {
                     line.push(',');
                 }
-                use std::fmt::Write as _;
-                let _ = write!(line, "{}", crate::output::rounded(*v));
+                line.push_str(&crate::output::number(*v));
             }
             line.push('\n');
             w.write_all(line.as_bytes())?;

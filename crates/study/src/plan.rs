@@ -251,13 +251,15 @@ impl Plan {
 fn parse_modes(list: &str) -> Result<Vec<Mode>, StudyError> {
     let mut modes = Vec::new();
     for name in list.split(',').map(str::trim) {
-        let mode = Mode::parse(name).map_err(|_| {
+        let mode = Mode::parse(name).map_err(|e| {
+            let allowed = match e {
+                kangaroo_sim::ModelError::Invalid { allowed, .. } => allowed,
+                other => other.to_string(),
+            };
             StudyError::input(
                 "--modes",
                 list,
-                format!(
-                    "`{name}` is not a mode; use a comma-separated list of passive, fuzzy, pid"
-                ),
+                format!("`{name}` is not a mode; use a comma-separated list of {allowed}"),
             )
         })?;
         if modes.contains(&mode) {
@@ -286,6 +288,14 @@ fn parse_grid(axes: &[String]) -> Result<Vec<GridAxis>, StudyError> {
                 "expected `dotted.key=v1,v2,...` with no empty key or value",
             ));
         }
+        if let Some(v) = values
+            .iter()
+            .enumerate()
+            .find(|(i, v)| values[..*i].contains(v))
+            .map(|(_, v)| v)
+        {
+            return Err(bad(&format!("the value `{v}` is listed twice")));
+        }
         if grid.iter().any(|a| a.key == key) {
             return Err(bad("this key already has a --grid axis"));
         }
@@ -307,15 +317,18 @@ fn grid_points(
     for axis in grid {
         for v in &axis.values {
             let set = format!("{}={v}", axis.key);
-            Model::resolve(model_file, &[sets, std::slice::from_ref(&set)].concat()).map_err(
-                |e| {
-                    StudyError::input(
-                        "--grid",
-                        format!("{}={}", axis.key, axis.values.join(",")),
-                        e,
-                    )
-                },
-            )?;
+            let refused = |e: kangaroo_sim::ModelError| {
+                StudyError::input(
+                    "--grid",
+                    format!("{}={}", axis.key, axis.values.join(",")),
+                    format!("value `{v}`: {e}"),
+                )
+            };
+            let model = Model::resolve(model_file, &[sets, std::slice::from_ref(&set)].concat())
+                .map_err(refused)?;
+            // The static balance is solved before any run, so that a value the leg cannot
+            // carry (e.g. a tyre too soft for the load) is refused here, not as failed runs.
+            kangaroo_sim::run::build_leg(&model).map_err(refused)?;
         }
     }
     let mut combos: Vec<Vec<usize>> = vec![Vec::new()];
