@@ -33,7 +33,7 @@ pub struct SkyhookSettings {
 impl Default for SkyhookSettings {
     fn default() -> Self {
         Self {
-            c_sky: 3000.0,
+            c_sky: 10000.0,
             c_ground: 1000.0,
             blend: 0.8,
             velocity: VelocitySource::Integrated,
