@@ -34,6 +34,7 @@ mod pam;
 mod params;
 mod pressure;
 mod realise;
+mod volume;
 
 pub use error::ActuatorError;
 pub use force_law::ForceLaw;
@@ -41,3 +42,4 @@ pub use pam::{Contraction, ForceSample, Pam};
 pub use params::{BAR, PamParams};
 pub use pressure::PressureLag;
 pub use realise::{Realisation, RealisationMode};
+pub use volume::{ATMOSPHERE, free_air, volume};

@@ -1,5 +1,6 @@
 //! Analysis of recorded channels: statistics, spectra, transmissibility.
 #![warn(missing_docs)]
 
+pub mod metrics;
 pub mod psd;
 pub mod stats;

@@ -8,7 +8,6 @@
 use kangaroo_bench::{class_d_scenario, thread_cpu_time};
 use kangaroo_sim::integrator::{Method, SolverParams};
 use kangaroo_sim::{Mode, Model, RunError};
-use kangaroo_study::RunMetrics;
 
 /// Body-acceleration RMS [m/s²], right-hand sides and CPU time [s] of one run.
 fn measure(solver: SolverParams, duration: f64, mode: Mode) -> Result<(f64, u64, f64), RunError> {
@@ -21,7 +20,7 @@ fn measure(solver: SolverParams, duration: f64, mode: Mode) -> Result<(f64, u64,
     let out = kangaroo_sim::run(&model, &class_d_scenario(duration), ctl.as_mut())?;
     let cpu = thread_cpu_time().unwrap_or(f64::NAN) - start;
     Ok((
-        RunMetrics::of(&out).body_acc_rms,
+        out.metrics.get("body_acc_rms_mps2").unwrap_or(f64::NAN),
         out.stats.rhs_evaluations,
         cpu,
     ))

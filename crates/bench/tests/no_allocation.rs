@@ -90,3 +90,25 @@ fn integration_loop_allocates_nothing() {
         }
     }
 }
+
+#[test]
+fn metrics_accumulate_without_allocating() {
+    use kangaroo_analysis::metrics::{MetricsAccumulator, MetricsSetup, Sample};
+    let setup = MetricsSetup {
+        sample_period_s: 1e-3,
+        static_tyre_load_n: 5000.0,
+        stops: vec!["theta1".into(), "theta2".into(), "theta3".into()],
+    };
+    let mut m = MetricsAccumulator::new(&setup).expect("metrics build");
+    let before = allocations();
+    for k in 0..5000 {
+        let t = k as f64 * 1e-3;
+        let s = Sample {
+            body_acc_mps2: (20.0 * t).sin(),
+            tyre_force_n: 5000.0 + 100.0 * t.cos(),
+            ..Sample::default()
+        };
+        m.push(&s, [k % 7 == 0, false, true]);
+    }
+    assert_eq!(allocations() - before, 0, "metrics allocate per sample");
+}

@@ -63,6 +63,37 @@ pub fn run(g: &Global, a: &SimulateArgs) -> Result<(), Failure> {
         body,
         a.out.display()
     );
+    let m = |name: &str| out.metrics.get(name).unwrap_or(f64::NAN);
+    println!(
+        "  ride (ISO 2631-1): a_w {:.4} m/s² (Wk), MTVV {:.4} m/s², VDV {:.4} m/s^1.75, crest {:.2}: {}",
+        m("body_acc_wk_rms_mps2"),
+        m("body_acc_mtvv_mps2"),
+        m("body_acc_vdv_mps175"),
+        m("body_acc_crest_factor"),
+        out.metrics.comfort_band
+    );
+    println!(
+        "  road holding: dynamic tyre load RMS {:.1} N ({:.1} % of static), min tyre load {:.0} N, off the ground {:.3} s",
+        m("dynamic_tyre_load_rms_n"),
+        100.0 * m("dynamic_tyre_load_ratio"),
+        m("tyre_load_min_n"),
+        m("lift_off_s")
+    );
+    println!(
+        "  working space: deflection RMS {:.2} mm, peak-to-peak {:.2} mm; dampers {:.1} W{}",
+        1e3 * m("suspension_deflection_rms_m"),
+        1e3 * m("suspension_deflection_p2p_m"),
+        m("damper_power_w"),
+        if controller.is_active() {
+            format!(
+                ", muscles {:.1} W, air {:.3} l/s (free air)",
+                m("muscle_power_w"),
+                m("air_free_lps")
+            )
+        } else {
+            String::new()
+        }
+    );
     for p in out.events.pams.iter().filter(|_| controller.is_active()) {
         println!(
             "  PAM {:<5} saturated {:.3} s ({:.1} %), max pressure {:.2} bar, max tension {:.0} N",

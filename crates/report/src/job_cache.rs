@@ -12,6 +12,7 @@ use crate::config::ReproduceConfig;
 use crate::error::ReportError;
 use crate::sweep::SweepPoint;
 use crate::trace::Trace;
+use kangaroo_analysis::metrics::Metrics;
 use kangaroo_sim::Model;
 use kangaroo_sim::output::write_atomic;
 use std::fs;
@@ -28,6 +29,8 @@ pub struct CacheDir {
 }
 
 /// The result of one job.
+// A trace is moved once per job; boxing it would buy nothing.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) enum JobResult {
     /// A recorded run.
@@ -44,7 +47,7 @@ pub(crate) struct JobCache {
     resume: bool,
 }
 
-const MAGIC: &[u8; 16] = b"kangaroo-job-v1\n";
+const MAGIC: &[u8; 16] = b"kangaroo-job-v2\n";
 
 impl JobCache {
     /// Opens the cache of `model` (as integrated) under `config`, removing the results of every
@@ -135,6 +138,10 @@ fn encode(fingerprint: u64, job: &str, result: &JobResult, secs: f64) -> Vec<u8>
         u(b, v.len() as u64);
         v.iter().for_each(|&x| f(b, x));
     };
+    let text = |b: &mut Vec<u8>, s: &str| {
+        u(b, s.len() as u64);
+        b.extend_from_slice(s.as_bytes());
+    };
     u(&mut b, fingerprint);
     u(&mut b, job.len() as u64);
     b.extend_from_slice(job.as_bytes());
@@ -153,6 +160,7 @@ fn encode(fingerprint: u64, job: &str, result: &JobResult, secs: f64) -> Vec<u8>
                 angles,
                 stop_contacts,
                 lift_offs,
+                metrics,
             } = tr;
             b.push(0);
             for v in [t, road_z, road_acc, body_z, body_acc, deflection] {
@@ -164,6 +172,12 @@ fn encode(fingerprint: u64, job: &str, result: &JobResult, secs: f64) -> Vec<u8>
             }
             u(&mut b, *stop_contacts);
             u(&mut b, *lift_offs);
+            u(&mut b, metrics.values.len() as u64);
+            for (name, v) in &metrics.values {
+                text(&mut b, name);
+                f(&mut b, *v);
+            }
+            text(&mut b, &metrics.comfort_band);
         }
         JobResult::Point(SweepPoint {
             f_hz,
@@ -208,6 +222,19 @@ impl Reader<'_> {
     fn vecs(&mut self) -> Option<Vec<Vec<f64>>> {
         (0..self.len()?).map(|_| self.vec()).collect()
     }
+    fn text(&mut self) -> Option<String> {
+        let n = self.len()?;
+        String::from_utf8(self.take(n)?.to_vec()).ok()
+    }
+    fn metrics(&mut self) -> Option<Metrics> {
+        let values = (0..self.len()?)
+            .map(|_| Some((self.text()?, self.f()?)))
+            .collect::<Option<Vec<_>>>()?;
+        Some(Metrics {
+            values,
+            comfort_band: self.text()?,
+        })
+    }
 }
 
 fn decode(bytes: &[u8], fingerprint: u64, job: &str) -> Option<(JobResult, f64)> {
@@ -232,6 +259,7 @@ fn decode(bytes: &[u8], fingerprint: u64, job: &str) -> Option<(JobResult, f64)>
             angles: r.vecs()?,
             stop_contacts: r.u()?,
             lift_offs: r.u()?,
+            metrics: r.metrics()?,
         }),
         1 => JobResult::Point(SweepPoint {
             f_hz: r.f()?,
@@ -255,6 +283,13 @@ mod tests {
             springs: vec![vec![1.0], vec![], vec![f64::INFINITY]],
             stop_contacts: 3,
             lift_offs: 1,
+            metrics: Metrics {
+                values: vec![
+                    ("a_mps2".into(), 0.1 + 0.2),
+                    ("stop_contact_s.x".into(), -0.0),
+                ],
+                comfort_band: "a little uncomfortable / fairly uncomfortable".into(),
+            },
             ..Trace::default()
         };
         let point = JobResult::Point(SweepPoint {

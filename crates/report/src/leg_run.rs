@@ -42,5 +42,6 @@ pub fn leg_run(
     let mut trace = Trace::from_trajectory(&out.trajectory);
     trace.stop_contacts = out.events.bump_stops.iter().map(|s| s.contacts).sum();
     trace.lift_offs = out.events.lift_offs;
+    trace.metrics = out.metrics;
     Ok(trace)
 }

@@ -1,10 +1,12 @@
 //! Runs of the conventional quarter car (the baseline): the simulator's plant and integrator
 //! driving `mechanics::quarter_car`, sampled like the leg's runs.
 //!
-//! Coordinates: `z_wheel` (0) and `z_body` (1), displacements from static equilibrium.
+//! Coordinates: `z_wheel` (0) and `z_body` (1), displacements from static equilibrium. The
+//! metrics are accumulated at every sample, as in the leg's run loop.
 
 use crate::error::ReportError;
 use crate::trace::Trace;
+use kangaroo_analysis::metrics::{MetricsAccumulator, MetricsSetup, Sample};
 use kangaroo_mechanics::System;
 use kangaroo_road::Road;
 use kangaroo_sim::integrator::{Integrator, OdeSystem, SolverParams, StepError};
@@ -37,6 +39,24 @@ pub fn quarter_car_run(
     let mut int = Integrator::new(sampling.solver, y.len());
     let samples = (duration_s / sampling.period_s).round() as usize;
     let mut trace = Trace::default();
+    let setup = MetricsSetup {
+        sample_period_s: sampling.period_s,
+        static_tyre_load_n: system
+            .tyre
+            .as_ref()
+            .map_or(0.0, |t| t.stiffness * t.static_deflection),
+        stops: Vec::new(),
+    };
+    let mut metrics = MetricsAccumulator::new(&setup).map_err(|e| fail(0.0, e.to_string()))?;
+    let sample = |y: &[f64], dy: &[f64], plant: &Plant<'_>| Sample {
+        body_acc_mps2: dy[n + 1],
+        body_z_m: y[1],
+        deflection_m: y[1] - y[0],
+        tyre_force_n: plant.ws.tyre.force,
+        damper_power_w: plant.ws.lines.iter().map(|l| l.damper * l.rate).sum(),
+        muscle_power_w: 0.0,
+        air_content_l: 0.0,
+    };
     let record = |t: f64, y: &[f64], dy: &[f64], road: &dyn Road, tr: &mut Trace| {
         let r = road.sample(t);
         tr.t.push(t);
@@ -50,6 +70,7 @@ pub fn quarter_car_run(
         .rhs(0.0, &y, &mut dy)
         .map_err(|e| fail(0.0, e.to_string()))?;
     record(0.0, &y, &dy, road, &mut trace);
+    metrics.push(&sample(&y, &dy, &plant), []);
     for k in 0..samples {
         let (t0, t1) = (
             k as f64 * sampling.period_s,
@@ -60,12 +81,14 @@ pub fn quarter_car_run(
                 StepError::Rhs(e) => fail(t0, e.to_string()),
                 StepError::StepTooSmall { t, h } => fail(t, format!("step fell to {h} s")),
             })?;
+        plant
+            .rhs(t1, &y, &mut dy)
+            .map_err(|e| fail(t1, e.to_string()))?;
+        metrics.push(&sample(&y, &dy, &plant), []);
         if (k + 1) % sampling.record_every == 0 {
-            plant
-                .rhs(t1, &y, &mut dy)
-                .map_err(|e| fail(t1, e.to_string()))?;
             record(t1, &y, &dy, road, &mut trace);
         }
     }
+    trace.metrics = metrics.finish();
     Ok(trace)
 }

@@ -1,5 +1,6 @@
 //! The recorded channels a reproduction keeps from a run, and their statistics.
 
+use kangaroo_analysis::metrics::Metrics;
 use kangaroo_analysis::stats::ChannelStats;
 use kangaroo_sim::trajectory::Trajectory;
 use serde::Serialize;
@@ -37,6 +38,8 @@ pub struct Trace {
     pub stop_contacts: u64,
     /// Tyre lift-offs during the run (not tracked for the quarter car: 0).
     pub lift_offs: u64,
+    /// The run's metrics, from every sample whatever was recorded.
+    pub metrics: Metrics,
 }
 
 impl Trace {
@@ -54,6 +57,7 @@ impl Trace {
             angles: ANGLES.iter().map(|n| ch(n)).collect(),
             stop_contacts: 0,
             lift_offs: 0,
+            metrics: Metrics::default(),
         }
     }
 

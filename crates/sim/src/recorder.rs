@@ -6,7 +6,8 @@ use crate::pams::PAM_LINES;
 use crate::plant::Plant;
 use crate::run::{ContactStats, Events, PamStats};
 use crate::trajectory::COLUMNS;
-use kangaroo_actuators::{BAR, Realisation};
+use kangaroo_actuators::{BAR, Realisation, free_air};
+use kangaroo_analysis::metrics::{MetricsSetup, Sample};
 use kangaroo_control::Sensors;
 use kangaroo_mechanics::Leg;
 
@@ -92,6 +93,52 @@ impl<'a> Recorder<'a> {
             body_z: z,
             suspension_deflection: z - wheel,
         }
+    }
+
+    /// What the metrics need before the first sample: the static tyre load `static_tyre_n`
+    /// [N], the sample period `dt` [s] and the bump stops' names.
+    pub(crate) fn metrics_setup(&self, static_tyre_n: f64, dt: f64) -> MetricsSetup {
+        MetricsSetup {
+            sample_period_s: dt,
+            static_tyre_load_n: static_tyre_n,
+            stops: self
+                .leg
+                .system
+                .stops
+                .iter()
+                .map(|s| s.name.clone())
+                .collect(),
+        }
+    }
+
+    /// The metrics' sample after the last evaluation, and each bump stop's contact flag.
+    pub(crate) fn metric_sample<'p>(
+        &self,
+        plant: &'p Plant<'_>,
+    ) -> (Sample, impl Iterator<Item = bool> + 'p) {
+        let [z, _, a] = self.body(plant);
+        let ws = &plant.ws;
+        let wheel = self.leg.system.point(ws, &self.leg.wheel_centre).p[1] - self.wheel0;
+        let damper: f64 = ws.lines.iter().map(|l| l.damper * l.rate).sum();
+        let air = plant.pams.as_ref().map_or(0.0, |bank| {
+            (0..PAMS)
+                .map(|i| {
+                    let l = ws.lines[self.pam_lines[i]].length;
+                    free_air(bank.pams[i].params(), l, plant.pressure[i])
+                })
+                .sum::<f64>()
+                * 1e3
+        });
+        let sample = Sample {
+            body_acc_mps2: a,
+            body_z_m: z,
+            deflection_m: z - wheel,
+            tyre_force_n: ws.tyre.force,
+            damper_power_w: damper,
+            muscle_power_w: ws.powers.actuator,
+            air_content_l: air,
+        };
+        (sample, ws.stops.iter().map(|s| s.penetration > 0.0))
     }
 
     /// Counts saturated command realisations over one sample period `dt` [s].

@@ -12,6 +12,7 @@ use crate::plant::Plant;
 use crate::recorder::Recorder;
 use crate::scenario::Scenario;
 use crate::trajectory::Trajectory;
+use kangaroo_analysis::metrics::{Metrics, MetricsAccumulator};
 use kangaroo_control::Controller;
 use kangaroo_mechanics::{Balance, Leg, Preloads, equilibrium_leg};
 use serde::Serialize;
@@ -87,12 +88,22 @@ pub struct RunOutput {
     pub events: Events,
     /// The static balance.
     pub equilibrium: EquilibriumReport,
+    /// Ride comfort, road holding, working space and energy, from every controller sample
+    /// (whatever `record_every`).
+    pub metrics: Metrics,
 }
 
 /// Builds the leg of `model` at its static equilibrium.
 pub fn build_leg(model: &Model) -> Result<(Leg, EquilibriumReport), ModelError> {
     let (leg, balance) = equilibrium_leg(&model.leg, model.variant, model.preload)?;
     Ok((leg.clone(), report(&leg, &balance, model)))
+}
+
+/// The names of the bump stops of the leg of `model` (none if the leg cannot be built).
+pub fn stop_names(model: &Model) -> Vec<String> {
+    build_leg(model)
+        .map(|(leg, _)| leg.system.stops.iter().map(|s| s.name.clone()).collect())
+        .unwrap_or_default()
 }
 
 fn report(leg: &Leg, b: &Balance, model: &Model) -> EquilibriumReport {
@@ -166,6 +177,14 @@ pub fn run(
     plant.rhs(t, &y, &mut dy).map_err(mech(t, 0))?;
     let mut rec = Recorder::new(&leg, &plant, model);
     let mut events = rec.empty_events();
+    let mut metrics = MetricsAccumulator::new(&rec.metrics_setup(equilibrium.preloads.tyre, ts))
+        .map_err(|e| ModelError::Invalid {
+            key: "control.sample_period".into(),
+            value: ts.to_string(),
+            allowed: e.to_string(),
+        })?;
+    let (sample, touching) = rec.metric_sample(&plant);
+    metrics.push(&sample, touching);
     traj.push(&rec.row(&plant, t, &y));
     for k in 0..samples {
         let sensors = rec.sensors(&plant, t);
@@ -200,6 +219,8 @@ pub fn run(
         }
         plant.rhs(t, &y, &mut dy).map_err(mech(t, k + 1))?;
         rec.events(&plant, ts, &mut events);
+        let (sample, touching) = rec.metric_sample(&plant);
+        metrics.push(&sample, touching);
         if ((k + 1) as usize).is_multiple_of(scenario.record_every) {
             traj.push(&rec.row(&plant, t, &y));
         }
@@ -217,5 +238,6 @@ pub fn run(
         stats: integrator.stats,
         events,
         equilibrium,
+        metrics: metrics.finish(),
     })
 }

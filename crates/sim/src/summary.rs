@@ -5,6 +5,7 @@ use crate::integrator::Stats;
 use crate::model::Model;
 use crate::run::{EquilibriumReport, Events, RunOutput};
 use crate::scenario::Scenario;
+use kangaroo_analysis::metrics::Metrics;
 use kangaroo_analysis::stats::ChannelStats;
 use serde::Serialize;
 
@@ -33,6 +34,9 @@ pub struct Summary {
     pub equilibrium: EquilibriumReport,
     /// Min, max, mean and RMS of every channel, by channel name (in trajectory order).
     pub channels: serde_json::Map<String, serde_json::Value>,
+    /// Ride comfort (ISO 2631-1), road holding, working space and energy, from every
+    /// controller sample.
+    pub metrics: Metrics,
     /// Bump-stop contacts and tyre lift-off.
     pub events: Events,
     /// Solver work.
@@ -61,6 +65,7 @@ impl Summary {
             model: model.clone(),
             equilibrium: out.equilibrium.clone(),
             channels,
+            metrics: out.metrics.clone(),
             events: out.events.clone(),
             solver: SolverReport {
                 method: format!("{:?}", model.solver.method).to_lowercase(),

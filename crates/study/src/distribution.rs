@@ -162,11 +162,16 @@ pub fn compute(runs: &Path) -> Result<Vec<Group>, StudyError> {
         .iter()
         .map(|s| s.to_string())
         .collect();
-    let metrics: Vec<String> = cols[status + 1..].iter().map(|s| s.to_string()).collect();
+    let metrics: Vec<(usize, String)> = cols[status + 1..]
+        .iter()
+        .enumerate()
+        .filter(|(_, s)| !crate::metrics::is_text(s))
+        .map(|(i, s)| (i, s.to_string()))
+        .collect();
     let mut groups: Vec<Group> = Vec::new();
     let mut index: HashMap<String, usize> = HashMap::new();
     // One pass per metric: one number per run in memory at a time.
-    for (m, name) in metrics.iter().enumerate() {
+    for (pass, (m, name)) in metrics.iter().enumerate() {
         let mut values: Vec<Vec<f64>> = vec![Vec::new(); groups.len()];
         let f = fs::File::open(runs).map_err(StudyError::reading(runs))?;
         for line in BufReader::new(f).lines().skip(1) {
@@ -201,7 +206,7 @@ pub fn compute(runs: &Path) -> Result<Vec<Group>, StudyError> {
                     groups.len() - 1
                 }
             };
-            if m == 0 {
+            if pass == 0 {
                 groups[g].runs += 1;
             }
             if let Ok(v) = cells[status + 1 + m].parse::<f64>() {

@@ -216,8 +216,8 @@ impl Plan {
             .map(|i| self.run(i))
     }
 
-    /// The scenario of the road with `seed`; every sample recorded, so that the metrics see
-    /// every controller instant.
+    /// The scenario of the road with `seed`. The metrics are accumulated at every controller
+    /// sample inside the run, so nothing but the first row is recorded.
     pub fn scenario(&self, seed: u64) -> Scenario {
         let mut road = self.road.clone();
         if let RoadKind::Iso8608(iso) = &mut road.kind {
@@ -227,7 +227,7 @@ impl Plan {
             road,
             speed_kmh: self.speed_kmh,
             duration: self.duration,
-            record_every: 1,
+            record_every: usize::MAX,
         }
     }
 

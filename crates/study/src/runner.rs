@@ -153,11 +153,7 @@ fn execute(plan: &Plan, spec: &RunSpec) -> Outcome {
     let (status, metrics, rhs) = match spec.mode.controller(model) {
         Err(_) => (Status::Controller, None, 0),
         Ok(mut ctl) => match kangaroo_sim::run(model, &scenario, ctl.as_mut()) {
-            Ok(out) => (
-                Status::Ok,
-                Some(RunMetrics::of(&out)),
-                out.stats.rhs_evaluations,
-            ),
+            Ok(out) => (Status::Ok, Some(out.metrics), out.stats.rhs_evaluations),
             Err(_) => (Status::Failed, None, 0),
         },
     };

@@ -8,7 +8,7 @@
 //! - `distribution.csv` / `distribution.json`: see [`crate::distribution`].
 
 use crate::error::StudyError;
-use crate::metrics::{METRICS, RunMetrics};
+use crate::metrics::{RunMetrics, columns};
 use crate::plan::{Plan, RunSpec};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -49,7 +49,8 @@ pub fn runs_header(plan: &Plan) -> String {
     let mut cols: Vec<&str> = LEADING.to_vec();
     cols.extend(plan.grid.iter().map(|a| a.key.as_str()));
     cols.push("status");
-    cols.extend(METRICS.iter().map(|m| m.name));
+    let metrics = columns(plan);
+    cols.extend(metrics.iter().map(String::as_str));
     cols.join(",")
 }
 
@@ -62,11 +63,11 @@ pub fn runs_row(plan: &Plan, spec: &RunSpec, status: Status, m: Option<&RunMetri
     let _ = write!(s, ",{}", status.name());
     match m {
         Some(m) => {
-            for v in m.values() {
+            for v in m.cells() {
                 let _ = write!(s, ",{v}");
             }
         }
-        None => s.push_str(&",".repeat(METRICS.len())),
+        None => s.push_str(&",".repeat(columns(plan).len())),
     }
     s
 }

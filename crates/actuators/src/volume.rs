@@ -1,0 +1,49 @@
+//! The inner volume of a braided muscle and the free air it holds.
+//!
+//! Chou & Hannaford (1996), *Measurement and modeling of McKibben pneumatic artificial
+//! muscles*: with braid threads of fixed length `B` wound `n` times, a muscle of length
+//! `l = B cos θ` has radius `r = B sin θ / (2π n)` and volume `V = π r² l`. Relative to the
+//! relaxed state (`l0`, `r0`, `θ0`), at contraction `ε = (l0 − l)/l0`, `cos θ = (1 − ε) cos θ0`
+//! and
+//!
+//! `V(ε) = π r0² l0 (1 − ε) (1 − (1 − ε)² cos² θ0) / sin² θ0`.
+
+use crate::PamParams;
+
+/// Standard atmospheric pressure [Pa]: the reference of gauge pressures and of free air.
+pub const ATMOSPHERE: f64 = 101_325.0;
+
+/// Inner volume of the muscle `p` at length `length_m` [m], in m³ (the geometric contraction,
+/// not clamped).
+pub fn volume(p: &PamParams, length_m: f64) -> f64 {
+    let (s, c) = p.braid_angle_deg.to_radians().sin_cos();
+    let stretch = length_m / p.nominal_length;
+    std::f64::consts::PI
+        * p.radius
+        * p.radius
+        * p.nominal_length
+        * stretch
+        * (1.0 - stretch * stretch * c * c)
+        / (s * s)
+}
+
+/// The free-air volume the muscle holds at gauge pressure `gauge_pa` [Pa] and length
+/// `length_m` [m], isothermal: `(p + p_atm) V / p_atm` [m³].
+pub fn free_air(p: &PamParams, length_m: f64, gauge_pa: f64) -> f64 {
+    (gauge_pa + ATMOSPHERE) * volume(p, length_m) / ATMOSPHERE
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn relaxed_volume_is_the_tube_and_contraction_first_swells_it() {
+        let p = PamParams::default();
+        let tube = std::f64::consts::PI * p.radius * p.radius * p.nominal_length;
+        assert!((volume(&p, p.nominal_length) / tube - 1.0).abs() < 1e-12);
+        // dV/dε > 0 at ε = 0 while θ0 is below the magic angle 54.7°.
+        assert!(volume(&p, 0.9 * p.nominal_length) > tube);
+        assert!((free_air(&p, p.nominal_length, ATMOSPHERE) / tube - 2.0).abs() < 1e-12);
+    }
+}
