@@ -45,6 +45,9 @@ pub enum Command {
     /// Reproduce every table and figure of the paper's section 5 beside the paper's values,
     /// with a conventional quarter-car baseline (DIR/report.html, report.md, CSV, JSON, plots).
     Reproduce(crate::reproduce_cmd::ReproduceArgs),
+    /// Run the leg in each controller mode and the quarter car on the same road; one table of
+    /// metrics with ratios to the first system (DIR/compare.csv, .json, .md, overlaid plots).
+    Compare(crate::compare_cmd::CompareArgs),
 }
 
 /// Output format of `model`.

@@ -2,6 +2,7 @@
 //! library crates. Exit codes: 0 success, 2 bad input, 1 a run that failed.
 
 mod args;
+mod compare_cmd;
 mod ensemble_cmd;
 mod fuzzy_cmd;
 mod model_cmd;
@@ -57,6 +58,7 @@ fn main() -> ExitCode {
         args::Command::Road(a) => road_cmd::run(a),
         args::Command::Ensemble(a) => ensemble_cmd::run(&cli.global, a),
         args::Command::Reproduce(a) => reproduce_cmd::run(&cli.global, a),
+        args::Command::Compare(a) => compare_cmd::run(&cli.global, a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -16,6 +16,16 @@ pub enum ReportError {
         /// What is accepted.
         allowed: String,
     },
+    /// A command-line input is out of range.
+    #[error("{flag} `{value}`: expected {allowed}")]
+    Input {
+        /// The flag.
+        flag: String,
+        /// Its value.
+        value: String,
+        /// What is accepted.
+        allowed: String,
+    },
     /// The model could not be built.
     #[error("model: {0}")]
     Model(#[from] ModelError),

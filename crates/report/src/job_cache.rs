@@ -156,6 +156,7 @@ fn encode(fingerprint: u64, job: &str, result: &JobResult, secs: f64) -> Vec<u8>
                 body_z,
                 body_acc,
                 deflection,
+                tyre_force,
                 springs,
                 angles,
                 stop_contacts,
@@ -163,7 +164,9 @@ fn encode(fingerprint: u64, job: &str, result: &JobResult, secs: f64) -> Vec<u8>
                 metrics,
             } = tr;
             b.push(0);
-            for v in [t, road_z, road_acc, body_z, body_acc, deflection] {
+            for v in [
+                t, road_z, road_acc, body_z, body_acc, deflection, tyre_force,
+            ] {
                 vec(&mut b, v);
             }
             for group in [springs, angles] {
@@ -255,6 +258,7 @@ fn decode(bytes: &[u8], fingerprint: u64, job: &str) -> Option<(JobResult, f64)>
             body_z: r.vec()?,
             body_acc: r.vec()?,
             deflection: r.vec()?,
+            tyre_force: r.vec()?,
             springs: r.vecs()?,
             angles: r.vecs()?,
             stop_contacts: r.u()?,

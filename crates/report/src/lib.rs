@@ -13,6 +13,8 @@
 pub mod baseline;
 pub mod cases;
 pub mod claims;
+pub mod compare;
+mod compare_output;
 pub mod config;
 pub mod document;
 mod engine;
@@ -33,6 +35,7 @@ pub mod table6;
 pub mod table7;
 pub mod trace;
 
+pub use compare::{CompareConfig, Comparison, System, compare};
 pub use config::{FrequencyGrid, ReproduceConfig, SweepConfig};
 pub use error::ReportError;
 pub use job_cache::CacheDir;

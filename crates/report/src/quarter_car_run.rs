@@ -57,7 +57,8 @@ pub fn quarter_car_run(
         muscle_power_w: 0.0,
         air_content_l: 0.0,
     };
-    let record = |t: f64, y: &[f64], dy: &[f64], road: &dyn Road, tr: &mut Trace| {
+    let record = |t: f64, y: &[f64], dy: &[f64], plant: &Plant<'_>, tr: &mut Trace| {
+        let road = plant.road;
         let r = road.sample(t);
         tr.t.push(t);
         tr.road_z.push(r.z);
@@ -65,11 +66,12 @@ pub fn quarter_car_run(
         tr.body_z.push(y[1]);
         tr.body_acc.push(dy[n + 1]);
         tr.deflection.push(y[1] - y[0]);
+        tr.tyre_force.push(plant.ws.tyre.force);
     };
     plant
         .rhs(0.0, &y, &mut dy)
         .map_err(|e| fail(0.0, e.to_string()))?;
-    record(0.0, &y, &dy, road, &mut trace);
+    record(0.0, &y, &dy, &plant, &mut trace);
     metrics.push(&sample(&y, &dy, &plant), []);
     for k in 0..samples {
         let (t0, t1) = (
@@ -86,7 +88,7 @@ pub fn quarter_car_run(
             .map_err(|e| fail(t1, e.to_string()))?;
         metrics.push(&sample(&y, &dy, &plant), []);
         if (k + 1) % sampling.record_every == 0 {
-            record(t1, &y, &dy, road, &mut trace);
+            record(t1, &y, &dy, &plant, &mut trace);
         }
     }
     trace.metrics = metrics.finish();

@@ -30,6 +30,8 @@ pub struct Trace {
     pub body_acc: Vec<f64>,
     /// Suspension deflection, body minus wheel displacement [m].
     pub deflection: Vec<f64>,
+    /// Tyre force [N].
+    pub tyre_force: Vec<f64>,
     /// Spring-damper deflections (foot, calf, thigh) [m]; empty for the quarter car.
     pub springs: Vec<Vec<f64>>,
     /// Absolute rod angles θ1 … θ4 [deg]; empty for the quarter car.
@@ -53,6 +55,7 @@ impl Trace {
             body_z: ch("body_z_m"),
             body_acc: ch("body_acc_mps2"),
             deflection: ch("suspension_deflection_m"),
+            tyre_force: ch("tyre_force_n"),
             springs: SPRINGS.iter().map(|n| ch(n)).collect(),
             angles: ANGLES.iter().map(|n| ch(n)).collect(),
             stop_contacts: 0,

@@ -1,0 +1,190 @@
+//! `kangaroo compare`: several systems — the leg in each controller mode and the conventional
+//! quarter car — on the same road, run in parallel on the reproduction's job runner, with
+//! their metrics side by side and their time histories kept for overlaid plots.
+
+use crate::baseline::{Baseline, quarter_car_system, tune};
+use crate::engine::run_all;
+use crate::error::ReportError;
+use crate::leg_run::leg_run;
+use crate::quarter_car_run::{Sampling, quarter_car_run};
+use crate::trace::Trace;
+use kangaroo_mechanics::modes;
+use kangaroo_road::{RoadKind, RoadSpec};
+use kangaroo_sim::run::{ROAD_TABLE_STEP, build_leg};
+use kangaroo_sim::{Mode, Model, Scenario};
+use std::time::Instant;
+
+/// Most rows kept per time history (the metrics always see every sample).
+pub const MAX_TRACE_ROWS: usize = 20_000;
+
+/// One compared system.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum System {
+    /// The kangaroo leg under a controller mode.
+    Leg(Mode),
+    /// The conventional quarter car tuned to the leg's first mode (`crate::baseline`).
+    QuarterCar,
+}
+
+impl System {
+    /// Every system, in the default order.
+    pub fn all() -> Vec<System> {
+        let mut v: Vec<System> = Mode::ALL.iter().map(|&m| System::Leg(m)).collect();
+        v.push(System::QuarterCar);
+        v
+    }
+
+    /// Its name on the command line and in the files.
+    pub fn name(self) -> &'static str {
+        match self {
+            System::Leg(m) => m.name(),
+            System::QuarterCar => "quarter-car",
+        }
+    }
+
+    /// Parses a comma-separated list of system names (no repeats).
+    pub fn parse_list(list: &str) -> Result<Vec<System>, ReportError> {
+        let names: Vec<&str> = System::all().iter().map(|s| s.name()).collect();
+        let bad = |why: &str| ReportError::Input {
+            flag: "--systems".into(),
+            value: list.into(),
+            allowed: format!("{why}: a comma-separated list of {}", names.join(", ")),
+        };
+        let mut out = Vec::new();
+        for item in list.split(',').map(str::trim) {
+            let s = System::all()
+                .into_iter()
+                .find(|s| s.name() == item)
+                .ok_or_else(|| bad(&format!("`{item}` is not a system")))?;
+            if out.contains(&s) {
+                return Err(bad(&format!("`{item}` is given twice")));
+            }
+            out.push(s);
+        }
+        Ok(out)
+    }
+}
+
+/// What to compare.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CompareConfig {
+    /// The road, the same for every system.
+    pub road: RoadSpec,
+    /// Vehicle speed [km/h].
+    pub speed_kmh: f64,
+    /// Simulated time [s].
+    pub duration_s: f64,
+    /// The systems, the first being the reference of the ratios.
+    pub systems: Vec<System>,
+    /// Worker threads (`None`: one per core).
+    pub threads: Option<usize>,
+}
+
+impl CompareConfig {
+    /// The road with its random seed replaced by `seed` (random roads only).
+    pub fn with_seed(mut road: RoadSpec, seed: u64) -> RoadSpec {
+        if let RoadKind::Iso8608(iso) = &mut road.kind {
+            iso.seed = seed;
+        }
+        road
+    }
+}
+
+/// The systems' runs.
+#[derive(Debug, Clone)]
+pub struct Comparison {
+    /// What was compared.
+    pub config: CompareConfig,
+    /// One run per system, in the order of `config.systems`.
+    pub runs: Vec<(System, Trace)>,
+    /// The quarter car, when it is one of the systems.
+    pub baseline: Option<Baseline>,
+    /// Wall time [s].
+    pub wall_time_s: f64,
+}
+
+/// Runs every system of `config` on its road with `model`, in parallel.
+pub fn compare(model: &Model, config: &CompareConfig) -> Result<Comparison, ReportError> {
+    let start = Instant::now();
+    model.validate()?;
+    if config.systems.is_empty() {
+        return Err(ReportError::Input {
+            flag: "--systems".into(),
+            value: String::new(),
+            allowed: "at least one system".into(),
+        });
+    }
+    let ts = model.control.sample_period;
+    let samples = (config.duration_s / ts).round() as usize;
+    let record_every = samples.div_ceil(MAX_TRACE_ROWS).max(1);
+    Scenario {
+        road: config.road.clone(),
+        speed_kmh: config.speed_kmh,
+        duration: config.duration_s,
+        record_every,
+    }
+    .validate(ts)?;
+    let baseline = if config.systems.contains(&System::QuarterCar) {
+        let (leg, _) = build_leg(model)?;
+        let lin = modes(&leg.system).map_err(|source| ReportError::Mechanics {
+            what: "leg modes".into(),
+            source,
+        })?;
+        Some(tune(model, &lin)?)
+    } else {
+        None
+    };
+    let work = |i: usize| -> Result<(Trace, f64), ReportError> {
+        let t0 = Instant::now();
+        let sys = config.systems[i];
+        let label = format!("compare {}", config.road);
+        let trace = match (sys, &baseline) {
+            (System::Leg(mode), _) => leg_run(
+                model,
+                &config.road,
+                config.speed_kmh,
+                config.duration_s,
+                mode,
+                record_every,
+                &label,
+            )?,
+            (System::QuarterCar, Some(b)) => {
+                let qc = quarter_car_system(&b.params)?;
+                let road = config.road.build_tabulated(
+                    config.speed_kmh / 3.6,
+                    config.duration_s,
+                    ROAD_TABLE_STEP,
+                )?;
+                let sampling = Sampling {
+                    period_s: ts,
+                    record_every,
+                    solver: model.solver,
+                };
+                quarter_car_run(&qc, road.as_ref(), config.duration_s, &sampling, &label)?
+            }
+            (System::QuarterCar, None) => {
+                return Err(ReportError::Baseline(
+                    "the quarter car was not tuned".into(),
+                ));
+            }
+        };
+        Ok((trace, t0.elapsed().as_secs_f64()))
+    };
+    // The leg costs about ten times the quarter car per simulated second.
+    let cost = |i: usize| match config.systems[i] {
+        System::Leg(_) => 1.0,
+        System::QuarterCar => 0.1,
+    };
+    let done = run_all(config.systems.len(), cost, work, config.threads, false)?;
+    Ok(Comparison {
+        config: config.clone(),
+        runs: config
+            .systems
+            .iter()
+            .copied()
+            .zip(done.into_iter().map(|(t, _)| t))
+            .collect(),
+        baseline,
+        wall_time_s: start.elapsed().as_secs_f64(),
+    })
+}

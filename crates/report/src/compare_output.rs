@@ -1,0 +1,272 @@
+//! The outputs of a [`Comparison`]: the table of metrics with ratios to the first system (text
+//! and Markdown), `compare.csv` (a `system` column, then one column per metric named as in
+//! `summary.json`), `compare.json`, and the overlaid time histories as CSV, SVG and PNG.
+
+use crate::compare::Comparison;
+use crate::error::ReportError;
+use crate::figures::draw::{Layout, png, svg};
+use crate::figures::panel::Stroke;
+use crate::figures::{Panel, Series};
+use crate::trace::Trace;
+use kangaroo_analysis::metrics::COMFORT_BAND;
+use kangaroo_sim::output::write_atomic;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+impl Comparison {
+    /// The numeric metric names, in column order (the first system's).
+    pub fn metric_names(&self) -> Vec<String> {
+        self.runs
+            .first()
+            .map(|(_, t)| t.metrics.values.iter().map(|(n, _)| n.clone()).collect())
+            .unwrap_or_default()
+    }
+
+    /// Value of metric `name` for run `i`, and its ratio to the first system's.
+    fn cell(&self, i: usize, name: &str) -> (f64, Option<f64>) {
+        let get = |j: usize| self.runs[j].1.metrics.get(name).unwrap_or(f64::NAN);
+        let (v, r) = (get(i), get(0));
+        (
+            v,
+            (r != 0.0 && r.is_finite() && v.is_finite()).then(|| v / r),
+        )
+    }
+
+    /// `compare.csv`: one row per system.
+    pub fn csv(&self) -> String {
+        let names = self.metric_names();
+        let mut s = format!("system,{},{COMFORT_BAND}\n", names.join(","));
+        for (i, (sys, t)) in self.runs.iter().enumerate() {
+            s.push_str(sys.name());
+            for n in &names {
+                let _ = write!(s, ",{}", self.cell(i, n).0);
+            }
+            let _ = writeln!(s, ",{}", t.metrics.comfort_band);
+        }
+        s
+    }
+
+    /// `compare.json`: the road, speed and duration, and per system its metrics and their
+    /// ratios to the first system's.
+    pub fn json(&self) -> serde_json::Value {
+        let names = self.metric_names();
+        let systems: Vec<serde_json::Value> = self
+            .runs
+            .iter()
+            .enumerate()
+            .map(|(i, (sys, t))| {
+                let ratios: serde_json::Map<String, serde_json::Value> = names
+                    .iter()
+                    .map(|n| (n.clone(), self.cell(i, n).1.into()))
+                    .collect();
+                serde_json::json!({
+                    "system": sys.name(),
+                    "metrics": t.metrics,
+                    "ratio_to_first": ratios,
+                })
+            })
+            .collect();
+        serde_json::json!({
+            "road": self.config.road.to_string(),
+            "speed_kmh": self.config.speed_kmh,
+            "duration_s": self.config.duration_s,
+            "reference": self.runs.first().map(|(s, _)| s.name()),
+            "baseline": self.baseline,
+            "systems": systems,
+        })
+    }
+
+    /// The table as Markdown: rows = systems, one column per metric, each cell the value and,
+    /// after the first row, its ratio to the first system's.
+    pub fn markdown(&self) -> String {
+        let names = self.metric_names();
+        let mut s = format!("| system | {} | {COMFORT_BAND} |\n", names.join(" | "));
+        let _ = writeln!(s, "|---{}|---|", "|---:".repeat(names.len()));
+        for (i, (sys, t)) in self.runs.iter().enumerate() {
+            let _ = write!(s, "| {} |", sys.name());
+            for n in &names {
+                let (v, r) = self.cell(i, n);
+                match r {
+                    Some(r) if i > 0 => {
+                        let _ = write!(s, " {} ({r:.2}×) |", fmt(v));
+                    }
+                    _ => {
+                        let _ = write!(s, " {} |", fmt(v));
+                    }
+                }
+            }
+            let _ = writeln!(s, " {} |", t.metrics.comfort_band);
+        }
+        s
+    }
+
+    /// The table for a terminal: one block per group of columns that fits `width` characters,
+    /// rows = systems, each cell the value and its ratio to the first system's.
+    pub fn text_table(&self, width: usize) -> String {
+        let names = self.metric_names();
+        let cell = |i: usize, n: &str| {
+            let (v, r) = self.cell(i, n);
+            match r {
+                Some(r) if i > 0 => format!("{} ({r:.2}×)", fmt(v)),
+                _ => fmt(v),
+            }
+        };
+        let sys_w = self
+            .runs
+            .iter()
+            .map(|(s, _)| s.name().len())
+            .max()
+            .unwrap_or(6)
+            .max(6);
+        let mut out = String::new();
+        let mut start = 0;
+        while start < names.len() {
+            let mut cols = Vec::new();
+            let mut used = sys_w;
+            for n in &names[start..] {
+                let w = (0..self.runs.len())
+                    .map(|i| cell(i, n).chars().count())
+                    .chain([n.len()])
+                    .max()
+                    .unwrap_or(0);
+                if !cols.is_empty() && used + 2 + w > width {
+                    break;
+                }
+                used += 2 + w;
+                cols.push((n, w));
+            }
+            let _ = write!(out, "{:<sys_w$}", "system");
+            for (n, w) in &cols {
+                let _ = write!(out, "  {n:>w$}");
+            }
+            out.push('\n');
+            for i in 0..self.runs.len() {
+                let _ = write!(out, "{:<sys_w$}", self.runs[i].0.name());
+                for (n, w) in &cols {
+                    let _ = write!(out, "  {:>w$}", cell(i, n));
+                }
+                out.push('\n');
+            }
+            out.push('\n');
+            start += cols.len();
+        }
+        for (sys, t) in &self.runs {
+            let _ = writeln!(
+                out,
+                "{:<sys_w$}  comfort: {}",
+                sys.name(),
+                t.metrics.comfort_band
+            );
+        }
+        out
+    }
+
+    /// Overlaid time histories: body acceleration, body displacement, tyre load, deflection.
+    pub fn panels(&self) -> Vec<Panel> {
+        let x = self
+            .runs
+            .first()
+            .map(|(_, t)| t.t.clone())
+            .unwrap_or_default();
+        let panel =
+            |id: &str, title: &str, unit: &str, label: &str, ch: fn(&Trace) -> &[f64]| Panel {
+                id: format!("compare_{id}"),
+                title: title.into(),
+                x_name: "t_s".into(),
+                x_label: "time [s]".into(),
+                y_label: label.into(),
+                x: x.clone(),
+                series: self
+                    .runs
+                    .iter()
+                    .enumerate()
+                    .map(|(i, (sys, t))| Series {
+                        name: format!("{}_{id}_{unit}", sys.name().replace('-', "_")),
+                        label: sys.name().into(),
+                        y: ch(t).to_vec(),
+                        colour: i,
+                        stroke: if i == 0 {
+                            Stroke::Solid
+                        } else {
+                            Stroke::Dashed
+                        },
+                    })
+                    .collect(),
+                y_cap: None,
+            };
+        vec![
+            panel("body_acc", "Body acceleration", "mps2", "[m/s²]", |t| {
+                &t.body_acc
+            }),
+            panel("body_z", "Body displacement", "m", "[m]", |t| &t.body_z),
+            panel("tyre_force", "Tyre load", "n", "[N]", |t| &t.tyre_force),
+            panel("deflection", "Suspension deflection", "m", "[m]", |t| {
+                &t.deflection
+            }),
+        ]
+    }
+
+    /// Writes `compare.csv`, `compare.json`, `compare.md`, `compare_history.csv` and the
+    /// figure `compare.svg` / `compare.png` into `dir`; returns the paths written.
+    pub fn write(&self, dir: &Path) -> Result<Vec<PathBuf>, ReportError> {
+        let io = |p: &Path| {
+            let path = p.display().to_string();
+            move |source| ReportError::Io { path, source }
+        };
+        std::fs::create_dir_all(dir).map_err(io(dir))?;
+        let mut written = Vec::new();
+        let mut put = |name: &str, text: &str| -> Result<(), ReportError> {
+            let p = dir.join(name);
+            write_atomic(&p, |w| w.write_all(text.as_bytes())).map_err(io(&p))?;
+            written.push(p);
+            Ok(())
+        };
+        put("compare.csv", &self.csv())?;
+        put("compare.json", &format!("{:#}\n", self.json()))?;
+        put("compare.md", &self.markdown())?;
+        let panels = self.panels();
+        let mut history = Panel {
+            id: "compare_history".into(),
+            series: Vec::new(),
+            ..panels[0].clone()
+        };
+        history.series = panels.iter().flat_map(|p| p.series.clone()).collect();
+        put("compare_history.csv", &history.to_csv())?;
+        let layout = Layout {
+            cols: 2,
+            panel_px: (640, 400),
+            max_points: 4000,
+        };
+        put("compare.svg", &svg("compare", &panels, &layout)?)?;
+        let p = dir.join("compare.png");
+        let tmp = dir.join(".compare.partial.png");
+        png(&tmp, &panels, &layout)?;
+        std::fs::rename(&tmp, &p).map_err(io(&p))?;
+        written.push(p);
+        Ok(written)
+    }
+}
+
+/// Four significant digits, without a "-0" for values that round to zero.
+fn fmt(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return if v.is_nan() {
+            "—".into()
+        } else {
+            format!("{}", v.abs())
+        };
+    }
+    if v.fract() == 0.0 && v.abs() < 1e6 {
+        return format!("{v}");
+    }
+    let digits = (3 - v.abs().log10().floor() as i32).clamp(0, 6) as usize;
+    let s = format!("{v:.digits$}");
+    if s.trim_start_matches('-')
+        .chars()
+        .all(|c| c == '0' || c == '.')
+    {
+        s.trim_start_matches('-').to_string()
+    } else {
+        s
+    }
+}

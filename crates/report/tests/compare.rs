@@ -1,0 +1,53 @@
+//! `compare`: every system on the same road, the table's ratios to the first system, the CSV
+//! named as `summary.json`, and bad system lists named with the flag.
+
+use kangaroo_report::{CompareConfig, System, compare};
+use kangaroo_road::RoadSpec;
+use kangaroo_sim::Model;
+
+#[test]
+fn every_system_runs_the_same_road_and_the_first_is_the_reference() {
+    let config = CompareConfig {
+        road: RoadSpec::parse("bump").unwrap(),
+        speed_kmh: 36.0,
+        duration_s: 1.5,
+        systems: System::parse_list("pid,passive,quarter-car").unwrap(),
+        threads: Some(2),
+    };
+    let cmp = compare(&Model::default(), &config).unwrap();
+    assert_eq!(cmp.runs.len(), 3);
+    let road = &cmp.runs[0].1.road_z;
+    for (sys, t) in &cmp.runs {
+        assert_eq!(&t.road_z, road, "{} saw another road", sys.name());
+        assert!(t.metrics.get("body_acc_wk_rms_mps2").unwrap() > 0.0);
+    }
+    let csv = cmp.csv();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    assert_eq!(header[0], "system");
+    assert!(header.contains(&"dynamic_tyre_load_ratio") && header.contains(&"comfort_band"));
+    let rows: Vec<&str> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').next().unwrap())
+        .collect();
+    assert_eq!(rows, ["pid", "passive", "quarter-car"]);
+    let json = cmp.json();
+    assert_eq!(
+        json["systems"][0]["ratio_to_first"]["body_acc_rms_mps2"],
+        1.0
+    );
+    let r = json["systems"][1]["ratio_to_first"]["body_acc_rms_mps2"]
+        .as_f64()
+        .unwrap();
+    let get = |i: usize| cmp.runs[i].1.metrics.get("body_acc_rms_mps2").unwrap();
+    assert!((r - get(1) / get(0)).abs() < 1e-12);
+    assert_eq!(cmp.panels().len(), 4);
+}
+
+#[test]
+fn a_bad_system_list_names_the_flag_and_the_choices() {
+    for bad in ["passive,skyhook", "pid,pid", ""] {
+        let e = System::parse_list(bad).unwrap_err().to_string();
+        assert!(e.contains("--systems") && e.contains("quarter-car"), "{e}");
+    }
+}
