@@ -23,6 +23,7 @@ pub mod exact;
 pub mod figures;
 pub mod job_cache;
 pub mod leg_run;
+pub mod metrics_table;
 mod output;
 pub mod paper;
 pub mod quarter_car_run;

@@ -107,6 +107,7 @@ impl Reproduction {
         put("claims.csv", &claims_csv(&checks))?;
         put("claims.json", &json(&checks))?;
         put("baseline.json", &json(&self.baseline))?;
+        put("metrics.csv", &crate::metrics_table::csv(self))?;
         put("fig13.json", &json(&self.response))?;
         let f12 = fig12(self);
         let f13 = fig13(&self.response);

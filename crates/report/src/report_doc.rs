@@ -119,6 +119,14 @@ pub fn document(rep: &Reproduction, figs: &Figures, checks: &[ClaimCheck]) -> Ve
         t::baseline_comparison(rep),
     ];
     b.extend(figure(figs, "baseline"));
+    b.push(Block::Heading(
+        2,
+        "Ride comfort, road holding and working space".into(),
+    ));
+    b.push(para(
+        "Every case, mode and the quarter car: ISO 2631-1 frequency-weighted body acceleration (Wk), MTVV, VDV, crest factor and Annex C comfort band; dynamic tyre load RMS as a fraction of the static load; time off the ground; suspension deflection; damper power and compressed air used (free air, per second). Accumulated at every controller sample; `metrics.csv` has every metric.",
+    ));
+    b.push(crate::metrics_table::table(rep));
     b.push(Block::Heading(2, "Fig. 12: time histories".into()));
     b.extend(figure(figs, "fig12"));
     b.push(Block::Heading(2, "Fig. 13: frequency response".into()));

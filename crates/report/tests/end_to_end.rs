@@ -88,6 +88,9 @@ fn reduced_reproduction_writes_every_file_and_is_thread_count_independent() {
     assert_eq!(h.len(), 23);
     assert_eq!(rows, 5 * 3 + 5, "15 leg rows and 5 baseline rows");
     assert_eq!(table(&d1, "table6.csv").1, 5);
+    let (h, rows) = table(&d1, "metrics.csv");
+    assert_eq!(rows, 7 * 4, "7 runs of 5 cases × (3 modes + quarter car)");
+    assert!(h.iter().any(|c| c == "body_acc_vdv_mps175") && h.last().unwrap() == "comfort_band");
     assert_eq!(table(&d1, "table6.csv").0.len(), 14);
     for p in [
         "fig13a.csv",
