@@ -48,6 +48,8 @@ pub enum Command {
     /// Run the leg in each controller mode and the quarter car on the same road; one table of
     /// metrics with ratios to the first system (DIR/compare.csv, .json, .md, overlaid plots).
     Compare(crate::compare_cmd::CompareArgs),
+    /// Plot a `simulate` output directory (DIR/plot.svg, DIR/plot.png).
+    Plot(crate::plot_cmd::PlotArgs),
 }
 
 /// Output format of `model`.
@@ -102,4 +104,7 @@ pub struct SimulateArgs {
     /// Output directory (created if missing).
     #[arg(long, default_value = "out")]
     pub out: PathBuf,
+    /// Also write DIR/plot.svg and DIR/plot.png (as `kangaroo plot DIR`).
+    #[arg(long)]
+    pub plot: bool,
 }

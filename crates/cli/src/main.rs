@@ -7,6 +7,7 @@ mod ensemble_cmd;
 mod fuzzy_cmd;
 mod model_cmd;
 mod modes_cmd;
+mod plot_cmd;
 mod reproduce_cmd;
 mod road_cmd;
 mod simulate_cmd;
@@ -59,6 +60,7 @@ fn main() -> ExitCode {
         args::Command::Ensemble(a) => ensemble_cmd::run(&cli.global, a),
         args::Command::Reproduce(a) => reproduce_cmd::run(&cli.global, a),
         args::Command::Compare(a) => compare_cmd::run(&cli.global, a),
+        args::Command::Plot(a) => plot_cmd::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -47,6 +47,14 @@ pub fn run(g: &Global, a: &SimulateArgs) -> Result<(), Failure> {
     })
     .with_context(|| format!("writing {}", a.out.join("summary.json").display()))
     .map_err(Failure::Run)?;
+    if a.plot {
+        let channels = kangaroo_sim::trajectory::COLUMNS
+            .iter()
+            .filter_map(|&n| Some((n.to_string(), out.trajectory.channel(n)?)))
+            .collect();
+        kangaroo_report::run_plot::write_run_plot(&a.out, &channels)
+            .map_err(|e| Failure::Run(e.into()))?;
+    }
     let body = summary
         .channels
         .get("body_acc_mps2")

@@ -31,6 +31,7 @@ pub mod report_doc;
 pub mod report_tables;
 pub mod reproduction;
 pub mod response;
+pub mod run_plot;
 pub mod sweep;
 pub mod table6;
 pub mod table7;

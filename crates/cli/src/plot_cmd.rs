@@ -1,0 +1,23 @@
+//! `kangaroo plot DIR`: `DIR/plot.svg` and `DIR/plot.png` of a `kangaroo simulate` output.
+
+use crate::Failure;
+use clap::Args;
+use kangaroo_report::run_plot::{read_trajectory, write_run_plot};
+use std::path::PathBuf;
+
+/// `kangaroo plot`.
+#[derive(Debug, Args)]
+pub struct PlotArgs {
+    /// A `kangaroo simulate` output directory (holding trajectory.csv).
+    pub dir: PathBuf,
+}
+
+/// Runs `kangaroo plot`.
+pub fn run(a: &PlotArgs) -> Result<(), Failure> {
+    let channels = read_trajectory(&a.dir.join("trajectory.csv"))?;
+    let files = write_run_plot(&a.dir, &channels).map_err(|e| Failure::Run(e.into()))?;
+    for f in files {
+        println!("wrote {}", f.display());
+    }
+    Ok(())
+}
