@@ -36,10 +36,16 @@ impl Comparison {
     pub fn csv(&self) -> String {
         let names = self.metric_names();
         let mut s = format!("system,{},{COMFORT_BAND}\n", names.join(","));
-        for (i, (sys, t)) in self.runs.iter().enumerate() {
+        for (sys, t) in &self.runs {
             s.push_str(sys.name());
+            // A metric the system does not have (the quarter car's bump stops) is left empty.
             for n in &names {
-                let _ = write!(s, ",{}", self.cell(i, n).0);
+                match t.metrics.get(n) {
+                    Some(v) => {
+                        let _ = write!(s, ",{v}");
+                    }
+                    None => s.push(','),
+                }
             }
             let _ = writeln!(s, ",{}", t.metrics.comfort_band);
         }
