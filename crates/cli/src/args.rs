@@ -47,6 +47,11 @@ pub enum Command {
     /// Reproduce every table and figure of the paper's section 5 beside the paper's values,
     /// with a conventional quarter-car baseline (DIR/report.html, report.md, CSV, JSON, plots).
     Reproduce(crate::reproduce_cmd::ReproduceArgs),
+    /// Run the leg in each controller mode and the quarter car on the same road; one table of
+    /// metrics with ratios to the first system (DIR/compare.csv, .json, .md, overlaid plots).
+    Compare(crate::compare_cmd::CompareArgs),
+    /// Plot a `simulate` output directory (DIR/plot.svg, DIR/plot.png).
+    Plot(crate::plot_cmd::PlotArgs),
 }
 
 /// Output format of `model`.
@@ -109,4 +114,7 @@ pub struct SimulateArgs {
     /// Output directory (created if missing).
     #[arg(long, default_value = "out")]
     pub out: PathBuf,
+    /// Also write DIR/plot.svg and DIR/plot.png (as `kangaroo plot DIR`).
+    #[arg(long)]
+    pub plot: bool,
 }

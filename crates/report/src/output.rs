@@ -121,6 +121,7 @@ impl Reproduction {
         put("claims.json", &json(&checks))?;
         put("baseline.json", &json(&self.baseline))?;
         put("linear.json", &json(&self.linear))?;
+        put("metrics.csv", &crate::metrics_table::csv(self))?;
         put("fig13.json", &json(&self.response))?;
         let f12 = fig12(self);
         let f13 = fig13(&self.response);

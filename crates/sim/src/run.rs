@@ -12,6 +12,7 @@ use crate::plant::Plant;
 use crate::recorder::Recorder;
 use crate::scenario::Scenario;
 use crate::trajectory::Trajectory;
+use kangaroo_analysis::metrics::{Metrics, MetricsAccumulator};
 use kangaroo_control::Controller;
 use kangaroo_mechanics::{Balance, Leg, Preloads, equilibrium_leg};
 use kangaroo_road::Road;
@@ -94,6 +95,9 @@ pub struct RunOutput {
     pub events: Events,
     /// The static balance.
     pub equilibrium: EquilibriumReport,
+    /// Ride comfort, road holding, working space and energy, from every controller sample
+    /// (whatever `record_every`).
+    pub metrics: Metrics,
 }
 
 /// Largest static tyre compression a model may have [m]: a passenger-car tyre's section height
@@ -129,6 +133,13 @@ pub fn build_leg(model: &Model) -> Result<(Leg, EquilibriumReport), ModelError> 
         });
     }
     Ok((leg.clone(), report))
+}
+
+/// The names of the bump stops of the leg of `model` (none if the leg cannot be built).
+pub fn stop_names(model: &Model) -> Vec<String> {
+    build_leg(model)
+        .map(|(leg, _)| leg.system.stops.iter().map(|s| s.name.clone()).collect())
+        .unwrap_or_default()
 }
 
 fn report(leg: &Leg, b: &Balance, model: &Model) -> EquilibriumReport {
@@ -215,6 +226,14 @@ pub fn run_on_road(
     plant.rhs(t, &y, &mut dy).map_err(mech(t, 0))?;
     let mut rec = Recorder::new(&leg, &plant, model);
     let mut events = rec.empty_events();
+    let mut metrics = MetricsAccumulator::new(&rec.metrics_setup(equilibrium.preloads.tyre, ts))
+        .map_err(|e| ModelError::Invalid {
+            key: "control.sample_period".into(),
+            value: ts.to_string(),
+            allowed: e.to_string(),
+        })?;
+    let (sample, touching) = rec.metric_sample(&plant);
+    metrics.push(&sample, touching);
     traj.push(&rec.row(&plant, t, &y));
     for k in 0..samples {
         let sensors = rec.sensors(&plant, t);
@@ -251,6 +270,8 @@ pub fn run_on_road(
         }
         plant.rhs(t, &y, &mut dy).map_err(mech(t, k + 1))?;
         rec.events(&plant, ts, &mut events);
+        let (sample, touching) = rec.metric_sample(&plant);
+        metrics.push(&sample, touching);
         if ((k + 1) as usize).is_multiple_of(scenario.record_every) {
             traj.push(&rec.row(&plant, t, &y));
         }
@@ -268,5 +289,6 @@ pub fn run_on_road(
         stats: integrator.stats,
         events,
         equilibrium,
+        metrics: metrics.finish(),
     })
 }
