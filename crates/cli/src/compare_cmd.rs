@@ -26,7 +26,8 @@ pub struct CompareArgs {
     /// Seed of a random road (replaces the road's own `seed`).
     #[arg(long)]
     pub seed: Option<u64>,
-    /// Comma-separated systems: passive, fuzzy, pid, quarter-car; the first is the reference
+    /// Comma-separated systems: the leg in any mode (passive, fuzzy, pid, bias, skyhook,
+    /// groundhook, hybrid) and quarter-car; the first is the reference
     /// of the ratios.
     #[arg(long, default_value = "passive,fuzzy,pid,quarter-car")]
     pub systems: String,

@@ -27,9 +27,9 @@ pub enum System {
 }
 
 impl System {
-    /// Every system, in the default order.
+    /// Every system: the leg in every mode the project has, then the quarter car.
     pub fn all() -> Vec<System> {
-        let mut v: Vec<System> = Mode::ALL.iter().map(|&m| System::Leg(m)).collect();
+        let mut v: Vec<System> = Mode::EVERY.iter().map(|&m| System::Leg(m)).collect();
         v.push(System::QuarterCar);
         v
     }
@@ -54,7 +54,7 @@ impl System {
         for item in list.split(',').map(str::trim) {
             let s = System::all()
                 .into_iter()
-                .find(|s| s.name() == item)
+                .find(|s| s.name().eq_ignore_ascii_case(item))
                 .ok_or_else(|| bad(&format!("`{item}` is not a system")))?;
             if out.contains(&s) {
                 return Err(bad(&format!("`{item}` is given twice")));

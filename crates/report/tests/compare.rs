@@ -46,8 +46,16 @@ fn every_system_runs_the_same_road_and_the_first_is_the_reference() {
 
 #[test]
 fn a_bad_system_list_names_the_flag_and_the_choices() {
-    for bad in ["passive,skyhook", "pid,pid", ""] {
+    for bad in ["passive,skyhok", "pid,pid", ""] {
         let e = System::parse_list(bad).unwrap_err().to_string();
         assert!(e.contains("--systems") && e.contains("quarter-car"), "{e}");
     }
+}
+
+#[test]
+fn every_mode_is_a_system() {
+    let all: Vec<&str> = kangaroo_sim::Mode::EVERY.iter().map(|m| m.name()).collect();
+    let list = format!("{},quarter-car", all.join(","));
+    assert_eq!(System::parse_list(&list).unwrap().len(), all.len() + 1);
+    assert_eq!(System::parse_list("Skyhook,PID").unwrap().len(), 2);
 }
