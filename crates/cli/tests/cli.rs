@@ -69,7 +69,7 @@ fn simulate_writes_trajectory_and_summary() {
         "theta4_deg",
         "foot_deflection_m",
         "thigh_force_n",
-        "pam3_force_n",
+        "thigh_pam_force_n",
         "tyre_force_n",
         "suspension_deflection_m",
         "kinetic_energy_j",

@@ -127,9 +127,9 @@ pub fn run_panels(ch: &Channels) -> Vec<Panel> {
             "Muscle tensions",
             "[N]",
             &[
-                ("pam1_force_n", "foot"),
-                ("pam2_force_n", "calf"),
-                ("pam3_force_n", "thigh"),
+                ("foot_pam_force_n", "foot"),
+                ("calf_pam_force_n", "calf"),
+                ("thigh_pam_force_n", "thigh"),
             ],
         ),
         panel(
@@ -148,9 +148,9 @@ pub fn run_panels(ch: &Channels) -> Vec<Panel> {
             "Muscle pressures",
             "[bar]",
             &[
-                ("pam1_pressure_bar", "foot"),
-                ("pam2_pressure_bar", "calf"),
-                ("pam3_pressure_bar", "thigh"),
+                ("foot_pam_pressure_bar", "foot"),
+                ("calf_pam_pressure_bar", "calf"),
+                ("thigh_pam_pressure_bar", "thigh"),
             ],
         ),
     ]

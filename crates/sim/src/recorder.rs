@@ -253,9 +253,9 @@ impl<'a> Recorder<'a> {
             bar[0],
             bar[1],
             bar[2],
-            eps[0],
-            eps[1],
-            eps[2],
+            100.0 * eps[0],
+            100.0 * eps[1],
+            100.0 * eps[2],
         ]
     }
 }

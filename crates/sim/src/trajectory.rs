@@ -5,11 +5,13 @@ use std::io::Write;
 
 /// The recorded channels, in column order. Angles in degrees; the unit is in each name.
 ///
-/// PAM channels, per muscle 1 foot, 2 calf, 3 thigh: `pamN_force_n` is the tension the muscle
-/// delivers (0 in passive mode), `pamN_command_n` the controller's held command (a change
-/// around the bias tension in the `bias` realisation), `pamN_pressure_bar` the actual gauge
-/// pressure, `pamN_contraction` the geometric contraction `(l0 − l)/l0` of the line (not
-/// clamped to the datasheet range).
+/// Lines and muscles are named by line: `foot`, `calf`, `thigh` (the paper's PAM 1
+/// "gastrocnemius", 2 and 3). Per muscle, `<line>_pam_force_n` is the tension it delivers (0 in
+/// passive mode), `<line>_pam_command_n` the controller's held command (a change around the bias
+/// tension in the `bias` realisation), `<line>_pam_pressure_bar` the actual gauge pressure in
+/// bar, `<line>_pam_contraction_pct` the geometric contraction `100 (l0 − l)/l0` of the line in
+/// percent (not clamped to the datasheet range). `theta1_deg` … `theta4_deg` are the absolute
+/// angles of rods 1–4 from +x (Table 4's θ1…θ4; the bump stops carry the same names).
 pub const COLUMNS: &[&str] = &[
     "t_s",
     "road_z_m",
@@ -29,9 +31,9 @@ pub const COLUMNS: &[&str] = &[
     "foot_force_n",
     "calf_force_n",
     "thigh_force_n",
-    "pam1_force_n",
-    "pam2_force_n",
-    "pam3_force_n",
+    "foot_pam_force_n",
+    "calf_pam_force_n",
+    "thigh_pam_force_n",
     "tyre_force_n",
     "suspension_deflection_m",
     "kinetic_energy_j",
@@ -40,15 +42,15 @@ pub const COLUMNS: &[&str] = &[
     "road_work_j",
     "actuator_work_j",
     "energy_error_j",
-    "pam1_command_n",
-    "pam2_command_n",
-    "pam3_command_n",
-    "pam1_pressure_bar",
-    "pam2_pressure_bar",
-    "pam3_pressure_bar",
-    "pam1_contraction",
-    "pam2_contraction",
-    "pam3_contraction",
+    "foot_pam_command_n",
+    "calf_pam_command_n",
+    "thigh_pam_command_n",
+    "foot_pam_pressure_bar",
+    "calf_pam_pressure_bar",
+    "thigh_pam_pressure_bar",
+    "foot_pam_contraction_pct",
+    "calf_pam_contraction_pct",
+    "thigh_pam_contraction_pct",
 ];
 
 /// Index of a column by name.

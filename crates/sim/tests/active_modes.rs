@@ -8,6 +8,9 @@ use kangaroo_road::RoadSpec;
 use kangaroo_sim::run::build_leg;
 use kangaroo_sim::{Mode, Model, RunOutput, Scenario, run_mode};
 
+/// The muscle lines, in actuator order.
+const LINES: [&str; 3] = ["foot", "calf", "thigh"];
+
 fn scenario(road: &str, speed_kmh: f64, duration: f64) -> Scenario {
     Scenario {
         road: RoadSpec::parse(road).unwrap(),
@@ -42,8 +45,8 @@ fn every_mode_rests_at_the_table4_posture_on_a_flat_road() {
             assert!(w < 1e-6, "{}: {name} drifts to {w} m", mode.name());
         }
         assert!(worst(&out, "body_acc_mps2") < 1e-6, "{}", mode.name());
-        for i in 1..=3 {
-            assert!(worst(&out, &format!("pam{i}_command_n")) < 1e-6);
+        for line in LINES {
+            assert!(worst(&out, &format!("{line}_pam_command_n")) < 1e-6);
         }
     }
 }
@@ -60,22 +63,25 @@ fn active_modes_are_stable_and_within_the_pam_limits_on_class_d_like_roads() {
             let out = run_mode(&model, &scenario(road, speed, duration), mode)
                 .unwrap_or_else(|e| panic!("{what}: {e}"));
             assert!(worst(&out, "body_z_m") < 0.2, "{what}: body leaves ±0.2 m");
-            for i in 1..=3 {
+            for (i, line) in LINES.iter().enumerate() {
                 let p = out
                     .trajectory
-                    .channel(&format!("pam{i}_pressure_bar"))
+                    .channel(&format!("{line}_pam_pressure_bar"))
                     .unwrap();
-                let f = out.trajectory.channel(&format!("pam{i}_force_n")).unwrap();
+                let f = out
+                    .trajectory
+                    .channel(&format!("{line}_pam_force_n"))
+                    .unwrap();
                 assert!(
                     p.iter().all(|p| (0.0..=6.0).contains(p)),
-                    "{what}: pam{i} pressure"
+                    "{what}: {line} pressure"
                 );
-                let f_max = max_tension(&model, i - 1);
+                let f_max = max_tension(&model, i);
                 assert!(
                     f.iter().all(|f| (0.0..=f_max).contains(f)),
-                    "{what}: pam{i} tension outside [0, {f_max}] N"
+                    "{what}: {line} tension outside [0, {f_max}] N"
                 );
-                assert!(f.iter().any(|f| *f > 0.0), "{what}: pam{i} never pulls");
+                assert!(f.iter().any(|f| *f > 0.0), "{what}: {line} never pulls");
             }
             let s = &out.events.pams;
             assert_eq!(s.len(), 3);
@@ -95,17 +101,18 @@ fn passive_mode_has_pam_channels_but_no_muscle_force() {
         Mode::Passive,
     )
     .unwrap();
-    for i in 1..=3 {
+    for line in LINES {
         for c in ["force_n", "command_n", "pressure_bar"] {
-            assert_eq!(worst(&out, &format!("pam{i}_{c}")), 0.0, "pam{i}_{c}");
+            let name = format!("{line}_pam_{c}");
+            assert_eq!(worst(&out, &name), 0.0, "{name}");
         }
-        let eps = out
+        let pct = out
             .trajectory
-            .channel(&format!("pam{i}_contraction"))
+            .channel(&format!("{line}_pam_contraction_pct"))
             .unwrap();
         assert!(
-            eps.iter().all(|e| (-0.1..0.3).contains(e)),
-            "pam{i} contraction"
+            pct.iter().all(|e| (-10.0..30.0).contains(e)),
+            "{line} contraction"
         );
     }
     assert!(out.events.pams.iter().all(|p| p.saturated_time_s == 0.0));
@@ -118,9 +125,9 @@ fn the_bias_tension_is_taken_off_the_spring_preloads() {
     let t = fitted.equilibrium.pam_static_tension_n;
     // 3 bar at the static lengths: several hundred newtons per muscle.
     assert!(t.iter().all(|t| (200.0..1000.0).contains(t)), "{t:?}");
-    let f = fitted.trajectory.channel("pam1_force_n").unwrap();
+    let f = fitted.trajectory.channel("foot_pam_force_n").unwrap();
     assert!((f[0] - t[0]).abs() < 1e-9);
-    let p = fitted.trajectory.channel("pam1_pressure_bar").unwrap();
+    let p = fitted.trajectory.channel("foot_pam_pressure_bar").unwrap();
     assert!((p[0] - model.pam.bias_pressure / BAR).abs() < 1e-9);
 }
 
