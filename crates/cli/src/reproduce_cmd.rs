@@ -64,10 +64,11 @@ pub fn run(g: &Global, a: &ReproduceArgs) -> Result<(), Failure> {
         dir: a.out.join(".cache"),
         resume: a.resume,
     };
-    let rep = reproduce_cached(&model, &cfg, Some(&cache)).map_err(|e| match e {
+    let mut rep = reproduce_cached(&model, &cfg, Some(&cache)).map_err(|e| match e {
         ReportError::Config { .. } | ReportError::Model(_) => Failure::Input(e.into()),
         other => Failure::Run(other.into()),
     })?;
+    rep.provenance = Some(crate::provenance(&model));
     let files = rep
         .write(&a.out)
         .with_context(|| format!("writing the reproduction to {}", a.out.display()))

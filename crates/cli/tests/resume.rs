@@ -153,6 +153,11 @@ fn killed_reproduce_leaves_complete_files_and_resumes_to_the_same_results() {
         }
     }
     assert!(a.keys().filter(|n| n.ends_with(".csv")).count() >= 10);
+    // Provenance in run.json and the report, a table of contents with anchors.
+    let run: serde_json::Value = serde_json::from_slice(&b["run.json"]).unwrap();
+    assert_eq!(run["provenance"]["command_line"][1], "reproduce");
+    let html = String::from_utf8_lossy(&b["report.html"]);
+    assert!(html.contains("<h2 id=\"provenance\">") && html.contains("href=\"#provenance\""));
     let _ = std::fs::remove_dir_all(&cut);
     let _ = std::fs::remove_dir_all(&whole);
 }

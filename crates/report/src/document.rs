@@ -37,10 +37,46 @@ fn inline(s: &str) -> String {
     out
 }
 
-/// Markdown, with figures linked as `stem.svg` beside the file.
+/// The anchor of a heading, as GitHub forms it: lower case, letters, digits, `-` and `_` kept,
+/// spaces turned into `-`, everything else dropped.
+pub fn slug(title: &str) -> String {
+    title
+        .to_lowercase()
+        .chars()
+        .filter_map(|c| match c {
+            ' ' => Some('-'),
+            c if c.is_alphanumeric() || c == '-' || c == '_' => Some(c),
+            _ => None,
+        })
+        .collect()
+}
+
+/// The sections and subsections (levels 2 and 3) of `blocks`, for a table of contents.
+fn contents(blocks: &[Block]) -> Vec<(u8, &str)> {
+    blocks
+        .iter()
+        .filter_map(|b| match b {
+            Block::Heading(l @ 2..=3, t) => Some((*l, t.as_str())),
+            _ => None,
+        })
+        .collect()
+}
+
+/// Whether the table of contents goes after block `i`: after the title (the first level-1
+/// heading), or before everything when there is none.
+fn contents_after(blocks: &[Block], i: usize) -> bool {
+    let title = blocks
+        .iter()
+        .position(|b| matches!(b, Block::Heading(1, _)));
+    title == Some(i)
+}
+
+/// Markdown, with a table of contents after the title and figures linked as `stem.svg` beside
+/// the file.
 pub fn markdown(blocks: &[Block]) -> String {
     let mut s = String::new();
-    for b in blocks {
+    let toc = contents(blocks);
+    for (i, b) in blocks.iter().enumerate() {
         match b {
             Block::Heading(l, t) => {
                 let _ = writeln!(s, "{} {t}\n", "#".repeat(*l as usize));
@@ -78,6 +114,14 @@ pub fn markdown(blocks: &[Block]) -> String {
                 );
             }
         }
+        if contents_after(blocks, i) && !toc.is_empty() {
+            s.push_str("Contents:\n\n");
+            for (l, t) in &toc {
+                let indent = "  ".repeat(usize::from(*l - 2));
+                let _ = writeln!(s, "{indent}- [{t}](#{})", slug(t));
+            }
+            s.push('\n');
+        }
     }
     s
 }
@@ -95,10 +139,11 @@ pub fn html(title: &str, blocks: &[Block]) -> String {
          <style>{STYLE}</style>\n</head>\n<body>\n",
         escape(title)
     );
-    for b in blocks {
+    let toc = contents(blocks);
+    for (i, b) in blocks.iter().enumerate() {
         match b {
             Block::Heading(l, t) => {
-                let _ = writeln!(s, "<h{l}>{}</h{l}>", inline(t));
+                let _ = writeln!(s, "<h{l} id=\"{}\">{}</h{l}>", slug(t), inline(t));
             }
             Block::Para(t) => {
                 let _ = writeln!(s, "<p>{}</p>", inline(t));
@@ -134,7 +179,47 @@ pub fn html(title: &str, blocks: &[Block]) -> String {
                 );
             }
         }
+        if contents_after(blocks, i) && !toc.is_empty() {
+            s.push_str("<nav>\n<p>Contents:</p>\n<ul>\n");
+            for (l, t) in &toc {
+                let style = if *l == 3 {
+                    " style=\"margin-left:1.5em\""
+                } else {
+                    ""
+                };
+                let _ = writeln!(
+                    s,
+                    "<li{style}><a href=\"#{}\">{}</a></li>",
+                    slug(t),
+                    inline(t)
+                );
+            }
+            s.push_str("</ul>\n</nav>\n");
+        }
     }
     s.push_str("</body>\n</html>\n");
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_contents_link_every_section_by_its_anchor() {
+        let blocks = vec![
+            Block::Heading(1, "Report".into()),
+            Block::Para("intro".into()),
+            Block::Heading(2, "Table 6: roads".into()),
+            Block::Heading(3, "Fig. 12 (a–j)".into()),
+        ];
+        assert_eq!(slug("Table 6: roads"), "table-6-roads");
+        let md = markdown(&blocks);
+        assert!(md.contains("- [Table 6: roads](#table-6-roads)"), "{md}");
+        assert!(md.contains("  - [Fig. 12 (a–j)](#fig-12-aj)"), "{md}");
+        assert!(md.find("Contents").unwrap() < md.find("intro").unwrap());
+        let page = html("r", &blocks);
+        assert!(page.contains("<h2 id=\"table-6-roads\">"), "{page}");
+        assert!(page.contains("<a href=\"#table-6-roads\">"), "{page}");
+    }
 }

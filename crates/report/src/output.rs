@@ -140,7 +140,7 @@ impl Reproduction {
         let specs: [(&str, &str, &[Panel], Layout); 3] = [
             (
                 "fig12",
-                "Fig. 12: vertical response of the suspension (ours)",
+                "Fig. 12: vertical response of the suspension (ours; solid: the bump or rising step, dashed: the pothole or falling step; random roads: seed 1)",
                 &f12,
                 grid(2, (600, 340)),
             ),
@@ -183,6 +183,7 @@ impl Reproduction {
             "jobs": self.jobs,
             "wall_time_s": self.wall_time_s,
             "timing_s": self.timing,
+            "provenance": self.provenance,
         });
         put("run.json", &format!("{run:#}\n"))?;
         written.extend(pngs);

@@ -272,6 +272,19 @@ pub fn document(rep: &Reproduction, figs: &Figures, checks: &[ClaimCheck]) -> Ve
     b.push(t::claims(checks));
     b.push(Block::Heading(2, "Why the numbers differ".into()));
     b.push(Block::List(discussion(rep)));
+    if let Some(p) = &rep.provenance {
+        b.push(Block::Heading(2, "Provenance".into()));
+        b.push(Block::List(vec![
+            format!("tool: {}", p.tool),
+            format!(
+                "commit: {}",
+                p.git_commit.as_deref().unwrap_or("not known to this build")
+            ),
+            format!("command line: `{}`", p.command_line.join(" ")),
+            format!("date (UTC): {}", p.date_utc),
+            format!("model fingerprint: `{}`", p.model_fingerprint),
+        ]));
+    }
     b.push(Block::Heading(2, "Timing".into()));
     b.push(Block::Table(
         vec!["jobs".into(), "computation [s], summed over threads".into()],

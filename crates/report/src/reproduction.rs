@@ -58,6 +58,9 @@ pub struct Reproduction {
     /// Seconds of computation per group of jobs, summed over threads (not deterministic: never
     /// written to a CSV).
     pub timing: Vec<(String, f64)>,
+    /// Where the reproduction came from (set by the caller: the command line and the build
+    /// commit are the binary's), written to `run.json` and the report.
+    pub provenance: Option<kangaroo_sim::provenance::Provenance>,
 }
 
 /// A time-domain road, tabulated by the first job that needs it.
@@ -309,5 +312,6 @@ pub fn reproduce_cached(
         jobs: jobs.len(),
         resumed: resumed.into_inner(),
         timing,
+        provenance: None,
     })
 }
