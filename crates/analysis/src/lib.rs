@@ -2,5 +2,6 @@
 #![warn(missing_docs)]
 
 pub mod metrics;
+pub mod number;
 pub mod psd;
 pub mod stats;

@@ -161,10 +161,14 @@ impl Metrics {
             .unwrap_or_default()
     }
 
-    /// The cells of a CSV row in [`Metrics::names`] order: numbers in Rust's shortest
-    /// round-trip form, then the comfort band.
+    /// The cells of a CSV row in [`Metrics::names`] order: numbers as
+    /// [`crate::number::number`] writes them, then the comfort band.
     pub fn cells(&self) -> Vec<String> {
-        let mut c: Vec<String> = self.values.iter().map(|(_, v)| v.to_string()).collect();
+        let mut c: Vec<String> = self
+            .values
+            .iter()
+            .map(|(_, v)| crate::number::number(*v))
+            .collect();
         c.push(self.comfort_band.clone());
         c
     }

@@ -16,6 +16,8 @@ pub const MAX_RATE: f64 = 1.0e3;
 pub struct Guard {
     reference: Vec<f64>,
     limit: Vec<f64>,
+    /// Unit of each limit, for the message.
+    unit: Vec<&'static str>,
 }
 
 impl Guard {
@@ -30,7 +32,18 @@ impl Guard {
                 CoordKind::Angle => MAX_ROTATION,
             })
             .collect();
-        Self { reference, limit }
+        let unit = idx
+            .iter()
+            .map(|&k| match system.coords[k].kind {
+                CoordKind::Length => "m",
+                CoordKind::Angle => "rad",
+            })
+            .collect();
+        Self {
+            reference,
+            limit,
+            unit,
+        }
     }
 
     /// The first offending entry of `y = [q_u, q̇_u]`: `(index, value, why)`.
@@ -44,7 +57,10 @@ impl Guard {
                 return Some((
                     i,
                     v,
-                    format!("is more than {} from its static value", self.limit[i]),
+                    format!(
+                        "is more than {} {} from its static value (check the road and the model's units: a road of metres where millimetres were meant does this)",
+                        self.limit[i], self.unit[i]
+                    ),
                 ));
             }
             if i >= n && v.abs() > MAX_RATE {
