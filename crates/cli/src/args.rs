@@ -118,3 +118,20 @@ pub struct SimulateArgs {
     #[arg(long)]
     pub plot: bool,
 }
+
+/// The `--road` spec, its seed replaced by `--seed` if given; bad input names the flag.
+pub fn road_with_seed(
+    spec: &str,
+    seed: Option<u64>,
+) -> Result<kangaroo_road::RoadSpec, crate::Failure> {
+    let mut road = kangaroo_road::RoadSpec::parse(spec)
+        .map_err(|e| anyhow::anyhow!("--road `{spec}`: {e}"))?;
+    if let Some(seed) = seed
+        && !road.set_seed(seed)
+    {
+        return Err(crate::Failure::Input(anyhow::anyhow!(
+            "--seed {seed}: the road `{spec}` is not random and has no seed; drop --seed or use an iso8608 road"
+        )));
+    }
+    Ok(road)
+}

@@ -3,7 +3,7 @@
 use crate::Failure;
 use anyhow::{Context, anyhow};
 use clap::Args;
-use kangaroo_road::{Band, RoadSpec, Table6Options, table6_comparison};
+use kangaroo_road::{Band, Table6Options, table6_comparison};
 use kangaroo_sim::output::write_atomic;
 use std::path::PathBuf;
 
@@ -47,15 +47,7 @@ pub fn run(a: &RoadArgs) -> Result<(), Failure> {
     if a.table6 {
         return table6(a.seed.unwrap_or(1));
     }
-    let mut spec = RoadSpec::parse(&a.road).map_err(|e| anyhow!("--road `{}`: {e}", a.road))?;
-    if let Some(seed) = a.seed
-        && !spec.set_seed(seed)
-    {
-        return Err(Failure::Input(anyhow!(
-            "--seed {seed}: the road `{}` is not random and has no seed; drop --seed or use an iso8608 road",
-            a.road
-        )));
-    }
+    let spec = crate::args::road_with_seed(&a.road, a.seed)?;
     let bad = |flag: &str, v: f64, allowed: &str| {
         Failure::Input(anyhow!("{flag} = {v} is not allowed: expected {allowed}"))
     };

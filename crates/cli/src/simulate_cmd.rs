@@ -4,7 +4,6 @@ use crate::Failure;
 use crate::args::{Global, SimulateArgs};
 use crate::model_cmd::resolve;
 use anyhow::{Context, anyhow};
-use kangaroo_road::RoadSpec;
 use kangaroo_sim::output::write_atomic;
 use kangaroo_sim::summary::Summary;
 use kangaroo_sim::{Mode, RunError, RunOutput, Scenario, StartCheck};
@@ -17,15 +16,7 @@ pub fn run(g: &Global, a: &SimulateArgs) -> Result<(), Failure> {
         println!("{}", kangaroo_road::grammar_help());
         return Ok(());
     }
-    let mut road = RoadSpec::parse(&a.road).map_err(|e| anyhow!("--road `{}`: {e}", a.road))?;
-    if let Some(seed) = a.seed
-        && !road.set_seed(seed)
-    {
-        return Err(Failure::Input(anyhow!(
-            "--seed {seed}: the road `{}` is not random and has no seed; drop --seed or use an iso8608 road",
-            a.road
-        )));
-    }
+    let road = crate::args::road_with_seed(&a.road, a.seed)?;
     let scenario = Scenario {
         road,
         speed_kmh: a.speed,
