@@ -6,6 +6,15 @@ use crate::integrator::Method;
 use crate::model::Model;
 use kangaroo_control::MAX_RESOLUTION;
 
+/// Longest rod a leg may have [m] (the paper's are 0.21–0.42 m).
+pub const MAX_ROD_LENGTH: f64 = 5.0;
+
+/// Heaviest body a model may have [kg] (the paper's quarter vehicle is 450 kg).
+pub const MAX_MASS: f64 = 1.0e4;
+
+/// Stiffest tyre a model may have [N/m] (a car tyre is ≈ 2e5).
+pub const MAX_TYRE_STIFFNESS: f64 = 1.0e8;
+
 struct Check(Vec<ModelError>);
 
 impl Check {
@@ -38,7 +47,21 @@ impl Model {
             ("body", &l.body),
         ] {
             c.positive(&format!("leg.{name}.length"), rod.length, "m");
+            c.rule(
+                rod.length <= MAX_ROD_LENGTH,
+                &format!("leg.{name}.length"),
+                rod.length,
+                &format!(
+                    "a rod length of at most {MAX_ROD_LENGTH} [m] (lengths are in metres: 280 mm is 0.28)"
+                ),
+            );
             c.positive(&format!("leg.{name}.mass"), rod.mass, "kg");
+            c.rule(
+                rod.mass <= MAX_MASS,
+                &format!("leg.{name}.mass"),
+                rod.mass,
+                &format!("a mass of at most {MAX_MASS} [kg] (a quarter vehicle)"),
+            );
             c.non_negative(&format!("leg.{name}.inertia"), rod.inertia, "kg·m²");
             c.rule(
                 rod.angle_deg.abs() <= 360.0,
@@ -59,6 +82,14 @@ impl Model {
         }
         c.positive("leg.tyre.mass", l.tyre.mass, "kg");
         c.positive("leg.tyre.stiffness", l.tyre.stiffness, "N/m");
+        c.rule(
+            l.tyre.stiffness <= MAX_TYRE_STIFFNESS,
+            "leg.tyre.stiffness",
+            l.tyre.stiffness,
+            &format!(
+                "a tyre stiffness of at most {MAX_TYRE_STIFFNESS:e} [N/m] (a stiffer tyre is a rigid wheel, and its mode is beyond any integrator step)"
+            ),
+        );
         c.non_negative("leg.tyre.damping", l.tyre.damping, "N·s/m");
         c.non_negative("leg.stops.stiffness", l.stops.stiffness, "N·m/rad");
         c.non_negative("leg.stops.damping", l.stops.damping, "N·m·s/rad");

@@ -20,9 +20,19 @@ const MODEL_RULES: &[Rule] = &[
         "a positive number [m]",
     ),
     (
+        &["leg.metatarsal.length=280"],
+        "leg.metatarsal.length",
+        "at most 5 [m] (lengths are in metres",
+    ),
+    (
         &["leg.metatarsal.mass=-6"],
         "leg.metatarsal.mass",
         "a positive number [kg]",
+    ),
+    (
+        &["leg.metatarsal.mass=450000"],
+        "leg.metatarsal.mass",
+        "at most 10000 [kg]",
     ),
     (
         &["leg.metatarsal.inertia=-0.1"],
@@ -40,9 +50,19 @@ const MODEL_RULES: &[Rule] = &[
         "a positive number [m]",
     ),
     (
+        &["leg.tibia.length=280"],
+        "leg.tibia.length",
+        "at most 5 [m] (lengths are in metres",
+    ),
+    (
         &["leg.tibia.mass=0"],
         "leg.tibia.mass",
         "a positive number [kg]",
+    ),
+    (
+        &["leg.tibia.mass=450000"],
+        "leg.tibia.mass",
+        "at most 10000 [kg]",
     ),
     (
         &["leg.tibia.inertia=-1"],
@@ -60,9 +80,19 @@ const MODEL_RULES: &[Rule] = &[
         "a positive number [m]",
     ),
     (
+        &["leg.femur.length=280"],
+        "leg.femur.length",
+        "at most 5 [m] (lengths are in metres",
+    ),
+    (
         &["leg.femur.mass=-4"],
         "leg.femur.mass",
         "a positive number [kg]",
+    ),
+    (
+        &["leg.femur.mass=450000"],
+        "leg.femur.mass",
+        "at most 10000 [kg]",
     ),
     (
         &["leg.femur.inertia=-0.47"],
@@ -80,9 +110,19 @@ const MODEL_RULES: &[Rule] = &[
         "a positive number [m]",
     ),
     (
+        &["leg.body.length=280"],
+        "leg.body.length",
+        "at most 5 [m] (lengths are in metres",
+    ),
+    (
         &["leg.body.mass=-450"],
         "leg.body.mass",
         "a positive number [kg]",
+    ),
+    (
+        &["leg.body.mass=450000"],
+        "leg.body.mass",
+        "at most 10000 [kg]",
     ),
     (
         &["leg.body.inertia=-0.15"],
@@ -135,6 +175,11 @@ const MODEL_RULES: &[Rule] = &[
         &["leg.tyre.stiffness=0"],
         "leg.tyre.stiffness",
         "a positive number [N/m]",
+    ),
+    (
+        &["leg.tyre.stiffness=1e30"],
+        "leg.tyre.stiffness",
+        "at most 1e8 [N/m]",
     ),
     (
         &["leg.tyre.damping=-500"],
