@@ -648,3 +648,19 @@ fn a_whole_summary_loads_as_the_model_it_ran() {
     assert_eq!(stdout(&back), stdout(&want));
     std::fs::remove_dir_all(&out).ok();
 }
+
+#[test]
+fn a_mistyped_choice_names_the_key_the_choices_and_the_nearest() {
+    // Was: "model: unknown variant `revolut`, expected `fixed` or `revolute`".
+    let o = kangaroo(&["--set", "variant.metatarsal=revolut", "modes"]);
+    refused(
+        &o,
+        &[
+            "`variant.metatarsal` = revolut",
+            "fixed, revolute",
+            "did you mean `revolute`",
+        ],
+    );
+    let o = kangaroo(&["--set", "skyhook.velocity=measure", "modes"]);
+    refused(&o, &["skyhook.velocity", "did you mean `measured`"]);
+}

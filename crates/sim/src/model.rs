@@ -105,10 +105,7 @@ impl Model {
             }
             merge(&mut merged, &default, patch, "")?;
         }
-        let model = Model::deserialize(merged).map_err(|e| ModelError::Toml {
-            origin: "model".into(),
-            message: e.to_string(),
-        })?;
+        let model = Model::deserialize(merged).map_err(|e| choice_error(&e.to_string()))?;
         model.validate()?;
         Ok(model)
     }
@@ -116,6 +113,39 @@ impl Model {
     /// This model as TOML.
     pub fn to_toml(&self) -> String {
         toml::to_string(self).unwrap_or_default()
+    }
+}
+
+/// The deserializer's message, reworded where a key takes one of a few names: serde says
+/// "unknown variant `revolut`, expected `fixed` or `revolute`\nin `variant.metatarsal`"; this
+/// says which key, the choices and the nearest one.
+fn choice_error(message: &str) -> ModelError {
+    let plain = || ModelError::Toml {
+        origin: "model".into(),
+        message: message.to_string(),
+    };
+    let Some(rest) = message.strip_prefix("unknown variant `") else {
+        return plain();
+    };
+    let Some((given, rest)) = rest.split_once("`, expected ") else {
+        return plain();
+    };
+    let (choices, key) = match rest.split_once("\nin `") {
+        Some((c, k)) => (c, k.trim_end().trim_end_matches('`')),
+        None => return plain(),
+    };
+    let names: Vec<&str> = choices
+        .split(['`', ','])
+        .map(|w| w.trim().trim_start_matches("or ").trim())
+        .filter(|w| !w.is_empty() && *w != "or" && *w != "one of")
+        .collect();
+    let hint = nearest(&given.to_ascii_lowercase(), &names)
+        .map(|n| format!(" (did you mean `{n}`?)"))
+        .unwrap_or_default();
+    ModelError::Invalid {
+        key: key.to_string(),
+        value: given.to_string(),
+        allowed: format!("one of {}{hint}", names.join(", ")),
     }
 }
 
