@@ -81,6 +81,8 @@ where
             .x_desc(&p.x_label)
             .y_desc(&p.y_label)
             .label_style(("sans-serif", 12))
+            .x_label_formatter(&|v| tick(*v))
+            .y_label_formatter(&|v| tick(*v))
             .light_line_style(RGBColor(235, 235, 235))
             .draw()
             .map_err(e)?;
@@ -91,8 +93,15 @@ where
                 .map(|(x, y)| (x, y.clamp(y0, y1)))
                 .collect();
             let style = PALETTE[s.colour % PALETTE.len()].stroke_width(1);
-            let legend =
-                move |(x, y): (i32, i32)| PathElement::new(vec![(x, y), (x + 18, y)], style);
+            // The legend swatch has the line's own dash pattern.
+            let dashed = s.stroke == Stroke::Dashed;
+            let legend = move |(x, y): (i32, i32)| {
+                // Two segments, touching for a solid line, apart for a dashed one.
+                let (a, b) = if dashed { (6, 10) } else { (9, 9) };
+                EmptyElement::at((x, y))
+                    + PathElement::new(vec![(0, 0), (a, 0)], style)
+                    + PathElement::new(vec![(b, 0), (16, 0)], style)
+            };
             match s.stroke {
                 Stroke::Solid => chart.draw_series(LineSeries::new(pts, style)),
                 Stroke::Dashed => chart.draw_series(DashedLineSeries::new(pts, 6, 4, style)),
@@ -111,6 +120,12 @@ where
             .map_err(e)?;
     }
     root.present().map_err(e)
+}
+
+/// A tick label: the value rounded to 12 significant digits and written shortest, so that a
+/// grid value of −0.0 or 0.30000000000000004 reads `0` or `0.3`.
+fn tick(v: f64) -> String {
+    kangaroo_analysis::number::number(v)
 }
 
 /// The panels as an SVG document.
