@@ -53,29 +53,10 @@ impl Layout {
     }
 }
 
-fn draw<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    panels: &[Panel],
-    layout: &Layout,
-) -> Result<(), String>
-where
-    DB::ErrorType: 'static,
-{
-    let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
-    root.fill(&WHITE).map_err(e)?;
-    let rows = panels.len().div_ceil(layout.cols.max(1));
-    let areas = root.split_evenly((rows, layout.cols.max(1)));
-    for (p, area) in panels.iter().zip(areas.iter()) {
-        let x0 = p.x.first().copied().unwrap_or(0.0);
-        let x1 = p.x.last().copied().unwrap_or(1.0).max(x0 + 1e-9);
-        let (y0, y1) = p.y_range();
-        let mut chart = ChartBuilder::on(area)
-            .caption(&p.title, ("sans-serif", 15))
-            .margin(10)
-            .x_label_area_size(34)
-            .y_label_area_size(62)
-            .build_cartesian_2d(x0..x1, y0..y1)
-            .map_err(e)?;
+/// The mesh, the series and the legend of one panel, on a chart of either axis kind.
+macro_rules! chart_body {
+    ($chart:ident, $p:ident, $layout:ident, $y0:ident, $y1:ident, $e:ident) => {
+        let (p, layout, y0, y1, e, chart) = ($p, $layout, $y0, $y1, &$e, &mut $chart);
         chart
             .configure_mesh()
             .x_desc(&p.x_label)
@@ -118,6 +99,43 @@ where
             .label_font(("sans-serif", 11))
             .draw()
             .map_err(e)?;
+    };
+}
+
+fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    panels: &[Panel],
+    layout: &Layout,
+) -> Result<(), String>
+where
+    DB::ErrorType: 'static,
+{
+    let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
+    root.fill(&WHITE).map_err(e)?;
+    let rows = panels.len().div_ceil(layout.cols.max(1));
+    let areas = root.split_evenly((rows, layout.cols.max(1)));
+    for (p, area) in panels.iter().zip(areas.iter()) {
+        let x0 = p.x.first().copied().unwrap_or(0.0);
+        let x1 = p.x.last().copied().unwrap_or(1.0).max(x0 + 1e-9);
+        let (y0, y1) = p.y_range();
+        let builder = || {
+            let mut b = ChartBuilder::on(area);
+            b.caption(&p.title, ("sans-serif", 15))
+                .margin(10)
+                .x_label_area_size(34)
+                .y_label_area_size(62);
+            b
+        };
+        // Frequency axes (an x column `f_…`) are logarithmic, time axes linear.
+        if p.x_name.starts_with("f_") && x0 > 0.0 {
+            let mut chart = builder()
+                .build_cartesian_2d((x0..x1).log_scale(), y0..y1)
+                .map_err(e)?;
+            chart_body!(chart, p, layout, y0, y1, e);
+        } else {
+            let mut chart = builder().build_cartesian_2d(x0..x1, y0..y1).map_err(e)?;
+            chart_body!(chart, p, layout, y0, y1, e);
+        }
     }
     root.present().map_err(e)
 }
