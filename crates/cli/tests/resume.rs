@@ -192,7 +192,11 @@ fn killed_ensemble_leaves_complete_files_and_resumes_to_the_same_results() {
     other[2] = "121".into();
     let o = kangaroo(&other);
     assert_eq!(o.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&o.stderr).contains("--resume"));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("--resume") && err.contains("`count` (120 then, 121 now)"),
+        "{err}"
+    );
 
     let o = kangaroo(&command(&BASE, &cut, &["--threads", "1", "--resume"]));
     let stdout = String::from_utf8_lossy(&o.stdout);

@@ -55,12 +55,18 @@ pub(crate) fn open(plan: &Plan, dir: &Path, resume: bool) -> Result<Tables, Stud
     };
     let keep = resume && previous.is_some();
     if keep && previous.as_deref() != Some(text.as_str()) {
+        let differ = differing_keys(previous.as_deref().unwrap_or(""), &text);
         return Err(StudyError::input(
             "--resume",
             dir.display(),
             format!(
-                "the directory holds another study (its {PLAN} differs from this one's); \
-                 give the same flags and model as the interrupted run, another --out, or no --resume"
+                "the directory holds another study (its {PLAN} differs from this one's in {}); \
+                 give the same flags and model as the interrupted run, another --out, or no --resume",
+                if differ.is_empty() {
+                    "its layout".to_string()
+                } else {
+                    differ.join(", ")
+                }
             ),
         ));
     }
@@ -175,4 +181,44 @@ fn append(path: &Path, header: &str, end: u64) -> Result<BufWriter<fs::File>, St
     f.seek(SeekFrom::End(0))
         .map_err(StudyError::writing(path))?;
     Ok(BufWriter::new(f))
+}
+
+/// The dotted keys whose values differ between two `plan.json` texts (leaves only, at most
+/// eight), so that a refused resume can say which flag or model key changed.
+fn differing_keys(a: &str, b: &str) -> Vec<String> {
+    fn walk(a: &serde_json::Value, b: &serde_json::Value, path: &str, out: &mut Vec<String>) {
+        match (a, b) {
+            (serde_json::Value::Object(x), serde_json::Value::Object(y)) => {
+                let mut keys: Vec<&String> = x.keys().chain(y.keys()).collect();
+                keys.sort();
+                keys.dedup();
+                for k in keys {
+                    let p = if path.is_empty() {
+                        k.clone()
+                    } else {
+                        format!("{path}.{k}")
+                    };
+                    let null = serde_json::Value::Null;
+                    walk(
+                        x.get(k).unwrap_or(&null),
+                        y.get(k).unwrap_or(&null),
+                        &p,
+                        out,
+                    );
+                }
+            }
+            _ if a != b => out.push(format!("`{path}` ({a} then, {b} now)")),
+            _ => {}
+        }
+    }
+    let (Ok(a), Ok(b)) = (
+        serde_json::from_str::<serde_json::Value>(a),
+        serde_json::from_str::<serde_json::Value>(b),
+    ) else {
+        return Vec::new();
+    };
+    let mut out = Vec::new();
+    walk(&a, &b, "", &mut out);
+    out.truncate(8);
+    out
 }
