@@ -192,8 +192,10 @@ fn emit<P: AsRef<[f64]>>(
     m: &mut Mamdani,
     points: impl Iterator<Item = P>,
 ) -> Result<(), Failure> {
+    let clamped = std::cell::Cell::new(0usize);
     let fill = |w: &mut dyn Write| -> io::Result<()> {
         let spec = m.spec();
+        let ranges: Vec<[f64; 2]> = spec.inputs.iter().map(|v| v.range).collect();
         let names: Vec<&str> = spec
             .inputs
             .iter()
@@ -204,6 +206,12 @@ fn emit<P: AsRef<[f64]>>(
         let mut y = vec![0.0; m.num_outputs()];
         for x in points {
             let x = x.as_ref();
+            if x.iter()
+                .zip(&ranges)
+                .any(|(v, [lo, hi])| !(lo..=hi).contains(&v))
+            {
+                clamped.set(clamped.get() + 1);
+            }
             m.evaluate(x, &mut y).map_err(io::Error::other)?;
             let row: Vec<String> = x
                 .iter()
@@ -214,20 +222,27 @@ fn emit<P: AsRef<[f64]>>(
         }
         Ok(())
     };
-    match out {
+    let result = match out {
         Some(path) => {
             write_to(path, fill)?;
             println!("wrote {}: {count} points", path.display());
+            Ok(())
         }
         None => {
             let mut w = io::BufWriter::new(io::stdout().lock());
             fill(&mut w)
                 .and_then(|()| w.flush())
                 .context("writing to stdout")
-                .map_err(Failure::Run)?;
+                .map_err(Failure::Run)
         }
+    };
+    if clamped.get() > 0 {
+        eprintln!(
+            "note: {} of {count} points lie outside an input's universe; those inputs were clamped to it, as MATLAB's evalfis does",
+            clamped.get()
+        );
     }
-    Ok(())
+    result
 }
 
 fn write_to(

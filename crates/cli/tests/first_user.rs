@@ -664,3 +664,23 @@ fn a_mistyped_choice_names_the_key_the_choices_and_the_nearest() {
     let o = kangaroo(&["--set", "skyhook.velocity=measure", "modes"]);
     refused(&o, &["skyhook.velocity", "did you mean `measured`"]);
 }
+
+#[test]
+fn fis_eval_says_how_many_points_were_clamped() {
+    let dir = scratch("fis-clamp");
+    std::fs::create_dir_all(&dir).unwrap();
+    let pts = dir.join("p.csv");
+    std::fs::write(&pts, "service,food\n-5,20\n5,5\n").unwrap();
+    let fis = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../data/fis/examples/matlab/tipper.fis"
+    );
+    let o = kangaroo(&["fis", "eval", fis, "--input", pts.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("1 of 2 points lie outside"),
+        "{}",
+        stderr(&o)
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}
