@@ -37,7 +37,13 @@ pub fn run(g: &Global, a: &SimulateArgs) -> Result<(), Failure> {
         other => Failure::Run(other.into()),
     })?;
     let wall = clock.elapsed().as_secs_f64();
-    let provenance = crate::provenance(&model);
+    let mut provenance = crate::provenance(&model);
+    if let Some(file) = &g.model {
+        provenance = provenance.with_input(&file.display().to_string());
+    }
+    if let kangaroo_road::RoadKind::Measured { file, .. } = &scenario.road.kind {
+        provenance = provenance.with_input(file);
+    }
     let summary = Summary::new(
         mode.name(),
         &model,

@@ -328,6 +328,15 @@ fn a_measured_road_driven_past_its_end_is_refused_unless_extended() {
         let o = run(&format!("{road},extend={extend}"));
         assert!(o.status.success(), "{extend}: {}", stderr(&o));
     }
+    // The profile is identified by its content in the provenance.
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let input = &s["provenance"]["input_files"][0];
+    assert_eq!(input["path"], csv.to_str().unwrap());
+    assert_eq!(
+        input["bytes"].as_u64(),
+        Some(std::fs::metadata(&csv).unwrap().len())
+    );
     std::fs::remove_dir_all(&dir).ok();
 }
 

@@ -18,6 +18,31 @@ pub struct Provenance {
     /// FNV-1a (64 bit, hex) of the resolved model as JSON: two outputs with the same value ran
     /// the same model.
     pub model_fingerprint: String,
+    /// Files the output was made from (a model file, a measured road profile, a `.fis` file).
+    pub input_files: Vec<InputFile>,
+}
+
+/// A file an output was made from, identified by its content.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct InputFile {
+    /// The path as given.
+    pub path: String,
+    /// Its size [bytes].
+    pub bytes: u64,
+    /// FNV-1a (64 bit, hex) of its content.
+    pub fnv1a: String,
+}
+
+impl InputFile {
+    /// The file at `path`, read now; `None` if it cannot be read.
+    pub fn read(path: &str) -> Option<Self> {
+        let content = std::fs::read(path).ok()?;
+        Some(Self {
+            path: path.to_string(),
+            bytes: content.len() as u64,
+            fnv1a: format!("{:016x}", fnv1a(&content)),
+        })
+    }
 }
 
 impl Provenance {
@@ -30,7 +55,14 @@ impl Provenance {
             command_line: std::env::args().collect(),
             date_utc: utc_now(),
             model_fingerprint: model_fingerprint(model),
+            input_files: Vec::new(),
         }
+    }
+
+    /// This provenance with `path` among its input files (skipped if it cannot be read).
+    pub fn with_input(mut self, path: &str) -> Self {
+        self.input_files.extend(InputFile::read(path));
+        self
     }
 }
 
