@@ -2,7 +2,7 @@
 //! the directory are kept, and the study continues from the first missing run.
 //!
 //! A study writes `plan.json` first, then streams `runs.csv` and `timing.csv` under their
-//! temporary names, flushed after every chunk. A kill can cut the last line of either, so a
+//! temporary names, flushed after every row. A kill can cut the last line of either, so a
 //! row is only kept when it ends with a newline, has the header's field count and holds the
 //! run index the plan expects at that position; both tables are cut to the rows complete in
 //! both. `plan.json` must be byte for byte the one this plan writes, so that rows of another
