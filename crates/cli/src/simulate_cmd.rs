@@ -27,10 +27,15 @@ pub fn run(g: &Global, a: &SimulateArgs) -> Result<(), Failure> {
     let mode = Mode::parse(&a.mode)?;
     let start = StartCheck::of(&model)?;
     start.require(a.allow_unstable)?;
+    let mut controller = mode.controller(&model)?;
+    if controller.is_active() {
+        // Fits the muscles now, so that a muscle that cannot rest on its line is refused
+        // before anything is written.
+        kangaroo_sim::mode::pam_command_range(&model)?;
+    }
     crate::out_path::out_dir("--out", &a.out)?;
     let _lock = kangaroo_sim::output::DirLock::acquire(&a.out)
         .map_err(|e| Failure::Input(anyhow!("--out: {e}")))?;
-    let mut controller = mode.controller(&model)?;
     let clock = Instant::now();
     let out = kangaroo_sim::run(&model, &scenario, controller.as_mut()).map_err(|e| match e {
         RunError::Model(m) => Failure::Input(m.into()),

@@ -235,14 +235,18 @@ fn an_unphysical_tyre_is_refused_with_the_bound() {
 
 #[test]
 fn a_muscle_that_would_rest_outside_its_stroke_is_refused() {
+    let out = scratch("stroke-rest");
     let o = kangaroo(&[
         "--set",
         "pam.thigh.nominal_length=0.3",
         "simulate",
         "--mode",
-        "pid",
+        "skyhook",
+        "--out",
+        out.to_str().unwrap(),
     ]);
     refused(&o, &["pam.thigh.nominal_length", "contraction"]);
+    assert!(!out.exists(), "nothing is written");
 }
 
 #[test]

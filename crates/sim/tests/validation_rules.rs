@@ -496,37 +496,37 @@ const KEY_RULES: &[Rule] = &[
     (
         &["preload=guess"],
         "preload",
-        "expected `joint_balance` or `least_squares`",
+        "expected one of joint_balance, least_squares",
     ),
     (
         &["variant.body=sideways"],
         "variant.body",
-        "expected one of `vertical`, `vertical_pitch`, `free`",
+        "expected one of vertical, vertical_pitch, free",
     ),
     (
         &["variant.wheel=x"],
         "variant.wheel",
-        "expected `vertical` or `free_x`",
+        "expected one of vertical, free_x",
     ),
     (
         &["variant.metatarsal=x"],
         "variant.metatarsal",
-        "expected `fixed` or `revolute`",
+        "expected one of fixed, revolute",
     ),
     (
         &["solver.method=euler"],
         "solver.method",
-        "expected `rk4` or `dopri5`",
+        "expected one of rk4, dopri5",
     ),
     (
         &["pam.realisation=push"],
         "pam.realisation",
-        "expected `bias` or `pull_only`",
+        "expected one of bias, pull_only",
     ),
     (
         &["pid.anti_windup=off"],
         "pid.anti_windup",
-        "expected one of `none`, `clamping`, `back_calculation`",
+        "expected one of none, clamping, back_calculation",
     ),
 ];
 
