@@ -99,4 +99,12 @@ pub enum RunError {
         /// Step [s].
         h: f64,
     },
+    /// The caller asked the run to stop ([`crate::run::run_with_stop`]).
+    #[error("run interrupted at t = {t:.6} s (sample {sample})")]
+    Interrupted {
+        /// Time [s].
+        t: f64,
+        /// Sampling instant index.
+        sample: u64,
+    },
 }

@@ -145,6 +145,10 @@ pub fn run_mode(model: &Model, scenario: &Scenario, mode: Mode) -> Result<RunOut
     run(model, scenario, controller.as_mut())
 }
 
+/// Controller samples between two questions of [`run_with_stop`]'s `stop` (0.1 s of simulated
+/// time at the paper's 1 ms period).
+pub const STOP_CHECK_SAMPLES: u64 = 100;
+
 /// Runs `scenario` on `model` under `controller`.
 ///
 /// An active controller ([`Controller::is_active`]) has its commands realised by the muscles
@@ -153,6 +157,18 @@ pub fn run(
     model: &Model,
     scenario: &Scenario,
     controller: &mut dyn Controller,
+) -> Result<RunOutput, RunError> {
+    run_with_stop(model, scenario, controller, &mut || false)
+}
+
+/// As [`run`], asking `stop` every [`STOP_CHECK_SAMPLES`] controller samples whether to end
+/// the run early (a user's interrupt, a controller that failed in a host language): `true`
+/// ends it with [`RunError::Interrupted`].
+pub fn run_with_stop(
+    model: &Model,
+    scenario: &Scenario,
+    controller: &mut dyn Controller,
+    stop: &mut dyn FnMut() -> bool,
 ) -> Result<RunOutput, RunError> {
     model.validate()?;
     scenario.validate(model.control.sample_period)?;
@@ -197,6 +213,9 @@ pub fn run(
     let mut events = rec.empty_events();
     traj.push(&rec.row(&plant, t, &y));
     for k in 0..samples {
+        if k.is_multiple_of(STOP_CHECK_SAMPLES) && stop() {
+            return Err(RunError::Interrupted { t, sample: k });
+        }
         let sensors = rec.sensors(&plant, t);
         plant.commands = controller.update(&sensors);
         if let Some(bank) = plant.pams.as_mut() {
