@@ -1,0 +1,229 @@
+"""The PAM bionic kangaroo-leg suspension simulator, from Python.
+
+The engine is the Rust library behind the ``kangaroo`` command line; every run here gives the
+same numbers as the same run there.
+
+>>> import kangaroo
+>>> model = kangaroo.Model().set("leg.tyre.stiffness", 2.5e5)
+>>> r = kangaroo.simulate(model, road="iso8608:class=D", speed_kmh=60, duration=1, mode="pid", seed=1)
+>>> r["body_acc_mps2"].shape
+(1001,)
+
+- :class:`Model`: the paper's model, ``Model.from_toml(path)``, ``model.set(key, value)``
+  (the keys, validation and did-you-mean of ``--set``), ``model.resolved()``, ``model.modes()``.
+- :func:`simulate`: one run; a :class:`Result` with ``t``, every channel by its
+  ``trajectory.csv`` name, ``summary`` (the content of ``summary.json``), ``to_pandas()``.
+  ``controller=obj`` runs a controller written in Python: ``obj.update(t, measurements)``
+  returns ``[f_foot, f_calf, f_thigh]`` [N] once per controller sample.
+- :func:`road`: a road profile as numpy arrays.
+- :func:`ensemble` / :func:`merge`: a study or one shard of it, as ``kangaroo ensemble``;
+  ``kangaroo.dask.ensemble(client, ...)`` spreads the shards over a Dask cluster.
+
+Errors are :class:`ModelError` (a ``ValueError``; attributes ``key``, ``value``, ``allowed``,
+``suggestion``) and :class:`RunError` (a ``RuntimeError``; attribute ``t``). Ctrl-C stops a
+run within 0.1 s of simulated time (``STOP_CHECK_SAMPLES`` controller samples).
+"""
+
+from __future__ import annotations
+
+import os
+from typing import Any, Dict, Iterator, List, Optional, Sequence, Union
+
+import numpy as np
+
+from . import _kangaroo
+from ._kangaroo import (
+    CHANNELS,
+    MEASUREMENTS,
+    MODES,
+    STOP_CHECK_SAMPLES,
+    Model,
+    ModelError,
+    RunError,
+    __version__,
+)
+
+__all__ = [
+    "CHANNELS",
+    "MEASUREMENTS",
+    "MODES",
+    "STOP_CHECK_SAMPLES",
+    "Model",
+    "ModelError",
+    "Result",
+    "RunError",
+    "ensemble",
+    "merge",
+    "road",
+    "simulate",
+]
+
+PathLike = Union[str, "os.PathLike[str]"]
+
+
+class Result:
+    """One run: every recorded channel as a numpy array and the run's summary.
+
+    ``result["body_acc_mps2"]`` is a channel by its ``trajectory.csv`` name (SI units, the
+    unit in the name, angles in degrees); ``result.t`` is time [s]; ``result.summary`` is the
+    content of ``summary.json`` (channel statistics, the resolved model and scenario, the
+    static balance, events, solver work); ``result.metrics`` its channel statistics.
+    """
+
+    def __init__(self, channels: Dict[str, np.ndarray], summary: Dict[str, Any]):
+        self._channels = channels
+        self.summary: Dict[str, Any] = summary
+
+    @property
+    def t(self) -> np.ndarray:
+        """Time of each recorded row [s]."""
+        return self._channels["t_s"]
+
+    @property
+    def channels(self) -> List[str]:
+        """The channel names, in ``trajectory.csv`` column order."""
+        return list(self._channels)
+
+    @property
+    def metrics(self) -> Dict[str, Dict[str, float]]:
+        """Min, max, mean and RMS of every channel (``summary["channels"]``)."""
+        return self.summary["channels"]
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        try:
+            return self._channels[name]
+        except KeyError:
+            import difflib
+
+            near = difflib.get_close_matches(name, self._channels, n=1)
+            hint = f" (did you mean `{near[0]}`?)" if near else ""
+            raise KeyError(f"no channel `{name}`{hint}; channels: {', '.join(self._channels)}") from None
+
+    def __contains__(self, name: object) -> bool:
+        return name in self._channels
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._channels)
+
+    def __len__(self) -> int:
+        return len(self.t)
+
+    def to_pandas(self):
+        """The channels as a ``pandas.DataFrame`` indexed by time (needs pandas)."""
+        try:
+            import pandas as pd
+        except ImportError as e:  # pragma: no cover - depends on the environment
+            raise ImportError("Result.to_pandas needs pandas: pip install pandas") from e
+        df = pd.DataFrame({k: v for k, v in self._channels.items() if k != "t_s"}, index=self.t)
+        df.index.name = "t_s"
+        return df
+
+    def __repr__(self) -> str:
+        return f"<kangaroo.Result mode={self.summary['mode']!r} rows={len(self)} channels={len(self._channels)}>"
+
+
+def simulate(
+    model: Optional[Model] = None,
+    road: str = "flat",
+    speed_kmh: float = 36.0,
+    duration: float = 5.0,
+    mode: str = "passive",
+    seed: Optional[int] = None,
+    record_every: int = 1,
+    controller: Any = None,
+    allow_unstable: bool = False,
+) -> Result:
+    """Runs one simulation, as ``kangaroo simulate`` does, and returns a :class:`Result`.
+
+    model: a :class:`Model` (default: the paper's model). road: a road spec
+    (``kind:key=value,...``, as ``--road``). speed_kmh: vehicle speed [km/h]. duration:
+    simulated time [s]. mode: a controller mode (one of ``MODES``), unless ``controller`` is
+    given. seed: the seed of a random road. record_every: record every n-th controller sample.
+    controller: an object with ``update(t, measurements) -> [f_foot, f_calf, f_thigh]`` [N],
+    called once per controller sample with a dict of ``MEASUREMENTS`` (SI units); the forces
+    are held until the next sample and realised by the muscles as in the built-in active
+    modes. allow_unstable: run a model without a stable static equilibrium.
+
+    The GIL is released while the run integrates (a Python controller takes it for each of
+    its calls). Bad input raises :class:`ModelError`, a failed run :class:`RunError`, an
+    exception raised by ``controller.update`` is re-raised as it was.
+    """
+    if model is None:
+        model = Model()
+    channels, summary = _kangaroo.simulate(
+        model,
+        road,
+        float(speed_kmh),
+        float(duration),
+        mode,
+        seed,
+        int(record_every),
+        controller,
+        bool(allow_unstable),
+    )
+    return Result(channels, summary)
+
+
+def road(
+    spec: str,
+    speed_kmh: float = 60.0,
+    duration: float = 20.0,
+    seed: Optional[int] = None,
+    dt: float = 1e-3,
+) -> Dict[str, np.ndarray]:
+    """A road profile as seen at ``speed_kmh``, sampled every ``dt`` seconds over ``duration``.
+
+    Returns numpy arrays ``t_s``, ``x_m``, ``z_m``, ``vz_mps``, ``az_mps2`` (the columns of
+    ``kangaroo road``).
+    """
+    return _kangaroo.road(spec, float(speed_kmh), float(duration), seed, float(dt))
+
+
+def ensemble(
+    out: PathLike,
+    model: Optional[Model] = None,
+    road: str = "iso8608:class=D",
+    count: int = 100,
+    seed_start: int = 1,
+    modes: Union[str, Sequence[str]] = "passive,fuzzy,pid",
+    grid: Sequence[str] = (),
+    speed_kmh: float = 60.0,
+    duration: float = 10.0,
+    shard: Optional[str] = None,
+    threads: int = 0,
+    resume: bool = False,
+) -> Dict[str, Any]:
+    """Runs a study into the directory ``out``, as ``kangaroo ensemble`` does.
+
+    Writes ``runs.csv``, ``timing.csv``, ``plan.json``, ``distribution.csv`` and
+    ``distribution.json``. ``shard="i/n"`` runs only the runs with ``index % n == i`` (merge the
+    shards with :func:`merge`); ``grid`` holds axes ``"dotted.key=v1,v2,..."``; ``threads`` 0 is
+    one per core; ``resume`` keeps the complete rows an interrupted study left. Returns what
+    the study did (``runs``, ``resumed``, ``failed``, ``wall_time_s``, ``rhs_evaluations``,
+    ``dir``). The GIL is released during the study; Ctrl-C takes effect when it returns (an
+    interrupted study resumes with ``resume=True``).
+    """
+    if model is None:
+        model = Model()
+    if not isinstance(modes, str):
+        modes = ",".join(modes)
+    return _kangaroo.ensemble(
+        model,
+        os.fspath(out),
+        road,
+        int(count),
+        int(seed_start),
+        modes,
+        list(grid),
+        float(speed_kmh),
+        float(duration),
+        shard,
+        int(threads),
+        bool(resume),
+    )
+
+
+def merge(dirs: Sequence[PathLike], out: PathLike) -> int:
+    """Merges shard directories into ``out``, as ``kangaroo ensemble --merge``; returns the
+    number of runs."""
+    return _kangaroo.merge([os.fspath(d) for d in dirs], os.fspath(out))

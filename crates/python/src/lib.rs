@@ -1,0 +1,40 @@
+//! The Python extension module `kangaroo._kangaroo`, wrapped by the pure-Python package
+//! `kangaroo` (python/kangaroo): the model, one run, a road profile and ensembles, with every
+//! result as numpy arrays or the dicts the command line writes as JSON.
+#![warn(missing_docs)]
+
+mod ensemble;
+mod errors;
+mod interrupt;
+mod json;
+mod model;
+mod py_controller;
+mod road;
+mod simulate;
+
+use pyo3::prelude::*;
+
+/// The compiled core of the `kangaroo` package; use the package, not this module.
+#[pymodule]
+fn _kangaroo(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    let py = m.py();
+    m.add_class::<model::Model>()?;
+    m.add("ModelError", py.get_type::<errors::ModelError>())?;
+    m.add("RunError", py.get_type::<errors::RunError>())?;
+    m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
+    m.add_function(wrap_pyfunction!(road::road, m)?)?;
+    m.add_function(wrap_pyfunction!(ensemble::ensemble, m)?)?;
+    m.add_function(wrap_pyfunction!(ensemble::merge, m)?)?;
+    m.add("CHANNELS", kangaroo_sim::trajectory::COLUMNS.to_vec())?;
+    m.add("MEASUREMENTS", py_controller::MEASUREMENTS.to_vec())?;
+    m.add(
+        "MODES",
+        kangaroo_sim::Mode::EVERY
+            .iter()
+            .map(|m| m.name())
+            .collect::<Vec<_>>(),
+    )?;
+    m.add("STOP_CHECK_SAMPLES", kangaroo_sim::run::STOP_CHECK_SAMPLES)?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    Ok(())
+}

@@ -1,0 +1,196 @@
+//! `kangaroo.Model`: the paper's model, a model file and `set` overrides, resolved by
+//! `kangaroo_sim::Model::resolve` exactly as the command line's `--model` and `--set`.
+
+use crate::errors::{bad_arg, from_model};
+use numpy::{PyArray1, PyArray2};
+use pyo3::prelude::*;
+use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
+
+/// A simulation model: the embedded paper model, optionally a model file, then `set`
+/// overrides, validated at each step.
+#[pyclass(module = "kangaroo._kangaroo", name = "Model", from_py_object)]
+#[derive(Clone)]
+pub struct Model {
+    /// The model file as `(name, text)`.
+    pub(crate) file: Option<(String, String)>,
+    /// `dotted.key=value` overrides, in order.
+    pub(crate) sets: Vec<String>,
+    /// The resolved model.
+    pub(crate) inner: kangaroo_sim::Model,
+}
+
+impl Model {
+    fn resolve(
+        py: Python<'_>,
+        file: Option<(String, String)>,
+        sets: Vec<String>,
+    ) -> PyResult<Self> {
+        let inner = kangaroo_sim::Model::resolve(
+            file.as_ref().map(|(n, t)| (n.as_str(), t.as_str())),
+            &sets,
+        )
+        .map_err(|e| from_model(py, &e))?;
+        Ok(Self { file, sets, inner })
+    }
+}
+
+#[pymethods]
+impl Model {
+    /// The paper's model (the embedded `models/paper.toml`).
+    #[new]
+    fn new(py: Python<'_>) -> PyResult<Self> {
+        Self::resolve(py, None, Vec::new())
+    }
+
+    /// A model file (TOML, or JSON as `kangaroo model --format json` and `summary.json`
+    /// write it) on top of the paper's model; it sets only the keys it changes.
+    #[staticmethod]
+    fn from_toml(py: Python<'_>, path: std::path::PathBuf) -> PyResult<Self> {
+        let text = std::fs::read_to_string(&path)?;
+        Self::resolve(py, Some((path.display().to_string(), text)), Vec::new())
+    }
+
+    /// Sets one key, as `--set key=value` does (same keys, validation and did-you-mean);
+    /// returns the model, so calls chain. On error the model is unchanged.
+    fn set<'py>(
+        mut slf: PyRefMut<'py, Self>,
+        key: &str,
+        value: &Bound<'py, PyAny>,
+    ) -> PyResult<PyRefMut<'py, Self>> {
+        let py = slf.py();
+        let mut sets = slf.sets.clone();
+        sets.push(format!("{key}={}", toml_literal(key, value)?));
+        let next = Self::resolve(py, slf.file.clone(), sets)?;
+        *slf = next;
+        Ok(slf)
+    }
+
+    /// The `set` overrides given so far, as `dotted.key=value` strings.
+    #[getter]
+    fn sets(&self) -> Vec<String> {
+        self.sets.clone()
+    }
+
+    /// The resolved model as a dict, with the solved static balance under `equilibrium`
+    /// (what `kangaroo model --resolved --format json` prints).
+    fn resolved<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let (_, eq) = kangaroo_sim::run::build_leg(&self.inner).map_err(|e| from_model(py, &e))?;
+        let mut value = serde_json::to_value(&self.inner).map_err(crate::errors::runtime)?;
+        value["equilibrium"] = serde_json::to_value(&eq).map_err(crate::errors::runtime)?;
+        crate::json::to_py(py, &value)
+    }
+
+    /// The resolved model as TOML text (loads back with `Model.from_toml`).
+    fn to_toml(&self) -> String {
+        self.inner.to_toml()
+    }
+
+    /// Linearised modes at the static equilibrium (`kangaroo modes`): a dict with `coords`
+    /// (names of the independent coordinates), numpy arrays `frequency_hz`, `damping_ratio`,
+    /// `undamped_hz` (one per mode, by ascending undamped frequency), `shapes` (modes ×
+    /// coordinates, largest entry ±1), `eigenvalues` (complex, of the state matrix), the
+    /// reduced `mass`, `stiffness` and `damping` matrices, and `stable`.
+    fn modes<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let (leg, _) = kangaroo_sim::run::build_leg(&self.inner).map_err(|e| from_model(py, &e))?;
+        let m = kangaroo_mechanics::modes(&leg.system)
+            .map_err(|e| from_model(py, &kangaroo_sim::ModelError::Mechanics(e)))?;
+        let d = PyDict::new(py);
+        let col = |f: fn(&kangaroo_mechanics::VibrationMode) -> f64| {
+            PyArray1::from_vec(py, m.modes.iter().map(f).collect())
+        };
+        d.set_item("coords", m.coords.clone())?;
+        d.set_item("frequency_hz", col(|v| v.frequency_hz))?;
+        d.set_item("damping_ratio", col(|v| v.damping_ratio))?;
+        d.set_item("undamped_hz", col(|v| v.undamped_hz))?;
+        let shapes: Vec<Vec<f64>> = m.modes.iter().map(|v| v.shape.clone()).collect();
+        d.set_item("shapes", matrix(py, &shapes)?)?;
+        let eig = py.import("numpy")?.call_method1(
+            "array",
+            (m.eigenvalues
+                .iter()
+                .map(|&(re, im)| num_complex(py, re, im))
+                .collect::<PyResult<Vec<_>>>()?,),
+        )?;
+        d.set_item("eigenvalues", eig)?;
+        d.set_item("mass", matrix(py, &m.mass)?)?;
+        d.set_item("stiffness", matrix(py, &m.stiffness)?)?;
+        d.set_item("damping", matrix(py, &m.damping)?)?;
+        d.set_item("stable", m.stable)?;
+        Ok(d)
+    }
+
+    fn __repr__(&self) -> String {
+        match (&self.file, self.sets.is_empty()) {
+            (None, true) => "kangaroo.Model()  # the paper's model".into(),
+            (file, _) => format!(
+                "kangaroo.Model(file={:?}, sets={:?})",
+                file.as_ref().map(|f| f.0.as_str()),
+                self.sets
+            ),
+        }
+    }
+
+    fn __eq__(&self, other: &Self) -> bool {
+        self.inner == other.inner
+    }
+}
+
+/// Rows of equal length as a 2-D array (an empty one has shape (0, 0)).
+fn matrix<'py>(py: Python<'py>, rows: &[Vec<f64>]) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    if rows.is_empty() {
+        return Ok(PyArray2::zeros(py, [0, 0], false));
+    }
+    PyArray2::from_vec2(py, rows).map_err(crate::errors::runtime)
+}
+
+fn num_complex<'py>(py: Python<'py>, re: f64, im: f64) -> PyResult<Bound<'py, PyAny>> {
+    py.import("builtins")?.getattr("complex")?.call1((re, im))
+}
+
+/// A Python value as the TOML literal `--set` reads: bool, int, float, str, or a list or
+/// tuple of them.
+fn toml_literal(key: &str, v: &Bound<'_, PyAny>) -> PyResult<String> {
+    let py = v.py();
+    if v.is_instance_of::<PyBool>() {
+        return Ok(if v.extract::<bool>()? {
+            "true"
+        } else {
+            "false"
+        }
+        .into());
+    }
+    if v.is_instance_of::<PyInt>() {
+        return Ok(v.str()?.to_string());
+    }
+    if v.is_instance_of::<PyFloat>() {
+        let x: f64 = v.extract()?;
+        return Ok(if x.is_nan() {
+            "nan".into()
+        } else if x.is_infinite() {
+            if x > 0.0 { "inf" } else { "-inf" }.into()
+        } else {
+            format!("{x:?}")
+        });
+    }
+    if v.is_instance_of::<PyString>() {
+        let s: String = v.extract()?;
+        return serde_json::to_string(&s).map_err(crate::errors::runtime);
+    }
+    if v.is_instance_of::<PyList>() || v.is_instance_of::<PyTuple>() {
+        let items: Vec<String> = v
+            .try_iter()?
+            .map(|x| toml_literal(key, &x?))
+            .collect::<PyResult<_>>()?;
+        return Ok(format!("[{}]", items.join(", ")));
+    }
+    if let Ok(x) = v.extract::<f64>() {
+        // numpy scalars and other numbers.
+        return toml_literal(key, &PyFloat::new(py, x).into_any());
+    }
+    Err(bad_arg(
+        py,
+        key,
+        v.repr()?.to_string(),
+        "a bool, int, float, str, or a list of them",
+    ))
+}

@@ -1,0 +1,107 @@
+//! A controller written in Python: an object with `update(t, measurements) -> [f_foot,
+//! f_calf, f_thigh]`, called once per controller sample. Its commands are held (zero-order
+//! hold) and realised by the muscles exactly as a built-in active mode's (`PamBank`), through
+//! the [`Controller`] trait.
+
+use kangaroo_control::{Commands, Controller, Sensors};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// The names of the measurements handed to `update`, as in `Sensors` (SI units).
+pub const MEASUREMENTS: [&str; 5] = [
+    "body_acc_mps2",
+    "body_vel_mps",
+    "body_z_m",
+    "suspension_deflection_m",
+    "wheel_vel_mps",
+];
+
+/// The Python object behind the [`Controller`] trait. The first error its `update` raises (or
+/// a return value that is not three finite numbers) is kept, the commands fall to zero, and
+/// [`PyController::failed`] raises the flag that asks the run to stop.
+pub struct PyController {
+    object: Py<PyAny>,
+    error: Option<PyErr>,
+    failed: Arc<AtomicBool>,
+}
+
+impl PyController {
+    /// Wraps `object`, which must have a callable `update`.
+    pub fn new(object: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let update = object.getattr("update").map_err(|_| {
+            pyo3::exceptions::PyTypeError::new_err(format!(
+                "controller {}: expected an object with a method update(t, measurements) -> [f_foot, f_calf, f_thigh]",
+                object.repr().map(|r| r.to_string()).unwrap_or_default()
+            ))
+        })?;
+        if !update.is_callable() {
+            return Err(pyo3::exceptions::PyTypeError::new_err(
+                "controller.update is not callable",
+            ));
+        }
+        Ok(Self {
+            object: object.clone().unbind(),
+            error: None,
+            failed: Arc::default(),
+        })
+    }
+
+    /// Raised once `update` has failed: the run should stop.
+    pub fn failed(&self) -> Arc<AtomicBool> {
+        Arc::clone(&self.failed)
+    }
+
+    /// The error `update` raised, if any.
+    pub fn take_error(&mut self) -> Option<PyErr> {
+        self.error.take()
+    }
+
+    fn call(&self, py: Python<'_>, s: &Sensors) -> PyResult<Commands> {
+        let m = PyDict::new(py);
+        let values = [
+            s.body_acc,
+            s.body_vel,
+            s.body_z,
+            s.suspension_deflection,
+            s.wheel_vel,
+        ];
+        for (k, v) in MEASUREMENTS.iter().zip(values) {
+            m.set_item(k, v)?;
+        }
+        let out = self.object.bind(py).call_method1("update", (s.t, m))?;
+        let f: Vec<f64> = out.extract().map_err(|_| {
+            pyo3::exceptions::PyTypeError::new_err(format!(
+                "controller.update at t = {} s returned {}: expected three forces [f_foot, f_calf, f_thigh] in N",
+                s.t,
+                out.repr().map(|r| r.to_string()).unwrap_or_default()
+            ))
+        })?;
+        match f.as_slice() {
+            [a, b, c] if f.iter().all(|x| x.is_finite()) => Ok([*a, *b, *c]),
+            _ => Err(crate::errors::bad_arg(
+                py,
+                "controller.update",
+                format!("{f:?} at t = {} s", s.t),
+                "three finite forces [f_foot, f_calf, f_thigh] in N",
+            )),
+        }
+    }
+}
+
+impl Controller for PyController {
+    fn update(&mut self, sensors: &Sensors) -> Commands {
+        if self.error.is_some() {
+            return [0.0; 3];
+        }
+        match Python::attach(|py| self.call(py, sensors)) {
+            Ok(c) => c,
+            Err(e) => {
+                self.error = Some(e);
+                self.failed.store(true, Ordering::Relaxed);
+                [0.0; 3]
+            }
+        }
+    }
+}

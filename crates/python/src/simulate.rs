@@ -1,0 +1,135 @@
+//! `kangaroo.simulate`: one run, as `kangaroo simulate` makes it, returned as numpy arrays by
+//! channel name and the `summary.json` content; the GIL is released while the run integrates.
+
+use crate::errors::{bad_arg, from_model, from_run};
+use crate::interrupt::Interrupt;
+use crate::model::Model;
+use crate::py_controller::PyController;
+use kangaroo_control::Controller;
+use kangaroo_sim::summary::Summary;
+use kangaroo_sim::trajectory::COLUMNS;
+use kangaroo_sim::{Mode, RunError, RunOutput, Scenario, StartCheck};
+use numpy::PyArray1;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use std::sync::atomic::Ordering;
+use std::time::Instant;
+
+/// The road spec with `seed` applied, as `--road` and `--seed` make it.
+pub fn road_spec(
+    py: Python<'_>,
+    road: &str,
+    seed: Option<u64>,
+) -> PyResult<kangaroo_road::RoadSpec> {
+    let mut spec = kangaroo_road::RoadSpec::parse(road)
+        .map_err(|e| bad_arg(py, "road", road, &e.to_string()))?;
+    if let Some(seed) = seed
+        && !spec.set_seed(seed)
+    {
+        return Err(bad_arg(
+            py,
+            "seed",
+            seed,
+            &format!("no seed: the road `{road}` is not random; drop seed or use an iso8608 road"),
+        ));
+    }
+    Ok(spec)
+}
+
+/// Runs one simulation; see `kangaroo.simulate` (python/kangaroo/__init__.py) for the
+/// arguments. Returns `(channels, summary)`: a dict of numpy arrays by `trajectory.csv`
+/// column name, and the `summary.json` content as a dict.
+#[pyfunction]
+#[pyo3(signature = (model, road, speed_kmh, duration, mode, seed, record_every, controller, allow_unstable))]
+#[allow(clippy::too_many_arguments)]
+pub fn simulate<'py>(
+    py: Python<'py>,
+    model: &Model,
+    road: &str,
+    speed_kmh: f64,
+    duration: f64,
+    mode: &str,
+    seed: Option<u64>,
+    record_every: usize,
+    controller: Option<&Bound<'py, PyAny>>,
+    allow_unstable: bool,
+) -> PyResult<(Bound<'py, PyDict>, Bound<'py, PyAny>)> {
+    let model = &model.inner;
+    let scenario = Scenario {
+        road: road_spec(py, road, seed)?,
+        speed_kmh,
+        duration,
+        record_every,
+    };
+    if record_every == 0 {
+        return Err(bad_arg(
+            py,
+            "record_every",
+            0,
+            "a whole number of at least 1",
+        ));
+    }
+    scenario
+        .validate(model.control.sample_period)
+        .map_err(|e| from_model(py, &e))?;
+    let start = StartCheck::of(model).map_err(|e| from_model(py, &e))?;
+    start
+        .require(allow_unstable)
+        .map_err(|e| from_model(py, &e))?;
+    let (out, name, wall) = match controller {
+        None => {
+            let mode = Mode::parse(mode).map_err(|e| from_model(py, &e))?;
+            let mut c = mode.controller(model).map_err(|e| from_model(py, &e))?;
+            let (out, wall) = run(py, model, &scenario, c.as_mut(), &|| false)?;
+            (out, mode.name().to_string(), wall)
+        }
+        Some(obj) => {
+            let mut c = PyController::new(obj)?;
+            let name = format!("python:{}", obj.get_type().name()?);
+            let failed = c.failed();
+            let result = run(py, model, &scenario, &mut c, &|| {
+                failed.load(Ordering::Relaxed)
+            });
+            if let Some(e) = c.take_error() {
+                return Err(e);
+            }
+            let (out, wall) = result?;
+            (out, name, wall)
+        }
+    };
+    let provenance = kangaroo_sim::provenance::Provenance::new(model, None);
+    let summary = Summary::new(&name, model, &scenario, &out, start, provenance, wall);
+    let channels = PyDict::new(py);
+    for name in COLUMNS {
+        let v = out.trajectory.channel(name).unwrap_or_default();
+        channels.set_item(*name, PyArray1::from_vec(py, v))?;
+    }
+    Ok((channels, crate::json::to_py(py, &summary)?))
+}
+
+/// Integrates with the GIL released, stopping on Ctrl-C or when `failed` says so; returns the
+/// output and the wall time of the integration [s].
+fn run(
+    py: Python<'_>,
+    model: &kangaroo_sim::Model,
+    scenario: &Scenario,
+    controller: &mut dyn Controller,
+    failed: &(dyn Fn() -> bool + Sync),
+) -> PyResult<(RunOutput, f64)> {
+    let interrupt = Interrupt::default();
+    let result = py.detach(|| {
+        let clock = Instant::now();
+        let mut stop = || failed() || interrupt.check();
+        kangaroo_sim::run_with_stop(model, scenario, controller, &mut stop)
+            .map(|out| (out, clock.elapsed().as_secs_f64()))
+    });
+    match result {
+        Ok(r) => Ok(r),
+        // A signal handler's error (KeyboardInterrupt) as Python raised it; a failed Python
+        // controller's error is raised by the caller.
+        Err(e @ RunError::Interrupted { .. }) => {
+            Err(interrupt.take().unwrap_or_else(|| from_run(py, &e)))
+        }
+        Err(e) => Err(from_run(py, &e)),
+    }
+}
