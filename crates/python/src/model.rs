@@ -119,6 +119,27 @@ impl Model {
         Ok(d)
     }
 
+    /// A model from the file and overrides that made it (what pickling keeps).
+    #[staticmethod]
+    fn _from_parts(
+        py: Python<'_>,
+        file: Option<(String, String)>,
+        sets: Vec<String>,
+    ) -> PyResult<Self> {
+        Self::resolve(py, file, sets)
+    }
+
+    /// Pickling (a model sent to Dask workers or to `multiprocessing`): the model file's
+    /// name and text and the overrides, resolved again on loading.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
+        let py = slf.py();
+        let me = slf.borrow();
+        let args = (me.file.clone(), me.sets.clone())
+            .into_pyobject(py)?
+            .into_any();
+        Ok((slf.get_type().getattr("_from_parts")?, args))
+    }
+
     fn __repr__(&self) -> String {
         match (&self.file, self.sets.is_empty()) {
             (None, true) => "kangaroo.Model()  # the paper's model".into(),

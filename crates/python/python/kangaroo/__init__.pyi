@@ -1,0 +1,87 @@
+"""Type stubs of the kangaroo package (see the module docstring for the overview)."""
+
+import os
+from typing import Any, Dict, Iterator, List, Optional, Protocol, Sequence, Tuple, Union
+
+import numpy as np
+import numpy.typing as npt
+
+PathLike = Union[str, os.PathLike[str]]
+FloatArray = npt.NDArray[np.float64]
+
+CHANNELS: List[str]
+MEASUREMENTS: List[str]
+MODES: List[str]
+STOP_CHECK_SAMPLES: int
+__version__: str
+
+class ModelError(ValueError):
+    key: Optional[str]
+    value: Optional[str]
+    allowed: Optional[str]
+    suggestion: Optional[str]
+
+class RunError(RuntimeError):
+    t: Optional[float]
+
+class Model:
+    def __init__(self) -> None: ...
+    @staticmethod
+    def from_toml(path: PathLike) -> Model: ...
+    def set(self, key: str, value: Union[bool, int, float, str, Sequence[Any]]) -> Model: ...
+    @property
+    def sets(self) -> List[str]: ...
+    def resolved(self) -> Dict[str, Any]: ...
+    def to_toml(self) -> str: ...
+    def modes(self) -> Dict[str, Any]: ...
+
+class Controller(Protocol):
+    def update(self, t: float, measurements: Dict[str, float]) -> Sequence[float]: ...
+
+class Result:
+    summary: Dict[str, Any]
+    @property
+    def t(self) -> FloatArray: ...
+    @property
+    def channels(self) -> List[str]: ...
+    @property
+    def metrics(self) -> Dict[str, Dict[str, float]]: ...
+    def __getitem__(self, name: str) -> FloatArray: ...
+    def __contains__(self, name: object) -> bool: ...
+    def __iter__(self) -> Iterator[str]: ...
+    def __len__(self) -> int: ...
+    def to_pandas(self) -> Any: ...
+
+def simulate(
+    model: Optional[Model] = ...,
+    road: str = ...,
+    speed_kmh: float = ...,
+    duration: float = ...,
+    mode: str = ...,
+    seed: Optional[int] = ...,
+    record_every: int = ...,
+    controller: Optional[Controller] = ...,
+    allow_unstable: bool = ...,
+) -> Result: ...
+def road(
+    spec: str,
+    speed_kmh: float = ...,
+    duration: float = ...,
+    seed: Optional[int] = ...,
+    dt: float = ...,
+) -> Dict[str, FloatArray]: ...
+def ensemble(
+    out: PathLike,
+    model: Optional[Model] = ...,
+    road: str = ...,
+    count: int = ...,
+    seed_start: int = ...,
+    modes: Union[str, Sequence[str]] = ...,
+    grid: Sequence[str] = ...,
+    speed_kmh: float = ...,
+    duration: float = ...,
+    shard: Optional[str] = ...,
+    threads: int = ...,
+    resume: bool = ...,
+) -> Dict[str, Any]: ...
+def merge(dirs: Sequence[PathLike], out: PathLike) -> int: ...
