@@ -1,0 +1,81 @@
+"""Controllers written in Python: called once per controller sample, commands held and
+realised by the muscles as in the built-in active modes; their errors surface as they were."""
+
+import numpy as np
+import pytest
+
+import kangaroo
+
+
+class Zero:
+    """Commands nothing: the muscles stay at their bias, as the built-in `bias` mode."""
+
+    def __init__(self):
+        self.calls = []
+
+    def update(self, t, measurements):
+        self.calls.append((t, dict(measurements)))
+        return [0.0, 0.0, 0.0]
+
+
+def test_a_zero_controller_is_the_bias_mode_exactly():
+    c = Zero()
+    ours = kangaroo.simulate(road="bump", duration=1.0, controller=c)
+    bias = kangaroo.simulate(road="bump", duration=1.0, mode="bias")
+    for name in kangaroo.CHANNELS:
+        np.testing.assert_array_equal(ours[name], bias[name], err_msg=name)
+    assert ours.summary["mode"] == "python:Zero"
+
+
+def test_update_is_called_once_per_sample_with_the_measurements():
+    c = Zero()
+    r = kangaroo.simulate(road="bump", duration=0.5, controller=c)
+    assert len(c.calls) == 500
+    t = np.array([k for k, _ in c.calls])
+    np.testing.assert_allclose(t, np.arange(500) * 1e-3, atol=1e-12)
+    assert set(c.calls[0][1]) == set(kangaroo.MEASUREMENTS)
+    # The measurement at each sample is the recorded state at that instant.
+    vel = np.array([m["body_vel_mps"] for _, m in c.calls])
+    np.testing.assert_allclose(vel, r["body_vel_mps"][:500], rtol=1e-12, atol=1e-15)
+
+
+class Skyhookish:
+    """Pulls the calf line against the body velocity: a ten-line controller idea."""
+
+    def update(self, t, m):
+        return [0.0, -2000.0 * m["body_vel_mps"], 0.0]
+
+
+def test_commands_are_held_and_realised_by_the_muscles():
+    r = kangaroo.simulate(road="bump", duration=1.0, controller=Skyhookish())
+    # The held command is recorded, and differs from the bias mode's zero command.
+    cmd = r["pam2_command_n"]
+    np.testing.assert_allclose(cmd[1:], -2000.0 * r["body_vel_mps"][:-1], rtol=1e-9, atol=1e-9)
+    bias = kangaroo.simulate(road="bump", duration=1.0, mode="bias")
+    assert not np.array_equal(r["body_acc_mps2"], bias["body_acc_mps2"])
+
+
+def test_an_exception_in_update_is_raised_as_it_was():
+    class Fails:
+        def update(self, t, m):
+            if t > 0.05:
+                raise ZeroDivisionError("my controller")
+            return [0, 0, 0]
+
+    with pytest.raises(ZeroDivisionError, match="my controller"):
+        kangaroo.simulate(duration=5, controller=Fails())
+
+
+@pytest.mark.parametrize("ret", [[1.0, 2.0], [0, float("nan"), 0], "abc", None])
+def test_a_bad_return_value_is_an_error_naming_what_is_expected(ret):
+    class Bad:
+        def update(self, t, m):
+            return ret
+
+    with pytest.raises((kangaroo.ModelError, TypeError), match="f_foot, f_calf, f_thigh"):
+        kangaroo.simulate(duration=0.1, controller=Bad())
+
+
+def test_an_object_without_update_is_a_type_error():
+    with pytest.raises(TypeError, match="update"):
+        kangaroo.simulate(duration=0.1, controller=object())

@@ -1,0 +1,63 @@
+"""Ensembles: kangaroo.ensemble, its shards on a Dask LocalCluster and the Slurm job array's
+shard commands all give the rows of one unsharded CLI study, byte for byte."""
+
+import os
+import subprocess
+
+import pytest
+
+import kangaroo
+from conftest import run_cli
+
+STUDY = dict(count=6, modes="passive,pid", duration=0.5, speed_kmh=60)
+FLAGS = ["--count", "6", "--modes", "passive,pid", "--duration", "0.5", "--speed", "60"]
+
+
+@pytest.fixture(scope="module")
+def cli_rows(cli, tmp_path_factory):
+    out = tmp_path_factory.mktemp("cli") / "study"
+    run_cli(cli, "ensemble", *FLAGS, "--quiet", "--out", str(out))
+    return (out / "runs.csv").read_text()
+
+
+def test_python_ensemble_is_the_cli_study(tmp_path, cli_rows):
+    done = kangaroo.ensemble(tmp_path / "py", **STUDY, threads=2)
+    assert done["runs"] == 12 and done["failed"] == 0
+    assert (tmp_path / "py" / "runs.csv").read_text() == cli_rows
+    for f in ("distribution.csv", "distribution.json", "plan.json", "timing.csv"):
+        assert (tmp_path / "py" / f).is_file()
+
+
+def test_python_shards_merge_into_the_cli_study(tmp_path, cli_rows):
+    dirs = [tmp_path / f"s{i}" for i in range(3)]
+    for i, d in enumerate(dirs):
+        kangaroo.ensemble(d, **STUDY, shard=f"{i}/3", threads=1)
+    assert kangaroo.merge(dirs, tmp_path / "merged") == 12
+    assert (tmp_path / "merged" / "runs.csv").read_text() == cli_rows
+
+
+def test_a_bad_study_argument_is_a_model_error(tmp_path):
+    with pytest.raises(kangaroo.ModelError) as e:
+        kangaroo.ensemble(tmp_path, **dict(STUDY, shard="3/3"))
+    assert e.value.key == "--shard"
+
+
+def test_dask_ensemble_on_a_two_worker_local_cluster(tmp_path, cli_rows):
+    distributed = pytest.importorskip("distributed")
+    import kangaroo.dask
+
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
+        with distributed.Client(cluster) as client:
+            done = kangaroo.dask.ensemble(client, tmp_path / "dask", **STUDY)
+    assert done == {"runs": 12, "shards": 2, "dir": str(tmp_path / "dask")}
+    assert (tmp_path / "dask" / "runs.csv").read_text() == cli_rows
+
+
+def test_the_slurm_array_commands_merge_into_the_cli_study(root, cli, tmp_path, cli_rows):
+    script = root / "examples" / "slurm" / "ensemble.sbatch"
+    env = dict(os.environ, KANGAROO=str(cli), STUDY=str(tmp_path), SHARDS="3", COUNT="6", MODES="passive,pid",
+               DURATION="0.5", SPEED="60")
+    for i in range(3):
+        subprocess.run(["bash", str(script)], env=dict(env, SLURM_ARRAY_TASK_ID=str(i)), check=True)
+    subprocess.run(["bash", str(script), "merge"], env=env, check=True, capture_output=True)
+    assert (tmp_path / "merged" / "runs.csv").read_text() == cli_rows

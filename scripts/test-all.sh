@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Every test, Rust and Python: `cargo test --workspace`, then the Python package built into a
+# virtual environment and its pytest suite (crates/python/tests).
+#
+# Needs the Rust toolchain and Python >= 3.9 with pip and venv; the Python packages come from
+# PyPI (maturin, pytest, numpy, pandas, dask[distributed], matplotlib). The environment is kept
+# in target/test-venv (KANGAROO_VENV to put it elsewhere) and reused on the next run. The
+# extension is built in the dev profile into the workspace's target directory, so that it
+# shares the dependencies `cargo test` has just built.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$PWD
+
+cargo test --workspace --locked
+
+python=${PYTHON:-python3}
+venv=${KANGAROO_VENV:-$root/target/test-venv}
+if [[ ! -x "$venv/bin/python" ]]; then
+    "$python" -m venv "$venv"
+fi
+"$venv/bin/python" -m pip install --quiet --disable-pip-version-check \
+    "maturin>=1.9,<2" pytest numpy pandas "dask[distributed]" matplotlib
+# --no-build-isolation: build with the maturin just installed instead of fetching it again.
+CARGO_TARGET_DIR="$root/target" MATURIN_PEP517_ARGS="--profile dev --locked" \
+    "$venv/bin/python" -m pip install --quiet --disable-pip-version-check --no-build-isolation \
+    --force-reinstall --no-deps ./crates/python
+KANGAROO_BIN="$root/target/debug/kangaroo" "$venv/bin/python" -m pytest -q -p no:cacheprovider crates/python/tests
