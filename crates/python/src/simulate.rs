@@ -104,7 +104,8 @@ pub fn simulate<'py>(
         let v = out.trajectory.channel(name).unwrap_or_default();
         channels.set_item(*name, PyArray1::from_vec(py, v))?;
     }
-    Ok((channels, crate::json::to_py(py, &summary)?))
+    let json = summary.to_json().map_err(crate::errors::runtime)?;
+    Ok((channels, crate::json::to_py(py, &json)?))
 }
 
 /// Integrates with the GIL released, stopping on Ctrl-C or when `failed` says so; returns the

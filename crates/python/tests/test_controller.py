@@ -18,13 +18,29 @@ class Zero:
         return [0.0, 0.0, 0.0]
 
 
-def test_a_zero_controller_is_the_bias_mode_exactly():
-    c = Zero()
-    ours = kangaroo.simulate(road="bump", duration=1.0, controller=c)
-    bias = kangaroo.simulate(road="bump", duration=1.0, mode="bias")
+class Replay:
+    """Returns, at sample k, the command a built-in mode held after sample k."""
+
+    def __init__(self, commands):
+        self.commands = commands
+        self.k = 0
+
+    def update(self, t, measurements):
+        c = self.commands[self.k + 1]
+        self.k += 1
+        return list(c)
+
+
+@pytest.mark.parametrize("mode", ["pid", "fuzzy"])
+def test_replayed_commands_give_the_built_in_run_exactly(mode):
+    run = dict(road="iso8608:class=D", speed_kmh=60, duration=1.0, seed=1)
+    built_in = kangaroo.simulate(mode=mode, **run)
+    commands = np.column_stack([built_in[f"pam{i}_command_n"] for i in (1, 2, 3)])
+    assert np.abs(commands).max() > 1.0
+    ours = kangaroo.simulate(controller=Replay(commands), **run)
     for name in kangaroo.CHANNELS:
-        np.testing.assert_array_equal(ours[name], bias[name], err_msg=name)
-    assert ours.summary["mode"] == "python:Zero"
+        np.testing.assert_array_equal(ours[name], built_in[name], err_msg=name)
+    assert ours.summary["mode"] == "python:Replay"
 
 
 def test_update_is_called_once_per_sample_with_the_measurements():

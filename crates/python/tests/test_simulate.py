@@ -14,8 +14,8 @@ def test_channels_time_and_summary():
     s = r.summary
     assert s["mode"] == "fuzzy" and s["scenario"]["duration"] == 0.5
     acc = r["body_acc_mps2"]
-    assert s["channels"]["body_acc_mps2"]["max"] == acc.max()
-    assert s["channels"]["body_acc_mps2"]["rms"] == pytest.approx(np.sqrt(np.mean(acc**2)), rel=1e-12)
+    assert s["channels"]["body_acc_mps2"]["max"] == float(f"{acc.max():.11e}")  # summary.json rounds to 12 digits
+    assert s["channels"]["body_acc_mps2"]["rms"] == pytest.approx(np.sqrt(np.mean(acc**2)), rel=1e-11)
     assert r.metrics is s["channels"]
     assert {"provenance", "model", "equilibrium", "events", "solver"} <= s.keys()
 

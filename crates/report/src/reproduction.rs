@@ -9,6 +9,7 @@ use crate::error::ReportError;
 use crate::exact::LinearResponse;
 use crate::job_cache::{CacheDir, JobCache, JobResult as Done};
 use crate::leg_run::{leg_run, reproduction_model};
+use crate::linear_prediction::{LinearPrediction, linear_predictions};
 use crate::quarter_car_run::{Sampling, quarter_car_run};
 use crate::response::FrequencyResponse;
 use crate::sweep::{SweepRun, slowest_time_constant};
@@ -17,9 +18,11 @@ use crate::table7::{Table7Row, table7};
 use crate::trace::Trace;
 use kangaroo_mechanics::body::PointRef;
 use kangaroo_mechanics::modes;
+use kangaroo_road::{Road, RoadError};
 use kangaroo_sim::run::ROAD_TABLE_STEP;
 use kangaroo_sim::run::build_leg;
 use kangaroo_sim::{Mode, Model};
+use std::sync::OnceLock;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
@@ -32,7 +35,7 @@ pub struct Reproduction {
     pub model: Model,
     /// The time-domain cases.
     pub cases: Vec<Case>,
-    /// Leg runs: `[case][run][mode]`, modes in [`Mode::ALL`] order.
+    /// Leg runs: `[case][run][mode]`, modes in the case's `modes` order.
     pub leg: Vec<Vec<Vec<Trace>>>,
     /// Baseline runs: `[case][run]`.
     pub baseline_runs: Vec<Vec<Trace>>,
@@ -42,6 +45,8 @@ pub struct Reproduction {
     pub table6: Vec<Table6Out>,
     /// Table 7 rows: the leg's (case × mode), then the baseline's (case, passive).
     pub table7: Vec<Table7Row>,
+    /// The linearised passive leg on each random case's road spectrum.
+    pub linear: Vec<LinearPrediction>,
     /// Fig. 13: swept and exact frequency responses.
     pub response: FrequencyResponse,
     /// Wall time of the simulations and tables [s] (files are written afterwards).
@@ -54,6 +59,9 @@ pub struct Reproduction {
     /// written to a CSV).
     pub timing: Vec<(String, f64)>,
 }
+
+/// A time-domain road, tabulated by the first job that needs it.
+type SharedRoad = OnceLock<Result<Box<dyn Road>, RoadError>>;
 
 /// One unit of parallel work.
 #[derive(Debug, Clone, Copy)]
@@ -121,7 +129,11 @@ pub fn reproduce_cached(
     let mut jobs = Vec::new();
     for (c, case) in cases.iter().enumerate() {
         for run in 0..case.runs.len() {
-            jobs.extend(Mode::ALL.map(|mode| Job::Leg { case: c, run, mode }));
+            jobs.extend(
+                case.modes
+                    .iter()
+                    .map(|&mode| Job::Leg { case: c, run, mode }),
+            );
             jobs.push(Job::Baseline { case: c, run });
         }
     }
@@ -151,21 +163,48 @@ pub fn reproduce_cached(
         Job::LegSweep { f, mode } => format!("sweep leg {} {f}", mode.name()),
         Job::BaselineSweep { f } => format!("sweep baseline {f}"),
     };
+    // Each time-domain road is tabulated once and shared by its runs in every mode and by the
+    // baseline (the same table each would build: the results do not change).
+    let roads: Vec<Vec<SharedRoad>> = cases
+        .iter()
+        .map(|c| c.runs.iter().map(|_| OnceLock::new()).collect())
+        .collect();
+    let road = |case: usize, run: usize| -> Result<&dyn Road, ReportError> {
+        let c = &cases[case];
+        roads[case][run]
+            .get_or_init(|| {
+                c.runs[run]
+                    .1
+                    .build_tabulated(c.speed_kmh / 3.6, c.duration_s, ROAD_TABLE_STEP)
+            })
+            .as_ref()
+            .map(|r| r.as_ref())
+            .map_err(|e| e.clone().into())
+    };
     let compute = |i: usize| -> Result<Done, ReportError> {
         match jobs[i] {
             Job::Leg { case, run, mode } => {
                 let c = &cases[case];
                 let (name, spec) = &c.runs[run];
                 let label = format!("{} {name}", c.key);
-                leg_run(&model, spec, c.speed_kmh, c.duration_s, mode, 1, &label).map(Done::Trace)
+                let built = Some(road(case, run)?);
+                leg_run(
+                    &model,
+                    spec,
+                    built,
+                    c.speed_kmh,
+                    c.duration_s,
+                    mode,
+                    1,
+                    &label,
+                )
+                .map(Done::Trace)
             }
             Job::Baseline { case, run } => {
                 let c = &cases[case];
-                let (name, spec) = &c.runs[run];
-                let road =
-                    spec.build_tabulated(c.speed_kmh / 3.6, c.duration_s, ROAD_TABLE_STEP)?;
+                let name = &c.runs[run].0;
                 let label = format!("baseline {} {name}", c.key);
-                quarter_car_run(&qc, road.as_ref(), c.duration_s, &sampling(1), &label)
+                quarter_car_run(&qc, road(case, run)?, c.duration_s, &sampling(1), &label)
                     .map(Done::Trace)
             }
             Job::LegSweep { f, mode } => {
@@ -174,6 +213,7 @@ pub fn reproduce_cached(
                 let tr = leg_run(
                     &model,
                     &s.road,
+                    None,
                     36.0,
                     s.duration_s,
                     mode,
@@ -250,7 +290,10 @@ pub fn reproduce_cached(
         config.sweep.settle_time_constants * tau_qc,
     ];
     let table6 = table6(config)?;
-    let table7 = table7(&cases, &leg, &baseline_runs)?;
+    let s = &model.leg.stops;
+    let limits = [s.theta1, s.theta2, s.theta3].map(|t| [t.min_deg, t.max_deg]);
+    let table7 = table7(&cases, &leg, &baseline_runs, &limits)?;
+    let linear = linear_predictions(&cases, &leg_exact);
     Ok(Reproduction {
         config: config.clone(),
         model,
@@ -260,6 +303,7 @@ pub fn reproduce_cached(
         baseline,
         table6,
         table7,
+        linear,
         response,
         wall_time_s: start.elapsed().as_secs_f64(),
         jobs: jobs.len(),

@@ -14,6 +14,7 @@ use crate::scenario::Scenario;
 use crate::trajectory::Trajectory;
 use kangaroo_control::Controller;
 use kangaroo_mechanics::{Balance, Leg, Preloads, equilibrium_leg};
+use kangaroo_road::Road;
 use serde::Serialize;
 
 /// Time step of the quintic Hermite table that stands in for costly roads (ISO 8608 harmonic
@@ -47,6 +48,11 @@ pub struct PamStats {
     pub max_pressure_bar: f64,
     /// Highest delivered tension, at the sampling instants [N].
     pub max_force_n: f64,
+    /// Time during which the line was shorter or longer than the muscle's working range
+    /// (`pam.muscle.min_contraction` … `max_contraction`), where the force law is clamped [s].
+    pub outside_stroke_s: f64,
+    /// Smallest and largest geometric contraction `(l0 − l)/l0` of the line [-].
+    pub contraction_range: [f64; 2],
 }
 
 /// Discrete events of a run, sampled at every controller instant.
@@ -172,6 +178,38 @@ pub fn run_with_stop(
 ) -> Result<RunOutput, RunError> {
     model.validate()?;
     scenario.validate(model.control.sample_period)?;
+    let road = scenario
+        .road
+        .build_tabulated(scenario.speed_mps(), scenario.duration, ROAD_TABLE_STEP)
+        .map_err(|e| ModelError::Road {
+            spec: scenario.road.to_string(),
+            message: e.to_string(),
+        })?;
+    run_on_road_with_stop(model, scenario, road.as_ref(), controller, stop)
+}
+
+/// As [`run`], on `road` already built from `scenario.road` (as [`run`] builds it: tabulated
+/// with [`ROAD_TABLE_STEP`] over the scenario's duration), so that runs of one road in several
+/// modes can share it. The results are those of [`run`] when `road` is built that way.
+pub fn run_on_road(
+    model: &Model,
+    scenario: &Scenario,
+    road: &dyn Road,
+    controller: &mut dyn Controller,
+) -> Result<RunOutput, RunError> {
+    run_on_road_with_stop(model, scenario, road, controller, &mut || false)
+}
+
+/// [`run_on_road`] with the `stop` of [`run_with_stop`].
+fn run_on_road_with_stop(
+    model: &Model,
+    scenario: &Scenario,
+    road: &dyn Road,
+    controller: &mut dyn Controller,
+    stop: &mut dyn FnMut() -> bool,
+) -> Result<RunOutput, RunError> {
+    model.validate()?;
+    scenario.validate(model.control.sample_period)?;
     let (mut leg, mut equilibrium) = build_leg(model)?;
     let bank = if controller.is_active() {
         let bank = PamBank::fit(&model.pam, &mut leg.system)?;
@@ -180,17 +218,10 @@ pub fn run_with_stop(
     } else {
         None
     };
-    let road = scenario
-        .road
-        .build_tabulated(scenario.speed_mps(), scenario.duration, ROAD_TABLE_STEP)
-        .map_err(|e| ModelError::Road {
-            spec: scenario.road.to_string(),
-            message: e.to_string(),
-        })?;
     let sys = &leg.system;
     let mut plant = match bank {
-        Some(bank) => Plant::with_pams(sys, road.as_ref(), bank),
-        None => Plant::new(sys, road.as_ref()),
+        Some(bank) => Plant::with_pams(sys, road, bank),
+        None => Plant::new(sys, road),
     };
     let n = plant.dof();
     let mut y = plant.initial_state();
@@ -218,7 +249,9 @@ pub fn run_with_stop(
         }
         let sensors = rec.sensors(&plant, t);
         plant.commands = controller.update(&sensors);
-        if let Some(bank) = plant.pams.as_mut() {
+        if let Some(bank) = plant.pams.as_mut()
+            && !controller.holds_pressure()
+        {
             let r = bank.command(&plant.commands, &plant.ws);
             controller.observe_delivered(&r.map(|r| r.delivered - r.bias));
             rec.saturation(&r, ts, &mut events);
