@@ -12,6 +12,7 @@ cd "$(dirname "$0")/.."
 root=$PWD
 
 cargo test --workspace --locked
+echo "test-all: Rust tests done at ${SECONDS} s" >&2
 
 python=${PYTHON:-python3}
 venv=${KANGAROO_VENV:-$root/target/test-venv}
@@ -20,8 +21,11 @@ if [[ ! -x "$venv/bin/python" ]]; then
 fi
 "$venv/bin/python" -m pip install --quiet --disable-pip-version-check \
     "maturin>=1.9,<2" pytest numpy pandas "dask[distributed]" matplotlib
-# --no-build-isolation: build with the maturin just installed instead of fetching it again.
+# --no-build-isolation: build with the maturin just installed instead of fetching it again
+# (its build hook runs `maturin` from PATH).
+export PATH="$venv/bin:$PATH"
 CARGO_TARGET_DIR="$root/target" MATURIN_PEP517_ARGS="--profile dev --locked" \
     "$venv/bin/python" -m pip install --quiet --disable-pip-version-check --no-build-isolation \
     --force-reinstall --no-deps ./crates/python
+echo "test-all: Python environment and package ready at ${SECONDS} s" >&2
 KANGAROO_BIN="$root/target/debug/kangaroo" "$venv/bin/python" -m pytest -q -p no:cacheprovider crates/python/tests
