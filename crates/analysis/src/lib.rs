@@ -1,5 +1,7 @@
 //! Analysis of recorded channels: statistics, spectra, transmissibility.
 #![warn(missing_docs)]
 
+pub mod metrics;
+pub mod number;
 pub mod psd;
 pub mod stats;

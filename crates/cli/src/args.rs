@@ -47,6 +47,11 @@ pub enum Command {
     /// Reproduce every table and figure of the paper's section 5 beside the paper's values,
     /// with a conventional quarter-car baseline (DIR/report.html, report.md, CSV, JSON, plots).
     Reproduce(crate::reproduce_cmd::ReproduceArgs),
+    /// Run the leg in each controller mode and the quarter car on the same road; one table of
+    /// metrics with ratios to the first system (DIR/compare.csv, .json, .md, overlaid plots).
+    Compare(crate::compare_cmd::CompareArgs),
+    /// Plot a `simulate` output directory (DIR/plot.svg, DIR/plot.png).
+    Plot(crate::plot_cmd::PlotArgs),
 }
 
 /// Output format of `model`.
@@ -109,4 +114,24 @@ pub struct SimulateArgs {
     /// Output directory (created if missing).
     #[arg(long, default_value = "out")]
     pub out: PathBuf,
+    /// Also write DIR/plot.svg and DIR/plot.png (as `kangaroo plot DIR`).
+    #[arg(long)]
+    pub plot: bool,
+}
+
+/// The `--road` spec, its seed replaced by `--seed` if given; bad input names the flag.
+pub fn road_with_seed(
+    spec: &str,
+    seed: Option<u64>,
+) -> Result<kangaroo_road::RoadSpec, crate::Failure> {
+    let mut road = kangaroo_road::RoadSpec::parse(spec)
+        .map_err(|e| anyhow::anyhow!("--road `{spec}`: {e}"))?;
+    if let Some(seed) = seed
+        && !road.set_seed(seed)
+    {
+        return Err(crate::Failure::Input(anyhow::anyhow!(
+            "--seed {seed}: the road `{spec}` is not random and has no seed; drop --seed or use an iso8608 road"
+        )));
+    }
+    Ok(road)
 }

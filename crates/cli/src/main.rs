@@ -2,12 +2,14 @@
 //! library crates. Exit codes: 0 success, 2 bad input, 1 a run that failed.
 
 mod args;
+mod compare_cmd;
 mod ensemble_cmd;
 mod fis_cmd;
 mod fuzzy_cmd;
 mod model_cmd;
 mod modes_cmd;
 mod out_path;
+mod plot_cmd;
 mod reproduce_cmd;
 mod road_cmd;
 mod simulate_cmd;
@@ -68,6 +70,8 @@ fn main() -> ExitCode {
         args::Command::Road(a) => road_cmd::run(a),
         args::Command::Ensemble(a) => ensemble_cmd::run(&cli.global, a),
         args::Command::Reproduce(a) => reproduce_cmd::run(&cli.global, a),
+        args::Command::Compare(a) => compare_cmd::run(&cli.global, a),
+        args::Command::Plot(a) => plot_cmd::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

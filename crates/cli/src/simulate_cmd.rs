@@ -4,7 +4,6 @@ use crate::Failure;
 use crate::args::{Global, SimulateArgs};
 use crate::model_cmd::resolve;
 use anyhow::{Context, anyhow};
-use kangaroo_road::RoadSpec;
 use kangaroo_sim::output::write_atomic;
 use kangaroo_sim::summary::Summary;
 use kangaroo_sim::{Mode, RunError, RunOutput, Scenario, StartCheck};
@@ -17,15 +16,7 @@ pub fn run(g: &Global, a: &SimulateArgs) -> Result<(), Failure> {
         println!("{}", kangaroo_road::grammar_help());
         return Ok(());
     }
-    let mut road = RoadSpec::parse(&a.road).map_err(|e| anyhow!("--road `{}`: {e}", a.road))?;
-    if let Some(seed) = a.seed
-        && !road.set_seed(seed)
-    {
-        return Err(Failure::Input(anyhow!(
-            "--seed {seed}: the road `{}` is not random and has no seed; drop --seed or use an iso8608 road",
-            a.road
-        )));
-    }
+    let road = crate::args::road_with_seed(&a.road, a.seed)?;
     let scenario = Scenario {
         road,
         speed_kmh: a.speed,
@@ -68,6 +59,14 @@ pub fn run(g: &Global, a: &SimulateArgs) -> Result<(), Failure> {
     })
     .with_context(|| format!("writing {}", a.out.join("summary.json").display()))
     .map_err(Failure::Run)?;
+    if a.plot {
+        let channels = kangaroo_sim::trajectory::COLUMNS
+            .iter()
+            .filter_map(|&n| Some((n.to_string(), out.trajectory.channel(n)?)))
+            .collect();
+        kangaroo_report::run_plot::write_run_plot(&a.out, &channels)
+            .map_err(|e| Failure::Run(e.into()))?;
+    }
     print_summary(a, &scenario, &summary, &out, wall, controller.is_active());
     Ok(())
 }
@@ -131,6 +130,37 @@ fn print_summary(
     println!(
         "  tyre lift-offs: {} (in the air {:.3} s of {} s)",
         ev.lift_offs, ev.airborne_time_s, scenario.duration
+    );
+    let m = |name: &str| out.metrics.get(name).unwrap_or(f64::NAN);
+    println!(
+        "  ride (ISO 2631-1): a_w {:.4} m/s² (Wk), MTVV {:.4} m/s², VDV {:.4} m/s^1.75, crest {:.2}: {}",
+        m("body_acc_wk_rms_mps2"),
+        m("body_acc_mtvv_mps2"),
+        m("body_acc_vdv_mps175"),
+        m("body_acc_crest_factor"),
+        out.metrics.comfort_band
+    );
+    println!(
+        "  road holding: dynamic tyre load RMS {:.1} N ({:.1} % of static), min tyre load {:.0} N, off the ground {:.3} s",
+        m("dynamic_tyre_load_rms_n"),
+        100.0 * m("dynamic_tyre_load_ratio"),
+        m("tyre_load_min_n"),
+        m("lift_off_s")
+    );
+    println!(
+        "  working space: deflection RMS {:.2} mm, peak-to-peak {:.2} mm; dampers {:.1} W{}",
+        1e3 * m("suspension_deflection_rms_m"),
+        1e3 * m("suspension_deflection_p2p_m"),
+        m("damper_power_w"),
+        if active {
+            format!(
+                ", muscles {:.1} W, air {:.3} l/s (free air)",
+                m("muscle_power_w"),
+                m("air_free_lps")
+            )
+        } else {
+            String::new()
+        }
     );
     for p in ev.pams.iter().filter(|_| active) {
         println!(

@@ -121,6 +121,7 @@ impl Reproduction {
         put("claims.json", &json(&checks))?;
         put("baseline.json", &json(&self.baseline))?;
         put("linear.json", &json(&self.linear))?;
+        put("metrics.csv", &crate::metrics_table::csv(self))?;
         put("fig13.json", &json(&self.response))?;
         let f12 = fig12(self);
         let f13 = fig13(&self.response);
@@ -139,7 +140,7 @@ impl Reproduction {
         let specs: [(&str, &str, &[Panel], Layout); 3] = [
             (
                 "fig12",
-                "Fig. 12: vertical response of the suspension (ours)",
+                "Fig. 12: vertical response of the suspension (ours; solid: the bump or rising step, dashed: the pothole or falling step; random roads: seed 1)",
                 &f12,
                 grid(2, (600, 340)),
             ),
@@ -182,6 +183,7 @@ impl Reproduction {
             "jobs": self.jobs,
             "wall_time_s": self.wall_time_s,
             "timing_s": self.timing,
+            "provenance": self.provenance,
         });
         put("run.json", &format!("{run:#}\n"))?;
         written.extend(pngs);

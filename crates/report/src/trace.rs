@@ -1,5 +1,6 @@
 //! The recorded channels a reproduction keeps from a run, and their statistics.
 
+use kangaroo_analysis::metrics::Metrics;
 use kangaroo_analysis::stats::ChannelStats;
 use kangaroo_sim::trajectory::Trajectory;
 use serde::Serialize;
@@ -29,6 +30,8 @@ pub struct Trace {
     pub body_acc: Vec<f64>,
     /// Suspension deflection, body minus wheel displacement [m].
     pub deflection: Vec<f64>,
+    /// Tyre force [N].
+    pub tyre_force: Vec<f64>,
     /// Spring-damper deflections (foot, calf, thigh) [m]; empty for the quarter car.
     pub springs: Vec<Vec<f64>>,
     /// Absolute rod angles θ1 … θ4 [deg]; empty for the quarter car.
@@ -37,6 +40,8 @@ pub struct Trace {
     pub stop_contacts: u64,
     /// Tyre lift-offs during the run (not tracked for the quarter car: 0).
     pub lift_offs: u64,
+    /// The run's metrics, from every sample whatever was recorded.
+    pub metrics: Metrics,
 }
 
 impl Trace {
@@ -50,10 +55,12 @@ impl Trace {
             body_z: ch("body_z_m"),
             body_acc: ch("body_acc_mps2"),
             deflection: ch("suspension_deflection_m"),
+            tyre_force: ch("tyre_force_n"),
             springs: SPRINGS.iter().map(|n| ch(n)).collect(),
             angles: ANGLES.iter().map(|n| ch(n)).collect(),
             stop_contacts: 0,
             lift_offs: 0,
+            metrics: Metrics::default(),
         }
     }
 

@@ -98,6 +98,14 @@ fn reduced_reproduction_writes_every_file_and_is_thread_count_independent() {
         "events once, random per band"
     );
     assert_eq!(table(&d1, "table6.csv").0.len(), 25);
+    let (h, rows) = table(&d1, "metrics.csv");
+    assert_eq!(
+        rows,
+        (2 * 2 + 3 * 2) * 4 + 3 * 2 * 2,
+        "2 event cases × 2 runs and 3 random cases × 2 seeds on the paper band, each in 3 modes \
+         and the quarter car; 3 random cases × 2 seeds on the ISO band, passive and quarter car"
+    );
+    assert!(h.iter().any(|c| c == "body_acc_vdv_mps175") && h.last().unwrap() == "comfort_band");
     for p in [
         "fig13a.csv",
         "fig13b.csv",

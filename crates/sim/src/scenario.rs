@@ -33,6 +33,10 @@ impl Default for Scenario {
 }
 
 impl Scenario {
+    /// `record_every` of a run whose trajectory is not wanted (its metrics accumulate at every
+    /// sample all the same): only the start is recorded.
+    pub const RECORD_START_ONLY: usize = usize::MAX;
+
     /// Checks the scenario against the model's sample period.
     pub fn validate(&self, sample_period: f64) -> Result<(), ModelError> {
         let bad = |key: &str, value: f64, allowed: String| {
@@ -66,7 +70,7 @@ impl Scenario {
             );
         }
         let samples = (self.duration / sample_period).round();
-        if self.record_every as f64 > samples {
+        if self.record_every != Self::RECORD_START_ONLY && self.record_every as f64 > samples {
             return bad(
                 "--record-every",
                 self.record_every as f64,

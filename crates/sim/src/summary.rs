@@ -7,6 +7,7 @@ use crate::provenance::Provenance;
 use crate::run::{EquilibriumReport, Events, RunOutput};
 use crate::scenario::Scenario;
 use crate::start_check::StartCheck;
+use kangaroo_analysis::metrics::Metrics;
 use kangaroo_analysis::stats::ChannelStats;
 use serde::Serialize;
 
@@ -46,6 +47,9 @@ pub struct Summary {
     /// static value at the start (the preload, the bias tension, the static tyre load) is taken
     /// off, by channel name.
     pub dynamic_forces: serde_json::Map<String, serde_json::Value>,
+    /// Ride comfort (ISO 2631-1), road holding, working space and energy, from every
+    /// controller sample.
+    pub metrics: Metrics,
     /// Bump-stop contacts and tyre lift-off.
     pub events: Events,
     /// Solver work.
@@ -112,6 +116,7 @@ impl Summary {
             model: model.clone(),
             equilibrium: out.equilibrium.clone(),
             channels,
+            metrics: out.metrics.clone(),
             events: out.events.clone(),
             solver: SolverReport {
                 method: format!("{:?}", model.solver.method).to_lowercase(),
