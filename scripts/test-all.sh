@@ -24,7 +24,7 @@ fi
 # --no-build-isolation: build with the maturin just installed instead of fetching it again
 # (its build hook runs `maturin` from PATH).
 export PATH="$venv/bin:$PATH"
-CARGO_TARGET_DIR="$root/target" MATURIN_PEP517_ARGS="--profile dev --locked" \
+CARGO_TARGET_DIR="$root/target" MATURIN_PEP517_ARGS="--profile dev" \
     "$venv/bin/python" -m pip install --quiet --disable-pip-version-check --no-build-isolation \
     --force-reinstall --no-deps ./crates/python
 echo "test-all: Python environment and package ready at ${SECONDS} s" >&2

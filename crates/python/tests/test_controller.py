@@ -35,7 +35,7 @@ class Replay:
 def test_replayed_commands_give_the_built_in_run_exactly(mode):
     run = dict(road="iso8608:class=D", speed_kmh=60, duration=1.0, seed=1)
     built_in = kangaroo.simulate(mode=mode, **run)
-    commands = np.column_stack([built_in[f"pam{i}_command_n"] for i in (1, 2, 3)])
+    commands = np.column_stack([built_in[f"{line}_pam_command_n"] for line in ("foot", "calf", "thigh")])
     assert np.abs(commands).max() > 1.0
     ours = kangaroo.simulate(controller=Replay(commands), **run)
     for name in kangaroo.CHANNELS:
@@ -65,7 +65,7 @@ class Skyhookish:
 def test_commands_are_held_and_realised_by_the_muscles():
     r = kangaroo.simulate(road="bump", duration=1.0, controller=Skyhookish())
     # The held command is recorded, and differs from the bias mode's zero command.
-    cmd = r["pam2_command_n"]
+    cmd = r["calf_pam_command_n"]
     np.testing.assert_allclose(cmd[1:], -2000.0 * r["body_vel_mps"][:-1], rtol=1e-9, atol=1e-9)
     bias = kangaroo.simulate(road="bump", duration=1.0, mode="bias")
     assert not np.array_equal(r["body_acc_mps2"], bias["body_acc_mps2"])
