@@ -3,6 +3,7 @@
 //! result as numpy arrays or the dicts the command line writes as JSON.
 #![warn(missing_docs)]
 
+mod compare;
 mod ensemble;
 mod errors;
 mod interrupt;
@@ -23,6 +24,7 @@ fn _kangaroo(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("RunError", py.get_type::<errors::RunError>())?;
     m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
     m.add_function(wrap_pyfunction!(road::road, m)?)?;
+    m.add_function(wrap_pyfunction!(compare::compare, m)?)?;
     m.add_function(wrap_pyfunction!(ensemble::ensemble, m)?)?;
     m.add_function(wrap_pyfunction!(ensemble::merge, m)?)?;
     m.add("CHANNELS", kangaroo_sim::trajectory::COLUMNS.to_vec())?;

@@ -16,6 +16,7 @@ same numbers as the same run there.
   ``controller=obj`` runs a controller written in Python: ``obj.update(t, measurements)``
   returns ``[f_foot, f_calf, f_thigh]`` [N] once per controller sample.
 - :func:`road`: a road profile as numpy arrays.
+- :func:`compare`: systems side by side on one road, as ``kangaroo compare``.
 - :func:`ensemble` / :func:`merge`: a study or one shard of it, as ``kangaroo ensemble``;
   ``kangaroo.dask.ensemble(client, ...)`` spreads the shards over a Dask cluster.
 
@@ -50,6 +51,7 @@ __all__ = [
     "STOP_CHECK_SAMPLES",
     "Model",
     "ModelError",
+    "compare",
     "Result",
     "RunError",
     "ensemble",
@@ -177,6 +179,32 @@ def road(
     ``kangaroo road``).
     """
     return _kangaroo.road(spec, float(speed_kmh), float(duration), seed, float(dt))
+
+
+def compare(
+    model: Optional[Model] = None,
+    road: str = "iso8608:class=C",
+    speed_kmh: float = 60.0,
+    duration: float = 10.0,
+    seed: Optional[int] = None,
+    systems: Union[str, Sequence[str]] = "passive,fuzzy,pid,quarter-car",
+    threads: Optional[int] = None,
+    out: Optional[PathLike] = None,
+) -> Dict[str, Any]:
+    """The leg in several modes and the quarter car on one road, as ``kangaroo compare``.
+
+    systems: leg modes (``MODES``) and ``quarter-car``, the first the reference of the ratios.
+    Returns the content of ``compare.json`` (the road, speed and duration, and per system its
+    metrics and their ratios to the first); writes the CLI's files into ``out`` when given.
+    """
+    if model is None:
+        model = Model()
+    if not isinstance(systems, str):
+        systems = ",".join(systems)
+    return _kangaroo.compare(
+        model, road, float(speed_kmh), float(duration), seed, systems, threads,
+        None if out is None else os.fspath(out),
+    )
 
 
 def ensemble(

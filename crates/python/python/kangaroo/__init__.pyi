@@ -70,6 +70,16 @@ def road(
     seed: Optional[int] = ...,
     dt: float = ...,
 ) -> Dict[str, FloatArray]: ...
+def compare(
+    model: Optional[Model] = ...,
+    road: str = ...,
+    speed_kmh: float = ...,
+    duration: float = ...,
+    seed: Optional[int] = ...,
+    systems: Union[str, Sequence[str]] = ...,
+    threads: Optional[int] = ...,
+    out: Optional[PathLike] = ...,
+) -> Dict[str, Any]: ...
 def ensemble(
     out: PathLike,
     model: Optional[Model] = ...,
