@@ -328,6 +328,15 @@ fn a_measured_road_driven_past_its_end_is_refused_unless_extended() {
         let o = run(&format!("{road},extend={extend}"));
         assert!(o.status.success(), "{extend}: {}", stderr(&o));
     }
+    // The profile is identified by its content in the provenance.
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let input = &s["provenance"]["input_files"][0];
+    assert_eq!(input["path"], csv.to_str().unwrap());
+    assert_eq!(
+        input["bytes"].as_u64(),
+        Some(std::fs::metadata(&csv).unwrap().len())
+    );
     std::fs::remove_dir_all(&dir).ok();
 }
 
@@ -647,4 +656,40 @@ fn a_whole_summary_loads_as_the_model_it_ran() {
     let want = kangaroo(&["--set", "leg.tyre.damping=600", "model"]);
     assert_eq!(stdout(&back), stdout(&want));
     std::fs::remove_dir_all(&out).ok();
+}
+
+#[test]
+fn a_mistyped_choice_names_the_key_the_choices_and_the_nearest() {
+    // Was: "model: unknown variant `revolut`, expected `fixed` or `revolute`".
+    let o = kangaroo(&["--set", "variant.metatarsal=revolut", "modes"]);
+    refused(
+        &o,
+        &[
+            "`variant.metatarsal` = revolut",
+            "fixed, revolute",
+            "did you mean `revolute`",
+        ],
+    );
+    let o = kangaroo(&["--set", "skyhook.velocity=measure", "modes"]);
+    refused(&o, &["skyhook.velocity", "did you mean `measured`"]);
+}
+
+#[test]
+fn fis_eval_says_how_many_points_were_clamped() {
+    let dir = scratch("fis-clamp");
+    std::fs::create_dir_all(&dir).unwrap();
+    let pts = dir.join("p.csv");
+    std::fs::write(&pts, "service,food\n-5,20\n5,5\n").unwrap();
+    let fis = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../data/fis/examples/matlab/tipper.fis"
+    );
+    let o = kangaroo(&["fis", "eval", fis, "--input", pts.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("1 of 2 points lie outside"),
+        "{}",
+        stderr(&o)
+    );
+    std::fs::remove_dir_all(&dir).ok();
 }

@@ -53,34 +53,17 @@ impl Layout {
     }
 }
 
-fn draw<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    panels: &[Panel],
-    layout: &Layout,
-) -> Result<(), String>
-where
-    DB::ErrorType: 'static,
-{
-    let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
-    root.fill(&WHITE).map_err(e)?;
-    let rows = panels.len().div_ceil(layout.cols.max(1));
-    let areas = root.split_evenly((rows, layout.cols.max(1)));
-    for (p, area) in panels.iter().zip(areas.iter()) {
-        let x0 = p.x.first().copied().unwrap_or(0.0);
-        let x1 = p.x.last().copied().unwrap_or(1.0).max(x0 + 1e-9);
-        let (y0, y1) = p.y_range();
-        let mut chart = ChartBuilder::on(area)
-            .caption(&p.title, ("sans-serif", 15))
-            .margin(10)
-            .x_label_area_size(34)
-            .y_label_area_size(62)
-            .build_cartesian_2d(x0..x1, y0..y1)
-            .map_err(e)?;
+/// The mesh, the series and the legend of one panel, on a chart of either axis kind.
+macro_rules! chart_body {
+    ($chart:ident, $p:ident, $layout:ident, $y0:ident, $y1:ident, $e:ident) => {
+        let (p, layout, y0, y1, e, chart) = ($p, $layout, $y0, $y1, &$e, &mut $chart);
         chart
             .configure_mesh()
             .x_desc(&p.x_label)
             .y_desc(&p.y_label)
             .label_style(("sans-serif", 12))
+            .x_label_formatter(&|v| tick(*v))
+            .y_label_formatter(&|v| tick(*v))
             .light_line_style(RGBColor(235, 235, 235))
             .draw()
             .map_err(e)?;
@@ -91,8 +74,15 @@ where
                 .map(|(x, y)| (x, y.clamp(y0, y1)))
                 .collect();
             let style = PALETTE[s.colour % PALETTE.len()].stroke_width(1);
-            let legend =
-                move |(x, y): (i32, i32)| PathElement::new(vec![(x, y), (x + 18, y)], style);
+            // The legend swatch has the line's own dash pattern.
+            let dashed = s.stroke == Stroke::Dashed;
+            let legend = move |(x, y): (i32, i32)| {
+                // Two segments, touching for a solid line, apart for a dashed one.
+                let (a, b) = if dashed { (6, 10) } else { (9, 9) };
+                EmptyElement::at((x, y))
+                    + PathElement::new(vec![(0, 0), (a, 0)], style)
+                    + PathElement::new(vec![(b, 0), (16, 0)], style)
+            };
             match s.stroke {
                 Stroke::Solid => chart.draw_series(LineSeries::new(pts, style)),
                 Stroke::Dashed => chart.draw_series(DashedLineSeries::new(pts, 6, 4, style)),
@@ -109,8 +99,51 @@ where
             .label_font(("sans-serif", 11))
             .draw()
             .map_err(e)?;
+    };
+}
+
+fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    panels: &[Panel],
+    layout: &Layout,
+) -> Result<(), String>
+where
+    DB::ErrorType: 'static,
+{
+    let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
+    root.fill(&WHITE).map_err(e)?;
+    let rows = panels.len().div_ceil(layout.cols.max(1));
+    let areas = root.split_evenly((rows, layout.cols.max(1)));
+    for (p, area) in panels.iter().zip(areas.iter()) {
+        let x0 = p.x.first().copied().unwrap_or(0.0);
+        let x1 = p.x.last().copied().unwrap_or(1.0).max(x0 + 1e-9);
+        let (y0, y1) = p.y_range();
+        let builder = || {
+            let mut b = ChartBuilder::on(area);
+            b.caption(&p.title, ("sans-serif", 15))
+                .margin(10)
+                .x_label_area_size(34)
+                .y_label_area_size(62);
+            b
+        };
+        // Frequency axes (an x column `f_…`) are logarithmic, time axes linear.
+        if p.x_name.starts_with("f_") && x0 > 0.0 {
+            let mut chart = builder()
+                .build_cartesian_2d((x0..x1).log_scale(), y0..y1)
+                .map_err(e)?;
+            chart_body!(chart, p, layout, y0, y1, e);
+        } else {
+            let mut chart = builder().build_cartesian_2d(x0..x1, y0..y1).map_err(e)?;
+            chart_body!(chart, p, layout, y0, y1, e);
+        }
     }
     root.present().map_err(e)
+}
+
+/// A tick label: the value rounded to 12 significant digits and written shortest, so that a
+/// grid value of −0.0 or 0.30000000000000004 reads `0` or `0.3`.
+fn tick(v: f64) -> String {
+    kangaroo_analysis::number::number(v)
 }
 
 /// The panels as an SVG document.
