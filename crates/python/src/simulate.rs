@@ -54,6 +54,7 @@ pub fn simulate<'py>(
     controller: Option<&Bound<'py, PyAny>>,
     allow_unstable: bool,
 ) -> PyResult<(Bound<'py, PyDict>, Bound<'py, PyAny>)> {
+    let model_py = model;
     let model = &model.inner;
     let scenario = Scenario {
         road: road_spec(py, road, seed)?,
@@ -97,7 +98,14 @@ pub fn simulate<'py>(
             (out, name, wall)
         }
     };
-    let provenance = kangaroo_sim::provenance::Provenance::new(model, None);
+    // The input files, as `kangaroo simulate` names them: the model file and a measured road.
+    let mut provenance = kangaroo_sim::provenance::Provenance::new(model, None);
+    if let Some((name, _)) = &model_py.file {
+        provenance = provenance.with_input(name);
+    }
+    if let kangaroo_road::RoadKind::Measured { file, .. } = &scenario.road.kind {
+        provenance = provenance.with_input(file);
+    }
     let summary = Summary::new(&name, model, &scenario, &out, start, provenance, wall);
     let channels = PyDict::new(py);
     for name in COLUMNS {
