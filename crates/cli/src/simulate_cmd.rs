@@ -63,14 +63,7 @@ pub fn run(g: &Global, a: &SimulateArgs) -> Result<(), Failure> {
     })
     .with_context(|| format!("writing {}", a.out.join("trajectory.csv").display()))
     .map_err(Failure::Run)?;
-    // Computed numbers are rounded for reading; the model block keeps its inputs exactly, so
-    // that it loads back as the same model.
-    let mut json = serde_json::to_value(&summary).map_err(|e| Failure::Run(e.into()))?;
-    if let serde_json::Value::Object(o) = &mut json {
-        o.iter_mut()
-            .filter(|(k, _)| k.as_str() != "model")
-            .for_each(|(_, v)| kangaroo_sim::output::round_json(v));
-    }
+    let json = summary.to_json().map_err(|e| Failure::Run(e.into()))?;
     write_atomic(&a.out.join("summary.json"), |w| {
         serde_json::to_writer_pretty(&mut *w, &json)?;
         writeln!(w)

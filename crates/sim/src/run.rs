@@ -162,6 +162,10 @@ pub fn run_mode(model: &Model, scenario: &Scenario, mode: Mode) -> Result<RunOut
     run(model, scenario, controller.as_mut())
 }
 
+/// Controller samples between two questions of [`run_with_stop`]'s `stop` (0.1 s of simulated
+/// time at the paper's 1 ms period).
+pub const STOP_CHECK_SAMPLES: u64 = 100;
+
 /// Runs `scenario` on `model` under `controller`.
 ///
 /// An active controller ([`Controller::is_active`]) has its commands realised by the muscles
@@ -170,6 +174,18 @@ pub fn run(
     model: &Model,
     scenario: &Scenario,
     controller: &mut dyn Controller,
+) -> Result<RunOutput, RunError> {
+    run_with_stop(model, scenario, controller, &mut || false)
+}
+
+/// As [`run`], asking `stop` every [`STOP_CHECK_SAMPLES`] controller samples whether to end
+/// the run early (a user's interrupt, a controller that failed in a host language): `true`
+/// ends it with [`RunError::Interrupted`].
+pub fn run_with_stop(
+    model: &Model,
+    scenario: &Scenario,
+    controller: &mut dyn Controller,
+    stop: &mut dyn FnMut() -> bool,
 ) -> Result<RunOutput, RunError> {
     model.validate()?;
     scenario.validate(model.control.sample_period)?;
@@ -180,7 +196,7 @@ pub fn run(
             spec: scenario.road.to_string(),
             message: e.to_string(),
         })?;
-    run_on_road(model, scenario, road.as_ref(), controller)
+    run_on_road_with_stop(model, scenario, road.as_ref(), controller, stop)
 }
 
 /// As [`run`], on `road` already built from `scenario.road` (as [`run`] builds it: tabulated
@@ -191,6 +207,17 @@ pub fn run_on_road(
     scenario: &Scenario,
     road: &dyn Road,
     controller: &mut dyn Controller,
+) -> Result<RunOutput, RunError> {
+    run_on_road_with_stop(model, scenario, road, controller, &mut || false)
+}
+
+/// [`run_on_road`] with the `stop` of [`run_with_stop`].
+fn run_on_road_with_stop(
+    model: &Model,
+    scenario: &Scenario,
+    road: &dyn Road,
+    controller: &mut dyn Controller,
+    stop: &mut dyn FnMut() -> bool,
 ) -> Result<RunOutput, RunError> {
     model.validate()?;
     scenario.validate(model.control.sample_period)?;
@@ -236,6 +263,9 @@ pub fn run_on_road(
     metrics.push(&sample, touching);
     traj.push(&rec.row(&plant, t, &y));
     for k in 0..samples {
+        if k.is_multiple_of(STOP_CHECK_SAMPLES) && stop() {
+            return Err(RunError::Interrupted { t, sample: k });
+        }
         let sensors = rec.sensors(&plant, t);
         plant.commands = controller.update(&sensors);
         if let Some(bank) = plant.pams.as_mut()

@@ -57,6 +57,19 @@ pub struct Summary {
 }
 
 impl Summary {
+    /// The content of `summary.json`: computed numbers rounded for reading
+    /// ([`crate::output::round_json`]); the model block keeps its inputs exactly, so that it
+    /// loads back as the same model.
+    pub fn to_json(&self) -> Result<serde_json::Value, serde_json::Error> {
+        let mut json = serde_json::to_value(self)?;
+        if let serde_json::Value::Object(o) = &mut json {
+            o.iter_mut()
+                .filter(|(k, _)| k.as_str() != "model")
+                .for_each(|(_, v)| crate::output::round_json(v));
+        }
+        Ok(json)
+    }
+
     /// Summarises a run that started as `start` says.
     pub fn new(
         mode: &str,
