@@ -18,6 +18,11 @@ fn scratch(name: &str) -> PathBuf {
     d
 }
 
+/// The `summary.json` that a run wrote into `dir`.
+fn summary_of(dir: &std::path::Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap()
+}
+
 fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
@@ -219,8 +224,7 @@ fn an_unstable_start_is_refused_unless_allowed_and_then_flagged() {
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stderr(&o).contains("warning: the start"), "{}", stderr(&o));
-    let s: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let s = summary_of(&out);
     assert_eq!(s["start"]["stable"], false);
     assert_eq!(s["warnings"].as_array().unwrap().len(), 1);
     std::fs::remove_dir_all(&out).ok();
@@ -265,8 +269,7 @@ fn the_console_summary_shows_stop_contacts_and_lift_off() {
     let text = stdout(&o);
     assert!(text.contains("bump stops: theta"), "{text}");
     assert!(text.contains("tyre lift-offs:"), "{text}");
-    let s: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let s = summary_of(&out);
     assert!(s["events"]["airborne_time_s"].as_f64().unwrap() > 0.0);
     assert!(s["events"].get("lift_off_time_s").is_none());
     std::fs::remove_dir_all(&out).ok();
@@ -283,8 +286,7 @@ fn summary_carries_its_provenance() {
         out.to_str().unwrap(),
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let s: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let s = summary_of(&out);
     let p = &s["provenance"];
     assert!(p["tool"].as_str().unwrap().starts_with("kangaroo "));
     assert!(p["date_utc"].as_str().unwrap().ends_with('Z'));
@@ -333,8 +335,7 @@ fn a_measured_road_driven_past_its_end_is_refused_unless_extended() {
         assert!(o.status.success(), "{extend}: {}", stderr(&o));
     }
     // The profile is identified by its content in the provenance.
-    let s: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let s = summary_of(&out);
     let input = &s["provenance"]["input_files"][0];
     assert_eq!(input["path"], csv.to_str().unwrap());
     assert_eq!(
@@ -391,8 +392,7 @@ fn every_model_output_loads_back_through_model() {
         out.to_str().unwrap(),
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let s: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let s = summary_of(&out);
     let block = dir.join("block.json");
     std::fs::write(&block, s["model"].to_string()).unwrap();
     let back = kangaroo(&["--model", block.to_str().unwrap(), "model"]);
@@ -455,8 +455,7 @@ fn summary_gives_the_dynamic_part_of_every_force() {
         out.to_str().unwrap(),
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let s: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let s = summary_of(&out);
     let absolute = &s["channels"]["tyre_force_n"];
     let dynamic = &s["dynamic_forces"]["tyre_force_n"];
     let static_load = s["equilibrium"]["preloads"]["tyre"].as_f64().unwrap();
@@ -570,8 +569,7 @@ fn a_muscle_driven_outside_its_stroke_is_flagged() {
         "{}",
         stderr(&o)
     );
-    let s: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let s = summary_of(&out);
     let thigh = &s["events"]["pams"][2];
     assert!(thigh["outside_stroke_s"].as_f64().unwrap() > 0.0);
     assert!(thigh["contraction_range"][0].as_f64().unwrap() < 0.0);
