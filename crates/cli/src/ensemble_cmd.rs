@@ -48,6 +48,9 @@ pub struct EnsembleArgs {
     /// --out, and run only the rest.
     #[arg(long, conflicts_with = "merge")]
     pub resume: bool,
+    /// Run grid points whose start is not a stable equilibrium (see `kangaroo modes --all`).
+    #[arg(long)]
+    pub allow_unstable: bool,
     /// Output directory (created if missing).
     #[arg(long, default_value = "ensemble")]
     pub out: PathBuf,
@@ -93,6 +96,19 @@ pub fn run(g: &Global, a: &EnsembleArgs) -> Result<(), Failure> {
     )
     .map_err(failure)?;
     let model = crate::model_cmd::resolve(g)?;
+    for point in &plan.points {
+        kangaroo_sim::StartCheck::of(&point.model)?
+            .require(a.allow_unstable)
+            .map_err(|e| {
+                let at: Vec<String> = plan
+                    .grid
+                    .iter()
+                    .zip(&point.values)
+                    .map(|(axis, v)| format!("{}={v}", axis.key))
+                    .collect();
+                Failure::Input(anyhow::anyhow!("--grid {}: {e}", at.join(",")))
+            })?;
+    }
     let bar = Bar::new(plan.shard_runs(), !a.quiet);
     let study = if a.resume { resume_study } else { run_study };
     let done = study(&plan, &a.out, a.threads, &bar).map_err(failure)?;

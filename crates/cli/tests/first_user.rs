@@ -695,3 +695,33 @@ fn fis_eval_says_how_many_points_were_clamped() {
     );
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn an_ensemble_with_an_unstable_grid_point_is_refused_unless_allowed() {
+    let out = scratch("ens-unstable");
+    let args = |extra: &[&str]| {
+        let mut a = vec![
+            "ensemble",
+            "--count",
+            "1",
+            "--duration",
+            "0.05",
+            "--modes",
+            "passive",
+            "--quiet",
+            "--grid",
+            "variant.body=vertical,vertical_pitch",
+            "--out",
+        ];
+        a.push(out.to_str().unwrap());
+        a.extend(extra);
+        kangaroo(&a)
+    };
+    refused(
+        &args(&[]),
+        &["--grid variant.body=vertical_pitch", "--allow-unstable"],
+    );
+    let o = args(&["--allow-unstable"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    std::fs::remove_dir_all(&out).ok();
+}
