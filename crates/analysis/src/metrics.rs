@@ -161,6 +161,22 @@ impl Metrics {
             .unwrap_or_default()
     }
 
+    /// The cells of a CSV row over the columns `names`, each after a comma (empty where this
+    /// run has no such metric, e.g. the quarter car's bump stops), then the comfort band; values
+    /// in Rust's shortest round-trip form.
+    pub fn csv_cells(&self, names: &[String]) -> String {
+        let mut s = String::new();
+        for n in names {
+            s.push(',');
+            if let Some(v) = self.get(n) {
+                s.push_str(&v.to_string());
+            }
+        }
+        s.push(',');
+        s.push_str(&self.comfort_band);
+        s
+    }
+
     /// The cells of a CSV row in [`Metrics::names`] order: numbers as
     /// [`crate::number::number`] writes them, then the comfort band.
     pub fn cells(&self) -> Vec<String> {

@@ -4,12 +4,12 @@
 
 use crate::compare::Comparison;
 use crate::error::ReportError;
-use crate::figures::draw::{Layout, png, svg};
+use crate::figures::draw::{Layout, svg};
 use crate::figures::panel::Stroke;
 use crate::figures::{Panel, Series};
+use crate::output_dir::OutputDir;
 use crate::trace::Trace;
 use kangaroo_analysis::metrics::COMFORT_BAND;
-use kangaroo_sim::output::write_atomic;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -38,16 +38,8 @@ impl Comparison {
         let mut s = format!("system,{},{COMFORT_BAND}\n", names.join(","));
         for (sys, t) in &self.runs {
             s.push_str(sys.name());
-            // A metric the system does not have (the quarter car's bump stops) is left empty.
-            for n in &names {
-                match t.metrics.get(n) {
-                    Some(v) => {
-                        let _ = write!(s, ",{v}");
-                    }
-                    None => s.push(','),
-                }
-            }
-            let _ = writeln!(s, ",{}", t.metrics.comfort_band);
+            s.push_str(&t.metrics.csv_cells(&names));
+            s.push('\n');
         }
         s
     }
@@ -215,21 +207,10 @@ impl Comparison {
     /// Writes `compare.csv`, `compare.json`, `compare.md`, `compare_history.csv` and the
     /// figure `compare.svg` / `compare.png` into `dir`; returns the paths written.
     pub fn write(&self, dir: &Path) -> Result<Vec<PathBuf>, ReportError> {
-        let io = |p: &Path| {
-            let path = p.display().to_string();
-            move |source| ReportError::Io { path, source }
-        };
-        std::fs::create_dir_all(dir).map_err(io(dir))?;
-        let mut written = Vec::new();
-        let mut put = |name: &str, text: &str| -> Result<(), ReportError> {
-            let p = dir.join(name);
-            write_atomic(&p, |w| w.write_all(text.as_bytes())).map_err(io(&p))?;
-            written.push(p);
-            Ok(())
-        };
-        put("compare.csv", &self.csv())?;
-        put("compare.json", &format!("{:#}\n", self.json()))?;
-        put("compare.md", &self.markdown())?;
+        let mut out = OutputDir::create(dir)?;
+        out.put("compare.csv", &self.csv())?;
+        out.put("compare.json", &format!("{:#}\n", self.json()))?;
+        out.put("compare.md", &self.markdown())?;
         let panels = self.panels();
         let mut history = Panel {
             id: "compare_history".into(),
@@ -237,19 +218,16 @@ impl Comparison {
             ..panels[0].clone()
         };
         history.series = panels.iter().flat_map(|p| p.series.clone()).collect();
-        put("compare_history.csv", &history.to_csv())?;
+        out.put("compare_history.csv", &history.to_csv())?;
         let layout = Layout {
             cols: 2,
             panel_px: (640, 400),
             max_points: 4000,
         };
-        put("compare.svg", &svg("compare", &panels, &layout)?)?;
-        let p = dir.join("compare.png");
-        let tmp = dir.join(".compare.partial.png");
-        png(&tmp, &panels, &layout)?;
-        std::fs::rename(&tmp, &p).map_err(io(&p))?;
-        written.push(p);
-        Ok(written)
+        out.put("compare.svg", &svg("compare", &panels, &layout)?)?;
+        let png = out.png("compare", &panels, &layout)?;
+        out.written.push(png);
+        Ok(out.written)
     }
 }
 

@@ -26,6 +26,7 @@ pub mod leg_run;
 pub mod linear_prediction;
 pub mod metrics_table;
 mod output;
+mod output_dir;
 pub mod paper;
 pub mod quarter_car_run;
 pub mod report_doc;

@@ -56,16 +56,7 @@ pub fn csv(rep: &Reproduction) -> String {
         .unwrap_or_default();
     let mut s = format!("case,run,system,{},{COMFORT_BAND}\n", names.join(","));
     for (case, run, system, t) in all {
-        let _ = write!(s, "{case},{run},{system}");
-        for n in &names {
-            match t.metrics.get(n) {
-                Some(v) => {
-                    let _ = write!(s, ",{v}");
-                }
-                None => s.push(','),
-            }
-        }
-        let _ = writeln!(s, ",{}", t.metrics.comfort_band);
+        let _ = writeln!(s, "{case},{run},{system}{}", t.metrics.csv_cells(&names));
     }
     s
 }

@@ -6,12 +6,12 @@ use crate::claims::claims;
 use crate::document::{html, markdown};
 use crate::error::ReportError;
 use crate::figures::Panel;
-use crate::figures::draw::{Layout, png, svg};
+use crate::figures::draw::{Layout, svg};
 use crate::figures::fig12::fig12;
 use crate::figures::fig13::{baseline_panels, fig13};
+use crate::output_dir::OutputDir;
 use crate::report_doc::{Figures, document};
 use crate::reproduction::Reproduction;
-use kangaroo_sim::output::write_atomic;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -99,38 +99,27 @@ fn claims_csv(checks: &[crate::claims::ClaimCheck]) -> String {
 impl Reproduction {
     /// Writes every output file into `dir` (created if missing); returns the paths written.
     pub fn write(&self, dir: &Path) -> Result<Vec<PathBuf>, ReportError> {
-        let io = |p: &Path| {
-            let path = p.display().to_string();
-            move |source| ReportError::Io { path, source }
-        };
-        std::fs::create_dir_all(dir).map_err(io(dir))?;
-        let mut written = Vec::new();
-        let mut put = |name: &str, text: &str| -> Result<(), ReportError> {
-            let p = dir.join(name);
-            write_atomic(&p, |w| w.write_all(text.as_bytes())).map_err(io(&p))?;
-            written.push(p);
-            Ok(())
-        };
+        let mut out = OutputDir::create(dir)?;
         let json = |v: &dyn erased::Json| v.json();
         let checks = claims(self)?;
-        put("table6.csv", &table6_csv(self))?;
-        put("table6.json", &json(&self.table6))?;
-        put("table7.csv", &table7_csv(self))?;
-        put("table7.json", &json(&self.table7))?;
-        put("claims.csv", &claims_csv(&checks))?;
-        put("claims.json", &json(&checks))?;
-        put("baseline.json", &json(&self.baseline))?;
-        put("linear.json", &json(&self.linear))?;
-        put("metrics.csv", &crate::metrics_table::csv(self))?;
-        put("fig13.json", &json(&self.response))?;
+        out.put("table6.csv", &table6_csv(self))?;
+        out.put("table6.json", &json(&self.table6))?;
+        out.put("table7.csv", &table7_csv(self))?;
+        out.put("table7.json", &json(&self.table7))?;
+        out.put("claims.csv", &claims_csv(&checks))?;
+        out.put("claims.json", &json(&checks))?;
+        out.put("baseline.json", &json(&self.baseline))?;
+        out.put("linear.json", &json(&self.linear))?;
+        out.put("metrics.csv", &crate::metrics_table::csv(self))?;
+        out.put("fig13.json", &json(&self.response))?;
         let f12 = fig12(self);
         let f13 = fig13(&self.response);
         let base = baseline_panels(&self.response);
         for p in f12.iter().chain(&f13).chain(&base) {
-            put(&format!("{}.csv", p.id), &p.to_csv())?;
+            out.put(&format!("{}.csv", p.id), &p.to_csv())?;
         }
-        put("fig12.json", &json(&f12))?;
-        put("baseline_fr.json", &json(&base))?;
+        out.put("fig12.json", &json(&f12))?;
+        out.put("baseline_fr.json", &json(&base))?;
         let points = self.config.plot_points;
         let grid = |cols, px| Layout {
             cols,
@@ -161,19 +150,13 @@ impl Reproduction {
         let mut pngs = Vec::new();
         for (stem, caption, panels, layout) in specs {
             let text = svg(stem, panels, &layout)?;
-            put(&format!("{stem}.svg"), &text)?;
-            // Drawn under a temporary name (with the extension that picks the encoder) and
-            // renamed when complete, like every other file.
-            let p = dir.join(format!("{stem}.png"));
-            let tmp = dir.join(format!(".{stem}.partial.png"));
-            png(&tmp, panels, &layout)?;
-            std::fs::rename(&tmp, &p).map_err(io(&p))?;
-            pngs.push(p);
+            out.put(&format!("{stem}.svg"), &text)?;
+            pngs.push(out.png(stem, panels, &layout)?);
             figs.push((stem.into(), caption.into(), text));
         }
         let doc = document(self, &figs, &checks);
-        put("report.md", &markdown(&doc))?;
-        put(
+        out.put("report.md", &markdown(&doc))?;
+        out.put(
             "report.html",
             &html("Reproduction of the paper's section 5", &doc),
         )?;
@@ -185,9 +168,9 @@ impl Reproduction {
             "timing_s": self.timing,
             "provenance": self.provenance,
         });
-        put("run.json", &format!("{run:#}\n"))?;
-        written.extend(pngs);
-        Ok(written)
+        out.put("run.json", &format!("{run:#}\n"))?;
+        out.written.extend(pngs);
+        Ok(out.written)
     }
 }
 
