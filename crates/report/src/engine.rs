@@ -1,10 +1,12 @@
-//! Runs independent jobs on a local thread pool, with an optional progress bar, and returns
-//! their results in job order: the results do not depend on the number of threads.
+//! Runs independent jobs on the batch pool ([`kangaroo_study::batch`]), with an optional
+//! progress bar, and returns their results in job order: the results do not depend on the
+//! number of threads.
 
 use crate::error::ReportError;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use rayon::prelude::*;
+use kangaroo_study::batch;
 use std::io::IsTerminal;
+use std::ops::ControlFlow;
 
 /// A job's result with the seconds it took.
 type Timed<T> = Result<(T, f64), ReportError>;
@@ -24,46 +26,46 @@ pub fn run_all<T: Send>(
     let bar = progress_bar(count as u64, progress);
     let lines = (progress && !std::io::stderr().is_terminal())
         .then(|| kangaroo_sim::progress::PlainLines::new("simulations", count as u64));
-    let mut builder = rayon::ThreadPoolBuilder::new();
-    if let Some(n) = threads {
-        builder = builder.num_threads(n);
-    }
-    let pool = builder.build().map_err(|e| ReportError::Config {
+    // Results come back in job order, so the first failure seen is the first in job order,
+    // whatever order the jobs finished in; no job starts after it.
+    let mut done: Vec<(T, f64)> = Vec::with_capacity(count);
+    let mut failure: Option<ReportError> = None;
+    batch::run_ordered(
+        count,
+        Some(&order),
+        threads.unwrap_or(0),
+        |i| {
+            let r = work(i);
+            bar.inc(1);
+            if let Some(l) = &lines {
+                l.inc();
+            }
+            r
+        },
+        |_, r| match r {
+            Ok(v) => {
+                done.push(v);
+                ControlFlow::Continue(())
+            }
+            Err(e) => {
+                failure = Some(e);
+                ControlFlow::Break(())
+            }
+        },
+    )
+    .map_err(|e| ReportError::Config {
         field: "threads".into(),
         value: format!("{threads:?}"),
-        allowed: format!("a thread count the system can start ({e})"),
+        allowed: format!("a thread count the system can start ({})", e.why),
     })?;
-    let done: Vec<(usize, Timed<T>)> = pool.install(|| {
-        order
-            .par_iter()
-            .with_max_len(1)
-            .map(|&i| {
-                let r = work(i);
-                bar.inc(1);
-                if let Some(l) = &lines {
-                    l.inc();
-                }
-                (i, r)
-            })
-            .collect()
-    });
     bar.finish_and_clear();
     if let Some(l) = &lines {
         l.finish();
     }
-    let mut slots: Vec<Option<(T, f64)>> = (0..count).map(|_| None).collect();
-    // Report the first failure in job order, whatever order the jobs finished in.
-    let mut failures: Vec<(usize, ReportError)> = Vec::new();
-    for (i, r) in done {
-        match r {
-            Ok(v) => slots[i] = Some(v),
-            Err(e) => failures.push((i, e)),
-        }
+    match failure {
+        Some(e) => Err(e),
+        None => Ok(done),
     }
-    if let Some((_, e)) = failures.into_iter().min_by_key(|(i, _)| *i) {
-        return Err(e);
-    }
-    Ok(slots.into_iter().flatten().collect())
 }
 
 /// A bar on stderr when it is a terminal and `show` is set; hidden otherwise (plain lines

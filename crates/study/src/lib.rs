@@ -22,9 +22,12 @@
 //! ```
 #![warn(missing_docs)]
 
+pub mod batch;
 pub mod distribution;
 pub mod error;
+pub mod evaluate;
 pub mod metrics;
+pub mod param_space;
 pub mod plan;
 pub mod progress;
 mod resume;

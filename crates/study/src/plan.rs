@@ -210,10 +210,13 @@ impl Plan {
 
     /// This shard's runs, in run order.
     pub fn runs(&self) -> impl Iterator<Item = RunSpec> + '_ {
+        (0..self.shard_runs()).map(|k| self.shard_run(k))
+    }
+
+    /// The `k`-th run of this shard.
+    pub fn shard_run(&self, k: u64) -> RunSpec {
         let (first, step) = self.shard.map_or((0, 1), |s| (s.index, s.count));
-        (first..self.total_runs())
-            .step_by(step as usize)
-            .map(|i| self.run(i))
+        self.run(first + k * step)
     }
 
     /// The scenario of the road with `seed`. The metrics are accumulated at every controller

@@ -5,6 +5,7 @@
 //! streamed tables are `.partial` until the last run), from which it can resume. The output
 //! directory is locked ([`DirLock`]) for the study's lifetime.
 
+use crate::batch;
 use crate::distribution;
 use crate::error::StudyError;
 use crate::metrics::RunMetrics;
@@ -13,11 +14,10 @@ use crate::progress::Progress;
 use crate::resume::{self, Tables};
 use crate::table::{self, RUNS, Status, TIMING};
 use kangaroo_sim::output::DirLock;
-use std::collections::BTreeMap;
 use std::fs;
 use std::io::Write;
+use std::ops::ControlFlow;
 use std::path::{Path, PathBuf};
-use std::sync::{Mutex, mpsc};
 use std::time::Instant;
 
 /// What a study did.
@@ -78,10 +78,6 @@ fn run(
     resume: bool,
 ) -> Result<StudyDone, StudyError> {
     let start = Instant::now();
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .map_err(|e| StudyError::input("--threads", threads, e))?;
     fs::create_dir_all(dir).map_err(StudyError::writing(dir))?;
     let _lock = DirLock::acquire(dir).map_err(|e| StudyError::input("--out", dir.display(), e))?;
     let Tables {
@@ -100,60 +96,44 @@ fn run(
     for _ in 0..kept.rows {
         progress.run_done();
     }
-    // Workers take runs in order from one queue and hand each outcome to this thread, which
-    // writes the rows in run order as soon as they are contiguous and flushes each one: a
-    // finished run reaches the disk within about one run's time, and the reorder buffer holds
-    // about one outcome per worker.
-    let queue = Mutex::new(plan.runs().skip(kept.rows as usize).enumerate());
-    let (tx, rx) = mpsc::channel::<(usize, RunSpec, Outcome)>();
+    // Runs start in order and their outcomes come back in order, each row written and
+    // flushed as soon as it and every run before it are done: a finished run reaches the disk
+    // within about one run's time, and the reorder buffer holds about one outcome per worker.
+    let spec_of = |k: usize| plan.shard_run(kept.rows + k as u64);
     let mut written: Result<(), StudyError> = Ok(());
-    pool.in_place_scope(|scope| {
-        for _ in 0..pool.current_num_threads() {
-            let (tx, queue) = (tx.clone(), &queue);
-            scope.spawn(move |_| {
-                while let Some((k, spec)) = queue.lock().ok().and_then(|mut q| q.next()) {
-                    let o = execute(plan, &spec);
-                    if tx.send((k, spec, o)).is_err() {
-                        break;
-                    }
-                }
-            });
-        }
-        drop(tx);
-        let mut next = 0;
-        let mut pending: BTreeMap<usize, (RunSpec, Outcome)> = BTreeMap::new();
-        for (k, spec, o) in rx {
-            pending.insert(k, (spec, o));
-            while let Some((spec, o)) = pending.remove(&next) {
-                next += 1;
-                progress.run_done();
-                if written.is_ok() {
-                    let row = table::runs_row(plan, &spec, o.status, o.metrics.as_ref());
-                    written = writeln!(runs_w, "{row}")
-                        .and_then(|()| runs_w.flush())
-                        .map_err(StudyError::writing(&runs_tmp))
-                        .and_then(|()| {
-                            writeln!(
-                                timing_w,
-                                "{},{},{}",
-                                spec.index, o.wall_time_s, o.rhs_evaluations
-                            )
-                            .and_then(|()| timing_w.flush())
-                            .map_err(StudyError::writing(&timing_tmp))
-                        });
-                }
-                done.runs += 1;
-                done.failed += u64::from(o.status != Status::Ok);
-                done.rhs_evaluations += o.rhs_evaluations;
+    batch::run_ordered(
+        (plan.shard_runs() - kept.rows) as usize,
+        None,
+        threads,
+        |k| execute(plan, &spec_of(k)),
+        |k, o| {
+            let spec = &spec_of(k);
+            progress.run_done();
+            let row = table::runs_row(plan, spec, o.status, o.metrics.as_ref());
+            written = writeln!(runs_w, "{row}")
+                .and_then(|()| runs_w.flush())
+                .map_err(StudyError::writing(&runs_tmp))
+                .and_then(|()| {
+                    writeln!(
+                        timing_w,
+                        "{},{},{}",
+                        spec.index, o.wall_time_s, o.rhs_evaluations
+                    )
+                    .and_then(|()| timing_w.flush())
+                    .map_err(StudyError::writing(&timing_tmp))
+                });
+            done.runs += 1;
+            done.failed += u64::from(o.status != Status::Ok);
+            done.rhs_evaluations += o.rhs_evaluations;
+            // On a write error hand out no more work: the runs in flight are dropped.
+            if written.is_ok() {
+                ControlFlow::Continue(())
+            } else {
+                ControlFlow::Break(())
             }
-            if written.is_err() {
-                // Hand out no more work: the runs in flight finish and are dropped.
-                if let Ok(mut q) = queue.lock() {
-                    q.by_ref().for_each(drop);
-                }
-            }
-        }
-    });
+        },
+    )
+    .map_err(|e| StudyError::input("--threads", threads, e))?;
     written?;
     progress.finish();
     for (w, tmp) in [(runs_w, &runs_tmp), (timing_w, &timing_tmp)] {

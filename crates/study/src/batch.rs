@@ -1,0 +1,157 @@
+//! The one job pool of every batch command (`ensemble`, `reproduce`, `compare`, `response`,
+//! `tune`, `sensitivity`): independent jobs on a thread pool, started in a chosen order, their
+//! results handed back in job order as soon as they are contiguous. Results never depend on
+//! the number of threads or on which job finished first.
+
+use std::collections::BTreeMap;
+use std::ops::ControlFlow;
+use std::sync::{Mutex, mpsc};
+
+/// The thread pool could not be started (an impossible thread count).
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("cannot start {threads} threads: {why}")]
+pub struct PoolError {
+    /// Threads asked for (0: one per core).
+    pub threads: usize,
+    /// Why the pool did not start.
+    pub why: String,
+}
+
+/// Runs `work(i)` for every `i` in `0..count` on `threads` threads (0: one per core), starting
+/// the jobs in `start_order` (a permutation of `0..count`, e.g. heaviest first; `None`: index
+/// order), and calls `sink(i, result)` on the calling thread for `i = 0, 1, 2, …` in that
+/// order, each as soon as it and every job before it are done. When `sink` breaks, no further
+/// job is started; the jobs in flight finish and their results are dropped.
+///
+/// With jobs started in index order the reorder buffer holds about one result per thread, so a
+/// sink that writes each result out keeps memory flat however many jobs there are.
+pub fn run_ordered<T: Send>(
+    count: usize,
+    start_order: Option<&[usize]>,
+    threads: usize,
+    work: impl Fn(usize) -> T + Sync,
+    mut sink: impl FnMut(usize, T) -> ControlFlow<()>,
+) -> Result<(), PoolError> {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .map_err(|e| PoolError {
+            threads,
+            why: e.to_string(),
+        })?;
+    let order: Vec<usize> = match start_order {
+        Some(o) => o.to_vec(),
+        None => (0..count).collect(),
+    };
+    debug_assert!(
+        order.len() == count,
+        "start_order is a permutation of 0..count"
+    );
+    let queue = Mutex::new(order.into_iter());
+    let (tx, rx) = mpsc::channel::<(usize, T)>();
+    let work = &work;
+    pool.in_place_scope(|scope| {
+        for _ in 0..pool.current_num_threads().min(count.max(1)) {
+            let (tx, queue) = (tx.clone(), &queue);
+            scope.spawn(move |_| {
+                while let Some(i) = queue.lock().ok().and_then(|mut q| q.next()) {
+                    if tx.send((i, work(i))).is_err() {
+                        break;
+                    }
+                }
+            });
+        }
+        drop(tx);
+        let mut next = 0;
+        let mut pending: BTreeMap<usize, T> = BTreeMap::new();
+        let mut stopped = false;
+        for (i, r) in rx {
+            if stopped {
+                continue;
+            }
+            pending.insert(i, r);
+            while let Some(r) = pending.remove(&next) {
+                next += 1;
+                if sink(next - 1, r).is_break() {
+                    stopped = true;
+                    pending.clear();
+                    if let Ok(mut q) = queue.lock() {
+                        q.by_ref().for_each(drop);
+                    }
+                    break;
+                }
+            }
+        }
+    });
+    Ok(())
+}
+
+/// Runs `work(i)` for every `i` in `0..count` as [`run_ordered`] does and returns the results
+/// in index order.
+pub fn run_collect<T: Send>(
+    count: usize,
+    start_order: Option<&[usize]>,
+    threads: usize,
+    work: impl Fn(usize) -> T + Sync,
+) -> Result<Vec<T>, PoolError> {
+    let mut out = Vec::with_capacity(count);
+    run_ordered(count, start_order, threads, work, |_, r| {
+        out.push(r);
+        ControlFlow::Continue(())
+    })?;
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::sync::atomic::{AtomicUsize, Ordering};
+
+    #[test]
+    fn results_come_back_in_index_order_whatever_the_start_order_and_threads() {
+        let rev: Vec<usize> = (0..50).rev().collect();
+        for threads in [1, 2, 4] {
+            for order in [None, Some(rev.as_slice())] {
+                let got = run_collect(50, order, threads, |i| {
+                    std::thread::sleep(std::time::Duration::from_micros((i % 7) as u64 * 50));
+                    i * i
+                })
+                .unwrap();
+                assert_eq!(got, (0..50).map(|i| i * i).collect::<Vec<_>>());
+            }
+        }
+    }
+
+    #[test]
+    fn a_break_stops_handing_out_jobs() {
+        let started = AtomicUsize::new(0);
+        let mut seen = Vec::new();
+        run_ordered(
+            200,
+            None,
+            2,
+            |i| {
+                started.fetch_add(1, Ordering::Relaxed);
+                std::thread::sleep(std::time::Duration::from_millis(2));
+                i
+            },
+            |i, r| {
+                seen.push(r);
+                if i == 3 {
+                    ControlFlow::Break(())
+                } else {
+                    ControlFlow::Continue(())
+                }
+            },
+        )
+        .unwrap();
+        assert_eq!(seen, vec![0, 1, 2, 3]);
+        assert!(started.load(Ordering::Relaxed) < 100);
+    }
+
+    #[test]
+    fn no_jobs_is_no_calls() {
+        let got: Vec<u8> = run_collect(0, None, 2, |_| 1).unwrap();
+        assert!(got.is_empty());
+    }
+}
