@@ -9,8 +9,11 @@ use crate::body::{Body, Coord, CoordKind, Joint, PointRef};
 use crate::error::MechError;
 use crate::kinematics;
 use crate::line::Line;
+use crate::params::StopLawKind;
 use crate::params::{BodyGuide, LegParams, Metatarsal, Variant, WheelGuide};
-use crate::stop::AngleStop;
+use crate::stop::{AngleStop, StopLaw};
+use crate::stop_impact::ImpactStop;
+use crate::stop_linear::LinearStop;
 use crate::system::{Coincidence, System};
 use crate::tyre::Tyre;
 
@@ -291,8 +294,7 @@ pub fn build(p: &LegParams, variant: Variant, preloads: &Preloads) -> Result<Leg
         body,
         min: rad(t.min_deg),
         max: rad(t.max_deg),
-        stiffness: p.stops.stiffness,
-        damping: p.stops.damping,
+        law: stop_law(&p.stops),
     };
     let stops = vec![
         stop("theta1", r1, &p.stops.theta1),
@@ -328,4 +330,21 @@ pub fn build(p: &LegParams, variant: Variant, preloads: &Preloads) -> Result<Leg
         body_centroid: on(body, [l4 / 2.0 - offset, 0.0]),
         wheel_centre: on(wheel, [0.0; 2]),
     })
+}
+
+/// The contact law of the bump stops.
+fn stop_law(s: &crate::params::StopParams) -> StopLaw {
+    match s.law {
+        StopLawKind::Linear => StopLaw::Linear(LinearStop {
+            stiffness: s.stiffness,
+            damping: s.damping,
+        }),
+        StopLawKind::Impact => StopLaw::Impact(ImpactStop::new(
+            s.stiffness,
+            s.exponent,
+            s.reference_deg.to_radians(),
+            s.damping,
+            s.full_damping_deg.to_radians(),
+        )),
+    }
 }

@@ -23,6 +23,8 @@ pub mod modes;
 pub mod params;
 pub mod quarter_car;
 pub mod stop;
+pub mod stop_impact;
+pub mod stop_linear;
 pub mod system;
 pub mod tyre;
 

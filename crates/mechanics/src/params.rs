@@ -40,16 +40,36 @@ pub struct Travel {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct StopParams {
-    /// Contact stiffness [N·m/rad].
+    /// The contact law.
+    pub law: StopLawKind,
+    /// Contact stiffness [N·m/rad]: the linear law's, the secant stiffness at
+    /// `reference_deg` for the `impact` law.
     pub stiffness: f64,
-    /// Contact damping [N·m·s/rad].
+    /// Contact damping [N·m·s/rad]: the linear law's, the largest one (reached at
+    /// `full_damping_deg`) for the `impact` law.
     pub damping: f64,
+    /// `impact` law: exponent e of `k pᵉ` [-].
+    pub exponent: f64,
+    /// `impact` law: penetration at which the secant stiffness is `stiffness` [deg].
+    pub reference_deg: f64,
+    /// `impact` law: penetration at which the damping reaches `damping` [deg].
+    pub full_damping_deg: f64,
     /// Range of θ1, the metatarsal (Table 5: 137°…168.5°).
     pub theta1: Travel,
     /// Range of θ2, the tibia-fibula (Table 5: 52.8°…64.2°).
     pub theta2: Travel,
     /// Range of θ3, the femur (Table 5: 138°…162.7°).
     pub theta3: Travel,
+}
+
+/// Which bump-stop contact law ([`crate::stop::StopLaw`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StopLawKind {
+    /// Linear spring and damper from first contact.
+    Linear,
+    /// Adams's IMPACT function: progressive spring, damping ramped in with penetration.
+    Impact,
 }
 
 /// The tyre.
@@ -263,8 +283,12 @@ impl Default for LegParams {
                 damping: 500.0,
             },
             stops: StopParams {
+                law: StopLawKind::Linear,
                 stiffness: 2.0e5,
                 damping: 500.0,
+                exponent: 2.2,
+                reference_deg: 1.0,
+                full_damping_deg: 0.5,
                 theta1: travel(137.0, 168.5),
                 theta2: travel(52.8, 64.2),
                 theta3: travel(138.0, 162.7),

@@ -1,12 +1,17 @@
-//! Joint-travel limits as stiff one-sided bump stops (the paper's Table 5).
+//! Joint-travel limits as one-sided bump stops on a body's absolute angle (the paper's
+//! Table 5), with a choice of contact law ([`StopLaw`]): each law is one file.
+
+use crate::stop_impact::ImpactStop;
+use crate::stop_linear::LinearStop;
 
 /// A bump stop on a body's absolute angle.
 ///
-/// Outside `[min, max]` a restoring torque `τ = −k p − c φ̇` acts, with `p` the penetration
-/// (signed, outward); the torque never pulls the body further out (a stop only pushes).
+/// Outside `[min, max]` the stop's law gives a restoring torque from the penetration `p`
+/// (positive, outward) and its rate `ṗ`; the torque never pulls the body further out (a stop
+/// only pushes).
 #[derive(Debug, Clone, PartialEq)]
 pub struct AngleStop {
-    /// Name used in reports (`hip`, `knee`, `ankle`).
+    /// Name used in reports (`theta1`, …).
     pub name: String,
     /// Body whose absolute angle is limited.
     pub body: usize,
@@ -14,10 +19,18 @@ pub struct AngleStop {
     pub min: f64,
     /// Upper angle limit [rad].
     pub max: f64,
-    /// Contact stiffness [N·m/rad].
-    pub stiffness: f64,
-    /// Contact damping [N·m·s/rad].
-    pub damping: f64,
+    /// The contact law.
+    pub law: StopLaw,
+}
+
+/// How a stop's torque follows from its penetration and penetration rate. A new law is a file
+/// and one variant here.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum StopLaw {
+    /// Linear spring and damper from first contact.
+    Linear(LinearStop),
+    /// Adams's IMPACT function: a progressive spring and a damping ramped in with penetration.
+    Impact(ImpactStop),
 }
 
 /// A stop's state after an evaluation.
@@ -27,6 +40,26 @@ pub struct StopState {
     pub penetration: f64,
     /// Torque applied to the body [N·m].
     pub torque: f64,
+    /// The elastic part of `torque` (the rest is dissipative) [N·m].
+    pub elastic_torque: f64,
+}
+
+impl StopLaw {
+    /// Restoring torque magnitude and its elastic part at penetration `p > 0` and rate `ṗ`.
+    fn magnitude(&self, p: f64, p_rate: f64) -> (f64, f64) {
+        match self {
+            StopLaw::Linear(l) => l.magnitude(p, p_rate),
+            StopLaw::Impact(l) => l.magnitude(p, p_rate),
+        }
+    }
+
+    /// Elastic energy stored at penetration `p` [J].
+    fn potential(&self, p: f64) -> f64 {
+        match self {
+            StopLaw::Linear(l) => l.potential(p),
+            StopLaw::Impact(l) => l.potential(p),
+        }
+    }
 }
 
 impl AngleStop {
@@ -39,16 +72,54 @@ impl AngleStop {
         } else {
             return StopState::default();
         };
-        // Restoring magnitude, never negative (no pulling).
-        let mag = (self.stiffness * p - sign * self.damping * omega).max(0.0);
+        // ṗ = −sign·ω: penetration grows as the body moves outward.
+        let (mag, elastic) = self.law.magnitude(p, -sign * omega);
+        // Never pulling: the total is clipped at zero, and so is its elastic share.
+        let mag = mag.max(0.0);
         StopState {
             penetration: p,
             torque: sign * mag,
+            elastic_torque: sign * elastic.min(mag),
         }
     }
 
     /// Elastic energy stored in the stop [J].
     pub fn potential(&self, state: &StopState) -> f64 {
-        0.5 * self.stiffness * state.penetration * state.penetration
+        self.law.potential(state.penetration)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn stop(law: StopLaw) -> AngleStop {
+        AngleStop {
+            name: "t".into(),
+            body: 0,
+            min: 1.0,
+            max: 2.0,
+            law,
+        }
+    }
+
+    #[test]
+    fn a_stop_pushes_back_from_either_side_and_never_pulls() {
+        for law in [
+            StopLaw::Linear(LinearStop {
+                stiffness: 1000.0,
+                damping: 10.0,
+            }),
+            StopLaw::Impact(ImpactStop::new(1000.0, 2.2, 0.01, 10.0, 0.005)),
+        ] {
+            let s = stop(law);
+            assert_eq!(s.state(1.5, 3.0), StopState::default());
+            assert!(s.state(2.01, 0.0).torque < 0.0);
+            assert!(s.state(0.99, 0.0).torque > 0.0);
+            // Leaving fast: damping would pull, so the torque is clipped to zero.
+            let leaving = s.state(2.001, -1e4);
+            assert_eq!(leaving.torque, 0.0);
+            assert_eq!(leaving.elastic_torque, 0.0);
+        }
     }
 }

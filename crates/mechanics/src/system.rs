@@ -571,9 +571,7 @@ impl System {
             if let Some(k) = f.angle_coord {
                 ws.force[k] += st.torque;
             }
-            let sign = if f.angle > stop.max { -1.0 } else { 1.0 };
-            let elastic = sign * stop.stiffness * st.penetration;
-            powers.dissipation -= (st.torque - elastic) * f.omega;
+            powers.dissipation -= (st.torque - st.elastic_torque) * f.omega;
             ws.stops[i] = st;
         }
         ws.powers = powers;

@@ -93,6 +93,24 @@ impl Model {
         c.non_negative("leg.tyre.damping", l.tyre.damping, "N·s/m");
         c.non_negative("leg.stops.stiffness", l.stops.stiffness, "N·m/rad");
         c.non_negative("leg.stops.damping", l.stops.damping, "N·m·s/rad");
+        c.rule(
+            (1.0..=5.0).contains(&l.stops.exponent),
+            "leg.stops.exponent",
+            l.stops.exponent,
+            "an exponent in [1, 5] (1 is linear; Adams's contact default is 2.2; below 1 the stop is infinitely stiff at first touch)",
+        );
+        c.rule(
+            l.stops.reference_deg > 0.0 && l.stops.reference_deg <= 10.0,
+            "leg.stops.reference_deg",
+            l.stops.reference_deg,
+            "a penetration in (0, 10] [deg]",
+        );
+        c.rule(
+            l.stops.full_damping_deg > 0.0 && l.stops.full_damping_deg <= 10.0,
+            "leg.stops.full_damping_deg",
+            l.stops.full_damping_deg,
+            "a penetration in (0, 10] [deg]",
+        );
         for (name, t, rod) in [
             ("theta1", &l.stops.theta1, &l.metatarsal),
             ("theta2", &l.stops.theta2, &l.tibia),

@@ -1,0 +1,23 @@
+//! The linear bump stop: `τ = k p + c ṗ` from first contact (a stiff spring and damper).
+
+/// A linear spring and damper acting from first contact.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LinearStop {
+    /// Contact stiffness k [N·m/rad].
+    pub stiffness: f64,
+    /// Contact damping c [N·m·s/rad].
+    pub damping: f64,
+}
+
+impl LinearStop {
+    /// Torque magnitude `k p + c ṗ` and its elastic part `k p`.
+    pub fn magnitude(&self, p: f64, p_rate: f64) -> (f64, f64) {
+        let elastic = self.stiffness * p;
+        (elastic + self.damping * p_rate, elastic)
+    }
+
+    /// `½ k p²` [J].
+    pub fn potential(&self, p: f64) -> f64 {
+        0.5 * self.stiffness * p * p
+    }
+}
