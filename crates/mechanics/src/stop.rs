@@ -40,7 +40,9 @@ pub struct StopState {
     pub penetration: f64,
     /// Torque applied to the body [N·m].
     pub torque: f64,
-    /// The elastic part of `torque` (the rest is dissipative) [N·m].
+    /// The spring's torque, before the clipping that keeps the stop from pulling: `torque`
+    /// minus it is the dissipative share (the damping, and the spring energy lost when the
+    /// body leaves the stop faster than the spring relaxes) [N·m].
     pub elastic_torque: f64,
 }
 
@@ -74,12 +76,11 @@ impl AngleStop {
         };
         // ṗ = −sign·ω: penetration grows as the body moves outward.
         let (mag, elastic) = self.law.magnitude(p, -sign * omega);
-        // Never pulling: the total is clipped at zero, and so is its elastic share.
-        let mag = mag.max(0.0);
+        // Never pulling: the total is clipped at zero.
         StopState {
             penetration: p,
-            torque: sign * mag,
-            elastic_torque: sign * elastic.min(mag),
+            torque: sign * mag.max(0.0),
+            elastic_torque: sign * elastic,
         }
     }
 
@@ -119,7 +120,7 @@ mod tests {
             // Leaving fast: damping would pull, so the torque is clipped to zero.
             let leaving = s.state(2.001, -1e4);
             assert_eq!(leaving.torque, 0.0);
-            assert_eq!(leaving.elastic_torque, 0.0);
+            assert!(leaving.elastic_torque < 0.0);
         }
     }
 }

@@ -1,5 +1,5 @@
 //! The two bump-stop laws in whole runs: energy is conserved on undamped progressive
-//! (`impact`) stops, the law only matters while a stop is touched, and the
+//! (`impact`) stops and the energy balance closes on damped ones of either law, the law only matters while a stop is touched, and the
 //! `impact` law with exponent 1 and its damping ramped in over a tiny penetration is the linear
 //! law.
 
@@ -67,6 +67,25 @@ fn energy_is_conserved_on_undamped_progressive_stops() {
         hi - lo,
         after[0]
     );
+}
+
+#[test]
+fn the_energy_balance_closes_while_the_stops_are_hit() {
+    // Leaving a stop faster than its spring relaxes clips the torque at zero: the spring
+    // energy lost then must be booked as dissipated.
+    for m in [Model::default(), impact()] {
+        let out = go(&m, &class_d(4.0));
+        assert!(contacts(&out) > 0.0, "the road must reach a stop");
+        let err = out.trajectory.channel("energy_error_j").unwrap();
+        let work = out.trajectory.channel("road_work_j").unwrap();
+        let scale = work.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+        let worst = err.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+        assert!(
+            worst < 1e-5 * scale,
+            "{:?}: energy balance error {worst} J of {scale} J",
+            m.leg.stops.law
+        );
+    }
 }
 
 #[test]
