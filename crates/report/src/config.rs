@@ -122,6 +122,11 @@ pub struct ReproduceConfig {
     /// Largest number of points drawn per plotted time series (min/max decimation keeps the
     /// peaks) [-] (1500).
     pub plot_points: usize,
+    /// Road seeds `1..=control_seeds` of each case of the control study ("What control can do
+    /// on this leg", [`crate::control_study`]) (3; 0 leaves the study out).
+    pub control_seeds: u64,
+    /// Simulated time of each run of the control study [s] (10).
+    pub control_duration_s: f64,
     /// Worker threads; `None`: one per core. Results do not depend on it.
     pub threads: Option<usize>,
     /// Show a progress bar on a terminal.
@@ -146,6 +151,8 @@ impl Default for ReproduceConfig {
                 ..SolverParams::default()
             }),
             plot_points: 1500,
+            control_seeds: 3,
+            control_duration_s: 10.0,
             threads: None,
             progress: true,
         }
@@ -173,6 +180,8 @@ impl ReproduceConfig {
                 ..d.sweep
             },
             plot_points: 400,
+            control_seeds: 1,
+            control_duration_s: 1.5,
             ..d
         }
     }
@@ -209,6 +218,14 @@ impl ReproduceConfig {
         };
         positive("event_duration_s", self.event_duration_s)?;
         positive("random_duration_s", self.random_duration_s)?;
+        positive("control_duration_s", self.control_duration_s)?;
+        if self.control_seeds > 100 {
+            return Err(ReportError::Config {
+                field: "control_seeds".into(),
+                value: self.control_seeds.to_string(),
+                allowed: "0 (no control study) to 100 seeds".into(),
+            });
+        }
         positive("sweep.amplitude_m", self.sweep.amplitude_m)?;
         positive("sweep.measure_periods", self.sweep.measure_periods)?;
         if !(self.sweep.settle_time_constants >= 0.0 && self.sweep.settle_time_constants < 1e3) {

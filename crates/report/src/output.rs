@@ -111,6 +111,9 @@ impl Reproduction {
         out.put("baseline.json", &json(&self.baseline))?;
         out.put("linear.json", &json(&self.linear))?;
         out.put("metrics.csv", &crate::metrics_table::csv(self))?;
+        if !self.control.is_empty() {
+            out.put("control.csv", &crate::control_study::csv(&self.control))?;
+        }
         out.put("fig13.json", &json(&self.response))?;
         let f12 = fig12(self);
         let f13 = fig13(&self.response);

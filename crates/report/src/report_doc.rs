@@ -270,6 +270,10 @@ pub fn document(rep: &Reproduction, figs: &Figures, checks: &[ClaimCheck]) -> Ve
     ));
     b.push(para("The figures are not in the paper's text, so only its statements about them can be compared."));
     b.push(t::claims(checks));
+    if !rep.control.is_empty() {
+        let cfg = crate::reproduction::control_config(&rep.config);
+        b.extend(crate::control_study::control_section(&rep.control, &cfg));
+    }
     b.push(Block::Heading(2, "Why the numbers differ".into()));
     b.push(Block::List(discussion(rep)));
     if let Some(p) = &rep.provenance {

@@ -4,6 +4,7 @@
 use crate::baseline::{Baseline, quarter_car_system, tune};
 use crate::cases::{Case, cases};
 use crate::config::ReproduceConfig;
+use crate::control_study::{ControlRow, ControlStudyConfig, control_study};
 use crate::engine::run_all;
 use crate::error::ReportError;
 use crate::exact::LinearResponse;
@@ -49,6 +50,9 @@ pub struct Reproduction {
     pub linear: Vec<LinearPrediction>,
     /// Fig. 13: swept and exact frequency responses.
     pub response: FrequencyResponse,
+    /// "What control can do on this leg": every mode on class C and D at 60 and 90 km/h
+    /// (empty when `config.control_seeds` is 0).
+    pub control: Vec<ControlRow>,
     /// Wall time of the simulations and tables [s] (files are written afterwards).
     pub wall_time_s: f64,
     /// Simulation jobs, run or reused.
@@ -297,6 +301,17 @@ pub fn reproduce_cached(
     let limits = [s.theta1, s.theta2, s.theta3].map(|t| [t.min_deg, t.max_deg]);
     let table7 = table7(&cases, &leg, &baseline_runs, &limits)?;
     let linear = linear_predictions(&cases, &leg_exact);
+    // Not kept for --resume: the study's runs record nothing and take seconds.
+    let control_start = Instant::now();
+    let control = if config.control_seeds == 0 {
+        Vec::new()
+    } else {
+        control_study(&model, &control_config(config))?
+    };
+    timing.push((
+        "control study".into(),
+        control_start.elapsed().as_secs_f64(),
+    ));
     Ok(Reproduction {
         config: config.clone(),
         model,
@@ -308,10 +323,21 @@ pub fn reproduce_cached(
         table7,
         linear,
         response,
+        control,
         wall_time_s: start.elapsed().as_secs_f64(),
         jobs: jobs.len(),
         resumed: resumed.into_inner(),
         timing,
         provenance: None,
     })
+}
+
+/// The control study's settings within a reproduction: the reproduction's first band reading.
+pub fn control_config(config: &ReproduceConfig) -> ControlStudyConfig {
+    ControlStudyConfig {
+        seeds: config.control_seeds,
+        duration_s: config.control_duration_s,
+        band: config.bands[0].name().into(),
+        threads: config.threads.unwrap_or(0),
+    }
 }

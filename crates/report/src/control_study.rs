@@ -1,0 +1,252 @@
+//! "What control can do on this leg": every controller mode the project has (the paper's with
+//! their paper settings), beside `passive` (no muscles) and `bias` (the muscles fitted and held
+//! at their bias pressure: the plant every active mode controls), on ISO 8608 class C and D
+//! roads at 60 and 90 km/h, each metric the mean over a few road seeds.
+//!
+//! The runs go through the study layer's evaluator ([`kangaroo_study::evaluate::Batch`]) on the
+//! one job pool; nothing is recorded (the metrics accumulate inside each run).
+
+use crate::document::Block;
+use crate::error::ReportError;
+use crate::report_tables as t;
+use kangaroo_road::RoadSpec;
+use kangaroo_sim::{Mode, Model, Scenario};
+use kangaroo_study::evaluate::{Batch, Evaluated};
+
+/// The roads and speeds of the study: (ISO 8608 class, speed [km/h]).
+pub const CONTROL_CASES: [(char, f64); 4] = [('C', 60.0), ('C', 90.0), ('D', 60.0), ('D', 90.0)];
+
+/// The metrics shown: (name, column heading). `stop_contact_s` is the sum over the stops.
+pub const CONTROL_METRICS: [(&str, &str); 6] = [
+    ("body_acc_wk_rms_mps2", "Wk a_w [m/s²]"),
+    ("body_acc_vdv_mps175", "VDV [m/s^1.75]"),
+    ("dynamic_tyre_load_rms_n", "dyn. tyre load RMS [N]"),
+    ("suspension_deflection_rms_m", "deflection RMS [m]"),
+    ("stop_contact_s", "time on stops [s]"),
+    ("air_free_lps", "air [l/s free]"),
+];
+
+/// How the study is run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ControlStudyConfig {
+    /// Road seeds `1..=seeds` of each case.
+    pub seeds: u64,
+    /// Simulated time of each run [s].
+    pub duration_s: f64,
+    /// Band reading of the random roads (`paper` or `iso`).
+    pub band: String,
+    /// Worker threads (0: one per core).
+    pub threads: usize,
+}
+
+/// One mode on one case.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ControlRow {
+    /// ISO 8608 class.
+    pub class: char,
+    /// Speed [km/h].
+    pub speed_kmh: f64,
+    /// The mode.
+    pub mode: Mode,
+    /// Mean of each [`CONTROL_METRICS`] entry over the completed runs (NaN if none).
+    pub means: Vec<f64>,
+    /// Runs that did not complete.
+    pub failed: usize,
+}
+
+/// Runs every mode of [`Mode::EVERY`] on every case of [`CONTROL_CASES`].
+pub fn control_study(
+    model: &Model,
+    config: &ControlStudyConfig,
+) -> Result<Vec<ControlRow>, ReportError> {
+    let mut scenarios = Vec::new();
+    for &(class, speed_kmh) in &CONTROL_CASES {
+        for seed in 1..=config.seeds {
+            let spec = format!("iso8608:class={class},band={},seed={seed}", config.band);
+            scenarios.push(Scenario {
+                road: RoadSpec::parse(&spec).map_err(|e| ReportError::Config {
+                    field: "control study road".into(),
+                    value: spec.clone(),
+                    allowed: e.to_string(),
+                })?,
+                speed_kmh,
+                duration: config.duration_s,
+                record_every: Scenario::RECORD_START_ONLY,
+            });
+        }
+    }
+    let models = [model.clone()];
+    let batch = Batch {
+        models: &models,
+        scenarios: &scenarios,
+        modes: &Mode::EVERY,
+        allow_unstable: false,
+    };
+    let runs = batch
+        .evaluate(config.threads)
+        .map_err(|e| ReportError::Config {
+            field: "threads".into(),
+            value: e.threads.to_string(),
+            allowed: format!("a thread count the system can start ({})", e.why),
+        })?;
+    let seeds = config.seeds as usize;
+    let mut rows = Vec::new();
+    for (c, &(class, speed_kmh)) in CONTROL_CASES.iter().enumerate() {
+        for (k, &mode) in Mode::EVERY.iter().enumerate() {
+            let of_case: Vec<&Evaluated> = (0..seeds)
+                .map(|s| &runs[batch.index(0, c * seeds + s, k)])
+                .collect();
+            let means = CONTROL_METRICS
+                .iter()
+                .map(|(name, _)| mean(of_case.iter().filter_map(|r| metric(r, name))))
+                .collect();
+            rows.push(ControlRow {
+                class,
+                speed_kmh,
+                mode,
+                means,
+                failed: of_case
+                    .iter()
+                    .filter(|r| matches!(r, Evaluated::Failed(_)))
+                    .count(),
+            });
+        }
+    }
+    Ok(rows)
+}
+
+/// A metric of a run; `stop_contact_s` summed over the stops.
+fn metric(r: &Evaluated, name: &str) -> Option<f64> {
+    let Evaluated::Ok { metrics, .. } = r else {
+        return None;
+    };
+    if name == "stop_contact_s" {
+        let prefix = "stop_contact_s.";
+        let names = metrics.names();
+        let stops: Vec<&str> = names
+            .iter()
+            .copied()
+            .filter(|n| n.starts_with(prefix))
+            .collect();
+        return Some(stops.iter().filter_map(|n| metrics.get(n)).sum());
+    }
+    metrics.get(name)
+}
+
+fn mean(x: impl Iterator<Item = f64>) -> f64 {
+    let (s, n) = x.fold((0.0, 0usize), |(s, n), v| (s + v, n + 1));
+    if n == 0 { f64::NAN } else { s / n as f64 }
+}
+
+/// The report section: one table per case, each metric with its ratio to `passive` and, for
+/// active modes, to `bias`; then the best mode by Wk on each case and whether it meets the
+/// goal of 25 % below passive with dynamic tyre load ≤ 1.1 × and deflection ≤ passive.
+pub fn control_section(rows: &[ControlRow], config: &ControlStudyConfig) -> Vec<Block> {
+    let mut b = vec![
+        Block::Heading(2, "What control can do on this leg".into()),
+        Block::Para(format!(
+            "Every controller mode, the paper's fuzzy and PID with their paper settings, beside \
+             `passive` (no muscles) and `bias` (muscles fitted and held at their bias pressure, \
+             never commanded: the plant the active modes control). ISO 8608 roads, `band={}`, \
+             seeds 1–{}, {} s each; every number is the mean over the seeds. In brackets: the \
+             ratio to passive, then to bias.",
+            config.band, config.seeds, config.duration_s
+        )),
+    ];
+    let mut verdicts = Vec::new();
+    for &(class, speed) in &CONTROL_CASES {
+        let case: Vec<&ControlRow> = rows
+            .iter()
+            .filter(|r| r.class == class && r.speed_kmh == speed)
+            .collect();
+        let find = |m: Mode| case.iter().find(|r| r.mode == m).map(|r| &r.means);
+        let (Some(passive), Some(bias)) = (find(Mode::Passive), find(Mode::Bias)) else {
+            continue;
+        };
+        let mut header = vec!["mode".to_string()];
+        header.extend(CONTROL_METRICS.iter().map(|(_, h)| h.to_string()));
+        let table = case
+            .iter()
+            .map(|r| {
+                let mut cells = vec![format!("`{}`", r.mode.name())];
+                for (j, v) in r.means.iter().enumerate() {
+                    let mut cell = t::num(*v);
+                    if r.mode != Mode::Passive && passive[j] > 0.0 {
+                        cell += &format!(" ({:.2}×", v / passive[j]);
+                        if !matches!(r.mode, Mode::Passive | Mode::Bias) && bias[j] > 0.0 {
+                            cell += &format!(", {:.2}×", v / bias[j]);
+                        }
+                        cell += ")";
+                    }
+                    cells.push(cell);
+                }
+                if r.failed > 0 {
+                    cells[0] += &format!(" ({} runs failed)", r.failed);
+                }
+                cells
+            })
+            .collect();
+        b.push(Block::Heading(3, format!("Class {class}, {speed} km/h")));
+        b.push(Block::Table(header, table));
+        verdicts.push(verdict(&case, passive, class, speed));
+    }
+    b.push(Block::List(verdicts));
+    b
+}
+
+/// The best mode by Wk on one case against the goal (−25 % against passive, tyre load ≤ 1.1 ×
+/// passive, deflection ≤ passive).
+fn verdict(case: &[&ControlRow], passive: &[f64], class: char, speed: f64) -> String {
+    let ok = |r: &ControlRow| r.means[2] <= 1.1 * passive[2] && r.means[3] <= passive[3];
+    let best = case
+        .iter()
+        .filter(|r| r.mode != Mode::Passive && r.means[0].is_finite())
+        .min_by(|a, b| a.means[0].total_cmp(&b.means[0]));
+    let best_ok = case
+        .iter()
+        .filter(|r| r.mode != Mode::Passive && r.means[0].is_finite() && ok(r))
+        .min_by(|a, b| a.means[0].total_cmp(&b.means[0]));
+    let pct = |r: &ControlRow| 100.0 * (r.means[0] / passive[0] - 1.0);
+    let mut s = format!("Class {class}, {speed} km/h: ");
+    match best {
+        Some(r) => {
+            s += &format!(
+                "lowest Wk a_w `{}`, {:+.0} % against passive",
+                r.mode.name(),
+                pct(r)
+            )
+        }
+        None => s += "no mode completed",
+    }
+    match best_ok {
+        Some(r) => {
+            s += &format!(
+                "; within the tyre-load and travel limits `{}`, {:+.0} % — the goal of −25 % is {}",
+                r.mode.name(),
+                pct(r),
+                if pct(r) <= -25.0 { "met" } else { "missed" }
+            )
+        }
+        None => s += "; no mode keeps tyre load ≤ 1.1 × and deflection ≤ passive",
+    }
+    s + "."
+}
+
+/// `control.csv`: `class,speed_kmh,mode,failed_runs` and the mean of each [`CONTROL_METRICS`]
+/// entry, named as in `summary.json` (`stop_contact_s` summed over the stops).
+pub fn csv(rows: &[ControlRow]) -> String {
+    let mut s = String::from("class,speed_kmh,mode,failed_runs");
+    for (name, _) in CONTROL_METRICS {
+        s += ",";
+        s += name;
+    }
+    s += "\n";
+    for r in rows {
+        s += &format!("{},{},{},{}", r.class, r.speed_kmh, r.mode.name(), r.failed);
+        for v in &r.means {
+            s += &format!(",{}", kangaroo_sim::output::number(*v));
+        }
+        s += "\n";
+    }
+    s
+}

@@ -1,0 +1,69 @@
+//! The control study of the report: every mode on every case, ratios and the verdict on the
+//! goal computed from the same rows.
+
+use kangaroo_report::control_study::{
+    CONTROL_CASES, CONTROL_METRICS, ControlStudyConfig, control_section, control_study, csv,
+};
+use kangaroo_report::document::Block;
+use kangaroo_sim::{Mode, Model};
+
+#[test]
+fn every_mode_on_every_case_with_ratios_and_an_honest_verdict() {
+    let config = ControlStudyConfig {
+        seeds: 1,
+        duration_s: 0.6,
+        band: "paper".into(),
+        threads: 2,
+    };
+    let rows = control_study(&Model::default(), &config).unwrap();
+    assert_eq!(rows.len(), CONTROL_CASES.len() * Mode::EVERY.len());
+    let air = CONTROL_METRICS
+        .iter()
+        .position(|m| m.0 == "air_free_lps")
+        .unwrap();
+    for r in &rows {
+        assert_eq!(r.failed, 0, "{:?}", r.mode);
+        assert!(r.means[0].is_finite() && r.means[0] > 0.0);
+        if r.mode == Mode::Passive {
+            assert_eq!(r.means[air], 0.0);
+        }
+        if r.mode == Mode::Pid {
+            assert!(r.means[air] > 0.0);
+        }
+    }
+    // Faster is rougher on the same class.
+    let wk = |class, speed, mode| {
+        rows.iter()
+            .find(|r| r.class == class && r.speed_kmh == speed && r.mode == mode)
+            .unwrap()
+            .means[0]
+    };
+    assert!(wk('D', 60.0, Mode::Passive) > wk('C', 60.0, Mode::Passive));
+
+    let blocks = control_section(&rows, &config);
+    let tables = blocks
+        .iter()
+        .filter(|b| matches!(b, Block::Table(..)))
+        .count();
+    assert_eq!(tables, CONTROL_CASES.len());
+    let Some(Block::List(verdicts)) = blocks.last() else {
+        panic!("the section ends with its verdicts");
+    };
+    // The verdict's best mode is the lowest Wk among the non-passive modes.
+    let best = Mode::EVERY
+        .iter()
+        .filter(|&&m| m != Mode::Passive)
+        .min_by(|&&a, &&b| wk('C', 60.0, a).total_cmp(&wk('C', 60.0, b)))
+        .unwrap();
+    let pct = 100.0 * (wk('C', 60.0, *best) / wk('C', 60.0, Mode::Passive) - 1.0);
+    let expect = format!("lowest Wk a_w `{}`, {pct:+.0} %", best.name());
+    assert!(
+        verdicts[0].contains(&expect),
+        "{} lacks {expect}",
+        verdicts[0]
+    );
+
+    let text = csv(&rows);
+    assert_eq!(text.lines().count(), rows.len() + 1);
+    assert!(text.starts_with("class,speed_kmh,mode,failed_runs,body_acc_wk_rms_mps2"));
+}
