@@ -50,6 +50,8 @@ pub enum Command {
     /// Run the leg in each controller mode and the quarter car on the same road; one table of
     /// metrics with ratios to the first system (DIR/compare.csv, .json, .md, overlaid plots).
     Compare(crate::compare_cmd::CompareArgs),
+    /// Export the leg plant as a Functional Mock-up Unit (FMI 3.0 or 2.0 co-simulation).
+    Fmu(crate::fmu_cmd::FmuArgs),
     /// Plot a `simulate` output directory (DIR/plot.svg, DIR/plot.png).
     Plot(crate::plot_cmd::PlotArgs),
 }

@@ -5,6 +5,7 @@ mod args;
 mod compare_cmd;
 mod ensemble_cmd;
 mod fis_cmd;
+mod fmu_cmd;
 mod fuzzy_cmd;
 mod model_cmd;
 mod modes_cmd;
@@ -76,6 +77,7 @@ fn main() -> ExitCode {
         args::Command::Reproduce(a) => reproduce_cmd::run(&cli.global, a),
         args::Command::Compare(a) => compare_cmd::run(&cli.global, a),
         args::Command::Plot(a) => plot_cmd::run(a),
+        args::Command::Fmu(a) => fmu_cmd::run(&cli.global, a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

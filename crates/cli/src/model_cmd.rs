@@ -72,30 +72,12 @@ const EQUILIBRIUM_COMMENTS: &[(&str, &str)] = &[
 /// `text` (TOML as the serializer writes it) with each key's comment from the embedded model
 /// (units, sources) appended, so a resolved model reads like the paper model.
 fn with_comments(text: &str) -> String {
-    let mut comments: std::collections::HashMap<String, String> = EQUILIBRIUM_COMMENTS
-        .iter()
-        .map(|(k, c)| (k.to_string(), c.to_string()))
-        .collect();
-    let mut section = String::new();
-    for line in kangaroo_sim::model::PAPER_MODEL.lines() {
-        let (code, comment) = line.split_once('#').unwrap_or((line, ""));
-        let code = code.trim();
-        let key = if let Some(s) = code.strip_prefix('[').and_then(|c| c.strip_suffix(']')) {
-            section = s.trim().to_string();
-            section.clone()
-        } else if let Some((k, _)) = code.split_once('=') {
-            format!("{section}.{}", k.trim())
-        } else {
-            continue;
-        };
-        if !comment.trim().is_empty() {
-            comments
-                .entry(key)
-                .or_insert_with(|| comment.trim().to_string());
-        }
+    let mut comments = kangaroo_sim::model_comments::key_comments();
+    for (k, c) in EQUILIBRIUM_COMMENTS {
+        comments.insert(k.to_string(), c.to_string());
     }
     let mut out = String::new();
-    section.clear();
+    let mut section = String::new();
     for line in text.lines() {
         let key = if let Some(s) = line.strip_prefix('[').and_then(|c| c.strip_suffix(']')) {
             section = s.trim().to_string();

@@ -14,11 +14,13 @@
 
 pub mod allocation;
 pub mod controller_settings;
+pub mod cosim;
 pub mod error;
 pub mod guard;
 pub mod integrator;
 pub mod mode;
 pub mod model;
+pub mod model_comments;
 pub mod output;
 pub mod pam_bank;
 pub mod pams;

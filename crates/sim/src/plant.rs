@@ -57,6 +57,31 @@ impl<'a> Plant<'a> {
         }
     }
 
+    /// The plant without its borrows of system and road, for a caller that keeps a plant
+    /// between calls (a co-simulation step) and lends it the system and road anew each time.
+    pub fn into_parts(self) -> PlantParts {
+        PlantParts {
+            ws: self.ws,
+            commands: self.commands,
+            pams: self.pams,
+            pressure: self.pressure,
+        }
+    }
+
+    /// The plant of `parts` (from [`Plant::into_parts`] of a plant of `system`) on `road`. Moves
+    /// the workspace back: nothing is allocated.
+    pub fn from_parts(system: &'a System, road: &'a dyn Road, parts: PlantParts) -> Self {
+        Self {
+            system,
+            ws: parts.ws,
+            road,
+            commands: parts.commands,
+            pams: parts.pams,
+            pressure: parts.pressure,
+            dof: system.dof(),
+        }
+    }
+
     /// Degrees of freedom.
     pub fn dof(&self) -> usize {
         self.dof
@@ -105,6 +130,21 @@ impl<'a> Plant<'a> {
                 None => bank.pressure_cmd[i],
             };
         }
+    }
+}
+
+/// What a [`Plant`] owns: its workspace, held commands, muscles and pressures.
+pub struct PlantParts {
+    ws: Workspace,
+    commands: [f64; 3],
+    pams: Option<PamBank>,
+    pressure: [f64; PAMS],
+}
+
+impl PlantParts {
+    /// The workspace: the forces of the plant's last evaluation.
+    pub fn workspace(&self) -> &Workspace {
+        &self.ws
     }
 }
 

@@ -12,8 +12,9 @@ use kangaroo_control::Sensors;
 use kangaroo_mechanics::Leg;
 
 /// Reference values of the first evaluation and the state of the event counters.
-pub(crate) struct Recorder<'a> {
-    leg: &'a Leg,
+pub(crate) struct Recorder {
+    /// The leg (a copy, so that a recorder outlives the borrows of one run loop).
+    pub(crate) leg: Leg,
     body0: f64,
     wheel0: f64,
     energy0: f64,
@@ -27,9 +28,9 @@ pub(crate) struct Recorder<'a> {
     airborne: bool,
 }
 
-impl<'a> Recorder<'a> {
+impl Recorder {
     /// Takes the reference values from the plant's first evaluation.
-    pub(crate) fn new(leg: &'a Leg, plant: &Plant<'_>, model: &Model) -> Self {
+    pub(crate) fn new(leg: &Leg, plant: &Plant<'_>, model: &Model) -> Self {
         let sys = &leg.system;
         let pam_lines = std::array::from_fn(|i| {
             sys.lines
@@ -38,7 +39,7 @@ impl<'a> Recorder<'a> {
                 .unwrap_or(i.min(sys.lines.len().saturating_sub(1)))
         });
         Self {
-            leg,
+            leg: leg.clone(),
             body0: sys.point(&plant.ws, &leg.body_centroid).p[1],
             wheel0: sys.point(&plant.ws, &leg.wheel_centre).p[1],
             energy0: sys.potential_energy(&plant.ws),

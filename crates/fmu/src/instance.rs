@@ -1,0 +1,342 @@
+//! One FMU instance, whatever the FMI version: the model from `resources/model.toml`, the
+//! parameters and inputs the host set, the co-simulation stepper and the FMI state machine.
+//! Every failure is an [`FmuError`] whose message names the variable; the C layers turn it
+//! into the FMI error status and a logged message.
+
+use crate::token::instantiation_token;
+use crate::variables::{Slot, Variables};
+use kangaroo_actuators::BAR;
+use kangaroo_road::RoadSample;
+use kangaroo_sim::Model;
+use kangaroo_sim::cosim::{Actuation, CoSim};
+use kangaroo_sim::trajectory::COLUMNS;
+use std::path::Path;
+
+/// The resolved model file inside the FMU's `resources/` folder.
+pub const MODEL_FILE: &str = "model.toml";
+
+/// Where an instance is in the FMI state machine.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum State {
+    /// Instantiated, parameters may be set.
+    Instantiated,
+    /// In initialisation mode, parameters may still be set.
+    Initialization,
+    /// Stepping.
+    Step,
+    /// Terminated.
+    Terminated,
+    /// A call failed; only reset and free are allowed.
+    Error,
+}
+
+/// A failed call, with a message naming the variable, the value and what is allowed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FmuError(pub String);
+
+impl std::fmt::Display for FmuError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+fn err<T>(message: impl Into<String>) -> Result<T, FmuError> {
+    Err(FmuError(message.into()))
+}
+
+/// One FMU instance.
+pub struct Instance {
+    /// The resolved model text of `resources/model.toml`.
+    text: String,
+    /// The variables of its model.
+    pub vars: Variables,
+    /// Current value of each model-key parameter.
+    params: Vec<f64>,
+    actuation: Actuation,
+    road: [f64; 3],
+    commands: [f64; 3],
+    pressures_bar: [f64; 3],
+    /// The bias pressure, the pressure inputs' start [bar].
+    bias_bar: f64,
+    start_time: f64,
+    sim: Option<CoSim>,
+    /// The FMI state.
+    pub state: State,
+}
+
+impl Instance {
+    /// Reads `resources/model.toml` from `resources` and checks `token` against it.
+    pub fn new(resources: &Path, token: &str) -> Result<Self, FmuError> {
+        let path = resources.join(MODEL_FILE);
+        let text = std::fs::read_to_string(&path).map_err(|e| {
+            FmuError(format!(
+                "resources: cannot read {} ({e}); the FMU's resources folder must hold the model file kangaroo fmu wrote",
+                path.display()
+            ))
+        })?;
+        let expected = instantiation_token(&text);
+        if token != expected {
+            return err(format!(
+                "instantiationToken: {token:?} does not match the FMU's resources/{MODEL_FILE} (expected {expected:?}); use the modelDescription.xml of the same FMU"
+            ));
+        }
+        let model = Model::resolve(Some((MODEL_FILE, &text)), &[])
+            .map_err(|e| FmuError(format!("resources/{MODEL_FILE}: {e}")))?;
+        let vars = crate::description::variables(&model);
+        let params = vars.parameters.iter().map(|(_, v)| *v).collect();
+        let bias = model.pam.bias_pressure / BAR;
+        Ok(Self {
+            text,
+            vars,
+            params,
+            actuation: Actuation::PamForce,
+            road: [0.0; 3],
+            commands: [0.0; 3],
+            pressures_bar: [bias; 3],
+            bias_bar: bias,
+            start_time: 0.0,
+            sim: None,
+            state: State::Instantiated,
+        })
+    }
+
+    /// Back to the state after instantiation, every variable at its start value.
+    pub fn reset(&mut self) {
+        let fresh = self.vars.parameters.iter().map(|(_, v)| *v).collect();
+        self.params = fresh;
+        self.actuation = Actuation::PamForce;
+        self.road = [0.0; 3];
+        self.commands = [0.0; 3];
+        self.pressures_bar = [self.bias_bar; 3];
+        self.sim = None;
+        self.state = State::Instantiated;
+    }
+
+    /// Enters initialisation mode at `start_time` [s].
+    pub fn enter_initialization(&mut self, start_time: f64) -> Result<(), FmuError> {
+        self.expect(&[State::Instantiated], "enter initialization mode")?;
+        if !start_time.is_finite() {
+            return err(format!("startTime = {start_time}: must be finite"));
+        }
+        self.start_time = start_time;
+        self.state = State::Initialization;
+        Ok(())
+    }
+
+    /// Leaves initialisation mode: builds the leg at its static equilibrium.
+    pub fn exit_initialization(&mut self) -> Result<(), FmuError> {
+        self.expect(&[State::Initialization], "exit initialization mode")?;
+        self.sim()?;
+        self.state = State::Step;
+        Ok(())
+    }
+
+    /// Terminates the simulation.
+    pub fn terminate(&mut self) -> Result<(), FmuError> {
+        self.expect(&[State::Step, State::Initialization], "terminate")?;
+        self.state = State::Terminated;
+        Ok(())
+    }
+
+    fn expect(&self, allowed: &[State], what: &str) -> Result<(), FmuError> {
+        if allowed.contains(&self.state) {
+            Ok(())
+        } else {
+            err(format!(
+                "cannot {what} in state {:?} (allowed in {allowed:?})",
+                self.state
+            ))
+        }
+    }
+
+    /// The model with the parameters the host set.
+    fn model(&self) -> Result<Model, FmuError> {
+        let sets: Vec<String> = self
+            .vars
+            .parameters
+            .iter()
+            .zip(&self.params)
+            .filter(|((_, default), value)| default.to_bits() != value.to_bits())
+            .map(|((key, _), value)| format!("{key}={value:?}"))
+            .collect();
+        Model::resolve(Some((MODEL_FILE, &self.text)), &sets).map_err(|e| FmuError(e.to_string()))
+    }
+
+    /// The stepper, built from the parameters on first use.
+    fn sim(&mut self) -> Result<&mut CoSim, FmuError> {
+        if self.sim.is_none() {
+            let model = self.model()?;
+            let mut sim = CoSim::new(&model, self.actuation, self.start_time)
+                .map_err(|e| FmuError(e.to_string()))?;
+            let [z, vz, az] = self.road;
+            sim.set_road(RoadSample { z, vz, az });
+            sim.set_commands(self.held_commands());
+            self.sim = Some(sim);
+        }
+        Ok(self.sim.as_mut().expect("just built"))
+    }
+
+    /// The commands for the stepper in its units: N, or Pa for pressures.
+    fn held_commands(&self) -> [f64; 3] {
+        match self.actuation {
+            Actuation::PamPressure => self.pressures_bar.map(|p| p * BAR),
+            _ => self.commands,
+        }
+    }
+
+    fn settable_parameter(&self, vr: u32) -> Result<(), FmuError> {
+        if matches!(self.state, State::Instantiated | State::Initialization) {
+            Ok(())
+        } else {
+            err(format!(
+                "{}: a parameter (variability fixed) can be set only before initialization ends (state {:?})",
+                self.vars.name(vr),
+                self.state
+            ))
+        }
+    }
+
+    /// Sets the float variable `vr` to `value`.
+    pub fn set_f64(&mut self, vr: u32, value: f64) -> Result<(), FmuError> {
+        let name = self.vars.name(vr);
+        if !value.is_finite() {
+            return err(format!(
+                "{name} = {value}: the value must be a finite number"
+            ));
+        }
+        match self.vars.slot(vr) {
+            Some(Slot::Road(i)) => {
+                self.road[i] = value;
+                if let Some(sim) = &mut self.sim {
+                    let [z, vz, az] = self.road;
+                    sim.set_road(RoadSample { z, vz, az });
+                }
+            }
+            Some(Slot::Command(i)) => {
+                self.commands[i] = value;
+                let c = self.held_commands();
+                if let Some(sim) = &mut self.sim {
+                    sim.set_commands(c);
+                }
+            }
+            Some(Slot::Pressure(i)) => {
+                if value < 0.0 {
+                    return err(format!(
+                        "{name} = {value} bar: a gauge pressure must be >= 0 bar"
+                    ));
+                }
+                self.pressures_bar[i] = value;
+                let c = self.held_commands();
+                if let Some(sim) = &mut self.sim {
+                    sim.set_commands(c);
+                }
+            }
+            Some(Slot::Parameter(i)) => {
+                self.settable_parameter(vr)?;
+                let old = self.params[i];
+                self.params[i] = value;
+                if let Err(e) = self.model() {
+                    self.params[i] = old;
+                    return Err(e);
+                }
+                self.sim = None;
+            }
+            _ => return err(format!("{name}: not a settable Float64 variable")),
+        }
+        Ok(())
+    }
+
+    /// The float variable `vr`.
+    pub fn get_f64(&mut self, vr: u32) -> Result<f64, FmuError> {
+        match self.vars.slot(vr) {
+            Some(Slot::Time) => Ok(self.sim.as_ref().map_or(self.start_time, CoSim::time)),
+            Some(Slot::Road(i)) => Ok(self.road[i]),
+            Some(Slot::Command(i)) => Ok(self.commands[i]),
+            Some(Slot::Pressure(i)) => Ok(self.pressures_bar[i]),
+            Some(Slot::Parameter(i)) => Ok(self.params[i]),
+            Some(Slot::Channel(c)) => {
+                if self.state == State::Instantiated {
+                    return err(format!(
+                        "{}: outputs are known from initialization mode on",
+                        COLUMNS[c]
+                    ));
+                }
+                let sim = self.sim()?;
+                let row = sim.outputs().map_err(|e| FmuError(e.to_string()))?;
+                Ok(row[c])
+            }
+            _ => err(format!("{}: not a Float64 variable", self.vars.name(vr))),
+        }
+    }
+
+    /// The Boolean variable `vr` (a bump stop's contact flag).
+    pub fn get_bool(&mut self, vr: u32) -> Result<bool, FmuError> {
+        match self.vars.slot(vr) {
+            Some(Slot::StopContact(i)) => {
+                if self.state == State::Instantiated {
+                    return err(format!(
+                        "{}: outputs are known from initialization mode on",
+                        self.vars.name(vr)
+                    ));
+                }
+                Ok(self.sim()?.stop_contacts().nth(i).unwrap_or(false))
+            }
+            _ => err(format!("{}: not a Boolean variable", self.vars.name(vr))),
+        }
+    }
+
+    /// The enumeration `vr` (the actuation, 1-based as in the model description).
+    pub fn get_enum(&self, vr: u32) -> Result<i64, FmuError> {
+        match self.vars.slot(vr) {
+            Some(Slot::Actuation) => Ok(crate::description::actuation_value(self.actuation)),
+            _ => err(format!(
+                "{}: not an Enumeration variable",
+                self.vars.name(vr)
+            )),
+        }
+    }
+
+    /// Sets the enumeration `vr` (the actuation) to `value`.
+    pub fn set_enum(&mut self, vr: u32, value: i64) -> Result<(), FmuError> {
+        match self.vars.slot(vr) {
+            Some(Slot::Actuation) => {
+                self.settable_parameter(vr)?;
+                let Some(a) = Actuation::ALL
+                    .into_iter()
+                    .find(|a| crate::description::actuation_value(*a) == value)
+                else {
+                    let names: Vec<String> = Actuation::ALL
+                        .iter()
+                        .map(|a| {
+                            format!("{} ({})", crate::description::actuation_value(*a), a.name())
+                        })
+                        .collect();
+                    return err(format!(
+                        "actuation = {value}: must be one of {}",
+                        names.join(", ")
+                    ));
+                };
+                self.actuation = a;
+                self.sim = None;
+                Ok(())
+            }
+            _ => err(format!(
+                "{}: not an Enumeration variable",
+                self.vars.name(vr)
+            )),
+        }
+    }
+
+    /// Advances from `t` [s] by `h` [s].
+    pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), FmuError> {
+        self.expect(&[State::Step], "do a step")?;
+        let sim = self.sim()?;
+        let now = sim.time();
+        if (t - now).abs() > 1e-9 * now.abs().max(1.0) {
+            return err(format!(
+                "currentCommunicationPoint = {t}: the FMU is at t = {now} s; steps must follow each other"
+            ));
+        }
+        sim.step(h).map_err(|e| FmuError(e.to_string()))
+    }
+}

@@ -1,0 +1,327 @@
+//! The FMU's variables and their value references, derived from the model alone, so that the
+//! model description written by `kangaroo fmu` and the shared library reading
+//! `resources/model.toml` agree.
+//!
+//! Value references: 0 `time`; 1–3 the road inputs; 4–6 the line-force commands; 7–9 the
+//! pressure commands; 100 + column index the channels of `trajectory.csv` (those that are not
+//! inputs); 200 + index the bump stops' contact flags; 300 the actuation; 1000 + index the
+//! numeric model keys, in key order.
+
+use kangaroo_actuators::BAR;
+use kangaroo_sim::Model;
+use kangaroo_sim::cosim::Actuation;
+use kangaroo_sim::model_comments::{key_comments, key_unit};
+use kangaroo_sim::trajectory::COLUMNS;
+
+/// The road inputs: displacement, velocity, acceleration (the `trajectory.csv` names).
+pub const ROAD_INPUTS: [&str; 3] = ["road_z_m", "road_vz_mps", "road_acc_mps2"];
+/// The line-force commands (foot, calf, thigh) [N].
+pub const COMMAND_INPUTS: [&str; 3] = [
+    "foot_pam_command_n",
+    "calf_pam_command_n",
+    "thigh_pam_command_n",
+];
+/// The pressure commands (foot, calf, thigh) [bar], used with `actuation = pam_pressure`.
+pub const PRESSURE_INPUTS: [&str; 3] = [
+    "foot_pam_pressure_command_bar",
+    "calf_pam_pressure_command_bar",
+    "thigh_pam_pressure_command_bar",
+];
+/// The model sections whose numbers are parameters (the others configure the built-in
+/// controllers, which the host replaces).
+pub const PARAMETER_SECTIONS: [&str; 3] = ["leg", "pam", "solver"];
+/// The actuation parameter's name.
+pub const ACTUATION: &str = "actuation";
+
+/// Value reference of the first channel output.
+pub const CHANNEL_VR: u32 = 100;
+/// Value reference of the first bump-stop contact flag.
+pub const STOP_VR: u32 = 200;
+/// Value reference of the actuation parameter.
+pub const ACTUATION_VR: u32 = 300;
+/// Value reference of the first model-key parameter.
+pub const PARAMETER_VR: u32 = 1000;
+
+/// What a value reference stands for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Slot {
+    /// The independent variable.
+    Time,
+    /// Road input `i` of [`ROAD_INPUTS`].
+    Road(usize),
+    /// Line-force command `i`.
+    Command(usize),
+    /// Pressure command `i`.
+    Pressure(usize),
+    /// Column `i` of `trajectory.csv`.
+    Channel(usize),
+    /// Contact flag of bump stop `i`.
+    StopContact(usize),
+    /// The actuation.
+    Actuation,
+    /// Model-key parameter `i`.
+    Parameter(usize),
+}
+
+/// Causality of a variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    /// Time.
+    Independent,
+    /// Set by the host at every communication point.
+    Input,
+    /// Computed.
+    Output,
+    /// Set before initialisation ends (variability `fixed`).
+    Parameter,
+}
+
+/// The type and start value of a variable.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Kind {
+    /// A float with an optional start value.
+    Float64(Option<f64>),
+    /// A Boolean output.
+    Boolean,
+    /// The actuation enumeration, with its start.
+    Actuation(Actuation),
+}
+
+/// One variable of the model description.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Variable {
+    /// Name (the `trajectory.csv` column, or the dotted model key).
+    pub name: String,
+    /// Value reference.
+    pub vr: u32,
+    /// Causality.
+    pub causality: Causality,
+    /// Type and start.
+    pub kind: Kind,
+    /// Unit, ASCII (`m/s2`, `N.s/m`).
+    pub unit: Option<String>,
+    /// Description.
+    pub description: String,
+}
+
+/// The FMU's variables for one model.
+#[derive(Debug, Clone)]
+pub struct Variables {
+    /// Every variable, in value-reference order.
+    pub list: Vec<Variable>,
+    /// The model keys that are parameters, with the model's values.
+    pub parameters: Vec<(String, f64)>,
+    /// The bump stops' names.
+    pub stops: Vec<String>,
+}
+
+/// Whether column `name` is an output (not time and not an input).
+fn is_output(name: &str) -> bool {
+    name != "t_s" && !ROAD_INPUTS.contains(&name) && !COMMAND_INPUTS.contains(&name)
+}
+
+/// The unit of a channel, from its name's suffix.
+pub fn channel_unit(name: &str) -> Option<&'static str> {
+    let suffixes = [
+        ("_mps2", "m/s2"),
+        ("_mps", "m/s"),
+        ("_deg", "deg"),
+        ("_bar", "bar"),
+        ("_pct", "%"),
+        ("_m", "m"),
+        ("_n", "N"),
+        ("_j", "J"),
+        ("_s", "s"),
+    ];
+    suffixes
+        .iter()
+        .find(|(s, _)| name.ends_with(s))
+        .map(|(_, u)| *u)
+}
+
+/// `unit` in ASCII (`·` → `.`, `²` → `2`, `³` → `3`); `None` for a pure number (`-`).
+fn ascii_unit(unit: &str) -> Option<String> {
+    let u = unit
+        .replace('·', ".")
+        .replace('²', "2")
+        .replace('³', "3")
+        .replace(' ', "");
+    (u != "-" && !u.is_empty()).then_some(u)
+}
+
+/// The numeric keys of `model` under [`PARAMETER_SECTIONS`], with their values, in key order.
+pub fn parameter_keys(model: &Model) -> Vec<(String, f64)> {
+    fn walk(prefix: &str, v: &toml::Value, out: &mut Vec<(String, f64)>) {
+        match v {
+            toml::Value::Table(t) => {
+                for (k, v) in t {
+                    walk(&format!("{prefix}.{k}"), v, out);
+                }
+            }
+            toml::Value::Float(x) => out.push((prefix.to_string(), *x)),
+            _ => {}
+        }
+    }
+    let value = toml::Value::try_from(model).unwrap_or(toml::Value::Table(Default::default()));
+    let mut out = Vec::new();
+    for section in PARAMETER_SECTIONS {
+        if let Some(v) = value.get(section) {
+            walk(section, v, &mut out);
+        }
+    }
+    out.sort_by(|a, b| a.0.cmp(&b.0));
+    out
+}
+
+impl Variables {
+    /// The variables of `model`, whose leg has the bump stops `stops`.
+    pub fn of(model: &Model, stops: Vec<String>) -> Self {
+        let var =
+            |name: &str, vr, causality, kind, unit: Option<&str>, description: String| Variable {
+                name: name.to_string(),
+                vr,
+                causality,
+                kind,
+                unit: unit.map(str::to_string),
+                description,
+            };
+        let mut list = vec![var(
+            "time",
+            0,
+            Causality::Independent,
+            Kind::Float64(None),
+            Some("s"),
+            "simulated time".into(),
+        )];
+        let road_what = ["displacement", "velocity", "acceleration"];
+        for (i, name) in ROAD_INPUTS.iter().enumerate() {
+            list.push(var(
+                name,
+                1 + i as u32,
+                Causality::Input,
+                Kind::Float64(Some(0.0)),
+                channel_unit(name),
+                format!(
+                    "road {} under the tyre at the communication point (extrapolated over the step with the other two)",
+                    road_what[i]
+                ),
+            ));
+        }
+        let lines = ["foot", "calf", "thigh"];
+        for (i, name) in COMMAND_INPUTS.iter().enumerate() {
+            list.push(var(
+                name,
+                4 + i as u32,
+                Causality::Input,
+                Kind::Float64(Some(0.0)),
+                Some("N"),
+                format!(
+                    "{} line command, held over the step (actuation line_force or pam_force)",
+                    lines[i]
+                ),
+            ));
+        }
+        let bias_bar = model.pam.bias_pressure / BAR;
+        for (i, name) in PRESSURE_INPUTS.iter().enumerate() {
+            list.push(var(
+                name,
+                7 + i as u32,
+                Causality::Input,
+                Kind::Float64(Some(bias_bar)),
+                Some("bar"),
+                format!(
+                    "{} muscle commanded gauge pressure, held over the step (actuation pam_pressure)",
+                    lines[i]
+                ),
+            ));
+        }
+        for (c, name) in COLUMNS.iter().enumerate() {
+            if is_output(name) {
+                list.push(var(
+                    name,
+                    CHANNEL_VR + c as u32,
+                    Causality::Output,
+                    Kind::Float64(None),
+                    channel_unit(name),
+                    format!("trajectory.csv channel {name}"),
+                ));
+            }
+        }
+        for (i, s) in stops.iter().enumerate() {
+            list.push(var(
+                &format!("{s}_stop_contact"),
+                STOP_VR + i as u32,
+                Causality::Output,
+                Kind::Boolean,
+                None,
+                format!("bump stop {s} in contact"),
+            ));
+        }
+        list.push(var(
+            ACTUATION,
+            ACTUATION_VR,
+            Causality::Parameter,
+            Kind::Actuation(Actuation::PamForce),
+            None,
+            "what the command inputs drive".into(),
+        ));
+        let comments = key_comments();
+        let parameters = parameter_keys(model);
+        for (i, (key, value)) in parameters.iter().enumerate() {
+            let section = key.rsplit_once('.').map_or("", |(s, _)| s);
+            let description = [comments.get(section), comments.get(key.as_str())]
+                .into_iter()
+                .flatten()
+                .cloned()
+                .collect::<Vec<_>>()
+                .join("; ");
+            list.push(Variable {
+                name: key.clone(),
+                vr: PARAMETER_VR + i as u32,
+                causality: Causality::Parameter,
+                kind: Kind::Float64(Some(*value)),
+                unit: key_unit(&comments, key).and_then(|u| ascii_unit(&u)),
+                description: if description.is_empty() {
+                    format!("model key {key}")
+                } else {
+                    description
+                },
+            });
+        }
+        Self {
+            list,
+            parameters,
+            stops,
+        }
+    }
+
+    /// What value reference `vr` stands for.
+    pub fn slot(&self, vr: u32) -> Option<Slot> {
+        let i = |base: u32| (vr - base) as usize;
+        match vr {
+            0 => Some(Slot::Time),
+            1..=3 => Some(Slot::Road(i(1))),
+            4..=6 => Some(Slot::Command(i(4))),
+            7..=9 => Some(Slot::Pressure(i(7))),
+            CHANNEL_VR.. if vr < CHANNEL_VR + COLUMNS.len() as u32 => {
+                is_output(COLUMNS[i(CHANNEL_VR)]).then_some(Slot::Channel(i(CHANNEL_VR)))
+            }
+            STOP_VR.. if vr < STOP_VR + self.stops.len() as u32 => {
+                Some(Slot::StopContact(i(STOP_VR)))
+            }
+            ACTUATION_VR => Some(Slot::Actuation),
+            PARAMETER_VR.. if vr < PARAMETER_VR + self.parameters.len() as u32 => {
+                Some(Slot::Parameter(i(PARAMETER_VR)))
+            }
+            _ => None,
+        }
+    }
+
+    /// The name of the variable with value reference `vr`, or `vr` itself.
+    pub fn name(&self, vr: u32) -> String {
+        self.list
+            .iter()
+            .find(|v| v.vr == vr)
+            .map_or_else(|| format!("value reference {vr}"), |v| v.name.clone())
+    }
+}
