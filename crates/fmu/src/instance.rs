@@ -112,6 +112,26 @@ impl Instance {
         self.state = State::Instantiated;
     }
 
+    /// The time the instance has reached [s].
+    pub fn time(&self) -> f64 {
+        self.sim.as_ref().map_or(self.start_time, CoSim::time)
+    }
+
+    /// The start time of the experiment [s] (0 until set).
+    pub fn start_time(&self) -> f64 {
+        self.start_time
+    }
+
+    /// Sets the start time [s] before initialisation (FMI 2.0's `fmi2SetupExperiment`).
+    pub fn setup(&mut self, start_time: f64) -> Result<(), FmuError> {
+        self.expect(&[State::Instantiated], "set up the experiment")?;
+        if !start_time.is_finite() {
+            return err(format!("startTime = {start_time}: must be finite"));
+        }
+        self.start_time = start_time;
+        Ok(())
+    }
+
     /// Enters initialisation mode at `start_time` [s].
     pub fn enter_initialization(&mut self, start_time: f64) -> Result<(), FmuError> {
         self.expect(&[State::Instantiated], "enter initialization mode")?;
@@ -249,7 +269,7 @@ impl Instance {
     /// The float variable `vr`.
     pub fn get_f64(&mut self, vr: u32) -> Result<f64, FmuError> {
         match self.vars.slot(vr) {
-            Some(Slot::Time) => Ok(self.sim.as_ref().map_or(self.start_time, CoSim::time)),
+            Some(Slot::Time) => Ok(self.time()),
             Some(Slot::Road(i)) => Ok(self.road[i]),
             Some(Slot::Command(i)) => Ok(self.commands[i]),
             Some(Slot::Pressure(i)) => Ok(self.pressures_bar[i]),
