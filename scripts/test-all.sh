@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Every test, Rust and Python: `cargo test --workspace`, then the Python package built into a
-# virtual environment and its pytest suite (crates/python/tests).
+# virtual environment and its pytest suite (crates/python/tests), and the exported FMU under
+# FMPy (crates/fmu/tests/python).
 #
 # Needs the Rust toolchain and Python >= 3.9 with pip and venv; the Python packages come from
-# PyPI (maturin, pytest, numpy, pandas, dask[distributed], matplotlib). The environment is kept
+# PyPI (maturin, pytest, numpy, pandas, dask[distributed], matplotlib, fmpy). The environment is kept
 # in target/test-venv (KANGAROO_VENV to put it elsewhere) and reused on the next run. The
 # extension is built in the dev profile into the workspace's target directory, so that it
 # shares the dependencies `cargo test` has just built.
@@ -12,6 +13,8 @@ cd "$(dirname "$0")/.."
 root=$PWD
 
 cargo test --workspace --locked
+# The FMU tests export with the CLI, which packs the shared library built beside it.
+cargo build --locked -p kangaroo-cli -p kangaroo-fmu
 echo "test-all: Rust tests done at ${SECONDS} s" >&2
 
 python=${PYTHON:-python3}
@@ -20,7 +23,7 @@ if [[ ! -x "$venv/bin/python" ]]; then
     "$python" -m venv "$venv"
 fi
 "$venv/bin/python" -m pip install --quiet --disable-pip-version-check \
-    "maturin>=1.9,<2" pytest numpy pandas "dask[distributed]" matplotlib
+    "maturin>=1.9,<2" pytest numpy pandas "dask[distributed]" matplotlib "fmpy>=0.3.20"
 # --no-build-isolation: build with the maturin just installed instead of fetching it again
 # (its build hook runs `maturin` from PATH).
 export PATH="$venv/bin:$PATH"
@@ -28,4 +31,5 @@ CARGO_TARGET_DIR="$root/target" MATURIN_PEP517_ARGS="--profile dev" \
     "$venv/bin/python" -m pip install --quiet --disable-pip-version-check --no-build-isolation \
     --force-reinstall --no-deps ./crates/python
 echo "test-all: Python environment and package ready at ${SECONDS} s" >&2
-KANGAROO_BIN="$root/target/debug/kangaroo" "$venv/bin/python" -m pytest -q -p no:cacheprovider crates/python/tests
+KANGAROO_BIN="$root/target/debug/kangaroo" "$venv/bin/python" -m pytest -q -p no:cacheprovider crates/python/tests \
+    crates/fmu/tests/python

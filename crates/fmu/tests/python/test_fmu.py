@@ -1,0 +1,174 @@
+"""The exported FMU under FMPy: validation, the passive leg on a sine road against
+`kangaroo simulate`, and a PID written in Python around the FMU against `--mode pid`.
+
+Run by scripts/test-all.sh after `cargo build -p kangaroo-cli -p kangaroo-fmu` (the CLI finds
+the shared library beside itself)."""
+
+import os
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+fmpy = pytest.importorskip("fmpy")
+from fmpy import extract, read_model_description, simulate_fmu  # noqa: E402
+from fmpy.fmi3 import FMU3Slave  # noqa: E402
+from fmpy.validation import validate_fmu  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[4]
+ROAD = "sine:amplitude=0.01,frequency=1.5"
+DURATION = 2.0
+STEP = 1e-3
+# The PID's output limits as numbers on both sides (the model's default takes them from the
+# muscles' range, which a Python controller would have to recompute).
+PID_SETS = ["--set", "pid.limits_from_pam=false"]
+
+
+def cli() -> Path:
+    given = os.environ.get("KANGAROO_BIN")
+    candidates = [Path(given)] if given else [ROOT / "target" / p / "kangaroo" for p in ("release", "debug")]
+    found = [c for c in candidates if c.is_file()]
+    assert found, f"no kangaroo binary at {candidates}: run `cargo build -p kangaroo-cli -p kangaroo-fmu`"
+    return max(found, key=lambda p: p.stat().st_mtime)
+
+
+def run(*args: str) -> None:
+    p = subprocess.run([str(cli()), *args], capture_output=True, text=True)
+    assert p.returncode == 0, f"kangaroo {' '.join(args)} exited {p.returncode}:\n{p.stdout}\n{p.stderr}"
+
+
+@pytest.fixture(scope="module")
+def work(tmp_path_factory) -> Path:
+    return tmp_path_factory.mktemp("fmu")
+
+
+_made: dict = {}
+
+
+def export(tmp: Path, fmi: str, *sets: str) -> Path:
+    """The FMU of the paper model with `sets`, exported once per module."""
+    key = ("fmu", fmi, sets)
+    if key not in _made:
+        out = tmp / f"leg{fmi}-{len(_made)}.fmu"
+        run(*sets, "fmu", "--out", str(out), "--fmi", fmi)
+        _made[key] = out
+    return _made[key]
+
+
+def simulate(tmp: Path, mode: str, *sets: str) -> np.ndarray:
+    """`kangaroo simulate` on the sine road, once per module."""
+    key = ("simulate", mode, sets)
+    if key not in _made:
+        out = tmp / f"sim-{mode}-{len(_made)}"
+        run(*sets, "simulate", "--mode", mode, "--road", ROAD, "--duration", str(DURATION), "--out", str(out))
+        _made[key] = np.genfromtxt(out / "trajectory.csv", delimiter=",", names=True)
+    return _made[key]
+
+
+def relative(got: np.ndarray, want: np.ndarray) -> float:
+    """Largest difference over the largest magnitude of the reference."""
+    return float(np.abs(got - want).max() / np.abs(want).max())
+
+
+@pytest.mark.parametrize("fmi", ["3", "2"])
+def test_validate_fmu_reports_no_problem(work, fmi):
+    problems = validate_fmu(str(export(work, fmi)))
+    print(f"validate_fmu, FMI {fmi}.0: {problems}")
+    assert problems == []
+
+
+@pytest.mark.parametrize("fmi", ["3", "2"])
+def test_passive_leg_on_a_sine_road_matches_kangaroo_simulate(work, fmi):
+    ref = simulate(work, "passive")
+    names = ["road_z_m", "road_vz_mps", "road_acc_mps2"]
+    signal = np.zeros(len(ref), dtype=[("time", float)] + [(n, float) for n in names])
+    signal["time"] = ref["t_s"]
+    for n in names:
+        signal[n] = ref[n]
+    r = simulate_fmu(
+        str(export(work, fmi)),
+        start_values={"actuation": 1},  # line_force with zero commands: the passive leg
+        input=signal,
+        stop_time=DURATION,
+        step_size=STEP,
+        output_interval=STEP,
+        output=["body_z_m", "body_acc_mps2"],
+    )
+    assert len(r) == len(ref)
+    for name in ["body_z_m", "body_acc_mps2"]:
+        rel = relative(r[name], ref[name])
+        print(f"FMI {fmi}.0 {name}: max relative difference {rel:.3e}")
+        assert rel < 1e-6, f"{name}: {rel:.3e}"
+
+
+class Pid:
+    """crates/control/src/pid.rs in Python: filtered derivative, clamping anti-windup."""
+
+    def __init__(self, kp, ki, kd, limits, ts=1e-3, tf=0.01):
+        self.kp, self.ki, self.kd, self.lo, self.hi, self.ts, self.tf = kp, ki, kd, *limits, ts, tf
+        self.integral, self.deriv, self.prev = 0.0, 0.0, None
+
+    def step(self, e):
+        p = self.kp * e
+        if self.prev is not None:
+            self.deriv = (self.tf * self.deriv + self.kd * (e - self.prev)) / (self.tf + self.ts)
+        di = self.ki * self.ts * e
+        u = p + self.integral + di + self.deriv
+        if not ((u > self.hi and di > 0.0) or (u < self.lo and di < 0.0)):
+            self.integral += di
+        self.prev = e
+        return min(max(p + self.integral + self.deriv, self.lo), self.hi)
+
+
+def test_python_pid_around_the_fmu_matches_pid_mode(work):
+    ref = simulate(work, "pid", *PID_SETS)
+    fmu = export(work, "3", *PID_SETS)
+    md = read_model_description(str(fmu))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    f = FMU3Slave(
+        guid=md.guid,
+        unzipDirectory=extract(str(fmu)),
+        modelIdentifier=md.coSimulation.modelIdentifier,
+        instanceName="leg",
+    )
+    f.instantiate()
+    f.setInt64([vr["actuation"]], [2])  # pam_force: the muscles realise the commands
+    f.enterInitializationMode()
+    f.exitInitializationMode()
+    # The model's [pid] gains and output limits (paper.toml), foot, calf, thigh.
+    pids = [
+        Pid(120.0, 3000.0, 6.0, (-750.0, 750.0)),
+        Pid(-10.0, -1600.0, -15.0, (-200.0, 200.0)),
+        Pid(-150.0, -5800.0, -4.0, (-850.0, 850.0)),
+    ]
+    road = [vr[n] for n in ["road_z_m", "road_vz_mps", "road_acc_mps2"]]
+    commands = [vr[f"{line}_pam_command_n"] for line in ["foot", "calf", "thigh"]]
+    outs = [vr["body_acc_mps2"], vr["foot_pam_force_n"]]
+    got = []
+    for k in range(len(ref)):
+        f.setFloat64(road, [ref["road_z_m"][k], ref["road_vz_mps"][k], ref["road_acc_mps2"][k]])
+        acc, foot = f.getFloat64(outs)
+        got.append((acc, foot))
+        if k + 1 < len(ref):
+            f.setFloat64(commands, [pid.step(0.0 - acc) for pid in pids])
+            f.doStep(k * STEP, STEP)
+    f.terminate()
+    f.freeInstance()
+    got = np.array(got)
+    # The only difference from --mode pid is the road over each step, extrapolated from the
+    # inputs at its start with a backward-difference jerk (docs/model.md). From the second step
+    # on its error is ~|d4z/dt4| h^4 in displacement and ~|d4z/dt4| h^3 in velocity: (wh)^3 =
+    # 8e-7 of the road velocity at 1.5 Hz and h = 1 ms. The first step has no jerk estimate yet:
+    # its road velocity is off by up to |d3z/dt3| h^2 / 2, (wh)^2 / 2 = 4.4e-5 relative, and that
+    # one step's body acceleration shows it. Hence 1e-5 overall (4.4e-5 times the leg's
+    # road-to-body gain, below 1 at 1.5 Hz, with margin) and 1e-6 after the first 0.1 s.
+    w_h = 2 * np.pi * 1.5 * STEP
+    for i, name in enumerate(["body_acc_mps2", "foot_pam_force_n"]):
+        err = np.abs(got[:, i] - ref[name])
+        rel = relative(got[:, i], ref[name])
+        later = float(err[100:].max() / np.abs(ref[name]).max())
+        when = ref["t_s"][err.argmax()]
+        print(f"PID around the FMU, {name}: max relative difference {rel:.3e} (t = {when} s), after 0.1 s {later:.3e}")
+        assert rel < min(1e-5, w_h**2 / 2), f"{name}: {rel:.3e}"
+        assert later < 1e-6, f"{name} after 0.1 s: {later:.3e}"
