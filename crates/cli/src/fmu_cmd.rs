@@ -78,11 +78,13 @@ pub fn run(g: &Global, a: &FmuArgs) -> Result<(), Failure> {
     Ok(())
 }
 
-/// The zip archive of `files` (name, content), deflated.
+/// The zip archive of `files` (name, content), deflated at the fastest level (the library is
+/// most of it: level 6 packs it a few per cent smaller in several times the time).
 fn zip_files(files: &[(String, Vec<u8>)]) -> zip::result::ZipResult<Vec<u8>> {
     let mut zip = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
     let options = zip::write::SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
+        .compression_level(Some(1))
         .unix_permissions(0o644);
     for (name, content) in files {
         zip.start_file(name.as_str(), options)?;
