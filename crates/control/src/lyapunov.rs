@@ -1,0 +1,157 @@
+//! The continuous-time Lyapunov equation `A X + X Aᵀ + Q = 0`.
+//!
+//! For a stable `A` and white noise of intensity `W` entering as `ẋ = A x + E w`, the stationary
+//! state covariance is the solution with `Q = E W Eᵀ` (e.g. Anderson and Moore, *Optimal
+//! Control: Linear Quadratic Methods*, 1990, §2.3); with `Aᵀ` in place of `A` the same equation
+//! gives a quadratic cost `∫ xᵀ Q x dt`.
+//!
+//! Solved through its Kronecker form `(I ⊗ A + A ⊗ I) vec X = −vec Q` (Horn and Johnson,
+//! *Topics in Matrix Analysis*, §4.4) by an LU factorisation: exact up to rounding and the right
+//! size for this project's state dimensions (at most a few tens, so at most ~10⁵ unknowns'
+//! worth of work per solve). The equation has a unique solution unless two eigenvalues of `A`
+//! sum to zero.
+
+use crate::ControlError;
+use nalgebra::DMatrix;
+
+/// Largest state dimension [`lyapunov`] accepts (its Kronecker system has n² unknowns).
+pub const MAX_LYAPUNOV_DIM: usize = 40;
+
+/// Solves `A X + X Aᵀ + Q = 0` for `X` (symmetric when `Q` is).
+///
+/// Errors name the argument at fault: non-square or mismatched sizes, non-finite entries, more
+/// than [`MAX_LYAPUNOV_DIM`] states, or an `A` with two eigenvalues summing to zero (a marginally
+/// stable mode), for which no unique solution exists.
+pub fn lyapunov(a: &DMatrix<f64>, q: &DMatrix<f64>) -> Result<DMatrix<f64>, ControlError> {
+    let n = a.nrows();
+    check_square("A", a, n)?;
+    check_square("Q", q, n)?;
+    if n > MAX_LYAPUNOV_DIM {
+        return Err(ControlError::invalid(
+            "lyapunov: dimension of A",
+            n,
+            format!("at most {MAX_LYAPUNOV_DIM} states"),
+            "reduce the model (fewer coordinates or no pressure states)",
+        ));
+    }
+    // Column-major vec: X[(i, j)] is unknown i + n j.
+    let mut k = DMatrix::<f64>::zeros(n * n, n * n);
+    for j in 0..n {
+        for i in 0..n {
+            let row = i + n * j;
+            for m in 0..n {
+                k[(row, m + n * j)] += a[(i, m)];
+                k[(row, i + n * m)] += a[(j, m)];
+            }
+        }
+    }
+    let rhs = DMatrix::from_fn(n * n, 1, |r, _| -q[(r % n, r / n)]);
+    let sol = k.lu().solve(&rhs).ok_or_else(|| {
+        ControlError::invalid(
+            "lyapunov: A",
+            "singular Kronecker sum",
+            "a matrix with no two eigenvalues summing to zero (e.g. a stable one)",
+            "stabilise the system first; a marginally stable mode has no stationary covariance",
+        )
+    })?;
+    let x = DMatrix::from_fn(n, n, |i, j| sol[(i + n * j, 0)]);
+    if x.iter().any(|v| !v.is_finite()) {
+        return Err(ControlError::invalid(
+            "lyapunov: solution",
+            "not finite",
+            "a well-conditioned A",
+            "check that A is stable and well scaled",
+        ));
+    }
+    Ok(symmetrise(&x, q))
+}
+
+/// `(X + Xᵀ)/2` when `Q` is symmetric, `X` otherwise.
+fn symmetrise(x: &DMatrix<f64>, q: &DMatrix<f64>) -> DMatrix<f64> {
+    let asym = (q - q.transpose()).norm();
+    if asym <= 1e-12 * q.norm().max(f64::MIN_POSITIVE) {
+        (x + x.transpose()) * 0.5
+    } else {
+        x.clone()
+    }
+}
+
+/// Checks that `m` is `n × n` and finite.
+pub(crate) fn check_square(name: &str, m: &DMatrix<f64>, n: usize) -> Result<(), ControlError> {
+    if m.nrows() != n || m.ncols() != n {
+        return Err(ControlError::invalid(
+            name,
+            format!("{}×{}", m.nrows(), m.ncols()),
+            format!("a {n}×{n} matrix"),
+            "give matrices of matching sizes",
+        ));
+    }
+    check_finite(name, m)
+}
+
+/// Checks that every entry of `m` is finite.
+pub(crate) fn check_finite(name: &str, m: &DMatrix<f64>) -> Result<(), ControlError> {
+    match m.iter().find(|v| !v.is_finite()) {
+        Some(v) => Err(ControlError::invalid(
+            name,
+            v,
+            "finite entries",
+            "check the model the matrix was built from",
+        )),
+        None => Ok(()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_scalar_lag_has_the_textbook_variance() {
+        // ẋ = −a x + w, intensity W: variance W/(2a).
+        let x = lyapunov(
+            &DMatrix::from_element(1, 1, -4.0),
+            &DMatrix::from_element(1, 1, 2.0),
+        );
+        assert!((x.unwrap()[(0, 0)] - 0.25).abs() < 1e-14);
+    }
+
+    #[test]
+    fn an_oscillator_driven_by_white_force_has_equipartitioned_variances() {
+        // ẍ + 2ζω ẋ + ω² x = w: var(ẋ) = W/(4ζω), var(x) = W/(4ζω³), uncorrelated.
+        let (w, z, intensity) = (3.0, 0.2, 5.0);
+        let a = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, -w * w, -2.0 * z * w]);
+        let q = DMatrix::from_row_slice(2, 2, &[0.0, 0.0, 0.0, intensity]);
+        let x = lyapunov(&a, &q).unwrap();
+        assert!((x[(1, 1)] - intensity / (4.0 * z * w)).abs() < 1e-12);
+        assert!((x[(0, 0)] - intensity / (4.0 * z * w.powi(3))).abs() < 1e-12);
+        assert!(x[(0, 1)].abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_residual_vanishes_on_a_random_stable_system() {
+        let mut s = crate::SplitMix64::new(7);
+        let n = 9;
+        let a = DMatrix::from_fn(n, n, |i, j| {
+            s.normal_pair().0 - if i == j { 6.0 } else { 0.0 }
+        });
+        let e = DMatrix::from_fn(n, 2, |_, _| s.normal_pair().0);
+        let q = &e * e.transpose();
+        let x = lyapunov(&a, &q).unwrap();
+        let r = &a * &x + &x * a.transpose() + &q;
+        assert!(r.norm() < 1e-10 * q.norm(), "{}", r.norm());
+    }
+
+    #[test]
+    fn a_marginal_mode_is_refused_by_name() {
+        let a = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, -1.0, 0.0]);
+        let e = lyapunov(&a, &DMatrix::identity(2, 2))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("lyapunov: A"), "{e}");
+        let e = lyapunov(&a, &DMatrix::identity(3, 3))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("Q") && e.contains("3×3"), "{e}");
+    }
+}
