@@ -58,6 +58,7 @@ fn count(method: Method, mode: Mode, samples: u64) -> (u64, u64) {
             body_z: y[1],
             suspension_deflection: y[1] - y[0],
             wheel_vel: y[2],
+            ..Sensors::default()
         };
         let before = allocations();
         plant.commands = ctl.update(&sensors);

@@ -78,6 +78,36 @@ pub struct Sensors {
     pub suspension_deflection: f64,
     /// Wheel-centre vertical velocity [m/s].
     pub wheel_vel: f64,
+    /// The plant's full state, for controllers that assume ideal measurement of it (`lqr`).
+    pub state: PlantState,
+}
+
+/// Most states a [`PlantState`] holds: positions and rates of up to 8 coordinates and three
+/// pressures, with room to spare.
+pub const MAX_PLANT_STATE: usize = 20;
+
+/// The plant's state at a sampling instant as its linearisation orders it: deviations of the
+/// independent coordinates from the static posture [m or rad], their rates [m/s or rad/s], and
+/// the muscles' pressure deviations from the bias [bar] when the pressures are states; and the
+/// road height under the tyre [m]. A fixed array: sensing allocates nothing.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlantState {
+    /// The state; entries from `len` on are 0.
+    pub x: [f64; MAX_PLANT_STATE],
+    /// Number of states.
+    pub len: usize,
+    /// Road height under the tyre [m].
+    pub road_z: f64,
+}
+
+impl Default for PlantState {
+    fn default() -> Self {
+        Self {
+            x: [0.0; MAX_PLANT_STATE],
+            len: 0,
+            road_z: 0.0,
+        }
+    }
 }
 
 /// Force commands for the three PAM lines (foot, calf, thigh) [N], tension positive.

@@ -17,6 +17,7 @@ pub mod controller_settings;
 pub mod error;
 pub mod guard;
 pub mod integrator;
+pub mod linearise;
 pub mod mode;
 pub mod model;
 pub mod output;

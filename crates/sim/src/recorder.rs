@@ -1,5 +1,6 @@
 //! Turns plant evaluations into recorded rows, the controller's sensors and event counts.
 
+use crate::linearise::{StartState, plant_state};
 use crate::model::Model;
 use crate::pam_bank::PAMS;
 use crate::pams::PAM_LINES;
@@ -8,8 +9,19 @@ use crate::run::{ContactStats, Events, PamStats};
 use crate::trajectory::COLUMNS;
 use kangaroo_actuators::{BAR, Realisation, free_air};
 use kangaroo_analysis::metrics::{MetricsSetup, Sample};
-use kangaroo_control::Sensors;
-use kangaroo_mechanics::Leg;
+use kangaroo_control::{PlantState, Sensors};
+use kangaroo_mechanics::body::PointRef;
+use kangaroo_mechanics::{Leg, System, Workspace};
+
+/// Height, vertical velocity and vertical acceleration of `point` after the last evaluation
+/// in `ws` [m, m/s, m/s²].
+pub(crate) fn vertical_motion(sys: &System, ws: &Workspace, point: &PointRef) -> [f64; 3] {
+    let nc = sys.coords.len();
+    let c = sys.point(ws, point);
+    let v = c.velocity(&ws.qd[..nc])[1];
+    let a: f64 = (0..nc).map(|k| c.j[1][k] * ws.qdd[k]).sum::<f64>() + c.bias[1];
+    [c.p[1], v, a]
+}
 
 /// Reference values of the first evaluation and the state of the event counters.
 pub(crate) struct Recorder<'a> {
@@ -25,6 +37,8 @@ pub(crate) struct Recorder<'a> {
     pam_stroke: [f64; 2],
     in_contact: Vec<bool>,
     airborne: bool,
+    /// Coordinates and pressures at the start, which the full state is measured from.
+    start: StartState,
 }
 
 impl<'a> Recorder<'a> {
@@ -50,6 +64,7 @@ impl<'a> Recorder<'a> {
             ],
             in_contact: vec![false; sys.stops.len()],
             airborne: false,
+            start: StartState::of(plant),
         }
     }
 
@@ -80,13 +95,8 @@ impl<'a> Recorder<'a> {
 
     /// Body centroid height, velocity and acceleration after the last evaluation.
     fn body(&self, plant: &Plant<'_>) -> [f64; 3] {
-        let sys = &self.leg.system;
-        let ws = &plant.ws;
-        let nc = sys.coords.len();
-        let c = sys.point(ws, &self.leg.body_centroid);
-        let v = c.velocity(&ws.qd[..nc])[1];
-        let a: f64 = (0..nc).map(|k| c.j[1][k] * ws.qdd[k]).sum::<f64>() + c.bias[1];
-        [c.p[1] - self.body0, v, a]
+        let [z, v, a] = vertical_motion(&self.leg.system, &plant.ws, &self.leg.body_centroid);
+        [z - self.body0, v, a]
     }
 
     /// What the controller measures at this instant.
@@ -95,6 +105,11 @@ impl<'a> Recorder<'a> {
         let sys = &self.leg.system;
         let w = sys.point(&plant.ws, &self.leg.wheel_centre);
         let nc = sys.coords.len();
+        let mut state = PlantState {
+            road_z: plant.road.sample(t).z,
+            ..PlantState::default()
+        };
+        state.len = plant_state(plant, &self.start, &mut state.x);
         Sensors {
             t,
             body_acc: a,
@@ -102,6 +117,7 @@ impl<'a> Recorder<'a> {
             body_z: z,
             suspension_deflection: z - (w.p[1] - self.wheel0),
             wheel_vel: w.velocity(&plant.ws.qd[..nc])[1],
+            state,
         }
     }
 
