@@ -4,6 +4,8 @@
 //! - [`PaperFuzzy`]: the Mamdani fuzzy controller of section 4.2 (Eqs. 10–13, Table 2), built on
 //!   a general [`Mamdani`] engine that also reads and writes MATLAB `.fis` files ([`fis`]);
 //! - [`PaperPid`]: one discrete PID per line, section 4.3 (Eqs. 14, 15, Table 3);
+//! - [`Lqr`], [`LqrObserver`]: the linear-quadratic regulator on the full state or on a Kalman
+//!   observer, with its Riccati and Lyapunov solvers ([`care`], [`lyapunov`]);
 //! - [`Sensed`]: wraps any controller with seeded sensor noise and a measurement delay.
 //!
 //! The simulator owns the loop: it calls [`Controller::update`] once per sample period and holds
@@ -28,6 +30,8 @@ mod error;
 pub mod fis;
 mod fuzzy;
 mod hybrid_damper;
+mod lqr;
+mod lqr_observer;
 mod lyapunov;
 mod mamdani;
 mod membership;
@@ -48,6 +52,8 @@ pub use defuzz::Defuzz;
 pub use error::ControlError;
 pub use fuzzy::{FuzzyController, FuzzyScaling, LOOP_SHAPE, check_loop_shape};
 pub use hybrid_damper::{HybridDamper, HybridParams, VelocityEstimate};
+pub use lqr::{Lqr, StateFeedback};
+pub use lqr_observer::{LqrObserver, OBSERVER_MEASUREMENTS, ObserverMatrices};
 pub use lyapunov::{MAX_LYAPUNOV_DIM, lyapunov};
 pub use mamdani::Mamdani;
 pub use membership::{MATLAB_SHAPES, MembershipFn, Term, Variable};

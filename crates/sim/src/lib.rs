@@ -13,11 +13,15 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod allocation;
+pub mod closed_loop;
 pub mod controller_settings;
 pub mod error;
 pub mod guard;
 pub mod integrator;
+pub mod linear_law;
 pub mod linearise;
+pub mod lqr_design;
+pub mod lqr_settings;
 pub mod mode;
 pub mod model;
 pub mod output;

@@ -293,10 +293,10 @@ impl<'a> Evaluator<'a> {
             None => Plant::new(l.system, &road),
         };
         let mut y = plant.initial_state();
-        for i in 0..n {
-            y[i] += x[i];
-            y[n + i] = x[n + i];
+        for (y, x) in y.iter_mut().zip(&x[..n]) {
+            *y += x;
         }
+        y[n..2 * n].copy_from_slice(&x[n..2 * n]);
         if let Some(k) = plant.pressure_states() {
             for i in 0..PAMS {
                 y[k + i] += x[2 * n + i] * BAR;

@@ -1,5 +1,6 @@
 //! The controller modes of a run: passive, the paper's fuzzy controller and PID, the `bias`
-//! baseline, and skyhook, groundhook and hybrid damping; one registry line each ([`REGISTRY`]).
+//! baseline, skyhook, groundhook and hybrid damping, and the linear-quadratic regulator on the
+//! full state or on an observer; one registry line each ([`REGISTRY`]).
 
 use crate::error::ModelError;
 use crate::model::Model;
@@ -31,6 +32,11 @@ pub enum Mode {
     Groundhook,
     /// The blend of skyhook and groundhook (`[skyhook]`).
     Hybrid,
+    /// The linear-quadratic regulator on the full state, ideally measured (`[lqr]`).
+    Lqr,
+    /// The linear-quadratic regulator on a Kalman observer of the body accelerometer and the
+    /// deflection sensor (`[lqr]`).
+    LqrObserver,
 }
 
 /// Builds a mode's controller with ideal sensors from the model.
@@ -81,6 +87,18 @@ const REGISTRY: &[(Mode, &str, &str, Build)] = &[
         "skyhook and groundhook blended by skyhook.blend",
         |m| hybrid_mode(m, m.skyhook.blend),
     ),
+    (
+        Mode::Lqr,
+        "lqr",
+        "linear-quadratic regulator on the full state (ideal measurement)",
+        |m| Ok(Box::new(crate::lqr_design::lqr_controller(m)?)),
+    ),
+    (
+        Mode::LqrObserver,
+        "lqr-observer",
+        "linear-quadratic regulator on a Kalman observer (accelerometer, deflection)",
+        |m| Ok(Box::new(crate::lqr_design::lqr_observer_controller(m)?)),
+    ),
 ];
 
 impl Mode {
@@ -88,7 +106,7 @@ impl Mode {
     pub const ALL: [Mode; 3] = [Mode::Passive, Mode::Fuzzy, Mode::Pid];
 
     /// Every mode the project has, the paper's first.
-    pub const EVERY: [Mode; 7] = [
+    pub const EVERY: [Mode; 9] = [
         Mode::Passive,
         Mode::Fuzzy,
         Mode::Pid,
@@ -96,6 +114,8 @@ impl Mode {
         Mode::Skyhook,
         Mode::Groundhook,
         Mode::Hybrid,
+        Mode::Lqr,
+        Mode::LqrObserver,
     ];
 
     fn entry(self) -> &'static (Mode, &'static str, &'static str, Build) {

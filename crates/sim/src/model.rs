@@ -9,6 +9,7 @@
 use crate::controller_settings::{FuzzySettings, PidSettings};
 use crate::error::ModelError;
 use crate::integrator::SolverParams;
+use crate::lqr_settings::LqrSettings;
 use crate::pams::PamSettings;
 use crate::skyhook_settings::SkyhookSettings;
 use kangaroo_mechanics::{LegParams, PreloadMethod, Variant};
@@ -59,6 +60,8 @@ pub struct Model {
     pub pid: PidSettings,
     /// The skyhook, groundhook and hybrid modes.
     pub skyhook: SkyhookSettings,
+    /// The `lqr` and `lqr-observer` modes.
+    pub lqr: LqrSettings,
 }
 
 impl Default for Model {
@@ -73,6 +76,7 @@ impl Default for Model {
             fuzzy: FuzzySettings::default(),
             pid: PidSettings::default(),
             skyhook: SkyhookSettings::default(),
+            lqr: LqrSettings::default(),
         }
     }
 }

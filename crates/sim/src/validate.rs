@@ -226,6 +226,19 @@ impl Model {
             "a blend in [0, 1] (1 skyhook, 0 groundhook) [-]",
         );
         c.positive("skyhook.cutoff_hz", k.cutoff_hz, "Hz");
+        for (key, v, zero_ok, unit) in self.lqr.checks() {
+            if zero_ok {
+                c.non_negative(key, v, unit);
+            } else {
+                c.positive(key, v, unit);
+            }
+        }
+        c.rule(
+            self.lqr.acc_weight + self.lqr.tyre_load_weight + self.lqr.deflection_weight > 0.0,
+            "lqr.acc_weight",
+            self.lqr.acc_weight,
+            "a weight > 0 on at least one of body acceleration, tyre load and deflection",
+        );
         if let Some(e) = c.0.into_iter().next() {
             return Err(e);
         }

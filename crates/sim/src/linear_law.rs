@@ -1,0 +1,167 @@
+//! Each mode's controller in linear form ([`LinearLaw`]), for the linearised plant: what the
+//! frontier and the invariant-point test close the loop with.
+//!
+//! - `passive`, `bias`: no command (on the leg without and with muscles).
+//! - `skyhook`, `groundhook`, `hybrid`: `u = g (−α c_sky v̂ + (1 − α) c_ground v_w)` with the
+//!   allocation `g`; the accelerometer's leaky integrator `v̂_k = e^(−ω_c T_s)(v̂_{k−1} + T_s a_k)`
+//!   is, for `ω_c T_s ≪ 1`, the continuous `v̂' = −ω_c v̂ + a`.
+//! - `pid`: per line `u = K_p e + K_i ∫e + K_d s/(T s + 1) e`, `e = −a`, with `T = T_f + T_s`
+//!   (the backward-Euler derivative of [`kangaroo_control::Pid`] lags by a sample more than
+//!   its filter); the limits and the anti-windup do not act in the linear range.
+//! - `lqr`: `u = −K ξ`; `lqr-observer`: `u = −K ξ̂` on the continuous Kalman observer
+//!   `ξ̂' = (A − L C_m) ξ̂ + (B − L D_m) u + L y_m` (the mode runs its exact discretisation).
+//! - `fuzzy`: none (the Mamdani surface is not linear).
+
+use crate::closed_loop::LinearLaw;
+use crate::error::ModelError;
+use crate::linearise::{BODY_ACC, BODY_VEL, LinearPlant, OUTPUTS, WHEEL_VEL};
+use crate::lqr_design::{MEASURED, kalman_gain, regulator};
+use crate::mode::Mode;
+use crate::model::Model;
+use crate::skyhook_settings::VelocitySource;
+use kangaroo_control::{ControlError, PidGains};
+use nalgebra::DMatrix;
+
+/// Skyhook-family gains: `c_sky`, `c_ground` [N·s/m], blend α, allocation `g` [N/N], and the
+/// leaky integrator's cut-off [Hz] (`None`: a velocity sensor).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SkyhookGains {
+    /// Skyhook damping [N·s/m].
+    pub c_sky: f64,
+    /// Groundhook damping [N·s/m].
+    pub c_ground: f64,
+    /// Blend α [-].
+    pub blend: f64,
+    /// Tension per newton of body force, per line [N/N].
+    pub allocation: [f64; 3],
+    /// Cut-off of the accelerometer's integrator [Hz], or `None` for a measured velocity.
+    pub cutoff_hz: Option<f64>,
+}
+
+/// The skyhook family on a plant of `nx` states.
+pub fn skyhook_law(nx: usize, s: &SkyhookGains) -> LinearLaw {
+    let nm = nx + OUTPUTS.len();
+    let g = DMatrix::from_column_slice(3, 1, &s.allocation);
+    let sky = -s.blend * s.c_sky;
+    let mut d = DMatrix::zeros(3, nm);
+    d.columns_mut(nx + WHEEL_VEL, 1)
+        .copy_from(&(&g * ((1.0 - s.blend) * s.c_ground)));
+    match s.cutoff_hz {
+        None => {
+            d.columns_mut(nx + BODY_VEL, 1).copy_from(&(&g * sky));
+            LinearLaw::static_gain(d)
+        }
+        Some(fc) => {
+            let mut b = DMatrix::zeros(1, nm);
+            b[(0, nx + BODY_ACC)] = 1.0;
+            LinearLaw {
+                a: DMatrix::from_element(1, 1, -std::f64::consts::TAU * fc),
+                b,
+                c: &g * sky,
+                d,
+            }
+        }
+    }
+}
+
+/// One PID per line on `e = −a`, derivative filtered with time constant `tau` > 0 [s].
+pub fn pid_law(nx: usize, gains: &[PidGains; 3], tau: f64) -> LinearLaw {
+    let nm = nx + OUTPUTS.len();
+    let col = nx + BODY_ACC;
+    let mut b = DMatrix::zeros(2, nm);
+    b[(0, col)] = -1.0;
+    b[(1, col)] = -1.0 / tau;
+    let mut c = DMatrix::zeros(3, 2);
+    let mut d = DMatrix::zeros(3, nm);
+    for (i, g) in gains.iter().enumerate() {
+        c[(i, 0)] = g.ki;
+        c[(i, 1)] = -g.kd / tau;
+        d[(i, col)] = -(g.kp + g.kd / tau);
+    }
+    LinearLaw {
+        a: DMatrix::from_diagonal(&nalgebra::DVector::from_vec(vec![0.0, -1.0 / tau])),
+        b,
+        c,
+        d,
+    }
+}
+
+/// Full-state feedback `u = −K ξ`.
+pub fn lqr_law(k: &DMatrix<f64>) -> LinearLaw {
+    let nx = k.ncols();
+    let mut d = DMatrix::zeros(3, nx + OUTPUTS.len());
+    d.columns_mut(0, nx).copy_from(&(-k));
+    LinearLaw::static_gain(d)
+}
+
+/// `u = −K ξ̂` on the continuous observer with gain `l` (nx × 2) of `plant`.
+pub fn observer_law(plant: &LinearPlant, k: &DMatrix<f64>, l: &DMatrix<f64>) -> LinearLaw {
+    let nx = plant.nx();
+    let rows =
+        |m: &DMatrix<f64>| DMatrix::from_fn(MEASURED.len(), m.ncols(), |i, j| m[(MEASURED[i], j)]);
+    let (cm, dm) = (rows(&plant.c), rows(&plant.d));
+    let a = &plant.a - l * &cm - (&plant.b - l * &dm) * k;
+    let mut b = DMatrix::zeros(nx, nx + OUTPUTS.len());
+    for (j, &row) in MEASURED.iter().enumerate() {
+        b.columns_mut(nx + row, 1).copy_from(&l.column(j));
+    }
+    LinearLaw {
+        a,
+        b,
+        c: -k,
+        d: DMatrix::zeros(3, nx + OUTPUTS.len()),
+    }
+}
+
+fn bad(e: ControlError) -> ModelError {
+    ModelError::Invalid {
+        key: "lqr".into(),
+        value: String::new(),
+        allowed: e.to_string(),
+    }
+}
+
+/// `mode`'s linearised plant and linear law on the leg of `model`; `None` for a mode without a
+/// linear form (`fuzzy`).
+pub fn mode_law(model: &Model, mode: Mode) -> Result<Option<(LinearPlant, LinearLaw)>, ModelError> {
+    if mode == Mode::Fuzzy {
+        return Ok(None);
+    }
+    let plant = LinearPlant::of_model(model, mode != Mode::Passive)?;
+    let nx = plant.nx();
+    let ts = model.control.sample_period;
+    let sky = |blend: f64| -> Result<LinearLaw, ModelError> {
+        let s = &model.skyhook;
+        Ok(skyhook_law(
+            nx,
+            &SkyhookGains {
+                c_sky: s.c_sky,
+                c_ground: s.c_ground,
+                blend,
+                allocation: crate::allocation::body_force_allocation(model)?,
+                cutoff_hz: (s.velocity == VelocitySource::Integrated).then_some(s.cutoff_hz),
+            },
+        ))
+    };
+    let law = match mode {
+        Mode::Passive | Mode::Bias | Mode::Fuzzy => LinearLaw::none(nx),
+        Mode::Skyhook => sky(1.0)?,
+        Mode::Groundhook => sky(0.0)?,
+        Mode::Hybrid => sky(model.skyhook.blend)?,
+        Mode::Pid => {
+            let p = &model.pid;
+            pid_law(
+                nx,
+                &[p.foot, p.calf, p.thigh],
+                p.derivative_filter_time_constant + ts,
+            )
+        }
+        Mode::Lqr => lqr_law(&regulator(&plant, &model.lqr).map_err(bad)?.k),
+        Mode::LqrObserver => {
+            let k = regulator(&plant, &model.lqr).map_err(bad)?.k;
+            let l = kalman_gain(&plant, &model.lqr, ts).map_err(bad)?;
+            observer_law(&plant, &k, &l)
+        }
+    };
+    Ok(Some((plant, law)))
+}

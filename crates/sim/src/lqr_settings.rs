@@ -1,0 +1,69 @@
+//! The `[lqr]` section of the model file: the weights of the `lqr` and `lqr-observer` modes'
+//! cost and the noise intensities of the observer ([`crate::lqr_design`]).
+
+use serde::{Deserialize, Serialize};
+
+/// The `[lqr]` section.
+///
+/// The regulator minimises the expected
+/// `acc_weight a² + tyre_load_weight F_t² + deflection_weight s² + force_weight Σ u_i²`
+/// over the linearised leg with its muscles: `a` body acceleration [m/s²], `F_t` dynamic tyre
+/// load [N], `s` suspension deflection [m], `u_i` the three force commands [N].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LqrSettings {
+    /// Weight on the body acceleration squared [s⁴/m²], ≥ 0.
+    pub acc_weight: f64,
+    /// Weight on the dynamic tyre load squared [1/N²], ≥ 0.
+    pub tyre_load_weight: f64,
+    /// Weight on the suspension deflection squared [1/m²], ≥ 0.
+    pub deflection_weight: f64,
+    /// Weight on each force command squared [1/N²], > 0.
+    pub force_weight: f64,
+    /// Intensity of the road velocity the observer expects [m²/s] (white noise; an ISO 8608
+    /// road of class C at 60 km/h has 2π² G_d(n₀) n₀² v = 8.4e-4), > 0.
+    pub road_noise: f64,
+    /// Standard deviation of the accelerometer's noise per controller sample [m/s²], > 0.
+    pub acc_noise_std: f64,
+    /// Standard deviation of the deflection sensor's noise per controller sample [m], > 0.
+    pub deflection_noise_std: f64,
+}
+
+impl Default for LqrSettings {
+    fn default() -> Self {
+        Self {
+            acc_weight: 1.0,
+            tyre_load_weight: 1.0e-6,
+            deflection_weight: 1.0e4,
+            force_weight: 1.0e-5,
+            road_noise: 8.4e-4,
+            acc_noise_std: 0.05,
+            deflection_noise_std: 5.0e-4,
+        }
+    }
+}
+
+impl LqrSettings {
+    /// The keys with their values and whether zero is allowed, for validation.
+    pub(crate) fn checks(&self) -> [(&'static str, f64, bool, &'static str); 7] {
+        [
+            ("lqr.acc_weight", self.acc_weight, true, "s⁴/m²"),
+            ("lqr.tyre_load_weight", self.tyre_load_weight, true, "1/N²"),
+            (
+                "lqr.deflection_weight",
+                self.deflection_weight,
+                true,
+                "1/m²",
+            ),
+            ("lqr.force_weight", self.force_weight, false, "1/N²"),
+            ("lqr.road_noise", self.road_noise, false, "m²/s"),
+            ("lqr.acc_noise_std", self.acc_noise_std, false, "m/s²"),
+            (
+                "lqr.deflection_noise_std",
+                self.deflection_noise_std,
+                false,
+                "m",
+            ),
+        ]
+    }
+}
