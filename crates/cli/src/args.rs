@@ -50,6 +50,10 @@ pub enum Command {
     /// Run the leg in each controller mode and the quarter car on the same road; one table of
     /// metrics with ratios to the first system (DIR/compare.csv, .json, .md, overlaid plots).
     Compare(crate::compare_cmd::CompareArgs),
+    /// The LQR frontier of body acceleration against tyre load on the linearised leg, with every
+    /// mode's linear point and a compare run's measured points (DIR/frontier.csv, points.csv,
+    /// frontier.svg, .png).
+    Frontier(crate::frontier_cmd::FrontierArgs),
     /// Plot a `simulate` output directory (DIR/plot.svg, DIR/plot.png).
     Plot(crate::plot_cmd::PlotArgs),
 }

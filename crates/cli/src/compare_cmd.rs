@@ -27,7 +27,7 @@ pub struct CompareArgs {
     #[arg(long)]
     pub seed: Option<u64>,
     /// Comma-separated systems: the leg in any mode (passive, fuzzy, pid, bias, skyhook,
-    /// groundhook, hybrid) and quarter-car; the first is the reference
+    /// groundhook, hybrid, lqr, lqr-observer) and quarter-car; the first is the reference
     /// of the ratios.
     #[arg(long, default_value = "passive,fuzzy,pid,quarter-car")]
     pub systems: String,

@@ -5,6 +5,7 @@ mod args;
 mod compare_cmd;
 mod ensemble_cmd;
 mod fis_cmd;
+mod frontier_cmd;
 mod fuzzy_cmd;
 mod model_cmd;
 mod modes_cmd;
@@ -75,6 +76,7 @@ fn main() -> ExitCode {
         args::Command::Ensemble(a) => ensemble_cmd::run(&cli.global, a),
         args::Command::Reproduce(a) => reproduce_cmd::run(&cli.global, a),
         args::Command::Compare(a) => compare_cmd::run(&cli.global, a),
+        args::Command::Frontier(a) => frontier_cmd::run(&cli.global, a),
         args::Command::Plot(a) => plot_cmd::run(a),
     };
     match result {

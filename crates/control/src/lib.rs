@@ -54,7 +54,7 @@ pub use fuzzy::{FuzzyController, FuzzyScaling, LOOP_SHAPE, check_loop_shape};
 pub use hybrid_damper::{HybridDamper, HybridParams, VelocityEstimate};
 pub use lqr::{Lqr, StateFeedback};
 pub use lqr_observer::{LqrObserver, OBSERVER_MEASUREMENTS, ObserverMatrices};
-pub use lyapunov::{MAX_LYAPUNOV_DIM, lyapunov};
+pub use lyapunov::{MAX_LYAPUNOV_DIM, is_stable, lyapunov};
 pub use mamdani::Mamdani;
 pub use membership::{MATLAB_SHAPES, MembershipFn, Term, Variable};
 pub use operators::{AggMethod, AndMethod, Connective, ImpMethod, OrMethod};

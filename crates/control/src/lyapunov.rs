@@ -66,6 +66,17 @@ pub fn lyapunov(a: &DMatrix<f64>, q: &DMatrix<f64>) -> Result<DMatrix<f64>, Cont
     Ok(symmetrise(&x, q))
 }
 
+/// `true` when every eigenvalue of `a` has a negative real part: by Lyapunov's theorem, exactly
+/// when `A X + X Aᵀ + I = 0` has a positive definite solution. (Unlike an eigenvalue search,
+/// this cannot fail to converge.)
+pub fn is_stable(a: &DMatrix<f64>) -> bool {
+    let n = a.nrows();
+    lyapunov(a, &DMatrix::identity(n, n))
+        .ok()
+        .and_then(|x| x.cholesky())
+        .is_some()
+}
+
 /// `(X + Xᵀ)/2` when `Q` is symmetric, `X` otherwise.
 fn symmetrise(x: &DMatrix<f64>, q: &DMatrix<f64>) -> DMatrix<f64> {
     let asym = (q - q.transpose()).norm();
@@ -140,6 +151,17 @@ mod tests {
         let x = lyapunov(&a, &q).unwrap();
         let r = &a * &x + &x * a.transpose() + &q;
         assert!(r.norm() < 1e-10 * q.norm(), "{}", r.norm());
+    }
+
+    #[test]
+    fn stability_is_the_sign_of_the_eigenvalues() {
+        let a = |v: &[f64]| DMatrix::from_row_slice(2, 2, v);
+        assert!(is_stable(&a(&[-1.0, 5.0, 0.0, -2.0])));
+        assert!(!is_stable(&a(&[-1.0, 5.0, 0.0, 0.5])));
+        // An oscillation growing at 0.1/s.
+        assert!(!is_stable(&a(&[0.1, 3.0, -3.0, 0.1])));
+        assert!(is_stable(&a(&[-0.1, 3.0, -3.0, -0.1])));
+        assert!(!is_stable(&a(&[0.0, 1.0, -1.0, 0.0])));
     }
 
     #[test]

@@ -23,7 +23,7 @@
 //! same `X` that the tests compare against.
 
 use crate::ControlError;
-use crate::lyapunov::{check_finite, check_square, lyapunov};
+use crate::lyapunov::{check_finite, check_square, is_stable, lyapunov};
 use nalgebra::DMatrix;
 
 /// The stabilising solution of the Riccati equation and its gain.
@@ -202,12 +202,7 @@ fn refine(p: &Plain, mut x: DMatrix<f64>, iterations: usize) -> DMatrix<f64> {
 
 /// The solution if it is one and stabilises: every eigenvalue of `Ā − G X` in the left half-plane.
 fn check(p: &Plain, out: Care) -> Result<Care, ControlError> {
-    let stable = || {
-        (&p.a - &p.g * &out.x)
-            .complex_eigenvalues()
-            .iter()
-            .all(|z| z.re < 0.0)
-    };
+    let stable = || is_stable(&(&p.a - &p.g * &out.x));
     if out.residual < CARE_TOLERANCE && out.x.iter().all(|v| v.is_finite()) && stable() {
         Ok(out)
     } else {
@@ -337,7 +332,7 @@ mod tests {
             let sol = care(&lq).unwrap();
             assert!(sol.residual < 1e-10, "trial {trial}: {}", sol.residual);
             let closed = &a - &b * &sol.k;
-            assert!(closed.complex_eigenvalues().iter().all(|z| z.re < 0.0));
+            assert!(is_stable(&closed));
             // Kleinman from the (stabilising) LQR gain of a heavier input weight.
             let heavy = &r * 4.0;
             let k0 = care(&Lq {

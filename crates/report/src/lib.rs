@@ -21,6 +21,8 @@ mod engine;
 pub mod error;
 pub mod exact;
 pub mod figures;
+pub mod frontier;
+mod frontier_output;
 pub mod job_cache;
 pub mod leg_run;
 pub mod linear_prediction;

@@ -144,7 +144,7 @@ impl ClosedLoop {
 
     /// `true` when every eigenvalue has a negative real part.
     pub fn stable(&self) -> bool {
-        self.a.complex_eigenvalues().iter().all(|z| z.re < 0.0)
+        kangaroo_control::is_stable(&self.a)
     }
 
     /// Stationary RMS of the five outputs and the three commands on `road`.

@@ -83,9 +83,33 @@ macro_rules! chart_body {
                     + PathElement::new(vec![(0, 0), (a, 0)], style)
                     + PathElement::new(vec![(b, 0), (16, 0)], style)
             };
+            let colour = PALETTE[s.colour % PALETTE.len()];
+            let marker = |fill: bool| {
+                move |(x, y): (i32, i32)| {
+                    let st = if fill {
+                        colour.filled()
+                    } else {
+                        colour.stroke_width(1)
+                    };
+                    EmptyElement::at((x + 8, y)) + Circle::new((0, 0), 3, st)
+                }
+            };
             match s.stroke {
                 Stroke::Solid => chart.draw_series(LineSeries::new(pts, style)),
                 Stroke::Dashed => chart.draw_series(DashedLineSeries::new(pts, 6, 4, style)),
+                Stroke::Dot | Stroke::Ring => {
+                    let fill = s.stroke == Stroke::Dot;
+                    let st = if fill {
+                        colour.filled()
+                    } else {
+                        colour.stroke_width(2)
+                    };
+                    let anno = chart
+                        .draw_series(pts.into_iter().map(|p| Circle::new(p, 4, st)))
+                        .map_err(e)?;
+                    anno.label(&s.label).legend(marker(fill));
+                    continue;
+                }
             }
             .map_err(e)?
             .label(&s.label)

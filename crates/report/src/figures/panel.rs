@@ -11,6 +11,10 @@ pub enum Stroke {
     Solid,
     /// A dashed line (exact or reference curves).
     Dashed,
+    /// A filled dot at each finite value, unjoined (one system's point).
+    Dot,
+    /// A hollow ring at each finite value, unjoined.
+    Ring,
 }
 
 /// A named curve.

@@ -1,0 +1,77 @@
+//! `kangaroo frontier`: the LQR frontier of body-acceleration RMS against dynamic-tyre-load RMS
+//! on the linearised leg for an ISO 8608 road, every mode's linear point beside it and, from a
+//! `kangaroo compare` output, the measured points of the nonlinear runs
+//! (`DIR/frontier.csv`, `points.csv`, `frontier.json`, `frontier.svg`, `frontier.png`).
+
+use crate::Failure;
+use crate::args::Global;
+use crate::model_cmd::resolve;
+use anyhow::anyhow;
+use clap::Args;
+use kangaroo_report::frontier::{frontier, road_noise};
+use kangaroo_road::RoadSpec;
+use std::path::PathBuf;
+
+/// `kangaroo frontier`.
+#[derive(Debug, Args)]
+pub struct FrontierArgs {
+    /// Random road, `iso8608:...` of waviness 2 (its class and the top of its band are used).
+    #[arg(long, default_value = "iso8608:class=C,band=paper")]
+    pub road: String,
+    /// Vehicle speed [km/h].
+    #[arg(long, default_value_t = 60.0)]
+    pub speed: f64,
+    /// Points on the frontier (tyre-load weights, log-spaced).
+    #[arg(long, default_value_t = 25)]
+    pub points: usize,
+    /// A `compare.csv` of `kangaroo compare` on the same road and speed, whose systems are put
+    /// beside the frontier as measured points.
+    #[arg(long, value_name = "FILE")]
+    pub measured: Option<PathBuf>,
+    /// Output directory (created if missing).
+    #[arg(long, default_value = "frontier")]
+    pub out: PathBuf,
+}
+
+/// Runs `kangaroo frontier`.
+pub fn run(g: &Global, a: &FrontierArgs) -> Result<(), Failure> {
+    let model = resolve(g)?;
+    if !(2..=1000).contains(&a.points) {
+        return Err(Failure::Input(anyhow!(
+            "--points `{}`: expected 2 to 1000 points",
+            a.points
+        )));
+    }
+    if !(a.speed.is_finite() && a.speed > 0.0 && a.speed <= 400.0) {
+        return Err(Failure::Input(anyhow!(
+            "--speed `{}`: expected a speed in (0, 400] [km/h]",
+            a.speed
+        )));
+    }
+    crate::out_path::out_dir("--out", &a.out)?;
+    let measured = match &a.measured {
+        Some(p) => Some((
+            p.display().to_string(),
+            std::fs::read_to_string(p)
+                .map_err(|e| Failure::Input(anyhow!("--measured `{}`: {e}", p.display())))?,
+        )),
+        None => None,
+    };
+    let road = RoadSpec::parse(&a.road).map_err(|e| anyhow!("--road `{}`: {e}", a.road))?;
+    let noise = road_noise(&road, a.speed).map_err(|e| Failure::Input(e.into()))?;
+    let mut f = frontier(&model, &noise, a.points).map_err(|e| Failure::Input(e.into()))?;
+    if let Some((name, text)) = measured {
+        let pts = f
+            .measured(&name, &text)
+            .map_err(|e| Failure::Input(e.into()))?;
+        f.points.extend(pts);
+    }
+    let files = f.write(&a.out).map_err(|e| Failure::Run(e.into()))?;
+    println!(
+        "LQR frontier on `{}` at {} km/h: white road velocity of intensity {:.3e} m²/s through a low-pass at {:.1} Hz; force weight {:.3e} 1/N², deflection RMS at most the passive leg's\n",
+        road, a.speed, f.road_intensity_m2ps, f.road_cutoff_hz, f.force_weight
+    );
+    print!("{}", f.text_table());
+    println!("\nwrote {} files to {}", files.len(), a.out.display());
+    Ok(())
+}

@@ -1,0 +1,216 @@
+//! The attainable limit of comfort against road holding on the linearised leg: the LQR frontier
+//! for white road velocity, and every mode's point beside it.
+//!
+//! For each tyre-load weight ρ of a log-spaced sweep, the regulator minimising
+//! `E[a² + ρ F_t² + q s² + r Σu²]` (`r` = `lqr.force_weight`, `q` the least deflection weight
+//! that keeps the deflection RMS at or below the passive leg's, found by bisection in log q) is
+//! closed around the leg with its muscles, and its stationary RMS values on the road come from
+//! the Lyapunov equation ([`ClosedLoop::rms`]). Every regulator is optimal for its weights, so
+//! no linear controller of these muscles with the same force cost and deflection does better on
+//! both axes: the curve of (tyre-load RMS, body-acceleration RMS) is the frontier. A mode's
+//! distance to it is its body-acceleration RMS over the frontier's at the same tyre-load RMS
+//! (interpolated in log ρ), minus one.
+
+use crate::error::ReportError;
+use kangaroo_road::{RoadKind, RoadSpec};
+use kangaroo_sim::closed_loop::{ClosedLoop, RoadNoise};
+use kangaroo_sim::linear_law::{lqr_law, mode_law};
+use kangaroo_sim::linearise::{BODY_ACC, DEFLECTION, LinearPlant, TYRE_LOAD};
+use kangaroo_sim::lqr_design::regulator;
+use kangaroo_sim::lqr_settings::LqrSettings;
+use kangaroo_sim::{Mode, Model};
+use serde::Serialize;
+
+/// One point of the frontier.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FrontierPoint {
+    /// Tyre-load weight ρ [1/N²] (body acceleration weighted 1 s⁴/m²).
+    pub tyre_load_weight: f64,
+    /// Deflection weight that holds the deflection at the passive leg's [1/m²].
+    pub deflection_weight: f64,
+    /// Body-acceleration RMS [m/s²].
+    pub body_acc_rms_mps2: f64,
+    /// Dynamic tyre-load RMS [N].
+    pub dynamic_tyre_load_rms_n: f64,
+    /// Suspension-deflection RMS [m].
+    pub suspension_deflection_rms_m: f64,
+    /// RMS of the foot, calf and thigh commands [N].
+    pub command_rms_n: [f64; 3],
+}
+
+/// A system's point beside the frontier.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SystemPoint {
+    /// System name (a mode, or a row of a measured `compare.csv`).
+    pub system: String,
+    /// `linear` (this model's linear closed loop) or `measured` (a nonlinear run).
+    pub source: String,
+    /// Body-acceleration RMS [m/s²].
+    pub body_acc_rms_mps2: f64,
+    /// Dynamic tyre-load RMS [N].
+    pub dynamic_tyre_load_rms_n: f64,
+    /// Suspension-deflection RMS [m].
+    pub suspension_deflection_rms_m: f64,
+    /// Body-acceleration RMS over the frontier's at the same tyre-load RMS, minus one [-]
+    /// (NaN outside the frontier's range).
+    pub above_frontier: f64,
+}
+
+/// The frontier and the points beside it.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Frontier {
+    /// The road model.
+    pub road_intensity_m2ps: f64,
+    /// The road model's low-pass cut-off [Hz].
+    pub road_cutoff_hz: f64,
+    /// The force weight the frontier is drawn at [1/N²].
+    pub force_weight: f64,
+    /// The frontier, by increasing tyre-load weight.
+    pub curve: Vec<FrontierPoint>,
+    /// Each mode's linear point (modes without a linear form left out).
+    pub points: Vec<SystemPoint>,
+}
+
+/// Tyre-load weights of the sweep [1/N²]: from nearly pure comfort to mostly road holding.
+pub const TYRE_WEIGHT_RANGE: [f64; 2] = [1e-10, 1e-3];
+
+/// The road model of a random-road spec at `speed_kmh`: an ISO 8608 class of waviness 2, cut off
+/// at the top of its band at that speed.
+pub fn road_noise(road: &RoadSpec, speed_kmh: f64) -> Result<RoadNoise, ReportError> {
+    let bad = |allowed: &str| ReportError::Input {
+        flag: "--road".into(),
+        value: road.to_string(),
+        allowed: allowed.into(),
+    };
+    let RoadKind::Iso8608(iso) = &road.kind else {
+        return Err(bad("an iso8608 road (the frontier is for a random road)"));
+    };
+    if (iso.psd.waviness - 2.0).abs() > 1e-12 {
+        return Err(bad("waviness w = 2 (white road velocity)"));
+    }
+    let v = speed_kmh / 3.6;
+    let (_, n_hi) = iso.harmonic.band(v);
+    Ok(RoadNoise::iso8608(iso.psd.gd_n0, v, n_hi * v))
+}
+
+/// RMS of body acceleration, tyre load, deflection and the three commands of `cl`.
+fn rms(cl: &ClosedLoop, road: &RoadNoise) -> Result<[f64; 6], ReportError> {
+    let r = cl.rms(road).map_err(lin)?;
+    Ok([r[BODY_ACC], r[TYRE_LOAD], r[DEFLECTION], r[5], r[6], r[7]])
+}
+
+fn lin(e: kangaroo_control::ControlError) -> ReportError {
+    ReportError::Input {
+        flag: "lqr".into(),
+        value: String::new(),
+        allowed: e.to_string(),
+    }
+}
+
+/// The regulator of weights `(ρ, q)` closed around `plant`, its RMS values on `road`.
+fn lqr_rms(
+    plant: &LinearPlant,
+    s: &LqrSettings,
+    road: &RoadNoise,
+) -> Result<[f64; 6], ReportError> {
+    let k = regulator(plant, s).map_err(lin)?.k;
+    rms(&ClosedLoop::new(plant, &lqr_law(&k)).map_err(lin)?, road)
+}
+
+/// The frontier of `model` on `road` with `points` tyre-load weights, and every mode's point.
+pub fn frontier(model: &Model, road: &RoadNoise, points: usize) -> Result<Frontier, ReportError> {
+    let plant = LinearPlant::of_model(model, true)?;
+    let (passive_plant, none) = mode_law(model, Mode::Passive)?.expect("passive is linear");
+    let passive = rms(&ClosedLoop::new(&passive_plant, &none).map_err(lin)?, road)?;
+    let limit = passive[2];
+    let [lo, hi] = TYRE_WEIGHT_RANGE.map(f64::log10);
+    let mut curve = Vec::with_capacity(points);
+    for i in 0..points.max(2) {
+        let rho = 10f64.powf(lo + (hi - lo) * i as f64 / (points.max(2) - 1) as f64);
+        let at = |q: f64| {
+            let s = LqrSettings {
+                acc_weight: 1.0,
+                tyre_load_weight: rho,
+                deflection_weight: q,
+                ..model.lqr
+            };
+            lqr_rms(&plant, &s, road)
+        };
+        let mut q = 0.0;
+        let mut r = at(q)?;
+        if r[2] > limit {
+            // Bisection in log q on [1e-2, 1e10] for the least weight that meets the limit.
+            let (mut a, mut b) = (-2.0_f64, 10.0_f64);
+            for _ in 0..40 {
+                let m = 0.5 * (a + b);
+                if at(10f64.powf(m))?[2] > limit {
+                    a = m;
+                } else {
+                    b = m;
+                }
+            }
+            q = 10f64.powf(b);
+            r = at(q)?;
+        }
+        curve.push(FrontierPoint {
+            tyre_load_weight: rho,
+            deflection_weight: q,
+            body_acc_rms_mps2: r[0],
+            dynamic_tyre_load_rms_n: r[1],
+            suspension_deflection_rms_m: r[2],
+            command_rms_n: [r[3], r[4], r[5]],
+        });
+    }
+    let mut f = Frontier {
+        road_intensity_m2ps: road.intensity,
+        road_cutoff_hz: road.cutoff_hz,
+        force_weight: model.lqr.force_weight,
+        curve,
+        points: Vec::new(),
+    };
+    for mode in Mode::EVERY {
+        let Some((p, law)) = mode_law(model, mode)? else {
+            continue;
+        };
+        let cl = ClosedLoop::new(&p, &law).map_err(lin)?;
+        if !cl.stable() {
+            // No stationary covariance: the linear form of the mode does not settle.
+            let nan = f64::NAN;
+            f.points
+                .push(f.point(mode.name(), "linear, unstable", nan, nan, nan));
+            continue;
+        }
+        let r = rms(&cl, road)?;
+        f.points
+            .push(f.point(mode.name(), "linear", r[0], r[1], r[2]));
+    }
+    Ok(f)
+}
+
+impl Frontier {
+    /// The frontier's body-acceleration RMS at tyre-load RMS `tyre` [N], by linear
+    /// interpolation between its points; `None` outside its range.
+    pub fn acc_at(&self, tyre: f64) -> Option<f64> {
+        self.curve.windows(2).find_map(|w| {
+            let (a, b) = (&w[0], &w[1]);
+            let (x0, x1) = (a.dynamic_tyre_load_rms_n, b.dynamic_tyre_load_rms_n);
+            let inside = (x0.min(x1)..=x0.max(x1)).contains(&tyre) && x1 != x0;
+            inside.then(|| {
+                let t = (tyre - x0) / (x1 - x0);
+                a.body_acc_rms_mps2 + t * (b.body_acc_rms_mps2 - a.body_acc_rms_mps2)
+            })
+        })
+    }
+
+    /// A system's point with its distance to the frontier.
+    pub fn point(&self, system: &str, source: &str, acc: f64, tyre: f64, defl: f64) -> SystemPoint {
+        SystemPoint {
+            system: system.into(),
+            source: source.into(),
+            body_acc_rms_mps2: acc,
+            dynamic_tyre_load_rms_n: tyre,
+            suspension_deflection_rms_m: defl,
+            above_frontier: self.acc_at(tyre).map_or(f64::NAN, |f| acc / f - 1.0),
+        }
+    }
+}

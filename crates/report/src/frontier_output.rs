@@ -1,0 +1,201 @@
+//! The frontier's files and table: `frontier.csv` (the curve), `points.csv` (every system's
+//! point and its distance to the curve), `frontier.json`, `frontier.svg` / `.png`; and the
+//! measured points of a `kangaroo compare` run (`compare.csv`) to put beside the linear ones.
+
+use crate::error::ReportError;
+use crate::figures::draw::{Layout, svg};
+use crate::figures::panel::Stroke;
+use crate::figures::{Panel, Series};
+use crate::frontier::{Frontier, SystemPoint};
+use crate::output_dir::OutputDir;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+/// The `compare.csv` columns a measured point is read from.
+const COLUMNS: [&str; 4] = [
+    "system",
+    "body_acc_rms_mps2",
+    "dynamic_tyre_load_rms_n",
+    "suspension_deflection_rms_m",
+];
+
+impl Frontier {
+    /// The systems of a `compare.csv` (its text `csv`, named `name` in errors) as measured
+    /// points beside the frontier.
+    pub fn measured(&self, name: &str, csv: &str) -> Result<Vec<SystemPoint>, ReportError> {
+        let bad = |allowed: String| ReportError::Input {
+            flag: "--measured".into(),
+            value: name.into(),
+            allowed,
+        };
+        let mut lines = csv.lines();
+        let header: Vec<&str> = lines.next().unwrap_or("").split(',').collect();
+        let idx: Vec<usize> = COLUMNS
+            .iter()
+            .map(|c| header.iter().position(|h| h == c))
+            .collect::<Option<_>>()
+            .ok_or_else(|| {
+                bad(format!(
+                    "a compare.csv with the columns {}",
+                    COLUMNS.join(", ")
+                ))
+            })?;
+        let mut out = Vec::new();
+        for (row, line) in lines.enumerate().filter(|(_, l)| !l.trim().is_empty()) {
+            let cells: Vec<&str> = line.split(',').collect();
+            let num = |k: usize| -> Result<f64, ReportError> {
+                cells
+                    .get(idx[k])
+                    .and_then(|c| c.trim().parse::<f64>().ok())
+                    .ok_or_else(|| {
+                        bad(format!(
+                            "a number in column {} of row {}",
+                            COLUMNS[k],
+                            row + 2
+                        ))
+                    })
+            };
+            let system = cells.get(idx[0]).copied().unwrap_or("").trim();
+            out.push(self.point(system, "measured", num(1)?, num(2)?, num(3)?));
+        }
+        Ok(out)
+    }
+
+    /// `frontier.csv`: one row per point of the curve.
+    pub fn curve_csv(&self) -> String {
+        let mut s = String::from(
+            "tyre_load_weight,deflection_weight,body_acc_rms_mps2,dynamic_tyre_load_rms_n,suspension_deflection_rms_m,foot_command_rms_n,calf_command_rms_n,thigh_command_rms_n\n",
+        );
+        for p in &self.curve {
+            let [a, b, c] = p.command_rms_n;
+            let _ = writeln!(
+                s,
+                "{},{},{},{},{},{a},{b},{c}",
+                p.tyre_load_weight,
+                p.deflection_weight,
+                p.body_acc_rms_mps2,
+                p.dynamic_tyre_load_rms_n,
+                p.suspension_deflection_rms_m
+            );
+        }
+        s
+    }
+
+    /// `points.csv`: one row per system point.
+    pub fn points_csv(&self) -> String {
+        let mut s = String::from(
+            "system,source,body_acc_rms_mps2,dynamic_tyre_load_rms_n,suspension_deflection_rms_m,above_frontier\n",
+        );
+        for p in &self.points {
+            let _ = writeln!(
+                s,
+                "{},{},{},{},{},{}",
+                p.system,
+                p.source,
+                p.body_acc_rms_mps2,
+                p.dynamic_tyre_load_rms_n,
+                p.suspension_deflection_rms_m,
+                p.above_frontier
+            );
+        }
+        s
+    }
+
+    /// The points as a text table, with the distance to the frontier in percent.
+    pub fn text_table(&self) -> String {
+        let mut s = format!(
+            "{:<14} {:<16} {:>12} {:>12} {:>12} {:>15}\n",
+            "system", "source", "acc_rms", "tyre_rms_n", "defl_rms_m", "above_frontier"
+        );
+        for p in &self.points {
+            let gap = if p.above_frontier.is_finite() {
+                format!("{:+.1} %", 100.0 * p.above_frontier)
+            } else {
+                "outside".into()
+            };
+            let _ = writeln!(
+                s,
+                "{:<14} {:<16} {:>12.4} {:>12.1} {:>12.5} {:>15}",
+                p.system,
+                p.source,
+                p.body_acc_rms_mps2,
+                p.dynamic_tyre_load_rms_n,
+                p.suspension_deflection_rms_m,
+                gap
+            );
+        }
+        s
+    }
+
+    /// The plot: the curve and every point, body-acceleration RMS over tyre-load RMS.
+    pub fn panel(&self) -> Panel {
+        let mut xs: Vec<f64> = self
+            .curve
+            .iter()
+            .map(|p| p.dynamic_tyre_load_rms_n)
+            .chain(self.points.iter().map(|p| p.dynamic_tyre_load_rms_n))
+            .filter(|x| x.is_finite())
+            .collect();
+        xs.sort_by(f64::total_cmp);
+        xs.dedup();
+        let at = |pts: &[(f64, f64)]| -> Vec<f64> {
+            xs.iter()
+                .map(|x| pts.iter().find(|p| p.0 == *x).map_or(f64::NAN, |p| p.1))
+                .collect()
+        };
+        let curve: Vec<(f64, f64)> = self
+            .curve
+            .iter()
+            .map(|p| (p.dynamic_tyre_load_rms_n, p.body_acc_rms_mps2))
+            .collect();
+        let mut series = vec![Series {
+            name: "frontier_body_acc_rms_mps2".into(),
+            label: "LQR frontier (linear)".into(),
+            y: at(&curve),
+            colour: 0,
+            stroke: Stroke::Solid,
+        }];
+        for (i, p) in self.points.iter().enumerate() {
+            if !p.body_acc_rms_mps2.is_finite() {
+                continue;
+            }
+            let linear = p.source == "linear";
+            series.push(Series {
+                name: format!("{}_{}_body_acc_rms_mps2", p.system, p.source),
+                label: format!("{} ({})", p.system, if linear { "linear" } else { "run" }),
+                y: at(&[(p.dynamic_tyre_load_rms_n, p.body_acc_rms_mps2)]),
+                colour: 1 + i % 5,
+                stroke: if linear { Stroke::Dot } else { Stroke::Ring },
+            });
+        }
+        Panel {
+            id: "frontier".into(),
+            title: "Comfort against road holding: the LQR frontier and each system".into(),
+            x_name: "dynamic_tyre_load_rms_n".into(),
+            x_label: "dynamic tyre load RMS [N]".into(),
+            y_label: "body acceleration RMS [m/s²]".into(),
+            x: xs,
+            series,
+            y_cap: None,
+        }
+    }
+
+    /// Writes the files into `dir`, returning their paths.
+    pub fn write(&self, dir: &Path) -> Result<Vec<PathBuf>, ReportError> {
+        let mut out = OutputDir::create(dir)?;
+        out.put("frontier.csv", &self.curve_csv())?;
+        out.put("points.csv", &self.points_csv())?;
+        let json = serde_json::to_string_pretty(self).unwrap_or_default();
+        out.put("frontier.json", &format!("{json}\n"))?;
+        let panels = [self.panel()];
+        let layout = Layout {
+            cols: 1,
+            panel_px: (900, 600),
+            max_points: 10_000,
+        };
+        out.put("frontier.svg", &svg("frontier", &panels, &layout)?)?;
+        let png = out.png("frontier", &panels, &layout)?;
+        out.written.push(png);
+        Ok(out.written)
+    }
+}
