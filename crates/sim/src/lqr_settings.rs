@@ -33,9 +33,9 @@ impl Default for LqrSettings {
     fn default() -> Self {
         Self {
             acc_weight: 1.0,
-            tyre_load_weight: 1.0e-6,
-            deflection_weight: 1.0e4,
-            force_weight: 1.0e-5,
+            tyre_load_weight: 3.0e-7,
+            deflection_weight: 3.0e3,
+            force_weight: 3.0e-8,
             road_noise: 8.4e-4,
             acc_noise_std: 0.05,
             deflection_noise_std: 5.0e-4,
