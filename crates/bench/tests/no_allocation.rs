@@ -94,6 +94,14 @@ fn integration_loop_allocates_nothing() {
 }
 
 #[test]
+fn the_lqr_controllers_update_without_allocating() {
+    for mode in [Mode::Lqr, Mode::LqrObserver] {
+        let (_, update) = count(Method::Rk4, mode, 1000);
+        assert_eq!(update, 0, "{} allocates in update", mode.name());
+    }
+}
+
+#[test]
 fn metrics_accumulate_without_allocating() {
     use kangaroo_analysis::metrics::{MetricsAccumulator, MetricsSetup, Sample};
     let setup = MetricsSetup {
