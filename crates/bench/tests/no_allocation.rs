@@ -58,6 +58,7 @@ fn count(method: Method, mode: Mode, samples: u64) -> (u64, u64) {
             body_z: y[1],
             suspension_deflection: y[1] - y[0],
             wheel_vel: y[2],
+            ..Sensors::default()
         };
         let before = allocations();
         plant.commands = ctl.update(&sensors);
@@ -89,6 +90,14 @@ fn integration_loop_allocates_nothing() {
                 mode.name()
             );
         }
+    }
+}
+
+#[test]
+fn the_lqr_controllers_update_without_allocating() {
+    for mode in [Mode::Lqr, Mode::LqrObserver] {
+        let (_, update) = count(Method::Rk4, mode, 1000);
+        assert_eq!(update, 0, "{} allocates in update", mode.name());
     }
 }
 

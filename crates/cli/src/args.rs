@@ -52,6 +52,10 @@ pub enum Command {
     Compare(crate::compare_cmd::CompareArgs),
     /// Export the leg plant as a Functional Mock-up Unit (FMI 3.0 or 2.0 co-simulation).
     Fmu(crate::fmu_cmd::FmuArgs),
+    /// The LQR frontier of body acceleration against tyre load on the linearised leg, with every
+    /// mode's linear point and a compare run's measured points (DIR/frontier.csv, points.csv,
+    /// frontier.svg, .png).
+    Frontier(crate::frontier_cmd::FrontierArgs),
     /// Plot a `simulate` output directory (DIR/plot.svg, DIR/plot.png).
     Plot(crate::plot_cmd::PlotArgs),
 }

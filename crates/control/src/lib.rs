@@ -4,6 +4,8 @@
 //! - [`PaperFuzzy`]: the Mamdani fuzzy controller of section 4.2 (Eqs. 10–13, Table 2), built on
 //!   a general [`Mamdani`] engine that also reads and writes MATLAB `.fis` files ([`fis`]);
 //! - [`PaperPid`]: one discrete PID per line, section 4.3 (Eqs. 14, 15, Table 3);
+//! - [`Lqr`], [`LqrObserver`]: the linear-quadratic regulator on the full state or on a Kalman
+//!   observer, with its Riccati and Lyapunov solvers ([`care`], [`lyapunov`]);
 //! - [`Sensed`]: wraps any controller with seeded sensor noise and a measurement delay.
 //!
 //! The simulator owns the loop: it calls [`Controller::update`] once per sample period and holds
@@ -28,6 +30,9 @@ mod error;
 pub mod fis;
 mod fuzzy;
 mod hybrid_damper;
+mod lqr;
+mod lqr_observer;
+mod lyapunov;
 mod mamdani;
 mod membership;
 mod operators;
@@ -36,6 +41,7 @@ mod paper_pid;
 mod paper_table;
 mod passive;
 mod pid;
+mod riccati;
 mod rule;
 mod sensor;
 mod spec;
@@ -46,6 +52,9 @@ pub use defuzz::Defuzz;
 pub use error::ControlError;
 pub use fuzzy::{FuzzyController, FuzzyScaling, LOOP_SHAPE, check_loop_shape};
 pub use hybrid_damper::{HybridDamper, HybridParams, VelocityEstimate};
+pub use lqr::{Lqr, StateFeedback};
+pub use lqr_observer::{LqrObserver, OBSERVER_MEASUREMENTS, ObserverMatrices};
+pub use lyapunov::{MAX_LYAPUNOV_DIM, is_stable, lyapunov};
 pub use mamdani::Mamdani;
 pub use membership::{MATLAB_SHAPES, MembershipFn, Term, Variable};
 pub use operators::{AggMethod, AndMethod, Connective, ImpMethod, OrMethod};
@@ -54,6 +63,7 @@ pub use paper_pid::{PaperPid, PidParams};
 pub use paper_table::{Linguistic, TABLE2};
 pub use passive::Passive;
 pub use pid::{AntiWindup, Pid, PidGains};
+pub use riccati::{CARE_TOLERANCE, Care, Lq, care, kleinman};
 pub use rule::Rule;
 pub use sensor::{MAX_DELAY_SAMPLES, Sensed, SensorOptions, SplitMix64};
 pub use spec::{DEFAULT_RESOLUTION, MAX_RESOLUTION, MamdaniSpec};
@@ -74,6 +84,36 @@ pub struct Sensors {
     pub suspension_deflection: f64,
     /// Wheel-centre vertical velocity [m/s].
     pub wheel_vel: f64,
+    /// The plant's full state, for controllers that assume ideal measurement of it (`lqr`).
+    pub state: PlantState,
+}
+
+/// Most states a [`PlantState`] holds: positions and rates of up to 8 coordinates and three
+/// pressures, with room to spare.
+pub const MAX_PLANT_STATE: usize = 20;
+
+/// The plant's state at a sampling instant as its linearisation orders it: deviations of the
+/// independent coordinates from the static posture [m or rad], their rates [m/s or rad/s], and
+/// the muscles' pressure deviations from the bias [bar] when the pressures are states; and the
+/// road height under the tyre [m]. A fixed array: sensing allocates nothing.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlantState {
+    /// The state; entries from `len` on are 0.
+    pub x: [f64; MAX_PLANT_STATE],
+    /// Number of states.
+    pub len: usize,
+    /// Road height under the tyre [m].
+    pub road_z: f64,
+}
+
+impl Default for PlantState {
+    fn default() -> Self {
+        Self {
+            x: [0.0; MAX_PLANT_STATE],
+            len: 0,
+            road_z: 0.0,
+        }
+    }
 }
 
 /// Force commands for the three PAM lines (foot, calf, thigh) [N], tension positive.
