@@ -106,6 +106,7 @@ fn muscles_under_the_model_pid_match_pid_mode() {
                 body_z: row[z],
                 suspension_deflection: row[defl],
                 wheel_vel: 0.0,
+                ..Default::default()
             })
         },
         &names,
