@@ -4,12 +4,11 @@
 //! into the FMI error status and a logged message.
 
 use crate::token::instantiation_token;
-use crate::variables::{Slot, Variables};
+use crate::variables::Variables;
 use kangaroo_actuators::BAR;
 use kangaroo_road::RoadSample;
 use kangaroo_sim::Model;
 use kangaroo_sim::cosim::{Actuation, CoSim};
-use kangaroo_sim::trajectory::COLUMNS;
 use std::path::Path;
 
 /// The resolved model file inside the FMU's `resources/` folder.
@@ -40,26 +39,26 @@ impl std::fmt::Display for FmuError {
     }
 }
 
-fn err<T>(message: impl Into<String>) -> Result<T, FmuError> {
+pub(crate) fn err<T>(message: impl Into<String>) -> Result<T, FmuError> {
     Err(FmuError(message.into()))
 }
 
 /// One FMU instance.
 pub struct Instance {
     /// The resolved model text of `resources/model.toml`.
-    text: String,
+    pub(crate) text: String,
     /// The variables of its model.
     pub vars: Variables,
     /// Current value of each model-key parameter.
-    params: Vec<f64>,
-    actuation: Actuation,
-    road: [f64; 3],
-    commands: [f64; 3],
-    pressures_bar: [f64; 3],
+    pub(crate) params: Vec<f64>,
+    pub(crate) actuation: Actuation,
+    pub(crate) road: [f64; 3],
+    pub(crate) commands: [f64; 3],
+    pub(crate) pressures_bar: [f64; 3],
     /// The bias pressure, the pressure inputs' start [bar].
-    bias_bar: f64,
-    start_time: f64,
-    sim: Option<CoSim>,
+    pub(crate) bias_bar: f64,
+    pub(crate) start_time: f64,
+    pub(crate) sim: Option<CoSim>,
     /// The FMI state.
     pub state: State,
 }
@@ -170,7 +169,7 @@ impl Instance {
     }
 
     /// The model with the parameters the host set.
-    fn model(&self) -> Result<Model, FmuError> {
+    pub(crate) fn model(&self) -> Result<Model, FmuError> {
         let sets: Vec<String> = self
             .vars
             .parameters
@@ -183,7 +182,7 @@ impl Instance {
     }
 
     /// The stepper, built from the parameters on first use.
-    fn sim(&mut self) -> Result<&mut CoSim, FmuError> {
+    pub(crate) fn sim(&mut self) -> Result<&mut CoSim, FmuError> {
         if self.sim.is_none() {
             let model = self.model()?;
             let mut sim = CoSim::new(&model, self.actuation, self.start_time)
@@ -197,14 +196,15 @@ impl Instance {
     }
 
     /// The commands for the stepper in its units: N, or Pa for pressures.
-    fn held_commands(&self) -> [f64; 3] {
+    pub(crate) fn held_commands(&self) -> [f64; 3] {
         match self.actuation {
             Actuation::PamPressure => self.pressures_bar.map(|p| p * BAR),
             _ => self.commands,
         }
     }
 
-    fn settable_parameter(&self, vr: u32) -> Result<(), FmuError> {
+    /// Whether parameters may be set now.
+    pub(crate) fn settable_parameter(&self, vr: u32) -> Result<(), FmuError> {
         if matches!(self.state, State::Instantiated | State::Initialization) {
             Ok(())
         } else {
@@ -213,137 +213,6 @@ impl Instance {
                 self.vars.name(vr),
                 self.state
             ))
-        }
-    }
-
-    /// Sets the float variable `vr` to `value`.
-    pub fn set_f64(&mut self, vr: u32, value: f64) -> Result<(), FmuError> {
-        let name = self.vars.name(vr);
-        if !value.is_finite() {
-            return err(format!(
-                "{name} = {value}: the value must be a finite number"
-            ));
-        }
-        match self.vars.slot(vr) {
-            Some(Slot::Road(i)) => {
-                self.road[i] = value;
-                if let Some(sim) = &mut self.sim {
-                    let [z, vz, az] = self.road;
-                    sim.set_road(RoadSample { z, vz, az });
-                }
-            }
-            Some(Slot::Command(i)) => {
-                self.commands[i] = value;
-                let c = self.held_commands();
-                if let Some(sim) = &mut self.sim {
-                    sim.set_commands(c);
-                }
-            }
-            Some(Slot::Pressure(i)) => {
-                if value < 0.0 {
-                    return err(format!(
-                        "{name} = {value} bar: a gauge pressure must be >= 0 bar"
-                    ));
-                }
-                self.pressures_bar[i] = value;
-                let c = self.held_commands();
-                if let Some(sim) = &mut self.sim {
-                    sim.set_commands(c);
-                }
-            }
-            Some(Slot::Parameter(i)) => {
-                self.settable_parameter(vr)?;
-                let old = self.params[i];
-                self.params[i] = value;
-                if let Err(e) = self.model() {
-                    self.params[i] = old;
-                    return Err(e);
-                }
-                self.sim = None;
-            }
-            _ => return err(format!("{name}: not a settable Float64 variable")),
-        }
-        Ok(())
-    }
-
-    /// The float variable `vr`.
-    pub fn get_f64(&mut self, vr: u32) -> Result<f64, FmuError> {
-        match self.vars.slot(vr) {
-            Some(Slot::Time) => Ok(self.time()),
-            Some(Slot::Road(i)) => Ok(self.road[i]),
-            Some(Slot::Command(i)) => Ok(self.commands[i]),
-            Some(Slot::Pressure(i)) => Ok(self.pressures_bar[i]),
-            Some(Slot::Parameter(i)) => Ok(self.params[i]),
-            Some(Slot::Channel(c)) => {
-                if self.state == State::Instantiated {
-                    return err(format!(
-                        "{}: outputs are known from initialization mode on",
-                        COLUMNS[c]
-                    ));
-                }
-                let sim = self.sim()?;
-                let row = sim.outputs().map_err(|e| FmuError(e.to_string()))?;
-                Ok(row[c])
-            }
-            _ => err(format!("{}: not a Float64 variable", self.vars.name(vr))),
-        }
-    }
-
-    /// The Boolean variable `vr` (a bump stop's contact flag).
-    pub fn get_bool(&mut self, vr: u32) -> Result<bool, FmuError> {
-        match self.vars.slot(vr) {
-            Some(Slot::StopContact(i)) => {
-                if self.state == State::Instantiated {
-                    return err(format!(
-                        "{}: outputs are known from initialization mode on",
-                        self.vars.name(vr)
-                    ));
-                }
-                Ok(self.sim()?.stop_contacts().nth(i).unwrap_or(false))
-            }
-            _ => err(format!("{}: not a Boolean variable", self.vars.name(vr))),
-        }
-    }
-
-    /// The enumeration `vr` (the actuation, 1-based as in the model description).
-    pub fn get_enum(&self, vr: u32) -> Result<i64, FmuError> {
-        match self.vars.slot(vr) {
-            Some(Slot::Actuation) => Ok(crate::description::actuation_value(self.actuation)),
-            _ => err(format!(
-                "{}: not an Enumeration variable",
-                self.vars.name(vr)
-            )),
-        }
-    }
-
-    /// Sets the enumeration `vr` (the actuation) to `value`.
-    pub fn set_enum(&mut self, vr: u32, value: i64) -> Result<(), FmuError> {
-        match self.vars.slot(vr) {
-            Some(Slot::Actuation) => {
-                self.settable_parameter(vr)?;
-                let Some(a) = Actuation::ALL
-                    .into_iter()
-                    .find(|a| crate::description::actuation_value(*a) == value)
-                else {
-                    let names: Vec<String> = Actuation::ALL
-                        .iter()
-                        .map(|a| {
-                            format!("{} ({})", crate::description::actuation_value(*a), a.name())
-                        })
-                        .collect();
-                    return err(format!(
-                        "actuation = {value}: must be one of {}",
-                        names.join(", ")
-                    ));
-                };
-                self.actuation = a;
-                self.sim = None;
-                Ok(())
-            }
-            _ => err(format!(
-                "{}: not an Enumeration variable",
-                self.vars.name(vr)
-            )),
         }
     }
 

@@ -14,4 +14,6 @@ pub mod fmi2;
 pub mod fmi3;
 pub mod instance;
 pub mod token;
+pub mod units;
+mod values;
 pub mod variables;

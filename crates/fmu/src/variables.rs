@@ -13,6 +13,8 @@ use kangaroo_sim::cosim::Actuation;
 use kangaroo_sim::model_comments::{key_comments, key_unit};
 use kangaroo_sim::trajectory::COLUMNS;
 
+pub use crate::units::{ascii_unit, channel_unit, parameter_keys};
+
 /// The road inputs: displacement, velocity, acceleration (the `trajectory.csv` names).
 pub const ROAD_INPUTS: [&str; 3] = ["road_z_m", "road_vz_mps", "road_acc_mps2"];
 /// The line-force commands (foot, calf, thigh) [N].
@@ -118,59 +120,6 @@ pub struct Variables {
 /// Whether column `name` is an output (not time and not an input).
 fn is_output(name: &str) -> bool {
     name != "t_s" && !ROAD_INPUTS.contains(&name) && !COMMAND_INPUTS.contains(&name)
-}
-
-/// The unit of a channel, from its name's suffix.
-pub fn channel_unit(name: &str) -> Option<&'static str> {
-    let suffixes = [
-        ("_mps2", "m/s2"),
-        ("_mps", "m/s"),
-        ("_deg", "deg"),
-        ("_bar", "bar"),
-        ("_pct", "%"),
-        ("_m", "m"),
-        ("_n", "N"),
-        ("_j", "J"),
-        ("_s", "s"),
-    ];
-    suffixes
-        .iter()
-        .find(|(s, _)| name.ends_with(s))
-        .map(|(_, u)| *u)
-}
-
-/// `unit` in ASCII (`·` → `.`, `²` → `2`, `³` → `3`); `None` for a pure number (`-`).
-fn ascii_unit(unit: &str) -> Option<String> {
-    let u = unit
-        .replace('·', ".")
-        .replace('²', "2")
-        .replace('³', "3")
-        .replace(' ', "");
-    (u != "-" && !u.is_empty()).then_some(u)
-}
-
-/// The numeric keys of `model` under [`PARAMETER_SECTIONS`], with their values, in key order.
-pub fn parameter_keys(model: &Model) -> Vec<(String, f64)> {
-    fn walk(prefix: &str, v: &toml::Value, out: &mut Vec<(String, f64)>) {
-        match v {
-            toml::Value::Table(t) => {
-                for (k, v) in t {
-                    walk(&format!("{prefix}.{k}"), v, out);
-                }
-            }
-            toml::Value::Float(x) => out.push((prefix.to_string(), *x)),
-            _ => {}
-        }
-    }
-    let value = toml::Value::try_from(model).unwrap_or(toml::Value::Table(Default::default()));
-    let mut out = Vec::new();
-    for section in PARAMETER_SECTIONS {
-        if let Some(v) = value.get(section) {
-            walk(section, v, &mut out);
-        }
-    }
-    out.sort_by(|a, b| a.0.cmp(&b.0));
-    out
 }
 
 impl Variables {

@@ -12,6 +12,7 @@
 // Index loops read like the numerical recipes they implement.
 #![allow(clippy::needless_range_loop)]
 
+pub mod actuation;
 pub mod allocation;
 pub mod controller_settings;
 pub mod cosim;

@@ -1,0 +1,148 @@
+//! Getting and setting an instance's variables by value reference, with the checks that name
+//! the variable: finite inputs, parameters only before initialisation ends, a parameter value
+//! the model accepts.
+
+use crate::instance::{FmuError, Instance, State, err};
+use crate::variables::Slot;
+use kangaroo_road::RoadSample;
+use kangaroo_sim::cosim::Actuation;
+use kangaroo_sim::trajectory::COLUMNS;
+
+impl Instance {
+    /// Sets the float variable `vr` to `value`.
+    pub fn set_f64(&mut self, vr: u32, value: f64) -> Result<(), FmuError> {
+        if !value.is_finite() {
+            return err(format!(
+                "{} = {value}: the value must be a finite number",
+                self.vars.name(vr)
+            ));
+        }
+        match self.vars.slot(vr) {
+            Some(Slot::Road(i)) => {
+                self.road[i] = value;
+                if let Some(sim) = &mut self.sim {
+                    let [z, vz, az] = self.road;
+                    sim.set_road(RoadSample { z, vz, az });
+                }
+            }
+            Some(Slot::Command(i)) => {
+                self.commands[i] = value;
+                let c = self.held_commands();
+                if let Some(sim) = &mut self.sim {
+                    sim.set_commands(c);
+                }
+            }
+            Some(Slot::Pressure(i)) => {
+                if value < 0.0 {
+                    return err(format!(
+                        "{} = {value} bar: a gauge pressure must be >= 0 bar",
+                        self.vars.name(vr)
+                    ));
+                }
+                self.pressures_bar[i] = value;
+                let c = self.held_commands();
+                if let Some(sim) = &mut self.sim {
+                    sim.set_commands(c);
+                }
+            }
+            Some(Slot::Parameter(i)) => {
+                self.settable_parameter(vr)?;
+                let old = self.params[i];
+                self.params[i] = value;
+                if let Err(e) = self.model() {
+                    self.params[i] = old;
+                    return Err(e);
+                }
+                self.sim = None;
+            }
+            _ => {
+                return err(format!(
+                    "{}: not a settable Float64 variable",
+                    self.vars.name(vr)
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// The float variable `vr`.
+    pub fn get_f64(&mut self, vr: u32) -> Result<f64, FmuError> {
+        match self.vars.slot(vr) {
+            Some(Slot::Time) => Ok(self.time()),
+            Some(Slot::Road(i)) => Ok(self.road[i]),
+            Some(Slot::Command(i)) => Ok(self.commands[i]),
+            Some(Slot::Pressure(i)) => Ok(self.pressures_bar[i]),
+            Some(Slot::Parameter(i)) => Ok(self.params[i]),
+            Some(Slot::Channel(c)) => {
+                if self.state == State::Instantiated {
+                    return err(format!(
+                        "{}: outputs are known from initialization mode on",
+                        COLUMNS[c]
+                    ));
+                }
+                let sim = self.sim()?;
+                let row = sim.outputs().map_err(|e| FmuError(e.to_string()))?;
+                Ok(row[c])
+            }
+            _ => err(format!("{}: not a Float64 variable", self.vars.name(vr))),
+        }
+    }
+
+    /// The Boolean variable `vr` (a bump stop's contact flag).
+    pub fn get_bool(&mut self, vr: u32) -> Result<bool, FmuError> {
+        match self.vars.slot(vr) {
+            Some(Slot::StopContact(i)) => {
+                if self.state == State::Instantiated {
+                    return err(format!(
+                        "{}: outputs are known from initialization mode on",
+                        self.vars.name(vr)
+                    ));
+                }
+                Ok(self.sim()?.stop_contacts().nth(i).unwrap_or(false))
+            }
+            _ => err(format!("{}: not a Boolean variable", self.vars.name(vr))),
+        }
+    }
+
+    /// The enumeration `vr` (the actuation, 1-based as in the model description).
+    pub fn get_enum(&self, vr: u32) -> Result<i64, FmuError> {
+        match self.vars.slot(vr) {
+            Some(Slot::Actuation) => Ok(crate::description::actuation_value(self.actuation)),
+            _ => err(format!(
+                "{}: not an Enumeration variable",
+                self.vars.name(vr)
+            )),
+        }
+    }
+
+    /// Sets the enumeration `vr` (the actuation) to `value`.
+    pub fn set_enum(&mut self, vr: u32, value: i64) -> Result<(), FmuError> {
+        match self.vars.slot(vr) {
+            Some(Slot::Actuation) => {
+                self.settable_parameter(vr)?;
+                let Some(a) = Actuation::ALL
+                    .into_iter()
+                    .find(|a| crate::description::actuation_value(*a) == value)
+                else {
+                    let names: Vec<String> = Actuation::ALL
+                        .iter()
+                        .map(|a| {
+                            format!("{} ({})", crate::description::actuation_value(*a), a.name())
+                        })
+                        .collect();
+                    return err(format!(
+                        "actuation = {value}: must be one of {}",
+                        names.join(", ")
+                    ));
+                };
+                self.actuation = a;
+                self.sim = None;
+                Ok(())
+            }
+            _ => err(format!(
+                "{}: not an Enumeration variable",
+                self.vars.name(vr)
+            )),
+        }
+    }
+}
