@@ -52,6 +52,9 @@ pub enum Command {
     Compare(crate::compare_cmd::CompareArgs),
     /// Plot a `simulate` output directory (DIR/plot.svg, DIR/plot.png).
     Plot(crate::plot_cmd::PlotArgs),
+    /// Find the values of model keys (gains, stiffnesses, …) that minimise a metric over
+    /// training roads under constraints, checked on held-out roads (DIR/tune.json, tuned.toml).
+    Tune(crate::tune_cmd::TuneArgs),
 }
 
 /// Output format of `model`.

@@ -13,6 +13,7 @@ mod plot_cmd;
 mod reproduce_cmd;
 mod road_cmd;
 mod simulate_cmd;
+mod tune_cmd;
 
 use clap::Parser;
 use std::process::ExitCode;
@@ -76,6 +77,7 @@ fn main() -> ExitCode {
         args::Command::Reproduce(a) => reproduce_cmd::run(&cli.global, a),
         args::Command::Compare(a) => compare_cmd::run(&cli.global, a),
         args::Command::Plot(a) => plot_cmd::run(a),
+        args::Command::Tune(a) => tune_cmd::run(&cli.global, a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

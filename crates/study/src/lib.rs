@@ -27,6 +27,8 @@ pub mod distribution;
 pub mod error;
 pub mod evaluate;
 pub mod metrics;
+pub mod nelder_mead;
+pub mod objective;
 pub mod param_space;
 pub mod plan;
 pub mod progress;
@@ -34,6 +36,7 @@ mod resume;
 pub mod runner;
 pub mod shard;
 pub mod table;
+pub mod tune;
 
 pub use error::StudyError;
 pub use metrics::RunMetrics;

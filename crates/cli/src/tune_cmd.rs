@@ -1,0 +1,253 @@
+//! `kangaroo tune`: the values of any model keys (controller gains, line stiffness and
+//! damping, …) that minimise a metric over training roads under constraints, checked on
+//! held-out roads; writes `DIR/tune.json` and `DIR/tuned.toml` (a model file for `--model`).
+
+use crate::Failure;
+use crate::args::Global;
+use anyhow::anyhow;
+use clap::Args;
+use kangaroo_sim::{Mode, Model, Scenario};
+use kangaroo_study::nelder_mead::Options;
+use kangaroo_study::objective::{Constraint, metric_name, metric_names};
+use kangaroo_study::param_space::ParamSpace;
+use kangaroo_study::tune::{Row, TuneSpec, Tuned, tune};
+use kangaroo_study::{Bar, StudyError};
+use std::path::{Path, PathBuf};
+
+/// `kangaroo tune`.
+#[derive(Debug, Args)]
+pub struct TuneArgs {
+    /// Controller mode tuned (any mode, e.g. skyhook, pid, fuzzy, passive for a design).
+    #[arg(long)]
+    pub mode: String,
+    /// A parameter, `dotted.key=LO..HI`, `=LO..HI:log` or `=a,b,c` (repeatable).
+    #[arg(long, value_name = "KEY=RANGE", required = true)]
+    pub param: Vec<String>,
+    /// The metric minimised (mean over the training seeds), as in summary.json `metrics`.
+    #[arg(long, default_value = "body_acc_wk_rms_mps2")]
+    pub objective: String,
+    /// `METRIC<=BOUND` or `METRIC>=BOUND`, BOUND a number, `passive` or `F*passive` (the
+    /// passive leg on the same seeds); repeatable.
+    #[arg(long, value_name = "METRIC<=BOUND")]
+    pub constraint: Vec<String>,
+    /// Random road; its seed is replaced by each training and validation seed.
+    #[arg(long, default_value = "iso8608:class=C,band=paper")]
+    pub road: String,
+    /// Vehicle speed [km/h].
+    #[arg(long, allow_negative_numbers = true, default_value_t = 60.0)]
+    pub speed: f64,
+    /// Simulated time of each run [s].
+    #[arg(long, allow_negative_numbers = true, default_value_t = 10.0)]
+    pub duration: f64,
+    /// Training seeds, `A..B` (inclusive) or `a,b,c`.
+    #[arg(long, default_value = "1..4")]
+    pub train_seeds: String,
+    /// Held-out validation seeds, none of them a training seed.
+    #[arg(long, default_value = "5..10")]
+    pub validate_seeds: String,
+    /// Most points evaluated (each on every training seed).
+    #[arg(long, allow_negative_numbers = true, default_value_t = 60)]
+    pub max_evals: i64,
+    /// Worker threads (0: one per core); the results do not depend on it.
+    #[arg(long, allow_negative_numbers = true, default_value_t = 0)]
+    pub threads: usize,
+    /// Run points whose start is not a stable equilibrium.
+    #[arg(long)]
+    pub allow_unstable: bool,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+    /// Output directory (created if missing).
+    #[arg(long, default_value = "tune")]
+    pub out: PathBuf,
+}
+
+fn input(e: StudyError) -> Failure {
+    if e.is_input() {
+        Failure::Input(e.into())
+    } else {
+        Failure::Run(e.into())
+    }
+}
+
+/// Seeds `A..B` (inclusive) or `a,b,c`.
+fn seeds(flag: &str, s: &str) -> Result<Vec<u64>, Failure> {
+    let bad = || {
+        Failure::Input(anyhow!(
+            "{flag} `{s}`: expected seeds `A..B` (inclusive, A <= B) or `a,b,c`"
+        ))
+    };
+    let list: Vec<u64> = match s.split_once("..") {
+        Some((a, b)) => {
+            let (a, b): (u64, u64) = (
+                a.trim().parse().map_err(|_| bad())?,
+                b.trim().parse().map_err(|_| bad())?,
+            );
+            if a > b || b - a > 10_000 {
+                return Err(bad());
+            }
+            (a..=b).collect()
+        }
+        None => s
+            .split(',')
+            .map(|x| x.trim().parse().map_err(|_| bad()))
+            .collect::<Result<_, _>>()?,
+    };
+    if list.iter().enumerate().any(|(i, x)| list[..i].contains(x)) {
+        return Err(Failure::Input(anyhow!(
+            "{flag} `{s}`: a seed is listed twice"
+        )));
+    }
+    Ok(list)
+}
+
+/// Runs `kangaroo tune`.
+pub fn run(g: &Global, a: &TuneArgs) -> Result<(), Failure> {
+    let file = crate::model_cmd::model_file(g)?;
+    let file = file.as_ref().map(|(n, t)| (n.as_str(), t.as_str()));
+    let model = crate::model_cmd::resolve(g)?;
+    let mode = Mode::parse(&a.mode)?;
+    let space = ParamSpace::parse(&a.param, file, &g.sets).map_err(input)?;
+    let names = metric_names(&kangaroo_sim::run::stop_names(&model));
+    let objective = metric_name("--objective", &a.objective, &names).map_err(input)?;
+    let constraints = a
+        .constraint
+        .iter()
+        .map(|c| Constraint::parse(c, &names))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(input)?;
+    if a.max_evals < 1 {
+        return Err(Failure::Input(anyhow!(
+            "--max-evals {}: give at least 1 (each point runs every training seed)",
+            a.max_evals
+        )));
+    }
+    let (train, validate) = (
+        seeds("--train-seeds", &a.train_seeds)?,
+        seeds("--validate-seeds", &a.validate_seeds)?,
+    );
+    if let Some(s) = train.iter().find(|s| validate.contains(s)) {
+        return Err(Failure::Input(anyhow!(
+            "--validate-seeds `{}`: seed {s} is also a training seed (--train-seeds `{}`); held-out seeds must differ",
+            a.validate_seeds,
+            a.train_seeds
+        )));
+    }
+    let scenarios = |list: &[u64]| -> Result<Vec<Scenario>, Failure> {
+        list.iter()
+            .map(|&seed| {
+                let s = Scenario {
+                    road: crate::args::road_with_seed(&a.road, Some(seed))?,
+                    speed_kmh: a.speed,
+                    duration: a.duration,
+                    record_every: Scenario::RECORD_START_ONLY,
+                };
+                s.validate(model.control.sample_period)?;
+                Ok(s)
+            })
+            .collect()
+    };
+    crate::out_path::out_dir("--out", &a.out)?;
+    let spec = TuneSpec {
+        space,
+        model_file: file,
+        sets: g.sets.clone(),
+        mode,
+        objective,
+        constraints,
+        train: scenarios(&train)?,
+        validate: scenarios(&validate)?,
+        options: Options {
+            max_evals: a.max_evals as usize,
+            ..Options::default()
+        },
+        allow_unstable: a.allow_unstable,
+    };
+    // The passive leg and every point on the training seeds, then passive, start and tuned on
+    // both sets of seeds.
+    let total = (1 + a.max_evals as usize) * train.len() + 3 * (train.len() + validate.len());
+    let bar = Bar::new(total as u64, !a.quiet);
+    let started = std::time::Instant::now();
+    let tuned = tune(&spec, a.threads, &bar).map_err(input)?;
+    use kangaroo_study::Progress;
+    bar.finish();
+    let wall = started.elapsed().as_secs_f64();
+    let best = tuned.best();
+    let tuned_model = spec.space.model(file, &g.sets, &best.u).map_err(input)?;
+    write(&a.out, &tuned, &tuned_model)?;
+    let runs = tuned.evaluations.len() * train.len();
+    println!(
+        "{} points × {} training seeds in {wall:.1} s ({:.2} points/s, {:.1} runs/s); stopped: {}",
+        tuned.evaluations.len(),
+        train.len(),
+        tuned.evaluations.len() as f64 / wall,
+        runs as f64 / wall,
+        tuned.stopped
+    );
+    println!(
+        "best: {}{}\n",
+        best.sets.join(" "),
+        if best.feasible {
+            ""
+        } else {
+            "  (NO evaluated point meets every constraint)"
+        }
+    );
+    println!("training seeds {}:", a.train_seeds);
+    print!("{}", text_table(&tuned.training));
+    println!("validation seeds {}:", a.validate_seeds);
+    print!("{}", text_table(&tuned.validation));
+    println!(
+        "wrote {} and {}",
+        a.out.join("tune.json").display(),
+        a.out.join("tuned.toml").display()
+    );
+    Ok(())
+}
+
+/// The rows as text: each metric's mean and its ratio to the passive row.
+fn text_table(rows: &[Row]) -> String {
+    let mut s = format!("{:<8} {:<11}", "system", "mode");
+    for (n, _) in &rows[0].metrics {
+        s.push_str(&format!(" {n:>30}"));
+    }
+    s.push_str("  constraints\n");
+    for r in rows {
+        s.push_str(&format!("{:<8} {:<11}", r.system, r.mode));
+        for (i, (_, v)) in r.metrics.iter().enumerate() {
+            let p = rows[0].metrics[i].1;
+            let cell = match (v, p) {
+                (Some(v), Some(p)) if p != 0.0 => {
+                    format!("{v:.4} ({:+.1} %)", 100.0 * (v / p - 1.0))
+                }
+                (Some(v), _) => format!("{v:.4}"),
+                (None, _) => "failed".into(),
+            };
+            s.push_str(&format!(" {cell:>30}"));
+        }
+        s.push_str(if r.feasible { "  met\n" } else { "  NOT met\n" });
+    }
+    s
+}
+
+/// `DIR/tune.json` and `DIR/tuned.toml`, each written atomically.
+fn write(dir: &Path, tuned: &Tuned, model: &Model) -> Result<(), Failure> {
+    let fail = |p: &Path, e: std::io::Error| Failure::Run(anyhow!("writing {}: {e}", p.display()));
+    let json = dir.join("tune.json");
+    let mut value = serde_json::to_value(tuned).map_err(|e| Failure::Run(e.into()))?;
+    value["provenance"] =
+        serde_json::to_value(crate::provenance(model)).map_err(|e| Failure::Run(e.into()))?;
+    kangaroo_sim::output::write_atomic(&json, |w| {
+        serde_json::to_writer_pretty(&mut *w, &value)?;
+        writeln!(w)
+    })
+    .map_err(|e| fail(&json, e))?;
+    let toml = dir.join("tuned.toml");
+    let command: Vec<String> = std::env::args().collect();
+    kangaroo_sim::output::write_atomic(&toml, |w| {
+        writeln!(w, "# Written by `{}`.", command.join(" "))?;
+        writeln!(w, "# Tuned keys: {}", tuned.best().sets.join(" "))?;
+        write!(w, "{}", model.to_toml())
+    })
+    .map_err(|e| fail(&toml, e))
+}

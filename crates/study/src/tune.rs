@@ -1,0 +1,417 @@
+//! Tuning: the point of a [`ParamSpace`] that minimises the mean of a run metric over the
+//! training seeds, in one controller mode, subject to [`Constraint`]s, found by
+//! [`nelder_mead::minimise`]; then the passive leg, the starting point and the tuned point
+//! on the training and on held-out validation seeds.
+//!
+//! Every cost evaluation is one point × all training seeds in one [`Batch`] on the job pool
+//! (the starting simplex is one batch of `n + 1` points), so the result does not depend on the
+//! number of threads. A point whose runs fail (an unstable start, a diverged run) costs
+//! [`FAILED_COST`]. The reported best point is the best *feasible* evaluation (all
+//! constraints met on the training seeds); if none is feasible, the least violating.
+
+use crate::error::StudyError;
+use crate::evaluate::{Batch, Evaluated};
+use crate::nelder_mead::{self, Options};
+use crate::objective::{Constraint, penalised};
+use crate::param_space::{Axis, ParamSpace};
+use crate::progress::Progress;
+use kangaroo_sim::{Mode, Model, Scenario};
+use serde::Serialize;
+
+/// Cost of a point whose runs do not all complete.
+pub const FAILED_COST: f64 = 1e6;
+
+/// Metrics every table shows, beside the objective's and the constraints'.
+pub const SHOWN: [&str; 3] = [
+    "body_acc_wk_rms_mps2",
+    "dynamic_tyre_load_rms_n",
+    "suspension_deflection_rms_m",
+];
+
+/// What to tune.
+#[derive(Debug, Clone)]
+pub struct TuneSpec<'a> {
+    /// The parameters and their ranges.
+    pub space: ParamSpace,
+    /// The model file (name, text) the parameters are set on, if any.
+    pub model_file: Option<(&'a str, &'a str)>,
+    /// `--set` strings applied before the parameters.
+    pub sets: Vec<String>,
+    /// The mode tuned.
+    pub mode: Mode,
+    /// The metric minimised (mean over the training seeds).
+    pub objective: String,
+    /// The constraints (on means over the same seeds).
+    pub constraints: Vec<Constraint>,
+    /// One scenario per training seed.
+    pub train: Vec<Scenario>,
+    /// One scenario per validation seed.
+    pub validate: Vec<Scenario>,
+    /// The search's budget and simplex.
+    pub options: Options,
+    /// Run points whose start is not a stable equilibrium.
+    pub allow_unstable: bool,
+}
+
+/// One evaluated point.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Evaluation {
+    /// Unit coordinates.
+    pub u: Vec<f64>,
+    /// The point as `--set` strings.
+    pub sets: Vec<String>,
+    /// Mean of the objective over the training seeds (`None`: a run failed).
+    pub objective: Option<f64>,
+    /// Mean of each constraint's metric.
+    pub constraints: Vec<Option<f64>>,
+    /// Every constraint holds.
+    pub feasible: bool,
+    /// The penalised cost the search saw.
+    pub cost: f64,
+    /// Why a run failed, if one did.
+    pub failed: Option<String>,
+}
+
+/// One system (passive, start, tuned) on one set of seeds.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Row {
+    /// `passive`, `start` or `tuned`.
+    pub system: String,
+    /// Its mode.
+    pub mode: String,
+    /// Means of [`SHOWN`], the objective's and the constraints' metrics (`None`: a run failed).
+    pub metrics: Vec<(String, Option<f64>)>,
+    /// Every constraint holds against the passive leg on these seeds.
+    pub feasible: bool,
+}
+
+/// The outcome of a tuning.
+#[derive(Debug, Clone, Serialize)]
+pub struct Tuned {
+    /// The parameters.
+    pub space: ParamSpace,
+    /// The mode tuned.
+    pub mode: String,
+    /// The metric minimised.
+    pub objective: String,
+    /// The constraints.
+    pub constraints: Vec<Constraint>,
+    /// The search settings.
+    pub options: Options,
+    /// The starting point (unit coordinates).
+    pub start: Vec<f64>,
+    /// The passive leg's means over the training seeds, by metric.
+    pub passive_training: Vec<(String, f64)>,
+    /// Every evaluation, in the order made.
+    pub evaluations: Vec<Evaluation>,
+    /// Index into `evaluations` of the best point.
+    pub best: usize,
+    /// Why the search stopped.
+    pub stopped: String,
+    /// Passive, start and tuned on the training seeds.
+    pub training: Vec<Row>,
+    /// Passive, start and tuned on the validation seeds.
+    pub validation: Vec<Row>,
+}
+
+impl Tuned {
+    /// The best evaluation.
+    pub fn best(&self) -> &Evaluation {
+        &self.evaluations[self.best]
+    }
+}
+
+/// The unit coordinates of `model`'s current values of the space's keys: a number mapped
+/// into the range (clamped to it), a choice to its level; ½ where the key has no value.
+pub fn start_point(space: &ParamSpace, model: &Model) -> Vec<f64> {
+    let value = toml::Value::try_from(model).ok();
+    space
+        .params
+        .iter()
+        .map(|p| {
+            let mut v = value.as_ref();
+            for part in p.key.split('.') {
+                v = v.and_then(|t| t.get(part.trim()));
+            }
+            match (&p.axis, v) {
+                (Axis::Range { lo, hi, log, .. }, Some(v)) => {
+                    let x = v.as_float().or_else(|| v.as_integer().map(|i| i as f64));
+                    match x {
+                        Some(x) if *log && x > 0.0 => (x.ln() - lo.ln()) / (hi.ln() - lo.ln()),
+                        Some(x) if !*log => (x - lo) / (hi - lo),
+                        _ => 0.5,
+                    }
+                    .clamp(0.0, 1.0)
+                }
+                (Axis::Choice(c), Some(v)) => {
+                    let s = v
+                        .as_str()
+                        .map(str::to_string)
+                        .unwrap_or_else(|| v.to_string());
+                    c.iter()
+                        .position(|x| *x == s)
+                        .map_or(0.5, |i| (i as f64 + 0.5) / c.len() as f64)
+                }
+                _ => 0.5,
+            }
+        })
+        .collect()
+}
+
+/// Means over `scenarios` of each of `names` for each of `models` in `mode`, on the pool.
+fn means(
+    models: &[Model],
+    scenarios: &[Scenario],
+    mode: Mode,
+    names: &[String],
+    spec: &TuneSpec,
+    threads: usize,
+    progress: &dyn Progress,
+) -> Result<Vec<Result<Vec<f64>, String>>, StudyError> {
+    let batch = Batch {
+        models,
+        scenarios,
+        modes: &[mode],
+        allow_unstable: spec.allow_unstable,
+    };
+    let runs = batch
+        .evaluate(threads)
+        .map_err(|e| StudyError::input("--threads", e.threads, e))?;
+    runs.iter().for_each(|_| progress.run_done());
+    Ok((0..models.len())
+        .map(|m| {
+            let mut sums = vec![0.0; names.len()];
+            for s in 0..scenarios.len() {
+                let run = &runs[batch.index(m, s, 0)];
+                if let Evaluated::Failed(why) = run {
+                    return Err(why.clone());
+                }
+                for (sum, n) in sums.iter_mut().zip(names) {
+                    *sum += run.metric(n).ok_or_else(|| format!("no metric `{n}`"))?;
+                }
+            }
+            Ok(sums.iter().map(|s| s / scenarios.len() as f64).collect())
+        })
+        .collect())
+}
+
+/// The metrics a tuning reads: [`SHOWN`], then the objective's and constraints' if others.
+fn read_names(spec: &TuneSpec) -> Vec<String> {
+    let mut names: Vec<String> = SHOWN.iter().map(|s| s.to_string()).collect();
+    for n in std::iter::once(&spec.objective).chain(spec.constraints.iter().map(|c| &c.metric)) {
+        if !names.contains(n) {
+            names.push(n.clone());
+        }
+    }
+    names
+}
+
+/// Runs the tuning on `threads` threads (0: one per core).
+pub fn tune(spec: &TuneSpec, threads: usize, progress: &dyn Progress) -> Result<Tuned, StudyError> {
+    let names = read_names(spec);
+    let at = |n: &str| names.iter().position(|x| x == n).unwrap_or(0);
+    let (obj, cons): (usize, Vec<usize>) = (
+        at(&spec.objective),
+        spec.constraints.iter().map(|c| at(&c.metric)).collect(),
+    );
+    let base = Model::resolve(spec.model_file, &spec.sets)
+        .map_err(|e| StudyError::input("--model/--set", "", e))?;
+    let passive = |scenarios: &[Scenario]| -> Result<Vec<f64>, StudyError> {
+        means(
+            std::slice::from_ref(&base),
+            scenarios,
+            Mode::Passive,
+            &names,
+            spec,
+            threads,
+            progress,
+        )?
+        .remove(0)
+        .map_err(|why| {
+            StudyError::input(
+                "--model/--set",
+                "passive",
+                format!("the passive leg does not run: {why}"),
+            )
+        })
+    };
+    let passive_train = passive(&spec.train)?;
+    let bounds: Vec<f64> = spec
+        .constraints
+        .iter()
+        .zip(&cons)
+        .map(|(c, &i)| c.bound.value(passive_train[i]))
+        .collect();
+    let reference = passive_train[obj];
+    let mut evaluations: Vec<Evaluation> = Vec::new();
+    let start = start_point(&spec.space, &base);
+    let minimum = nelder_mead::minimise(&start, &spec.options, |points| {
+        let models: Vec<Result<Model, StudyError>> = points
+            .iter()
+            .map(|u| spec.space.model(spec.model_file, &spec.sets, u))
+            .collect();
+        let ok: Vec<Model> = models
+            .iter()
+            .filter_map(|m| m.as_ref().ok().cloned())
+            .collect();
+        let mut got = means(&ok, &spec.train, spec.mode, &names, spec, threads, progress)
+            .unwrap_or_else(|e| vec![Err(e.to_string()); ok.len()])
+            .into_iter();
+        points
+            .iter()
+            .zip(&models)
+            .map(|(u, m)| {
+                let r = match m {
+                    Ok(_) => got.next().unwrap_or_else(|| Err("not run".into())),
+                    Err(e) => Err(e.to_string()),
+                };
+                let e = evaluation(u, r, spec, obj, &cons, &bounds, reference);
+                let cost = e.cost;
+                evaluations.push(e);
+                cost
+            })
+            .collect()
+    })
+    .map_err(|e| StudyError::input("--param", "", format!("the search failed: {e}")))?;
+    let best = best_index(&evaluations).ok_or_else(|| {
+        StudyError::input(
+            "--max-evals",
+            spec.options.max_evals,
+            "no point was evaluated",
+        )
+    })?;
+    let points = [start.clone(), evaluations[best].u.clone()];
+    let tables = [&spec.train, &spec.validate]
+        .map(|scenarios| table(spec, &names, &cons, &points, scenarios, threads, progress));
+    let [training, validation] = tables;
+    Ok(Tuned {
+        space: spec.space.clone(),
+        mode: spec.mode.name().into(),
+        objective: spec.objective.clone(),
+        constraints: spec.constraints.clone(),
+        options: spec.options,
+        start,
+        passive_training: names.iter().cloned().zip(passive_train).collect(),
+        evaluations,
+        best,
+        stopped: minimum.stopped,
+        training: training?,
+        validation: validation?,
+    })
+}
+
+/// The evaluation of the point `u` from its means `r`.
+fn evaluation(
+    u: &[f64],
+    r: Result<Vec<f64>, String>,
+    spec: &TuneSpec,
+    obj: usize,
+    cons: &[usize],
+    bounds: &[f64],
+    reference: f64,
+) -> Evaluation {
+    let sets = spec.space.sets(u);
+    match r {
+        Ok(m) => {
+            let violations: Vec<f64> = spec
+                .constraints
+                .iter()
+                .zip(cons.iter().zip(bounds))
+                .map(|(c, (&i, &b))| c.violation(m[i], b))
+                .collect();
+            Evaluation {
+                u: u.to_vec(),
+                sets,
+                objective: Some(m[obj]),
+                constraints: cons.iter().map(|&i| Some(m[i])).collect(),
+                feasible: violations.iter().all(|v| *v == 0.0),
+                cost: penalised(m[obj], reference, &violations),
+                failed: None,
+            }
+        }
+        Err(why) => Evaluation {
+            u: u.to_vec(),
+            sets,
+            objective: None,
+            constraints: vec![None; cons.len()],
+            feasible: false,
+            cost: FAILED_COST,
+            failed: Some(why),
+        },
+    }
+}
+
+/// The best feasible evaluation by objective, else the one of least cost.
+pub fn best_index(evaluations: &[Evaluation]) -> Option<usize> {
+    let by = |f: &dyn Fn(&Evaluation) -> Option<f64>| {
+        evaluations
+            .iter()
+            .enumerate()
+            .filter_map(|(i, e)| f(e).map(|v| (i, v)))
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+            .map(|(i, _)| i)
+    };
+    by(&|e| e.objective.filter(|_| e.feasible)).or_else(|| by(&|e| Some(e.cost)))
+}
+
+/// Passive, start and tuned on `scenarios`.
+fn table(
+    spec: &TuneSpec,
+    names: &[String],
+    cons: &[usize],
+    points: &[Vec<f64>; 2],
+    scenarios: &[Scenario],
+    threads: usize,
+    progress: &dyn Progress,
+) -> Result<Vec<Row>, StudyError> {
+    let base = Model::resolve(spec.model_file, &spec.sets)
+        .map_err(|e| StudyError::input("--model/--set", "", e))?;
+    let mut rows = Vec::new();
+    let passive = means(
+        std::slice::from_ref(&base),
+        scenarios,
+        Mode::Passive,
+        names,
+        spec,
+        threads,
+        progress,
+    )?
+    .remove(0);
+    let models: Vec<Model> = points
+        .iter()
+        .map(|u| spec.space.model(spec.model_file, &spec.sets, u))
+        .collect::<Result<_, _>>()?;
+    let tuned = means(
+        &models, scenarios, spec.mode, names, spec, threads, progress,
+    )?;
+    let reference = passive.as_ref().ok().cloned();
+    for (system, mode, r) in [("passive", Mode::Passive, passive.clone())]
+        .into_iter()
+        .chain(
+            ["start", "tuned"]
+                .into_iter()
+                .zip(tuned)
+                .map(|(s, r)| (s, spec.mode, r)),
+        )
+    {
+        let feasible = match (&r, &reference) {
+            (Ok(m), Some(p)) => spec
+                .constraints
+                .iter()
+                .zip(cons)
+                .all(|(c, &i)| c.violation(m[i], c.bound.value(p[i])) == 0.0),
+            _ => false,
+        };
+        rows.push(Row {
+            system: system.into(),
+            mode: mode.name().into(),
+            metrics: names
+                .iter()
+                .enumerate()
+                .map(|(i, n)| (n.clone(), r.as_ref().ok().map(|m| m[i])))
+                .collect(),
+            feasible,
+        });
+    }
+    Ok(rows)
+}
