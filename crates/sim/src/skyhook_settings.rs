@@ -33,11 +33,11 @@ pub struct SkyhookSettings {
 impl Default for SkyhookSettings {
     fn default() -> Self {
         Self {
-            c_sky: 10000.0,
+            c_sky: 5170.0,
             c_ground: 1000.0,
             blend: 0.8,
             velocity: VelocitySource::Integrated,
-            cutoff_hz: 0.1,
+            cutoff_hz: 2.0,
         }
     }
 }

@@ -58,9 +58,20 @@ fn the_allocation_delivers_the_body_force_asked_for() {
     assert!((got - f).abs() < 1e-9 * f, "{got} N for {f} N");
 }
 
+/// Karnopp's skyhook: a velocity estimate whose cut-off (0.1 Hz) is well below the body mode,
+/// and 10 kN·s/m. (The embedded defaults are tuned for Wk comfort on class C, with a cut-off
+/// at 2 Hz that makes the command partly acceleration feedback: they do not damp the body
+/// mode on a 1 Hz sine.)
+fn karnopp() -> Model {
+    let mut m = Model::default();
+    m.skyhook.c_sky = 10000.0;
+    m.skyhook.cutoff_hz = 0.1;
+    m
+}
+
 #[test]
 fn skyhook_damps_the_body_mode_and_groundhook_the_wheel_mode() {
-    let model = Model::default();
+    let model = karnopp();
     // At the body mode (≈ 1 Hz) skyhook cuts the body's motion against the uncontrolled plant.
     let body = "sine:amplitude=0.005,frequency=1.0";
     let bias = rms(&model, Mode::Bias, body, 6.0, "body_z_m", 3.0);
@@ -82,9 +93,9 @@ fn skyhook_damps_the_body_mode_and_groundhook_the_wheel_mode() {
 #[test]
 fn an_integrated_velocity_does_what_a_measured_one_does() {
     let road = "sine:amplitude=0.005,frequency=1.0";
-    let mut measured = Model::default();
+    let mut measured = karnopp();
     measured.skyhook.velocity = kangaroo_sim::skyhook_settings::VelocitySource::Measured;
     let a = rms(&measured, Mode::Skyhook, road, 6.0, "body_z_m", 3.0);
-    let b = rms(&Model::default(), Mode::Skyhook, road, 6.0, "body_z_m", 3.0);
+    let b = rms(&karnopp(), Mode::Skyhook, road, 6.0, "body_z_m", 3.0);
     assert!((a - b).abs() < 0.1 * a, "measured {a} m, integrated {b} m");
 }
