@@ -58,6 +58,9 @@ pub enum Command {
     Frontier(crate::frontier_cmd::FrontierArgs),
     /// Plot a `simulate` output directory (DIR/plot.svg, DIR/plot.png).
     Plot(crate::plot_cmd::PlotArgs),
+    /// Find the values of model keys (gains, stiffnesses, …) that minimise a metric over
+    /// training roads under constraints, checked on held-out roads (DIR/tune.json, tuned.toml).
+    Tune(crate::tune_cmd::TuneArgs),
 }
 
 /// Output format of `model`.

@@ -15,6 +15,7 @@ mod plot_cmd;
 mod reproduce_cmd;
 mod road_cmd;
 mod simulate_cmd;
+mod tune_cmd;
 
 use clap::Parser;
 use std::process::ExitCode;
@@ -80,6 +81,7 @@ fn main() -> ExitCode {
         args::Command::Frontier(a) => frontier_cmd::run(&cli.global, a),
         args::Command::Plot(a) => plot_cmd::run(a),
         args::Command::Fmu(a) => fmu_cmd::run(&cli.global, a),
+        args::Command::Tune(a) => tune_cmd::run(&cli.global, a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
