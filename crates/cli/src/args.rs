@@ -50,6 +50,10 @@ pub enum Command {
     /// Run the leg in each controller mode and the quarter car on the same road; one table of
     /// metrics with ratios to the first system (DIR/compare.csv, .json, .md, overlaid plots).
     Compare(crate::compare_cmd::CompareArgs),
+    /// Stepped-sine frequency response of the leg in any modes and of the quarter car, with
+    /// the exact linearised response beside each linear system (DIR/response_*.csv, .json,
+    /// log–log plots).
+    Response(crate::response_cmd::ResponseArgs),
     /// Plot a `simulate` output directory (DIR/plot.svg, DIR/plot.png).
     Plot(crate::plot_cmd::PlotArgs),
 }

@@ -11,6 +11,7 @@ mod modes_cmd;
 mod out_path;
 mod plot_cmd;
 mod reproduce_cmd;
+mod response_cmd;
 mod road_cmd;
 mod simulate_cmd;
 
@@ -75,6 +76,7 @@ fn main() -> ExitCode {
         args::Command::Ensemble(a) => ensemble_cmd::run(&cli.global, a),
         args::Command::Reproduce(a) => reproduce_cmd::run(&cli.global, a),
         args::Command::Compare(a) => compare_cmd::run(&cli.global, a),
+        args::Command::Response(a) => response_cmd::run(&cli.global, a),
         args::Command::Plot(a) => plot_cmd::run(a),
     };
     match result {

@@ -33,6 +33,11 @@ pub struct ReproduceArgs {
     /// in DIR/.cache) and run only the rest; the files are the same as an uninterrupted run's.
     #[arg(long)]
     pub resume: bool,
+    /// How each frequency of Fig. 13 is simulated: `steady` (from the linearised steady state
+    /// until the RMS has converged; the default) or `paper` (the paper's procedure: transient
+    /// dropped, K = 10 periods).
+    #[arg(long, value_enum)]
+    pub sweep: Option<crate::response_cmd::SweepArg>,
 }
 
 /// Turns the flags into a validated configuration.
@@ -46,6 +51,9 @@ fn config(a: &ReproduceArgs) -> Result<ReproduceConfig, ReportError> {
     c.progress = !a.quiet;
     if a.model_solver {
         c.solver = None;
+    }
+    if let Some(s) = a.sweep {
+        c.sweep.method = s.method();
     }
     c.validate()?;
     Ok(c)

@@ -4,7 +4,7 @@
 
 use crate::compare::Comparison;
 use crate::error::ReportError;
-use crate::figures::draw::{Layout, svg};
+use crate::figures::draw::{Axes, Layout, svg};
 use crate::figures::panel::Stroke;
 use crate::figures::{Panel, Series};
 use crate::output_dir::OutputDir;
@@ -191,6 +191,7 @@ impl Comparison {
                     })
                     .collect(),
                 y_cap: None,
+                spans: Vec::new(),
             };
         vec![
             panel("body_acc", "Body acceleration", "mps2", "[m/s²]", |t| {
@@ -223,6 +224,7 @@ impl Comparison {
             cols: 2,
             panel_px: (640, 400),
             max_points: 4000,
+            axes: Axes::default(),
         };
         out.put("compare.svg", &svg("compare", &panels, &layout)?)?;
         let png = out.png("compare", &panels, &layout)?;

@@ -1,91 +1,11 @@
 //! Every knob of a reproduction, with the value used by default and why.
 
 use crate::error::ReportError;
+pub use crate::sweep_config::{FrequencyGrid, SweepConfig, SweepMethod};
 use kangaroo_road::{Band, Table6Options};
 use kangaroo_sim::Mode;
 use kangaroo_sim::integrator::{Method, SolverParams};
 use serde::Serialize;
-
-/// The frequency grid of the swept-sine method (section 5.2): every `fine_step_hz` from
-/// `fine_step_hz` to `fine_end_hz`, then every `coarse_step_hz` up to `coarse_end_hz`.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct FrequencyGrid {
-    /// Step of the fine part, which also starts there [Hz] (paper: 0.1).
-    pub fine_step_hz: f64,
-    /// Last frequency of the fine part [Hz] (paper: 10).
-    pub fine_end_hz: f64,
-    /// Step of the coarse part [Hz] (paper: 1).
-    pub coarse_step_hz: f64,
-    /// Last frequency of the coarse part [Hz] (paper: 25).
-    pub coarse_end_hz: f64,
-    /// Explicit frequencies [Hz]; when not empty they replace the two ranges.
-    pub explicit_hz: Vec<f64>,
-}
-
-impl Default for FrequencyGrid {
-    fn default() -> Self {
-        Self {
-            fine_step_hz: 0.1,
-            fine_end_hz: 10.0,
-            coarse_step_hz: 1.0,
-            coarse_end_hz: 25.0,
-            explicit_hz: Vec::new(),
-        }
-    }
-}
-
-impl FrequencyGrid {
-    /// The frequencies, ascending [Hz]. Each is an integer multiple of its step rounded to 1 nHz,
-    /// so no rounding accumulates and 0.3 prints as 0.3 (the paper's grid has 115 points).
-    pub fn frequencies(&self) -> Vec<f64> {
-        if !self.explicit_hz.is_empty() {
-            return self.explicit_hz.clone();
-        }
-        let count = |end: f64, step: f64| (end / step + 1e-9).floor() as usize;
-        let at = |k: usize, step: f64| (k as f64 * step * 1e9).round() / 1e9;
-        let mut f: Vec<f64> = (1..=count(self.fine_end_hz, self.fine_step_hz))
-            .map(|k| at(k, self.fine_step_hz))
-            .collect();
-        let first = (self.fine_end_hz / self.coarse_step_hz + 1e-9).floor() as usize + 1;
-        f.extend(
-            (first..=count(self.coarse_end_hz, self.coarse_step_hz))
-                .map(|k| at(k, self.coarse_step_hz)),
-        );
-        f
-    }
-}
-
-/// The swept-sine frequency response (Eqs. 16, 17).
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct SweepConfig {
-    /// Road amplitude A [m] (paper: 1 cm, within its [1, 5] cm).
-    pub amplitude_m: f64,
-    /// Periods measured, K (paper: 10). RMS values of Eq. 17 are taken over the last K periods.
-    pub measure_periods: f64,
-    /// Dropped initial transient, in time constants of the slowest linearised mode
-    /// (τ = 1/|Re λ|, ≈ 0.52 s for the default leg): each run simulates this much before its K
-    /// measured periods (6: the free transient has decayed to e⁻⁶ ≈ 0.25 %). The paper drops
-    /// "the initial part" without saying how much.
-    pub settle_time_constants: f64,
-    /// Fewest recorded samples per period; below it every controller sample is recorded, above
-    /// it only every n-th (RMS over whole periods of a sampled sinusoid is exact for harmonics
-    /// below half this number) [-] (100).
-    pub samples_per_period: usize,
-    /// The frequencies.
-    pub grid: FrequencyGrid,
-}
-
-impl Default for SweepConfig {
-    fn default() -> Self {
-        Self {
-            amplitude_m: 0.01,
-            measure_periods: 10.0,
-            settle_time_constants: 6.0,
-            samples_per_period: 100,
-            grid: FrequencyGrid::default(),
-        }
-    }
-}
 
 /// Everything a reproduction depends on besides the model.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -209,28 +129,12 @@ impl ReproduceConfig {
         };
         positive("event_duration_s", self.event_duration_s)?;
         positive("random_duration_s", self.random_duration_s)?;
-        positive("sweep.amplitude_m", self.sweep.amplitude_m)?;
-        positive("sweep.measure_periods", self.sweep.measure_periods)?;
-        if !(self.sweep.settle_time_constants >= 0.0 && self.sweep.settle_time_constants < 1e3) {
+        self.sweep.validate()?;
+        if self.plot_points < 10 {
             return Err(ReportError::Config {
-                field: "sweep.settle_time_constants".into(),
-                value: self.sweep.settle_time_constants.to_string(),
-                allowed: "a number in [0, 1000)".into(),
-            });
-        }
-        let f = self.sweep.grid.frequencies();
-        if f.is_empty() || f.iter().any(|&x| !(x.is_finite() && x > 0.0)) {
-            return Err(ReportError::Config {
-                field: "sweep.grid".into(),
-                value: format!("{f:?}"),
-                allowed: "at least one frequency, each finite and > 0 [Hz]".into(),
-            });
-        }
-        if self.sweep.samples_per_period < 4 || self.plot_points < 10 {
-            return Err(ReportError::Config {
-                field: "sweep.samples_per_period / plot_points".into(),
-                value: format!("{} / {}", self.sweep.samples_per_period, self.plot_points),
-                allowed: "at least 4 / at least 10".into(),
+                field: "plot_points".into(),
+                value: self.plot_points.to_string(),
+                allowed: "at least 10".into(),
             });
         }
         if !(1..=1000).contains(&self.seeds) {

@@ -9,7 +9,8 @@
 //!
 //! and an output `y = j·x` (a point's height, `j` its Jacobian row) has `Y/Z = j·X/Z`. In steady
 //! state the RMS ratio of Eq. 17 is `|Y/Z|`; body acceleration over road acceleration gives the
-//! same ratio, since both carry `−ω²`.
+//! same ratio, since both carry `−ω²`. The dynamic tyre load of a point-contact tyre
+//! `F = k_t δ + c_t δ̇` with `δ = z_r − z_w` is `(k_t + iω c_t)(1 − Z_w/Z)` per metre of road.
 
 use crate::error::ReportError;
 use kangaroo_mechanics::body::PointRef;
@@ -26,6 +27,7 @@ pub struct LinearResponse {
     b_v: DVector<f64>,
     body: DVector<f64>,
     wheel: DVector<f64>,
+    tyre: (f64, f64),
 }
 
 /// Transmissibilities at one frequency [-].
@@ -35,6 +37,10 @@ pub struct Transmissibility {
     pub body_acc: f64,
     /// Suspension deflection (body minus wheel) over road displacement.
     pub deflection: f64,
+    /// Body displacement over road displacement (equal to `body_acc` in a linear model).
+    pub body_z: f64,
+    /// Dynamic tyre load over road displacement [N/m].
+    pub tyre_load: f64,
 }
 
 fn mech(what: &str) -> impl Fn(MechError) -> ReportError + '_ {
@@ -99,11 +105,17 @@ impl LinearResponse {
             b_v,
             body,
             wheel,
+            tyre: system
+                .tyre
+                .as_ref()
+                .map_or((0.0, 0.0), |t| (t.stiffness, t.damping)),
         })
     }
 
-    /// Transmissibilities at frequency `f_hz` [Hz]; `None` if the dynamic stiffness is singular.
-    pub fn at(&self, f_hz: f64) -> Option<Transmissibility> {
+    /// The steady-state response to the road `z_r = Re(e^{iωt})` at `f_hz` [Hz]: the complex
+    /// amplitudes of the independent coordinates' offsets from rest per metre of road;
+    /// `None` if the dynamic stiffness is singular.
+    pub fn state(&self, f_hz: f64) -> Option<DVector<Complex<f64>>> {
         let w = std::f64::consts::TAU * f_hz;
         let c = |re: f64, im: f64| Complex::new(re, im);
         let n = self.m.nrows();
@@ -111,12 +123,31 @@ impl LinearResponse {
             c(self.k[(i, j)] - w * w * self.m[(i, j)], w * self.c[(i, j)])
         });
         let rhs = DVector::from_fn(n, |i, _| c(self.b_z[i], w * self.b_v[i]));
-        let x = a.lu().solve(&rhs)?;
-        let dot = |j: &DVector<f64>| (0..n).fold(c(0.0, 0.0), |s, i| s + x[i] * j[i]);
+        a.lu().solve(&rhs)
+    }
+
+    /// The state at `t = 0` of the steady response to the road `z_r = A sin 2πft`:
+    /// coordinates `A Im X`, then rates `A ω Re X` (what [`kangaroo_sim::RunStart`] takes).
+    pub fn sine_start(&self, f_hz: f64, amplitude_m: f64) -> Option<Vec<f64>> {
+        let x = self.state(f_hz)?;
+        let w = std::f64::consts::TAU * f_hz;
+        let q = x.iter().map(|x| amplitude_m * x.im);
+        let v = x.iter().map(|x| amplitude_m * w * x.re);
+        Some(q.chain(v).collect())
+    }
+
+    /// Transmissibilities at frequency `f_hz` [Hz]; `None` if the dynamic stiffness is singular.
+    pub fn at(&self, f_hz: f64) -> Option<Transmissibility> {
+        let w = std::f64::consts::TAU * f_hz;
+        let x = self.state(f_hz)?;
+        let dot = |j: &DVector<f64>| x.iter().zip(j).map(|(x, j)| x * *j).sum::<Complex<f64>>();
         let (zb, zw) = (dot(&self.body), dot(&self.wheel));
+        let (kt, ct) = self.tyre;
         Some(Transmissibility {
             body_acc: zb.norm(),
             deflection: (zb - zw).norm(),
+            body_z: zb.norm(),
+            tyre_load: (Complex::new(kt, w * ct) * (Complex::new(1.0, 0.0) - zw)).norm(),
         })
     }
 }

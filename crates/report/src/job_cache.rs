@@ -47,7 +47,7 @@ pub(crate) struct JobCache {
     resume: bool,
 }
 
-const MAGIC: &[u8; 16] = b"kangaroo-job-v2\n";
+const MAGIC: &[u8; 16] = b"kangaroo-job-v3\n";
 
 impl JobCache {
     /// Opens the cache of `model` (as integrated) under `config`, removing the results of every
@@ -186,11 +186,21 @@ fn encode(fingerprint: u64, job: &str, result: &JobResult, secs: f64) -> Vec<u8>
             f_hz,
             body_acc,
             deflection,
+            body_z,
+            tyre_load,
+            simulated_s,
         }) => {
             b.push(1);
-            [*f_hz, *body_acc, *deflection]
-                .into_iter()
-                .for_each(|x| f(&mut b, x));
+            [
+                *f_hz,
+                *body_acc,
+                *deflection,
+                *body_z,
+                *tyre_load,
+                *simulated_s,
+            ]
+            .into_iter()
+            .for_each(|x| f(&mut b, x));
         }
     }
     b
@@ -269,6 +279,9 @@ fn decode(bytes: &[u8], fingerprint: u64, job: &str) -> Option<(JobResult, f64)>
             f_hz: r.f()?,
             body_acc: r.f()?,
             deflection: r.f()?,
+            body_z: r.f()?,
+            tyre_load: r.f()?,
+            simulated_s: r.f()?,
         }),
         _ => return None,
     };
@@ -300,6 +313,9 @@ mod tests {
             f_hz: 0.3,
             body_acc: 1.0 / 3.0,
             deflection: 2.5e-300,
+            body_z: -0.0,
+            tyre_load: 1e5,
+            simulated_s: 3.13,
         });
         for result in [JobResult::Trace(trace), point] {
             let bytes = encode(7, "leg impulse bump", &result, 0.25);

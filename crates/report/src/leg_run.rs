@@ -4,7 +4,10 @@ use crate::config::ReproduceConfig;
 use crate::error::ReportError;
 use crate::trace::Trace;
 use kangaroo_road::{Road, RoadSpec};
-use kangaroo_sim::{Mode, Model, RunError, Scenario, run, run_on_road};
+use kangaroo_sim::run::ROAD_TABLE_STEP;
+use kangaroo_sim::{
+    Mode, Model, RunError, RunOutput, RunStart, Scenario, run, run_on_road, run_on_road_from,
+};
 
 /// The model as a reproduction integrates it: the configured solver, if any, replaces the
 /// model's own.
@@ -47,9 +50,36 @@ pub fn leg_run(
         None => run(model, &scenario, controller.as_mut()),
     }
     .map_err(err)?;
+    Ok(trace_of(&out))
+}
+
+/// As [`leg_run`], from `start` (and ending when it says so), the road built here.
+pub fn leg_run_from(
+    model: &Model,
+    scenario: &Scenario,
+    mode: Mode,
+    start: RunStart<'_>,
+    case: &str,
+) -> Result<Trace, ReportError> {
+    let err = |source: RunError| ReportError::Run {
+        case: format!("{case}, {} mode", mode.name()),
+        source,
+    };
+    let road =
+        scenario
+            .road
+            .build_tabulated(scenario.speed_mps(), scenario.duration, ROAD_TABLE_STEP)?;
+    let mut controller = mode.controller(model).map_err(|e| err(e.into()))?;
+    let out = run_on_road_from(model, scenario, road.as_ref(), controller.as_mut(), start)
+        .map_err(err)?;
+    Ok(trace_of(&out))
+}
+
+/// The channels, events and metrics a reproduction keeps of a run.
+fn trace_of(out: &RunOutput) -> Trace {
     let mut trace = Trace::from_trajectory(&out.trajectory);
     trace.stop_contacts = out.events.bump_stops.iter().map(|s| s.contacts).sum();
     trace.lift_offs = out.events.lift_offs;
-    trace.metrics = out.metrics;
-    Ok(trace)
+    trace.metrics = out.metrics.clone();
+    trace
 }

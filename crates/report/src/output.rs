@@ -6,7 +6,7 @@ use crate::claims::claims;
 use crate::document::{html, markdown};
 use crate::error::ReportError;
 use crate::figures::Panel;
-use crate::figures::draw::{Layout, svg};
+use crate::figures::draw::{Axes, Layout, svg};
 use crate::figures::fig12::fig12;
 use crate::figures::fig13::{baseline_panels, fig13};
 use crate::output_dir::OutputDir;
@@ -125,6 +125,7 @@ impl Reproduction {
             cols,
             panel_px: px,
             max_points: points,
+            axes: Axes::default(),
         };
         let specs: [(&str, &str, &[Panel], Layout); 3] = [
             (

@@ -9,6 +9,7 @@ use crate::trace::Trace;
 use kangaroo_analysis::metrics::{MetricsAccumulator, MetricsSetup, Sample};
 use kangaroo_mechanics::System;
 use kangaroo_road::Road;
+use kangaroo_sim::RunStart;
 use kangaroo_sim::integrator::{Integrator, OdeSystem, SolverParams, StepError};
 use kangaroo_sim::plant::Plant;
 
@@ -31,10 +32,35 @@ pub fn quarter_car_run(
     sampling: &Sampling,
     case: &str,
 ) -> Result<Trace, ReportError> {
+    let start = RunStart {
+        offset: &[],
+        done: &mut |_, _| false,
+    };
+    quarter_car_run_from(system, road, duration_s, sampling, case, start)
+}
+
+/// As [`quarter_car_run`], from `start` and ending when it says so.
+pub fn quarter_car_run_from(
+    system: &System,
+    road: &dyn Road,
+    duration_s: f64,
+    sampling: &Sampling,
+    case: &str,
+    start: RunStart<'_>,
+) -> Result<Trace, ReportError> {
     let fail = |t: f64, why: String| ReportError::Baseline(format!("{case} at t = {t} s: {why}"));
     let mut plant = Plant::new(system, road);
     let n = plant.dof();
     let mut y = plant.initial_state();
+    if !start.offset.is_empty() {
+        if start.offset.len() != 2 * n {
+            return Err(fail(
+                0.0,
+                format!("a start of {} numbers, not {}", start.offset.len(), 2 * n),
+            ));
+        }
+        y.iter_mut().zip(start.offset).for_each(|(y, d)| *y += d);
+    }
     let mut dy = vec![0.0; y.len()];
     let mut int = Integrator::new(sampling.solver, y.len());
     let samples = (duration_s / sampling.period_s).round() as usize;
@@ -86,9 +112,13 @@ pub fn quarter_car_run(
         plant
             .rhs(t1, &y, &mut dy)
             .map_err(|e| fail(t1, e.to_string()))?;
-        metrics.push(&sample(&y, &dy, &plant), []);
+        let s = sample(&y, &dy, &plant);
+        metrics.push(&s, []);
         if (k + 1) % sampling.record_every == 0 {
             record(t1, &y, &dy, &plant, &mut trace);
+        }
+        if (start.done)(t1, &s) {
+            break;
         }
     }
     trace.metrics = metrics.finish();

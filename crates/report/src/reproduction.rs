@@ -3,20 +3,19 @@
 
 use crate::baseline::{Baseline, quarter_car_system, tune};
 use crate::cases::{Case, cases};
+use crate::compare::System;
 use crate::config::ReproduceConfig;
 use crate::engine::run_all;
 use crate::error::ReportError;
-use crate::exact::LinearResponse;
 use crate::job_cache::{CacheDir, JobCache, JobResult as Done};
 use crate::leg_run::{leg_run, reproduction_model};
 use crate::linear_prediction::{LinearPrediction, linear_predictions};
 use crate::quarter_car_run::{Sampling, quarter_car_run};
 use crate::response::FrequencyResponse;
-use crate::sweep::{SweepRun, slowest_time_constant};
+use crate::sweep_engine::SweepEngine;
 use crate::table6::{Table6Out, table6};
 use crate::table7::{Table7Row, table7};
 use crate::trace::Trace;
-use kangaroo_mechanics::body::PointRef;
 use kangaroo_mechanics::modes;
 use kangaroo_road::{Road, RoadError};
 use kangaroo_sim::run::ROAD_TABLE_STEP;
@@ -71,8 +70,7 @@ type SharedRoad = OnceLock<Result<Box<dyn Road>, RoadError>>;
 enum Job {
     Leg { case: usize, run: usize, mode: Mode },
     Baseline { case: usize, run: usize },
-    LegSweep { f: usize, mode: Mode },
-    BaselineSweep { f: usize },
+    Sweep { f: usize, system: System },
 }
 
 /// Runs the reproduction of `model` with `config`.
@@ -103,23 +101,7 @@ pub fn reproduce_cached(
     let leg_lin = modes(&leg_sys.system).map_err(mech("leg modes"))?;
     let baseline = tune(&model, &leg_lin)?;
     let qc = quarter_car_system(&baseline.params)?;
-    let qc_lin = modes(&qc).map_err(mech("quarter car modes"))?;
-    let leg_exact = LinearResponse::new(
-        &leg_sys.system,
-        &leg_lin,
-        &leg_sys.body_centroid,
-        &leg_sys.wheel_centre,
-    )?;
-    let qc_exact = LinearResponse::new(
-        &qc,
-        &qc_lin,
-        &PointRef::on(1, [0.0; 2]),
-        &PointRef::on(0, [0.0; 2]),
-    )?;
-    let (tau_leg, tau_qc) = (
-        slowest_time_constant(&leg_lin.eigenvalues),
-        slowest_time_constant(&qc_lin.eigenvalues),
-    );
+    let sweep = SweepEngine::new(&model, &config.sweep, Some(&baseline))?;
     let cases = cases(config);
     let freqs = config.sweep.grid.frequencies();
     let ts = model.control.sample_period;
@@ -141,17 +123,20 @@ pub fn reproduce_cached(
         }
     }
     for f in 0..freqs.len() {
-        jobs.extend(Mode::ALL.map(|mode| Job::LegSweep { f, mode }));
-        jobs.push(Job::BaselineSweep { f });
+        jobs.extend(Mode::ALL.map(|mode| Job::Sweep {
+            f,
+            system: System::Leg(mode),
+        }));
+        jobs.push(Job::Sweep {
+            f,
+            system: System::QuarterCar,
+        });
     }
     // Relative cost: simulated seconds, the quarter car being far cheaper per second.
     let cost = |i: usize| match jobs[i] {
         Job::Leg { case, .. } => cases[case].duration_s,
         Job::Baseline { case, .. } => 0.1 * cases[case].duration_s,
-        Job::LegSweep { f, .. } => SweepRun::new(&config.sweep, freqs[f], ts, tau_leg).duration_s,
-        Job::BaselineSweep { f } => {
-            0.1 * SweepRun::new(&config.sweep, freqs[f], ts, tau_qc).duration_s
-        }
+        Job::Sweep { f, system } => sweep.cost(system, freqs[f]),
     };
     // A name for each job, unique within the reproduction (the cache's file names).
     let name = |i: usize| match jobs[i] {
@@ -163,8 +148,11 @@ pub fn reproduce_cached(
             let c = &cases[case];
             format!("baseline {} {run} {}", c.key, c.runs[run].0)
         }
-        Job::LegSweep { f, mode } => format!("sweep leg {} {f}", mode.name()),
-        Job::BaselineSweep { f } => format!("sweep baseline {f}"),
+        Job::Sweep {
+            f,
+            system: System::Leg(mode),
+        } => format!("sweep leg {} {f}", mode.name()),
+        Job::Sweep { f, .. } => format!("sweep baseline {f}"),
     };
     // Each time-domain road is tabulated once and shared by its runs in every mode and by the
     // baseline (the same table each would build: the results do not change).
@@ -210,34 +198,7 @@ pub fn reproduce_cached(
                 quarter_car_run(&qc, road(case, run)?, c.duration_s, &sampling(1), &label)
                     .map(Done::Trace)
             }
-            Job::LegSweep { f, mode } => {
-                let s = SweepRun::new(&config.sweep, freqs[f], ts, tau_leg);
-                let label = format!("sweep {} Hz", freqs[f]);
-                let tr = leg_run(
-                    &model,
-                    &s.road,
-                    None,
-                    36.0,
-                    s.duration_s,
-                    mode,
-                    s.record_every,
-                    &label,
-                )?;
-                Ok(Done::Point(s.measure(freqs[f], &tr)))
-            }
-            Job::BaselineSweep { f } => {
-                let s = SweepRun::new(&config.sweep, freqs[f], ts, tau_qc);
-                let road = s.road.build_for(10.0, s.duration_s)?;
-                let label = format!("baseline sweep {} Hz", freqs[f]);
-                let tr = quarter_car_run(
-                    &qc,
-                    road.as_ref(),
-                    s.duration_s,
-                    &sampling(s.record_every),
-                    &label,
-                )?;
-                Ok(Done::Point(s.measure(freqs[f], &tr)))
-            }
+            Job::Sweep { f, system } => sweep.point(system, freqs[f]).map(Done::Point),
         }
     };
     let resumed = AtomicUsize::new(0);
@@ -270,8 +231,10 @@ pub fn reproduce_cached(
         let group = match job {
             Job::Leg { mode, .. } => format!("time domain, leg, {}", mode.name()),
             Job::Baseline { .. } => "time domain, quarter car".to_string(),
-            Job::LegSweep { mode, .. } => format!("sweep, leg, {}", mode.name()),
-            Job::BaselineSweep { .. } => "sweep, quarter car".to_string(),
+            Job::Sweep { system, .. } => match system {
+                System::Leg(mode) => format!("sweep, leg, {}", mode.name()),
+                System::QuarterCar => "sweep, quarter car".to_string(),
+            },
         };
         match timing.iter_mut().find(|(g, _)| *g == group) {
             Some((_, t)) => *t += secs,
@@ -282,21 +245,23 @@ pub fn reproduce_cached(
         match (*job, out) {
             (Job::Leg { case, run, .. }, Done::Trace(t)) => leg[case][run].push(t),
             (Job::Baseline { case, .. }, Done::Trace(t)) => baseline_runs[case].push(t),
-            (Job::LegSweep { mode, .. }, Done::Point(p)) => response.leg[mode as usize].push(p),
-            (Job::BaselineSweep { .. }, Done::Point(p)) => response.baseline.push(p),
+            (Job::Sweep { system, .. }, Done::Point(p)) => match system {
+                System::Leg(mode) => response.leg[mode as usize].push(p),
+                System::QuarterCar => response.baseline.push(p),
+            },
             _ => unreachable!("each job returns its own kind of result"),
         }
     }
-    response.fill_exact(&leg_exact, &qc_exact);
-    response.settle_s = [
-        config.sweep.settle_time_constants * tau_leg,
-        config.sweep.settle_time_constants * tau_qc,
-    ];
+    let leg_exact = &sweep.leg().exact;
+    if let Some(qc) = sweep.quarter_car() {
+        response.fill_exact(leg_exact, &qc.exact);
+    }
+    response.settle_s = sweep.settle_s();
     let table6 = table6(config)?;
     let s = &model.leg.stops;
     let limits = [s.theta1, s.theta2, s.theta3].map(|t| [t.min_deg, t.max_deg]);
     let table7 = table7(&cases, &leg, &baseline_runs, &limits)?;
-    let linear = linear_predictions(&cases, &leg_exact);
+    let linear = linear_predictions(&cases, leg_exact);
     Ok(Reproduction {
         config: config.clone(),
         model,

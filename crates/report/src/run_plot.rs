@@ -4,8 +4,8 @@
 //! channels of `trajectory.csv` into `plot.svg` and `plot.png`.
 
 use crate::error::ReportError;
-use crate::figures::draw::{Layout, png, svg};
-use crate::figures::panel::Stroke;
+use crate::figures::draw::{Axes, Layout, png, svg};
+use crate::figures::panel::{Mark, Span, Stroke};
 use crate::figures::{Panel, Series};
 use kangaroo_sim::output::write_atomic;
 use std::collections::HashMap;
@@ -84,6 +84,7 @@ pub fn run_panels(ch: &Channels) -> Vec<Panel> {
             x: x.clone(),
             series,
             y_cap: None,
+            spans: Vec::new(),
         })
     };
     [
@@ -159,13 +160,77 @@ pub fn run_panels(ch: &Channels) -> Vec<Panel> {
     .collect()
 }
 
-/// Writes `dir/plot.svg` and `dir/plot.png` of `ch`; returns the paths.
+/// The bump-stop limits `(channel, min, max)` [deg] of the model in `dir/summary.json`
+/// (none if it is missing or has none).
+pub fn stop_limits(dir: &Path) -> Vec<(String, f64, f64)> {
+    let Ok(text) = std::fs::read_to_string(dir.join("summary.json")) else {
+        return Vec::new();
+    };
+    let Ok(v) = serde_json::from_str::<serde_json::Value>(&text) else {
+        return Vec::new();
+    };
+    let Some(stops) = v["model"]["leg"]["stops"].as_object() else {
+        return Vec::new();
+    };
+    stops
+        .iter()
+        .filter_map(|(name, s)| {
+            let (lo, hi) = (s["min_deg"].as_f64()?, s["max_deg"].as_f64()?);
+            Some((format!("{name}_deg"), lo, hi))
+        })
+        .collect()
+}
+
+/// Spans of the recorded rows where `on(row)` holds, each from its first row to the row
+/// after its last (so that a single row shows).
+fn spans_where(t: &[f64], mark: Mark, on: impl Fn(usize) -> bool) -> Vec<Span> {
+    let mut out = Vec::new();
+    let mut from = None;
+    for i in 0..=t.len() {
+        match (from, i < t.len() && on(i)) {
+            (None, true) => from = Some(t[i]),
+            (Some(f), false) => {
+                let to = t.get(i).copied().unwrap_or(t[i - 1]);
+                out.push(Span { from: f, to, mark });
+                from = None;
+            }
+            _ => {}
+        }
+    }
+    out
+}
+
+/// The spans of the run in `ch` with a bump stop in contact (a rod angle beyond one of
+/// `limits`, as [`stop_limits`] gives them) or the tyre off the ground (no tyre load).
+pub fn run_spans(ch: &Channels, limits: &[(String, f64, f64)]) -> Vec<Span> {
+    let t = ch.get("t_s").map(Vec::as_slice).unwrap_or_default();
+    let beyond = |i: usize| {
+        limits.iter().any(|(name, lo, hi)| {
+            ch.get(name)
+                .and_then(|v| v.get(i))
+                .is_some_and(|a| a < lo || a > hi)
+        })
+    };
+    let mut spans = spans_where(t, Mark::StopContact, beyond);
+    if let Some(tyre) = ch.get("tyre_force_n") {
+        spans.extend(spans_where(t, Mark::LiftOff, |i| tyre[i] <= 0.0));
+    }
+    spans
+}
+
+/// Writes `dir/plot.svg` and `dir/plot.png` of `ch`, stop contacts and lift-off shaded;
+/// returns the paths.
 pub fn write_run_plot(dir: &Path, ch: &Channels) -> Result<Vec<PathBuf>, ReportError> {
-    let panels = run_panels(ch);
+    let spans = run_spans(ch, &stop_limits(dir));
+    let mut panels = run_panels(ch);
+    for p in &mut panels {
+        p.spans = spans.clone();
+    }
     let layout = Layout {
         cols: 2,
         panel_px: (640, 320),
         max_points: 4000,
+        axes: Axes::default(),
     };
     let io = |p: &Path| {
         let path = p.display().to_string();

@@ -5,9 +5,13 @@
 //!
 //! with `z` the body acceleration over `x_r` the road acceleration (`H_a`), and the suspension
 //! deflection over the road displacement (`H_d`). Both integrals are sample means over the same
-//! recorded instants.
+//! recorded instants. The same ratio gives the body displacement over the road displacement
+//! (`H_z`) and the dynamic tyre load (tyre force minus static) per metre of road displacement.
+//!
+//! This is the paper's procedure ([`SweepMethod::Paper`]); `crate::steady_state` measures the
+//! same ratios from the periodic steady state.
 
-use crate::config::SweepConfig;
+use crate::config::{SweepConfig, SweepMethod};
 use crate::trace::Trace;
 use kangaroo_analysis::stats::rms;
 use kangaroo_road::{RoadKind, RoadSpec, Sine};
@@ -22,6 +26,12 @@ pub struct SweepPoint {
     pub body_acc: f64,
     /// Suspension dynamic deflection transmissibility H_d [-].
     pub deflection: f64,
+    /// Body displacement transmissibility H_z [-].
+    pub body_z: f64,
+    /// Dynamic tyre load per road displacement, RMS over RMS [N/m].
+    pub tyre_load: f64,
+    /// Simulated time of the run [s].
+    pub simulated_s: f64,
 }
 
 /// How one frequency is simulated and measured.
@@ -60,14 +70,30 @@ impl SweepRun {
         }
     }
 
-    /// Eq. 17 on the last measured rows of `trace`.
-    pub fn measure(&self, f_hz: f64, trace: &Trace) -> SweepPoint {
+    /// Eq. 17 on the last measured rows of `trace`, the tyre's static load being
+    /// `static_tyre_n` [N].
+    pub fn measure(&self, f_hz: f64, trace: &Trace, static_tyre_n: f64) -> SweepPoint {
         let from = trace.len().saturating_sub(self.measured_rows);
         let r = |x: &[f64]| rms(&x[from..]);
+        let dynamic: Vec<f64> = trace.tyre_force.iter().map(|f| f - static_tyre_n).collect();
+        let road = r(&trace.road_z);
         SweepPoint {
             f_hz,
             body_acc: r(&trace.body_acc) / r(&trace.road_acc),
-            deflection: r(&trace.deflection) / r(&trace.road_z),
+            deflection: r(&trace.deflection) / road,
+            body_z: r(&trace.body_z) / road,
+            tyre_load: r(&dynamic) / road,
+            simulated_s: trace.t.last().copied().unwrap_or(0.0),
+        }
+    }
+}
+
+impl SweepMethod {
+    /// Its name on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            SweepMethod::Paper => "paper",
+            SweepMethod::Steady => "steady",
         }
     }
 }

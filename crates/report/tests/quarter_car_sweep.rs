@@ -25,6 +25,10 @@ fn swept_quarter_car_matches_exact_response_within_two_percent() {
     let cfg = SweepConfig::default();
     let solver = ReproduceConfig::default().solver.unwrap();
     let freqs = cfg.grid.frequencies();
+    let static_tyre = qc
+        .tyre
+        .as_ref()
+        .map_or(0.0, |t| t.stiffness * t.static_deflection);
     assert_eq!(freqs.len(), 115);
     let mut worst: f64 = 0.0;
     for &f in &freqs {
@@ -36,7 +40,7 @@ fn swept_quarter_car_matches_exact_response_within_two_percent() {
             solver,
         };
         let tr = quarter_car_run(&qc, road.as_ref(), run.duration_s, &sampling, "test").unwrap();
-        let swept = run.measure(f, &tr);
+        let swept = run.measure(f, &tr, static_tyre);
         let e = exact.at(f).unwrap();
         for (s, x, what) in [
             (swept.body_acc, e.body_acc, "H_a"),

@@ -41,3 +41,58 @@ fn a_simulate_trajectory_plots_with_muscle_panels_only_when_active() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// A run that hits its stops and leaves the road (the paper's 0.1 m bump at 36 km/h on the
+/// passive leg) has both kinds of span, at the rows where the angles pass the limits of its
+/// summary and the tyre load is zero; a run at rest has none.
+#[test]
+fn stop_contacts_and_lift_off_are_shaded_where_they_happen() {
+    use kangaroo_report::figures::panel::Mark;
+    use kangaroo_report::run_plot::run_spans;
+    let scenario = Scenario {
+        road: RoadSpec::parse("bump").unwrap(),
+        duration: 2.0,
+        ..Scenario::default()
+    };
+    let out = run_mode(&Model::default(), &scenario, Mode::Passive).unwrap();
+    let ch: std::collections::HashMap<String, Vec<f64>> = kangaroo_sim::trajectory::COLUMNS
+        .iter()
+        .map(|c| (c.to_string(), out.trajectory.channel(c).unwrap()))
+        .collect();
+    let s = &Model::default().leg.stops;
+    let limits: Vec<(String, f64, f64)> = [
+        ("theta1", s.theta1),
+        ("theta2", s.theta2),
+        ("theta3", s.theta3),
+    ]
+    .into_iter()
+    .map(|(n, l)| (format!("{n}_deg"), l.min_deg, l.max_deg))
+    .collect();
+    let spans = run_spans(&ch, &limits);
+    let contacts: u64 = out.events.bump_stops.iter().map(|b| b.contacts).sum();
+    let stop_spans = spans.iter().filter(|s| s.mark == Mark::StopContact).count();
+    assert_eq!(
+        stop_spans > 0,
+        contacts > 0,
+        "{contacts} contacts, {stop_spans} spans"
+    );
+    let lift = spans.iter().filter(|s| s.mark == Mark::LiftOff).count();
+    assert_eq!(lift > 0, out.events.lift_offs > 0);
+    assert!(
+        stop_spans + lift > 0,
+        "the bump should reach a stop or lift the wheel"
+    );
+    for sp in &spans {
+        assert!(sp.from < sp.to && sp.from >= 0.0 && sp.to <= 2.0, "{sp:?}");
+    }
+    let flat = Scenario {
+        duration: 0.5,
+        ..Scenario::default()
+    };
+    let rest = run_mode(&Model::default(), &flat, Mode::Passive).unwrap();
+    let ch: std::collections::HashMap<String, Vec<f64>> = kangaroo_sim::trajectory::COLUMNS
+        .iter()
+        .map(|c| (c.to_string(), rest.trajectory.channel(c).unwrap()))
+        .collect();
+    assert!(run_spans(&ch, &limits).is_empty());
+}

@@ -38,6 +38,6 @@ mod validate;
 pub use error::{ModelError, RunError};
 pub use mode::Mode;
 pub use model::Model;
-pub use run::{RunOutput, run, run_mode, run_on_road, run_with_stop};
+pub use run::{RunOutput, RunStart, run, run_mode, run_on_road, run_on_road_from, run_with_stop};
 pub use scenario::Scenario;
 pub use start_check::StartCheck;

@@ -12,7 +12,7 @@ use crate::plant::Plant;
 use crate::recorder::Recorder;
 use crate::scenario::Scenario;
 use crate::trajectory::Trajectory;
-use kangaroo_analysis::metrics::{Metrics, MetricsAccumulator};
+use kangaroo_analysis::metrics::{Metrics, MetricsAccumulator, Sample};
 use kangaroo_control::Controller;
 use kangaroo_mechanics::{Balance, Leg, Preloads, equilibrium_leg};
 use kangaroo_road::Road;
@@ -211,6 +211,28 @@ pub fn run_on_road(
     run_on_road_with_stop(model, scenario, road, controller, &mut || false)
 }
 
+/// Where a run starts, and when it may end before its duration (a frequency sweep started in
+/// its periodic steady state and stopped once it has converged).
+pub struct RunStart<'a> {
+    /// Offset from rest of the independent coordinates, then of their rates (2 × dof
+    /// numbers), or empty: the run starts at rest.
+    pub offset: &'a [f64],
+    /// Asked after every controller sample with its time [s] and metric sample: `true` ends
+    /// the run there, normally, its outputs covering the samples so far.
+    pub done: &'a mut dyn FnMut(f64, &Sample) -> bool,
+}
+
+/// [`run_on_road`] from `start`.
+pub fn run_on_road_from(
+    model: &Model,
+    scenario: &Scenario,
+    road: &dyn Road,
+    controller: &mut dyn Controller,
+    start: RunStart<'_>,
+) -> Result<RunOutput, RunError> {
+    run_loop(model, scenario, road, controller, &mut || false, start)
+}
+
 /// [`run_on_road`] with the `stop` of [`run_with_stop`].
 fn run_on_road_with_stop(
     model: &Model,
@@ -218,6 +240,22 @@ fn run_on_road_with_stop(
     road: &dyn Road,
     controller: &mut dyn Controller,
     stop: &mut dyn FnMut() -> bool,
+) -> Result<RunOutput, RunError> {
+    let start = RunStart {
+        offset: &[],
+        done: &mut |_, _| false,
+    };
+    run_loop(model, scenario, road, controller, stop, start)
+}
+
+/// The driver loop of every leg run.
+fn run_loop(
+    model: &Model,
+    scenario: &Scenario,
+    road: &dyn Road,
+    controller: &mut dyn Controller,
+    stop: &mut dyn FnMut() -> bool,
+    start: RunStart<'_>,
 ) -> Result<RunOutput, RunError> {
     model.validate()?;
     scenario.validate(model.control.sample_period)?;
@@ -236,6 +274,13 @@ fn run_on_road_with_stop(
     };
     let n = plant.dof();
     let mut y = plant.initial_state();
+    if !(start.offset.is_empty() || start.offset.len() == 2 * n) {
+        return Err(RunError::from(ModelError::Invalid {
+            key: "start offset".into(),
+            value: format!("{} numbers", start.offset.len()),
+            allowed: format!("{} (the leg's coordinates, then their rates)", 2 * n),
+        }));
+    }
     let mut dy = vec![0.0; y.len()];
     let mut integrator = Integrator::new(model.solver, y.len());
     let ts = model.control.sample_period;
@@ -259,9 +304,15 @@ fn run_on_road_with_stop(
             value: ts.to_string(),
             allowed: e.to_string(),
         })?;
+    // The recorder has taken its references at rest; a run that starts elsewhere moves now.
+    if !start.offset.is_empty() {
+        y.iter_mut().zip(start.offset).for_each(|(y, d)| *y += d);
+        plant.rhs(t, &y, &mut dy).map_err(mech(t, 0))?;
+    }
     let (sample, touching) = rec.metric_sample(&plant);
     metrics.push(&sample, touching);
     traj.push(&rec.row(&plant, t, &y));
+    let mut ran = samples;
     for k in 0..samples {
         if k.is_multiple_of(STOP_CHECK_SAMPLES) && stop() {
             return Err(RunError::Interrupted { t, sample: k });
@@ -305,8 +356,12 @@ fn run_on_road_with_stop(
         if ((k + 1) as usize).is_multiple_of(scenario.record_every) {
             traj.push(&rec.row(&plant, t, &y));
         }
+        if (start.done)(t, &sample) {
+            ran = k + 1;
+            break;
+        }
     }
-    let duration = samples as f64 * ts;
+    let duration = ran as f64 * ts;
     for p in &mut events.pams {
         p.saturated_fraction = if duration > 0.0 {
             p.saturated_time_s / duration

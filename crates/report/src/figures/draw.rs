@@ -1,7 +1,7 @@
 //! Drawing panels with plotters, as SVG text (inlined in the HTML report) and as PNG files,
 //! labelled with the embedded DejaVu Sans (registered once; no system font is needed).
 
-use super::panel::{Panel, Stroke, decimate};
+use super::panel::{Mark, Panel, Stroke, decimate};
 use crate::error::ReportError;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -21,6 +21,14 @@ const PALETTE: [RGBColor; 6] = [
     RGBColor(148, 103, 189),
     RGBColor(255, 127, 14),
 ];
+
+/// Shading of a marked span.
+fn mark_colour(mark: Mark) -> RGBColor {
+    match mark {
+        Mark::StopContact => RGBColor(255, 127, 14),
+        Mark::LiftOff => RGBColor(31, 119, 180),
+    }
+}
 
 /// Registers the font once per process.
 fn font() -> Result<(), ReportError> {
@@ -44,6 +52,17 @@ pub struct Layout {
     pub panel_px: (u32, u32),
     /// Largest number of points drawn per series.
     pub max_points: usize,
+    /// The axes' scales.
+    pub axes: Axes,
+}
+
+/// How the axes are scaled.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Axes {
+    /// Frequency axes (an x column `f_…`) linear instead of logarithmic.
+    pub linear_frequency: bool,
+    /// Logarithmic y axes (values ≤ 0 are not drawn).
+    pub log_y: bool,
 }
 
 impl Layout {
@@ -67,10 +86,27 @@ macro_rules! chart_body {
             .light_line_style(RGBColor(235, 235, 235))
             .draw()
             .map_err(e)?;
+        // Shaded spans under the curves, one legend entry per kind.
+        for mark in [Mark::StopContact, Mark::LiftOff] {
+            let fill = mark_colour(mark).mix(0.25).filled();
+            let rects: Vec<_> = p
+                .spans
+                .iter()
+                .filter(|s| s.mark == mark)
+                .map(|s| Rectangle::new([(s.from, y0), (s.to, y1)], fill))
+                .collect();
+            if !rects.is_empty() {
+                chart
+                    .draw_series(rects)
+                    .map_err(e)?
+                    .label(mark.label())
+                    .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 16, y + 5)], fill));
+            }
+        }
         for s in &p.series {
             let pts: Vec<(f64, f64)> = decimate(&p.x, &s.y, layout.max_points)
                 .into_iter()
-                .filter(|(_, y)| y.is_finite())
+                .filter(|(_, y)| y.is_finite() && (*y > 0.0 || !layout.axes.log_y))
                 .map(|(x, y)| (x, y.clamp(y0, y1)))
                 .collect();
             let style = PALETTE[s.colour % PALETTE.len()].stroke_width(1);
@@ -117,7 +153,11 @@ where
     for (p, area) in panels.iter().zip(areas.iter()) {
         let x0 = p.x.first().copied().unwrap_or(0.0);
         let x1 = p.x.last().copied().unwrap_or(1.0).max(x0 + 1e-9);
-        let (y0, y1) = p.y_range();
+        let (y0, y1) = if layout.axes.log_y {
+            p.y_range_positive()
+        } else {
+            p.y_range()
+        };
         let builder = || {
             let mut b = ChartBuilder::on(area);
             b.caption(&p.title, ("sans-serif", 15))
@@ -126,15 +166,32 @@ where
                 .y_label_area_size(62);
             b
         };
-        // Frequency axes (an x column `f_…`) are logarithmic, time axes linear.
-        if p.x_name.starts_with("f_") && x0 > 0.0 {
-            let mut chart = builder()
-                .build_cartesian_2d((x0..x1).log_scale(), y0..y1)
-                .map_err(e)?;
-            chart_body!(chart, p, layout, y0, y1, e);
-        } else {
-            let mut chart = builder().build_cartesian_2d(x0..x1, y0..y1).map_err(e)?;
-            chart_body!(chart, p, layout, y0, y1, e);
+        // Frequency axes (an x column `f_…`) are logarithmic unless asked otherwise, time
+        // axes linear; y axes as the layout says.
+        let log_x = p.x_name.starts_with("f_") && x0 > 0.0 && !layout.axes.linear_frequency;
+        match (log_x, layout.axes.log_y) {
+            (true, true) => {
+                let mut chart = builder()
+                    .build_cartesian_2d((x0..x1).log_scale(), (y0..y1).log_scale())
+                    .map_err(e)?;
+                chart_body!(chart, p, layout, y0, y1, e);
+            }
+            (true, false) => {
+                let mut chart = builder()
+                    .build_cartesian_2d((x0..x1).log_scale(), y0..y1)
+                    .map_err(e)?;
+                chart_body!(chart, p, layout, y0, y1, e);
+            }
+            (false, true) => {
+                let mut chart = builder()
+                    .build_cartesian_2d(x0..x1, (y0..y1).log_scale())
+                    .map_err(e)?;
+                chart_body!(chart, p, layout, y0, y1, e);
+            }
+            (false, false) => {
+                let mut chart = builder().build_cartesian_2d(x0..x1, y0..y1).map_err(e)?;
+                chart_body!(chart, p, layout, y0, y1, e);
+            }
         }
     }
     root.present().map_err(e)

@@ -35,6 +35,7 @@ fn panel(id: &str, title: &str, y_label: &str, t: &[f64], series: Vec<Series>) -
         x: t.to_vec(),
         series,
         y_cap: None,
+        spans: Vec::new(),
     }
 }
 

@@ -20,6 +20,7 @@ fn panel(id: &str, title: &str, y_label: &str, f: &[f64], series: Vec<Series>) -
             .find(|s| s.stroke == Stroke::Dashed)
             .map(|s| 3.0 * s.y.iter().copied().fold(0.0, f64::max)),
         series,
+        spans: Vec::new(),
     }
 }
 

@@ -28,6 +28,37 @@ pub struct Series {
     pub stroke: Stroke,
 }
 
+/// What a shaded span of the time axis marks.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Mark {
+    /// A bump stop is in contact.
+    StopContact,
+    /// The tyre carries no load (off the ground).
+    LiftOff,
+}
+
+impl Mark {
+    /// Its legend label.
+    pub fn label(self) -> &'static str {
+        match self {
+            Mark::StopContact => "bump stop in contact",
+            Mark::LiftOff => "tyre off the ground",
+        }
+    }
+}
+
+/// A shaded span `[from, to]` of the x axis.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Span {
+    /// Start [x unit].
+    pub from: f64,
+    /// End [x unit].
+    pub to: f64,
+    /// What it marks.
+    pub mark: Mark,
+}
+
 /// A panel of a figure.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Panel {
@@ -47,6 +78,8 @@ pub struct Panel {
     pub series: Vec<Series>,
     /// Upper end of the drawn y axis, if curves beyond it are clipped (the CSV keeps them).
     pub y_cap: Option<f64>,
+    /// Shaded spans of the x axis (stop contacts, lift-off), drawn under the curves.
+    pub spans: Vec<Span>,
 }
 
 impl Panel {
@@ -86,6 +119,27 @@ impl Panel {
         let hi = self.y_cap.map_or(hi, |c| hi.min(c));
         let pad = 0.05 * (hi - lo);
         (lo - pad, hi + pad)
+    }
+}
+
+impl Panel {
+    /// Range of the positive finite values [min, max], widened by 10 % on a log scale (a
+    /// decade around 1 if there are none): the range of a logarithmic y axis.
+    pub fn y_range_positive(&self) -> (f64, f64) {
+        let (lo, hi) = self
+            .series
+            .iter()
+            .flat_map(|s| s.y.iter().copied())
+            .filter(|v| v.is_finite() && *v > 0.0)
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                (a.min(v), b.max(v))
+            });
+        if !lo.is_finite() {
+            return (0.3, 3.0);
+        }
+        let hi = self.y_cap.map_or(hi, |c| hi.min(c)).max(lo);
+        let pad = 1.1f64.max((hi / lo).powf(0.05));
+        (lo / pad, hi * pad)
     }
 }
 

@@ -1,0 +1,229 @@
+//! `kangaroo response`: the stepped-sine frequency response (Eqs. 16, 17) of the leg in any
+//! modes and of the quarter car, with the exact linearised response beside each linear system:
+//! `DIR/response_<system>.csv`, `response.json` and log–log plots (`response.svg`, `.png`).
+
+use crate::Failure;
+use crate::args::Global;
+use crate::model_cmd::resolve;
+use clap::{Args, ValueEnum};
+use kangaroo_report::figures::draw::Axes;
+use kangaroo_report::response_sweep::log_spaced;
+use kangaroo_report::{
+    FrequencyGrid, ReportError, ReproduceConfig, ResponseConfig, SweepConfig, SweepMethod, System,
+    response,
+};
+use std::path::PathBuf;
+
+/// How each frequency is simulated.
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub enum SweepArg {
+    /// From the linearised periodic steady state until the RMS has converged.
+    Steady,
+    /// The paper's procedure: from rest, transient dropped, RMS over the last K periods.
+    Paper,
+}
+
+impl SweepArg {
+    /// The library's method.
+    pub fn method(self) -> SweepMethod {
+        match self {
+            SweepArg::Steady => SweepMethod::Steady,
+            SweepArg::Paper => SweepMethod::Paper,
+        }
+    }
+}
+
+/// Scale of a frequency axis.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum FrequencyAxis {
+    /// Logarithmic.
+    Log,
+    /// Linear.
+    Linear,
+}
+
+/// `kangaroo response`.
+#[derive(Debug, Args)]
+pub struct ResponseArgs {
+    /// Comma-separated systems: the leg in any mode (passive, fuzzy, pid, bias, skyhook,
+    /// groundhook, hybrid) and quarter-car.
+    #[arg(long, default_value = "passive,fuzzy,pid,quarter-car")]
+    pub systems: String,
+    /// Lowest frequency [Hz] of the log-spaced grid.
+    #[arg(
+        long,
+        alias = "from",
+        default_value_t = 0.1,
+        allow_negative_numbers = true
+    )]
+    pub f_min: f64,
+    /// Highest frequency [Hz] of the log-spaced grid.
+    #[arg(
+        long,
+        alias = "to",
+        default_value_t = 25.0,
+        allow_negative_numbers = true
+    )]
+    pub f_max: f64,
+    /// Number of log-spaced frequencies.
+    #[arg(long, default_value_t = 60)]
+    pub points: usize,
+    /// Explicit comma-separated frequencies [Hz], in place of --f-min/--f-max/--points.
+    #[arg(long, allow_hyphen_values = true, conflicts_with_all = ["f_min", "f_max", "points"])]
+    pub freqs: Option<String>,
+    /// Road amplitude A [m] of the sine z = A sin 2πft (Eq. 16).
+    #[arg(long, default_value_t = 0.01, allow_negative_numbers = true)]
+    pub amplitude: f64,
+    /// How each frequency is simulated: `steady` (from the linearised steady state until the
+    /// RMS has converged) or `paper` (transient dropped, K = 10 periods).
+    #[arg(long, value_enum, default_value = "steady")]
+    pub sweep: SweepArg,
+    /// Scale of the plots' frequency axes.
+    #[arg(long, value_enum, default_value = "log")]
+    pub frequency_axis: FrequencyAxis,
+    /// Worker threads (default: one per core); the results do not depend on it.
+    #[arg(long, value_name = "N")]
+    pub threads: Option<usize>,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+    /// Integrate with the model's own solver settings instead of RK4 at the controller
+    /// period (as `reproduce` does).
+    #[arg(long)]
+    pub model_solver: bool,
+    /// Output directory (created if missing).
+    #[arg(long, default_value = "response")]
+    pub out: PathBuf,
+}
+
+/// The frequencies of the flags, checked against the controller period `ts` [s].
+fn frequencies(a: &ResponseArgs, ts: f64) -> Result<Vec<f64>, ReportError> {
+    let f = match &a.freqs {
+        Some(list) => list
+            .split(',')
+            .map(|x| {
+                let v: f64 = x.trim().parse().map_err(|_| ReportError::Input {
+                    flag: "--freqs".into(),
+                    value: list.clone(),
+                    allowed: format!("comma-separated numbers [Hz] (`{}` is not one)", x.trim()),
+                })?;
+                Ok(v)
+            })
+            .collect::<Result<Vec<f64>, ReportError>>()?,
+        None => log_spaced(a.f_min, a.f_max, a.points)?,
+    };
+    let limit = 0.25 / ts;
+    if let Some(bad) = f
+        .iter()
+        .find(|&&x| !(x.is_finite() && x > 0.0 && x <= limit))
+    {
+        return Err(ReportError::Input {
+            flag: if a.freqs.is_some() {
+                "--freqs"
+            } else {
+                "--f-max"
+            }
+            .into(),
+            value: bad.to_string(),
+            allowed: format!(
+                "frequencies > 0 and at most {limit} Hz (four controller samples of {ts} s per \
+                 period; change control.sample_period for more)"
+            ),
+        });
+    }
+    Ok(f)
+}
+
+/// Turns the flags into a validated configuration.
+fn config(a: &ResponseArgs, ts: f64) -> Result<ResponseConfig, ReportError> {
+    if !(a.amplitude.is_finite() && a.amplitude > 0.0 && a.amplitude <= 0.2) {
+        return Err(ReportError::Input {
+            flag: "--amplitude".into(),
+            value: a.amplitude.to_string(),
+            allowed: "a road amplitude in (0, 0.2] m (the paper sweeps 0.01–0.05 m)".into(),
+        });
+    }
+    if a.threads == Some(0) {
+        return Err(ReportError::Input {
+            flag: "--threads".into(),
+            value: "0".into(),
+            allowed: "1 or more (or leave it out for one per core)".into(),
+        });
+    }
+    let sweep = SweepConfig {
+        method: a.sweep.method(),
+        amplitude_m: a.amplitude,
+        grid: FrequencyGrid {
+            explicit_hz: frequencies(a, ts)?,
+            ..FrequencyGrid::default()
+        },
+        ..SweepConfig::default()
+    };
+    sweep.validate()?;
+    Ok(ResponseConfig {
+        systems: System::parse_list(&a.systems)?,
+        sweep,
+        threads: a.threads,
+        progress: !a.quiet,
+    })
+}
+
+/// Runs `kangaroo response`.
+pub fn run(g: &Global, a: &ResponseArgs) -> Result<(), Failure> {
+    let mut model = resolve(g)?;
+    if !a.model_solver
+        && let Some(solver) = ReproduceConfig::default().solver
+    {
+        model.solver = solver;
+    }
+    let config = config(a, model.control.sample_period)?;
+    crate::out_path::out_dir("--out", &a.out)?;
+    let r = response(&model, &config).map_err(|e| match e {
+        ReportError::Run { .. } | ReportError::Baseline(_) | ReportError::Mechanics { .. } => {
+            Failure::Run(e.into())
+        }
+        other => Failure::Input(other.into()),
+    })?;
+    let axes = Axes {
+        linear_frequency: a.frequency_axis == FrequencyAxis::Linear,
+        log_y: true,
+    };
+    let files = r.write(&a.out, axes).map_err(|e| Failure::Run(e.into()))?;
+    let simulated: f64 = r
+        .systems
+        .iter()
+        .flat_map(|s| s.points.iter().map(|p| p.simulated_s))
+        .sum();
+    println!(
+        "swept {} systems at {} frequencies ({} to {} Hz, A = {} m, {} method) in {:.2} s, \
+         {simulated:.0} s simulated",
+        r.systems.len(),
+        r.f_hz.len(),
+        r.f_hz.first().copied().unwrap_or(f64::NAN),
+        r.f_hz.last().copied().unwrap_or(f64::NAN),
+        config.sweep.amplitude_m,
+        config.sweep.method.name(),
+        r.wall_time_s
+    );
+    for s in &r.systems {
+        let peak = s
+            .points
+            .iter()
+            .max_by(|a, b| a.body_acc.total_cmp(&b.body_acc));
+        if let Some(p) = peak {
+            println!(
+                "  {:<12} peak H_a {:.3} at {} Hz{}",
+                s.system.name(),
+                p.body_acc,
+                p.f_hz,
+                if s.exact.is_some() {
+                    " (exact linearised response beside it)"
+                } else {
+                    ""
+                }
+            );
+        }
+    }
+    println!("wrote {} files to {}", files.len(), a.out.display());
+    Ok(())
+}

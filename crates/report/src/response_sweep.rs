@@ -1,0 +1,145 @@
+//! `kangaroo response`: the stepped-sine frequency response of any systems — the leg in any
+//! controller mode, the quarter car — on the sweep engine of `reproduce`'s Fig. 13, with the
+//! exact linearised response beside each linear system, run in parallel on the shared job
+//! runner.
+
+use crate::baseline::{Baseline, tune};
+use crate::compare::System;
+use crate::config::SweepConfig;
+use crate::engine::run_all;
+use crate::error::ReportError;
+use crate::exact::Transmissibility;
+use crate::sweep::SweepPoint;
+use crate::sweep_engine::SweepEngine;
+use kangaroo_mechanics::modes;
+use kangaroo_sim::Model;
+use kangaroo_sim::run::build_leg;
+use std::time::Instant;
+
+/// What to sweep.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ResponseConfig {
+    /// The systems, in output order.
+    pub systems: Vec<System>,
+    /// Frequencies, amplitude and method (`sweep.grid.explicit_hz` holds the frequencies).
+    pub sweep: SweepConfig,
+    /// Worker threads (`None`: one per core).
+    pub threads: Option<usize>,
+    /// Show a progress bar on a terminal.
+    pub progress: bool,
+}
+
+/// Log-spaced frequencies `f_min · (f_max/f_min)^(i/(n−1))`, `i = 0 … n−1` [Hz], checked
+/// (`flags` names the flags in a message).
+pub fn log_spaced(f_min: f64, f_max: f64, points: usize) -> Result<Vec<f64>, ReportError> {
+    let bad = |value: String, allowed: &str| ReportError::Input {
+        flag: "--f-min/--f-max/--points".into(),
+        value,
+        allowed: allowed.into(),
+    };
+    let given = format!("{f_min}/{f_max}/{points}");
+    if !(f_min.is_finite() && f_max.is_finite() && f_min > 0.0 && f_max >= f_min) {
+        return Err(bad(given, "0 < f-min ≤ f-max [Hz]"));
+    }
+    if !(1..=10_000).contains(&points) || (points == 1 && f_max > f_min) {
+        return Err(bad(
+            given,
+            "1 to 10000 points, at least 2 when f-max > f-min",
+        ));
+    }
+    let ratio = f_max / f_min;
+    Ok((0..points)
+        .map(|i| {
+            let x = if points == 1 {
+                0.0
+            } else {
+                i as f64 / (points - 1) as f64
+            };
+            let f = f_min * ratio.powf(x);
+            // 12 significant digits, so that the ends print as given.
+            kangaroo_analysis::number::number(f).parse().unwrap_or(f)
+        })
+        .collect())
+}
+
+/// One system's response.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SystemResponse {
+    /// The system.
+    pub system: System,
+    /// Simulated, one point per frequency.
+    pub points: Vec<SweepPoint>,
+    /// The exact linearised response on the same frequencies, for a linear system.
+    pub exact: Option<Vec<Option<Transmissibility>>>,
+}
+
+/// The swept responses.
+#[derive(Debug, Clone)]
+pub struct Response {
+    /// What was swept.
+    pub config: ResponseConfig,
+    /// The frequencies [Hz].
+    pub f_hz: Vec<f64>,
+    /// One per system, in the order of `config.systems`.
+    pub systems: Vec<SystemResponse>,
+    /// The quarter car, when it is one of the systems.
+    pub baseline: Option<Baseline>,
+    /// Wall time [s].
+    pub wall_time_s: f64,
+}
+
+/// Sweeps every system of `config` with `model`, in parallel.
+pub fn response(model: &Model, config: &ResponseConfig) -> Result<Response, ReportError> {
+    let start = Instant::now();
+    model.validate()?;
+    if config.systems.is_empty() {
+        return Err(ReportError::Input {
+            flag: "--systems".into(),
+            value: String::new(),
+            allowed: "at least one system".into(),
+        });
+    }
+    let baseline = if config.systems.contains(&System::QuarterCar) {
+        let (leg, _) = build_leg(model)?;
+        let lin = modes(&leg.system).map_err(|source| ReportError::Mechanics {
+            what: "leg modes".into(),
+            source,
+        })?;
+        Some(tune(model, &lin)?)
+    } else {
+        None
+    };
+    let engine = SweepEngine::new(model, &config.sweep, baseline.as_ref())?;
+    let f_hz = config.sweep.grid.frequencies();
+    let jobs: Vec<(System, f64)> = config
+        .systems
+        .iter()
+        .flat_map(|&s| f_hz.iter().map(move |&f| (s, f)))
+        .collect();
+    let work = |i: usize| -> Result<(SweepPoint, f64), ReportError> {
+        let t0 = Instant::now();
+        let (s, f) = jobs[i];
+        Ok((engine.point(s, f)?, t0.elapsed().as_secs_f64()))
+    };
+    let cost = |i: usize| engine.cost(jobs[i].0, jobs[i].1);
+    let done = run_all(jobs.len(), cost, work, config.threads, config.progress)?;
+    let mut points = done.into_iter().map(|(p, _)| p);
+    let systems = config
+        .systems
+        .iter()
+        .map(|&system| SystemResponse {
+            system,
+            points: points.by_ref().take(f_hz.len()).collect(),
+            exact: engine
+                .linear(system)
+                .map(|m| f_hz.iter().map(|&f| m.exact.at(f)).collect()),
+        })
+        .collect();
+    Ok(Response {
+        config: config.clone(),
+        f_hz,
+        systems,
+        baseline,
+        wall_time_s: start.elapsed().as_secs_f64(),
+    })
+}

@@ -1,0 +1,125 @@
+//! The steady-state sweep against the paper's procedure on every frequency of Fig. 13, for the
+//! leg in its three modes and the quarter car, in all four ratios (H_a, H_d, H_z, tyre load):
+//! within 0.5 % of the paper's procedure, or closer than it to the exact linearised response
+//! where the system is linear, or closer than it to a reference run of the paper's procedure
+//! that drops five times its transient and records every controller sample (30 time
+//! constants settle the slow build-up of the body's mean shift under vibration that 6 leave
+//! in H_z; every sample, because the paper's procedure measures on rows recorded at 100 per
+//! period, which alias what a controlled leg does between them).
+//! Prints the worst differences and the simulated time of both methods.
+
+use kangaroo_mechanics::modes;
+use kangaroo_report::baseline::tune;
+use kangaroo_report::compare::System;
+use kangaroo_report::leg_run::reproduction_model;
+use kangaroo_report::sweep::SweepPoint;
+use kangaroo_report::sweep_engine::SweepEngine;
+use kangaroo_report::{ReproduceConfig, SweepConfig, SweepMethod};
+use kangaroo_sim::run::build_leg;
+use kangaroo_sim::{Mode, Model};
+
+fn values(p: &SweepPoint) -> [f64; 4] {
+    [p.body_acc, p.deflection, p.body_z, p.tyre_load]
+}
+
+#[test]
+fn steady_state_sweep_agrees_with_the_paper_procedure_on_every_fig13_frequency() {
+    let config = ReproduceConfig::default();
+    let model = reproduction_model(&Model::default(), &config);
+    let (leg, _) = build_leg(&model).unwrap();
+    let baseline = tune(&model, &modes(&leg.system).unwrap()).unwrap();
+    let engine = |method| {
+        let sweep = SweepConfig {
+            method,
+            ..config.sweep.clone()
+        };
+        SweepEngine::new(&model, &sweep, Some(&baseline)).unwrap()
+    };
+    let (paper, steady) = (engine(SweepMethod::Paper), engine(SweepMethod::Steady));
+    let long = SweepEngine::new(
+        &model,
+        &SweepConfig {
+            method: SweepMethod::Paper,
+            settle_time_constants: 30.0,
+            samples_per_period: usize::MAX / 2,
+            ..config.sweep.clone()
+        },
+        Some(&baseline),
+    )
+    .unwrap();
+    let freqs = config.sweep.grid.frequencies();
+    assert_eq!(freqs.len(), 115);
+    let mut systems: Vec<System> = Mode::ALL.iter().map(|&m| System::Leg(m)).collect();
+    systems.push(System::QuarterCar);
+    let jobs: Vec<(System, f64)> = systems
+        .iter()
+        .flat_map(|&s| freqs.iter().map(move |&f| (s, f)))
+        .collect();
+    // Two threads, each taking every other job.
+    let results: Vec<(System, f64, SweepPoint, SweepPoint)> = std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..2)
+            .map(|k| {
+                let (jobs, paper, steady) = (&jobs, &paper, &steady);
+                scope.spawn(move || {
+                    jobs.iter()
+                        .skip(k)
+                        .step_by(2)
+                        .map(|&(s, f)| {
+                            (
+                                s,
+                                f,
+                                paper.point(s, f).unwrap(),
+                                steady.point(s, f).unwrap(),
+                            )
+                        })
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        handles
+            .into_iter()
+            .flat_map(|h| h.join().unwrap())
+            .collect()
+    });
+    let mut failures = Vec::new();
+    for &system in &systems {
+        let (mut worst, mut worst_at, mut closer) = (0.0f64, 0.0, 0usize);
+        let (mut t_paper, mut t_steady) = (0.0, 0.0);
+        for (_, f, p, s) in results.iter().filter(|r| r.0 == system) {
+            t_paper += p.simulated_s;
+            t_steady += s.simulated_s;
+            let exact = steady.exact(system, *f);
+            let names = ["H_a", "H_d", "H_z", "tyre load"];
+            for (k, (a, b)) in values(p).iter().zip(values(s)).enumerate() {
+                let rel = (b / a - 1.0).abs();
+                if rel > worst {
+                    (worst, worst_at) = (rel, *f);
+                }
+                if rel < 5e-3 {
+                    continue;
+                }
+                let e = exact.map(|e| [e.body_acc, e.deflection, e.body_z, e.tyre_load][k]);
+                let nearer = |e: f64| (b - e).abs() < (a - e).abs() || (b / e - 1.0).abs() < 5e-3;
+                let nearer =
+                    e.is_some_and(nearer) || nearer(values(&long.point(system, *f).unwrap())[k]);
+                if nearer {
+                    closer += 1;
+                } else {
+                    failures.push(format!(
+                        "{} {} at {f} Hz: steady {b}, paper {a} ({:.3} % apart), exact {e:?}",
+                        system.name(),
+                        names[k],
+                        100.0 * rel
+                    ));
+                }
+            }
+        }
+        println!(
+            "{:<12} worst difference {:.3} % at {worst_at} Hz ({closer} values further apart \
+             but closer to the exact response); simulated {t_paper:.0} s → {t_steady:.0} s",
+            system.name(),
+            100.0 * worst
+        );
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
