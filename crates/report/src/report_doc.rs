@@ -181,15 +181,32 @@ fn discussion(rep: &Reproduction) -> Vec<String> {
             low(2)
         ),
         format!(
-            "Frequency response method. Each frequency simulates {:.2} s (the dropped transient, {} \
-             time constants of the slowest mode) and then K = {} periods, and divides the RMS of body \
-             acceleration by that of road acceleration (H_a) and the RMS of suspension deflection by \
-             that of road displacement (H_d). Against the exact linearised responses the swept \
-             passive curves differ by at most {:.2} % (quarter car) and {:.2} % (leg, whose geometry is \
-             not linear at 1 cm).",
-            r.settle_s[0],
-            rep.config.sweep.settle_time_constants,
-            rep.config.sweep.measure_periods,
+            "Frequency response method ({}). {} The ratios are the RMS of body acceleration over \
+             that of road acceleration (H_a) and the RMS of suspension deflection over that of road \
+             displacement (H_d). Against the exact linearised responses the swept passive curves \
+             differ by at most {:.2} % (quarter car) and {:.2} % (leg, whose geometry is not linear \
+             at 1 cm).",
+            rep.config.sweep.method.name(),
+            match rep.config.sweep.method {
+                crate::config::SweepMethod::Paper => format!(
+                    "The paper's procedure: each frequency simulates {:.2} s (the dropped \
+                     transient, {} time constants of the slowest mode) and then K = {} periods.",
+                    r.settle_s[0],
+                    rep.config.sweep.settle_time_constants,
+                    rep.config.sweep.measure_periods
+                ),
+                crate::config::SweepMethod::Steady => format!(
+                    "The passive leg and the quarter car start each frequency in their linearised \
+                     periodic steady state, the controlled leg at rest measured after the paper's \
+                     {:.2} s transient; each runs period by period until the RMS has converged \
+                     (estimated remaining change below {}), at most as long as the paper's \
+                     procedure (`--sweep paper`), whose K = {} periods measure a run that does not \
+                     converge.",
+                    r.settle_s[0],
+                    rep.config.sweep.tolerance,
+                    rep.config.sweep.measure_periods
+                ),
+            },
             100.0 * qc_err,
             100.0 * leg_err
         ),
