@@ -56,6 +56,10 @@ pub enum Command {
     /// mode's linear point and a compare run's measured points (DIR/frontier.csv, points.csv,
     /// frontier.svg, .png).
     Frontier(crate::frontier_cmd::FrontierArgs),
+    /// Stepped-sine frequency response of the leg in any modes and of the quarter car, with
+    /// the exact linearised response beside each linear system (DIR/response_*.csv, .json,
+    /// log–log plots).
+    Response(crate::response_cmd::ResponseArgs),
     /// Plot a `simulate` output directory (DIR/plot.svg, DIR/plot.png).
     Plot(crate::plot_cmd::PlotArgs),
     /// Find the values of model keys (gains, stiffnesses, …) that minimise a metric over

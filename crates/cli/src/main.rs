@@ -13,6 +13,7 @@ mod modes_cmd;
 mod out_path;
 mod plot_cmd;
 mod reproduce_cmd;
+mod response_cmd;
 mod road_cmd;
 mod simulate_cmd;
 mod tune_cmd;
@@ -79,6 +80,7 @@ fn main() -> ExitCode {
         args::Command::Reproduce(a) => reproduce_cmd::run(&cli.global, a),
         args::Command::Compare(a) => compare_cmd::run(&cli.global, a),
         args::Command::Frontier(a) => frontier_cmd::run(&cli.global, a),
+        args::Command::Response(a) => response_cmd::run(&cli.global, a),
         args::Command::Plot(a) => plot_cmd::run(a),
         args::Command::Fmu(a) => fmu_cmd::run(&cli.global, a),
         args::Command::Tune(a) => tune_cmd::run(&cli.global, a),

@@ -3,7 +3,7 @@
 //! measured points of a `kangaroo compare` run (`compare.csv`) to put beside the linear ones.
 
 use crate::error::ReportError;
-use crate::figures::draw::{Layout, svg};
+use crate::figures::draw::{Axes, Layout, svg};
 use crate::figures::panel::Stroke;
 use crate::figures::{Panel, Series};
 use crate::frontier::{Frontier, SystemPoint};
@@ -177,6 +177,7 @@ impl Frontier {
             x: xs,
             series,
             y_cap: None,
+            spans: Vec::new(),
         }
     }
 
@@ -192,6 +193,7 @@ impl Frontier {
             cols: 1,
             panel_px: (900, 600),
             max_points: 10_000,
+            axes: Axes::default(),
         };
         out.put("frontier.svg", &svg("frontier", &panels, &layout)?)?;
         let png = out.png("frontier", &panels, &layout)?;
