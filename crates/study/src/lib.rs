@@ -27,12 +27,14 @@ pub mod distribution;
 pub mod error;
 pub mod evaluate;
 pub mod metrics;
+pub mod morris;
 pub mod param_space;
 pub mod plan;
 pub mod progress;
 mod resume;
 pub mod runner;
 pub mod shard;
+pub mod sobol;
 pub mod table;
 
 pub use error::StudyError;
