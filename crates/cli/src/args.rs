@@ -52,6 +52,9 @@ pub enum Command {
     Compare(crate::compare_cmd::CompareArgs),
     /// Plot a `simulate` output directory (DIR/plot.svg, DIR/plot.png).
     Plot(crate::plot_cmd::PlotArgs),
+    /// Morris screening or Sobol' indices of run metrics over model and road keys
+    /// (DIR/indices.csv, .json, samples.csv, a chart).
+    Sensitivity(crate::sensitivity_cmd::SensitivityCmdArgs),
 }
 
 /// Output format of `model`.

@@ -12,6 +12,7 @@ mod out_path;
 mod plot_cmd;
 mod reproduce_cmd;
 mod road_cmd;
+mod sensitivity_cmd;
 mod simulate_cmd;
 
 use clap::Parser;
@@ -76,6 +77,7 @@ fn main() -> ExitCode {
         args::Command::Reproduce(a) => reproduce_cmd::run(&cli.global, a),
         args::Command::Compare(a) => compare_cmd::run(&cli.global, a),
         args::Command::Plot(a) => plot_cmd::run(a),
+        args::Command::Sensitivity(a) => sensitivity_cmd::run(&cli.global, a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

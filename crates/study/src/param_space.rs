@@ -15,7 +15,7 @@ use serde::Serialize;
 
 /// How one parameter varies.
 #[derive(Debug, Clone, PartialEq, Serialize)]
-#[serde(rename_all = "snake_case", tag = "kind")]
+#[serde(rename_all = "snake_case")]
 pub enum Axis {
     /// A number between `lo` and `hi`.
     Range {
@@ -49,6 +49,12 @@ pub struct ParamSpace {
 }
 
 impl Param {
+    /// Parses one `--param` value without checking its key against a model (for keys outside
+    /// the model, such as a road's).
+    pub fn parse(spec: &str) -> Result<Self, StudyError> {
+        parse_one(spec)
+    }
+
     /// The value at unit coordinate `u` (clamped to [0, 1]), as a TOML literal.
     pub fn value(&self, u: f64) -> String {
         let u = if u.is_nan() { 0.5 } else { u.clamp(0.0, 1.0) };

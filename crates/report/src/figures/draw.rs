@@ -23,7 +23,7 @@ const PALETTE: [RGBColor; 6] = [
 ];
 
 /// Registers the font once per process.
-fn font() -> Result<(), ReportError> {
+pub(crate) fn font() -> Result<(), ReportError> {
     static DONE: OnceLock<bool> = OnceLock::new();
     if *DONE.get_or_init(|| register_font("sans-serif", FontStyle::Normal, FONT).is_ok()) {
         Ok(())
@@ -142,7 +142,7 @@ where
 
 /// A tick label: the value rounded to 12 significant digits and written shortest, so that a
 /// grid value of −0.0 or 0.30000000000000004 reads `0` or `0.3`.
-fn tick(v: f64) -> String {
+pub(crate) fn tick(v: f64) -> String {
     kangaroo_analysis::number::number(v)
 }
 

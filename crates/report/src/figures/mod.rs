@@ -5,5 +5,6 @@ pub mod draw;
 pub mod fig12;
 pub mod fig13;
 pub mod panel;
+pub mod sensitivity;
 
 pub use panel::{Panel, Series};

@@ -1,0 +1,115 @@
+//! `kangaroo sensitivity`: Morris screening or Sobol' indices of run metrics over model keys
+//! and road keys; writes `DIR/samples.csv`, `DIR/indices.csv`, `DIR/indices.json` and a chart
+//! (`DIR/morris.svg`/`.png` or `DIR/sobol.svg`/`.png`).
+
+use crate::Failure;
+use crate::args::Global;
+use clap::Args;
+use kangaroo_study::sensitivity::{SensitivityArgs, SensitivityPlan, parse_seeds};
+use kangaroo_study::sensitivity_files::run_sensitivity;
+use kangaroo_study::{Bar, StudyError};
+use std::path::PathBuf;
+
+/// `kangaroo sensitivity`.
+#[derive(Debug, Args)]
+pub struct SensitivityCmdArgs {
+    /// A parameter: a model key `KEY=LO..HI`, `KEY=LO..HI:log` or `KEY=a,b,c`, or a key of the
+    /// road spec as `road.KEY=...` (e.g. `road.band=iso,paper`) (repeatable).
+    #[arg(long = "param", value_name = "KEY=RANGE", required = true)]
+    pub params: Vec<String>,
+    /// Comma-separated run metrics (names as in summary.json `metrics`), each the mean over
+    /// the seeds.
+    #[arg(long, value_delimiter = ',', required = true)]
+    pub metric: Vec<String>,
+    /// Road; a random road's seed is replaced by each of --seeds.
+    #[arg(long, default_value = "iso8608:class=C")]
+    pub road: String,
+    /// Vehicle speed [km/h].
+    #[arg(long, allow_negative_numbers = true, default_value_t = 60.0)]
+    pub speed: f64,
+    /// Simulated time of each run [s].
+    #[arg(long, allow_negative_numbers = true, default_value_t = 10.0)]
+    pub duration: f64,
+    /// Road seeds every point runs: FIRST..LAST (inclusive) or a list.
+    #[arg(long, default_value = "1..3")]
+    pub seeds: String,
+    /// Controller mode.
+    #[arg(long, default_value = "passive")]
+    pub mode: String,
+    /// `morris` (screening: μ*, σ) or `sobol` (first-order and total indices).
+    #[arg(long, default_value = "morris")]
+    pub method: String,
+    /// Morris trajectories r (points: r (k + 1)), or the Sobol' base sample N (points:
+    /// N (k + 2); a power of two).
+    #[arg(long, allow_negative_numbers = true, default_value_t = 10)]
+    pub samples: usize,
+    /// Morris grid levels p (even).
+    #[arg(long, allow_negative_numbers = true, default_value_t = 4)]
+    pub levels: usize,
+    /// Seed of the design (Morris starting points, Sobol' scrambling).
+    #[arg(long, allow_negative_numbers = true, default_value_t = 1)]
+    pub design_seed: u64,
+    /// Worker threads (0: one per core).
+    #[arg(long, allow_negative_numbers = true, default_value_t = 0)]
+    pub threads: usize,
+    /// Keep the points an interrupted study with the same flags left in --out; run the rest.
+    #[arg(long)]
+    pub resume: bool,
+    /// Run points whose start is not a stable equilibrium.
+    #[arg(long)]
+    pub allow_unstable: bool,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+    /// Output directory (created if missing).
+    #[arg(long, default_value = "sensitivity")]
+    pub out: PathBuf,
+}
+
+fn failure(e: StudyError) -> Failure {
+    if e.is_input() {
+        Failure::Input(e.into())
+    } else {
+        Failure::Run(e.into())
+    }
+}
+
+/// Runs `kangaroo sensitivity`.
+pub fn run(g: &Global, a: &SensitivityCmdArgs) -> Result<(), Failure> {
+    let args = SensitivityArgs {
+        params: a.params.clone(),
+        metrics: a.metric.iter().map(|m| m.trim().to_string()).collect(),
+        road: a.road.clone(),
+        speed_kmh: a.speed,
+        duration: a.duration,
+        seeds: parse_seeds(&a.seeds).map_err(failure)?,
+        mode: a.mode.clone(),
+        method: a.method.clone(),
+        samples: a.samples,
+        levels: a.levels,
+        design_seed: a.design_seed,
+        allow_unstable: a.allow_unstable,
+    };
+    let plan =
+        SensitivityPlan::new(&args, crate::model_cmd::model_file(g)?, &g.sets).map_err(failure)?;
+    crate::out_path::out_dir("--out", &a.out)?;
+    let points = plan.points().len();
+    let bar = Bar::new((points * plan.seeds.len()) as u64, !a.quiet);
+    let done = run_sensitivity(&plan, &a.out, a.threads, &bar, a.resume).map_err(failure)?;
+    let keys: Vec<String> = plan.space.params.iter().map(|p| p.key.clone()).collect();
+    kangaroo_report::figures::sensitivity::write(&a.out, &keys, &done.indices)
+        .map_err(|e| Failure::Run(e.into()))?;
+    let kept = if done.resumed > 0 {
+        format!(", {} kept from the interrupted study", done.resumed)
+    } else {
+        String::new()
+    };
+    println!(
+        "{points} points × {} seeds ({} failed{kept}) in {:.1} s; wrote {}",
+        plan.seeds.len(),
+        done.failed,
+        done.wall_time_s,
+        done.dir.display()
+    );
+    Ok(())
+}

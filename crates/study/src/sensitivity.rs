@@ -1,0 +1,273 @@
+//! `kangaroo sensitivity`: how much each parameter of a model (any `--set` key) or of the road
+//! (`road.KEY`, a key of the `--road` spec) moves chosen run metrics, by Morris screening
+//! ([`crate::morris`]) or Sobol' indices ([`crate::sobol`]).
+//!
+//! Every point of the design is one model and road, run on every seed of `--seeds` in one
+//! mode through [`crate::evaluate::Batch`]; its output is the mean of each metric over the
+//! seeds (NaN when a run fails). Points run in parallel on the batch pool and are written to
+//! `samples.csv` in point order as they complete (see [`crate::sensitivity_files`]).
+
+use crate::error::StudyError;
+use crate::evaluate::{Batch, Evaluated};
+use crate::morris::{MorrisDesign, MorrisIndex};
+use crate::param_space::ParamSpace;
+pub use crate::sensitivity_space::parse_seeds;
+use crate::sensitivity_space::{ROAD_PREFIX, parse_space, scenario};
+use crate::sobol::{SobolDesign, SobolIndices};
+use kangaroo_sim::{Mode, Model, Scenario};
+use serde::Serialize;
+
+/// The method and its design size.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case", tag = "method")]
+pub enum Design {
+    /// Morris elementary effects.
+    Morris(MorrisDesign),
+    /// Saltelli sampling for Sobol' indices.
+    Sobol(SobolDesign),
+}
+
+/// What a study is given, as on the command line.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SensitivityArgs {
+    /// `--param` values.
+    pub params: Vec<String>,
+    /// Metric names (as in `summary.json`'s `metrics`).
+    pub metrics: Vec<String>,
+    /// Road spec; its seed is replaced by each of `seeds`.
+    pub road: String,
+    /// Vehicle speed [km/h].
+    pub speed_kmh: f64,
+    /// Simulated time of each run [s].
+    pub duration: f64,
+    /// Road seeds every point runs.
+    pub seeds: Vec<u64>,
+    /// Controller mode name.
+    pub mode: String,
+    /// `morris` or `sobol`.
+    pub method: String,
+    /// Morris trajectories r, or the Sobol' base sample N.
+    pub samples: usize,
+    /// Morris grid levels p.
+    pub levels: usize,
+    /// Seed of the design (Morris starts, Sobol' scrambling).
+    pub design_seed: u64,
+    /// Run points whose start is not a stable equilibrium.
+    pub allow_unstable: bool,
+}
+
+/// A checked study: everything needed to run it and to resume it.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SensitivityPlan {
+    /// The parameters, model keys and `road.` keys in the order given.
+    pub space: ParamSpace,
+    /// Metric names.
+    pub metrics: Vec<String>,
+    /// Road spec before the road parameters and seeds.
+    pub road: String,
+    /// Vehicle speed [km/h].
+    pub speed_kmh: f64,
+    /// Simulated time of each run [s].
+    pub duration: f64,
+    /// Road seeds.
+    pub seeds: Vec<u64>,
+    /// Mode name.
+    pub mode: String,
+    /// Method and design.
+    pub design: Design,
+    /// Run points whose start is not a stable equilibrium.
+    pub allow_unstable: bool,
+    /// The model file's name and text, if any.
+    #[serde(skip)]
+    pub model_file: Option<(String, String)>,
+    /// `--set` overrides under the parameters.
+    pub sets: Vec<String>,
+}
+
+/// One evaluated point: each metric's mean over the seeds, or why it has none.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PointResult {
+    /// Metric means, in the plan's metric order (NaN when failed).
+    pub values: Vec<f64>,
+    /// Why a run of the point failed, if one did.
+    pub failed: Option<String>,
+}
+
+/// One parameter's indices for one metric.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum Indices {
+    /// Morris μ, μ*, σ per parameter.
+    Morris(Vec<MorrisIndex>),
+    /// Sobol' S1, ST per parameter.
+    Sobol(SobolIndices),
+}
+
+impl SensitivityPlan {
+    /// Checks `args` against the model (`model_file`, `sets`) and the road.
+    pub fn new(
+        args: &SensitivityArgs,
+        model_file: Option<(String, String)>,
+        sets: &[String],
+    ) -> Result<Self, StudyError> {
+        let file = model_file.as_ref().map(|(n, t)| (n.as_str(), t.as_str()));
+        let base = Model::resolve(file, sets).map_err(|e| StudyError::input("--set", "", e))?;
+        Mode::parse(&args.mode).map_err(|e| StudyError::input("--mode", &args.mode, e))?;
+        let space = parse_space(&args.params, file, sets, &args.road)?;
+        let known = kangaroo_analysis::metrics::Metrics::column_names(
+            &kangaroo_sim::run::stop_names(&base),
+        );
+        if args.metrics.is_empty() {
+            return Err(StudyError::input(
+                "--metric",
+                "",
+                "name at least one metric",
+            ));
+        }
+        for m in &args.metrics {
+            if !known.contains(m) || crate::metrics::is_text(m) {
+                let numeric: Vec<&str> = known
+                    .iter()
+                    .map(String::as_str)
+                    .filter(|n| !crate::metrics::is_text(n))
+                    .collect();
+                return Err(StudyError::input(
+                    "--metric",
+                    m,
+                    format!("not a numeric run metric; one of {}", numeric.join(", ")),
+                ));
+            }
+        }
+        if args.seeds.is_empty() {
+            return Err(StudyError::input("--seeds", "", "give at least one seed"));
+        }
+        let probe = scenario(
+            &args.road,
+            &[],
+            args.seeds[0],
+            args.speed_kmh,
+            args.duration,
+        )
+        .map_err(|e| StudyError::input("--road", &args.road, e))?;
+        if !probe.road.clone().set_seed(1) && args.seeds.len() > 1 {
+            return Err(StudyError::input(
+                "--seeds",
+                format!("{:?}", args.seeds),
+                "the road is not random: give one seed, or an iso8608 road",
+            ));
+        }
+        probe
+            .validate(base.control.sample_period)
+            .map_err(|e| StudyError::input("--duration", args.duration, e))?;
+        let k = space.dim();
+        let design = match args.method.to_ascii_lowercase().as_str() {
+            "morris" => Design::Morris(MorrisDesign::new(
+                k,
+                args.samples,
+                args.levels,
+                args.design_seed,
+            )?),
+            "sobol" => Design::Sobol(SobolDesign::new(k, args.samples, args.design_seed as u32)?),
+            other => {
+                return Err(StudyError::input(
+                    "--method",
+                    other,
+                    "`morris` (screening) or `sobol` (variance indices)",
+                ));
+            }
+        };
+        Ok(Self {
+            space,
+            metrics: args.metrics.clone(),
+            road: args.road.clone(),
+            speed_kmh: args.speed_kmh,
+            duration: args.duration,
+            seeds: args.seeds.clone(),
+            mode: args.mode.to_ascii_lowercase(),
+            design,
+            allow_unstable: args.allow_unstable,
+            model_file,
+            sets: sets.to_vec(),
+        })
+    }
+
+    /// The design's points in unit coordinates.
+    pub fn points(&self) -> Vec<Vec<f64>> {
+        match &self.design {
+            Design::Morris(d) => d.points(),
+            Design::Sobol(d) => d.points(),
+        }
+    }
+
+    /// Runs one point (on the calling thread): every seed, the metrics' means.
+    pub fn evaluate(&self, u: &[f64]) -> PointResult {
+        let fail = |why: String| PointResult {
+            values: vec![f64::NAN; self.metrics.len()],
+            failed: Some(why),
+        };
+        let (road_sets, model_sets): (Vec<String>, Vec<String>) = self
+            .space
+            .sets(u)
+            .into_iter()
+            .partition(|s| s.starts_with(ROAD_PREFIX));
+        let mut sets = self.sets.clone();
+        sets.extend(model_sets);
+        let file = self
+            .model_file
+            .as_ref()
+            .map(|(n, t)| (n.as_str(), t.as_str()));
+        let model = match Model::resolve(file, &sets) {
+            Ok(m) => m,
+            Err(e) => return fail(e.to_string()),
+        };
+        let scenarios: Result<Vec<Scenario>, String> = self
+            .seeds
+            .iter()
+            .map(|&s| scenario(&self.road, &road_sets, s, self.speed_kmh, self.duration))
+            .collect();
+        let scenarios = match scenarios {
+            Ok(s) => s,
+            Err(e) => return fail(e),
+        };
+        let mode = Mode::parse(&self.mode).expect("checked by new");
+        let batch = Batch {
+            models: std::slice::from_ref(&model),
+            scenarios: &scenarios,
+            modes: &[mode],
+            allow_unstable: self.allow_unstable,
+        };
+        let runs = match batch.evaluate(1) {
+            Ok(r) => r,
+            Err(e) => return fail(e.to_string()),
+        };
+        if let Some(why) = runs.iter().find_map(|r| match r {
+            Evaluated::Failed(why) => Some(why.clone()),
+            Evaluated::Ok { .. } => None,
+        }) {
+            return fail(why);
+        }
+        let values = self
+            .metrics
+            .iter()
+            .map(|m| {
+                runs.iter()
+                    .map(|r| r.metric(m).unwrap_or(f64::NAN))
+                    .sum::<f64>()
+                    / runs.len() as f64
+            })
+            .collect();
+        PointResult {
+            values,
+            failed: None,
+        }
+    }
+
+    /// The indices of metric `m` (index into the plan's metrics) from every point's result.
+    pub fn indices(&self, points: &[Vec<f64>], results: &[PointResult], m: usize) -> Indices {
+        let y: Vec<f64> = results.iter().map(|r| r.values[m]).collect();
+        match &self.design {
+            Design::Morris(d) => Indices::Morris(d.indices(points, &y)),
+            Design::Sobol(d) => Indices::Sobol(d.indices(&y)),
+        }
+    }
+}
