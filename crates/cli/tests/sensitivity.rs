@@ -94,6 +94,9 @@ fn morris_is_the_same_on_any_thread_count_and_resumes_to_the_same_files() {
     assert!(said.contains("3 kept"), "{said}");
     assert_eq!(read(&one, "samples.csv"), samples);
     assert_eq!(read(&one, "indices.csv"), read(&two, "indices.csv"));
+    for d in [one, two] {
+        std::fs::remove_dir_all(d).unwrap();
+    }
 }
 
 #[test]
@@ -104,6 +107,7 @@ fn sobol_writes_intervals_and_its_chart() {
     let indices = read(&out, "indices.csv");
     assert!(indices.starts_with("metric,param,s1,s1_lo,s1_hi,st,st_lo,st_hi,rows\n"));
     assert!(out.join("sobol.svg").exists() && out.join("sobol.png").exists());
+    std::fs::remove_dir_all(out).unwrap();
 }
 
 #[test]

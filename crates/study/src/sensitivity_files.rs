@@ -73,6 +73,8 @@ pub fn run_sensitivity(
     resume: bool,
 ) -> Result<SensitivityDone, StudyError> {
     let start = std::time::Instant::now();
+    let _lock = kangaroo_sim::output::DirLock::acquire(dir)
+        .map_err(|e| StudyError::input("--out", dir.display(), e))?;
     let text = serde_json::to_string_pretty(plan).expect("a plan serialises") + "\n";
     let plan_path = dir.join(PLAN);
     let previous = fs::read_to_string(&plan_path).ok();
