@@ -11,7 +11,10 @@
 //! Estimators, with `V` the variance of all `f(A)` and `f(B)` values:
 //!
 //! - first order (Saltelli et al. 2010, *Comput. Phys. Commun.* 181 259–270, table 2 (b)):
-//!   `Vᵢ = (1/N) Σⱼ f(B)ⱼ (f(A_B⁽ⁱ⁾)ⱼ − f(A)ⱼ)`, `S1ᵢ = Vᵢ / V`;
+//!   `Vᵢ = (1/N) Σⱼ (f(B)ⱼ − f̄) (f(A_B⁽ⁱ⁾)ⱼ − f(A)ⱼ)`, `S1ᵢ = Vᵢ / V`, with `f̄` the mean of
+//!   all `f(A)` and `f(B)`: subtracting it changes the expectation by nothing and removes the
+//!   term `f̄ (f(A_B⁽ⁱ⁾) − f(A))`, whose scatter swamps small samples of an output far from zero
+//!   (a metric of a few m/s² varying by tenths);
 //! - total (Jansen 1999, *Comput. Phys. Commun.* 117 35–43; Saltelli et al. 2010 table 2 (f)):
 //!   `V_Tᵢ = (1/2N) Σⱼ (f(A)ⱼ − f(A_B⁽ⁱ⁾)ⱼ)²`, `STᵢ = V_Tᵢ / V`.
 //!
@@ -196,7 +199,7 @@ fn estimate(rows: &[&[f64]], pick: &[usize], k: usize) -> (f64, Vec<(f64, f64)>)
             let (mut first, mut total) = (0.0, 0.0);
             for &j in pick {
                 let (a, b, ab) = (rows[j][0], rows[j][1], rows[j][2 + i]);
-                first += b * (ab - a);
+                first += (b - mean) * (ab - a);
                 total += (a - ab) * (a - ab);
             }
             (first / n / var, total / (2.0 * n) / var)
@@ -256,6 +259,18 @@ mod tests {
             "{} vs {v}",
             got.variance
         );
+    }
+
+    #[test]
+    fn an_offset_output_has_the_same_first_order_indices() {
+        let d = SobolDesign::new(3, 256, 2).unwrap();
+        let y: Vec<f64> = d.points().iter().map(|u| ishigami(u)).collect();
+        let shifted: Vec<f64> = y.iter().map(|v| v + 1000.0).collect();
+        let (a, b) = (d.indices(&y), d.indices(&shifted));
+        for ((a, b), want) in a.params.iter().zip(&b.params).zip(S1) {
+            assert!((a.s1.value - b.s1.value).abs() < 1e-9);
+            assert!((b.s1.value - want).abs() < 0.1, "{b:?}");
+        }
     }
 
     #[test]
