@@ -104,6 +104,9 @@ pub fn run(g: &Global, a: &SensitivityCmdArgs) -> Result<(), Failure> {
     } else {
         String::new()
     };
+    for s in kangaroo_study::sensitivity_files::spans(&plan, &done.results) {
+        println!("{}: {} … {} over the points", s.metric, s.min, s.max);
+    }
     println!(
         "{points} points × {} seeds ({} failed{kept}) in {:.1} s; wrote {}",
         plan.seeds.len(),

@@ -82,6 +82,11 @@ fn morris_is_the_same_on_any_thread_count_and_resumes_to_the_same_files() {
         .parse()
         .unwrap();
     assert!(mu_star > 0.0, "{indices}");
+    let json: serde_json::Value = serde_json::from_str(&read(&one, "indices.json")).unwrap();
+    let span = &json["spans"][0];
+    assert_eq!(span["metric"], "body_acc_rms_mps2");
+    let (lo, hi) = (span["min"].as_f64().unwrap(), span["max"].as_f64().unwrap());
+    assert!(0.0 < lo && lo < hi, "{span}");
     for f in ["indices.json", "plan.json", "morris.svg", "morris.png"] {
         assert!(one.join(f).exists(), "{f}");
     }

@@ -48,6 +48,37 @@ pub struct SensitivityDone {
     pub dir: PathBuf,
 }
 
+/// The smallest and largest value of a metric over the points that have one: the band the
+/// parameters' ranges span (at least; a sample does not find the extremes of the box).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Span {
+    /// Metric name.
+    pub metric: String,
+    /// Least value over the points.
+    pub min: f64,
+    /// Greatest value over the points.
+    pub max: f64,
+}
+
+/// Each metric's [`Span`] over `results`.
+pub fn spans(plan: &SensitivityPlan, results: &[PointResult]) -> Vec<Span> {
+    plan.metrics
+        .iter()
+        .enumerate()
+        .map(|(m, metric)| {
+            let v = results
+                .iter()
+                .map(|r| r.values[m])
+                .filter(|v| v.is_finite());
+            Span {
+                metric: metric.clone(),
+                min: v.clone().fold(f64::INFINITY, f64::min),
+                max: v.fold(f64::NEG_INFINITY, f64::max),
+            }
+        })
+        .collect()
+}
+
 #[derive(Serialize)]
 struct IndicesFile<'a> {
     design: &'a Design,
@@ -55,6 +86,7 @@ struct IndicesFile<'a> {
     points: usize,
     failed_points: usize,
     runs_per_point: usize,
+    spans: Vec<Span>,
     metrics: Vec<MetricIndices<'a>>,
 }
 
@@ -160,7 +192,7 @@ pub fn run_sensitivity(
         .map(|m| (plan.metrics[m].clone(), plan.indices(&points, &results, m)))
         .collect();
     let failed = results.iter().filter(|r| r.failed.is_some()).count();
-    write_indices(plan, dir, &indices, points.len(), failed)?;
+    write_indices(plan, dir, &indices, &results, points.len(), failed)?;
     Ok(SensitivityDone {
         points,
         results,
@@ -237,6 +269,7 @@ fn write_indices(
     plan: &SensitivityPlan,
     dir: &Path,
     indices: &[(String, Indices)],
+    results: &[PointResult],
     points: usize,
     failed: usize,
 ) -> Result<(), StudyError> {
@@ -284,6 +317,7 @@ fn write_indices(
         points,
         failed_points: failed,
         runs_per_point: plan.seeds.len(),
+        spans: spans(plan, results),
         metrics: indices
             .iter()
             .map(|(metric, indices)| MetricIndices { metric, indices })
