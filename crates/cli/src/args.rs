@@ -65,6 +65,9 @@ pub enum Command {
     /// Find the values of model keys (gains, stiffnesses, …) that minimise a metric over
     /// training roads under constraints, checked on held-out roads (DIR/tune.json, tuned.toml).
     Tune(crate::tune_cmd::TuneArgs),
+    /// Morris screening or Sobol' indices of run metrics over model and road keys
+    /// (DIR/indices.csv, .json, samples.csv, a chart).
+    Sensitivity(crate::sensitivity_cmd::SensitivityCmdArgs),
 }
 
 /// Output format of `model`.

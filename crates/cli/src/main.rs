@@ -15,6 +15,7 @@ mod plot_cmd;
 mod reproduce_cmd;
 mod response_cmd;
 mod road_cmd;
+mod sensitivity_cmd;
 mod simulate_cmd;
 mod tune_cmd;
 
@@ -84,6 +85,7 @@ fn main() -> ExitCode {
         args::Command::Plot(a) => plot_cmd::run(a),
         args::Command::Fmu(a) => fmu_cmd::run(&cli.global, a),
         args::Command::Tune(a) => tune_cmd::run(&cli.global, a),
+        args::Command::Sensitivity(a) => sensitivity_cmd::run(&cli.global, a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -29,12 +29,17 @@ pub mod evaluate;
 pub mod metrics;
 pub mod nelder_mead;
 pub mod objective;
+pub mod morris;
 pub mod param_space;
 pub mod plan;
 pub mod progress;
 mod resume;
 pub mod runner;
+pub mod sensitivity;
+pub mod sensitivity_files;
+mod sensitivity_space;
 pub mod shard;
+pub mod sobol;
 pub mod table;
 pub mod tune;
 
