@@ -53,6 +53,7 @@ pub fn run(g: &Global, a: &CompareArgs) -> Result<(), Failure> {
         duration_s: a.duration,
         systems: System::parse_list(&a.systems)?,
         threads: a.threads,
+        cancel: Default::default(),
     };
     let cmp = compare(&model, &config).map_err(|e| match e {
         ReportError::Run { .. } | ReportError::Baseline(_) | ReportError::Mechanics { .. } => {

@@ -96,19 +96,8 @@ pub fn run(g: &Global, a: &EnsembleArgs) -> Result<(), Failure> {
     )
     .map_err(failure)?;
     let model = crate::model_cmd::resolve(g)?;
-    for point in &plan.points {
-        kangaroo_sim::StartCheck::of(&point.model)?
-            .require(a.allow_unstable)
-            .map_err(|e| {
-                let at: Vec<String> = plan
-                    .grid
-                    .iter()
-                    .zip(&point.values)
-                    .map(|(axis, v)| format!("{}={v}", axis.key))
-                    .collect();
-                Failure::Input(anyhow::anyhow!("--grid {}: {e}", at.join(",")))
-            })?;
-    }
+    plan.require_stable_starts(a.allow_unstable)
+        .map_err(failure)?;
     let bar = Bar::new(plan.shard_runs(), !a.quiet);
     let study = if a.resume { resume_study } else { run_study };
     let done = study(&plan, &a.out, a.threads, &bar).map_err(failure)?;

@@ -27,11 +27,7 @@ pub const GIT_COMMIT: Option<&str> = option_env!("KANGAROO_GIT_COMMIT");
 
 /// The provenance block of an output of `model` made by this process.
 pub fn provenance(model: &kangaroo_sim::Model) -> kangaroo_sim::provenance::Provenance {
-    let mut p = kangaroo_sim::provenance::Provenance::new(model, GIT_COMMIT);
-    if !model.fuzzy.fis_file.is_empty() {
-        p = p.with_input(&model.fuzzy.fis_file);
-    }
-    p
+    kangaroo_sim::provenance::Provenance::new(model, GIT_COMMIT)
 }
 
 /// A failure, classified for the exit code.

@@ -7,11 +7,10 @@ use crate::args::Global;
 use crate::model_cmd::resolve;
 use clap::{Args, ValueEnum};
 use kangaroo_report::figures::draw::Axes;
-use kangaroo_report::response_sweep::log_spaced;
 use kangaroo_report::{
-    FrequencyGrid, ReportError, ReproduceConfig, ResponseConfig, SweepConfig, SweepMethod, System,
-    response,
+    Frequencies, ReportError, ResponseConfig, ResponseRequest, SweepMethod, response,
 };
+use kangaroo_sim::Model;
 use std::path::PathBuf;
 
 /// How each frequency is simulated.
@@ -96,87 +95,44 @@ pub struct ResponseArgs {
     pub out: PathBuf,
 }
 
-/// The frequencies of the flags, checked against the controller period `ts` [s].
-fn frequencies(a: &ResponseArgs, ts: f64) -> Result<Vec<f64>, ReportError> {
-    let f = match &a.freqs {
-        Some(list) => list
-            .split(',')
-            .map(|x| {
-                let v: f64 = x.trim().parse().map_err(|_| ReportError::Input {
-                    flag: "--freqs".into(),
-                    value: list.clone(),
-                    allowed: format!("comma-separated numbers [Hz] (`{}` is not one)", x.trim()),
-                })?;
-                Ok(v)
-            })
-            .collect::<Result<Vec<f64>, ReportError>>()?,
-        None => log_spaced(a.f_min, a.f_max, a.points)?,
-    };
-    let limit = 0.25 / ts;
-    if let Some(bad) = f
-        .iter()
-        .find(|&&x| !(x.is_finite() && x > 0.0 && x <= limit))
-    {
-        return Err(ReportError::Input {
-            flag: if a.freqs.is_some() {
-                "--freqs"
-            } else {
-                "--f-max"
-            }
-            .into(),
-            value: bad.to_string(),
-            allowed: format!(
-                "frequencies > 0 and at most {limit} Hz (four controller samples of {ts} s per \
-                 period; change control.sample_period for more)"
-            ),
-        });
-    }
-    Ok(f)
-}
-
 /// Turns the flags into a validated configuration.
-fn config(a: &ResponseArgs, ts: f64) -> Result<ResponseConfig, ReportError> {
-    if !(a.amplitude.is_finite() && a.amplitude > 0.0 && a.amplitude <= 0.2) {
-        return Err(ReportError::Input {
-            flag: "--amplitude".into(),
-            value: a.amplitude.to_string(),
-            allowed: "a road amplitude in (0, 0.2] m (the paper sweeps 0.01–0.05 m)".into(),
-        });
-    }
-    if a.threads == Some(0) {
-        return Err(ReportError::Input {
-            flag: "--threads".into(),
-            value: "0".into(),
-            allowed: "1 or more (or leave it out for one per core)".into(),
-        });
-    }
-    let sweep = SweepConfig {
-        method: a.sweep.method(),
-        amplitude_m: a.amplitude,
-        grid: FrequencyGrid {
-            explicit_hz: frequencies(a, ts)?,
-            ..FrequencyGrid::default()
+fn config(a: &ResponseArgs, model: &Model) -> Result<(Model, ResponseConfig), ReportError> {
+    let frequencies = match &a.freqs {
+        Some(list) => Frequencies::Explicit(
+            list.split(',')
+                .map(|x| {
+                    x.trim().parse().map_err(|_| ReportError::Input {
+                        flag: "--freqs".into(),
+                        value: list.clone(),
+                        allowed: format!(
+                            "comma-separated numbers [Hz] (`{}` is not one)",
+                            x.trim()
+                        ),
+                    })
+                })
+                .collect::<Result<Vec<f64>, ReportError>>()?,
+        ),
+        None => Frequencies::LogSpaced {
+            f_min: a.f_min,
+            f_max: a.f_max,
+            points: a.points,
         },
-        ..SweepConfig::default()
     };
-    sweep.validate()?;
-    Ok(ResponseConfig {
-        systems: System::parse_list(&a.systems)?,
-        sweep,
+    ResponseRequest {
+        systems: a.systems.clone(),
+        frequencies,
+        amplitude_m: a.amplitude,
+        method: a.sweep.method(),
         threads: a.threads,
         progress: !a.quiet,
-    })
+        model_solver: a.model_solver,
+    }
+    .prepare(model)
 }
 
 /// Runs `kangaroo response`.
 pub fn run(g: &Global, a: &ResponseArgs) -> Result<(), Failure> {
-    let mut model = resolve(g)?;
-    if !a.model_solver
-        && let Some(solver) = ReproduceConfig::default().solver
-    {
-        model.solver = solver;
-    }
-    let config = config(a, model.control.sample_period)?;
+    let (model, config) = config(a, &resolve(g)?)?;
     crate::out_path::out_dir("--out", &a.out)?;
     let r = response(&model, &config).map_err(|e| match e {
         ReportError::Run { .. } | ReportError::Baseline(_) | ReportError::Mechanics { .. } => {

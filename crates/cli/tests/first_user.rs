@@ -719,7 +719,7 @@ fn an_ensemble_with_an_unstable_grid_point_is_refused_unless_allowed() {
     };
     refused(
         &args(&[]),
-        &["--grid variant.body=vertical_pitch", "--allow-unstable"],
+        &["--grid `variant.body=vertical_pitch`", "--allow-unstable"],
     );
     let o = args(&["--allow-unstable"]);
     assert!(o.status.success(), "{}", stderr(&o));

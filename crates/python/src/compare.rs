@@ -1,34 +1,13 @@
 //! `kangaroo.compare`: the leg in several modes and the quarter car on one road, as
 //! `kangaroo compare` (`kangaroo_report::compare`), returned as the `compare.json` content.
 
-use crate::errors::{from_model, model_error};
+use crate::errors::from_report;
+use crate::interrupt::cancellable;
 use crate::model::Model;
-use kangaroo_report::{CompareConfig, ReportError, System, compare as compare_systems};
+use kangaroo_report::{CompareConfig, System, compare as compare_systems};
+use kangaroo_study::batch::Cancel;
 use pyo3::prelude::*;
 use std::path::PathBuf;
-
-fn from_report(py: Python<'_>, e: &ReportError) -> PyErr {
-    match e {
-        ReportError::Model(m) => from_model(py, m),
-        ReportError::Input {
-            flag,
-            value,
-            allowed,
-        } => model_error(
-            py,
-            e.to_string(),
-            Some(flag),
-            Some(value),
-            Some(allowed),
-            None,
-        ),
-        ReportError::Run { .. } | ReportError::Baseline(_) | ReportError::Mechanics { .. } => {
-            crate::errors::RunError::new_err(e.to_string())
-        }
-        ReportError::Io { .. } => pyo3::exceptions::PyOSError::new_err(e.to_string()),
-        other => crate::errors::bad_arg(py, "compare", "", &other.to_string()),
-    }
-}
 
 /// Compares `systems` on one road; see `kangaroo.compare`. Writes the CLI's files into `out`
 /// when given; returns the `compare.json` content.
@@ -52,10 +31,10 @@ pub fn compare<'py>(
         duration_s: duration,
         systems: System::parse_list(systems).map_err(|e| from_report(py, &e))?,
         threads,
+        cancel: Cancel::default(),
     };
     let model = &model.inner;
-    let cmp = py
-        .detach(|| compare_systems(model, &config))
+    let cmp = cancellable(py, &config.cancel, || compare_systems(model, &config))?
         .map_err(|e| from_report(py, &e))?;
     if let Some(dir) = out {
         cmp.write(&dir).map_err(|e| from_report(py, &e))?;

@@ -2,16 +2,29 @@
 //! directory exactly as `kangaroo ensemble` writes it, and the merge of shard directories.
 
 use crate::errors::from_study;
+use crate::interrupt::cancellable;
 use crate::model::Model;
-use kangaroo_study::{Plan, PlanArgs, Quiet, merge as merge_shards, resume_study, run_study};
+use kangaroo_study::batch::Cancel;
+use kangaroo_study::{Plan, PlanArgs, Progress, merge as merge_shards, resume_study, run_study};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use std::path::PathBuf;
 
+/// No progress shown; the study stops when the token is set (Ctrl-C).
+struct Stoppable<'a>(&'a Cancel);
+
+impl Progress for Stoppable<'_> {
+    fn run_done(&self) {}
+
+    fn cancelled(&self) -> bool {
+        self.0.is_cancelled()
+    }
+}
+
 /// Runs a study into `out`; see `kangaroo.ensemble` for the arguments. Returns a dict of what
 /// it did (`runs`, `resumed`, `failed`, `wall_time_s`, `rhs_evaluations`, `dir`).
 #[pyfunction]
-#[pyo3(signature = (model, out, road, count, seed_start, modes, grid, speed_kmh, duration, shard, threads, resume))]
+#[pyo3(signature = (model, out, road, count, seed_start, modes, grid, speed_kmh, duration, shard, threads, resume, allow_unstable))]
 #[allow(clippy::too_many_arguments)]
 pub fn ensemble<'py>(
     py: Python<'py>,
@@ -27,6 +40,7 @@ pub fn ensemble<'py>(
     shard: Option<String>,
     threads: usize,
     resume: bool,
+    allow_unstable: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
     let args = PlanArgs {
         road,
@@ -40,10 +54,14 @@ pub fn ensemble<'py>(
     };
     let file = model.file.as_ref().map(|(n, t)| (n.as_str(), t.as_str()));
     let plan = Plan::new(&args, file, &model.sets).map_err(|e| from_study(py, &e))?;
-    let study = if resume { resume_study } else { run_study };
-    let done = py
-        .detach(|| study(&plan, &out, threads, &Quiet))
+    plan.require_stable_starts(allow_unstable)
         .map_err(|e| from_study(py, &e))?;
+    let study = if resume { resume_study } else { run_study };
+    let cancel = Cancel::new();
+    let done = cancellable(py, &cancel, || {
+        study(&plan, &out, threads, &Stoppable(&cancel))
+    })?
+    .map_err(|e| from_study(py, &e))?;
     let d = PyDict::new(py);
     d.set_item("runs", done.runs)?;
     d.set_item("resumed", done.resumed)?;

@@ -96,7 +96,7 @@ pub fn from_study(py: Python<'_>, e: &kangaroo_study::StudyError) -> PyErr {
     let msg = e.to_string();
     match e {
         E::Input { flag, value, why } => {
-            model_error(py, msg, Some(flag), Some(value), Some(why), None)
+            model_error(py, msg, Some(&argument(flag)), Some(value), Some(why), None)
         }
         E::Merge { dir, why } => model_error(
             py,
@@ -107,6 +107,47 @@ pub fn from_study(py: Python<'_>, e: &kangaroo_study::StudyError) -> PyErr {
             None,
         ),
         E::Io { .. } => pyo3::exceptions::PyOSError::new_err(msg),
+        E::Interrupted { .. } => RunError::new_err(msg),
+    }
+}
+
+/// The argument names of command-line flags: `--f-max` → `f_max`, `--a/--b` → `a/b`.
+fn argument(flag: &str) -> String {
+    flag.split('/')
+        .map(|f| f.trim_start_matches("--").replace('-', "_"))
+        .collect::<Vec<_>>()
+        .join("/")
+}
+
+/// A reproduction, comparison or response error: bad input is a [`ModelError`] naming the
+/// argument, a failed run a [`RunError`], a file that cannot be written an `OSError`.
+pub fn from_report(py: Python<'_>, e: &kangaroo_report::ReportError) -> PyErr {
+    use kangaroo_report::ReportError as E;
+    let msg = e.to_string();
+    match e {
+        E::Model(m) => from_model(py, m),
+        E::Input {
+            flag,
+            value,
+            allowed,
+        } => model_error(
+            py,
+            msg,
+            Some(&argument(flag)),
+            Some(value),
+            Some(allowed),
+            None,
+        ),
+        E::Config {
+            field,
+            value,
+            allowed,
+        } => model_error(py, msg, Some(field), Some(value), Some(allowed), None),
+        E::Run { .. } | E::Baseline(_) | E::Mechanics { .. } | E::Interrupted => {
+            RunError::new_err(msg)
+        }
+        E::Io { .. } => pyo3::exceptions::PyOSError::new_err(msg),
+        E::Road(_) | E::Reference { .. } | E::Plot { .. } => PyRuntimeError::new_err(msg),
     }
 }
 

@@ -1,5 +1,6 @@
 //! The Python extension module `kangaroo._kangaroo`, wrapped by the pure-Python package
-//! `kangaroo` (python/kangaroo): the model, one run, a road profile and ensembles, with every
+//! `kangaroo` (python/kangaroo): the model, one run, a road profile, comparisons, frequency
+//! responses, the reproduction and ensembles, with every
 //! result as numpy arrays or the dicts the command line writes as JSON.
 #![warn(missing_docs)]
 
@@ -10,6 +11,8 @@ mod interrupt;
 mod json;
 mod model;
 mod py_controller;
+mod reproduce;
+mod response;
 mod road;
 mod simulate;
 
@@ -25,6 +28,8 @@ fn _kangaroo(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
     m.add_function(wrap_pyfunction!(road::road, m)?)?;
     m.add_function(wrap_pyfunction!(compare::compare, m)?)?;
+    m.add_function(wrap_pyfunction!(response::response, m)?)?;
+    m.add_function(wrap_pyfunction!(reproduce::reproduce, m)?)?;
     m.add_function(wrap_pyfunction!(ensemble::ensemble, m)?)?;
     m.add_function(wrap_pyfunction!(ensemble::merge, m)?)?;
     m.add("CHANNELS", kangaroo_sim::trajectory::COLUMNS.to_vec())?;

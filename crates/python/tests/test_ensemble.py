@@ -39,7 +39,7 @@ def test_python_shards_merge_into_the_cli_study(tmp_path, cli_rows):
 def test_a_bad_study_argument_is_a_model_error(tmp_path):
     with pytest.raises(kangaroo.ModelError) as e:
         kangaroo.ensemble(tmp_path, **dict(STUDY, shard="3/3"))
-    assert e.value.key == "--shard"
+    assert e.value.key == "shard"
 
 
 def test_dask_ensemble_on_a_two_worker_local_cluster(tmp_path, cli_rows):
@@ -61,3 +61,14 @@ def test_the_slurm_array_commands_merge_into_the_cli_study(root, cli, tmp_path, 
         subprocess.run(["bash", str(script)], env=dict(env, SLURM_ARRAY_TASK_ID=str(i)), check=True)
     subprocess.run(["bash", str(script), "merge"], env=env, check=True, capture_output=True)
     assert (tmp_path / "merged" / "runs.csv").read_text() == cli_rows
+
+
+def test_an_unstable_grid_point_is_refused_unless_allowed(tmp_path):
+    grid = ["variant.body=vertical,vertical_pitch"]
+    study = dict(count=1, modes="passive", duration=0.05, grid=grid)
+    with pytest.raises(kangaroo.ModelError) as e:
+        kangaroo.ensemble(tmp_path / "refused", **study)
+    assert e.value.key == "grid" and e.value.value == "variant.body=vertical_pitch", str(e.value)
+    assert "allow" in str(e.value)
+    done = kangaroo.ensemble(tmp_path / "allowed", **study, allow_unstable=True)
+    assert done["runs"] == 2

@@ -12,6 +12,7 @@ use kangaroo_mechanics::modes;
 use kangaroo_road::{RoadKind, RoadSpec};
 use kangaroo_sim::run::{ROAD_TABLE_STEP, build_leg};
 use kangaroo_sim::{Mode, Model, Scenario};
+use kangaroo_study::batch::Cancel;
 use std::time::Instant;
 
 /// Most rows kept per time history (the metrics always see every sample).
@@ -78,6 +79,8 @@ pub struct CompareConfig {
     pub systems: Vec<System>,
     /// Worker threads (`None`: one per core).
     pub threads: Option<usize>,
+    /// Set it to end the comparison early ([`ReportError::Interrupted`]).
+    pub cancel: Cancel,
 }
 
 impl CompareConfig {
@@ -176,7 +179,14 @@ pub fn compare(model: &Model, config: &CompareConfig) -> Result<Comparison, Repo
         System::Leg(_) => 1.0,
         System::QuarterCar => 0.1,
     };
-    let done = run_all(config.systems.len(), cost, work, config.threads, false)?;
+    let done = run_all(
+        config.systems.len(),
+        cost,
+        work,
+        config.threads,
+        false,
+        &config.cancel,
+    )?;
     Ok(Comparison {
         config: config.clone(),
         runs: config

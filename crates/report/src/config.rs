@@ -5,6 +5,7 @@ pub use crate::sweep_config::{FrequencyGrid, SweepConfig, SweepMethod};
 use kangaroo_road::{Band, Table6Options};
 use kangaroo_sim::Mode;
 use kangaroo_sim::integrator::{Method, SolverParams};
+use kangaroo_study::batch::Cancel;
 use serde::Serialize;
 
 /// Everything a reproduction depends on besides the model.
@@ -51,6 +52,9 @@ pub struct ReproduceConfig {
     pub threads: Option<usize>,
     /// Show a progress bar on a terminal.
     pub progress: bool,
+    /// Set it to end the reproduction early ([`ReportError::Interrupted`]).
+    #[serde(skip)]
+    pub cancel: Cancel,
 }
 
 impl Default for ReproduceConfig {
@@ -75,6 +79,7 @@ impl Default for ReproduceConfig {
             control_duration_s: 10.0,
             threads: None,
             progress: true,
+            cancel: Cancel::default(),
         }
     }
 }

@@ -4,7 +4,7 @@
 
 use crate::error::ReportError;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use kangaroo_study::batch;
+use kangaroo_study::batch::{self, Cancel};
 use std::io::IsTerminal;
 use std::ops::ControlFlow;
 
@@ -12,7 +12,8 @@ use std::ops::ControlFlow;
 type Timed<T> = Result<(T, f64), ReportError>;
 
 /// Runs `work(i)` for `i` in `0..count`, heaviest first by `cost(i)`, on `threads` threads
-/// (`None`: one per core). Each job returns its result with the seconds it took (for the
+/// (`None`: one per core), until `cancel` is set (then no further job starts and the
+/// result is [`ReportError::Interrupted`]). Each job returns its result with the seconds it took (for the
 /// timing breakdown only: results never depend on it); they come back in index order.
 pub fn run_all<T: Send>(
     count: usize,
@@ -20,6 +21,7 @@ pub fn run_all<T: Send>(
     work: impl Fn(usize) -> Timed<T> + Sync,
     threads: Option<usize>,
     progress: bool,
+    cancel: &Cancel,
 ) -> Result<Vec<(T, f64)>, ReportError> {
     let mut order: Vec<usize> = (0..count).collect();
     order.sort_by(|&a, &b| cost(b).total_cmp(&cost(a)).then(a.cmp(&b)));
@@ -35,6 +37,9 @@ pub fn run_all<T: Send>(
         Some(&order),
         threads.unwrap_or(0),
         |i| {
+            if cancel.is_cancelled() {
+                return Err(ReportError::Interrupted);
+            }
             let r = work(i);
             bar.inc(1);
             if let Some(l) = &lines {

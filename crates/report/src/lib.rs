@@ -52,4 +52,6 @@ pub use config::{FrequencyGrid, ReproduceConfig, SweepConfig, SweepMethod};
 pub use error::ReportError;
 pub use job_cache::CacheDir;
 pub use reproduction::{Reproduction, reproduce, reproduce_cached};
-pub use response_sweep::{Response, ResponseConfig, SystemResponse, response};
+pub use response_sweep::{
+    Frequencies, Response, ResponseConfig, ResponseRequest, SystemResponse, response,
+};

@@ -222,7 +222,14 @@ pub fn reproduce_cached(
         cache.store(&key, &done, secs)?;
         Ok((done, secs))
     };
-    let done = run_all(jobs.len(), cost, work, config.threads, config.progress)?;
+    let done = run_all(
+        jobs.len(),
+        cost,
+        work,
+        config.threads,
+        config.progress,
+        &config.cancel,
+    )?;
 
     let mut leg: Vec<Vec<Vec<Trace>>> = cases
         .iter()

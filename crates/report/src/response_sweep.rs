@@ -5,7 +5,7 @@
 
 use crate::baseline::{Baseline, tune};
 use crate::compare::System;
-use crate::config::SweepConfig;
+use crate::config::{FrequencyGrid, SweepConfig, SweepMethod};
 use crate::engine::run_all;
 use crate::error::ReportError;
 use crate::exact::Transmissibility;
@@ -14,6 +14,7 @@ use crate::sweep_engine::SweepEngine;
 use kangaroo_mechanics::modes;
 use kangaroo_sim::Model;
 use kangaroo_sim::run::build_leg;
+use kangaroo_study::batch::Cancel;
 use std::time::Instant;
 
 /// What to sweep.
@@ -27,6 +28,127 @@ pub struct ResponseConfig {
     pub threads: Option<usize>,
     /// Show a progress bar on a terminal.
     pub progress: bool,
+    /// Set it to end the sweep early ([`ReportError::Interrupted`]).
+    pub cancel: Cancel,
+}
+
+/// The frequencies a user asks for.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Frequencies {
+    /// `points` log-spaced from `f_min` to `f_max` [Hz] ([`log_spaced`]).
+    LogSpaced {
+        /// Lowest frequency [Hz].
+        f_min: f64,
+        /// Highest frequency [Hz].
+        f_max: f64,
+        /// Number of frequencies.
+        points: usize,
+    },
+    /// These frequencies [Hz], in this order.
+    Explicit(Vec<f64>),
+}
+
+/// A frequency response as a user asks for it (the flags of `kangaroo response`, the
+/// arguments of the Python package's `kangaroo.response`), checked by [`ResponseRequest::config`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct ResponseRequest {
+    /// Comma-separated systems (`passive,pid,quarter-car`).
+    pub systems: String,
+    /// The frequencies.
+    pub frequencies: Frequencies,
+    /// Road amplitude A [m] of the sine z = A sin 2πft (Eq. 16).
+    pub amplitude_m: f64,
+    /// How each frequency is simulated.
+    pub method: SweepMethod,
+    /// Worker threads (`None`: one per core).
+    pub threads: Option<usize>,
+    /// Show a progress bar on a terminal.
+    pub progress: bool,
+    /// Integrate with the model's own solver settings instead of `reproduce`'s (RK4 at the
+    /// controller period).
+    pub model_solver: bool,
+}
+
+impl ResponseRequest {
+    /// The model to sweep (with `reproduce`'s solver unless `model_solver`) and the checked
+    /// configuration for it.
+    pub fn prepare(&self, model: &Model) -> Result<(Model, ResponseConfig), ReportError> {
+        let mut model = model.clone();
+        if !self.model_solver
+            && let Some(solver) = crate::ReproduceConfig::default().solver
+        {
+            model.solver = solver;
+        }
+        let config = self.config(model.control.sample_period)?;
+        Ok((model, config))
+    }
+
+    /// The checked configuration for a controller period `ts` [s]: amplitude in (0, 0.2] m,
+    /// frequencies in (0, 1/(4 ts)] Hz (four controller samples per period), a known system
+    /// list, 1 or more threads. Errors name the flag (`--amplitude`, `--freqs`, `--f-max`, …).
+    pub fn config(&self, ts: f64) -> Result<ResponseConfig, ReportError> {
+        let a = self.amplitude_m;
+        if !(a.is_finite() && a > 0.0 && a <= 0.2) {
+            return Err(ReportError::Input {
+                flag: "--amplitude".into(),
+                value: a.to_string(),
+                allowed: "a road amplitude in (0, 0.2] m (the paper sweeps 0.01–0.05 m)".into(),
+            });
+        }
+        if self.threads == Some(0) {
+            return Err(ReportError::Input {
+                flag: "--threads".into(),
+                value: "0".into(),
+                allowed: "1 or more (or leave it out for one per core)".into(),
+            });
+        }
+        let (flag, f) = match &self.frequencies {
+            Frequencies::Explicit(f) => ("--freqs", f.clone()),
+            &Frequencies::LogSpaced {
+                f_min,
+                f_max,
+                points,
+            } => ("--f-max", log_spaced(f_min, f_max, points)?),
+        };
+        if f.is_empty() {
+            return Err(ReportError::Input {
+                flag: flag.into(),
+                value: String::new(),
+                allowed: "at least one frequency [Hz]".into(),
+            });
+        }
+        let limit = 0.25 / ts;
+        if let Some(bad) = f
+            .iter()
+            .find(|&&x| !(x.is_finite() && x > 0.0 && x <= limit))
+        {
+            return Err(ReportError::Input {
+                flag: flag.into(),
+                value: bad.to_string(),
+                allowed: format!(
+                    "frequencies > 0 and at most {limit} Hz (four controller samples of {ts} s \
+                     per period; change control.sample_period for more)"
+                ),
+            });
+        }
+        let sweep = SweepConfig {
+            method: self.method,
+            amplitude_m: a,
+            grid: FrequencyGrid {
+                explicit_hz: f,
+                ..FrequencyGrid::default()
+            },
+            ..SweepConfig::default()
+        };
+        sweep.validate()?;
+        Ok(ResponseConfig {
+            systems: System::parse_list(&self.systems)?,
+            sweep,
+            threads: self.threads,
+            progress: self.progress,
+            cancel: Cancel::default(),
+        })
+    }
 }
 
 /// Log-spaced frequencies `f_min · (f_max/f_min)^(i/(n−1))`, `i = 0 … n−1` [Hz], checked
@@ -122,7 +244,14 @@ pub fn response(model: &Model, config: &ResponseConfig) -> Result<Response, Repo
         Ok((engine.point(s, f)?, t0.elapsed().as_secs_f64()))
     };
     let cost = |i: usize| engine.cost(jobs[i].0, jobs[i].1);
-    let done = run_all(jobs.len(), cost, work, config.threads, config.progress)?;
+    let done = run_all(
+        jobs.len(),
+        cost,
+        work,
+        config.threads,
+        config.progress,
+        &config.cancel,
+    )?;
     let mut points = done.into_iter().map(|(p, _)| p);
     let systems = config
         .systems

@@ -13,6 +13,7 @@ fn every_system_runs_the_same_road_and_the_first_is_the_reference() {
         duration_s: 1.5,
         systems: System::parse_list("pid,passive,quarter-car").unwrap(),
         threads: Some(2),
+        cancel: Default::default(),
     };
     let cmp = compare(&Model::default(), &config).unwrap();
     assert_eq!(cmp.runs.len(), 3);

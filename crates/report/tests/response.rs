@@ -20,6 +20,7 @@ fn config(systems: Vec<System>, freqs: Vec<f64>, amplitude_m: f64) -> ResponseCo
         },
         threads: Some(2),
         progress: false,
+        cancel: Default::default(),
     }
 }
 

@@ -46,16 +46,21 @@ impl InputFile {
 }
 
 impl Provenance {
-    /// The provenance of an output of `model` made now by this process; `git_commit` is the
-    /// commit the binary was built from, if known.
+    /// The provenance of an output of `model` made now by this process, with the model's
+    /// `.fis` file among its inputs when it has one; `git_commit` is the commit the binary was
+    /// built from, if known.
     pub fn new(model: &Model, git_commit: Option<&str>) -> Self {
-        Self {
+        let p = Self {
             tool: format!("kangaroo {}", env!("CARGO_PKG_VERSION")),
             git_commit: git_commit.map(str::to_string),
             command_line: std::env::args().collect(),
             date_utc: utc_now(),
             model_fingerprint: model_fingerprint(model),
             input_files: Vec::new(),
+        };
+        match model.fuzzy.fis_file.as_str() {
+            "" => p,
+            fis => p.with_input(fis),
         }
     }
 

@@ -5,7 +5,40 @@
 
 use std::collections::BTreeMap;
 use std::ops::ControlFlow;
-use std::sync::{Mutex, mpsc};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex, mpsc};
+
+/// A request to end a batch early, shared between whoever asks (a Ctrl-C handler, a host
+/// program) and the batch: once it is set, the batch starts no further job and the jobs in
+/// flight finish. Clones share one flag.
+///
+/// A token is not part of what a configuration means: any two compare equal, so that
+/// configurations holding one still compare by their settings.
+#[derive(Debug, Clone, Default)]
+pub struct Cancel(Arc<AtomicBool>);
+
+impl Cancel {
+    /// A token not set.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Asks the batch to stop.
+    pub fn cancel(&self) {
+        self.0.store(true, Ordering::Relaxed);
+    }
+
+    /// `true` once [`Cancel::cancel`] has been called on this token or a clone of it.
+    pub fn is_cancelled(&self) -> bool {
+        self.0.load(Ordering::Relaxed)
+    }
+}
+
+impl PartialEq for Cancel {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
 
 /// The thread pool could not be started (an impossible thread count).
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]

@@ -24,6 +24,16 @@ pub enum StudyError {
         /// Why.
         why: String,
     },
+    /// The caller asked the study to stop ([`crate::Progress::cancelled`]).
+    #[error(
+        "interrupted after {runs} runs; the complete rows are kept in {dir}: run the same study again with --resume to finish it"
+    )]
+    Interrupted {
+        /// Runs whose rows are on disk.
+        runs: u64,
+        /// The study's directory.
+        dir: PathBuf,
+    },
     /// Reading or writing a study file failed.
     #[error("{what} {path}: {source}")]
     Io {

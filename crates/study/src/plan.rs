@@ -106,6 +106,30 @@ pub struct Plan {
 }
 
 impl Plan {
+    /// Checks that every grid point starts from an exact and stable equilibrium
+    /// ([`kangaroo_sim::StartCheck`]); `allow_unstable` lets such points run anyway. The error
+    /// names the grid point at fault.
+    pub fn require_stable_starts(&self, allow_unstable: bool) -> Result<(), StudyError> {
+        for point in &self.points {
+            let at = || {
+                let at: Vec<String> = self
+                    .grid
+                    .iter()
+                    .zip(&point.values)
+                    .map(|(axis, v)| format!("{}={v}", axis.key))
+                    .collect();
+                at.join(",")
+            };
+            kangaroo_sim::StartCheck::of(&point.model)
+                .and_then(|c| c.require(allow_unstable))
+                .map_err(|e| match self.grid.is_empty() {
+                    true => StudyError::input("--model", "the base model (with any --set)", e),
+                    false => StudyError::input("--grid", at(), e),
+                })?;
+        }
+        Ok(())
+    }
+
     /// Validates `args` against the model given by an optional model file `(name, text)` and
     /// `--set` overrides. Every error names the flag and the value at fault.
     pub fn new(

@@ -10,6 +10,13 @@ pub trait Progress: Sync {
 
     /// The study's runs are all done.
     fn finish(&self) {}
+
+    /// `true` when the caller asks the study to stop (checked after each run): no further run
+    /// is started and the study ends with [`crate::StudyError::Interrupted`], its complete
+    /// rows kept for a resume.
+    fn cancelled(&self) -> bool {
+        false
+    }
 }
 
 /// Reports nothing.

@@ -101,6 +101,7 @@ fn run(
     // within about one run's time, and the reorder buffer holds about one outcome per worker.
     let spec_of = |k: usize| plan.shard_run(kept.rows + k as u64);
     let mut written: Result<(), StudyError> = Ok(());
+    let mut cancelled = false;
     batch::run_ordered(
         (plan.shard_runs() - kept.rows) as usize,
         None,
@@ -125,8 +126,10 @@ fn run(
             done.runs += 1;
             done.failed += u64::from(o.status != Status::Ok);
             done.rhs_evaluations += o.rhs_evaluations;
-            // On a write error hand out no more work: the runs in flight are dropped.
-            if written.is_ok() {
+            // On a write error or a request to stop hand out no more work: the runs in
+            // flight are dropped.
+            cancelled = progress.cancelled();
+            if written.is_ok() && !cancelled {
                 ControlFlow::Continue(())
             } else {
                 ControlFlow::Break(())
@@ -135,6 +138,13 @@ fn run(
     )
     .map_err(|e| StudyError::input("--threads", threads, e))?;
     written?;
+    if cancelled && done.runs < plan.shard_runs() {
+        // The streamed tables stay `.partial`, the state a resume starts from.
+        return Err(StudyError::Interrupted {
+            runs: done.runs,
+            dir: dir.to_path_buf(),
+        });
+    }
     progress.finish();
     for (w, tmp) in [(runs_w, &runs_tmp), (timing_w, &timing_tmp)] {
         w.into_inner()

@@ -17,12 +17,19 @@ same numbers as the same run there.
   returns ``[f_foot, f_calf, f_thigh]`` [N] once per controller sample.
 - :func:`road`: a road profile as numpy arrays.
 - :func:`compare`: systems side by side on one road, as ``kangaroo compare``.
+- :func:`response`: the stepped-sine frequency response of systems, as ``kangaroo response``;
+  a :class:`Response` with numpy arrays per system.
+- :func:`reproduce`: every table and figure of the paper's section 5 into a directory, as
+  ``kangaroo reproduce``.
 - :func:`ensemble` / :func:`merge`: a study or one shard of it, as ``kangaroo ensemble``;
   ``kangaroo.dask.ensemble(client, ...)`` spreads the shards over a Dask cluster.
 
 Errors are :class:`ModelError` (a ``ValueError``; attributes ``key``, ``value``, ``allowed``,
 ``suggestion``) and :class:`RunError` (a ``RuntimeError``; attribute ``t``). Ctrl-C stops a
-run within 0.1 s of simulated time (``STOP_CHECK_SAMPLES`` controller samples).
+run within 0.1 s of simulated time (``STOP_CHECK_SAMPLES`` controller samples); in a batch
+(:func:`compare`, :func:`response`, :func:`reproduce`, :func:`ensemble`) it starts no further run
+and raises ``KeyboardInterrupt`` once the runs in flight are done (an interrupted study or
+reproduction resumes with ``resume=True``).
 """
 
 from __future__ import annotations
@@ -52,6 +59,9 @@ __all__ = [
     "Model",
     "ModelError",
     "compare",
+    "reproduce",
+    "response",
+    "Response",
     "Result",
     "RunError",
     "ensemble",
@@ -207,6 +217,123 @@ def compare(
     )
 
 
+class Response:
+    """A frequency response: per system, the swept ratios at every frequency as numpy arrays.
+
+    ``response.f_hz`` are the frequencies [Hz]; ``response["passive"]`` is a dict of arrays
+    ``h_a`` (body acceleration over road acceleration), ``h_d`` (suspension deflection over road
+    displacement), ``h_z`` (body displacement over road displacement), ``tyre_load_n_per_m``
+    (dynamic tyre load RMS over road displacement RMS) and ``simulated_s``, and, for a linear
+    system, the exact linearised values as ``exact_h_a`` and so on. ``response.raw`` is the
+    content of ``response.json``.
+    """
+
+    _SWEPT = {"h_a": "body_acc", "h_d": "deflection", "h_z": "body_z",
+              "tyre_load_n_per_m": "tyre_load", "simulated_s": "simulated_s"}
+
+    def __init__(self, raw: Dict[str, Any]):
+        self.raw: Dict[str, Any] = raw
+        self.f_hz = np.asarray(raw["f_hz"], dtype=float)
+        self._systems: Dict[str, Dict[str, np.ndarray]] = {}
+        for s in raw["systems"]:
+            arrays = {k: np.array([p[field] for p in s["points"]], dtype=float)
+                      for k, field in self._SWEPT.items()}
+            if s["exact"] is not None:
+                for k in ("h_a", "h_d", "h_z", "tyre_load_n_per_m"):
+                    arrays["exact_" + k] = np.array(
+                        [np.nan if e is None else e[k] for e in s["exact"]], dtype=float)
+            self._systems[s["system"]] = arrays
+
+    @property
+    def systems(self) -> List[str]:
+        """The systems, in the order swept."""
+        return list(self._systems)
+
+    def __getitem__(self, system: str) -> Dict[str, np.ndarray]:
+        try:
+            return self._systems[system]
+        except KeyError:
+            raise KeyError(f"no system `{system}`; systems: {', '.join(self._systems)}") from None
+
+    def to_pandas(self):
+        """One ``pandas.DataFrame`` indexed by (system, f_hz) (needs pandas)."""
+        try:
+            import pandas as pd
+        except ImportError as e:  # pragma: no cover - depends on the environment
+            raise ImportError("Response.to_pandas needs pandas: pip install pandas") from e
+        frames = [pd.DataFrame(a, index=pd.Index(self.f_hz, name="f_hz")).assign(system=name)
+                  for name, a in self._systems.items()]
+        return pd.concat(frames).set_index("system", append=True).reorder_levels(["system", "f_hz"])
+
+    def __repr__(self) -> str:
+        return f"<kangaroo.Response systems={self.systems} frequencies={len(self.f_hz)}>"
+
+
+def response(
+    model: Optional[Model] = None,
+    systems: Union[str, Sequence[str]] = "passive,fuzzy,pid,quarter-car",
+    f_min: float = 0.1,
+    f_max: float = 25.0,
+    points: int = 60,
+    freqs: Optional[Sequence[float]] = None,
+    amplitude: float = 0.01,
+    sweep: str = "steady",
+    threads: Optional[int] = None,
+    model_solver: bool = False,
+    frequency_axis: str = "log",
+    out: Optional[PathLike] = None,
+) -> Response:
+    """The stepped-sine frequency response of ``systems``, as ``kangaroo response``.
+
+    systems: leg modes (``MODES``) and ``quarter-car``. The frequencies are ``points``
+    log-spaced from ``f_min`` to ``f_max`` [Hz], or ``freqs``. amplitude: road amplitude A [m]
+    of z = A sin 2πft (Eq. 16). sweep: ``steady`` (from the linearised periodic steady state
+    until the RMS has converged) or ``paper`` (transient dropped, K = 10 periods).
+    model_solver: integrate with the model's solver instead of RK4 at the controller period.
+    Writes the CLI's files into ``out`` when given (plots with a ``log`` or ``linear``
+    ``frequency_axis``). Returns a :class:`Response`.
+    """
+    if model is None:
+        model = Model()
+    if not isinstance(systems, str):
+        systems = ",".join(systems)
+    if frequency_axis not in ("log", "linear"):
+        raise ModelError(f"`frequency_axis` = {frequency_axis!r} is not allowed: expected `log` or `linear`")
+    raw = _kangaroo.response(
+        model, systems, float(f_min), float(f_max), int(points),
+        None if freqs is None else [float(f) for f in freqs],
+        float(amplitude), sweep, threads, bool(model_solver), frequency_axis == "linear",
+        None if out is None else os.fspath(out),
+    )
+    return Response(raw)
+
+
+def reproduce(
+    out: PathLike,
+    model: Optional[Model] = None,
+    quick: bool = False,
+    threads: Optional[int] = None,
+    model_solver: bool = False,
+    resume: bool = False,
+    sweep: Optional[str] = None,
+) -> Dict[str, Any]:
+    """Every case of the paper's section 5 into the directory ``out``, as ``kangaroo
+    reproduce``: tables, curves, figures and ``report.md`` / ``report.html`` beside the
+    paper's values.
+
+    quick: the reduced grid of ``--quick``. model_solver: the model's own solver instead of
+    RK4 at the controller period. resume: reuse the runs an interrupted reproduction of the
+    same model and settings kept in ``out/.cache``. sweep: ``steady`` (default) or ``paper``,
+    how each frequency of Fig. 13 is simulated. Returns ``jobs``, ``resumed``,
+    ``wall_time_s``, ``files``, ``config`` (the settings in words) and ``dir``.
+    """
+    if model is None:
+        model = Model()
+    return _kangaroo.reproduce(
+        model, os.fspath(out), bool(quick), threads, bool(model_solver), bool(resume), sweep,
+    )
+
+
 def ensemble(
     out: PathLike,
     model: Optional[Model] = None,
@@ -220,16 +347,20 @@ def ensemble(
     shard: Optional[str] = None,
     threads: int = 0,
     resume: bool = False,
+    allow_unstable: bool = False,
 ) -> Dict[str, Any]:
     """Runs a study into the directory ``out``, as ``kangaroo ensemble`` does.
 
     Writes ``runs.csv``, ``timing.csv``, ``plan.json``, ``distribution.csv`` and
     ``distribution.json``. ``shard="i/n"`` runs only the runs with ``index % n == i`` (merge the
     shards with :func:`merge`); ``grid`` holds axes ``"dotted.key=v1,v2,..."``; ``threads`` 0 is
-    one per core; ``resume`` keeps the complete rows an interrupted study left. Returns what
-    the study did (``runs``, ``resumed``, ``failed``, ``wall_time_s``, ``rhs_evaluations``,
-    ``dir``). The GIL is released during the study; Ctrl-C takes effect when it returns (an
-    interrupted study resumes with ``resume=True``).
+    one per core; ``resume`` keeps the complete rows an interrupted study left;
+    ``allow_unstable`` runs grid points whose start is not a stable equilibrium (refused
+    otherwise, with :class:`ModelError` naming the point). Returns what the study did
+    (``runs``, ``resumed``, ``failed``, ``wall_time_s``, ``rhs_evaluations``, ``dir``). The GIL
+    is released during the study; Ctrl-C starts no further run and raises
+    ``KeyboardInterrupt`` once the runs in flight are done, leaving the complete rows for
+    ``resume=True``.
     """
     if model is None:
         model = Model()
@@ -248,6 +379,7 @@ def ensemble(
         shard,
         int(threads),
         bool(resume),
+        bool(allow_unstable),
     )
 
 

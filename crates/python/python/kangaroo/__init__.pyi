@@ -80,6 +80,37 @@ def compare(
     threads: Optional[int] = ...,
     out: Optional[PathLike] = ...,
 ) -> Dict[str, Any]: ...
+class Response:
+    raw: Dict[str, Any]
+    f_hz: FloatArray
+    @property
+    def systems(self) -> List[str]: ...
+    def __getitem__(self, system: str) -> Dict[str, FloatArray]: ...
+    def to_pandas(self) -> Any: ...
+
+def response(
+    model: Optional[Model] = ...,
+    systems: Union[str, Sequence[str]] = ...,
+    f_min: float = ...,
+    f_max: float = ...,
+    points: int = ...,
+    freqs: Optional[Sequence[float]] = ...,
+    amplitude: float = ...,
+    sweep: str = ...,
+    threads: Optional[int] = ...,
+    model_solver: bool = ...,
+    frequency_axis: str = ...,
+    out: Optional[PathLike] = ...,
+) -> Response: ...
+def reproduce(
+    out: PathLike,
+    model: Optional[Model] = ...,
+    quick: bool = ...,
+    threads: Optional[int] = ...,
+    model_solver: bool = ...,
+    resume: bool = ...,
+    sweep: Optional[str] = ...,
+) -> Dict[str, Any]: ...
 def ensemble(
     out: PathLike,
     model: Optional[Model] = ...,
@@ -93,5 +124,6 @@ def ensemble(
     shard: Optional[str] = ...,
     threads: int = ...,
     resume: bool = ...,
+    allow_unstable: bool = ...,
 ) -> Dict[str, Any]: ...
 def merge(dirs: Sequence[PathLike], out: PathLike) -> int: ...
