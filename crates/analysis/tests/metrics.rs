@@ -53,6 +53,13 @@ fn vdv_of_a_weighted_sine_equals_its_closed_form() {
     assert!(crest >= 2f64.sqrt() * 0.999 && crest < 1.6, "crest {crest}");
     let rms = get(&m, "body_acc_rms_mps2");
     assert!((rms / (amp / 2f64.sqrt()) - 1.0).abs() < 1e-3, "rms {rms}");
+    // Signed extremes of the unweighted acceleration: ±A, sampled at 1 kHz (8 Hz: within 1e-3).
+    let (lo, hi) = (get(&m, "body_acc_min_mps2"), get(&m, "body_acc_max_mps2"));
+    assert!(
+        (lo + amp).abs() < 1e-3 * amp && (hi - amp).abs() < 1e-3 * amp,
+        "{lo} {hi}"
+    );
+    assert_eq!(get(&m, "body_acc_peak_mps2"), hi.max(-lo));
 }
 
 #[test]
