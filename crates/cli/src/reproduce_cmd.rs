@@ -38,6 +38,10 @@ pub struct ReproduceArgs {
     /// dropped, K = 10 periods).
     #[arg(long, value_enum)]
     pub sweep: Option<crate::response_cmd::SweepArg>,
+    /// Points of the sample of the paper's unknowns behind "Can the paper's values be
+    /// reached?" (default 64, with --quick 3; 0 leaves the section out).
+    #[arg(long, value_name = "N")]
+    pub reach_points: Option<usize>,
 }
 
 /// Turns the flags into a validated configuration.
@@ -54,6 +58,9 @@ fn config(a: &ReproduceArgs) -> Result<ReproduceConfig, ReportError> {
     }
     if let Some(s) = a.sweep {
         c.sweep.method = s.method();
+    }
+    if let Some(n) = a.reach_points {
+        c.reach_points = n;
     }
     c.validate()?;
     Ok(c)

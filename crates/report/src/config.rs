@@ -47,6 +47,10 @@ pub struct ReproduceConfig {
     pub control_seeds: u64,
     /// Simulated time of each run of the control study [s] (10).
     pub control_duration_s: f64,
+    /// Points of the sample of the paper's unknowns behind "Can the paper's values be
+    /// reached?" ([`crate::reachability`]), run beside the nominal setting in all three modes
+    /// on every Table 7 case (64; 0 leaves the section out).
+    pub reach_points: usize,
     /// Worker threads; `None`: one per core. Results do not depend on it.
     pub threads: Option<usize>,
     /// Show a progress bar on a terminal.
@@ -73,6 +77,7 @@ impl Default for ReproduceConfig {
             plot_points: 1500,
             control_seeds: 3,
             control_duration_s: 10.0,
+            reach_points: 64,
             threads: None,
             progress: true,
         }
@@ -102,6 +107,7 @@ impl ReproduceConfig {
             plot_points: 400,
             control_seeds: 1,
             control_duration_s: 1.5,
+            reach_points: 3,
             ..d
         }
     }
@@ -144,6 +150,13 @@ impl ReproduceConfig {
                 field: "control_seeds".into(),
                 value: self.control_seeds.to_string(),
                 allowed: "0 (no control study) to 100 seeds".into(),
+            });
+        }
+        if self.reach_points > 4096 {
+            return Err(ReportError::Config {
+                field: "reach_points".into(),
+                value: self.reach_points.to_string(),
+                allowed: "0 (no reachability section) to 4096 points".into(),
             });
         }
         self.sweep.validate()?;

@@ -114,6 +114,17 @@ impl Reproduction {
         if !self.control.is_empty() {
             out.put("control.csv", &crate::control_study::csv(&self.control))?;
         }
+        if let Some(reach) = &self.reach {
+            let cells = crate::reachability_table::cells(reach, &crate::paper::paper_table7()?);
+            out.put(
+                "reachability.csv",
+                &crate::reachability_section::csv(reach, &cells),
+            )?;
+            out.put(
+                "reachability_points.csv",
+                &crate::reachability_section::points_csv(reach, &cells),
+            )?;
+        }
         out.put("fig13.json", &json(&self.response))?;
         let f12 = fig12(self);
         let f13 = fig13(&self.response);

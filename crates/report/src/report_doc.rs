@@ -291,6 +291,10 @@ pub fn document(rep: &Reproduction, figs: &Figures, checks: &[ClaimCheck]) -> Ve
         let cfg = crate::reproduction::control_config(&rep.config);
         b.extend(crate::control_study::control_section(&rep.control, &cfg));
     }
+    if let (Some(reach), Ok(paper)) = (&rep.reach, crate::paper::paper_table7()) {
+        let cells = crate::reachability_table::cells(reach, &paper);
+        b.extend(crate::reachability_section::section(reach, &cells));
+    }
     b.push(Block::Heading(2, "Why the numbers differ".into()));
     b.push(Block::List(discussion(rep)));
     if let Some(p) = &rep.provenance {

@@ -12,6 +12,7 @@ use crate::job_cache::{CacheDir, JobCache, JobResult as Done};
 use crate::leg_run::{leg_run, reproduction_model};
 use crate::linear_prediction::{LinearPrediction, linear_predictions};
 use crate::quarter_car_run::{Sampling, quarter_car_run};
+use crate::reachability::{ReachConfig, Reachability, reachability};
 use crate::response::FrequencyResponse;
 use crate::sweep_engine::SweepEngine;
 use crate::table6::{Table6Out, table6};
@@ -52,6 +53,9 @@ pub struct Reproduction {
     /// "What control can do on this leg": every mode on class C and D at 60 and 90 km/h
     /// (empty when `config.control_seeds` is 0).
     pub control: Vec<ControlRow>,
+    /// "Can the paper's values be reached?": the sample of the paper's unknowns (`None` when
+    /// `config.reach_points` is 0).
+    pub reach: Option<Reachability>,
     /// Wall time of the simulations and tables [s] (files are written afterwards).
     pub wall_time_s: f64,
     /// Simulation jobs, run or reused.
@@ -277,6 +281,17 @@ pub fn reproduce_cached(
         "control study".into(),
         control_start.elapsed().as_secs_f64(),
     ));
+    // Not kept for --resume either: nothing is recorded, and the sample is redrawn the same.
+    let reach_start = Instant::now();
+    let reach = if config.reach_points == 0 {
+        None
+    } else {
+        Some(reachability(&model, &reach_config(config))?)
+    };
+    timing.push((
+        "reachability sample".into(),
+        reach_start.elapsed().as_secs_f64(),
+    ));
     Ok(Reproduction {
         config: config.clone(),
         model,
@@ -289,6 +304,7 @@ pub fn reproduce_cached(
         linear,
         response,
         control,
+        reach,
         wall_time_s: start.elapsed().as_secs_f64(),
         jobs: jobs.len(),
         resumed: resumed.into_inner(),
@@ -303,6 +319,17 @@ pub fn control_config(config: &ReproduceConfig) -> ControlStudyConfig {
         seeds: config.control_seeds,
         duration_s: config.control_duration_s,
         band: config.bands[0].name().into(),
+        threads: config.threads.unwrap_or(0),
+    }
+}
+
+/// The reachability study's settings within a reproduction: its records and first seed.
+pub fn reach_config(config: &ReproduceConfig) -> ReachConfig {
+    ReachConfig {
+        points: config.reach_points,
+        first_seed: config.seed,
+        event_record_s: config.event_duration_s,
+        random_record_s: config.random_duration_s,
         threads: config.threads.unwrap_or(0),
     }
 }

@@ -34,6 +34,20 @@ pub const BOOTSTRAP_SEED: u64 = 0x5eed;
 /// Largest base sample `N` (the sequence's index range, 2¹⁶).
 pub const MAX_BASE_SAMPLES: usize = 1 << 16;
 
+/// The first `n` points (`n` ≤ [`MAX_BASE_SAMPLES`]) of the Owen-scrambled Sobol' sequence in
+/// `dim` dimensions (`dim` ≤ `sobol_burley::NUM_DIMENSIONS`), scrambled by `seed`: a
+/// space-filling sample of the unit cube, the same for the same arguments. The rows of the
+/// Saltelli matrices A and B are the first `2k` dimensions of these points.
+pub fn sequence(n: usize, dim: usize, seed: u32) -> Vec<Vec<f64>> {
+    (0..n)
+        .map(|j| {
+            (0..dim)
+                .map(|d| f64::from(sobol_burley::sample(j as u32, d as u32, seed)))
+                .collect()
+        })
+        .collect()
+}
+
 /// A Saltelli design of `base` rows for `dim` parameters.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 pub struct SobolDesign {
@@ -120,10 +134,8 @@ impl SobolDesign {
     pub fn points(&self) -> Vec<Vec<f64>> {
         let k = self.dim;
         let mut out = Vec::with_capacity(self.len());
-        for j in 0..self.base {
-            let q = |d: usize| f64::from(sobol_burley::sample(j as u32, d as u32, self.seed));
-            let a: Vec<f64> = (0..k).map(q).collect();
-            let b: Vec<f64> = (k..2 * k).map(q).collect();
+        for row in sequence(self.base, 2 * k, self.seed) {
+            let (a, b) = (row[..k].to_vec(), row[k..].to_vec());
             out.push(a.clone());
             out.push(b.clone());
             for i in 0..k {
