@@ -32,6 +32,7 @@ mod output;
 mod output_dir;
 pub mod paper;
 pub mod quarter_car_run;
+pub mod reach_unknowns;
 pub mod reachability;
 mod reachability_section;
 pub mod reachability_table;

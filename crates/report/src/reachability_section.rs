@@ -19,9 +19,9 @@ fn verdict_text(v: &Verdict) -> String {
         Verdict::Inside => "yes".into(),
         Verdict::NoValue => "no run completed".into(),
         Verdict::Outside { ratio, above } if *ratio > 0.0 => format!(
-            "no, {} the band: paper = {:.2} × the nearest edge",
+            "no, {} the band: paper = {} × the nearest edge",
             if *above { "above" } else { "below" },
-            ratio
+            num(*ratio)
         ),
         Verdict::Outside { above, .. } => format!(
             "no, {} the band and of the other sign",

@@ -131,6 +131,25 @@ fn reduced_reproduction_writes_every_file_and_is_thread_count_independent() {
         "2 steps × (3 modes + baseline)"
     );
     assert_eq!(table(&d1, "claims.csv").1, 10);
+    let (h, rows) = table(&d1, "reachability.csv");
+    assert_eq!(
+        rows,
+        2 * 3 * 3 + 3 * 3 * 6,
+        "the paper's values: 3 modes × 3 displacement statistics of the 2 events, 6 statistics \
+         of the 3 random cases"
+    );
+    assert_eq!(h[..4], ["road", "speed_kmh", "mode", "statistic"]);
+    let (h, rows) = table(&d1, "reachability_points.csv");
+    assert_eq!(
+        rows,
+        tiny().reach_points + 1,
+        "the nominal point and the sample"
+    );
+    assert_eq!(
+        h.len(),
+        3 + 16 + 72,
+        "point, seed, failed; the unknowns; the cells"
+    );
     for j in [
         "table6",
         "table7",
