@@ -39,7 +39,7 @@ pub struct ReproduceArgs {
     #[arg(long, value_enum)]
     pub sweep: Option<crate::response_cmd::SweepArg>,
     /// Points of the sample of the paper's unknowns behind "Can the paper's values be
-    /// reached?" (default 64, with --quick 3; 0 leaves the section out).
+    /// reached?" (default 48, with --quick 3; 0 leaves the section out).
     #[arg(long, value_name = "N")]
     pub reach_points: Option<usize>,
 }

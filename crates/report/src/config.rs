@@ -49,7 +49,7 @@ pub struct ReproduceConfig {
     pub control_duration_s: f64,
     /// Points of the sample of the paper's unknowns behind "Can the paper's values be
     /// reached?" ([`crate::reachability`]), run beside the nominal setting in all three modes
-    /// on every Table 7 case (64; 0 leaves the section out).
+    /// on every Table 7 case (48; 0 leaves the section out).
     pub reach_points: usize,
     /// Worker threads; `None`: one per core. Results do not depend on it.
     pub threads: Option<usize>,
@@ -77,7 +77,7 @@ impl Default for ReproduceConfig {
             plot_points: 1500,
             control_seeds: 3,
             control_duration_s: 10.0,
-            reach_points: 64,
+            reach_points: 48,
             threads: None,
             progress: true,
         }
