@@ -103,4 +103,21 @@ fn bad_input_exits_with_code_2_and_names_the_key() {
     let out = kangaroo(&["simulate", "--duration=-1"]);
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--duration"));
+    let dir = std::env::temp_dir().join(format!("kangaroo-cli-reach-{}", std::process::id()));
+    let d = dir.to_string_lossy().to_string();
+    let out = kangaroo(&[
+        "reproduce",
+        "--quick",
+        "--reach-points",
+        "5000",
+        "--out",
+        &d,
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("reach_points") && err.contains("5000"),
+        "{err}"
+    );
+    std::fs::remove_dir_all(&dir).ok();
 }

@@ -152,6 +152,11 @@ pub fn section(r: &Reachability, cells: &[Cell]) -> Vec<Block> {
         rows,
     ));
     b.push(Block::List(summary(r, cells)));
+    b.push(Block::Para(
+        "Why the cells outside cannot be reached, statistic by statistic, and what the paper's \
+         own Table 6 says about its road: docs/sensitivity.md (\"Every Table 7 cell\")."
+            .into(),
+    ));
     let cal = calibration(cells, r.points.len());
     if let Some(c) = &cal {
         b.push(Block::Para(calibration_text(c)));
@@ -169,7 +174,19 @@ fn summary(r: &Reachability, cells: &[Cell]) -> Vec<String> {
             continue;
         }
         let inside = of.iter().filter(|c| c.verdict == Verdict::Inside).count();
-        let mut line = format!("{name}: {inside} of {} cells inside", of.len());
+        let below = of
+            .iter()
+            .filter(|c| matches!(c.verdict, Verdict::Outside { above: false, .. }))
+            .count();
+        let above = of
+            .iter()
+            .filter(|c| matches!(c.verdict, Verdict::Outside { above: true, .. }))
+            .count();
+        let mut line = format!(
+            "{name}: {inside} of {} cells inside, the paper's value below the band in {below} and \
+             above it in {above}",
+            of.len()
+        );
         let worst = of
             .iter()
             .filter_map(|c| match c.verdict {

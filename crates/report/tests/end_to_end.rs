@@ -139,6 +139,20 @@ fn reduced_reproduction_writes_every_file_and_is_thread_count_independent() {
          of the 3 random cases"
     );
     assert_eq!(h[..4], ["road", "speed_kmh", "mode", "statistic"]);
+    // As written: the band holds the nominal value, and the verdict follows from the numbers.
+    let text = std::fs::read_to_string(d1.join("reachability.csv")).unwrap();
+    for line in text.lines().skip(1) {
+        let f: Vec<&str> = line.split(',').collect();
+        let x = |i: usize| f[i].parse::<f64>().unwrap();
+        let (nominal, lo, hi, paper) = (x(4), x(5), x(6), x(7));
+        assert!(lo <= nominal && nominal <= hi, "{line}");
+        let inside = lo <= paper && paper <= hi;
+        assert_eq!(f[8], if inside { "yes" } else { "no" }, "{line}");
+        if !inside {
+            let edge = if paper > hi { hi } else { lo };
+            assert!((x(9) * edge / paper - 1.0).abs() < 1e-9, "{line}");
+        }
+    }
     let (h, rows) = table(&d1, "reachability_points.csv");
     assert_eq!(
         rows,
