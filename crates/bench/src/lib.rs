@@ -66,6 +66,11 @@ impl LegFixture {
         &self.system
     }
 
+    /// The fixture's independent coordinates and rates.
+    pub fn state(&self) -> (&[f64], &[f64]) {
+        (&self.qu, &self.qdu)
+    }
+
     /// One evaluation of the equations of motion at the fixture state, on a road 1 cm up and
     /// rising at 0.2 m/s.
     pub fn evaluate_once(&self, ws: &mut Workspace, qddu: &mut [f64]) -> Result<(), MechError> {

@@ -8,28 +8,32 @@
 
 use crate::body::{Body, Joint, Local, PointRef};
 use crate::linalg::MAX_COORDS;
+use crate::real::Real;
 
 /// Position, Jacobian and bias acceleration of one point (or one body frame origin).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct PointKin {
+pub struct PointKin<T = f64> {
     /// World position [m].
-    pub p: [f64; 2],
+    pub p: [T; 2],
     /// Rows `∂x/∂q` and `∂z/∂q`.
-    pub j: [[f64; MAX_COORDS]; 2],
+    pub j: [[T; MAX_COORDS]; 2],
     /// Velocity-product acceleration [m/s²].
-    pub bias: [f64; 2],
+    pub bias: [T; 2],
 }
 
-impl PointKin {
-    const ZERO: Self = Self {
-        p: [0.0; 2],
-        j: [[0.0; MAX_COORDS]; 2],
-        bias: [0.0; 2],
-    };
+impl<T: Real> PointKin<T> {
+    /// Everything zero.
+    pub fn zero() -> Self {
+        Self {
+            p: [T::zero(); 2],
+            j: [[T::zero(); MAX_COORDS]; 2],
+            bias: [T::zero(); 2],
+        }
+    }
 
     /// Velocity `J q̇` [m/s].
-    pub fn velocity(&self, qd: &[f64]) -> [f64; 2] {
-        let mut v = [0.0; 2];
+    pub fn velocity(&self, qd: &[T]) -> [T; 2] {
+        let mut v = [T::zero(); 2];
         for (k, &w) in qd.iter().enumerate() {
             v[0] += self.j[0][k] * w;
             v[1] += self.j[1][k] * w;
@@ -40,44 +44,65 @@ impl PointKin {
 
 /// Kinematic state of one body frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct BodyKin {
+pub struct BodyKin<T = f64> {
     /// Frame origin.
-    pub origin: PointKin,
+    pub origin: PointKin<T>,
     /// Absolute angle [rad].
-    pub angle: f64,
+    pub angle: T,
     /// `(cos φ, sin φ)`.
-    pub cs: [f64; 2],
+    pub cs: [T; 2],
     /// Coordinate that the angle follows one-to-one, if it turns.
     pub angle_coord: Option<usize>,
     /// Angular velocity [rad/s].
-    pub omega: f64,
+    pub omega: T,
 }
 
 impl BodyKin {
     /// The ground frame: at the origin, not turning.
     pub const GROUND: Self = Self {
-        origin: PointKin::ZERO,
+        origin: PointKin {
+            p: [0.0; 2],
+            j: [[0.0; MAX_COORDS]; 2],
+            bias: [0.0; 2],
+        },
         angle: 0.0,
         cs: [1.0, 0.0],
         angle_coord: None,
         omega: 0.0,
     };
+}
+
+impl<T: Real> BodyKin<T> {
+    /// The ground frame: at the origin, not turning.
+    pub fn ground() -> Self {
+        Self {
+            origin: PointKin::zero(),
+            angle: T::zero(),
+            cs: [T::splat(1.0), T::zero()],
+            angle_coord: None,
+            omega: T::zero(),
+        }
+    }
 
     /// Rotates a body-frame vector into the world frame.
-    pub fn rotate(&self, r: Local) -> [f64; 2] {
+    #[inline]
+    pub fn rotate(&self, r: Local) -> [T; 2] {
         let [c, s] = self.cs;
-        [c * r[0] - s * r[1], s * r[0] + c * r[1]]
+        let (r0, r1) = (T::splat(r[0]), T::splat(r[1]));
+        [c * r0 - s * r1, s * r0 + c * r1]
     }
 
     /// World position of the point `r` (body frame) of this body.
-    pub fn position(&self, r: Local) -> [f64; 2] {
+    #[inline]
+    pub fn position(&self, r: Local) -> [T; 2] {
         let w = self.rotate(r);
         [self.origin.p[0] + w[0], self.origin.p[1] + w[1]]
     }
 
     /// Adds `scale · uᵀ ∂p/∂q` of the point `r` into `out` (one entry per coordinate), without
     /// building the point's full Jacobian.
-    pub fn add_projected_jacobian(&self, r: Local, u: [f64; 2], scale: f64, out: &mut [f64]) {
+    pub fn add_projected_jacobian(&self, r: Local, u: [T; 2], scale: f64, out: &mut [T]) {
+        let scale = T::splat(scale);
         for (k, o) in out.iter_mut().enumerate() {
             *o += scale * (u[0] * self.origin.j[0][k] + u[1] * self.origin.j[1][k]);
         }
@@ -88,14 +113,14 @@ impl BodyKin {
     }
 
     /// Kinematics of the point `r` (body frame) of this body.
-    pub fn point(&self, r: Local) -> PointKin {
-        let mut out = PointKin::ZERO;
+    pub fn point(&self, r: Local) -> PointKin<T> {
+        let mut out = PointKin::zero();
         self.point_into(r, &mut out);
         out
     }
 
     /// Kinematics of the point `r` (body frame) of this body, written into `out`.
-    pub fn point_into(&self, r: Local, out: &mut PointKin) {
+    pub fn point_into(&self, r: Local, out: &mut PointKin<T>) {
         *out = self.origin;
         let w = self.rotate(r);
         out.p[0] += w[0];
@@ -112,13 +137,14 @@ impl BodyKin {
 
 /// Computes every body frame's kinematics at `(q, q̇)` into `out` (one entry per body).
 /// Parents must precede children (checked when the system is built).
-pub fn bodies(bodies: &[Body], q: &[f64], qd: &[f64], out: &mut [BodyKin]) {
+pub fn bodies<T: Real>(bodies: &[Body], q: &[T], qd: &[T], out: &mut [BodyKin<T>]) {
+    let ground = BodyKin::ground();
     for (i, body) in bodies.iter().enumerate() {
         // Parents come first: split so the parent is read while the child is written in place.
         let (done, rest) = out.split_at_mut(i);
         let parent = match body.parent {
             Some(p) => &done[p],
-            None => &BodyKin::GROUND,
+            None => &ground,
         };
         let kin = &mut rest[0];
         let at = joint_at(&body.joint);
@@ -134,23 +160,25 @@ pub fn bodies(bodies: &[Body], q: &[f64], qd: &[f64], out: &mut [BodyKin]) {
             Joint::Prismatic {
                 axis, coord, angle, ..
             } => {
+                let axis = [T::splat(axis[0]), T::splat(axis[1])];
                 kin.origin.p[0] += axis[0] * q[coord];
                 kin.origin.p[1] += axis[1] * q[coord];
                 kin.origin.j[0][coord] += axis[0];
                 kin.origin.j[1][coord] += axis[1];
-                kin.angle = parent.angle + angle;
+                kin.angle = parent.angle + T::splat(angle);
             }
             Joint::Locked { angle, .. } => {
-                kin.angle = parent.angle + angle;
+                kin.angle = parent.angle + T::splat(angle);
             }
         }
-        kin.cs = [kin.angle.cos(), kin.angle.sin()];
+        let (c, s) = kin.angle.cos_sin();
+        kin.cs = [c, s];
     }
 }
 
 /// Recomputes only the rate-dependent parts of `frames` (angular velocities and
 /// velocity-product accelerations) for new rates `qd`; positions and Jacobians are kept.
-pub fn rates(bodies: &[Body], qd: &[f64], frames: &mut [BodyKin]) {
+pub fn rates<T: Real>(bodies: &[Body], qd: &[T], frames: &mut [BodyKin<T>]) {
     for (i, body) in bodies.iter().enumerate() {
         let (pb, pw, pomega) = match body.parent {
             Some(p) => (
@@ -158,7 +186,14 @@ pub fn rates(bodies: &[Body], qd: &[f64], frames: &mut [BodyKin]) {
                 frames[p].rotate(joint_at(&body.joint)),
                 frames[p].omega,
             ),
-            None => ([0.0; 2], joint_at(&body.joint), 0.0),
+            None => {
+                let at = joint_at(&body.joint);
+                (
+                    [T::zero(); 2],
+                    [T::splat(at[0]), T::splat(at[1])],
+                    T::zero(),
+                )
+            }
         };
         let w2 = pomega * pomega;
         let f = &mut frames[i];
@@ -177,17 +212,22 @@ fn joint_at(joint: &Joint) -> Local {
 }
 
 /// The frame a point is fixed in, and its position there.
-pub fn frame<'a>(frames: &'a [BodyKin], point: &PointRef) -> (&'a BodyKin, Local) {
+/// `ground` is the ground frame ([`BodyKin::ground`]).
+pub fn frame<'a, T: Real>(
+    frames: &'a [BodyKin<T>],
+    ground: &'a BodyKin<T>,
+    point: &PointRef,
+) -> (&'a BodyKin<T>, Local) {
     match point.body {
         Some(b) => (&frames[b], point.local),
-        None => (&BodyKin::GROUND, point.local),
+        None => (ground, point.local),
     }
 }
 
 /// Kinematics of a point given the body frames.
-pub fn point(frames: &[BodyKin], point: &PointRef) -> PointKin {
+pub fn point<T: Real>(frames: &[BodyKin<T>], point: &PointRef) -> PointKin<T> {
     match point.body {
         Some(b) => frames[b].point(point.local),
-        None => BodyKin::GROUND.point(point.local),
+        None => BodyKin::ground().point(point.local),
     }
 }

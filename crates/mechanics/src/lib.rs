@@ -22,6 +22,7 @@ pub mod line;
 pub mod modes;
 pub mod params;
 pub mod quarter_car;
+pub mod real;
 pub mod stop;
 pub mod stop_impact;
 pub mod stop_linear;
@@ -33,7 +34,8 @@ pub use error::MechError;
 pub use kangaroo::{Leg, Preloads};
 pub use modes::{Mode as VibrationMode, Modes, modes};
 pub use params::{LegParams, PreloadMethod, Variant};
-pub use system::{External, LineActuators, System, Workspace};
+pub use real::{F64x4, Lanes, Real};
+pub use system::{External, Faults, LineActuators, MAX_LANES, System, Workspace};
 
 /// Builds the leg in `variant` with its preloads solved by `method`, returning the leg and the
 /// static balance in `variant` (residual per independent coordinate).

@@ -4,55 +4,79 @@
 //! stack arrays is both the fastest choice and allocation-free. Larger, off-line work (modes)
 //! uses `nalgebra`.
 
+use crate::real::Real;
+
 /// The largest number of coordinates a [`crate::System`] may have.
 pub const MAX_COORDS: usize = 8;
 
 /// A square matrix of up to `MAX_COORDS` rows, row-major, with its active size.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SmallMat {
+pub struct SmallMat<T = f64> {
     /// Active size.
     pub n: usize,
     /// Entries, row-major with stride `MAX_COORDS`.
-    pub a: [[f64; MAX_COORDS]; MAX_COORDS],
+    pub a: [[T; MAX_COORDS]; MAX_COORDS],
 }
 
-impl SmallMat {
+impl<T: Real> SmallMat<T> {
     /// The `n × n` zero matrix.
     pub fn zeros(n: usize) -> Self {
         Self {
             n,
-            a: [[0.0; MAX_COORDS]; MAX_COORDS],
+            a: [[T::zero(); MAX_COORDS]; MAX_COORDS],
         }
     }
 
     /// Solves `A x = b` in place (`b` becomes `x`) by Gaussian elimination with partial
-    /// pivoting; `self` is destroyed. Returns `false` if the matrix is singular to working
-    /// precision (a pivot below `1e-300` or not finite).
-    pub fn solve_in_place(&mut self, b: &mut [f64]) -> bool {
+    /// pivoting; `self` is destroyed. Returns, per lane, `false` if the matrix is singular to
+    /// working precision (a pivot below `1e-300` or not finite); such a lane's `b` is garbage.
+    ///
+    /// Lane by lane this is the `f64` elimination: each lane takes its own pivot rows (the
+    /// first row of largest magnitude), swaps by select and skips a zero multiplier.
+    pub fn solve_in_place(&mut self, b: &mut [T]) -> T::Mask {
         let n = self.n;
         let a = &mut self.a;
+        let none = T::mask_from(|_| false);
+        let mut ok = T::mask_from(|_| true);
         for k in 0..n {
-            let mut p = k;
+            // chose[i]: row i is larger than every row before it (strictly, as `>`), so the
+            // pivot row is the last i that chose.
+            let mut best = a[k][k].abs();
+            let mut chose = [none; MAX_COORDS];
             for i in k + 1..n {
-                if a[i][k].abs() > a[p][k].abs() {
-                    p = i;
+                let v = a[i][k].abs();
+                chose[i] = v.gt(best);
+                best = T::select(chose[i], v, best);
+            }
+            let mut taken = none;
+            for i in (k + 1..n).rev() {
+                let swap = T::and(chose[i], T::not(taken));
+                taken = T::or(taken, chose[i]);
+                if T::any(swap) {
+                    for j in k..n {
+                        let (x, y) = (a[k][j], a[i][j]);
+                        a[k][j] = T::select(swap, y, x);
+                        a[i][j] = T::select(swap, x, y);
+                    }
+                    let (x, y) = (b[k], b[i]);
+                    b[k] = T::select(swap, y, x);
+                    b[i] = T::select(swap, x, y);
                 }
             }
-            let piv = a[p][k];
-            if piv.is_nan() || piv.abs() <= 1e-300 || !piv.is_finite() {
-                return false;
-            }
-            if p != k {
-                a.swap(p, k);
-                b.swap(p, k);
-            }
+            let piv = a[k][k];
+            let mag = piv.abs();
+            ok = T::and(
+                ok,
+                T::and(mag.gt(T::splat(1e-300)), mag.lt(T::splat(f64::INFINITY))),
+            );
             for i in k + 1..n {
                 let f = a[i][k] / piv;
-                if f != 0.0 {
+                let nonzero = f.ne(T::zero());
+                if T::any(nonzero) {
                     for j in k..n {
-                        a[i][j] -= f * a[k][j];
+                        a[i][j] = T::select(nonzero, a[i][j] - f * a[k][j], a[i][j]);
                     }
-                    b[i] -= f * b[k];
+                    b[i] = T::select(nonzero, b[i] - f * b[k], b[i]);
                 }
             }
         }
@@ -63,7 +87,7 @@ impl SmallMat {
             }
             b[k] = s / a[k][k];
         }
-        true
+        ok
     }
 }
 
@@ -91,5 +115,48 @@ mod tests {
         m.a[0][..2].copy_from_slice(&[1.0, 2.0]);
         m.a[1][..2].copy_from_slice(&[2.0, 4.0]);
         assert!(!m.solve_in_place(&mut [1.0, 2.0]));
+    }
+
+    #[test]
+    fn lanes_solve_as_f64_each_with_its_own_pivots() {
+        use crate::real::{F64x4, Lanes};
+        let rows = [
+            [[0.0, 2.0, 1.0], [1.0, 1.0, 0.0], [3.0, 0.0, 1.0]],
+            [[4.0, 1.0, 0.0], [1.0, 3.0, 1.0], [0.0, 1.0, 2.0]],
+            [[1.0, 2.0, 0.0], [2.0, 4.0, 0.0], [0.0, 0.0, 1.0]],
+            [[1e-3, 5.0, 1.0], [2.0, -1.0, 7.0], [2.0, 3.0, -4.0]],
+        ];
+        let rhs = [
+            [7.0, 3.0, 6.0],
+            [1.0, 2.0, 3.0],
+            [1.0, 2.0, 3.0],
+            [0.5, -1.0, 2.0],
+        ];
+        let mut v = SmallMat::<F64x4>::zeros(3);
+        let mut bv = [F64x4::default(); 3];
+        for l in 0..4 {
+            for i in 0..3 {
+                bv[i].0[l] = rhs[l][i];
+                for j in 0..3 {
+                    v.a[i][j].0[l] = rows[l][i][j];
+                }
+            }
+        }
+        let ok = v.solve_in_place(&mut bv);
+        for l in 0..4 {
+            let mut m = SmallMat::zeros(3);
+            for i in 0..3 {
+                m.a[i][..3].copy_from_slice(&rows[l][i]);
+            }
+            let mut b = rhs[l];
+            assert_eq!(ok[l], m.solve_in_place(&mut b));
+            if ok[l] {
+                for i in 0..3 {
+                    assert_eq!(bv[i].0[l].to_bits(), b[i].to_bits());
+                }
+            }
+        }
+        assert_eq!(ok, [true, true, false, true]);
+        let _ = Lanes([0.0; 4]);
     }
 }

@@ -3,6 +3,7 @@
 //! damper and PAM on one line, section 2 and Eq. 5–6).
 
 use crate::body::PointRef;
+use crate::real::Real;
 
 /// A spring, damper and actuator in parallel between two points.
 ///
@@ -33,25 +34,27 @@ pub struct Line {
 
 /// The state of one line after an evaluation.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct LineState {
+pub struct LineState<T = f64> {
     /// Current length L [m].
-    pub length: f64,
+    pub length: T,
     /// Length rate L̇ [m/s].
-    pub rate: f64,
+    pub rate: T,
     /// Spring tension `T₀ + k (L − L_ref)` [N].
-    pub spring: f64,
+    pub spring: T,
     /// Damper tension `c L̇` [N].
-    pub damper: f64,
+    pub damper: T,
     /// Actuator tension [N].
-    pub actuator: f64,
+    pub actuator: T,
+}
+
+impl<T: Real> LineState<T> {
+    /// Total tension [N].
+    pub fn tension(&self) -> T {
+        self.spring + self.damper + self.actuator
+    }
 }
 
 impl LineState {
-    /// Total tension [N].
-    pub fn tension(&self) -> f64 {
-        self.spring + self.damper + self.actuator
-    }
-
     /// Deflection from the static length, `L − L_ref` [m] (positive: stretched).
     pub fn deflection(&self, line: &Line) -> f64 {
         self.length - line.reference_length

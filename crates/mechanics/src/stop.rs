@@ -1,6 +1,7 @@
 //! Joint-travel limits as one-sided bump stops on a body's absolute angle (the paper's
 //! Table 5), with a choice of contact law ([`StopLaw`]): each law is one file.
 
+use crate::real::Real;
 use crate::stop_impact::ImpactStop;
 use crate::stop_linear::LinearStop;
 
@@ -35,20 +36,20 @@ pub enum StopLaw {
 
 /// A stop's state after an evaluation.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct StopState {
+pub struct StopState<T = f64> {
     /// Penetration past the limit [rad] (zero when free).
-    pub penetration: f64,
+    pub penetration: T,
     /// Torque applied to the body [N·m].
-    pub torque: f64,
+    pub torque: T,
     /// The spring's torque, before the clipping that keeps the stop from pulling: `torque`
     /// minus it is the dissipative share (the damping, and the spring energy lost when the
     /// body leaves the stop faster than the spring relaxes) [N·m].
-    pub elastic_torque: f64,
+    pub elastic_torque: T,
 }
 
 impl StopLaw {
     /// Restoring torque magnitude and its elastic part at penetration `p > 0` and rate `ṗ`.
-    fn magnitude(&self, p: f64, p_rate: f64) -> (f64, f64) {
+    fn magnitude<T: Real>(&self, p: T, p_rate: T) -> (T, T) {
         match self {
             StopLaw::Linear(l) => l.magnitude(p, p_rate),
             StopLaw::Impact(l) => l.magnitude(p, p_rate),
@@ -66,21 +67,26 @@ impl StopLaw {
 
 impl AngleStop {
     /// Force law at angle `phi` and rate `omega`.
-    pub fn state(&self, phi: f64, omega: f64) -> StopState {
-        let (p, sign) = if phi > self.max {
-            (phi - self.max, -1.0)
-        } else if phi < self.min {
-            (self.min - phi, 1.0)
-        } else {
+    /// Lane-wise for lanes of runs: contact is a select, and the law is only evaluated when
+    /// some lane is in contact.
+    pub fn state<T: Real>(&self, phi: T, omega: T) -> StopState<T> {
+        let (max, min) = (T::splat(self.max), T::splat(self.min));
+        let above = phi.gt(max);
+        let below = phi.lt(min);
+        let contact = T::or(above, below);
+        if !T::any(contact) {
             return StopState::default();
-        };
+        }
+        let zero = T::zero();
+        let p = T::select(above, phi - max, T::select(below, min - phi, zero));
+        let sign = T::select(above, T::splat(-1.0), T::splat(1.0));
         // ṗ = −sign·ω: penetration grows as the body moves outward.
         let (mag, elastic) = self.law.magnitude(p, -sign * omega);
         // Never pulling: the total is clipped at zero.
         StopState {
-            penetration: p,
-            torque: sign * mag.max(0.0),
-            elastic_torque: sign * elastic,
+            penetration: T::select(contact, p, zero),
+            torque: T::select(contact, sign * mag.max(zero), zero),
+            elastic_torque: T::select(contact, sign * elastic, zero),
         }
     }
 

@@ -12,6 +12,8 @@
 //! (`k = k_ref p_ref^(1−e)`), so that the stiffness keeps its unit [N·m/rad] whatever `e` is and
 //! the two laws are compared at the same torque at `p_ref`.
 
+use crate::real::Real;
+
 /// Adams's IMPACT contact law on a penetration angle.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ImpactStop {
@@ -45,10 +47,11 @@ impl ImpactStop {
     }
 
     /// Torque magnitude `k pᵉ + STEP(p) ṗ` and its elastic part `k pᵉ`.
-    pub fn magnitude(&self, p: f64, p_rate: f64) -> (f64, f64) {
-        let elastic = self.k * p.powf(self.exponent);
-        let x = (p / self.full_damping).min(1.0);
-        let c = self.max_damping * x * x * (3.0 - 2.0 * x);
+    pub fn magnitude<T: Real>(&self, p: T, p_rate: T) -> (T, T) {
+        let e = self.exponent;
+        let elastic = T::splat(self.k) * p.map(|p| p.powf(e));
+        let x = (p / T::splat(self.full_damping)).min(T::splat(1.0));
+        let c = T::splat(self.max_damping) * x * x * (T::splat(3.0) - T::splat(2.0) * x);
         (elastic + c * p_rate, elastic)
     }
 

@@ -1,5 +1,7 @@
 //! The linear bump stop: `τ = k p + c ṗ` from first contact (a stiff spring and damper).
 
+use crate::real::Real;
+
 /// A linear spring and damper acting from first contact.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LinearStop {
@@ -11,9 +13,9 @@ pub struct LinearStop {
 
 impl LinearStop {
     /// Torque magnitude `k p + c ṗ` and its elastic part `k p`.
-    pub fn magnitude(&self, p: f64, p_rate: f64) -> (f64, f64) {
-        let elastic = self.stiffness * p;
-        (elastic + self.damping * p_rate, elastic)
+    pub fn magnitude<T: Real>(&self, p: T, p_rate: T) -> (T, T) {
+        let elastic = T::splat(self.stiffness) * p;
+        (elastic + T::splat(self.damping) * p_rate, elastic)
     }
 
     /// `½ k p²` [J].

@@ -14,6 +14,7 @@ use crate::error::MechError;
 use crate::kinematics::{self, BodyKin, PointKin};
 use crate::linalg::{MAX_COORDS, SmallMat};
 use crate::line::{Line, LineState};
+use crate::real::Real;
 use crate::stop::{AngleStop, StopState};
 use crate::tyre::{Tyre, TyreState};
 
@@ -50,28 +51,28 @@ pub struct System {
 /// The actuators on the lines: each one's tension given its line's current state, so that an
 /// actuator whose force depends on length and rate (a pneumatic muscle) is evaluated on the
 /// same kinematics as the line's spring and damper.
-pub trait LineActuators {
+pub trait LineActuators<T = f64> {
     /// Tension [N] of actuator `index` ([`Line::actuator`]) on a line of length `length` [m]
     /// lengthening at `rate` [m/s].
-    fn tension(&self, index: usize, length: f64, rate: f64) -> f64;
+    fn tension(&self, index: usize, length: T, rate: T) -> T;
 }
 
 /// Tensions held whatever the line's state, indexed by [`Line::actuator`] (zero past the end).
-impl<const N: usize> LineActuators for [f64; N] {
-    fn tension(&self, index: usize, _length: f64, _rate: f64) -> f64 {
-        self.get(index).copied().unwrap_or(0.0)
+impl<T: Real, const N: usize> LineActuators<T> for [T; N] {
+    fn tension(&self, index: usize, _length: T, _rate: T) -> T {
+        self.get(index).copied().unwrap_or_else(T::zero)
     }
 }
 
 /// What the environment imposes at one instant.
 #[derive(Clone, Copy)]
-pub struct External<'a> {
+pub struct External<'a, T = f64> {
     /// Road height under the tyre [m].
-    pub road_z: f64,
+    pub road_z: T,
     /// Road vertical velocity [m/s].
-    pub road_vz: f64,
+    pub road_vz: T,
     /// The line actuators.
-    pub actuator: &'a dyn LineActuators,
+    pub actuator: &'a dyn LineActuators<T>,
 }
 
 impl External<'_> {
@@ -85,47 +86,175 @@ impl External<'_> {
 
 /// Power flows at one instant, for the energy balance.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct Powers {
+pub struct Powers<T = f64> {
     /// Power dissipated by dampers, tyre and stops [W].
-    pub dissipation: f64,
+    pub dissipation: T,
     /// Power put in by the road through the tyre [W].
-    pub road: f64,
+    pub road: T,
     /// Power put in by the actuators [W].
-    pub actuator: f64,
+    pub actuator: T,
 }
 
 /// Scratch space and results of one evaluation; allocate once per system, reuse every step.
+/// With `T` = [`crate::Lanes`] it holds one independent evaluation per lane.
 #[derive(Debug, Clone)]
-pub struct Workspace {
+pub struct Workspace<T: Real = f64> {
     /// All coordinates (dependent ones solved).
-    pub q: [f64; MAX_COORDS],
+    pub q: [T; MAX_COORDS],
     /// All coordinate rates.
-    pub qd: [f64; MAX_COORDS],
+    pub qd: [T; MAX_COORDS],
     /// All coordinate accelerations.
-    pub qdd: [f64; MAX_COORDS],
+    pub qdd: [T; MAX_COORDS],
     /// Body frames.
-    pub frames: Vec<BodyKin>,
+    pub frames: Vec<BodyKin<T>>,
     /// Line states.
-    pub lines: Vec<LineState>,
+    pub lines: Vec<LineState<T>>,
     /// Tyre state.
-    pub tyre: TyreState,
+    pub tyre: TyreState<T>,
     /// Stop states.
-    pub stops: Vec<StopState>,
+    pub stops: Vec<StopState<T>>,
     /// Power flows.
-    pub powers: Powers,
-    mass: SmallMat,
-    force: [f64; MAX_COORDS],
-    s: [[f64; MAX_COORDS]; MAX_COORDS],
-    s0: [f64; MAX_COORDS],
-    /// Coordinates of the last loop closure, for the first-order predictor.
-    q_last: Option<[f64; MAX_COORDS]>,
+    pub powers: Powers<T>,
+    mass: SmallMat<T>,
+    force: [T; MAX_COORDS],
+    s: [[T; MAX_COORDS]; MAX_COORDS],
+    s0: [T; MAX_COORDS],
+    /// Lanes that hold a last loop closure, for the first-order predictor.
+    has_last: T::Mask,
+    /// Coordinates of the last loop closure.
+    q_last: [T; MAX_COORDS],
     /// Loop-closure Jacobian over the dependent coordinates at the last closure (factorised
     /// in place by the acceleration solve).
-    jv: SmallMat,
+    jv: SmallMat<T>,
     /// Reduced mass matrix of the last evaluation (factorised in place by the solve).
-    mr: SmallMat,
+    mr: SmallMat<T>,
     /// Reduced force of the last evaluation (the accelerations after the solve).
-    fr: [f64; MAX_COORDS],
+    fr: [T; MAX_COORDS],
+}
+
+impl<T: Real> Workspace<T> {
+    /// Copies lane `from` of this workspace into lane `to` of `dst` (of the same system): every
+    /// result and the loop-closure history, so that `dst` evaluates that lane on as this
+    /// workspace would. Between `f64` and [`crate::Lanes`] workspaces either way.
+    pub fn copy_lane<U: Real>(&self, from: usize, dst: &mut Workspace<U>, to: usize) {
+        let c = |x: T, y: &mut U| y.set_lane(to, x.lane(from));
+        let arr = |x: &[T], y: &mut [U]| x.iter().zip(y).for_each(|(x, y)| c(*x, y));
+        let mat = |x: &SmallMat<T>, y: &mut SmallMat<U>| {
+            y.n = x.n;
+            x.a.iter().zip(&mut y.a).for_each(|(x, y)| arr(x, y));
+        };
+        let point = |x: &PointKin<T>, y: &mut PointKin<U>| {
+            arr(&x.p, &mut y.p);
+            arr(&x.j[0], &mut y.j[0]);
+            arr(&x.j[1], &mut y.j[1]);
+            arr(&x.bias, &mut y.bias);
+        };
+        arr(&self.q, &mut dst.q);
+        arr(&self.qd, &mut dst.qd);
+        arr(&self.qdd, &mut dst.qdd);
+        for (x, y) in self.frames.iter().zip(&mut dst.frames) {
+            point(&x.origin, &mut y.origin);
+            c(x.angle, &mut y.angle);
+            arr(&x.cs, &mut y.cs);
+            y.angle_coord = x.angle_coord;
+            c(x.omega, &mut y.omega);
+        }
+        for (x, y) in self.lines.iter().zip(&mut dst.lines) {
+            c(x.length, &mut y.length);
+            c(x.rate, &mut y.rate);
+            c(x.spring, &mut y.spring);
+            c(x.damper, &mut y.damper);
+            c(x.actuator, &mut y.actuator);
+        }
+        c(self.tyre.compression, &mut dst.tyre.compression);
+        c(self.tyre.rate, &mut dst.tyre.rate);
+        c(self.tyre.force, &mut dst.tyre.force);
+        for (x, y) in self.stops.iter().zip(&mut dst.stops) {
+            c(x.penetration, &mut y.penetration);
+            c(x.torque, &mut y.torque);
+            c(x.elastic_torque, &mut y.elastic_torque);
+        }
+        c(self.powers.dissipation, &mut dst.powers.dissipation);
+        c(self.powers.road, &mut dst.powers.road);
+        c(self.powers.actuator, &mut dst.powers.actuator);
+        mat(&self.mass, &mut dst.mass);
+        arr(&self.force, &mut dst.force);
+        self.s.iter().zip(&mut dst.s).for_each(|(x, y)| arr(x, y));
+        arr(&self.s0, &mut dst.s0);
+        let has = T::mask_lane(self.has_last, from);
+        dst.has_last = U::mask_from(|i| {
+            if i == to {
+                has
+            } else {
+                U::mask_lane(dst.has_last, i)
+            }
+        });
+        arr(&self.q_last, &mut dst.q_last);
+        mat(&self.jv, &mut dst.jv);
+        mat(&self.mr, &mut dst.mr);
+        arr(&self.fr, &mut dst.fr);
+    }
+}
+
+/// The most lanes an evaluation may have (eight: one AVX-512 register of `f64`).
+pub const MAX_LANES: usize = 8;
+
+/// Which lanes of an evaluation failed, and the first error of each. A failed lane's results
+/// are garbage; the other lanes are those of their own `f64` evaluation.
+#[derive(Debug, Clone)]
+pub struct Faults<T: Real> {
+    /// Lanes that failed, or were marked unused before the evaluation.
+    pub failed: T::Mask,
+    /// The error of each lane that failed in the evaluation.
+    pub errors: [Option<MechError>; MAX_LANES],
+}
+
+/// Every lane failed: the evaluation stopped.
+struct AllFailed;
+
+impl<T: Real> Faults<T> {
+    /// No failures; the lanes of `unused` are not evaluated (their results are garbage).
+    pub fn new(unused: T::Mask) -> Self {
+        Self {
+            failed: unused,
+            errors: std::array::from_fn(|_| None),
+        }
+    }
+
+    /// Records `error(lane)` for the lanes of `newly` that had not failed yet; `Err` once every
+    /// lane has failed.
+    fn record(
+        &mut self,
+        newly: T::Mask,
+        error: impl Fn(usize) -> MechError,
+    ) -> Result<(), AllFailed> {
+        if T::any(newly) {
+            for i in 0..T::LANES {
+                if T::mask_lane(newly, i) && !T::mask_lane(self.failed, i) {
+                    self.errors[i] = Some(error(i));
+                }
+            }
+            self.failed = T::or(self.failed, newly);
+            if (0..T::LANES).all(|i| T::mask_lane(self.failed, i)) {
+                return Err(AllFailed);
+            }
+        }
+        Ok(())
+    }
+
+    /// The lanes of a solve that returned `ok` failed with a singular `what`.
+    fn singular(&mut self, ok: T::Mask, what: &'static str) -> Result<(), AllFailed> {
+        self.record(T::not(ok), |_| MechError::Singular { what })
+    }
+}
+
+impl Faults<f64> {
+    fn into_result(self) -> Result<(), MechError> {
+        match self.errors {
+            [Some(e), ..] => Err(e),
+            _ => Ok(()),
+        }
+    }
 }
 
 impl System {
@@ -248,33 +377,52 @@ impl System {
 
     /// A workspace sized for this system, holding the reference posture.
     pub fn workspace(&self) -> Workspace {
-        let mut q = [0.0; MAX_COORDS];
+        self.workspace_of()
+    }
+
+    /// A workspace of any number type (one evaluation per lane), at the reference posture.
+    pub fn workspace_of<T: Real>(&self) -> Workspace<T> {
+        let mut q = [T::zero(); MAX_COORDS];
         for (k, c) in self.coords.iter().enumerate() {
-            q[k] = c.reference;
+            q[k] = T::splat(c.reference);
         }
+        let z = T::zero();
         Workspace {
             q,
-            qd: [0.0; MAX_COORDS],
-            qdd: [0.0; MAX_COORDS],
-            frames: vec![BodyKin::GROUND; self.bodies.len()],
+            qd: [z; MAX_COORDS],
+            qdd: [z; MAX_COORDS],
+            frames: vec![BodyKin::ground(); self.bodies.len()],
             lines: vec![LineState::default(); self.lines.len()],
             tyre: TyreState::default(),
             stops: vec![StopState::default(); self.stops.len()],
             powers: Powers::default(),
             mass: SmallMat::zeros(self.coords.len()),
-            force: [0.0; MAX_COORDS],
-            s: [[0.0; MAX_COORDS]; MAX_COORDS],
-            s0: [0.0; MAX_COORDS],
-            q_last: None,
+            force: [z; MAX_COORDS],
+            s: [[z; MAX_COORDS]; MAX_COORDS],
+            s0: [z; MAX_COORDS],
+            has_last: T::mask_from(|_| false),
+            q_last: [z; MAX_COORDS],
             jv: SmallMat::zeros(0),
             mr: SmallMat::zeros(0),
-            fr: [0.0; MAX_COORDS],
+            fr: [z; MAX_COORDS],
         }
     }
 
     /// Sets the posture from independent coordinates `qu` and rates `qdu`, solving the loop
     /// closures, and leaves frames with velocities in `ws`.
     pub fn set_state(&self, ws: &mut Workspace, qu: &[f64], qdu: &[f64]) -> Result<(), MechError> {
+        let mut faults = Faults::new(false);
+        let _ = self.set_state_in(ws, qu, qdu, &mut faults);
+        faults.into_result()
+    }
+
+    fn set_state_in<T: Real>(
+        &self,
+        ws: &mut Workspace<T>,
+        qu: &[T],
+        qdu: &[T],
+        faults: &mut Faults<T>,
+    ) -> Result<(), AllFailed> {
         let n = self.coords.len();
         for (i, &k) in self.indep.iter().enumerate() {
             ws.q[k] = qu[i];
@@ -284,32 +432,40 @@ impl System {
             kinematics::bodies(&self.bodies, &ws.q[..n], &ws.qd[..n], &mut ws.frames);
             Ok(())
         } else {
-            self.close_loops(ws)
+            self.close_loops(ws, faults)
         }
     }
 
     /// Newton iteration on the dependent coordinates, then their rates from `Φ_q q̇ = 0`.
     /// The dependent coordinates start from a first-order prediction off the last closure,
-    /// `q_v ≈ q_v,last + S (q_u − q_u,last)`, so one Newton step usually suffices.
-    fn close_loops(&self, ws: &mut Workspace) -> Result<(), MechError> {
+    /// `q_v ≈ q_v,last + S (q_u − q_u,last)`, so one Newton step usually suffices. Each lane
+    /// iterates until it has converged, as its own `f64` evaluation would; a converged lane's
+    /// coordinates are not moved while the others go on.
+    fn close_loops<T: Real>(
+        &self,
+        ws: &mut Workspace<T>,
+        faults: &mut Faults<T>,
+    ) -> Result<(), AllFailed> {
         let n = self.coords.len();
         let m = self.dep.len();
-        if let Some(last) = ws.q_last {
+        if T::any(ws.has_last) {
+            let last = ws.q_last;
             for &k in &self.dep {
                 let mut q = last[k];
                 for (c, &u) in self.indep.iter().enumerate() {
                     q += ws.s[k][c] * (ws.q[u] - last[u]);
                 }
-                ws.q[k] = q;
+                ws.q[k] = T::select(ws.has_last, q, ws.q[k]);
             }
         }
-        let mut residual = f64::INFINITY;
+        // Lanes still iterating.
+        let mut active = T::not(faults.failed);
         for it in 0..30 {
             // Positions and Jacobians do not depend on the rates; those are fixed up below.
             kinematics::bodies(&self.bodies, &ws.q[..n], &ws.qd[..n], &mut ws.frames);
             let mut jac = SmallMat::zeros(m);
-            let mut rhs = [0.0; MAX_COORDS];
-            residual = 0.0;
+            let mut rhs = [T::zero(); MAX_COORDS];
+            let mut residual = T::zero();
             for (c, lp) in self.loops.iter().enumerate() {
                 let (a, b) = (
                     kinematics::point(&ws.frames, &lp.a),
@@ -318,50 +474,50 @@ impl System {
                 for r in 0..2 {
                     let row = 2 * c + r;
                     rhs[row] = -(a.p[r] - b.p[r]);
-                    residual = f64::max(residual, rhs[row].abs());
+                    residual = residual.max(rhs[row].abs());
                     for (j, &k) in self.dep.iter().enumerate() {
                         jac.a[row][j] = a.j[r][k] - b.j[r][k];
                     }
                 }
             }
-            if residual < 1e-13 {
+            active = T::and(active, T::not(residual.lt(T::splat(1e-13))));
+            if !T::any(active) {
                 break;
             }
-            if !residual.is_finite() || it == 29 {
-                return Err(MechError::LoopClosure {
-                    residual,
-                    iterations: it + 1,
-                });
-            }
-            if !jac.solve_in_place(&mut rhs[..m]) {
-                return Err(MechError::Singular {
-                    what: "loop-closure Jacobian",
-                });
-            }
+            // A residual that is not finite (`!(r < ∞)`, NaN included), or no convergence.
+            let diverged = if it == 29 {
+                active
+            } else {
+                T::and(active, T::not(residual.lt(T::splat(f64::INFINITY))))
+            };
+            faults.record(diverged, |i| MechError::LoopClosure {
+                residual: residual.lane(i),
+                iterations: it + 1,
+            })?;
+            active = T::and(active, T::not(diverged));
+            let ok = jac.solve_in_place(&mut rhs[..m]);
+            faults.singular(T::or(ok, T::not(active)), "loop-closure Jacobian")?;
+            active = T::and(active, ok);
             for (j, &k) in self.dep.iter().enumerate() {
-                ws.q[k] += rhs[j];
+                ws.q[k] = T::select(active, ws.q[k] + rhs[j], ws.q[k]);
             }
         }
-        debug_assert!(residual < 1e-13);
         // Velocities and the partition S = [I; −Φ_v⁻¹ Φ_u] (stored in ws.s, columns = indep).
         let (jv, ju) = self.loop_jacobians(&ws.frames);
         ws.jv = jv;
         let nu = self.indep.len();
         for col in 0..nu {
-            let mut b = [0.0; MAX_COORDS];
+            let mut b = [T::zero(); MAX_COORDS];
             for (row, br) in b.iter_mut().enumerate().take(m) {
                 *br = -ju[row][col];
             }
             let mut lu = jv;
-            if !lu.solve_in_place(&mut b[..m]) {
-                return Err(MechError::Singular {
-                    what: "loop-closure Jacobian",
-                });
-            }
+            let ok = lu.solve_in_place(&mut b[..m]);
+            faults.singular(ok, "loop-closure Jacobian")?;
             for k in 0..n {
-                ws.s[k][col] = 0.0;
+                ws.s[k][col] = T::zero();
             }
-            ws.s[self.indep[col]][col] = 1.0;
+            ws.s[self.indep[col]][col] = T::splat(1.0);
             for (j, &k) in self.dep.iter().enumerate() {
                 ws.s[k][col] = b[j];
             }
@@ -370,15 +526,19 @@ impl System {
             ws.qd[k] = (0..nu).map(|c| ws.s[k][c] * ws.qd[self.indep[c]]).sum();
         }
         kinematics::rates(&self.bodies, &ws.qd[..n], &mut ws.frames);
-        ws.q_last = Some(ws.q);
+        ws.q_last = ws.q;
+        ws.has_last = T::mask_from(|_| true);
         Ok(())
     }
 
     /// Loop Jacobian split into dependent (square) and independent columns.
-    fn loop_jacobians(&self, frames: &[BodyKin]) -> (SmallMat, [[f64; MAX_COORDS]; MAX_COORDS]) {
+    fn loop_jacobians<T: Real>(
+        &self,
+        frames: &[BodyKin<T>],
+    ) -> (SmallMat<T>, [[T; MAX_COORDS]; MAX_COORDS]) {
         let m = self.dep.len();
         let mut jv = SmallMat::zeros(m);
-        let mut ju = [[0.0; MAX_COORDS]; MAX_COORDS];
+        let mut ju = [[T::zero(); MAX_COORDS]; MAX_COORDS];
         for (c, lp) in self.loops.iter().enumerate() {
             let (a, b) = (
                 kinematics::point(frames, &lp.a),
@@ -398,7 +558,7 @@ impl System {
     }
 
     /// Kinematics of a point at the workspace's current state.
-    pub fn point(&self, ws: &Workspace, p: &PointRef) -> PointKin {
+    pub fn point<T: Real>(&self, ws: &Workspace<T>, p: &PointRef) -> PointKin<T> {
         kinematics::point(&ws.frames, p)
     }
 
@@ -412,24 +572,44 @@ impl System {
         ext: &External<'_>,
         qddu: &mut [f64],
     ) -> Result<(), MechError> {
-        self.reduce(ws, qu, qdu, ext)?;
+        let mut faults = Faults::new(false);
+        self.evaluate_lanes(ws, qu, qdu, ext, qddu, &mut faults);
+        faults.into_result()
+    }
+
+    /// [`System::evaluate`] of one independent state per lane: lane `i` of every output is
+    /// bit for bit the `f64` evaluation of lane `i` of the inputs (and of the workspace's
+    /// history, which predicts the loop closure). Lanes that fail are marked in `faults` with
+    /// their error and do not disturb the others; lanes already marked are not evaluated.
+    pub fn evaluate_lanes<T: Real>(
+        &self,
+        ws: &mut Workspace<T>,
+        qu: &[T],
+        qdu: &[T],
+        ext: &External<'_, T>,
+        qddu: &mut [T],
+        faults: &mut Faults<T>,
+    ) {
+        if self.reduce(ws, qu, qdu, ext, faults).is_err() {
+            return;
+        }
         let n = self.coords.len();
         let nu = self.indep.len();
         let Workspace { mr, fr, .. } = ws;
-        if !mr.solve_in_place(&mut fr[..nu]) {
-            return Err(MechError::Singular { what: "mass" });
+        let ok = mr.solve_in_place(&mut fr[..nu]);
+        if faults.singular(ok, "mass").is_err() {
+            return;
         }
         if self.loops.is_empty() {
             ws.qdd[..n].copy_from_slice(&ws.fr[..n]);
         } else {
             for k in 0..n {
-                ws.qdd[k] = ws.s0[k] + (0..nu).map(|c| ws.s[k][c] * ws.fr[c]).sum::<f64>();
+                ws.qdd[k] = ws.s0[k] + (0..nu).map(|c| ws.s[k][c] * ws.fr[c]).sum::<T>();
             }
         }
         for (i, &k) in self.indep.iter().enumerate() {
             qddu[i] = ws.qdd[k];
         }
-        Ok(())
     }
 
     /// The reduced equations `M_r q̈_u = f_r` at `(qu, qdu)`: returns `(M_r, f_r)` with
@@ -441,19 +621,22 @@ impl System {
         qdu: &[f64],
         ext: &External<'_>,
     ) -> Result<(SmallMat, [f64; MAX_COORDS]), MechError> {
-        self.reduce(ws, qu, qdu, ext)?;
+        let mut faults = Faults::new(false);
+        let _ = self.reduce(ws, qu, qdu, ext, &mut faults);
+        faults.into_result()?;
         Ok((ws.mr, ws.fr))
     }
 
     /// Fills `ws.mr` and `ws.fr` with the reduced equations at `(qu, qdu)`.
-    fn reduce(
+    fn reduce<T: Real>(
         &self,
-        ws: &mut Workspace,
-        qu: &[f64],
-        qdu: &[f64],
-        ext: &External<'_>,
-    ) -> Result<(), MechError> {
-        self.set_state(ws, qu, qdu)?;
+        ws: &mut Workspace<T>,
+        qu: &[T],
+        qdu: &[T],
+        ext: &External<'_, T>,
+        faults: &mut Faults<T>,
+    ) -> Result<(), AllFailed> {
+        self.set_state_in(ws, qu, qdu, faults)?;
         let n = self.coords.len();
         self.assemble(ws, ext);
         if self.loops.is_empty() {
@@ -464,24 +647,21 @@ impl System {
         let nu = self.indep.len();
         // s₀ = [0; Φ_v⁻¹ γ] with γ = −(a_bias,a − a_bias,b).
         let m = self.dep.len();
-        let mut gamma = [0.0; MAX_COORDS];
+        let mut gamma = [T::zero(); MAX_COORDS];
         for (c, lp) in self.loops.iter().enumerate() {
             let (a, b) = (self.point(ws, &lp.a), self.point(ws, &lp.b));
             gamma[2 * c] = -(a.bias[0] - b.bias[0]);
             gamma[2 * c + 1] = -(a.bias[1] - b.bias[1]);
         }
-        if !ws.jv.solve_in_place(&mut gamma[..m]) {
-            return Err(MechError::Singular {
-                what: "loop-closure Jacobian",
-            });
-        }
-        ws.s0 = [0.0; MAX_COORDS];
+        let ok = ws.jv.solve_in_place(&mut gamma[..m]);
+        faults.singular(ok, "loop-closure Jacobian")?;
+        ws.s0 = [T::zero(); MAX_COORDS];
         for (j, &k) in self.dep.iter().enumerate() {
             ws.s0[k] = gamma[j];
         }
         // M_r = Sᵀ (M S), one column of M S at a time; f_r = Sᵀ (Q − h − M s₀).
         ws.mr.n = nu;
-        let mut col = [0.0; MAX_COORDS];
+        let mut col = [T::zero(); MAX_COORDS];
         for c in 0..nu {
             for i in 0..n {
                 col[i] = (0..n).map(|k| ws.mass.a[i][k] * ws.s[k][c]).sum();
@@ -491,7 +671,7 @@ impl System {
             }
         }
         for i in 0..n {
-            col[i] = ws.force[i] - (0..n).map(|k| ws.mass.a[i][k] * ws.s0[k]).sum::<f64>();
+            col[i] = ws.force[i] - (0..n).map(|k| ws.mass.a[i][k] * ws.s0[k]).sum::<T>();
         }
         for r in 0..nu {
             ws.fr[r] = (0..n).map(|k| ws.s[k][r] * col[k]).sum();
@@ -500,48 +680,51 @@ impl System {
     }
 
     /// Assembles the full mass matrix and `Q − h` at the frames in `ws`.
-    fn assemble(&self, ws: &mut Workspace, ext: &External<'_>) {
+    fn assemble<T: Real>(&self, ws: &mut Workspace<T>, ext: &External<'_, T>) {
         let n = self.coords.len();
+        let ground = BodyKin::ground();
         ws.mass = SmallMat::zeros(n);
-        ws.force = [0.0; MAX_COORDS];
+        ws.force = [T::zero(); MAX_COORDS];
         for (b, body) in self.bodies.iter().enumerate() {
             if body.mass == 0.0 && body.inertia == 0.0 {
                 continue;
             }
             let c = ws.frames[b].point(body.centroid);
+            let mass = T::splat(body.mass);
+            let down = T::splat(-self.gravity);
             for i in 0..n {
                 for k in 0..n {
-                    ws.mass.a[i][k] += body.mass * (c.j[0][i] * c.j[0][k] + c.j[1][i] * c.j[1][k]);
+                    ws.mass.a[i][k] += mass * (c.j[0][i] * c.j[0][k] + c.j[1][i] * c.j[1][k]);
                 }
                 // Q − h: gravity minus the velocity-product inertia terms.
-                ws.force[i] +=
-                    body.mass * (c.j[1][i] * (-self.gravity - c.bias[1]) - c.j[0][i] * c.bias[0]);
+                ws.force[i] += mass * (c.j[1][i] * (down - c.bias[1]) - c.j[0][i] * c.bias[0]);
             }
             if let Some(k) = ws.frames[b].angle_coord {
-                ws.mass.a[k][k] += body.inertia;
+                ws.mass.a[k][k] += T::splat(body.inertia);
             }
         }
-        let mut powers = Powers::default();
+        let mut powers = Powers::<T>::default();
         for (i, line) in self.lines.iter().enumerate() {
-            let (fa, ra) = kinematics::frame(&ws.frames, &line.from);
-            let (fb, rb) = kinematics::frame(&ws.frames, &line.to);
+            let (fa, ra) = kinematics::frame(&ws.frames, &ground, &line.from);
+            let (fb, rb) = kinematics::frame(&ws.frames, &ground, &line.to);
             let (pa, pb) = (fa.position(ra), fb.position(rb));
             let d = [pb[0] - pa[0], pb[1] - pa[1]];
             let length = d[0].hypot(d[1]);
             let u = [d[0] / length, d[1] / length];
             // ∂L/∂q = uᵀ (J_b − J_a)
-            let mut dl = [0.0; MAX_COORDS];
+            let mut dl = [T::zero(); MAX_COORDS];
             fb.add_projected_jacobian(rb, u, 1.0, &mut dl[..n]);
             fa.add_projected_jacobian(ra, u, -1.0, &mut dl[..n]);
-            let rate: f64 = (0..n).map(|k| dl[k] * ws.qd[k]).sum();
+            let rate: T = (0..n).map(|k| dl[k] * ws.qd[k]).sum();
             let st = LineState {
                 length,
                 rate,
-                spring: line.preload + line.stiffness * (length - line.reference_length),
-                damper: line.damping * rate,
+                spring: T::splat(line.preload)
+                    + T::splat(line.stiffness) * (length - T::splat(line.reference_length)),
+                damper: T::splat(line.damping) * rate,
                 actuator: line
                     .actuator
-                    .map_or(0.0, |a| ext.actuator.tension(a, length, rate)),
+                    .map_or(T::zero(), |a| ext.actuator.tension(a, length, rate)),
             };
             let t = st.tension();
             for k in 0..n {
@@ -552,15 +735,15 @@ impl System {
             ws.lines[i] = st;
         }
         if let Some(tyre) = &self.tyre {
-            let (f, r) = kinematics::frame(&ws.frames, &tyre.at);
-            let mut jz = [0.0; MAX_COORDS];
-            f.add_projected_jacobian(r, [0.0, 1.0], 1.0, &mut jz[..n]);
-            let vz: f64 = (0..n).map(|k| jz[k] * ws.qd[k]).sum();
+            let (f, r) = kinematics::frame(&ws.frames, &ground, &tyre.at);
+            let mut jz = [T::zero(); MAX_COORDS];
+            f.add_projected_jacobian(r, [T::zero(), T::splat(1.0)], 1.0, &mut jz[..n]);
+            let vz: T = (0..n).map(|k| jz[k] * ws.qd[k]).sum();
             let st = tyre.state(f.position(r)[1], vz, ext.road_z, ext.road_vz);
             for k in 0..n {
                 ws.force[k] += st.force * jz[k];
             }
-            let elastic = tyre.stiffness * st.compression.max(0.0);
+            let elastic = T::splat(tyre.stiffness) * st.compression.max(T::zero());
             powers.road += st.force * ext.road_vz;
             powers.dissipation += (st.force - elastic) * st.rate;
             ws.tyre = st;

@@ -2,6 +2,7 @@
 //! (lift-off). The paper uses k_t and a tyre mass in Eq. 4–5 without giving values.
 
 use crate::body::PointRef;
+use crate::real::Real;
 
 /// A point-contact tyre acting vertically on the wheel centre.
 ///
@@ -24,25 +25,25 @@ pub struct Tyre {
 
 /// The tyre's state after an evaluation.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct TyreState {
+pub struct TyreState<T = f64> {
     /// Compression δ [m] (negative: off the ground).
-    pub compression: f64,
+    pub compression: T,
     /// Compression rate δ̇ [m/s].
-    pub rate: f64,
+    pub rate: T,
     /// Upward force on the wheel [N].
-    pub force: f64,
+    pub force: T,
 }
 
 impl Tyre {
     /// Force law, given the wheel-centre height `z` and velocity `vz` and the road's `zr`, `vr`.
-    pub fn state(&self, z: f64, vz: f64, zr: f64, vr: f64) -> TyreState {
-        let compression = self.static_deflection + zr - (z - self.reference_height);
+    /// Lane-wise for lanes of runs: lift-off is a select.
+    pub fn state<T: Real>(&self, z: T, vz: T, zr: T, vr: T) -> TyreState<T> {
+        let compression =
+            T::splat(self.static_deflection) + zr - (z - T::splat(self.reference_height));
         let rate = vr - vz;
-        let force = if compression > 0.0 {
-            (self.stiffness * compression + self.damping * rate).max(0.0)
-        } else {
-            0.0
-        };
+        let pressing =
+            (T::splat(self.stiffness) * compression + T::splat(self.damping) * rate).max(T::zero());
+        let force = T::select(compression.gt(T::zero()), pressing, T::zero());
         TyreState {
             compression,
             rate,

@@ -2,14 +2,16 @@
 //! caller-given instants (the sampling instants of a controller).
 
 use crate::tableau::Tableau;
+use kangaroo_mechanics::Real;
 use serde::{Deserialize, Serialize};
 
-/// A first-order system `ẏ = f(t, y)`.
-pub trait OdeSystem {
+/// A first-order system `ẏ = f(t, y)`; with `T` = [`kangaroo_mechanics::Lanes`], one
+/// independent system per lane, all at the same `t`.
+pub trait OdeSystem<T = f64> {
     /// Error raised by the right-hand side.
     type Error;
     /// Writes `f(t, y)` into `dy`.
-    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Self::Error>;
+    fn rhs(&mut self, t: f64, y: &[T], dy: &mut [T]) -> Result<(), Self::Error>;
 }
 
 /// Integration method and its settings.
@@ -78,21 +80,23 @@ pub enum StepError<E> {
     },
 }
 
-/// An integrator with preallocated stage storage.
+/// An integrator with preallocated stage storage. With `T` = [`kangaroo_mechanics::Lanes`]
+/// it steps one independent state per lane at fixed steps ([`Integrator::advance_fixed`]),
+/// each lane bit for bit as the `f64` integrator steps it.
 #[derive(Debug, Clone)]
-pub struct Integrator {
+pub struct Integrator<T: Real = f64> {
     tableau: Tableau,
     params: SolverParams,
-    k: Vec<Vec<f64>>,
-    tmp: Vec<f64>,
-    y_new: Vec<f64>,
+    k: Vec<Vec<T>>,
+    tmp: Vec<T>,
+    y_new: Vec<T>,
     h: f64,
     fsal_valid: bool,
     /// Work counters.
     pub stats: Stats,
 }
 
-impl Integrator {
+impl<T: Real> Integrator<T> {
     /// An integrator for states of dimension `dim`.
     pub fn new(params: SolverParams, dim: usize) -> Self {
         let tableau = match params.method {
@@ -100,17 +104,77 @@ impl Integrator {
             Method::Dopri5 => Tableau::dopri5(),
         };
         Self {
-            k: vec![vec![0.0; dim]; tableau.stages()],
+            k: vec![vec![T::zero(); dim]; tableau.stages()],
             tableau,
             params,
-            tmp: vec![0.0; dim],
-            y_new: vec![0.0; dim],
+            tmp: vec![T::zero(); dim],
+            y_new: vec![T::zero(); dim],
             h: params.step,
             fsal_valid: false,
             stats: Stats::default(),
         }
     }
 
+    /// Advances `y` from `t` to exactly `t_end` in equal steps no longer than `step` (the
+    /// `rk4` branch of [`Integrator::advance`], whatever the method's tableau).
+    pub fn advance_fixed<S: OdeSystem<T>>(
+        &mut self,
+        sys: &mut S,
+        t: f64,
+        t_end: f64,
+        y: &mut [T],
+    ) -> Result<(), S::Error> {
+        self.fsal_valid = false;
+        let span = t_end - t;
+        let n = (span / self.params.step - 1e-9).ceil().max(1.0) as u64;
+        let h = span / n as f64;
+        for i in 0..n {
+            self.stages(sys, t + i as f64 * h, h, y)?;
+            y.copy_from_slice(&self.y_new);
+            self.stats.steps += 1;
+        }
+        Ok(())
+    }
+
+    /// The stages of one step of size `h` from `(t, y)` and the new solution in `self.y_new`.
+    fn stages<S: OdeSystem<T>>(
+        &mut self,
+        sys: &mut S,
+        t: f64,
+        h: f64,
+        y: &[T],
+    ) -> Result<(), S::Error> {
+        let tab = &self.tableau;
+        for s in 0..tab.stages() {
+            if s == 0 && self.fsal_valid {
+                continue;
+            }
+            self.tmp.copy_from_slice(y);
+            for (j, &a) in tab.a[s].iter().enumerate() {
+                if a != 0.0 {
+                    let ha = T::splat(h * a);
+                    for (x, &kj) in self.tmp.iter_mut().zip(&self.k[j]) {
+                        *x += ha * kj;
+                    }
+                }
+            }
+            sys.rhs(t + tab.c[s] * h, &self.tmp, &mut self.k[s])?;
+            self.stats.rhs_evaluations += 1;
+        }
+        self.y_new.copy_from_slice(y);
+        for (s, &b) in tab.b.iter().enumerate() {
+            if b != 0.0 {
+                let hb = T::splat(h * b);
+                for (x, &ks) in self.y_new.iter_mut().zip(&self.k[s]) {
+                    *x += hb * ks;
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+impl Integrator {
     /// Advances `y` from `t` to exactly `t_end`. The right-hand side may change at `t`
     /// (a new controller output), so no stage is reused across calls.
     pub fn advance<S: OdeSystem>(
@@ -120,21 +184,12 @@ impl Integrator {
         t_end: f64,
         y: &mut [f64],
     ) -> Result<(), StepError<S::Error>> {
-        self.fsal_valid = false;
         match self.params.method {
-            Method::Rk4 => {
-                let span = t_end - t;
-                let n = (span / self.params.step - 1e-9).ceil().max(1.0) as u64;
-                let h = span / n as f64;
-                for i in 0..n {
-                    self.step(sys, t + i as f64 * h, h, y)
-                        .map_err(StepError::Rhs)?;
-                    y.copy_from_slice(&self.y_new);
-                    self.stats.steps += 1;
-                }
-                Ok(())
+            Method::Rk4 => self.advance_fixed(sys, t, t_end, y).map_err(StepError::Rhs),
+            Method::Dopri5 => {
+                self.fsal_valid = false;
+                self.advance_adaptive(sys, t, t_end, y)
             }
-            Method::Dopri5 => self.advance_adaptive(sys, t, t_end, y),
         }
     }
 
@@ -197,30 +252,8 @@ impl Integrator {
         h: f64,
         y: &[f64],
     ) -> Result<f64, S::Error> {
+        self.stages(sys, t, h, y)?;
         let tab = &self.tableau;
-        for s in 0..tab.stages() {
-            if s == 0 && self.fsal_valid {
-                continue;
-            }
-            self.tmp.copy_from_slice(y);
-            for (j, &a) in tab.a[s].iter().enumerate() {
-                if a != 0.0 {
-                    for (x, kj) in self.tmp.iter_mut().zip(&self.k[j]) {
-                        *x += h * a * kj;
-                    }
-                }
-            }
-            sys.rhs(t + tab.c[s] * h, &self.tmp, &mut self.k[s])?;
-            self.stats.rhs_evaluations += 1;
-        }
-        self.y_new.copy_from_slice(y);
-        for (s, &b) in tab.b.iter().enumerate() {
-            if b != 0.0 {
-                for (x, ks) in self.y_new.iter_mut().zip(&self.k[s]) {
-                    *x += h * b * ks;
-                }
-            }
-        }
         let Some(bh) = tab.b_hat else { return Ok(0.0) };
         let p = self.params;
         let mut sum = 0.0;

@@ -119,16 +119,34 @@ impl<'a> Plant<'a> {
 
     /// The muscles' actual pressures at state `y`, with the lag's derivatives into `dy`.
     fn pressures(&mut self, y: &[f64], dy: &mut [f64]) {
-        let ps = self.pressure_states();
-        let Some(bank) = &self.pams else { return };
-        for i in 0..PAMS {
-            self.pressure[i] = match ps {
-                Some(k) => {
-                    dy[k + i] = bank.lag.derivative(y[k + i], bank.pressure_cmd[i]);
-                    y[k + i]
-                }
-                None => bank.pressure_cmd[i],
-            };
+        if let Some(k) = self.pressure_states() {
+            let lagged = std::array::from_fn(|i| y[k + i]);
+            dy[k..k + PAMS].copy_from_slice(&self.lagged_pressures(&lagged));
+        } else if let Some(bank) = &self.pams {
+            self.pressure = bank.pressure_cmd;
+        }
+    }
+
+    /// Takes the pressure states `p` as the muscles' actual pressures and returns their lag
+    /// derivatives `ṗ = (p_cmd − p)/τ` (zeros without muscles).
+    pub(crate) fn lagged_pressures(&mut self, p: &[f64; PAMS]) -> [f64; PAMS] {
+        let Some(bank) = &self.pams else {
+            return [0.0; PAMS];
+        };
+        self.pressure = *p;
+        std::array::from_fn(|i| bank.lag.derivative(p[i], bank.pressure_cmd[i]))
+    }
+
+    /// Tension of actuator `index` on a line of `length` [m] lengthening at `rate` [m/s]:
+    /// the muscle's Eq. 9 at its current pressure, or the held command without muscles.
+    pub(crate) fn actuator_tension(&self, index: usize, length: f64, rate: f64) -> f64 {
+        match &self.pams {
+            Some(bank) => Muscles {
+                bank,
+                pressure: &self.pressure,
+            }
+            .tension(index, length, rate),
+            None => self.commands.tension(index, length, rate),
         }
     }
 }

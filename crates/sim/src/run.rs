@@ -2,17 +2,14 @@
 //! them (zero-order hold), advances the plant, records channels and watches for faults.
 
 use crate::error::{ModelError, RunError};
-use crate::guard::Guard;
-use crate::integrator::OdeSystem;
 use crate::integrator::{Integrator, Stats, StepError};
 use crate::mode::Mode;
 use crate::model::Model;
-use crate::pam_bank::{PAMS, PamBank};
-use crate::plant::Plant;
-use crate::recorder::Recorder;
+use crate::pam_bank::PAMS;
+use crate::run_state::{RunState, Setup};
 use crate::scenario::Scenario;
 use crate::trajectory::Trajectory;
-use kangaroo_analysis::metrics::{Metrics, MetricsAccumulator, Sample};
+use kangaroo_analysis::metrics::{Metrics, Sample};
 use kangaroo_control::Controller;
 use kangaroo_mechanics::{Balance, Leg, Preloads, equilibrium_leg};
 use kangaroo_road::Road;
@@ -257,78 +254,17 @@ fn run_loop(
     stop: &mut dyn FnMut() -> bool,
     start: RunStart<'_>,
 ) -> Result<RunOutput, RunError> {
-    model.validate()?;
-    scenario.validate(model.control.sample_period)?;
-    let (mut leg, mut equilibrium) = build_leg(model)?;
-    let bank = if controller.is_active() {
-        let bank = PamBank::fit(&model.pam, &mut leg.system)?;
-        equilibrium.pam_static_tension_n = bank.static_force;
-        Some(bank)
-    } else {
-        None
-    };
-    let sys = &leg.system;
-    let mut plant = match bank {
-        Some(bank) => Plant::with_pams(sys, road, bank),
-        None => Plant::new(sys, road),
-    };
-    let n = plant.dof();
-    let mut y = plant.initial_state();
-    if !(start.offset.is_empty() || start.offset.len() == 2 * n) {
-        return Err(RunError::from(ModelError::Invalid {
-            key: "start offset".into(),
-            value: format!("{} numbers", start.offset.len()),
-            allowed: format!("{} (the leg's coordinates, then their rates)", 2 * n),
-        }));
-    }
-    let mut dy = vec![0.0; y.len()];
-    let mut integrator = Integrator::new(model.solver, y.len());
-    let ts = model.control.sample_period;
-    let samples = (scenario.duration / ts).round() as u64;
-    let mut traj = Trajectory::with_capacity((samples as usize) / scenario.record_every + 1);
-    let guard = Guard::new(sys);
-    let mech = |t: f64, k: u64| {
-        move |source| RunError::Mechanics {
-            t,
-            sample: k,
-            source,
-        }
-    };
-    let mut t = 0.0;
-    plant.rhs(t, &y, &mut dy).map_err(mech(t, 0))?;
-    let mut rec = Recorder::new(&leg, &plant, model);
-    let mut events = rec.empty_events();
-    let mut metrics = MetricsAccumulator::new(&rec.metrics_setup(equilibrium.preloads.tyre, ts))
-        .map_err(|e| ModelError::Invalid {
-            key: "control.sample_period".into(),
-            value: ts.to_string(),
-            allowed: e.to_string(),
-        })?;
-    // The recorder has taken its references at rest; a run that starts elsewhere moves now.
-    if !start.offset.is_empty() {
-        y.iter_mut().zip(start.offset).for_each(|(y, d)| *y += d);
-        plant.rhs(t, &y, &mut dy).map_err(mech(t, 0))?;
-    }
-    let (sample, touching) = rec.metric_sample(&plant);
-    metrics.push(&sample, touching);
-    traj.push(&rec.row(&plant, t, &y));
-    let mut ran = samples;
-    for k in 0..samples {
-        if k.is_multiple_of(STOP_CHECK_SAMPLES) && stop() {
-            return Err(RunError::Interrupted { t, sample: k });
-        }
-        let sensors = rec.sensors(&plant, t);
-        plant.commands = controller.update(&sensors);
-        if let Some(bank) = plant.pams.as_mut()
-            && !controller.holds_pressure()
-        {
-            let r = bank.command(&plant.commands, &plant.ws);
-            controller.observe_delivered(&r.map(|r| r.delivered - r.bias));
-            rec.saturation(&r, ts, &mut events);
-        }
-        let t_next = (k + 1) as f64 * ts;
+    let mut setup = Setup::new(model, scenario, controller)?;
+    let RunStart { offset, done } = start;
+    let mut run = RunState::new(
+        &mut setup, model, scenario, road, controller, stop, offset, done,
+    )?;
+    let mut integrator = Integrator::new(model.solver, run.y.len());
+    for k in 0..run.samples {
+        run.begin_sample(k)?;
+        let (t, t_next) = (run.t, run.sample_end(k));
         integrator
-            .advance(&mut plant, t, t_next, &mut y)
+            .advance(&mut run.plant, t, t_next, &mut run.y)
             .map_err(|e| match e {
                 StepError::Rhs(source) => RunError::Mechanics {
                     t,
@@ -337,43 +273,11 @@ fn run_loop(
                 },
                 StepError::StepTooSmall { t, h } => RunError::StepTooSmall { t, h },
             })?;
-        t = t_next;
-        if let Some((i, value, why)) = guard.check(&y[..2 * n]) {
-            let (name, rate) = if i < n { (i, "") } else { (i - n, "_rate") };
-            let coord = format!("{}{rate}", sys.coords[sys.independent()[name]].name);
-            return Err(RunError::Diverged {
-                t,
-                sample: k + 1,
-                coord,
-                value,
-                why,
-            });
-        }
-        plant.rhs(t, &y, &mut dy).map_err(mech(t, k + 1))?;
-        rec.events(&plant, ts, &mut events);
-        let (sample, touching) = rec.metric_sample(&plant);
-        metrics.push(&sample, touching);
-        if ((k + 1) as usize).is_multiple_of(scenario.record_every) {
-            traj.push(&rec.row(&plant, t, &y));
-        }
-        if (start.done)(t, &sample) {
-            ran = k + 1;
+        run.advanced(k)?;
+        run.evaluate(k)?;
+        if run.end_sample(k) {
             break;
         }
     }
-    let duration = ran as f64 * ts;
-    for p in &mut events.pams {
-        p.saturated_fraction = if duration > 0.0 {
-            p.saturated_time_s / duration
-        } else {
-            0.0
-        };
-    }
-    Ok(RunOutput {
-        trajectory: traj,
-        stats: integrator.stats,
-        events,
-        equilibrium,
-        metrics: metrics.finish(),
-    })
+    Ok(run.finish(integrator.stats))
 }

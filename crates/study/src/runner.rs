@@ -13,6 +13,7 @@ use crate::plan::{Plan, RunSpec};
 use crate::progress::Progress;
 use crate::resume::{self, Tables};
 use crate::table::{self, RUNS, Status, TIMING};
+use kangaroo_sim::lanes::{LANES, LaneRun, run_lanes};
 use kangaroo_sim::output::DirLock;
 use std::fs;
 use std::io::Write;
@@ -99,38 +100,43 @@ fn run(
     // Runs start in order and their outcomes come back in order, each row written and
     // flushed as soon as it and every run before it are done: a finished run reaches the disk
     // within about one run's time, and the reorder buffer holds about one outcome per worker.
+    // A job is a block of LANES consecutive roads in every mode, run in lanes.
     let spec_of = |k: usize| plan.shard_run(kept.rows + k as u64);
+    let remaining = (plan.shard_runs() - kept.rows) as usize;
+    let block = LANES * plan.modes.len();
+    let runs_of = |j: usize| j * block..((j + 1) * block).min(remaining);
     let mut written: Result<(), StudyError> = Ok(());
     batch::run_ordered(
-        (plan.shard_runs() - kept.rows) as usize,
+        remaining.div_ceil(block),
         None,
         threads,
-        |k| execute(plan, &spec_of(k)),
-        |k, o| {
-            let spec = &spec_of(k);
-            progress.run_done();
-            let row = table::runs_row(plan, spec, o.status, o.metrics.as_ref());
-            written = writeln!(runs_w, "{row}")
-                .and_then(|()| runs_w.flush())
-                .map_err(StudyError::writing(&runs_tmp))
-                .and_then(|()| {
-                    writeln!(
-                        timing_w,
-                        "{},{},{}",
-                        spec.index, o.wall_time_s, o.rhs_evaluations
-                    )
-                    .and_then(|()| timing_w.flush())
-                    .map_err(StudyError::writing(&timing_tmp))
-                });
-            done.runs += 1;
-            done.failed += u64::from(o.status != Status::Ok);
-            done.rhs_evaluations += o.rhs_evaluations;
-            // On a write error hand out no more work: the runs in flight are dropped.
-            if written.is_ok() {
-                ControlFlow::Continue(())
-            } else {
-                ControlFlow::Break(())
+        |j| execute(plan, &runs_of(j).map(spec_of).collect::<Vec<_>>()),
+        |j, outcomes| {
+            for (k, o) in runs_of(j).zip(outcomes) {
+                let spec = &spec_of(k);
+                progress.run_done();
+                let row = table::runs_row(plan, spec, o.status, o.metrics.as_ref());
+                written = writeln!(runs_w, "{row}")
+                    .and_then(|()| runs_w.flush())
+                    .map_err(StudyError::writing(&runs_tmp))
+                    .and_then(|()| {
+                        writeln!(
+                            timing_w,
+                            "{},{},{}",
+                            spec.index, o.wall_time_s, o.rhs_evaluations
+                        )
+                        .and_then(|()| timing_w.flush())
+                        .map_err(StudyError::writing(&timing_tmp))
+                    });
+                done.runs += 1;
+                done.failed += u64::from(o.status != Status::Ok);
+                done.rhs_evaluations += o.rhs_evaluations;
+                // On a write error hand out no more work: the runs in flight are dropped.
+                if written.is_err() {
+                    return ControlFlow::Break(());
+                }
             }
+            ControlFlow::Continue(())
         },
     )
     .map_err(|e| StudyError::input("--threads", threads, e))?;
@@ -149,22 +155,46 @@ fn run(
     Ok(done)
 }
 
-/// One run: its controller, the simulation, the metrics; the trajectory is dropped here.
-fn execute(plan: &Plan, spec: &RunSpec) -> Outcome {
+/// Runs `specs` in lanes ([`kangaroo_sim::lanes`]): their controllers, the simulations, the
+/// metrics; the trajectories are dropped here. Each run's wall time is its share of the block's.
+fn execute(plan: &Plan, specs: &[RunSpec]) -> Vec<Outcome> {
     let start = Instant::now();
-    let model = &plan.points[spec.point].model;
-    let scenario = plan.scenario(spec.seed);
-    let (status, metrics, rhs) = match spec.mode.controller(model) {
-        Err(_) => (Status::Controller, None, 0),
-        Ok(mut ctl) => match kangaroo_sim::run(model, &scenario, ctl.as_mut()) {
-            Ok(out) => (Status::Ok, Some(out.metrics), out.stats.rhs_evaluations),
-            Err(_) => (Status::Failed, None, 0),
-        },
-    };
-    Outcome {
-        status,
-        metrics,
-        wall_time_s: start.elapsed().as_secs_f64(),
-        rhs_evaluations: rhs,
-    }
+    let scenarios: Vec<_> = specs.iter().map(|s| plan.scenario(s.seed)).collect();
+    let models: Vec<_> = specs.iter().map(|s| &plan.points[s.point].model).collect();
+    let mut controllers: Vec<_> = specs
+        .iter()
+        .zip(&models)
+        .map(|(s, m)| s.mode.controller(m).ok())
+        .collect();
+    let runs = controllers
+        .iter_mut()
+        .zip(models.iter().zip(&scenarios))
+        .filter_map(|(c, (model, scenario))| {
+            c.as_mut().map(|c| LaneRun {
+                model,
+                scenario,
+                controller: c.as_mut(),
+            })
+        })
+        .collect();
+    let mut results = run_lanes(runs).into_iter();
+    let wall = start.elapsed().as_secs_f64() / specs.len().max(1) as f64;
+    controllers
+        .iter()
+        .map(|c| {
+            let (status, metrics, rhs) = match c {
+                None => (Status::Controller, None, 0),
+                Some(_) => match results.next() {
+                    Some(Ok(out)) => (Status::Ok, Some(out.metrics), out.stats.rhs_evaluations),
+                    _ => (Status::Failed, None, 0),
+                },
+            };
+            Outcome {
+                status,
+                metrics,
+                wall_time_s: wall,
+                rhs_evaluations: rhs,
+            }
+        })
+        .collect()
 }

@@ -1,0 +1,85 @@
+//! What one right-hand side of the leg costs alone and in lanes: thread CPU time of
+//! `System::evaluate` on four different states, one after the other, against
+//! `System::evaluate_lanes` of the four states at once (`F64x4`), and whether the lanes give
+//! the same bits.
+//!
+//! `cargo run --release -p kangaroo-bench --example lanes_cost [evaluations]`
+
+use kangaroo_bench::LegFixture;
+use kangaroo_mechanics::{External, F64x4, Faults, Real, Variant};
+use std::hint::black_box;
+
+/// Thread CPU time [s] (wall time where the platform has none).
+fn cpu(start: std::time::Instant) -> f64 {
+    kangaroo_bench::thread_cpu_time().unwrap_or_else(|| start.elapsed().as_secs_f64())
+}
+
+fn main() {
+    let wall = std::time::Instant::now();
+    let reps: usize = std::env::args()
+        .nth(1)
+        .and_then(|a| a.parse().ok())
+        .unwrap_or(200_000);
+    for (name, variant) in [("default", Variant::default()), ("paper", Variant::PAPER)] {
+        let f = LegFixture::new(variant);
+        let sys = f.system();
+        let n = sys.dof();
+        let (qu, qdu) = f.state();
+        // Four states: the fixture's, moved by a different amount per lane.
+        let states: Vec<(Vec<f64>, Vec<f64>)> = (0..4)
+            .map(|l| {
+                let d = 1e-3 * l as f64;
+                (
+                    qu.iter().map(|q| q + d).collect(),
+                    qdu.iter().map(|v| v - 10.0 * d).collect(),
+                )
+            })
+            .collect();
+        let ext = External {
+            road_z: 0.01,
+            road_vz: 0.2,
+            actuator: &[0.0; 3],
+        };
+        let mut ws: Vec<_> = (0..4).map(|_| sys.workspace()).collect();
+        let mut acc = vec![0.0; n];
+        let mut scalar = [[0.0; 8]; 4];
+        let t0 = cpu(wall);
+        for _ in 0..reps {
+            for (l, (q, v)) in states.iter().enumerate() {
+                sys.evaluate(black_box(&mut ws[l]), q, v, &ext, &mut acc)
+                    .expect("evaluates");
+                scalar[l][..n].copy_from_slice(&acc);
+            }
+        }
+        let t_scalar = cpu(wall) - t0;
+        let pack = |f: &dyn Fn(usize, usize) -> f64| -> Vec<F64x4> {
+            (0..n)
+                .map(|i| kangaroo_mechanics::Lanes(std::array::from_fn(|l| f(l, i))))
+                .collect()
+        };
+        let q4 = pack(&|l, i| states[l].0[i]);
+        let v4 = pack(&|l, i| states[l].1[i]);
+        let ext4 = External {
+            road_z: F64x4::splat(0.01),
+            road_vz: F64x4::splat(0.2),
+            actuator: &[F64x4::splat(0.0); 3],
+        };
+        let mut ws4 = sys.workspace_of::<F64x4>();
+        let mut acc4 = vec![F64x4::splat(0.0); n];
+        let t0 = cpu(wall);
+        for _ in 0..reps {
+            let mut faults = Faults::new([false; 4]);
+            sys.evaluate_lanes(black_box(&mut ws4), &q4, &v4, &ext4, &mut acc4, &mut faults);
+            assert!(faults.errors.iter().all(Option::is_none));
+        }
+        let t_lanes = cpu(wall) - t0;
+        let same = (0..4).all(|l| (0..n).all(|i| acc4[i].0[l].to_bits() == scalar[l][i].to_bits()));
+        let per = |t: f64| 1e9 * t / (4 * reps) as f64;
+        println!(
+            "{name}: scalar {:.1} ns per state, lanes {:.1} ns per state, speed-up {:.2}, bit-identical {same}",
+            per(t_scalar),
+            per(t_lanes),
+            t_scalar / t_lanes
+        );
+    }
+}

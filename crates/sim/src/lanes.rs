@@ -1,0 +1,362 @@
+//! Runs in lanes: up to [`LANES`] independent runs of one leg integrated in lockstep, their
+//! plant right-hand sides evaluated together, one run per SIMD lane
+//! ([`kangaroo_mechanics::Lanes`]).
+//!
+//! Each run keeps its own road, controller, muscles, events and metrics; at every controller
+//! sample each does what [`crate::run`] does (the same code, `run_state.rs`), and only the
+//! integration between two samples is shared. Lane `i` is bit for bit the run [`crate::run`]
+//! makes of run `i` (the physics is one implementation over the number type, the lanes keep
+//! its operation order). A run that fails, diverges or ends early leaves its lane empty
+//! without disturbing the others.
+//!
+//! Runs share lanes when they have the same multibody system (so the same leg, variant and
+//! fitted muscles, the same parameters), the same solver, sample period and number of samples,
+//! and a fixed-step solver (`rk4`); any other run is made alone by the scalar loop.
+
+use crate::error::{ModelError, RunError};
+use crate::integrator::{Integrator, Method, OdeSystem, SolverParams, Stats, StepError};
+use crate::model::Model;
+use crate::pam_bank::PAMS;
+use crate::run::{ROAD_TABLE_STEP, RunOutput};
+use crate::run_state::{RunState, Setup, mechanics};
+use crate::scenario::Scenario;
+use kangaroo_control::Controller;
+use kangaroo_mechanics::{External, Faults, Lanes, LineActuators, MechError, Real, Workspace};
+use kangaroo_road::Road;
+use std::convert::Infallible;
+
+/// Runs evaluated together: four `f64` lanes (one AVX2 register).
+pub const LANES: usize = 4;
+
+type L = Lanes<LANES>;
+
+/// One run of a batch: what [`crate::run`] takes.
+pub struct LaneRun<'a> {
+    /// The model.
+    pub model: &'a Model,
+    /// The scenario.
+    pub scenario: &'a Scenario,
+    /// The controller.
+    pub controller: &'a mut dyn Controller,
+}
+
+/// Runs every run of `runs` as [`crate::run`] would, lanes of compatible runs together, and
+/// returns their outputs in the order given. Runs with the same road, speed and duration share
+/// one tabulated road.
+pub fn run_lanes(runs: Vec<LaneRun<'_>>) -> Vec<Result<RunOutput, RunError>> {
+    let count = runs.len();
+    let mut out: Vec<Option<Result<RunOutput, RunError>>> = (0..count).map(|_| None).collect();
+    // Roads, each built once.
+    let mut roads: Vec<Box<dyn Road>> = Vec::new();
+    let mut road_of = vec![usize::MAX; count];
+    for (i, r) in runs.iter().enumerate() {
+        let sc = r.scenario;
+        if let Some(j) = (0..i).find(|&j| {
+            road_of[j] != usize::MAX && {
+                let o = runs[j].scenario;
+                o.road == sc.road && o.speed_kmh == sc.speed_kmh && o.duration == sc.duration
+            }
+        }) {
+            road_of[i] = road_of[j];
+            continue;
+        }
+        match sc
+            .road
+            .build_tabulated(sc.speed_mps(), sc.duration, ROAD_TABLE_STEP)
+        {
+            Ok(road) => {
+                road_of[i] = roads.len();
+                roads.push(road);
+            }
+            Err(e) => {
+                out[i] = Some(Err(RunError::from(ModelError::Road {
+                    spec: sc.road.to_string(),
+                    message: e.to_string(),
+                })))
+            }
+        }
+    }
+    let mut setups: Vec<Option<Setup>> = runs
+        .iter()
+        .enumerate()
+        .map(|(i, r)| {
+            if out[i].is_some() {
+                return None;
+            }
+            match Setup::new(r.model, r.scenario, r.controller) {
+                Ok(s) => Some(s),
+                Err(e) => {
+                    out[i] = Some(Err(e));
+                    None
+                }
+            }
+        })
+        .collect();
+    let mut stops: Vec<_> = (0..count).map(|_| || false).collect();
+    let mut dones: Vec<_> = (0..count).map(|_| |_: f64, _: &_| false).collect();
+    let mut started: Vec<(usize, &Model, RunState<'_>)> = Vec::new();
+    for (((i, r), setup), (stop, done)) in runs
+        .into_iter()
+        .enumerate()
+        .zip(&mut setups)
+        .zip(stops.iter_mut().zip(&mut dones))
+    {
+        let Some(setup) = setup.as_mut() else {
+            continue;
+        };
+        let road = roads[road_of[i]].as_ref();
+        match RunState::new(
+            setup,
+            r.model,
+            r.scenario,
+            road,
+            r.controller,
+            stop,
+            &[],
+            done,
+        ) {
+            Ok(st) => started.push((i, r.model, st)),
+            Err(e) => out[i] = Some(Err(e)),
+        }
+    }
+    // Groups of compatible runs, in the order given.
+    while !started.is_empty() {
+        let (_, m0, s0) = &started[0];
+        let lanes_ok = m0.solver.method == Method::Rk4;
+        let m0_solver = m0.solver;
+        let key = (m0.solver, m0.control.sample_period, s0.samples, s0.y.len());
+        let sys0 = s0.plant.system;
+        let mut group = Vec::new();
+        let mut rest = Vec::new();
+        for run in started {
+            let (_, m, s) = &run;
+            let fits = group.is_empty()
+                || (lanes_ok
+                    && group.len() < LANES
+                    && (m.solver, m.control.sample_period, s.samples, s.y.len()) == key
+                    && s.plant.system == sys0);
+            if fits {
+                group.push(run)
+            } else {
+                rest.push(run)
+            }
+        }
+        started = rest;
+        let results = if lanes_ok {
+            run_group(m0_solver, group.iter_mut().map(|(_, _, s)| s).collect())
+        } else {
+            group.iter_mut().map(|(_, m, s)| run_alone(m, s)).collect()
+        };
+        for ((i, _, st), r) in group.into_iter().zip(results) {
+            out[i] = Some(r.map(|stats| st.finish(stats)));
+        }
+    }
+    out.into_iter()
+        .map(|r| r.expect("every run has an outcome"))
+        .collect()
+}
+
+/// The scalar loop of [`crate::run`] on one started run.
+fn run_alone(model: &Model, run: &mut RunState<'_>) -> Result<Stats, RunError> {
+    let mut integrator = Integrator::new(model.solver, run.y.len());
+    for k in 0..run.samples {
+        run.begin_sample(k)?;
+        let (t, t_next) = (run.t, run.sample_end(k));
+        integrator
+            .advance(&mut run.plant, t, t_next, &mut run.y)
+            .map_err(|e| match e {
+                StepError::Rhs(source) => RunError::Mechanics {
+                    t,
+                    sample: k,
+                    source,
+                },
+                StepError::StepTooSmall { t, h } => RunError::StepTooSmall { t, h },
+            })?;
+        run.advanced(k)?;
+        run.evaluate(k)?;
+        if run.end_sample(k) {
+            break;
+        }
+    }
+    Ok(integrator.stats)
+}
+
+/// The lanes' plants as one system: each lane's road, pressures and actuators, the mechanics
+/// of all lanes in one evaluation.
+struct LanePlant<'r, 'a> {
+    runs: Vec<&'r mut RunState<'a>>,
+    ws: Workspace<L>,
+    /// Lanes still running.
+    alive: [bool; LANES],
+    /// The first mechanics error of each lane since the last [`LanePlant::take_errors`].
+    errors: [Option<MechError>; LANES],
+}
+
+/// The actuators of every lane's plant.
+struct LaneActuators<'p, 'r, 'a> {
+    runs: &'p [&'r mut RunState<'a>],
+    alive: [bool; LANES],
+}
+
+impl LineActuators<L> for LaneActuators<'_, '_, '_> {
+    fn tension(&self, index: usize, length: L, rate: L) -> L {
+        let mut t = L::zero();
+        for (l, run) in self.runs.iter().enumerate() {
+            if self.alive[l] {
+                t.0[l] = run.plant.actuator_tension(index, length.0[l], rate.0[l]);
+            }
+        }
+        t
+    }
+}
+
+impl OdeSystem<L> for LanePlant<'_, '_> {
+    type Error = Infallible;
+
+    fn rhs(&mut self, t: f64, y: &[L], dy: &mut [L]) -> Result<(), Infallible> {
+        let sys = self.runs[0].plant.system;
+        let n = sys.dof();
+        let mut road = [L::zero(); 2];
+        for (l, run) in self.runs.iter_mut().enumerate() {
+            if !self.alive[l] {
+                continue;
+            }
+            let plant = &mut run.plant;
+            if let Some(k) = plant.pressure_states() {
+                let p = std::array::from_fn(|i| y[k + i].0[l]);
+                let d = plant.lagged_pressures(&p);
+                for i in 0..PAMS {
+                    dy[k + i].0[l] = d[i];
+                }
+            } else if let Some(bank) = &plant.pams {
+                plant.pressure = bank.pressure_cmd;
+            }
+            let r = plant.road.sample(t);
+            road[0].0[l] = r.z;
+            road[1].0[l] = r.vz;
+        }
+        let actuator = LaneActuators {
+            runs: &self.runs,
+            alive: self.alive,
+        };
+        let ext = External {
+            road_z: road[0],
+            road_vz: road[1],
+            actuator: &actuator,
+        };
+        let (q, rest) = y.split_at(n);
+        let qd = &rest[..n];
+        dy[..n].copy_from_slice(qd);
+        let (_, acc) = dy.split_at_mut(n);
+        let mut faults = Faults::<L>::new(self.alive.map(|a| !a));
+        sys.evaluate_lanes(&mut self.ws, q, qd, &ext, &mut acc[..n], &mut faults);
+        for l in 0..LANES {
+            if let Some(e) = faults.errors[l].take() {
+                self.alive[l] = false;
+                self.errors[l].get_or_insert(e);
+            }
+        }
+        // The energy integrals, as `Plant` appends them (`ENERGY_STATES`).
+        let p = self.ws.powers;
+        dy[2 * n] = p.dissipation;
+        dy[2 * n + 1] = p.road;
+        dy[2 * n + 2] = p.actuator;
+        Ok(())
+    }
+}
+
+/// Runs a group of compatible started runs in lanes; each lane's integrator counters.
+fn run_group(params: SolverParams, runs: Vec<&mut RunState<'_>>) -> Vec<Result<Stats, RunError>> {
+    let m = runs.len();
+    let mut result: Vec<Option<Result<Stats, RunError>>> = (0..m).map(|_| None).collect();
+    let sys = runs[0].plant.system;
+    let mut ws = sys.workspace_of::<L>();
+    let dim = runs[0].y.len();
+    let mut y = vec![L::zero(); dim];
+    let mut dy = vec![L::zero(); dim];
+    for l in 0..LANES {
+        let src = &runs[l.min(m - 1)];
+        src.plant.ws.copy_lane(0, &mut ws, l);
+        for (v, &x) in y.iter_mut().zip(&src.y) {
+            v.0[l] = x;
+        }
+    }
+    let samples = runs[0].samples;
+    let mut integrator = Integrator::<L>::new(params, dim);
+    let alive: [bool; LANES] = std::array::from_fn(|l| l < m);
+    let mut plant = LanePlant {
+        runs,
+        ws,
+        alive,
+        errors: std::array::from_fn(|_| None),
+    };
+    let fail = |result: &mut Vec<Option<_>>, plant: &mut LanePlant<'_, '_>, l: usize, e| {
+        result[l] = Some(Err(e));
+        plant.alive[l] = false;
+    };
+    for k in 0..samples {
+        if !plant.alive.iter().any(|&a| a) {
+            break;
+        }
+        let t = (0..m)
+            .find(|&l| plant.alive[l])
+            .map_or(0.0, |l| plant.runs[l].t);
+        for l in 0..m {
+            if plant.alive[l]
+                && let Err(e) = plant.runs[l].begin_sample(k)
+            {
+                fail(&mut result, &mut plant, l, e);
+            }
+        }
+        let t_next = plant.runs[0].sample_end(k);
+        let Ok(()) = integrator.advance_fixed(&mut plant, t, t_next, &mut y);
+        for l in 0..m {
+            if let Some(source) = plant.errors[l].take() {
+                result[l] = Some(Err(RunError::Mechanics {
+                    t,
+                    sample: k,
+                    source,
+                }));
+            }
+        }
+        for l in 0..m {
+            if !plant.alive[l] {
+                continue;
+            }
+            let run = &mut plant.runs[l];
+            for (x, v) in run.y.iter_mut().zip(&y) {
+                *x = v.0[l];
+            }
+            if let Err(e) = run.advanced(k) {
+                fail(&mut result, &mut plant, l, e);
+            }
+        }
+        if !plant.alive.iter().any(|&a| a) {
+            break;
+        }
+        let Ok(()) = plant.rhs(t_next, &y, &mut dy);
+        for l in 0..m {
+            if let Some(source) = plant.errors[l].take() {
+                result[l] = Some(Err(mechanics(t_next, k + 1)(source)));
+                continue;
+            }
+            if !plant.alive[l] {
+                continue;
+            }
+            let LanePlant { runs, ws, .. } = &mut plant;
+            ws.copy_lane(l, &mut runs[l].plant.ws, 0);
+            if runs[l].end_sample(k) {
+                result[l] = Some(Ok(integrator.stats));
+                plant.alive[l] = false;
+            }
+        }
+    }
+    for (l, r) in result.iter_mut().enumerate() {
+        if r.is_none() {
+            // Ran its samples to the end without `end_sample` saying so (zero samples).
+            debug_assert!(samples == 0, "lane {l} neither ended nor failed");
+            *r = Some(Ok(integrator.stats));
+        }
+    }
+    result.into_iter().map(|r| r.expect("set above")).collect()
+}

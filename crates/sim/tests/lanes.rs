@@ -1,0 +1,121 @@
+//! Runs in lanes are the scalar runs bit for bit: every mode, several variants, roads that
+//! reach the bump stops, a run that fails beside runs that do not, and the solvers that are
+//! not batched (dopri5) made alone.
+
+use kangaroo_mechanics::Variant;
+use kangaroo_mechanics::params::{BodyGuide, Metatarsal, StopLawKind, WheelGuide};
+use kangaroo_road::RoadSpec;
+use kangaroo_sim::integrator::Method;
+use kangaroo_sim::lanes::{LaneRun, run_lanes};
+use kangaroo_sim::{Mode, Model, Scenario, run};
+
+fn scenario(road: &str, duration: f64) -> Scenario {
+    Scenario {
+        road: RoadSpec::parse(road).unwrap(),
+        speed_kmh: 60.0,
+        duration,
+        record_every: 1,
+    }
+}
+
+/// Every run of `cases` made alone and in lanes; the outputs (trajectory, events, metrics,
+/// counters, or the error) must print the same, i.e. be the same bits.
+fn check(
+    cases: &[(Model, Scenario, Mode)],
+) -> Vec<Result<kangaroo_sim::RunOutput, kangaroo_sim::RunError>> {
+    let mut ctls: Vec<_> = cases
+        .iter()
+        .map(|(m, _, mode)| mode.controller(m).unwrap())
+        .collect();
+    let lanes = run_lanes(
+        cases
+            .iter()
+            .zip(&mut ctls)
+            .map(|((model, scenario, _), c)| LaneRun {
+                model,
+                scenario,
+                controller: c.as_mut(),
+            })
+            .collect(),
+    );
+    for ((m, sc, mode), lane) in cases.iter().zip(&lanes) {
+        let alone = run(m, sc, mode.controller(m).unwrap().as_mut());
+        assert_eq!(
+            format!("{alone:?}"),
+            format!("{lane:?}"),
+            "{mode:?} on {} in {:?}",
+            sc.road,
+            m.variant
+        );
+    }
+    lanes
+}
+
+fn model(variant: Variant) -> Model {
+    let mut m = Model {
+        variant,
+        ..Model::default()
+    };
+    m.solver.step = 1e-3;
+    m
+}
+
+#[test]
+fn every_mode_in_lanes_is_its_scalar_run() {
+    let m = model(Variant::default());
+    let mut cases = Vec::new();
+    for seed in 1..=5 {
+        for mode in Mode::EVERY {
+            let road = format!("iso8608:class=D,seed={seed}");
+            cases.push((m.clone(), scenario(&road, 0.5), mode));
+        }
+    }
+    check(&cases);
+}
+
+#[test]
+fn variants_stop_contacts_and_failures_in_lanes_are_their_scalar_runs() {
+    let free = Variant {
+        body: BodyGuide::VerticalPitch,
+        wheel: WheelGuide::FreeX,
+        metatarsal: Metatarsal::Revolute,
+    };
+    let mut impact = model(Variant::default());
+    impact.leg.stops.law = StopLawKind::Impact;
+    let mut cases = Vec::new();
+    for v in [Variant::PAPER, free, Variant::BALANCE] {
+        for seed in 1..=3 {
+            for mode in [Mode::Passive, Mode::Pid] {
+                let road = format!("iso8608:class=E,seed={seed}");
+                cases.push((model(v), scenario(&road, 0.4), mode));
+            }
+        }
+    }
+    // Stops reached (both laws), and a bump that throws the leg beyond what it can take,
+    // beside runs that go on.
+    for (m, road) in [
+        (impact.clone(), "bump:height=0.08"),
+        (model(Variant::default()), "bump:height=0.08"),
+        (impact.clone(), "bump:height=0.6"),
+        (impact, "iso8608:class=D,seed=9"),
+    ] {
+        for mode in [Mode::Passive, Mode::Fuzzy] {
+            cases.push((m.clone(), scenario(road, 1.5), mode));
+        }
+    }
+    let mut adaptive = model(Variant::default());
+    adaptive.solver.method = Method::Dopri5;
+    cases.push((adaptive, scenario("iso8608:class=D", 0.3), Mode::Pid));
+    let out = check(&cases);
+    // The cases reach what they are meant to: stop contacts, and a run that fails.
+    let contacts = |r: &Result<kangaroo_sim::RunOutput, _>| {
+        r.as_ref()
+            .map_or(0.0, |o| o.metrics.get("bump_stop_contacts").unwrap_or(0.0))
+    };
+    assert!(
+        out.iter().any(|r| contacts(r) > 0.0),
+        "no run reached a stop"
+    );
+    assert!(out.iter().any(|r| r.is_err()), "no run failed");
+    assert!(out.iter().filter(|r| r.is_ok()).count() > out.len() / 2);
+}
