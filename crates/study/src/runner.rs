@@ -1,7 +1,7 @@
 //! Running a study: the shard's runs in parallel on a pool of `threads`, taken in order from
-//! one queue, their rows written in run order and flushed as each one completes, so memory
-//! stays flat however many runs there are, a finished run is on disk within about one run's
-//! time, and an interrupted study leaves only complete files under their final names (the
+//! one queue in blocks of [`LANES`] roads in every mode (run in lanes, `kangaroo_sim::lanes`),
+//! their rows written in run order and flushed as each block completes, so memory stays flat
+//! however many runs there are, a finished run is on disk within about one block's time, and an interrupted study leaves only complete files under their final names (the
 //! streamed tables are `.partial` until the last run), from which it can resume. The output
 //! directory is locked ([`DirLock`]) for the study's lifetime.
 
