@@ -14,11 +14,11 @@
 //! and a fixed-step solver (`rk4`); any other run is made alone by the scalar loop.
 
 use crate::error::{ModelError, RunError};
-use crate::integrator::{Integrator, Method, OdeSystem, SolverParams, Stats, StepError};
+use crate::integrator::{Integrator, Method, OdeSystem, SolverParams, Stats};
 use crate::model::Model;
 use crate::pam_bank::PAMS;
 use crate::run::{ROAD_TABLE_STEP, RunOutput};
-use crate::run_state::{RunState, Setup, mechanics};
+use crate::run_state::{RunState, Setup, mechanics, run_alone};
 use crate::scenario::Scenario;
 use kangaroo_control::Controller;
 use kangaroo_mechanics::{External, Faults, Lanes, LineActuators, MechError, Real, Workspace};
@@ -145,7 +145,10 @@ pub fn run_lanes(runs: Vec<LaneRun<'_>>) -> Vec<Result<RunOutput, RunError>> {
         let results = if lanes_ok {
             run_group(m0_solver, group.iter_mut().map(|(_, _, s)| s).collect())
         } else {
-            group.iter_mut().map(|(_, m, s)| run_alone(m, s)).collect()
+            group
+                .iter_mut()
+                .map(|(_, m, s)| run_alone(m.solver, s))
+                .collect()
         };
         for ((i, _, st), r) in group.into_iter().zip(results) {
             out[i] = Some(r.map(|stats| st.finish(stats)));
@@ -154,31 +157,6 @@ pub fn run_lanes(runs: Vec<LaneRun<'_>>) -> Vec<Result<RunOutput, RunError>> {
     out.into_iter()
         .map(|r| r.expect("every run has an outcome"))
         .collect()
-}
-
-/// The scalar loop of [`crate::run`] on one started run.
-fn run_alone(model: &Model, run: &mut RunState<'_>) -> Result<Stats, RunError> {
-    let mut integrator = Integrator::new(model.solver, run.y.len());
-    for k in 0..run.samples {
-        run.begin_sample(k)?;
-        let (t, t_next) = (run.t, run.sample_end(k));
-        integrator
-            .advance(&mut run.plant, t, t_next, &mut run.y)
-            .map_err(|e| match e {
-                StepError::Rhs(source) => RunError::Mechanics {
-                    t,
-                    sample: k,
-                    source,
-                },
-                StepError::StepTooSmall { t, h } => RunError::StepTooSmall { t, h },
-            })?;
-        run.advanced(k)?;
-        run.evaluate(k)?;
-        if run.end_sample(k) {
-            break;
-        }
-    }
-    Ok(integrator.stats)
 }
 
 /// The lanes' plants as one system: each lane's road, pressures and actuators, the mechanics

@@ -2,11 +2,11 @@
 //! them (zero-order hold), advances the plant, records channels and watches for faults.
 
 use crate::error::{ModelError, RunError};
-use crate::integrator::{Integrator, Stats, StepError};
+use crate::integrator::Stats;
 use crate::mode::Mode;
 use crate::model::Model;
 use crate::pam_bank::PAMS;
-use crate::run_state::{RunState, Setup};
+use crate::run_state::{RunState, Setup, run_alone};
 use crate::scenario::Scenario;
 use crate::trajectory::Trajectory;
 use kangaroo_analysis::metrics::{Metrics, Sample};
@@ -259,25 +259,6 @@ fn run_loop(
     let mut run = RunState::new(
         &mut setup, model, scenario, road, controller, stop, offset, done,
     )?;
-    let mut integrator = Integrator::new(model.solver, run.y.len());
-    for k in 0..run.samples {
-        run.begin_sample(k)?;
-        let (t, t_next) = (run.t, run.sample_end(k));
-        integrator
-            .advance(&mut run.plant, t, t_next, &mut run.y)
-            .map_err(|e| match e {
-                StepError::Rhs(source) => RunError::Mechanics {
-                    t,
-                    sample: k,
-                    source,
-                },
-                StepError::StepTooSmall { t, h } => RunError::StepTooSmall { t, h },
-            })?;
-        run.advanced(k)?;
-        run.evaluate(k)?;
-        if run.end_sample(k) {
-            break;
-        }
-    }
-    Ok(run.finish(integrator.stats))
+    let stats = run_alone(model.solver, &mut run)?;
+    Ok(run.finish(stats))
 }

@@ -5,7 +5,7 @@
 
 use crate::error::{ModelError, RunError};
 use crate::guard::Guard;
-use crate::integrator::{OdeSystem, Stats};
+use crate::integrator::{Integrator, OdeSystem, SolverParams, Stats, StepError};
 use crate::model::Model;
 use crate::pam_bank::PamBank;
 use crate::plant::Plant;
@@ -253,4 +253,30 @@ pub(crate) fn mechanics(t: f64, k: u64) -> impl Fn(MechError) -> RunError {
         sample: k,
         source,
     }
+}
+
+/// The scalar loop of every run made alone: each sample's work, the plant advanced by the
+/// `solver` in between; the integrator's counters.
+pub(crate) fn run_alone(solver: SolverParams, run: &mut RunState<'_>) -> Result<Stats, RunError> {
+    let mut integrator = Integrator::new(solver, run.y.len());
+    for k in 0..run.samples {
+        run.begin_sample(k)?;
+        let (t, t_next) = (run.t, run.sample_end(k));
+        integrator
+            .advance(&mut run.plant, t, t_next, &mut run.y)
+            .map_err(|e| match e {
+                StepError::Rhs(source) => RunError::Mechanics {
+                    t,
+                    sample: k,
+                    source,
+                },
+                StepError::StepTooSmall { t, h } => RunError::StepTooSmall { t, h },
+            })?;
+        run.advanced(k)?;
+        run.evaluate(k)?;
+        if run.end_sample(k) {
+            break;
+        }
+    }
+    Ok(integrator.stats)
 }
