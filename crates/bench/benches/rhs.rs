@@ -1,8 +1,9 @@
-//! One right-hand-side evaluation (`System::evaluate`) of each model and variant.
+//! One right-hand-side evaluation (`System::evaluate`) of each model and variant, and four of
+//! the default leg at once in lanes (`System::evaluate_lanes`).
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use kangaroo_bench::LegFixture;
-use kangaroo_mechanics::Variant;
+use kangaroo_mechanics::{External, F64x4, Faults, Real, Variant};
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -23,6 +24,27 @@ fn rhs(c: &mut Criterion) {
             })
         });
     }
+    // The default leg's fixture state in four lanes at once (`System::evaluate_lanes`):
+    // per state, compare with `leg_default` divided by one (`lanes_cost` does it in CPU time).
+    let f = &cases[0].1;
+    let (qu, qdu) = f.state();
+    let lanes = |x: &[f64]| -> Vec<F64x4> { x.iter().map(|&v| F64x4::splat(v)).collect() };
+    let (q4, v4) = (lanes(qu), lanes(qdu));
+    let ext = External {
+        road_z: F64x4::splat(0.01),
+        road_vz: F64x4::splat(0.2),
+        actuator: &[F64x4::splat(0.0); 3],
+    };
+    let mut ws = f.system().workspace_of::<F64x4>();
+    let mut acc = vec![F64x4::splat(0.0); f.system().dof()];
+    g.bench_function("leg_default_x4", |b| {
+        b.iter(|| {
+            let mut faults = Faults::new([false; 4]);
+            f.system()
+                .evaluate_lanes(black_box(&mut ws), &q4, &v4, &ext, &mut acc, &mut faults);
+            black_box(acc[0])
+        })
+    });
     g.finish();
 }
 
