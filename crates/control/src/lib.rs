@@ -84,6 +84,10 @@ pub struct Sensors {
     pub suspension_deflection: f64,
     /// Wheel-centre vertical velocity [m/s].
     pub wheel_vel: f64,
+    /// Each muscle's tension minus its tension at rest (foot, calf, thigh) [N]: what a load
+    /// cell in series with the muscle reads, the force the muscle actually applies; 0 without
+    /// muscles.
+    pub muscle_tension: [f64; 3],
     /// The plant's full state, for controllers that assume ideal measurement of it (`lqr`).
     pub state: PlantState,
 }

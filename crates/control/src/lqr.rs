@@ -57,6 +57,11 @@ impl StateFeedback {
         })
     }
 
+    /// The road shift `T` (nx entries).
+    pub fn shift(&self) -> &[f64] {
+        &self.shift[..self.nx]
+    }
+
     /// Number of states.
     pub fn nx(&self) -> usize {
         self.nx

@@ -15,7 +15,7 @@ use crate::error::ReportError;
 use kangaroo_road::{RoadKind, RoadSpec};
 use kangaroo_sim::closed_loop::{ClosedLoop, RoadNoise};
 use kangaroo_sim::linear_law::{lqr_law, mode_law};
-use kangaroo_sim::linearise::{BODY_ACC, DEFLECTION, LinearPlant, TYRE_LOAD};
+use kangaroo_sim::linearise::{BODY_ACC, DEFLECTION, LinearPlant, OUTPUTS, TYRE_LOAD};
 use kangaroo_sim::lqr_design::regulator;
 use kangaroo_sim::lqr_settings::LqrSettings;
 use kangaroo_sim::{Mode, Model};
@@ -96,7 +96,15 @@ pub fn road_noise(road: &RoadSpec, speed_kmh: f64) -> Result<RoadNoise, ReportEr
 /// RMS of body acceleration, tyre load, deflection and the three commands of `cl`.
 fn rms(cl: &ClosedLoop, road: &RoadNoise) -> Result<[f64; 6], ReportError> {
     let r = cl.rms(road).map_err(lin)?;
-    Ok([r[BODY_ACC], r[TYRE_LOAD], r[DEFLECTION], r[5], r[6], r[7]])
+    let u = OUTPUTS.len();
+    Ok([
+        r[BODY_ACC],
+        r[TYRE_LOAD],
+        r[DEFLECTION],
+        r[u],
+        r[u + 1],
+        r[u + 2],
+    ])
 }
 
 fn lin(e: kangaroo_control::ControlError) -> ReportError {

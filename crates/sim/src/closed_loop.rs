@@ -19,7 +19,8 @@ use crate::linearise::{LinearPlant, OUTPUTS};
 use kangaroo_control::{ControlError, lyapunov};
 use nalgebra::DMatrix;
 
-/// A controller's linear form over `m = [ξ; y]` (nx + 5 measurements) to the three commands.
+/// A controller's linear form over `m = [ξ; y]` (nx + [`OUTPUTS`] measurements) to the three
+/// commands.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LinearLaw {
     /// `A_c` (nc × nc).
@@ -57,7 +58,7 @@ pub struct ClosedLoop {
     pub a: DMatrix<f64>,
     /// Road-velocity input.
     pub e: DMatrix<f64>,
-    /// The five plant outputs and the three commands.
+    /// The plant's [`OUTPUTS`] and the three commands.
     pub c: DMatrix<f64>,
     /// Their road-velocity feedthrough.
     pub f: DMatrix<f64>,
@@ -147,7 +148,7 @@ impl ClosedLoop {
         kangaroo_control::is_stable(&self.a)
     }
 
-    /// Stationary RMS of the five outputs and the three commands on `road`.
+    /// Stationary RMS of the plant's [`OUTPUTS`] and the three commands on `road`.
     pub fn rms(&self, road: &RoadNoise) -> Result<Vec<f64>, ControlError> {
         let n = self.a.nrows();
         let wc = std::f64::consts::TAU * road.cutoff_hz;

@@ -8,14 +8,16 @@
 //! - `pid`: per line `u = K_p e + K_i ∫e + K_d s/(T s + 1) e`, `e = −a`, with `T = T_f + T_s`
 //!   (the backward-Euler derivative of [`kangaroo_control::Pid`] lags by a sample more than
 //!   its filter); the limits and the anti-windup do not act in the linear range.
-//! - `lqr`: `u = −K ξ`; `lqr-observer`: `u = −K ξ̂` on the continuous Kalman observer
-//!   `ξ̂' = (A − L C_m) ξ̂ + (B − L D_m) u + L y_m` (the mode runs its exact discretisation).
+//! - `lqr`: `u = −K ξ`; `lqr-observer`: `u = −K [ξ̂_m; p]` with the pressures `p` measured and
+//!   the mechanical states from the continuous Kalman observer of the mechanics
+//!   `ξ̂_m' = (A_m − L C_m) ξ̂_m + (B_m − L D_m) f + L y_m`, driven by the muscles' tensions `f`
+//!   (outputs of the plant; the mode runs its exact discretisation).
 //! - `fuzzy`: none (the Mamdani surface is not linear).
 
 use crate::closed_loop::LinearLaw;
 use crate::error::ModelError;
-use crate::linearise::{BODY_ACC, BODY_VEL, LinearPlant, OUTPUTS, WHEEL_VEL};
-use crate::lqr_design::{MEASURED, kalman_gain, regulator};
+use crate::linearise::{BODY_ACC, BODY_VEL, LinearPlant, MUSCLE_TENSION, OUTPUTS, WHEEL_VEL};
+use crate::lqr_design::{MEASURED, kalman_gain, observed_plant, regulator};
 use crate::mode::Mode;
 use crate::model::Model;
 use crate::skyhook_settings::VelocitySource;
@@ -94,22 +96,34 @@ pub fn lqr_law(k: &DMatrix<f64>) -> LinearLaw {
     LinearLaw::static_gain(d)
 }
 
-/// `u = −K ξ̂` on the continuous observer with gain `l` (nx × 2) of `plant`.
-pub fn observer_law(plant: &LinearPlant, k: &DMatrix<f64>, l: &DMatrix<f64>) -> LinearLaw {
-    let nx = plant.nx();
+/// `u = −K [ξ̂_m; ξ_p]` for a plant of `nx` states: the first `nm` states estimated by the
+/// continuous observer with gain `l` (nm × 2) of `observed` (the mechanics, driven by the
+/// muscle tensions), the others (the pressures) measured.
+pub fn observer_law(
+    nx: usize,
+    observed: &LinearPlant,
+    k: &DMatrix<f64>,
+    l: &DMatrix<f64>,
+) -> LinearLaw {
+    let nm = observed.nx();
+    let no = OUTPUTS.len();
     let rows =
         |m: &DMatrix<f64>| DMatrix::from_fn(MEASURED.len(), m.ncols(), |i, j| m[(MEASURED[i], j)]);
-    let (cm, dm) = (rows(&plant.c), rows(&plant.d));
-    let a = &plant.a - l * &cm - (&plant.b - l * &dm) * k;
-    let mut b = DMatrix::zeros(nx, nx + OUTPUTS.len());
+    let (cm, dm) = (rows(&observed.c), rows(&observed.d));
+    let mut b = DMatrix::zeros(nm, nx + no);
     for (j, &row) in MEASURED.iter().enumerate() {
         b.columns_mut(nx + row, 1).copy_from(&l.column(j));
     }
+    b.columns_mut(nx + MUSCLE_TENSION, 3)
+        .copy_from(&(&observed.b - l * &dm));
+    let mut d = DMatrix::zeros(3, nx + no);
+    d.columns_mut(nm, nx - nm)
+        .copy_from(&(-k.columns(nm, nx - nm)));
     LinearLaw {
-        a,
+        a: &observed.a - l * &cm,
         b,
-        c: -k,
-        d: DMatrix::zeros(3, nx + OUTPUTS.len()),
+        c: -k.columns(0, nm),
+        d,
     }
 }
 
@@ -158,9 +172,10 @@ pub fn mode_law(model: &Model, mode: Mode) -> Result<Option<(LinearPlant, Linear
         }
         Mode::Lqr => lqr_law(&regulator(&plant, &model.lqr).map_err(bad)?.k),
         Mode::LqrObserver => {
+            let mech = observed_plant(model, &plant)?;
             let k = regulator(&plant, &model.lqr).map_err(bad)?.k;
-            let l = kalman_gain(&plant, &model.lqr, ts).map_err(bad)?;
-            observer_law(&plant, &k, &l)
+            let l = kalman_gain(&mech, &model.lqr, ts).map_err(bad)?;
+            observer_law(nx, &mech, &k, &l)
         }
     };
     Ok(Some((plant, law)))

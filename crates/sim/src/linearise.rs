@@ -13,7 +13,9 @@
 //!   (for the leg `T` lifts body and wheel by `z_r`), and white road velocity gives a stationary
 //!   covariance.
 //! - Outputs `y` ([`OUTPUTS`]): body acceleration [m/s²], dynamic tyre load [N], suspension
-//!   deflection [m] (as `suspension_deflection_m`), body and wheel velocity [m/s].
+//!   deflection [m] (as `suspension_deflection_m`), body and wheel velocity [m/s], and the
+//!   three muscles' tensions minus their tensions at rest [N] (without muscles: the line
+//!   tensions applied, the commands themselves).
 //!
 //! Every matrix is a central difference of the plant's own right-hand side
 //! ([`crate::plant::Plant`]), so the linearisation is of exactly what a run integrates. The
@@ -46,13 +48,18 @@ pub const DEFLECTION: usize = 2;
 pub const BODY_VEL: usize = 3;
 /// Output index: wheel-centre vertical velocity [m/s].
 pub const WHEEL_VEL: usize = 4;
+/// Output index of the foot muscle's tension change [N]; calf and thigh follow.
+pub const MUSCLE_TENSION: usize = 5;
 /// The outputs' names, by index.
-pub const OUTPUTS: [&str; 5] = [
+pub const OUTPUTS: [&str; 8] = [
     "body_acc_mps2",
     "dynamic_tyre_load_n",
     "suspension_deflection_m",
     "body_vel_mps",
     "wheel_vel_mps",
+    "foot_muscle_tension_n",
+    "calf_muscle_tension_n",
+    "thigh_muscle_tension_n",
 ];
 
 /// The linearised plant.
@@ -64,11 +71,11 @@ pub struct LinearPlant {
     pub b: DMatrix<f64>,
     /// Disturbance matrix (nx × 1), per m/s of road velocity.
     pub e: DMatrix<f64>,
-    /// Output map (5 × nx).
+    /// Output map ([`OUTPUTS`] × nx).
     pub c: DMatrix<f64>,
-    /// Input feedthrough (5 × 3); non-zero only without a pressure lag.
+    /// Input feedthrough ([`OUTPUTS`] × 3); non-zero only without a pressure lag.
     pub d: DMatrix<f64>,
-    /// Road-velocity feedthrough (5 × 1): the tyre's damping.
+    /// Road-velocity feedthrough ([`OUTPUTS`] × 1): the tyre's damping.
     pub f: DMatrix<f64>,
     /// Static response of the state to a road height, `T` (nx): `ξ = x − T z_r`.
     pub road_shift: DVector<f64>,
@@ -233,8 +240,10 @@ struct Evaluator<'a> {
     nx: usize,
     n: usize,
     lag: bool,
-    /// Body and wheel heights and the tyre force at rest.
-    rest: [f64; 3],
+    /// Index in the system's lines of the line each command acts on, if any.
+    lines: [Option<usize>; PAMS],
+    /// Body and wheel heights, the tyre force and the actuator tensions at rest.
+    rest: [f64; 3 + PAMS],
 }
 
 impl<'a> Evaluator<'a> {
@@ -246,11 +255,18 @@ impl<'a> Evaluator<'a> {
             nx: 2 * n + if lag { PAMS } else { 0 },
             n,
             lag,
-            rest: [0.0; 3],
+            lines: std::array::from_fn(|i| {
+                l.system
+                    .lines
+                    .iter()
+                    .position(|line| line.actuator == Some(i))
+            }),
+            rest: [0.0; 3 + PAMS],
         };
         let (_, y) = e.at(&vec![0.0; e.nx], &[0.0; PAMS], 0.0, 0.0)?;
         // `at` subtracts `rest`; at rest it returns the raw values.
-        e.rest = [y[5], y[6], y[7]];
+        let no = OUTPUTS.len();
+        e.rest = [y[no], y[no + 1], y[no + 2], y[5], y[6], y[7]];
         Ok(e)
     }
 
@@ -274,7 +290,7 @@ impl<'a> Evaluator<'a> {
     }
 
     /// `(ẋ, y)` at state `x`, command `u`, road height `zr` and velocity `vr`; `y` carries the
-    /// five outputs and then the raw body height, tyre force and wheel height.
+    /// [`OUTPUTS`] and then the raw body height, tyre force and wheel height.
     fn at(
         &self,
         x: &[f64],
@@ -318,8 +334,22 @@ impl<'a> Evaluator<'a> {
         let [zb, vb, ab] = vertical_motion(l.system, &plant.ws, l.body);
         let [zw, vw, _] = vertical_motion(l.system, &plant.ws, l.wheel);
         let tyre = plant.ws.tyre.force;
-        let [zb0, t0, zw0] = self.rest;
-        let out = vec![ab, tyre - t0, (zb - zb0) - (zw - zw0), vb, vw, zb, tyre, zw];
+        let [zb0, t0, zw0, ..] = self.rest;
+        let tension =
+            |i: usize| self.lines[i].map_or(0.0, |k| plant.ws.lines[k].actuator - self.rest[3 + i]);
+        let out = vec![
+            ab,
+            tyre - t0,
+            (zb - zb0) - (zw - zw0),
+            vb,
+            vw,
+            tension(0),
+            tension(1),
+            tension(2),
+            zb,
+            tyre,
+            zw,
+        ];
         Ok((xd, out))
     }
 }
@@ -340,8 +370,8 @@ pub fn frequency_response(
 }
 
 impl LinearPlant {
-    /// The response of the outputs to the road height (per metre, 5 × 1) and to the commands
-    /// (per newton, 5 × 3) at angular frequency `omega` [rad/s]: the road enters as its
+    /// The response of the outputs to the road height (per metre, one column) and to the commands
+    /// (per newton, three columns) at angular frequency `omega` [rad/s]: the road enters as its
     /// velocity, `w = jω z_r`.
     pub fn response(&self, omega: f64) -> Option<(DMatrix<Complex64>, DMatrix<Complex64>)> {
         let road = frequency_response(&self.a, &self.e, &self.c, &self.f, omega)?;

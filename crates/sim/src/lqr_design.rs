@@ -6,7 +6,10 @@
 //! [`DEFLECTION`] of `y = C ξ + D u`), the cost `zᵀz + r uᵀu` is `ξᵀ Q ξ + 2 ξᵀ N u + uᵀ R u`
 //! with `Q = Cᵀ W C`, `N = Cᵀ W D`, `R = r I + Dᵀ W D` (Anderson and Moore 1990, §3.4).
 //!
-//! The observer's process noise is the road velocity, intensity `road_noise`, entering by `E`
+//! The observer is of the leg's mechanics alone ([`LinearPlant::of_model`] without muscles:
+//! positions and rates, the line tensions as inputs), driven by the muscles' tensions as load
+//! cells read them; the pressures, the rest of the regulator's state, are measured. Its process
+//! noise is the road velocity, intensity `road_noise`, entering by `E`
 //! and, through the tyre's damping, straight into the measured acceleration by `F`; its
 //! measurement noise has intensity `σ² T_s` per sensor (white noise of standard deviation `σ`
 //! per sample). The Kalman gain is `L = Kᵀ` of the dual problem
@@ -83,8 +86,8 @@ pub fn kalman_gain(
     Ok(dual.k.transpose())
 }
 
-/// The observer with gain `l`, discretised for inputs held over `ts` [s] (module
-/// [`kangaroo_control::LqrObserver`]).
+/// The observer of `plant` with gain `l`, discretised for inputs held over `ts` [s] (module
+/// [`kangaroo_control::LqrObserver`]); its inputs are `plant`'s commands.
 pub fn observer_matrices(plant: &LinearPlant, l: &DMatrix<f64>, ts: f64) -> ObserverMatrices {
     let nx = plant.nx();
     let cm = rows(&plant.c, &MEASURED);
@@ -136,12 +139,30 @@ pub fn lqr_controller(model: &Model) -> Result<Lqr, ModelError> {
     Lqr::new(f, model.control.sample_period).map_err(|e| bad(e, model))
 }
 
+/// The plant the `lqr-observer` mode observes: the leg's mechanics with the line tensions as
+/// inputs, its states the first of the leg with muscles (checked by name).
+pub fn observed_plant(model: &Model, full: &LinearPlant) -> Result<LinearPlant, ModelError> {
+    let mech = LinearPlant::of_model(model, false)?;
+    if full.states.get(..mech.nx()) != Some(&mech.states[..]) {
+        return Err(ModelError::Invalid {
+            key: "variant".into(),
+            value: format!("{:?}", full.states),
+            allowed: format!(
+                "a leg whose states with muscles begin with those without: {:?}",
+                mech.states
+            ),
+        });
+    }
+    Ok(mech)
+}
+
 /// The `lqr-observer` mode's controller.
 pub fn lqr_observer_controller(model: &Model) -> Result<LqrObserver, ModelError> {
     let ts = model.control.sample_period;
     let plant = LinearPlant::of_model(model, true)?;
+    let mech = observed_plant(model, &plant)?;
     let k = regulator(&plant, &model.lqr).map_err(|e| bad(e, model))?.k;
-    let l = kalman_gain(&plant, &model.lqr, ts).map_err(|e| bad(e, model))?;
+    let l = kalman_gain(&mech, &model.lqr, ts).map_err(|e| bad(e, model))?;
     let f = state_feedback(&plant, &k).map_err(|e| bad(e, model))?;
-    LqrObserver::new(f, &observer_matrices(&plant, &l, ts), ts).map_err(|e| bad(e, model))
+    LqrObserver::new(f, &observer_matrices(&mech, &l, ts), ts).map_err(|e| bad(e, model))
 }

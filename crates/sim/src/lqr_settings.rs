@@ -37,7 +37,7 @@ impl Default for LqrSettings {
             deflection_weight: 3.0e3,
             force_weight: 3.0e-8,
             road_noise: 8.4e-4,
-            acc_noise_std: 0.05,
+            acc_noise_std: 0.005,
             deflection_noise_std: 5.0e-4,
         }
     }

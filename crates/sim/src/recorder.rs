@@ -118,6 +118,12 @@ impl Recorder {
             body_z: z,
             suspension_deflection: z - (w.p[1] - self.wheel0),
             wheel_vel: w.velocity(&plant.ws.qd[..nc])[1],
+            muscle_tension: match &plant.pams {
+                Some(bank) => std::array::from_fn(|i| {
+                    plant.ws.lines[bank.lines[i]].actuator - bank.static_force[i]
+                }),
+                None => [0.0; 3],
+            },
             state,
         }
     }

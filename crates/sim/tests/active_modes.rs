@@ -206,3 +206,38 @@ fn ideal_pressure_and_pull_only_realisations_run() {
     let out = run_mode(&pull, &scenario("flat", 36.0, 0.1), Mode::Pid).unwrap();
     assert_eq!(out.equilibrium.pam_static_tension_n, [0.0; 3]);
 }
+
+/// A metric of a run by name.
+fn metric(out: &RunOutput, name: &str) -> f64 {
+    let v = &out.metrics.values;
+    v.iter().find(|(n, _)| n == name).map(|(_, x)| *x).unwrap()
+}
+
+#[test]
+fn output_feedback_comes_close_to_full_state_feedback_on_the_nonlinear_leg() {
+    // An observer driven by the commands (or by what the realisation says it delivers) let the
+    // body drift by centimetres here, with the muscles saturated most of the time; driven by
+    // the muscles' measured tensions it stays within a few per cent of the full-state gain.
+    let model = Model::default();
+    let s = Scenario {
+        record_every: Scenario::RECORD_START_ONLY,
+        ..scenario("iso8608:class=C,band=paper,seed=1", 60.0, 5.0)
+    };
+    let [passive, lqr, obs] =
+        [Mode::Passive, Mode::Lqr, Mode::LqrObserver].map(|m| run_mode(&model, &s, m).unwrap());
+    let wk = |o: &RunOutput| metric(o, "body_acc_wk_rms_mps2");
+    let defl = |o: &RunOutput| metric(o, "suspension_deflection_rms_m");
+    assert!(wk(&obs) < 1.1 * wk(&lqr), "{} vs {}", wk(&obs), wk(&lqr));
+    assert!(
+        wk(&obs) < 0.9 * wk(&passive),
+        "{} vs {}",
+        wk(&obs),
+        wk(&passive)
+    );
+    assert!(
+        defl(&obs) < defl(&passive),
+        "{} vs {}",
+        defl(&obs),
+        defl(&passive)
+    );
+}

@@ -43,7 +43,7 @@ fn laws(plant: &LinearPlant) -> Vec<(&'static str, LinearLaw)> {
         ("hybrid", skyhook_law(nx, &sky(0.5, Some(0.1)))),
         ("pid", pid_law(nx, &[pid; 3], 0.011)),
         ("lqr", lqr_law(&k)),
-        ("lqr-observer", observer_law(plant, &k, &l)),
+        ("lqr-observer", observer_law(nx, plant, &k, &l)),
     ]
 }
 
