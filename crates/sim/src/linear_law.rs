@@ -7,7 +7,10 @@
 //!   is, for `ω_c T_s ≪ 1`, the continuous `v̂' = −ω_c v̂ + a`.
 //! - `pid`: per line `u = K_p e + K_i ∫e + K_d s/(T s + 1) e`, `e = −a`, with `T = T_f + T_s`
 //!   (the backward-Euler derivative of [`kangaroo_control::Pid`] lags by a sample more than
-//!   its filter); the limits and the anti-windup do not act in the linear range.
+//!   its filter); the limits and the anti-windup do not act in the linear range. The integral
+//!   of `−a` from rest is `−v_b`, the body velocity, which the law reads as such: an integrator
+//!   state of its own would add an eigenvalue at 0 (`∫e + v_b` is constant, whatever the road),
+//!   which no road excites but which makes the loop look unstable and its covariance unbounded.
 //! - `lqr`: `u = −K ξ`; `lqr-observer`: `u = −K [ξ̂_m; p]` with the pressures `p` measured and
 //!   the mechanical states from the continuous Kalman observer of the mechanics
 //!   `ξ̂_m' = (A_m − L C_m) ξ̂_m + (B_m − L D_m) f + L y_m`, driven by the muscles' tensions `f`
@@ -66,22 +69,22 @@ pub fn skyhook_law(nx: usize, s: &SkyhookGains) -> LinearLaw {
     }
 }
 
-/// One PID per line on `e = −a`, derivative filtered with time constant `tau` > 0 [s].
+/// One PID per line on `e = −a`, derivative filtered with time constant `tau` > 0 [s]; the
+/// integral of `e` from rest is read as `−v_b`.
 pub fn pid_law(nx: usize, gains: &[PidGains; 3], tau: f64) -> LinearLaw {
     let nm = nx + OUTPUTS.len();
-    let col = nx + BODY_ACC;
-    let mut b = DMatrix::zeros(2, nm);
-    b[(0, col)] = -1.0;
-    b[(1, col)] = -1.0 / tau;
-    let mut c = DMatrix::zeros(3, 2);
+    let (acc, vel) = (nx + BODY_ACC, nx + BODY_VEL);
+    let mut b = DMatrix::zeros(1, nm);
+    b[(0, acc)] = -1.0 / tau;
+    let mut c = DMatrix::zeros(3, 1);
     let mut d = DMatrix::zeros(3, nm);
     for (i, g) in gains.iter().enumerate() {
-        c[(i, 0)] = g.ki;
-        c[(i, 1)] = -g.kd / tau;
-        d[(i, col)] = -(g.kp + g.kd / tau);
+        c[(i, 0)] = -g.kd / tau;
+        d[(i, acc)] = -(g.kp + g.kd / tau);
+        d[(i, vel)] = -g.ki;
     }
     LinearLaw {
-        a: DMatrix::from_diagonal(&nalgebra::DVector::from_vec(vec![0.0, -1.0 / tau])),
+        a: DMatrix::from_element(1, 1, -1.0 / tau),
         b,
         c,
         d,

@@ -156,3 +156,37 @@ fn a_road_height_lifts_body_and_wheel_alike_and_leaves_the_outputs_alone() {
     );
     assert!(t[2..].iter().all(|v| v.abs() < 1e-6), "{t:?}");
 }
+
+#[test]
+fn the_pid_s_linear_loop_is_stable_and_is_the_nonlinear_pid_s_small_amplitude_response() {
+    // The law reads the integral of −a from rest as −v_b; an integrator state of its own gave
+    // the loop an eigenvalue at 0 and the frontier called the PID unstable.
+    let model = model();
+    let (plant, law) = kangaroo_sim::linear_law::mode_law(&model, Mode::Pid)
+        .unwrap()
+        .unwrap();
+    let cl = kangaroo_sim::closed_loop::ClosedLoop::new(&plant, &law).unwrap();
+    assert!(cl.stable());
+    let amp = 2e-4;
+    for f in [1.5, 6.0] {
+        let out = run_mode(
+            &model,
+            &scenario(
+                &format!("sine:amplitude={amp},frequency={f}"),
+                12.0 + 4.0 / f,
+            ),
+            Mode::Pid,
+        )
+        .unwrap();
+        let h = cl.road_response(TAU * f).unwrap();
+        let z = Complex::new(0.0, -amp);
+        for (i, ch) in OUTPUT_CHANNELS {
+            close(
+                phasor(&out, ch, f, 4.0),
+                h[i] * z,
+                0.03,
+                &format!("pid {ch} at {f} Hz"),
+            );
+        }
+    }
+}
