@@ -11,20 +11,27 @@ use crate::error::ReportError;
 use crate::report_tables as t;
 use kangaroo_road::RoadSpec;
 use kangaroo_sim::{Mode, Model, Scenario};
-use kangaroo_study::evaluate::{Batch, Evaluated};
+use kangaroo_study::evaluate::{Batch, Evaluated, MUSCLE_SATURATED};
 
 /// The roads and speeds of the study: (ISO 8608 class, speed [km/h]).
 pub const CONTROL_CASES: [(char, f64); 4] = [('C', 60.0), ('C', 90.0), ('D', 60.0), ('D', 90.0)];
 
 /// The metrics shown: (name, column heading). `stop_contact_s` is the sum over the stops.
-pub const CONTROL_METRICS: [(&str, &str); 6] = [
+pub const CONTROL_METRICS: [(&str, &str); 8] = [
     ("body_acc_wk_rms_mps2", "Wk a_w [m/s²]"),
     ("body_acc_vdv_mps175", "VDV [m/s^1.75]"),
     ("dynamic_tyre_load_rms_n", "dyn. tyre load RMS [N]"),
     ("suspension_deflection_rms_m", "deflection RMS [m]"),
     ("stop_contact_s", "time on stops [s]"),
     ("air_free_lps", "air [l/s free]"),
+    (MUSCLE_SATURATED, "muscles saturated [-]"),
+    ("body_acc_rms_mps2", "body acc. RMS [m/s²]"),
 ];
+
+/// Index in [`CONTROL_METRICS`] of the unweighted body-acceleration RMS (the frontier's axis).
+const BODY_ACC_RMS: usize = 7;
+/// Index in [`CONTROL_METRICS`] of the dynamic tyre load RMS.
+const TYRE_LOAD_RMS: usize = 2;
 
 /// How the study is run.
 #[derive(Debug, Clone, PartialEq)]
@@ -52,6 +59,13 @@ pub struct ControlRow {
     pub means: Vec<f64>,
     /// Runs that did not complete.
     pub failed: usize,
+    /// The mode's linear point's distance to the LQR frontier of the case's road
+    /// ([`crate::frontier`]): body-acceleration RMS over the frontier's at the same tyre-load
+    /// RMS, minus one (NaN for a mode without a linear form or outside the frontier's range).
+    pub frontier_linear: f64,
+    /// The same for the runs' mean RMS values, relative to the runs' passive leg
+    /// ([`crate::frontier::Frontier::above_vs_passive`]).
+    pub frontier_run: f64,
 }
 
 /// Runs every mode of [`Mode::EVERY`] on every case of [`CONTROL_CASES`].
@@ -109,11 +123,54 @@ pub fn control_study(
                     .iter()
                     .filter(|r| matches!(r, Evaluated::Failed(_)))
                     .count(),
+                frontier_linear: f64::NAN,
+                frontier_run: f64::NAN,
             });
         }
+        frontier_distances(model, config, class, speed_kmh, &mut rows)?;
     }
     Ok(rows)
 }
+
+/// Fills in the frontier distances of the rows of one case.
+fn frontier_distances(
+    model: &Model,
+    config: &ControlStudyConfig,
+    class: char,
+    speed_kmh: f64,
+    rows: &mut [ControlRow],
+) -> Result<(), ReportError> {
+    let spec = format!("iso8608:class={class},band={}", config.band);
+    let road = RoadSpec::parse(&spec).map_err(|e| ReportError::Config {
+        field: "control study road".into(),
+        value: spec.clone(),
+        allowed: e.to_string(),
+    })?;
+    let f = crate::frontier::frontier(
+        model,
+        &crate::frontier::road_noise(&road, speed_kmh)?,
+        FRONTIER_POINTS,
+    )?;
+    let case = |r: &ControlRow| r.class == class && r.speed_kmh == speed_kmh;
+    let passive = rows
+        .iter()
+        .find(|r| case(r) && r.mode == Mode::Passive)
+        .map(|r| (r.means[BODY_ACC_RMS], r.means[TYRE_LOAD_RMS]));
+    for r in rows.iter_mut().filter(|r| case(r)) {
+        r.frontier_linear = f
+            .points
+            .iter()
+            .find(|p| p.system == r.mode.name() && p.source == "linear")
+            .map_or(f64::NAN, |p| p.above_frontier);
+        r.frontier_run = passive.map_or(f64::NAN, |pm| {
+            f.above_vs_passive(r.means[BODY_ACC_RMS], r.means[TYRE_LOAD_RMS], pm)
+        });
+    }
+    Ok(())
+}
+
+/// Points of each case's frontier.
+const FRONTIER_POINTS: usize = 25;
 
 /// A metric of a run; `stop_contact_s` summed over the stops.
 fn metric(r: &Evaluated, name: &str) -> Option<f64> {
@@ -149,7 +206,15 @@ pub fn control_section(rows: &[ControlRow], config: &ControlStudyConfig) -> Vec<
              `passive` (no muscles) and `bias` (muscles fitted and held at their bias pressure, \
              never commanded: the plant the active modes control). ISO 8608 roads, `band={}`, \
              seeds 1–{}, {} s each; every number is the mean over the seeds. In brackets: the \
-             ratio to passive, then to bias.",
+             ratio to passive, then to bias. `muscles saturated`: the fraction of samples at \
+             which a muscle's command was clamped, mean over the three. The last column is \
+             the distance above the LQR frontier of the case's road (`kangaroo frontier`, \
+             linearised leg, deflection no worse than passive): the mode's linear closed \
+             loop's body-acceleration RMS over the frontier's at the same tyre-load RMS, minus \
+             one; then the same for the runs' means with both RMS values taken relative to \
+             the runs' passive leg (the linear road model gives RMS values 15–20 % below a \
+             run's). A negative distance is a point below the curve, which only a mode \
+             with more deflection than passive, or a nonlinear effect, can reach.",
             config.band, config.seeds, config.duration_s
         )),
     ];
@@ -165,6 +230,7 @@ pub fn control_section(rows: &[ControlRow], config: &ControlStudyConfig) -> Vec<
         };
         let mut header = vec!["mode".to_string()];
         header.extend(CONTROL_METRICS.iter().map(|(_, h)| h.to_string()));
+        header.push("above LQR frontier, linear / runs".into());
         let table = case
             .iter()
             .map(|r| {
@@ -183,12 +249,37 @@ pub fn control_section(rows: &[ControlRow], config: &ControlStudyConfig) -> Vec<
                 if r.failed > 0 {
                     cells[0] += &format!(" ({} runs failed)", r.failed);
                 }
+                let pct = |v: f64| {
+                    if v.is_finite() {
+                        format!("{:+.0} %", 100.0 * v)
+                    } else {
+                        "–".into()
+                    }
+                };
+                cells.push(format!(
+                    "{} / {}",
+                    pct(r.frontier_linear),
+                    pct(r.frontier_run)
+                ));
                 cells
             })
             .collect();
         b.push(Block::Heading(3, format!("Class {class}, {speed} km/h")));
         b.push(Block::Table(header, table));
         verdicts.push(verdict(&case, passive, class, speed));
+        let near: Vec<String> = case
+            .iter()
+            .filter(|r| r.mode != Mode::Passive && r.frontier_run.abs() <= 0.1)
+            .map(|r| format!("`{}`", r.mode.name()))
+            .collect();
+        verdicts.push(format!(
+            "Class {class}, {speed} km/h: within 10 % of the frontier in the runs: {}.",
+            if near.is_empty() {
+                "none".to_string()
+            } else {
+                near.join(", ")
+            }
+        ));
     }
     b.push(Block::List(verdicts));
     b
@@ -240,10 +331,10 @@ pub fn csv(rows: &[ControlRow]) -> String {
         s += ",";
         s += name;
     }
-    s += "\n";
+    s += ",above_frontier_linear,above_frontier_runs\n";
     for r in rows {
         s += &format!("{},{},{},{}", r.class, r.speed_kmh, r.mode.name(), r.failed);
-        for v in &r.means {
+        for v in r.means.iter().chain([&r.frontier_linear, &r.frontier_run]) {
             s += &format!(",{}", kangaroo_sim::output::number(*v));
         }
         s += "\n";

@@ -54,6 +54,11 @@ pub struct SystemPoint {
     /// Body-acceleration RMS over the frontier's at the same tyre-load RMS, minus one [-]
     /// (NaN outside the frontier's range).
     pub above_frontier: f64,
+    /// The same with both RMS values first taken relative to the passive leg of the same
+    /// source and put back on the linear passive leg's scale [-]: for a measured point, its
+    /// distance with the linear road model's offset from a run's road divided out; for a
+    /// linear point, `above_frontier` itself (NaN without a passive point of its source).
+    pub above_frontier_vs_passive: f64,
 }
 
 /// The frontier and the points beside it.
@@ -210,15 +215,39 @@ impl Frontier {
         })
     }
 
-    /// A system's point with its distance to the frontier.
+    /// A system's point with its distance to the frontier; `above_frontier_vs_passive` is set
+    /// as for a linear point.
     pub fn point(&self, system: &str, source: &str, acc: f64, tyre: f64, defl: f64) -> SystemPoint {
+        let above = self.acc_at(tyre).map_or(f64::NAN, |f| acc / f - 1.0);
         SystemPoint {
             system: system.into(),
             source: source.into(),
             body_acc_rms_mps2: acc,
             dynamic_tyre_load_rms_n: tyre,
             suspension_deflection_rms_m: defl,
-            above_frontier: self.acc_at(tyre).map_or(f64::NAN, |f| acc / f - 1.0),
+            above_frontier: above,
+            above_frontier_vs_passive: above,
         }
+    }
+
+    /// The linear passive leg's (body-acceleration, tyre-load) RMS, if among the points.
+    pub fn linear_passive(&self) -> Option<(f64, f64)> {
+        self.points
+            .iter()
+            .find(|p| p.system == Mode::Passive.name() && p.source == "linear")
+            .map(|p| (p.body_acc_rms_mps2, p.dynamic_tyre_load_rms_n))
+    }
+
+    /// The distance to the frontier of a point `(acc, tyre)` [m/s², N] whose source's passive
+    /// leg is at `passive` (same units), both taken relative to that passive leg and put on
+    /// the linear passive leg's scale: `(acc/acc_p) a_l / F((tyre/tyre_p) t_l) − 1`, with
+    /// `(a_l, t_l)` the linear passive point and `F` the frontier. NaN without a linear
+    /// passive point or outside the frontier's range.
+    pub fn above_vs_passive(&self, acc: f64, tyre: f64, passive: (f64, f64)) -> f64 {
+        let Some((al, tl)) = self.linear_passive() else {
+            return f64::NAN;
+        };
+        let (a, t) = (acc / passive.0 * al, tyre / passive.1 * tl);
+        self.acc_at(t).map_or(f64::NAN, |f| a / f - 1.0)
     }
 }

@@ -58,6 +58,16 @@ impl Frontier {
             let system = cells.get(idx[0]).copied().unwrap_or("").trim();
             out.push(self.point(system, "measured", num(1)?, num(2)?, num(3)?));
         }
+        // Relative to the measured passive leg, if the run has one.
+        let passive = out
+            .iter()
+            .find(|p| p.system == kangaroo_sim::Mode::Passive.name())
+            .map(|p| (p.body_acc_rms_mps2, p.dynamic_tyre_load_rms_n));
+        for p in &mut out {
+            p.above_frontier_vs_passive = passive.map_or(f64::NAN, |pm| {
+                self.above_vs_passive(p.body_acc_rms_mps2, p.dynamic_tyre_load_rms_n, pm)
+            });
+        }
         Ok(out)
     }
 
@@ -84,44 +94,55 @@ impl Frontier {
     /// `points.csv`: one row per system point.
     pub fn points_csv(&self) -> String {
         let mut s = String::from(
-            "system,source,body_acc_rms_mps2,dynamic_tyre_load_rms_n,suspension_deflection_rms_m,above_frontier\n",
+            "system,source,body_acc_rms_mps2,dynamic_tyre_load_rms_n,suspension_deflection_rms_m,above_frontier,above_frontier_vs_passive\n",
         );
         for p in &self.points {
             let _ = writeln!(
                 s,
-                "{},{},{},{},{},{}",
+                "{},{},{},{},{},{},{}",
                 p.system,
                 p.source,
                 p.body_acc_rms_mps2,
                 p.dynamic_tyre_load_rms_n,
                 p.suspension_deflection_rms_m,
-                p.above_frontier
+                p.above_frontier,
+                p.above_frontier_vs_passive
             );
         }
         s
     }
 
-    /// The points as a text table, with the distance to the frontier in percent.
+    /// The points as a text table, with the distance to the frontier in percent, as it is
+    /// and relative to the passive leg of the same source.
     pub fn text_table(&self) -> String {
         let mut s = format!(
-            "{:<14} {:<16} {:>12} {:>12} {:>12} {:>15}\n",
-            "system", "source", "acc_rms", "tyre_rms_n", "defl_rms_m", "above_frontier"
+            "{:<14} {:<16} {:>12} {:>12} {:>12} {:>15} {:>12}\n",
+            "system",
+            "source",
+            "acc_rms",
+            "tyre_rms_n",
+            "defl_rms_m",
+            "above_frontier",
+            "vs_passive"
         );
-        for p in &self.points {
-            let gap = if p.above_frontier.is_finite() {
-                format!("{:+.1} %", 100.0 * p.above_frontier)
+        let pct = |v: f64| {
+            if v.is_finite() {
+                format!("{:+.1} %", 100.0 * v)
             } else {
                 "outside".into()
-            };
+            }
+        };
+        for p in &self.points {
             let _ = writeln!(
                 s,
-                "{:<14} {:<16} {:>12.4} {:>12.1} {:>12.5} {:>15}",
+                "{:<14} {:<16} {:>12.4} {:>12.1} {:>12.5} {:>15} {:>12}",
                 p.system,
                 p.source,
                 p.body_acc_rms_mps2,
                 p.dynamic_tyre_load_rms_n,
                 p.suspension_deflection_rms_m,
-                gap
+                pct(p.above_frontier),
+                pct(p.above_frontier_vs_passive)
             );
         }
         s

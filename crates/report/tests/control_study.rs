@@ -63,6 +63,24 @@ fn every_mode_on_every_case_with_ratios_and_an_honest_verdict() {
         verdicts[0]
     );
 
+    // The frontier distances: the passive runs, taken relative to themselves, sit where the
+    // linear passive leg does; the LQR's linear point lies near the curve it is part of.
+    for r in rows.iter().filter(|r| r.mode == Mode::Passive) {
+        assert!(
+            (r.frontier_run - r.frontier_linear).abs() < 1e-9 && r.frontier_linear > 0.0,
+            "{r:?}"
+        );
+    }
+    for r in rows.iter().filter(|r| r.mode == Mode::Lqr) {
+        assert!(r.frontier_linear.abs() < 0.1, "{r:?}");
+        assert!(r.frontier_run.is_finite(), "{r:?}");
+    }
+    assert!(
+        rows.iter()
+            .filter(|r| r.mode == Mode::Fuzzy)
+            .all(|r| r.frontier_linear.is_nan())
+    );
+
     let text = csv(&rows);
     assert_eq!(text.lines().count(), rows.len() + 1);
     assert!(text.starts_with("class,speed_kmh,mode,failed_runs,body_acc_wk_rms_mps2"));

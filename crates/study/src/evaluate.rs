@@ -95,17 +95,31 @@ fn start_problem(model: &Model) -> Option<String> {
     }
 }
 
-/// One run to its metrics.
+/// The metric every evaluated run has beside its run metrics: the fraction of controller
+/// samples at which a muscle's command was clamped, mean over the three muscles [-] (0 for
+/// the passive leg).
+pub const MUSCLE_SATURATED: &str = "muscle_saturated_fraction";
+
+/// One run to its metrics and [`MUSCLE_SATURATED`].
 fn run_one(model: &Model, scenario: &Scenario, mode: Mode) -> Evaluated {
     let mut ctl = match mode.controller(model) {
         Ok(c) => c,
         Err(e) => return Evaluated::Failed(e.to_string()),
     };
     match kangaroo_sim::run(model, scenario, ctl.as_mut()) {
-        Ok(out) => Evaluated::Ok {
-            metrics: out.metrics,
-            rhs_evaluations: out.stats.rhs_evaluations,
-        },
+        Ok(out) => {
+            let mut metrics = out.metrics;
+            let pams = &out.events.pams;
+            let saturated = pams.iter().map(|p| p.saturated_fraction).sum::<f64>();
+            metrics.values.push((
+                MUSCLE_SATURATED.into(),
+                saturated / pams.len().max(1) as f64,
+            ));
+            Evaluated::Ok {
+                metrics,
+                rhs_evaluations: out.stats.rhs_evaluations,
+            }
+        }
         Err(e) => Evaluated::Failed(e.to_string()),
     }
 }
