@@ -1,5 +1,6 @@
 //! "What control can do on this leg": every controller mode the project has (the paper's with
-//! their paper settings), beside `passive` (no muscles) and `bias` (the muscles fitted and held
+//! their paper settings), and the modes of the tuned model files in `data/tuned/` ([`TUNED`]),
+//! beside `passive` (no muscles) and `bias` (the muscles fitted and held
 //! at their bias pressure: the plant every active mode controls), on ISO 8608 class C and D
 //! roads at 60 and 90 km/h, each metric the mean over a few road seeds.
 //!
@@ -33,6 +34,29 @@ const BODY_ACC_RMS: usize = 7;
 /// Index in [`CONTROL_METRICS`] of the dynamic tyre load RMS.
 const TYRE_LOAD_RMS: usize = 2;
 
+/// The tuned model files, each for one mode: (mode, file under the repository, its text).
+/// Each is read on top of the paper's model; the command that wrote it is in the file.
+pub const TUNED: [(Mode, &str, &str); 2] = [
+    (
+        Mode::Pid,
+        "data/tuned/pid-class-c-60.toml",
+        include_str!("../../../data/tuned/pid-class-c-60.toml"),
+    ),
+    (
+        Mode::Lqr,
+        "data/tuned/lqr-class-c-60.toml",
+        include_str!("../../../data/tuned/lqr-class-c-60.toml"),
+    ),
+];
+
+/// The tuned models of [`TUNED`], resolved.
+pub fn tuned_models() -> Result<Vec<(Mode, &'static str, Model)>, ReportError> {
+    TUNED
+        .iter()
+        .map(|&(mode, file, text)| Ok((mode, file, Model::resolve(Some((file, text)), &[])?)))
+        .collect()
+}
+
 /// How the study is run.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ControlStudyConfig {
@@ -55,6 +79,8 @@ pub struct ControlRow {
     pub speed_kmh: f64,
     /// The mode.
     pub mode: Mode,
+    /// The tuned model file the mode ran on ([`TUNED`]), or `None` for the study's model.
+    pub tuned: Option<&'static str>,
     /// Mean of each [`CONTROL_METRICS`] entry over the completed runs (NaN if none).
     pub means: Vec<f64>,
     /// Runs that did not complete.
@@ -89,52 +115,70 @@ pub fn control_study(
             });
         }
     }
-    let models = [model.clone()];
-    let batch = Batch {
-        models: &models,
-        scenarios: &scenarios,
-        modes: &Mode::EVERY,
-        allow_unstable: false,
-    };
-    let runs = batch
-        .evaluate(config.threads)
-        .map_err(|e| ReportError::Config {
-            field: "threads".into(),
-            value: e.threads.to_string(),
-            allowed: format!("a thread count the system can start ({})", e.why),
-        })?;
     let seeds = config.seeds as usize;
     let mut rows = Vec::new();
-    for (c, &(class, speed_kmh)) in CONTROL_CASES.iter().enumerate() {
-        for (k, &mode) in Mode::EVERY.iter().enumerate() {
-            let of_case: Vec<&Evaluated> = (0..seeds)
-                .map(|s| &runs[batch.index(0, c * seeds + s, k)])
-                .collect();
-            let means = CONTROL_METRICS
-                .iter()
-                .map(|(name, _)| mean(of_case.iter().filter_map(|r| metric(r, name))))
-                .collect();
-            rows.push(ControlRow {
-                class,
-                speed_kmh,
-                mode,
-                means,
-                failed: of_case
+    let tuned = tuned_models()?;
+    for (m, modes, file) in std::iter::once((model.clone(), Mode::EVERY.to_vec(), None)).chain(
+        tuned
+            .iter()
+            .map(|(mode, file, m)| (m.clone(), vec![*mode], Some(*file))),
+    ) {
+        let models = [m];
+        let batch = Batch {
+            models: &models,
+            scenarios: &scenarios,
+            modes: &modes,
+            allow_unstable: false,
+        };
+        let runs = batch
+            .evaluate(config.threads)
+            .map_err(|e| ReportError::Config {
+                field: "threads".into(),
+                value: e.threads.to_string(),
+                allowed: format!("a thread count the system can start ({})", e.why),
+            })?;
+        for (c, &(class, speed_kmh)) in CONTROL_CASES.iter().enumerate() {
+            for (k, &mode) in modes.iter().enumerate() {
+                let of_case: Vec<&Evaluated> = (0..seeds)
+                    .map(|s| &runs[batch.index(0, c * seeds + s, k)])
+                    .collect();
+                let means = CONTROL_METRICS
                     .iter()
-                    .filter(|r| matches!(r, Evaluated::Failed(_)))
-                    .count(),
-                frontier_linear: f64::NAN,
-                frontier_run: f64::NAN,
-            });
+                    .map(|(name, _)| mean(of_case.iter().filter_map(|r| metric(r, name))))
+                    .collect();
+                rows.push(ControlRow {
+                    class,
+                    speed_kmh,
+                    mode,
+                    tuned: file,
+                    means,
+                    failed: of_case
+                        .iter()
+                        .filter(|r| matches!(r, Evaluated::Failed(_)))
+                        .count(),
+                    frontier_linear: f64::NAN,
+                    frontier_run: f64::NAN,
+                });
+            }
         }
-        frontier_distances(model, config, class, speed_kmh, &mut rows)?;
     }
+    for &(class, speed_kmh) in &CONTROL_CASES {
+        frontier_distances(model, &tuned, config, class, speed_kmh, &mut rows)?;
+    }
+    // Each case's rows together, the tuned ones after the study's.
+    rows.sort_by_key(|r| {
+        CONTROL_CASES
+            .iter()
+            .position(|&(c, v)| c == r.class && v == r.speed_kmh)
+    });
     Ok(rows)
 }
 
-/// Fills in the frontier distances of the rows of one case.
+/// Fills in the frontier distances of the rows of one case: every point against the frontier
+/// of the study's model; a tuned mode's linear point is its own model's.
 fn frontier_distances(
     model: &Model,
+    tuned: &[(Mode, &'static str, Model)],
     config: &ControlStudyConfig,
     class: char,
     speed_kmh: f64,
@@ -146,22 +190,45 @@ fn frontier_distances(
         value: spec.clone(),
         allowed: e.to_string(),
     })?;
-    let f = crate::frontier::frontier(
-        model,
-        &crate::frontier::road_noise(&road, speed_kmh)?,
-        FRONTIER_POINTS,
-    )?;
+    let noise = crate::frontier::road_noise(&road, speed_kmh)?;
+    let f = crate::frontier::frontier(model, &noise, FRONTIER_POINTS)?;
+    let mut linear: Vec<(Mode, Option<&str>, f64)> = f
+        .points
+        .iter()
+        .filter(|p| p.source == "linear")
+        .filter_map(|p| {
+            Mode::parse(&p.system)
+                .ok()
+                .map(|m| (m, None, p.above_frontier))
+        })
+        .collect();
+    for (mode, file, m) in tuned {
+        let own = crate::frontier::frontier(m, &noise, 2)?;
+        if let Some(p) = own
+            .points
+            .iter()
+            .find(|p| p.system == mode.name() && p.source == "linear")
+        {
+            let d = f.point(
+                &p.system,
+                "linear",
+                p.body_acc_rms_mps2,
+                p.dynamic_tyre_load_rms_n,
+                0.0,
+            );
+            linear.push((*mode, Some(*file), d.above_frontier));
+        }
+    }
     let case = |r: &ControlRow| r.class == class && r.speed_kmh == speed_kmh;
     let passive = rows
         .iter()
-        .find(|r| case(r) && r.mode == Mode::Passive)
+        .find(|r| case(r) && r.mode == Mode::Passive && r.tuned.is_none())
         .map(|r| (r.means[BODY_ACC_RMS], r.means[TYRE_LOAD_RMS]));
     for r in rows.iter_mut().filter(|r| case(r)) {
-        r.frontier_linear = f
-            .points
+        r.frontier_linear = linear
             .iter()
-            .find(|p| p.system == r.mode.name() && p.source == "linear")
-            .map_or(f64::NAN, |p| p.above_frontier);
+            .find(|(m, file, _)| *m == r.mode && *file == r.tuned)
+            .map_or(f64::NAN, |l| l.2);
         r.frontier_run = passive.map_or(f64::NAN, |pm| {
             f.above_vs_passive(r.means[BODY_ACC_RMS], r.means[TYRE_LOAD_RMS], pm)
         });
@@ -202,7 +269,9 @@ pub fn control_section(rows: &[ControlRow], config: &ControlStudyConfig) -> Vec<
     let mut b = vec![
         Block::Heading(2, "What control can do on this leg".into()),
         Block::Para(format!(
-            "Every controller mode, the paper's fuzzy and PID with their paper settings, beside \
+            "Every controller mode, the paper's fuzzy and PID with their paper settings, and \
+             after them each mode on its tuned model file (`kangaroo tune`, the command in the \
+             file; tuned on class C at 60 km/h, seeds 1–4), beside \
              `passive` (no muscles) and `bias` (muscles fitted and held at their bias pressure, \
              never commanded: the plant the active modes control). ISO 8608 roads, `band={}`, \
              seeds 1–{}, {} s each; every number is the mean over the seeds. In brackets: the \
@@ -224,7 +293,11 @@ pub fn control_section(rows: &[ControlRow], config: &ControlStudyConfig) -> Vec<
             .iter()
             .filter(|r| r.class == class && r.speed_kmh == speed)
             .collect();
-        let find = |m: Mode| case.iter().find(|r| r.mode == m).map(|r| &r.means);
+        let find = |m: Mode| {
+            case.iter()
+                .find(|r| r.mode == m && r.tuned.is_none())
+                .map(|r| &r.means)
+        };
         let (Some(passive), Some(bias)) = (find(Mode::Passive), find(Mode::Bias)) else {
             continue;
         };
@@ -234,7 +307,7 @@ pub fn control_section(rows: &[ControlRow], config: &ControlStudyConfig) -> Vec<
         let table = case
             .iter()
             .map(|r| {
-                let mut cells = vec![format!("`{}`", r.mode.name())];
+                let mut cells = vec![label(r)];
                 for (j, v) in r.means.iter().enumerate() {
                     let mut cell = t::num(*v);
                     if r.mode != Mode::Passive && passive[j] > 0.0 {
@@ -270,7 +343,7 @@ pub fn control_section(rows: &[ControlRow], config: &ControlStudyConfig) -> Vec<
         let near: Vec<String> = case
             .iter()
             .filter(|r| r.mode != Mode::Passive && r.frontier_run.abs() <= 0.1)
-            .map(|r| format!("`{}`", r.mode.name()))
+            .map(|r| label(r))
             .collect();
         verdicts.push(format!(
             "Class {class}, {speed} km/h: within 10 % of the frontier in the runs: {}.",
@@ -283,6 +356,14 @@ pub fn control_section(rows: &[ControlRow], config: &ControlStudyConfig) -> Vec<
     }
     b.push(Block::List(verdicts));
     b
+}
+
+/// A row's mode, and the tuned file it ran on.
+fn label(r: &ControlRow) -> String {
+    match r.tuned {
+        Some(file) => format!("`{}`, tuned (`{file}`)", r.mode.name()),
+        None => format!("`{}`", r.mode.name()),
+    }
 }
 
 /// The best mode by Wk on one case against the goal (−25 % against passive, tyre load ≤ 1.1 ×
@@ -302,8 +383,8 @@ fn verdict(case: &[&ControlRow], passive: &[f64], class: char, speed: f64) -> St
     match best {
         Some(r) => {
             s += &format!(
-                "lowest Wk a_w `{}`, {:+.0} % against passive",
-                r.mode.name(),
+                "lowest Wk a_w {}, {:+.0} % against passive",
+                label(r),
                 pct(r)
             )
         }
@@ -312,8 +393,8 @@ fn verdict(case: &[&ControlRow], passive: &[f64], class: char, speed: f64) -> St
     match best_ok {
         Some(r) => {
             s += &format!(
-                "; within the tyre-load and travel limits `{}`, {:+.0} % — the goal of −25 % is {}",
-                r.mode.name(),
+                "; within the tyre-load and travel limits {}, {:+.0} % — the goal of −25 % is {}",
+                label(r),
                 pct(r),
                 if pct(r) <= -25.0 { "met" } else { "missed" }
             )
@@ -323,17 +404,24 @@ fn verdict(case: &[&ControlRow], passive: &[f64], class: char, speed: f64) -> St
     s + "."
 }
 
-/// `control.csv`: `class,speed_kmh,mode,failed_runs` and the mean of each [`CONTROL_METRICS`]
+/// `control.csv`: `class,speed_kmh,mode,tuned_file,failed_runs` and the mean of each [`CONTROL_METRICS`]
 /// entry, named as in `summary.json` (`stop_contact_s` summed over the stops).
 pub fn csv(rows: &[ControlRow]) -> String {
-    let mut s = String::from("class,speed_kmh,mode,failed_runs");
+    let mut s = String::from("class,speed_kmh,mode,tuned_file,failed_runs");
     for (name, _) in CONTROL_METRICS {
         s += ",";
         s += name;
     }
     s += ",above_frontier_linear,above_frontier_runs\n";
     for r in rows {
-        s += &format!("{},{},{},{}", r.class, r.speed_kmh, r.mode.name(), r.failed);
+        s += &format!(
+            "{},{},{},{},{}",
+            r.class,
+            r.speed_kmh,
+            r.mode.name(),
+            r.tuned.unwrap_or(""),
+            r.failed
+        );
         for v in r.means.iter().chain([&r.frontier_linear, &r.frontier_run]) {
             s += &format!(",{}", kangaroo_sim::output::number(*v));
         }

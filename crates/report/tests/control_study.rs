@@ -2,7 +2,7 @@
 //! goal computed from the same rows.
 
 use kangaroo_report::control_study::{
-    CONTROL_CASES, CONTROL_METRICS, ControlStudyConfig, control_section, control_study, csv,
+    CONTROL_CASES, CONTROL_METRICS, ControlStudyConfig, TUNED, control_section, control_study, csv,
 };
 use kangaroo_report::document::Block;
 use kangaroo_sim::{Mode, Model};
@@ -16,7 +16,18 @@ fn every_mode_on_every_case_with_ratios_and_an_honest_verdict() {
         threads: 2,
     };
     let rows = control_study(&Model::default(), &config).unwrap();
-    assert_eq!(rows.len(), CONTROL_CASES.len() * Mode::EVERY.len());
+    assert_eq!(
+        rows.len(),
+        CONTROL_CASES.len() * (Mode::EVERY.len() + TUNED.len())
+    );
+    // Each case's rows together, the tuned ones last.
+    for case in rows.chunks(Mode::EVERY.len() + TUNED.len()) {
+        assert!(
+            case.iter()
+                .all(|r| (r.class, r.speed_kmh) == (case[0].class, case[0].speed_kmh))
+        );
+        assert!(case[Mode::EVERY.len()..].iter().all(|r| r.tuned.is_some()));
+    }
     let air = CONTROL_METRICS
         .iter()
         .position(|m| m.0 == "air_free_lps")
@@ -34,7 +45,9 @@ fn every_mode_on_every_case_with_ratios_and_an_honest_verdict() {
     // Faster is rougher on the same class.
     let wk = |class, speed, mode| {
         rows.iter()
-            .find(|r| r.class == class && r.speed_kmh == speed && r.mode == mode)
+            .find(|r| {
+                r.class == class && r.speed_kmh == speed && r.mode == mode && r.tuned.is_none()
+            })
             .unwrap()
             .means[0]
     };
@@ -49,14 +62,18 @@ fn every_mode_on_every_case_with_ratios_and_an_honest_verdict() {
     let Some(Block::List(verdicts)) = blocks.last() else {
         panic!("the section ends with its verdicts");
     };
-    // The verdict's best mode is the lowest Wk among the non-passive modes.
-    let best = Mode::EVERY
+    // The verdict's best mode is the lowest Wk among the non-passive rows, tuned ones too.
+    let best = rows
         .iter()
-        .filter(|&&m| m != Mode::Passive)
-        .min_by(|&&a, &&b| wk('C', 60.0, a).total_cmp(&wk('C', 60.0, b)))
+        .filter(|r| r.class == 'C' && r.speed_kmh == 60.0 && r.mode != Mode::Passive)
+        .min_by(|a, b| a.means[0].total_cmp(&b.means[0]))
         .unwrap();
-    let pct = 100.0 * (wk('C', 60.0, *best) / wk('C', 60.0, Mode::Passive) - 1.0);
-    let expect = format!("lowest Wk a_w `{}`, {pct:+.0} %", best.name());
+    let pct = 100.0 * (best.means[0] / wk('C', 60.0, Mode::Passive) - 1.0);
+    let name = match best.tuned {
+        Some(file) => format!("`{}`, tuned (`{file}`)", best.mode.name()),
+        None => format!("`{}`", best.mode.name()),
+    };
+    let expect = format!("lowest Wk a_w {name}, {pct:+.0} %");
     assert!(
         verdicts[0].contains(&expect),
         "{} lacks {expect}",
@@ -65,7 +82,10 @@ fn every_mode_on_every_case_with_ratios_and_an_honest_verdict() {
 
     // The frontier distances: the passive runs, taken relative to themselves, sit where the
     // linear passive leg does; the LQR's linear point lies near the curve it is part of.
-    for r in rows.iter().filter(|r| r.mode == Mode::Passive) {
+    for r in rows
+        .iter()
+        .filter(|r| r.mode == Mode::Passive && r.tuned.is_none())
+    {
         assert!(
             (r.frontier_run - r.frontier_linear).abs() < 1e-9 && r.frontier_linear > 0.0,
             "{r:?}"
@@ -83,5 +103,5 @@ fn every_mode_on_every_case_with_ratios_and_an_honest_verdict() {
 
     let text = csv(&rows);
     assert_eq!(text.lines().count(), rows.len() + 1);
-    assert!(text.starts_with("class,speed_kmh,mode,failed_runs,body_acc_wk_rms_mps2"));
+    assert!(text.starts_with("class,speed_kmh,mode,tuned_file,failed_runs,body_acc_wk_rms_mps2"));
 }
