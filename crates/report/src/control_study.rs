@@ -1,5 +1,6 @@
 //! "What control can do on this leg": every controller mode the project has (the paper's with
-//! their paper settings), beside `passive` (no muscles) and `bias` (the muscles fitted and held
+//! their paper settings), and the modes of the tuned model files in `data/tuned/` ([`TUNED`]),
+//! beside `passive` (no muscles) and `bias` (the muscles fitted and held
 //! at their bias pressure: the plant every active mode controls), on ISO 8608 class C and D
 //! roads at 60 and 90 km/h, each metric the mean over a few road seeds.
 //!
@@ -11,20 +12,50 @@ use crate::error::ReportError;
 use crate::report_tables as t;
 use kangaroo_road::RoadSpec;
 use kangaroo_sim::{Mode, Model, Scenario};
-use kangaroo_study::evaluate::{Batch, Evaluated};
+use kangaroo_study::evaluate::{Batch, Evaluated, MUSCLE_SATURATED};
 
 /// The roads and speeds of the study: (ISO 8608 class, speed [km/h]).
 pub const CONTROL_CASES: [(char, f64); 4] = [('C', 60.0), ('C', 90.0), ('D', 60.0), ('D', 90.0)];
 
 /// The metrics shown: (name, column heading). `stop_contact_s` is the sum over the stops.
-pub const CONTROL_METRICS: [(&str, &str); 6] = [
+pub const CONTROL_METRICS: [(&str, &str); 8] = [
     ("body_acc_wk_rms_mps2", "Wk a_w [m/s²]"),
     ("body_acc_vdv_mps175", "VDV [m/s^1.75]"),
     ("dynamic_tyre_load_rms_n", "dyn. tyre load RMS [N]"),
     ("suspension_deflection_rms_m", "deflection RMS [m]"),
     ("stop_contact_s", "time on stops [s]"),
     ("air_free_lps", "air [l/s free]"),
+    (MUSCLE_SATURATED, "muscles saturated [-]"),
+    ("body_acc_rms_mps2", "body acc. RMS [m/s²]"),
 ];
+
+/// Index in [`CONTROL_METRICS`] of the unweighted body-acceleration RMS (the frontier's axis).
+const BODY_ACC_RMS: usize = 7;
+/// Index in [`CONTROL_METRICS`] of the dynamic tyre load RMS.
+const TYRE_LOAD_RMS: usize = 2;
+
+/// The tuned model files, each for one mode: (mode, file under the repository, its text).
+/// Each is read on top of the paper's model; the command that wrote it is in the file.
+pub const TUNED: [(Mode, &str, &str); 2] = [
+    (
+        Mode::Pid,
+        "data/tuned/pid-class-c-60.toml",
+        include_str!("../../../data/tuned/pid-class-c-60.toml"),
+    ),
+    (
+        Mode::Lqr,
+        "data/tuned/lqr-class-c-60.toml",
+        include_str!("../../../data/tuned/lqr-class-c-60.toml"),
+    ),
+];
+
+/// The tuned models of [`TUNED`], resolved.
+pub fn tuned_models() -> Result<Vec<(Mode, &'static str, Model)>, ReportError> {
+    TUNED
+        .iter()
+        .map(|&(mode, file, text)| Ok((mode, file, Model::resolve(Some((file, text)), &[])?)))
+        .collect()
+}
 
 /// How the study is run.
 #[derive(Debug, Clone, PartialEq)]
@@ -48,10 +79,19 @@ pub struct ControlRow {
     pub speed_kmh: f64,
     /// The mode.
     pub mode: Mode,
+    /// The tuned model file the mode ran on ([`TUNED`]), or `None` for the study's model.
+    pub tuned: Option<&'static str>,
     /// Mean of each [`CONTROL_METRICS`] entry over the completed runs (NaN if none).
     pub means: Vec<f64>,
     /// Runs that did not complete.
     pub failed: usize,
+    /// The mode's linear point's distance to the LQR frontier of the case's road
+    /// ([`crate::frontier`]): body-acceleration RMS over the frontier's at the same tyre-load
+    /// RMS, minus one (NaN for a mode without a linear form or outside the frontier's range).
+    pub frontier_linear: f64,
+    /// The same for the runs' mean RMS values, relative to the runs' passive leg
+    /// ([`crate::frontier::Frontier::above_vs_passive`]).
+    pub frontier_run: f64,
 }
 
 /// Runs every mode of [`Mode::EVERY`] on every case of [`CONTROL_CASES`].
@@ -75,45 +115,129 @@ pub fn control_study(
             });
         }
     }
-    let models = [model.clone()];
-    let batch = Batch {
-        models: &models,
-        scenarios: &scenarios,
-        modes: &Mode::EVERY,
-        allow_unstable: false,
-    };
-    let runs = batch
-        .evaluate(config.threads)
-        .map_err(|e| ReportError::Config {
-            field: "threads".into(),
-            value: e.threads.to_string(),
-            allowed: format!("a thread count the system can start ({})", e.why),
-        })?;
     let seeds = config.seeds as usize;
     let mut rows = Vec::new();
-    for (c, &(class, speed_kmh)) in CONTROL_CASES.iter().enumerate() {
-        for (k, &mode) in Mode::EVERY.iter().enumerate() {
-            let of_case: Vec<&Evaluated> = (0..seeds)
-                .map(|s| &runs[batch.index(0, c * seeds + s, k)])
-                .collect();
-            let means = CONTROL_METRICS
-                .iter()
-                .map(|(name, _)| mean(of_case.iter().filter_map(|r| metric(r, name))))
-                .collect();
-            rows.push(ControlRow {
-                class,
-                speed_kmh,
-                mode,
-                means,
-                failed: of_case
+    let tuned = tuned_models()?;
+    for (m, modes, file) in std::iter::once((model.clone(), Mode::EVERY.to_vec(), None)).chain(
+        tuned
+            .iter()
+            .map(|(mode, file, m)| (m.clone(), vec![*mode], Some(*file))),
+    ) {
+        let models = [m];
+        let batch = Batch {
+            models: &models,
+            scenarios: &scenarios,
+            modes: &modes,
+            allow_unstable: false,
+        };
+        let runs = batch
+            .evaluate(config.threads)
+            .map_err(|e| ReportError::Config {
+                field: "threads".into(),
+                value: e.threads.to_string(),
+                allowed: format!("a thread count the system can start ({})", e.why),
+            })?;
+        for (c, &(class, speed_kmh)) in CONTROL_CASES.iter().enumerate() {
+            for (k, &mode) in modes.iter().enumerate() {
+                let of_case: Vec<&Evaluated> = (0..seeds)
+                    .map(|s| &runs[batch.index(0, c * seeds + s, k)])
+                    .collect();
+                let means = CONTROL_METRICS
                     .iter()
-                    .filter(|r| matches!(r, Evaluated::Failed(_)))
-                    .count(),
-            });
+                    .map(|(name, _)| mean(of_case.iter().filter_map(|r| metric(r, name))))
+                    .collect();
+                rows.push(ControlRow {
+                    class,
+                    speed_kmh,
+                    mode,
+                    tuned: file,
+                    means,
+                    failed: of_case
+                        .iter()
+                        .filter(|r| matches!(r, Evaluated::Failed(_)))
+                        .count(),
+                    frontier_linear: f64::NAN,
+                    frontier_run: f64::NAN,
+                });
+            }
         }
     }
+    for &(class, speed_kmh) in &CONTROL_CASES {
+        frontier_distances(model, &tuned, config, class, speed_kmh, &mut rows)?;
+    }
+    // Each case's rows together, the tuned ones after the study's.
+    rows.sort_by_key(|r| {
+        CONTROL_CASES
+            .iter()
+            .position(|&(c, v)| c == r.class && v == r.speed_kmh)
+    });
     Ok(rows)
 }
+
+/// Fills in the frontier distances of the rows of one case: every point against the frontier
+/// of the study's model; a tuned mode's linear point is its own model's.
+fn frontier_distances(
+    model: &Model,
+    tuned: &[(Mode, &'static str, Model)],
+    config: &ControlStudyConfig,
+    class: char,
+    speed_kmh: f64,
+    rows: &mut [ControlRow],
+) -> Result<(), ReportError> {
+    let spec = format!("iso8608:class={class},band={}", config.band);
+    let road = RoadSpec::parse(&spec).map_err(|e| ReportError::Config {
+        field: "control study road".into(),
+        value: spec.clone(),
+        allowed: e.to_string(),
+    })?;
+    let noise = crate::frontier::road_noise(&road, speed_kmh)?;
+    let f = crate::frontier::frontier(model, &noise, FRONTIER_POINTS)?;
+    let mut linear: Vec<(Mode, Option<&str>, f64)> = f
+        .points
+        .iter()
+        .filter(|p| p.source == "linear")
+        .filter_map(|p| {
+            Mode::parse(&p.system)
+                .ok()
+                .map(|m| (m, None, p.above_frontier))
+        })
+        .collect();
+    for (mode, file, m) in tuned {
+        let own = crate::frontier::frontier(m, &noise, 2)?;
+        if let Some(p) = own
+            .points
+            .iter()
+            .find(|p| p.system == mode.name() && p.source == "linear")
+        {
+            let d = f.point(
+                &p.system,
+                "linear",
+                p.body_acc_rms_mps2,
+                p.dynamic_tyre_load_rms_n,
+                0.0,
+            );
+            linear.push((*mode, Some(*file), d.above_frontier));
+        }
+    }
+    let case = |r: &ControlRow| r.class == class && r.speed_kmh == speed_kmh;
+    let passive = rows
+        .iter()
+        .find(|r| case(r) && r.mode == Mode::Passive && r.tuned.is_none())
+        .map(|r| (r.means[BODY_ACC_RMS], r.means[TYRE_LOAD_RMS]));
+    for r in rows.iter_mut().filter(|r| case(r)) {
+        r.frontier_linear = linear
+            .iter()
+            .find(|(m, file, _)| *m == r.mode && *file == r.tuned)
+            .map_or(f64::NAN, |l| l.2);
+        r.frontier_run = passive.map_or(f64::NAN, |pm| {
+            f.above_vs_passive(r.means[BODY_ACC_RMS], r.means[TYRE_LOAD_RMS], pm)
+        });
+    }
+    Ok(())
+}
+
+/// Points of each case's frontier.
+const FRONTIER_POINTS: usize = 25;
 
 /// A metric of a run; `stop_contact_s` summed over the stops.
 fn metric(r: &Evaluated, name: &str) -> Option<f64> {
@@ -145,11 +269,21 @@ pub fn control_section(rows: &[ControlRow], config: &ControlStudyConfig) -> Vec<
     let mut b = vec![
         Block::Heading(2, "What control can do on this leg".into()),
         Block::Para(format!(
-            "Every controller mode, the paper's fuzzy and PID with their paper settings, beside \
+            "Every controller mode, the paper's fuzzy and PID with their paper settings, and \
+             after them each mode on its tuned model file (`kangaroo tune`, the command in the \
+             file; tuned on class C at 60 km/h, seeds 1–4), beside \
              `passive` (no muscles) and `bias` (muscles fitted and held at their bias pressure, \
              never commanded: the plant the active modes control). ISO 8608 roads, `band={}`, \
              seeds 1–{}, {} s each; every number is the mean over the seeds. In brackets: the \
-             ratio to passive, then to bias.",
+             ratio to passive, then to bias. `muscles saturated`: the fraction of samples at \
+             which a muscle's command was clamped, mean over the three. The last column is \
+             the distance above the LQR frontier of the case's road (`kangaroo frontier`, \
+             linearised leg, deflection no worse than passive): the mode's linear closed \
+             loop's body-acceleration RMS over the frontier's at the same tyre-load RMS, minus \
+             one; then the same for the runs' means with both RMS values taken relative to \
+             the runs' passive leg (the linear road model gives RMS values 15–20 % below a \
+             run's). A negative distance is a point below the curve, which only a mode \
+             with more deflection than passive, or a nonlinear effect, can reach.",
             config.band, config.seeds, config.duration_s
         )),
     ];
@@ -159,16 +293,21 @@ pub fn control_section(rows: &[ControlRow], config: &ControlStudyConfig) -> Vec<
             .iter()
             .filter(|r| r.class == class && r.speed_kmh == speed)
             .collect();
-        let find = |m: Mode| case.iter().find(|r| r.mode == m).map(|r| &r.means);
+        let find = |m: Mode| {
+            case.iter()
+                .find(|r| r.mode == m && r.tuned.is_none())
+                .map(|r| &r.means)
+        };
         let (Some(passive), Some(bias)) = (find(Mode::Passive), find(Mode::Bias)) else {
             continue;
         };
         let mut header = vec!["mode".to_string()];
         header.extend(CONTROL_METRICS.iter().map(|(_, h)| h.to_string()));
+        header.push("above LQR frontier, linear / runs".into());
         let table = case
             .iter()
             .map(|r| {
-                let mut cells = vec![format!("`{}`", r.mode.name())];
+                let mut cells = vec![label(r)];
                 for (j, v) in r.means.iter().enumerate() {
                     let mut cell = t::num(*v);
                     if r.mode != Mode::Passive && passive[j] > 0.0 {
@@ -183,15 +322,48 @@ pub fn control_section(rows: &[ControlRow], config: &ControlStudyConfig) -> Vec<
                 if r.failed > 0 {
                     cells[0] += &format!(" ({} runs failed)", r.failed);
                 }
+                let pct = |v: f64| {
+                    if v.is_finite() {
+                        format!("{:+.0} %", 100.0 * v)
+                    } else {
+                        "–".into()
+                    }
+                };
+                cells.push(format!(
+                    "{} / {}",
+                    pct(r.frontier_linear),
+                    pct(r.frontier_run)
+                ));
                 cells
             })
             .collect();
         b.push(Block::Heading(3, format!("Class {class}, {speed} km/h")));
         b.push(Block::Table(header, table));
         verdicts.push(verdict(&case, passive, class, speed));
+        let near: Vec<String> = case
+            .iter()
+            .filter(|r| r.mode != Mode::Passive && r.frontier_run.abs() <= 0.1)
+            .map(|r| label(r))
+            .collect();
+        verdicts.push(format!(
+            "Class {class}, {speed} km/h: within 10 % of the frontier in the runs: {}.",
+            if near.is_empty() {
+                "none".to_string()
+            } else {
+                near.join(", ")
+            }
+        ));
     }
     b.push(Block::List(verdicts));
     b
+}
+
+/// A row's mode, and the tuned file it ran on.
+fn label(r: &ControlRow) -> String {
+    match r.tuned {
+        Some(file) => format!("`{}`, tuned (`{file}`)", r.mode.name()),
+        None => format!("`{}`", r.mode.name()),
+    }
 }
 
 /// The best mode by Wk on one case against the goal (−25 % against passive, tyre load ≤ 1.1 ×
@@ -211,8 +383,8 @@ fn verdict(case: &[&ControlRow], passive: &[f64], class: char, speed: f64) -> St
     match best {
         Some(r) => {
             s += &format!(
-                "lowest Wk a_w `{}`, {:+.0} % against passive",
-                r.mode.name(),
+                "lowest Wk a_w {}, {:+.0} % against passive",
+                label(r),
                 pct(r)
             )
         }
@@ -221,8 +393,8 @@ fn verdict(case: &[&ControlRow], passive: &[f64], class: char, speed: f64) -> St
     match best_ok {
         Some(r) => {
             s += &format!(
-                "; within the tyre-load and travel limits `{}`, {:+.0} % — the goal of −25 % is {}",
-                r.mode.name(),
+                "; within the tyre-load and travel limits {}, {:+.0} % — the goal of −25 % is {}",
+                label(r),
                 pct(r),
                 if pct(r) <= -25.0 { "met" } else { "missed" }
             )
@@ -232,18 +404,25 @@ fn verdict(case: &[&ControlRow], passive: &[f64], class: char, speed: f64) -> St
     s + "."
 }
 
-/// `control.csv`: `class,speed_kmh,mode,failed_runs` and the mean of each [`CONTROL_METRICS`]
+/// `control.csv`: `class,speed_kmh,mode,tuned_file,failed_runs` and the mean of each [`CONTROL_METRICS`]
 /// entry, named as in `summary.json` (`stop_contact_s` summed over the stops).
 pub fn csv(rows: &[ControlRow]) -> String {
-    let mut s = String::from("class,speed_kmh,mode,failed_runs");
+    let mut s = String::from("class,speed_kmh,mode,tuned_file,failed_runs");
     for (name, _) in CONTROL_METRICS {
         s += ",";
         s += name;
     }
-    s += "\n";
+    s += ",above_frontier_linear,above_frontier_runs\n";
     for r in rows {
-        s += &format!("{},{},{},{}", r.class, r.speed_kmh, r.mode.name(), r.failed);
-        for v in &r.means {
+        s += &format!(
+            "{},{},{},{},{}",
+            r.class,
+            r.speed_kmh,
+            r.mode.name(),
+            r.tuned.unwrap_or(""),
+            r.failed
+        );
+        for v in r.means.iter().chain([&r.frontier_linear, &r.frontier_run]) {
             s += &format!(",{}", kangaroo_sim::output::number(*v));
         }
         s += "\n";
