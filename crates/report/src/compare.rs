@@ -110,13 +110,7 @@ pub struct Comparison {
 pub fn compare(model: &Model, config: &CompareConfig) -> Result<Comparison, ReportError> {
     let start = Instant::now();
     model.validate()?;
-    if config.systems.is_empty() {
-        return Err(ReportError::Input {
-            flag: "--systems".into(),
-            value: String::new(),
-            allowed: "at least one system".into(),
-        });
-    }
+    ReportError::require_systems(&config.systems)?;
     let ts = model.control.sample_period;
     let samples = (config.duration_s / ts).round() as usize;
     let record_every = samples.div_ceil(MAX_TRACE_ROWS).max(1);

@@ -136,17 +136,7 @@ impl ReproduceConfig {
 
     /// Checks every field.
     pub fn validate(&self) -> Result<(), ReportError> {
-        let positive = |name: &str, v: f64| {
-            if v.is_finite() && v > 0.0 {
-                Ok(())
-            } else {
-                Err(ReportError::Config {
-                    field: name.into(),
-                    value: v.to_string(),
-                    allowed: "a finite number > 0".into(),
-                })
-            }
-        };
+        let positive = ReportError::require_positive;
         positive("event_duration_s", self.event_duration_s)?;
         positive("random_duration_s", self.random_duration_s)?;
         positive("control_duration_s", self.control_duration_s)?;

@@ -81,3 +81,32 @@ pub enum ReportError {
         message: String,
     },
 }
+
+impl ReportError {
+    /// `Ok` when the configuration field `field` holds a finite `v > 0`; otherwise the
+    /// [`ReportError::Config`] that says so.
+    pub fn require_positive(field: &str, v: f64) -> Result<(), ReportError> {
+        if v.is_finite() && v > 0.0 {
+            Ok(())
+        } else {
+            Err(ReportError::Config {
+                field: field.into(),
+                value: v.to_string(),
+                allowed: "a finite number > 0".into(),
+            })
+        }
+    }
+
+    /// `Ok` when `systems` holds at least one system; otherwise the input error of
+    /// `--systems`.
+    pub fn require_systems(systems: &[crate::compare::System]) -> Result<(), ReportError> {
+        if systems.is_empty() {
+            return Err(ReportError::Input {
+                flag: "--systems".into(),
+                value: String::new(),
+                allowed: "at least one system".into(),
+            });
+        }
+        Ok(())
+    }
+}

@@ -214,13 +214,7 @@ pub struct Response {
 pub fn response(model: &Model, config: &ResponseConfig) -> Result<Response, ReportError> {
     let start = Instant::now();
     model.validate()?;
-    if config.systems.is_empty() {
-        return Err(ReportError::Input {
-            flag: "--systems".into(),
-            value: String::new(),
-            allowed: "at least one system".into(),
-        });
-    }
+    ReportError::require_systems(&config.systems)?;
     let baseline = if config.systems.contains(&System::QuarterCar) {
         let (leg, _) = build_leg(model)?;
         let lin = modes(&leg.system).map_err(|source| ReportError::Mechanics {

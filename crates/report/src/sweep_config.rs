@@ -107,17 +107,7 @@ impl Default for SweepConfig {
 impl SweepConfig {
     /// Checks every field.
     pub fn validate(&self) -> Result<(), ReportError> {
-        let positive = |name: &str, v: f64| {
-            if v.is_finite() && v > 0.0 {
-                Ok(())
-            } else {
-                Err(ReportError::Config {
-                    field: name.into(),
-                    value: v.to_string(),
-                    allowed: "a finite number > 0".into(),
-                })
-            }
-        };
+        let positive = ReportError::require_positive;
         positive("sweep.amplitude_m", self.amplitude_m)?;
         positive("sweep.measure_periods", self.measure_periods)?;
         if !(self.tolerance > 0.0 && self.tolerance < 0.1) {
