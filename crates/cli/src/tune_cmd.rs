@@ -10,6 +10,7 @@ use kangaroo_sim::{Mode, Model, Scenario};
 use kangaroo_study::nelder_mead::Options;
 use kangaroo_study::objective::{Constraint, metric_name, metric_names};
 use kangaroo_study::param_space::ParamSpace;
+use kangaroo_study::pareto::{pareto, parse_sweep};
 use kangaroo_study::tune::{Row, TuneSpec, Tuned, tune};
 use kangaroo_study::{Bar, StudyError};
 use std::path::{Path, PathBuf};
@@ -30,6 +31,11 @@ pub struct TuneArgs {
     /// passive leg on the same seeds); repeatable.
     #[arg(long, value_name = "METRIC<=BOUND")]
     pub constraint: Vec<String>,
+    /// Trace the trade-off front: `METRIC<=B1,B2,...`, one tuning per bound of this constraint
+    /// (each from the previous one's best), written as DIR/pareto.csv, DIR/pareto.svg/.png
+    /// and each tuning in DIR/bound-K/.
+    #[arg(long, value_name = "METRIC<=B1,B2,...")]
+    pub pareto: Option<String>,
     /// Random road; its seed is replaced by each training and validation seed.
     #[arg(long, default_value = "iso8608:class=C,band=paper")]
     pub road: String,
@@ -116,6 +122,12 @@ pub fn run(g: &Global, a: &TuneArgs) -> Result<(), Failure> {
         .map(|c| Constraint::parse(c, &names))
         .collect::<Result<Vec<_>, _>>()
         .map_err(input)?;
+    let sweep = a
+        .pareto
+        .as_deref()
+        .map(|p| parse_sweep(p, &names))
+        .transpose()
+        .map_err(input)?;
     if a.max_evals < 1 {
         return Err(Failure::Input(anyhow!(
             "--max-evals {}: give at least 1 (each point runs every training seed)",
@@ -162,14 +174,19 @@ pub fn run(g: &Global, a: &TuneArgs) -> Result<(), Failure> {
             ..Options::default()
         },
         allow_unstable: a.allow_unstable,
+        start: None,
     };
     // The passive leg and every point on the training seeds, then passive, start and tuned on
-    // both sets of seeds.
-    let total = (1 + a.max_evals as usize) * train.len() + 3 * (train.len() + validate.len());
-    let bar = Bar::new(total as u64, !a.quiet);
+    // both sets of seeds; once per bound of a front.
+    let per_tuning = (1 + a.max_evals as usize) * train.len() + 3 * (train.len() + validate.len());
+    let tunings = sweep.as_ref().map_or(1, Vec::len);
+    let bar = Bar::new((tunings * per_tuning) as u64, !a.quiet);
+    if let Some(sweep) = &sweep {
+        return front(a, g, &spec, sweep, &bar);
+    }
     let started = std::time::Instant::now();
-    let tuned = tune(&spec, a.threads, &bar).map_err(input)?;
     use kangaroo_study::Progress;
+    let tuned = tune(&spec, a.threads, &bar).map_err(input)?;
     bar.finish();
     let wall = started.elapsed().as_secs_f64();
     let best = tuned.best();
@@ -205,15 +222,80 @@ pub fn run(g: &Global, a: &TuneArgs) -> Result<(), Failure> {
     Ok(())
 }
 
+/// `--pareto`: one tuning per bound, each written to `DIR/bound-K/`, and the front.
+fn front(
+    a: &TuneArgs,
+    g: &Global,
+    spec: &TuneSpec,
+    sweep: &[Constraint],
+    bar: &Bar,
+) -> Result<(), Failure> {
+    use kangaroo_study::Progress;
+    let started = std::time::Instant::now();
+    let (file, train) = (spec.model_file, &spec.train);
+    let front = pareto(spec, sweep, a.threads, bar).map_err(input)?;
+    bar.finish();
+    let wall = started.elapsed().as_secs_f64();
+    for (k, p) in front.iter().enumerate() {
+        let dir = a.out.join(format!("bound-{}", k + 1));
+        crate::out_path::out_dir("--out", &dir)?;
+        let model = spec
+            .space
+            .model(file, &g.sets, &p.tuned.best().u)
+            .map_err(input)?;
+        write(&dir, &p.tuned, &model)?;
+        println!(
+            "{} (bound-{}): {}{}",
+            p.constraint.text,
+            k + 1,
+            p.tuned.best().sets.join(" "),
+            if p.tuned.best().feasible {
+                ""
+            } else {
+                "  (NO evaluated point meets every constraint)"
+            }
+        );
+    }
+    let evaluations: usize = front.iter().map(|p| p.tuned.evaluations.len()).sum();
+    println!(
+        "{} tunings, {evaluations} points × {} training seeds in {wall:.1} s\n",
+        front.len(),
+        train.len()
+    );
+    println!("validation seeds {}:", a.validate_seeds);
+    let rows: Vec<Row> = std::iter::once(front[0].tuned.validation[0].clone())
+        .chain(front.iter().map(|p| Row {
+            system: p.constraint.text.clone(),
+            ..p.tuned.validation[2].clone()
+        }))
+        .collect();
+    print!("{}", text_table(&rows));
+    let files = kangaroo_report::pareto_output::ParetoFront { points: &front }
+        .write(&a.out)
+        .map_err(|e| Failure::Run(e.into()))?;
+    let names: Vec<String> = files.iter().map(|f| f.display().to_string()).collect();
+    println!(
+        "wrote {} and bound-*/ (tune.json, tuned.toml)",
+        names.join(", ")
+    );
+    Ok(())
+}
+
 /// The rows as text: each metric's mean and its ratio to the passive row.
 fn text_table(rows: &[Row]) -> String {
-    let mut s = format!("{:<8} {:<11}", "system", "mode");
+    let w = rows
+        .iter()
+        .map(|r| r.system.len())
+        .max()
+        .unwrap_or(0)
+        .max(8);
+    let mut s = format!("{:<w$} {:<11}", "system", "mode");
     for (n, _) in &rows[0].metrics {
         s.push_str(&format!(" {n:>30}"));
     }
     s.push_str("  constraints\n");
     for r in rows {
-        s.push_str(&format!("{:<8} {:<11}", r.system, r.mode));
+        s.push_str(&format!("{:<w$} {:<11}", r.system, r.mode));
         for (i, (_, v)) in r.metrics.iter().enumerate() {
             let p = rows[0].metrics[i].1;
             let cell = match (v, p) {
@@ -225,7 +307,11 @@ fn text_table(rows: &[Row]) -> String {
             };
             s.push_str(&format!(" {cell:>30}"));
         }
-        s.push_str(if r.feasible { "  met\n" } else { "  NOT met\n" });
+        s.push_str(match (r.system.as_str(), r.feasible) {
+            ("passive", _) => "  (reference)\n",
+            (_, true) => "  met\n",
+            (_, false) => "  NOT met\n",
+        });
     }
     s
 }

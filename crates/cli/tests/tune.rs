@@ -1,6 +1,7 @@
 //! `kangaroo tune` end to end, on a tiny budget and short runs: bad flags exit with code 2
 //! naming the flag; a tuning writes tune.json and tuned.toml, `simulate --model tuned.toml`
-//! reproduces the tuned metrics, and the result does not depend on `--threads`.
+//! reproduces the tuned metrics, and the result does not depend on `--threads`; `--pareto`
+//! traces a front whose training objective does not rise as the bound loosens.
 
 use std::path::PathBuf;
 use std::process::Command;
@@ -40,6 +41,12 @@ fn bad_flags_exit_with_code_2_naming_the_flag() {
         ("--mode", "skyhok", "did you mean `skyhook`"),
         ("--max-evals", "0", "at least 1"),
         ("--road", "flat", "not random"),
+        (
+            "--pareto",
+            "dynamic_tyre_load_rms_n<=1.1*passive",
+            "at least two bounds",
+        ),
+        ("--pareto", "dynamic_tyre_load_rms<=1,2", "did you mean"),
     ] {
         // `--mode` is required: given once, with the bad value or a good one.
         let (mode, other, other_value) = if flag == "--mode" {
@@ -158,4 +165,73 @@ fn a_tuning_writes_a_model_that_reproduces_its_metrics_on_any_thread_count() {
     for d in [dir, sim, scratch("two")] {
         let _ = std::fs::remove_dir_all(d);
     }
+}
+
+#[test]
+fn a_front_loosens_its_bound_without_losing_comfort_on_the_training_seeds() {
+    let dir = scratch("pareto");
+    let bounds = ["0.98*passive", "1.05*passive", "1.2*passive"];
+    let sweep = format!("dynamic_tyre_load_rms_n<={}", bounds.join(","));
+    let o = kangaroo(&[
+        "tune",
+        "--mode",
+        "skyhook",
+        "--param",
+        PARAM,
+        "--pareto",
+        &sweep,
+        "--duration",
+        "0.5",
+        "--train-seeds",
+        "1,2",
+        "--validate-seeds",
+        "3",
+        "--max-evals",
+        "4",
+        "--quiet",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    let text = String::from_utf8_lossy(&o.stdout).to_string();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(dir.join("pareto.csv")).unwrap();
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(lines.len(), 2 + bounds.len(), "{csv}");
+    assert!(lines[1].starts_with("passive,,"), "{csv}");
+    for f in ["pareto.svg", "pareto.png"] {
+        assert!(dir.join(f).exists(), "{f}");
+    }
+    // Each tuning starts from the previous best, which meets the looser bound too, so the best
+    // feasible objective on the training seeds cannot rise along the front.
+    let (mut previous, mut checked): (Option<(bool, f64)>, usize) = (None, 0);
+    for (k, bound) in bounds.iter().enumerate() {
+        let sub = dir.join(format!("bound-{}", k + 1));
+        let json: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(sub.join("tune.json")).unwrap()).unwrap();
+        assert!(sub.join("tuned.toml").exists());
+        let c = &json["constraints"];
+        assert_eq!(c.as_array().unwrap().len(), 1, "{c}");
+        assert_eq!(
+            c[0]["text"],
+            format!("dynamic_tyre_load_rms_n<={bound}"),
+            "{c}"
+        );
+        let best = &json["evaluations"][json["best"].as_u64().unwrap() as usize];
+        let (feasible, objective) = (
+            best["feasible"].as_bool().unwrap(),
+            best["objective"].as_f64().unwrap(),
+        );
+        if let Some((true, before)) = previous {
+            assert!(feasible, "{bound}: the previous best meets it");
+            assert!(
+                objective <= before + 1e-12,
+                "{bound}: {objective} > {before}"
+            );
+            checked += 1;
+        }
+        assert!(text.contains(bound), "{text}");
+        previous = Some((feasible, objective));
+    }
+    assert!(checked >= 1, "no bound after a feasible one");
+    let _ = std::fs::remove_dir_all(dir);
 }

@@ -31,6 +31,7 @@ pub mod metrics_table;
 mod output;
 mod output_dir;
 pub mod paper;
+pub mod pareto_output;
 pub mod quarter_car_run;
 pub mod reach_unknowns;
 pub mod reachability;

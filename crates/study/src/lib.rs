@@ -31,6 +31,7 @@ pub mod morris;
 pub mod nelder_mead;
 pub mod objective;
 pub mod param_space;
+pub mod pareto;
 pub mod plan;
 pub mod progress;
 mod resume;

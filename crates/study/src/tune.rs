@@ -51,6 +51,9 @@ pub struct TuneSpec<'a> {
     pub options: Options,
     /// Run points whose start is not a stable equilibrium.
     pub allow_unstable: bool,
+    /// Unit coordinates the search starts from; `None`: the model's own values
+    /// ([`start_point`]).
+    pub start: Option<Vec<f64>>,
 }
 
 /// One evaluated point.
@@ -244,7 +247,20 @@ pub fn tune(spec: &TuneSpec, threads: usize, progress: &dyn Progress) -> Result<
         .collect();
     let reference = passive_train[obj];
     let mut evaluations: Vec<Evaluation> = Vec::new();
-    let start = start_point(&spec.space, &base);
+    let start = match &spec.start {
+        Some(u) if u.len() == spec.space.params.len() => u.clone(),
+        Some(u) => {
+            return Err(StudyError::input(
+                "start",
+                format!("{u:?}"),
+                format!(
+                    "expected {} unit coordinates, one per --param",
+                    spec.space.params.len()
+                ),
+            ));
+        }
+        None => start_point(&spec.space, &base),
+    };
     let minimum = nelder_mead::minimise(&start, &spec.options, |points| {
         let models: Vec<Result<Model, StudyError>> = points
             .iter()
