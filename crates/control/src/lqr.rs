@@ -7,9 +7,10 @@
 //! equation ([`crate::care`]); this type only applies it. It reads [`Sensors::state`], the ideal
 //! measurement of every state.
 
-use crate::{Commands, ControlError, Controller, MAX_PLANT_STATE, Sensors};
+use crate::{Commands, ControlError, Controller, MAX_PLANT_STATE, Sensors, WeightingFeedback};
 
-/// A full-state gain and the road shift it is applied with.
+/// A full-state gain and the road shift it is applied with, and, for a cost on a weighted
+/// output, the weighting filter's states with their gain ([`WeightingFeedback`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct StateFeedback {
     /// `K`, one row per command (foot, calf, thigh) [N per state unit].
@@ -17,6 +18,8 @@ pub struct StateFeedback {
     /// `T` [state unit per m of road].
     shift: [f64; MAX_PLANT_STATE],
     nx: usize,
+    /// The weighting filter on the measured body acceleration, if the cost is weighted.
+    weighting: Option<WeightingFeedback>,
 }
 
 impl StateFeedback {
@@ -54,7 +57,36 @@ impl StateFeedback {
             gain: g,
             shift: t,
             nx,
+            weighting: None,
         })
+    }
+
+    /// The same, with the weighting filter `w` fed back beside the state.
+    pub fn with_weighting(self, w: WeightingFeedback) -> Self {
+        Self {
+            weighting: Some(w),
+            ..self
+        }
+    }
+
+    /// `−K ξ − K_w x_w` for the state `xi` and the measured body acceleration `acc` [m/s²],
+    /// which advances the weighting filter (if any) by one sample.
+    pub fn sample(&mut self, xi: &[f64], acc: f64) -> Commands {
+        let mut u = self.commands(xi);
+        if let Some(w) = &mut self.weighting {
+            let uw = w.commands(acc);
+            for (u, uw) in u.iter_mut().zip(uw) {
+                *u += uw;
+            }
+        }
+        u
+    }
+
+    /// The weighting filter back to rest.
+    pub fn reset(&mut self) {
+        if let Some(w) = &mut self.weighting {
+            w.reset();
+        }
     }
 
     /// The road shift `T` (nx entries).
@@ -99,13 +131,17 @@ impl Lqr {
 
 impl Controller for Lqr {
     fn update(&mut self, s: &Sensors) -> Commands {
-        let f = &self.feedback;
+        let f = &mut self.feedback;
         let mut xi = [0.0; MAX_PLANT_STATE];
         let n = f.nx.min(s.state.len);
         for ((xi, x), t) in xi.iter_mut().zip(&s.state.x).zip(&f.shift).take(n) {
             *xi = x - t * s.state.road_z;
         }
-        f.commands(&xi)
+        f.sample(&xi, s.body_acc)
+    }
+
+    fn reset(&mut self) {
+        self.feedback.reset();
     }
 
     fn sample_period(&self) -> Option<f64> {

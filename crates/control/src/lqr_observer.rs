@@ -150,12 +150,13 @@ impl Controller for LqrObserver {
         let measured = nx.min(s.state.len.max(nm));
         xi[nm..measured].copy_from_slice(&s.state.x[nm..measured]);
         self.pending = Some(([s.body_acc, s.suspension_deflection], s.muscle_tension));
-        self.feedback.commands(&xi)
+        self.feedback.sample(&xi, s.body_acc)
     }
 
     fn reset(&mut self) {
         self.estimate = [0.0; MAX_PLANT_STATE];
         self.pending = None;
+        self.feedback.reset();
     }
 
     fn sample_period(&self) -> Option<f64> {

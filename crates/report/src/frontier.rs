@@ -17,7 +17,7 @@ use kangaroo_sim::closed_loop::{ClosedLoop, RoadNoise};
 use kangaroo_sim::linear_law::{lqr_law, mode_law};
 use kangaroo_sim::linearise::{BODY_ACC, DEFLECTION, LinearPlant, OUTPUTS, TYRE_LOAD};
 use kangaroo_sim::lqr_design::regulator;
-use kangaroo_sim::lqr_settings::LqrSettings;
+use kangaroo_sim::lqr_settings::{AccWeighting, LqrSettings};
 use kangaroo_sim::{Mode, Model};
 use serde::Serialize;
 
@@ -141,8 +141,10 @@ pub fn frontier(model: &Model, road: &RoadNoise, points: usize) -> Result<Fronti
     for i in 0..points.max(2) {
         let rho = 10f64.powf(lo + (hi - lo) * i as f64 / (points.max(2) - 1) as f64);
         let at = |q: f64| {
+            // The frontier is of the acceleration itself, whatever the mode's weighting.
             let s = LqrSettings {
                 acc_weight: 1.0,
+                acc_weighting: AccWeighting::Flat,
                 tyre_load_weight: rho,
                 deflection_weight: q,
                 ..model.lqr

@@ -14,13 +14,15 @@
 //! - `lqr`: `u = −K ξ`; `lqr-observer`: `u = −K [ξ̂_m; p]` with the pressures `p` measured and
 //!   the mechanical states from the continuous Kalman observer of the mechanics
 //!   `ξ̂_m' = (A_m − L C_m) ξ̂_m + (B_m − L D_m) f + L y_m`, driven by the muscles' tensions `f`
-//!   (outputs of the plant; the mode runs its exact discretisation).
+//!   (outputs of the plant; the mode runs its exact discretisation). With the cost on the
+//!   `Wk`-weighted acceleration both add the weighting filter `x_w' = A_w x_w + B_w a` on the
+//!   measured acceleration and its feedback `−K_w x_w`.
 //! - `fuzzy`: none (the Mamdani surface is not linear).
 
 use crate::closed_loop::LinearLaw;
 use crate::error::ModelError;
 use crate::linearise::{BODY_ACC, BODY_VEL, LinearPlant, MUSCLE_TENSION, OUTPUTS, WHEEL_VEL};
-use crate::lqr_design::{MEASURED, kalman_gain, observed_plant, regulator};
+use crate::lqr_design::{Gains, MEASURED, StateSpace, gains, kalman_gain, observed_plant};
 use crate::mode::Mode;
 use crate::model::Model;
 use crate::skyhook_settings::VelocitySource;
@@ -130,6 +132,30 @@ pub fn observer_law(
     }
 }
 
+/// `law` with the weighting filter `f` on the measured body acceleration of a plant of `nx`
+/// states appended to its states, and `−K_w x_w` added to its command.
+pub fn with_weighting(law: LinearLaw, nx: usize, f: &StateSpace, k_w: &DMatrix<f64>) -> LinearLaw {
+    let (nc, nw, nm) = (law.a.nrows(), f.a.nrows(), nx + OUTPUTS.len());
+    let mut a = DMatrix::zeros(nc + nw, nc + nw);
+    a.view_mut((0, 0), (nc, nc)).copy_from(&law.a);
+    a.view_mut((nc, nc), (nw, nw)).copy_from(&f.a);
+    let mut b = DMatrix::zeros(nc + nw, nm);
+    b.view_mut((0, 0), (nc, nm)).copy_from(&law.b);
+    b.view_mut((nc, nx + BODY_ACC), (nw, 1)).copy_from(&f.b);
+    let mut c = DMatrix::zeros(3, nc + nw);
+    c.view_mut((0, 0), (3, nc)).copy_from(&law.c);
+    c.view_mut((0, nc), (3, nw)).copy_from(&(-k_w));
+    LinearLaw { a, b, c, d: law.d }
+}
+
+/// `law` with the weighting of `g`, if any.
+fn weighted(law: LinearLaw, nx: usize, g: &Gains) -> LinearLaw {
+    match &g.weighting {
+        Some((f, k_w)) => with_weighting(law, nx, f, k_w),
+        None => law,
+    }
+}
+
 fn bad(e: ControlError) -> ModelError {
     ModelError::Invalid {
         key: "lqr".into(),
@@ -173,12 +199,15 @@ pub fn mode_law(model: &Model, mode: Mode) -> Result<Option<(LinearPlant, Linear
                 p.derivative_filter_time_constant + ts,
             )
         }
-        Mode::Lqr => lqr_law(&regulator(&plant, &model.lqr).map_err(bad)?.k),
+        Mode::Lqr => {
+            let g = gains(&plant, &model.lqr).map_err(bad)?;
+            weighted(lqr_law(&g.k), nx, &g)
+        }
         Mode::LqrObserver => {
             let mech = observed_plant(model, &plant)?;
-            let k = regulator(&plant, &model.lqr).map_err(bad)?.k;
+            let g = gains(&plant, &model.lqr).map_err(bad)?;
             let l = kalman_gain(&mech, &model.lqr, ts).map_err(bad)?;
-            observer_law(nx, &mech, &k, &l)
+            weighted(observer_law(nx, &mech, &g.k, &l), nx, &g)
         }
     };
     Ok(Some((plant, law)))

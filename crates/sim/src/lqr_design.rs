@@ -6,6 +6,13 @@
 //! [`DEFLECTION`] of `y = C ξ + D u`), the cost `zᵀz + r uᵀu` is `ξᵀ Q ξ + 2 ξᵀ N u + uᵀ R u`
 //! with `Q = Cᵀ W C`, `N = Cᵀ W D`, `R = r I + Dᵀ W D` (Anderson and Moore 1990, §3.4).
 //!
+//! With `lqr.acc_weighting = "wk"` the acceleration's row is the ISO 2631-1 `Wk`-weighted
+//! acceleration instead: the plant is augmented with the weighting filter
+//! `x_w' = A_w x_w + B_w a`, `a_w = C_w x_w + D_w a` (Anderson and Moore 1990, §6.2,
+//! frequency-shaped cost), `x̃ = [ξ; x_w]`, `Ã = [A 0; B_w C_a A_w]`, `B̃ = [B; B_w D_a]`,
+//! `a_w = [D_w C_a, C_w] x̃ + D_w D_a u`, and the gain splits into `K` on `ξ` and `K_w` on
+//! `x_w`, the filter the controller runs on its accelerometer.
+//!
 //! The observer is of the leg's mechanics alone ([`LinearPlant::of_model`] without muscles:
 //! positions and rates, the line tensions as inputs), driven by the muscles' tensions as load
 //! cells read them; the pressures, the rest of the regulator's state, are measured. Its process
@@ -17,11 +24,12 @@
 
 use crate::error::ModelError;
 use crate::linearise::{BODY_ACC, DEFLECTION, LinearPlant, TYRE_LOAD};
-use crate::lqr_settings::LqrSettings;
+use crate::lqr_settings::{AccWeighting, LqrSettings};
 use crate::model::Model;
+use kangaroo_analysis::metrics::weighting::Weighting;
 use kangaroo_control::{
     Care, ControlError, Lq, Lqr, LqrObserver, OBSERVER_MEASUREMENTS, ObserverMatrices,
-    StateFeedback, care,
+    StateFeedback, WeightingFeedback, care,
 };
 use nalgebra::DMatrix;
 
@@ -36,24 +44,168 @@ fn rows(m: &DMatrix<f64>, rows: &[usize]) -> DMatrix<f64> {
     DMatrix::from_fn(rows.len(), m.ncols(), |i, j| m[(rows[i], j)])
 }
 
-/// The regulator of `plant` for the weights of `s`.
+/// A linear system `x' = A x + B u`, `y = C x + D u`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StateSpace {
+    /// `A`.
+    pub a: DMatrix<f64>,
+    /// `B`.
+    pub b: DMatrix<f64>,
+    /// `C`.
+    pub c: DMatrix<f64>,
+    /// `D`.
+    pub d: DMatrix<f64>,
+}
+
+/// The ISO 2631-1 weighting `w` as one single-input, single-output system: its analog
+/// sections ([`Weighting::analog_sections`]) in cascade, each
+/// `(b0 s² + b1 s + b2) / (s² + a1 s + a2)` in controllable form with its first state scaled
+/// by the section's natural frequency `ω = √a2` (`z1' = ω z2`, `z2' = −ω z1 − a1 z2 + u`,
+/// `y = (b2 − b0 a2)/ω z1 + (b1 − b0 a1) z2 + b0 u`), so that fast and slow sections have
+/// states of like size.
+pub fn weighting_filter(w: Weighting) -> StateSpace {
+    let mut f = StateSpace {
+        a: DMatrix::zeros(0, 0),
+        b: DMatrix::zeros(0, 1),
+        c: DMatrix::zeros(1, 0),
+        d: DMatrix::identity(1, 1),
+    };
+    for ([b0, b1, b2], [a1, a2]) in w.analog_sections() {
+        let om = a2.sqrt();
+        let sa = DMatrix::from_row_slice(2, 2, &[0.0, om, -om, -a1]);
+        let sb = DMatrix::from_column_slice(2, 1, &[0.0, 1.0]);
+        let sc = DMatrix::from_row_slice(1, 2, &[(b2 - b0 * a2) / om, b1 - b0 * a1]);
+        let sd = b0;
+        // Cascade: the section's input is the output so far.
+        let n = f.a.nrows();
+        let mut a = DMatrix::zeros(n + 2, n + 2);
+        a.view_mut((0, 0), (n, n)).copy_from(&f.a);
+        a.view_mut((n, 0), (2, n)).copy_from(&(&sb * &f.c));
+        a.view_mut((n, n), (2, 2)).copy_from(&sa);
+        let mut b = DMatrix::zeros(n + 2, 1);
+        b.view_mut((0, 0), (n, 1)).copy_from(&f.b);
+        b.view_mut((n, 0), (2, 1)).copy_from(&(&sb * &f.d));
+        let mut c = DMatrix::zeros(1, n + 2);
+        c.view_mut((0, 0), (1, n)).copy_from(&(&f.c * sd));
+        c.view_mut((0, n), (1, 2)).copy_from(&sc);
+        f = StateSpace {
+            a,
+            b,
+            c,
+            d: &f.d * sd,
+        };
+    }
+    f
+}
+
+/// A regulator's gains: `K` on the plant's state and, for a weighted cost, the weighting
+/// filter with its gain `K_w`.
+#[derive(Debug, Clone)]
+pub struct Gains {
+    /// `K` (3 × nx).
+    pub k: DMatrix<f64>,
+    /// The filter on the body acceleration and `K_w` (3 × its states).
+    pub weighting: Option<(StateSpace, DMatrix<f64>)>,
+}
+
+/// The regulator of `plant` for the weights of `s`, with the acceleration itself in the cost
+/// (whatever `s.acc_weighting`; [`gains`] honours it).
 pub fn regulator(plant: &LinearPlant, s: &LqrSettings) -> Result<Care, ControlError> {
+    let c = rows(&plant.c, &WEIGHTED);
+    let d = rows(&plant.d, &WEIGHTED);
+    weighted_care(&plant.a, &plant.b, &c, &d, s)
+}
+
+/// The Riccati solution for the weighted outputs `y = C x + D u` (rows acceleration, tyre
+/// load, deflection).
+fn weighted_care(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    c: &DMatrix<f64>,
+    d: &DMatrix<f64>,
+    s: &LqrSettings,
+) -> Result<Care, ControlError> {
     let w = DMatrix::from_diagonal(&nalgebra::DVector::from_vec(vec![
         s.acc_weight,
         s.tyre_load_weight,
         s.deflection_weight,
     ]));
-    let c = rows(&plant.c, &WEIGHTED);
-    let d = rows(&plant.d, &WEIGHTED);
-    let q = c.transpose() * &w * &c;
-    let n = c.transpose() * &w * &d;
-    let r = DMatrix::identity(3, 3) * s.force_weight + d.transpose() * &w * &d;
+    let q = c.transpose() * &w * c;
+    let n = c.transpose() * &w * d;
+    let r = DMatrix::identity(3, 3) * s.force_weight + d.transpose() * &w * d;
     care(&Lq {
-        a: &plant.a,
-        b: &plant.b,
+        a,
+        b,
         q: &q,
         r: &r,
         n: Some(&n),
+    })
+}
+
+/// The gains of `plant` for the weights of `s`, on the plant augmented with the weighting
+/// filter when the cost is on the weighted acceleration.
+pub fn gains(plant: &LinearPlant, s: &LqrSettings) -> Result<Gains, ControlError> {
+    let weighting = match s.acc_weighting {
+        AccWeighting::Flat => {
+            return Ok(Gains {
+                k: regulator(plant, s)?.k,
+                weighting: None,
+            });
+        }
+        AccWeighting::Wk => Weighting::Wk,
+    };
+    let f = weighting_filter(weighting);
+    let (nx, nw) = (plant.nx(), f.a.nrows());
+    let c = rows(&plant.c, &WEIGHTED);
+    let d = rows(&plant.d, &WEIGHTED);
+    let (ca, da) = (c.rows(0, 1).into_owned(), d.rows(0, 1).into_owned());
+    let mut a = DMatrix::zeros(nx + nw, nx + nw);
+    a.view_mut((0, 0), (nx, nx)).copy_from(&plant.a);
+    a.view_mut((nx, 0), (nw, nx)).copy_from(&(&f.b * &ca));
+    a.view_mut((nx, nx), (nw, nw)).copy_from(&f.a);
+    let mut b = DMatrix::zeros(nx + nw, 3);
+    b.view_mut((0, 0), (nx, 3)).copy_from(&plant.b);
+    b.view_mut((nx, 0), (nw, 3)).copy_from(&(&f.b * &da));
+    let mut cw = DMatrix::zeros(3, nx + nw);
+    cw.view_mut((0, 0), (3, nx)).copy_from(&c);
+    cw.view_mut((0, 0), (1, nx)).copy_from(&(&f.d * &ca));
+    cw.view_mut((0, nx), (1, nw)).copy_from(&f.c);
+    let mut dw = d.clone();
+    dw.view_mut((0, 0), (1, 3)).copy_from(&(&f.d * &da));
+    let k = weighted_care(&a, &b, &cw, &dw, s)?.k;
+    Ok(Gains {
+        k: k.columns(0, nx).into_owned(),
+        weighting: Some((f, k.columns(nx, nw).into_owned())),
+    })
+}
+
+/// The filter's feedback as the controllers run it: `Φ = e^{A_w T_s}`, `Γ = ∫₀^{T_s} e^{A_w τ} dτ B_w`.
+pub fn weighting_feedback(
+    f: &StateSpace,
+    k_w: &DMatrix<f64>,
+    ts: f64,
+) -> Result<WeightingFeedback, ControlError> {
+    let n = f.a.nrows();
+    let mut big = DMatrix::zeros(n + 1, n + 1);
+    big.view_mut((0, 0), (n, n)).copy_from(&f.a);
+    big.view_mut((0, n), (n, 1)).copy_from(&f.b);
+    let ex = (big * ts).exp();
+    let phi: Vec<Vec<f64>> = (0..n)
+        .map(|i| (0..n).map(|j| ex[(i, j)]).collect())
+        .collect();
+    let gamma: Vec<f64> = (0..n).map(|i| ex[(i, n)]).collect();
+    let gain: Vec<Vec<f64>> = (0..3)
+        .map(|i| k_w.row(i).iter().copied().collect())
+        .collect();
+    WeightingFeedback::new(&phi, &gamma, &gain)
+}
+
+/// `K`, `T` and the weighting filter as the controllers take them.
+fn feedback(plant: &LinearPlant, g: &Gains, ts: f64) -> Result<StateFeedback, ControlError> {
+    let f = state_feedback(plant, &g.k)?;
+    Ok(match &g.weighting {
+        Some((filter, k_w)) => f.with_weighting(weighting_feedback(filter, k_w, ts)?),
+        None => f,
     })
 }
 
@@ -133,10 +285,11 @@ fn bad(e: ControlError, model: &Model) -> ModelError {
 
 /// The `lqr` mode's controller.
 pub fn lqr_controller(model: &Model) -> Result<Lqr, ModelError> {
+    let ts = model.control.sample_period;
     let plant = LinearPlant::of_model(model, true)?;
-    let k = regulator(&plant, &model.lqr).map_err(|e| bad(e, model))?.k;
-    let f = state_feedback(&plant, &k).map_err(|e| bad(e, model))?;
-    Lqr::new(f, model.control.sample_period).map_err(|e| bad(e, model))
+    let g = gains(&plant, &model.lqr).map_err(|e| bad(e, model))?;
+    let f = feedback(&plant, &g, ts).map_err(|e| bad(e, model))?;
+    Lqr::new(f, ts).map_err(|e| bad(e, model))
 }
 
 /// The plant the `lqr-observer` mode observes: the leg's mechanics with the line tensions as
@@ -161,8 +314,36 @@ pub fn lqr_observer_controller(model: &Model) -> Result<LqrObserver, ModelError>
     let ts = model.control.sample_period;
     let plant = LinearPlant::of_model(model, true)?;
     let mech = observed_plant(model, &plant)?;
-    let k = regulator(&plant, &model.lqr).map_err(|e| bad(e, model))?.k;
+    let g = gains(&plant, &model.lqr).map_err(|e| bad(e, model))?;
     let l = kalman_gain(&mech, &model.lqr, ts).map_err(|e| bad(e, model))?;
-    let f = state_feedback(&plant, &k).map_err(|e| bad(e, model))?;
+    let f = feedback(&plant, &g, ts).map_err(|e| bad(e, model))?;
     LqrObserver::new(f, &observer_matrices(&mech, &l, ts), ts).map_err(|e| bad(e, model))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::Complex;
+
+    #[test]
+    fn the_weighting_filter_is_the_iso_weighting() {
+        for w in Weighting::ALL {
+            let f = weighting_filter(w);
+            assert_eq!(f.a.nrows(), 2 * w.analog_sections().len());
+            for f_hz in [0.1, 0.5, 1.0, 2.37, 4.0, 8.0, 12.5, 31.5, 80.0, 200.0] {
+                let s = Complex::new(0.0, std::f64::consts::TAU * f_hz);
+                let n = f.a.nrows();
+                let m = DMatrix::<Complex<f64>>::identity(n, n) * s - f.a.map(Complex::from);
+                let x = m.lu().solve(&f.b.map(Complex::from)).unwrap();
+                let h = (f.c.map(Complex::from) * x)[(0, 0)] + Complex::from(f.d[(0, 0)]);
+                let want = w.magnitude(f_hz);
+                assert!(
+                    (h.norm() - want).abs() < 1e-12 * want.max(1e-3),
+                    "{} at {f_hz} Hz: {} vs {want}",
+                    w.name(),
+                    h.norm()
+                );
+            }
+        }
+    }
 }

@@ -3,6 +3,19 @@
 
 use serde::{Deserialize, Serialize};
 
+/// How the body acceleration enters the regulator's cost.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum AccWeighting {
+    /// The acceleration itself.
+    #[default]
+    Flat,
+    /// The ISO 2631-1 `Wk`-weighted acceleration (the comfort measure `a_w`): the plant is
+    /// augmented with the weighting filter, whose states the controller runs on its
+    /// accelerometer.
+    Wk,
+}
+
 /// The `[lqr]` section.
 ///
 /// The regulator minimises the expected
@@ -14,6 +27,9 @@ use serde::{Deserialize, Serialize};
 pub struct LqrSettings {
     /// Weight on the body acceleration squared [s⁴/m²], ≥ 0.
     pub acc_weight: f64,
+    /// The acceleration weighted: `"flat"` or `"wk"` (ISO 2631-1).
+    #[serde(default)]
+    pub acc_weighting: AccWeighting,
     /// Weight on the dynamic tyre load squared [1/N²], ≥ 0.
     pub tyre_load_weight: f64,
     /// Weight on the suspension deflection squared [1/m²], ≥ 0.
@@ -33,6 +49,7 @@ impl Default for LqrSettings {
     fn default() -> Self {
         Self {
             acc_weight: 1.0,
+            acc_weighting: AccWeighting::Flat,
             tyre_load_weight: 3.0e-7,
             deflection_weight: 3.0e3,
             force_weight: 3.0e-8,

@@ -9,10 +9,12 @@ use kangaroo_control::PidGains;
 use kangaroo_mechanics::body::PointRef;
 use kangaroo_mechanics::quarter_car::{self, QuarterCarParams};
 use kangaroo_sim::closed_loop::{ClosedLoop, LinearLaw};
-use kangaroo_sim::linear_law::{SkyhookGains, lqr_law, observer_law, pid_law, skyhook_law};
+use kangaroo_sim::linear_law::{
+    SkyhookGains, lqr_law, observer_law, pid_law, skyhook_law, with_weighting,
+};
 use kangaroo_sim::linearise::{BODY_ACC, LinearPlant, Linearisable};
-use kangaroo_sim::lqr_design::{kalman_gain, regulator};
-use kangaroo_sim::lqr_settings::LqrSettings;
+use kangaroo_sim::lqr_design::{gains, kalman_gain, regulator};
+use kangaroo_sim::lqr_settings::{AccWeighting, LqrSettings};
 
 fn laws(plant: &LinearPlant) -> Vec<(&'static str, LinearLaw)> {
     let nx = plant.nx();
@@ -27,6 +29,15 @@ fn laws(plant: &LinearPlant) -> Vec<(&'static str, LinearLaw)> {
     let s = LqrSettings::default();
     let k = regulator(plant, &s).unwrap().k;
     let l = kalman_gain(plant, &s, 1e-3).unwrap();
+    let wk = gains(
+        plant,
+        &LqrSettings {
+            acc_weighting: AccWeighting::Wk,
+            ..s
+        },
+    )
+    .unwrap();
+    let (filter, k_w) = wk.weighting.clone().unwrap();
     let pid = PidGains {
         kp: -120.0,
         ki: -3000.0,
@@ -44,6 +55,10 @@ fn laws(plant: &LinearPlant) -> Vec<(&'static str, LinearLaw)> {
         ("pid", pid_law(nx, &[pid; 3], 0.011)),
         ("lqr", lqr_law(&k)),
         ("lqr-observer", observer_law(nx, plant, &k, &l)),
+        (
+            "lqr on the Wk-weighted acceleration",
+            with_weighting(lqr_law(&wk.k), nx, &filter, &k_w),
+        ),
     ]
 }
 

@@ -117,6 +117,12 @@ impl Weighting {
         s
     }
 
+    /// The analog sections `(b0 s² + b1 s + b2) / (s² + a1 s + a2)` as `([b0, b1, b2], [a1, a2])`,
+    /// in cascade order (band limits, transition, step): `W(s)` is their product.
+    pub fn analog_sections(self) -> Vec<([f64; 3], [f64; 2])> {
+        self.sections().iter().map(|s| (s.b, s.a)).collect()
+    }
+
     /// `|W(j 2π f)|`, the analog filter's magnitude at `f_hz` [Hz] (the closed form).
     pub fn magnitude(self, f_hz: f64) -> f64 {
         let w = TAU * f_hz;
