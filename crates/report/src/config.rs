@@ -43,7 +43,7 @@ pub struct ReproduceConfig {
     /// Largest number of points drawn per plotted time series (min/max decimation keeps the
     /// peaks) [-] (1500).
     pub plot_points: usize,
-    /// Road seeds `1..=control_seeds` of each case of the control study ("What control can do
+    /// Number of road seeds, from 5 on ([`crate::control_study::CONTROL_FIRST_SEED`]), of each case of the control study ("What control can do
     /// on this leg", [`crate::control_study`]) (3; 0 leaves the study out).
     pub control_seeds: u64,
     /// Simulated time of each run of the control study [s] (10).

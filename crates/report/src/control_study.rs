@@ -44,8 +44,8 @@ pub const TUNED: [(Mode, &str, &str); 2] = [
     ),
     (
         Mode::Lqr,
-        "data/tuned/lqr-class-c-60.toml",
-        include_str!("../../../data/tuned/lqr-class-c-60.toml"),
+        "data/tuned/lqr-flat-class-c-60.toml",
+        include_str!("../../../data/tuned/lqr-flat-class-c-60.toml"),
     ),
 ];
 
@@ -57,10 +57,14 @@ pub fn tuned_models() -> Result<Vec<(Mode, &'static str, Model)>, ReportError> {
         .collect()
 }
 
+/// The first road seed of the study: the tuned settings (the embedded ones of `skyhook` and
+/// `lqr`, the files of [`TUNED`]) were tuned on seeds 1–4, so the study runs on held-out roads.
+pub const CONTROL_FIRST_SEED: u64 = 5;
+
 /// How the study is run.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ControlStudyConfig {
-    /// Road seeds `1..=seeds` of each case.
+    /// Number of road seeds of each case, from [`CONTROL_FIRST_SEED`] on.
     pub seeds: u64,
     /// Simulated time of each run [s].
     pub duration_s: f64,
@@ -101,7 +105,7 @@ pub fn control_study(
 ) -> Result<Vec<ControlRow>, ReportError> {
     let mut scenarios = Vec::new();
     for &(class, speed_kmh) in &CONTROL_CASES {
-        for seed in 1..=config.seeds {
+        for seed in CONTROL_FIRST_SEED..CONTROL_FIRST_SEED + config.seeds {
             let spec = format!("iso8608:class={class},band={},seed={seed}", config.band);
             scenarios.push(Scenario {
                 road: RoadSpec::parse(&spec).map_err(|e| ReportError::Config {
@@ -271,10 +275,12 @@ pub fn control_section(rows: &[ControlRow], config: &ControlStudyConfig) -> Vec<
         Block::Para(format!(
             "Every controller mode, the paper's fuzzy and PID with their paper settings, and \
              after them each mode on its tuned model file (`kangaroo tune`, the command in the \
-             file; tuned on class C at 60 km/h, seeds 1–4), beside \
+             file; tuned on class C at 60 km/h, seeds 1–4; the embedded `skyhook` and `lqr` \
+             settings are tuned the same way, and the LQR's cost is on the Wk-weighted \
+             acceleration, the file `lqr-flat` its flat-cost counterpart), beside \
              `passive` (no muscles) and `bias` (muscles fitted and held at their bias pressure, \
              never commanded: the plant the active modes control). ISO 8608 roads, `band={}`, \
-             seeds 1–{}, {} s each; every number is the mean over the seeds. In brackets: the \
+             seeds {}–{} (held out from the tunings), {} s each; every number is the mean over the seeds. In brackets: the \
              ratio to passive, then to bias. `muscles saturated`: the fraction of samples at \
              which a muscle's command was clamped, mean over the three. The last column is \
              the distance above the LQR frontier of the case's road (`kangaroo frontier`, \
@@ -284,7 +290,10 @@ pub fn control_section(rows: &[ControlRow], config: &ControlStudyConfig) -> Vec<
              the runs' passive leg (the linear road model gives RMS values 15–20 % below a \
              run's). A negative distance is a point below the curve, which only a mode \
              with more deflection than passive, or a nonlinear effect, can reach.",
-            config.band, config.seeds, config.duration_s
+            config.band,
+            CONTROL_FIRST_SEED,
+            CONTROL_FIRST_SEED + config.seeds.max(1) - 1,
+            config.duration_s
         )),
     ];
     let mut verdicts = Vec::new();

@@ -49,10 +49,10 @@ impl Default for LqrSettings {
     fn default() -> Self {
         Self {
             acc_weight: 1.0,
-            acc_weighting: AccWeighting::Flat,
-            tyre_load_weight: 3.0e-7,
-            deflection_weight: 3.0e3,
-            force_weight: 3.0e-8,
+            acc_weighting: AccWeighting::Wk,
+            tyre_load_weight: 6.78e-7,
+            deflection_weight: 226.0,
+            force_weight: 2.07e-9,
             road_noise: 8.4e-4,
             acc_noise_std: 0.005,
             deflection_noise_std: 5.0e-4,
