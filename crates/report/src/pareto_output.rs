@@ -140,6 +140,20 @@ impl ParetoFront<'_> {
                 .map(|x| pts.iter().find(|p| p.0 == *x).map_or(f64::NAN, |p| p.1))
                 .collect()
         };
+        let feasible: Vec<(f64, f64)> = self
+            .points
+            .iter()
+            .zip(&front)
+            .filter(|(p, _)| p.tuned.best().feasible)
+            .map(|(_, xy)| *xy)
+            .collect();
+        let infeasible: Vec<(f64, f64)> = self
+            .points
+            .iter()
+            .zip(&front)
+            .filter(|(p, _)| !p.tuned.best().feasible)
+            .map(|(_, xy)| *xy)
+            .collect();
         let mode = self
             .points
             .first()
@@ -154,10 +168,17 @@ impl ParetoFront<'_> {
             },
             Series {
                 name: format!("tuned_points_{y_metric}"),
-                label: format!("{mode}, tuned points"),
-                y: at(&front),
+                label: format!("{mode}, bounds met on the training seeds"),
+                y: at(&feasible),
                 colour: 0,
                 stroke: Stroke::Dot,
+            },
+            Series {
+                name: format!("infeasible_points_{y_metric}"),
+                label: format!("{mode}, no point met the bounds (least violating)"),
+                y: at(&infeasible),
+                colour: 2,
+                stroke: Stroke::Ring,
             },
             Series {
                 name: format!("passive_{y_metric}"),
