@@ -235,43 +235,49 @@ pub fn reachability(model: &Model, config: &ReachConfig) -> Result<Reachability,
             failed: None,
         });
     }
+    // A job is one point in every mode: its runs in lanes, each road tabulated once for the
+    // three modes.
     let modes = Mode::ALL;
-    let jobs = points.len() * modes.len();
-    let done = batch::run_collect(jobs, None, config.threads, |j| {
-        let (p, mode) = (&points[j / modes.len()], modes[j % modes.len()]);
+    let done = batch::run_collect(points.len(), None, config.threads, |j| {
+        let p = &points[j];
         let (m, scenarios) = match point_runs(&text, &unknowns, &p.values, p.seed, &cases, config) {
             Ok(r) => r,
-            Err(why) => return (Vec::new(), Some(why)),
+            Err(why) => return vec![(Vec::new(), Some(why)); modes.len()],
         };
-        let runs = Batch {
+        let batch = Batch {
             models: std::slice::from_ref(&m),
             scenarios: &scenarios,
-            modes: &[mode],
+            modes: &modes,
             allow_unstable: false,
-        }
-        .evaluate(1);
-        match runs {
-            Ok(runs) => {
-                let failed = runs.iter().find_map(|r| match r {
-                    Evaluated::Failed(why) => Some(format!("{} mode: {why}", mode.name())),
-                    Evaluated::Ok { .. } => None,
-                });
-                (case_stats(&cases, &runs), failed)
-            }
-            Err(e) => (Vec::new(), Some(e.to_string())),
+        };
+        match batch.evaluate(1) {
+            Ok(runs) => (0..modes.len())
+                .map(|k| {
+                    let runs: Vec<Evaluated> = (0..scenarios.len())
+                        .map(|s| runs[batch.index(0, s, k)].clone())
+                        .collect();
+                    let failed = runs.iter().find_map(|r| match r {
+                        Evaluated::Failed(why) => Some(format!("{} mode: {why}", modes[k].name())),
+                        Evaluated::Ok { .. } => None,
+                    });
+                    (case_stats(&cases, &runs), failed)
+                })
+                .collect(),
+            Err(e) => vec![(Vec::new(), Some(e.to_string())); modes.len()],
         }
     })
     .map_err(|e| bad("threads", e.threads.to_string(), e.why))?;
-    for (j, (stats, failed)) in done.into_iter().enumerate() {
-        let p = &mut points[j / modes.len()];
-        let stats = if stats.is_empty() {
-            vec![[f64::NAN; 6]; cases.len()]
-        } else {
-            stats
-        };
-        p.stats.push(stats);
-        if p.failed.is_none() {
-            p.failed = failed;
+    for (p, per_mode) in points.iter_mut().zip(done) {
+        for (stats, failed) in per_mode {
+            let stats = if stats.is_empty() {
+                vec![[f64::NAN; 6]; cases.len()]
+            } else {
+                stats
+            };
+            p.stats.push(stats);
+            if p.failed.is_none() {
+                p.failed = failed;
+            }
         }
     }
     Ok(Reachability {

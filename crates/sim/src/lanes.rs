@@ -11,7 +11,9 @@
 //!
 //! Runs share lanes when they have the same multibody system (so the same leg, variant and
 //! fitted muscles, the same parameters), the same solver, sample period and number of samples,
-//! and a fixed-step solver (`rk4`); any other run is made alone by the scalar loop.
+//! and a fixed-step solver (`rk4`); any other run is made alone by the scalar loop. A group of
+//! three or four runs is evaluated in four lanes, a pair in two (one SSE2 register: four lanes
+//! cost two runs about what four do), a run without a partner alone by the scalar loop.
 
 use crate::error::{ModelError, RunError};
 use crate::integrator::{Integrator, Method, OdeSystem, SolverParams, Stats};
@@ -27,8 +29,6 @@ use std::convert::Infallible;
 
 /// Runs evaluated together: four `f64` lanes (one AVX2 register).
 pub const LANES: usize = 4;
-
-type L = Lanes<LANES>;
 
 /// One run of a batch: what [`crate::run`] takes.
 pub struct LaneRun<'a> {
@@ -142,13 +142,12 @@ pub fn run_lanes(runs: Vec<LaneRun<'_>>) -> Vec<Result<RunOutput, RunError>> {
             }
         }
         started = rest;
-        let results = if lanes_ok {
-            run_group(m0_solver, group.iter_mut().map(|(_, _, s)| s).collect())
-        } else {
-            group
-                .iter_mut()
-                .map(|(_, m, s)| run_alone(m.solver, s))
-                .collect()
+        let size = group.len();
+        let states = group.iter_mut().map(|(_, _, s)| s);
+        let results = match size {
+            3.. if lanes_ok => run_group::<LANES>(m0_solver, states.collect()),
+            2 if lanes_ok => run_group::<2>(m0_solver, states.collect()),
+            _ => states.map(|s| run_alone(m0_solver, s)).collect(),
         };
         for ((i, _, st), r) in group.into_iter().zip(results) {
             out[i] = Some(r.map(|stats| st.finish(stats)));
@@ -161,24 +160,24 @@ pub fn run_lanes(runs: Vec<LaneRun<'_>>) -> Vec<Result<RunOutput, RunError>> {
 
 /// The lanes' plants as one system: each lane's road, pressures and actuators, the mechanics
 /// of all lanes in one evaluation.
-struct LanePlant<'r, 'a> {
+struct LanePlant<'r, 'a, const N: usize> {
     runs: Vec<&'r mut RunState<'a>>,
-    ws: Workspace<L>,
+    ws: Workspace<Lanes<N>>,
     /// Lanes still running.
-    alive: [bool; LANES],
-    /// The first mechanics error of each lane since the last [`LanePlant::take_errors`].
-    errors: [Option<MechError>; LANES],
+    alive: [bool; N],
+    /// The first mechanics error of each lane not yet handed to its run.
+    errors: [Option<MechError>; N],
 }
 
 /// The actuators of every lane's plant.
-struct LaneActuators<'p, 'r, 'a> {
+struct LaneActuators<'p, 'r, 'a, const N: usize> {
     runs: &'p [&'r mut RunState<'a>],
-    alive: [bool; LANES],
+    alive: [bool; N],
 }
 
-impl LineActuators<L> for LaneActuators<'_, '_, '_> {
-    fn tension(&self, index: usize, length: L, rate: L) -> L {
-        let mut t = L::zero();
+impl<const N: usize> LineActuators<Lanes<N>> for LaneActuators<'_, '_, '_, N> {
+    fn tension(&self, index: usize, length: Lanes<N>, rate: Lanes<N>) -> Lanes<N> {
+        let mut t = Lanes::<N>::zero();
         for (l, run) in self.runs.iter().enumerate() {
             if self.alive[l] {
                 t.0[l] = run.plant.actuator_tension(index, length.0[l], rate.0[l]);
@@ -188,13 +187,13 @@ impl LineActuators<L> for LaneActuators<'_, '_, '_> {
     }
 }
 
-impl OdeSystem<L> for LanePlant<'_, '_> {
+impl<const N: usize> OdeSystem<Lanes<N>> for LanePlant<'_, '_, N> {
     type Error = Infallible;
 
-    fn rhs(&mut self, t: f64, y: &[L], dy: &mut [L]) -> Result<(), Infallible> {
+    fn rhs(&mut self, t: f64, y: &[Lanes<N>], dy: &mut [Lanes<N>]) -> Result<(), Infallible> {
         let sys = self.runs[0].plant.system;
         let n = sys.dof();
-        let mut road = [L::zero(); 2];
+        let mut road = [Lanes::<N>::zero(); 2];
         for (l, run) in self.runs.iter_mut().enumerate() {
             if !self.alive[l] {
                 continue;
@@ -226,9 +225,9 @@ impl OdeSystem<L> for LanePlant<'_, '_> {
         let qd = &rest[..n];
         dy[..n].copy_from_slice(qd);
         let (_, acc) = dy.split_at_mut(n);
-        let mut faults = Faults::<L>::new(self.alive.map(|a| !a));
+        let mut faults = Faults::<Lanes<N>>::new(self.alive.map(|a| !a));
         sys.evaluate_lanes(&mut self.ws, q, qd, &ext, &mut acc[..n], &mut faults);
-        for l in 0..LANES {
+        for l in 0..N {
             if let Some(e) = faults.errors[l].take() {
                 self.alive[l] = false;
                 self.errors[l].get_or_insert(e);
@@ -243,16 +242,21 @@ impl OdeSystem<L> for LanePlant<'_, '_> {
     }
 }
 
-/// Runs a group of compatible started runs in lanes; each lane's integrator counters.
-fn run_group(params: SolverParams, runs: Vec<&mut RunState<'_>>) -> Vec<Result<Stats, RunError>> {
+/// Runs a group of at most `N` compatible started runs in `N` lanes; each lane's integrator
+/// counters.
+fn run_group<const N: usize>(
+    params: SolverParams,
+    runs: Vec<&mut RunState<'_>>,
+) -> Vec<Result<Stats, RunError>> {
     let m = runs.len();
+    debug_assert!((1..=N).contains(&m), "{m} runs in {N} lanes");
     let mut result: Vec<Option<Result<Stats, RunError>>> = (0..m).map(|_| None).collect();
     let sys = runs[0].plant.system;
-    let mut ws = sys.workspace_of::<L>();
+    let mut ws = sys.workspace_of::<Lanes<N>>();
     let dim = runs[0].y.len();
-    let mut y = vec![L::zero(); dim];
-    let mut dy = vec![L::zero(); dim];
-    for l in 0..LANES {
+    let mut y = vec![Lanes::<N>::zero(); dim];
+    let mut dy = vec![Lanes::<N>::zero(); dim];
+    for l in 0..N {
         let src = &runs[l.min(m - 1)];
         src.plant.ws.copy_lane(0, &mut ws, l);
         for (v, &x) in y.iter_mut().zip(&src.y) {
@@ -260,15 +264,15 @@ fn run_group(params: SolverParams, runs: Vec<&mut RunState<'_>>) -> Vec<Result<S
         }
     }
     let samples = runs[0].samples;
-    let mut integrator = Integrator::<L>::new(params, dim);
-    let alive: [bool; LANES] = std::array::from_fn(|l| l < m);
+    let mut integrator = Integrator::<Lanes<N>>::new(params, dim);
+    let alive: [bool; N] = std::array::from_fn(|l| l < m);
     let mut plant = LanePlant {
         runs,
         ws,
         alive,
         errors: std::array::from_fn(|_| None),
     };
-    let fail = |result: &mut Vec<Option<_>>, plant: &mut LanePlant<'_, '_>, l: usize, e| {
+    let fail = |result: &mut Vec<Option<_>>, plant: &mut LanePlant<'_, '_, N>, l: usize, e| {
         result[l] = Some(Err(e));
         plant.alive[l] = false;
     };

@@ -1,6 +1,7 @@
 //! Runs in lanes are the scalar runs bit for bit: every mode, several variants, roads that
 //! reach the bump stops, a run that fails beside runs that do not, and the solvers that are
-//! not batched (dopri5) made alone.
+//! not batched (dopri5) made alone; groups of every size (pairs are two lanes, a single run is
+//! made alone).
 
 use kangaroo_mechanics::Variant;
 use kangaroo_mechanics::params::{BodyGuide, Metatarsal, StopLawKind, WheelGuide};
@@ -118,4 +119,18 @@ fn variants_stop_contacts_and_failures_in_lanes_are_their_scalar_runs() {
     );
     assert!(out.iter().any(|r| r.is_err()), "no run failed");
     assert!(out.iter().filter(|r| r.is_ok()).count() > out.len() / 2);
+}
+
+#[test]
+fn a_pair_in_two_lanes_three_in_four_and_a_single_run_alone_are_their_scalar_runs() {
+    let m = model(Variant::default());
+    for n in 1..=3 {
+        let cases: Vec<_> = (1..=n)
+            .map(|seed| {
+                let road = format!("iso8608:class=D,seed={seed}");
+                (m.clone(), scenario(&road, 0.5), Mode::Pid)
+            })
+            .collect();
+        check(&cases);
+    }
 }

@@ -1,8 +1,11 @@
 //! The one job pool of every batch command (`ensemble`, `reproduce`, `compare`, `response`,
 //! `tune`, `sensitivity`): independent jobs on a thread pool, started in a chosen order, their
 //! results handed back in job order as soon as they are contiguous. Results never depend on
-//! the number of threads or on which job finished first.
+//! the number of threads or on which job finished first. The runs of one job
+//! ([`run_block`]: an ensemble block, a block of a design study's scenarios) run in lanes.
 
+use kangaroo_sim::lanes::{LaneRun, run_lanes};
+use kangaroo_sim::{Mode, Model, ModelError, RunError, RunOutput, Scenario};
 use std::collections::BTreeMap;
 use std::ops::ControlFlow;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -133,6 +136,58 @@ pub fn run_collect<T: Send>(
         ControlFlow::Continue(())
     })?;
     Ok(out)
+}
+
+/// One run of a job: a model on a scenario under a mode's controller.
+#[derive(Debug, Clone, Copy)]
+pub struct BlockRun<'a> {
+    /// The model.
+    pub model: &'a Model,
+    /// The scenario.
+    pub scenario: &'a Scenario,
+    /// The mode whose controller drives the run.
+    pub mode: Mode,
+}
+
+/// Why a run of a job has no output.
+#[derive(Debug, thiserror::Error)]
+pub enum RunFailure {
+    /// Its controller could not be built.
+    #[error(transparent)]
+    Controller(ModelError),
+    /// The run stopped on a fault, or did not start.
+    #[error(transparent)]
+    Run(RunError),
+}
+
+/// Runs the runs of one job as [`kangaroo_sim::run`] would each, in lanes
+/// ([`kangaroo_sim::lanes`]: the runs of one leg, `rk4`, step, sample period and length
+/// together, the runs of one road on one table), and returns their outputs in the order given.
+/// Every output is bit for bit that of the run made alone.
+pub fn run_block(runs: &[BlockRun<'_>]) -> Vec<Result<RunOutput, RunFailure>> {
+    let mut controllers: Vec<_> = runs.iter().map(|r| r.mode.controller(r.model)).collect();
+    let lanes = controllers
+        .iter_mut()
+        .zip(runs)
+        .filter_map(|(c, r)| {
+            c.as_mut().ok().map(|c| LaneRun {
+                model: r.model,
+                scenario: r.scenario,
+                controller: c.as_mut(),
+            })
+        })
+        .collect();
+    let mut outputs = run_lanes(lanes).into_iter();
+    controllers
+        .into_iter()
+        .map(|c| match c {
+            Err(e) => Err(RunFailure::Controller(e)),
+            Ok(_) => outputs
+                .next()
+                .expect("one output per started run")
+                .map_err(RunFailure::Run),
+        })
+        .collect()
 }
 
 #[cfg(test)]

@@ -2,9 +2,10 @@
 //! space) on every scenario (a road seed) in every mode, on the batch pool, their metrics back
 //! in a fixed order. Nothing is recorded: the metrics accumulate inside each run.
 
-use crate::batch::{self, PoolError};
+use crate::batch::{self, BlockRun, PoolError, RunFailure};
 use crate::metrics::RunMetrics;
-use kangaroo_sim::{Mode, Model, Scenario, StartCheck};
+use kangaroo_sim::lanes::LANES;
+use kangaroo_sim::{Mode, Model, RunOutput, Scenario, StartCheck};
 
 /// The cross product of models, scenarios and modes to run.
 #[derive(Debug, Clone, Copy)]
@@ -63,6 +64,10 @@ impl Batch<'_> {
 
     /// Runs the batch on `threads` threads (0: one per core). The result is in
     /// [`Batch::index`] order and does not depend on the number of threads.
+    ///
+    /// A job is one model on a block of consecutive scenarios in every mode, run in lanes
+    /// ([`batch::run_block`]; each run bit for bit the run made alone, the runs of one road on
+    /// one table): blocks of [`LANES`] scenarios, smaller where that leaves a thread idle.
     pub fn evaluate(&self, threads: usize) -> Result<Vec<Evaluated>, PoolError> {
         let starts: Vec<Option<String>> = if self.allow_unstable {
             vec![None; self.models.len()]
@@ -71,19 +76,41 @@ impl Batch<'_> {
                 start_problem(&self.models[i])
             })?
         };
-        let per_model = self.scenarios.len() * self.modes.len();
-        batch::run_collect(self.len(), None, threads, |k| {
-            let point = k / per_model.max(1);
+        let block = self.block(threads);
+        let per_model = self.scenarios.len().div_ceil(block);
+        let blocks = batch::run_collect(self.models.len() * per_model, None, threads, |j| {
+            let (point, b) = (j / per_model, j % per_model);
+            let scenarios = &self.scenarios[b * block..((b + 1) * block).min(self.scenarios.len())];
             if let Some(why) = &starts[point] {
-                return Evaluated::Failed(why.clone());
+                return vec![Evaluated::Failed(why.clone()); scenarios.len() * self.modes.len()];
             }
-            let scenario = &self.scenarios[(k / self.modes.len()) % self.scenarios.len()];
-            run_one(
-                &self.models[point],
-                scenario,
-                self.modes[k % self.modes.len()],
-            )
-        })
+            let runs: Vec<BlockRun> = scenarios
+                .iter()
+                .flat_map(|scenario| {
+                    self.modes.iter().map(|&mode| BlockRun {
+                        model: &self.models[point],
+                        scenario,
+                        mode,
+                    })
+                })
+                .collect();
+            batch::run_block(&runs).into_iter().map(evaluated).collect()
+        })?;
+        Ok(blocks.into_iter().flatten().collect())
+    }
+
+    /// Scenarios per job: [`LANES`], or fewer when the models have fewer blocks than there are
+    /// threads (e.g. one tuning point on four seeds and two threads: two blocks of two).
+    fn block(&self, threads: usize) -> usize {
+        let threads = match threads {
+            0 => rayon::current_num_threads(),
+            t => t,
+        };
+        let jobs_per_model = threads.div_ceil(self.models.len().max(1));
+        self.scenarios
+            .len()
+            .div_ceil(jobs_per_model)
+            .clamp(1, LANES)
     }
 }
 
@@ -100,13 +127,9 @@ fn start_problem(model: &Model) -> Option<String> {
 /// the passive leg).
 pub const MUSCLE_SATURATED: &str = "muscle_saturated_fraction";
 
-/// One run to its metrics and [`MUSCLE_SATURATED`].
-fn run_one(model: &Model, scenario: &Scenario, mode: Mode) -> Evaluated {
-    let mut ctl = match mode.controller(model) {
-        Ok(c) => c,
-        Err(e) => return Evaluated::Failed(e.to_string()),
-    };
-    match kangaroo_sim::run(model, scenario, ctl.as_mut()) {
+/// One run's output to its metrics and [`MUSCLE_SATURATED`].
+fn evaluated(run: Result<RunOutput, RunFailure>) -> Evaluated {
+    match run {
         Ok(out) => {
             let mut metrics = out.metrics;
             let pams = &out.events.pams;
@@ -129,59 +152,123 @@ mod tests {
     use super::*;
     use kangaroo_road::RoadSpec;
 
-    fn scenario(seed: u64) -> Scenario {
+    fn scenario(road: &str, duration: f64) -> Scenario {
         Scenario {
-            road: RoadSpec::parse(&format!("iso8608:class=C,seed={seed}")).unwrap(),
+            road: RoadSpec::parse(road).unwrap(),
             speed_kmh: 60.0,
-            duration: 0.3,
+            duration,
             record_every: Scenario::RECORD_START_ONLY,
         }
     }
 
+    fn model(sets: &[&str]) -> Model {
+        let sets: Vec<String> = std::iter::once("solver.step=0.001")
+            .chain(sets.iter().copied())
+            .map(String::from)
+            .collect();
+        Model::resolve(None, &sets).unwrap()
+    }
+
+    /// The run made alone by the scalar loop, as a design study reports it.
+    fn alone(model: &Model, scenario: &Scenario, mode: Mode) -> Evaluated {
+        match mode.controller(model) {
+            Err(e) => Evaluated::Failed(e.to_string()),
+            Ok(mut c) => {
+                evaluated(kangaroo_sim::run(model, scenario, c.as_mut()).map_err(RunFailure::Run))
+            }
+        }
+    }
+
+    /// Every run of `batch` evaluated on `threads` threads is its run made alone, bit for bit.
+    fn check(batch: &Batch<'_>, threads: usize) -> Vec<Evaluated> {
+        let got = batch.evaluate(threads).unwrap();
+        assert_eq!(got.len(), batch.len());
+        for (m, model) in batch.models.iter().enumerate() {
+            for (s, sc) in batch.scenarios.iter().enumerate() {
+                for (k, &mode) in batch.modes.iter().enumerate() {
+                    let lane = &got[batch.index(m, s, k)];
+                    let expected = match start_problem(model) {
+                        Some(why) if !batch.allow_unstable => Evaluated::Failed(why),
+                        _ => alone(model, sc, mode),
+                    };
+                    // Debug output prints every bit of every metric (NaN and -0.0 included).
+                    assert_eq!(
+                        format!("{lane:?}"),
+                        format!("{expected:?}"),
+                        "model {m}, {mode:?} on {}",
+                        sc.road
+                    );
+                }
+            }
+        }
+        got
+    }
+
     #[test]
-    fn order_is_model_then_scenario_then_mode_and_matches_single_runs() {
-        let soft = Model::resolve(None, &["leg.foot.stiffness=25000".into()]).unwrap();
-        let models = [Model::resolve(None, &[]).unwrap(), soft];
-        let scenarios = [scenario(1), scenario(2)];
-        let modes = [Mode::Passive, Mode::Pid];
+    fn runs_in_lanes_are_the_scalar_runs_over_modes_failures_and_unstable_starts() {
+        let models = [
+            model(&[]),
+            model(&["leg.foot.stiffness=25000", "leg.stops.law=impact"]),
+            model(&["variant.body=vertical_pitch"]),
+        ];
+        // Four random roads and a bump that throws the impact-law leg beyond what it can take
+        // (its run fails), all of one length: one block of four in lanes and one run alone.
+        let mut scenarios: Vec<Scenario> = (1..=4)
+            .map(|seed| scenario(&format!("iso8608:class=D,seed={seed}"), 1.5))
+            .collect();
+        scenarios.push(scenario("bump:height=0.6", 1.5));
+        let modes = [Mode::Passive, Mode::Fuzzy, Mode::Pid];
         let batch = Batch {
             models: &models,
             scenarios: &scenarios,
             modes: &modes,
             allow_unstable: false,
         };
-        let got = batch.evaluate(2).unwrap();
-        assert_eq!(got.len(), 8);
-        for (m, model) in models.iter().enumerate() {
-            for (s, sc) in scenarios.iter().enumerate() {
-                for (k, &mode) in modes.iter().enumerate() {
-                    let alone = run_one(model, sc, mode);
-                    assert_eq!(got[batch.index(m, s, k)], alone);
-                }
-            }
-        }
+        assert_eq!(batch.block(1), 4);
+        let got = check(&batch, 1);
+        let failed = |r: &&Evaluated| matches!(r, Evaluated::Failed(_));
+        let unstable = batch.index(2, 0, 0);
+        assert!(failed(&&got[unstable]), "{:?}", got[unstable]);
+        assert!(
+            failed(&&got[batch.index(1, 4, 0)]),
+            "the bump does not fail the impact-law leg: {:?}",
+            got[batch.index(1, 4, 0)]
+        );
+        let ok = got.iter().filter(|r| !failed(r)).count();
+        assert!(ok > got.len() / 2, "{ok} of {} runs completed", got.len());
         let a = got[0].metric("body_acc_wk_rms_mps2").unwrap();
         let b = got[batch.index(1, 0, 0)]
             .metric("body_acc_wk_rms_mps2")
             .unwrap();
         assert!(a > 0.0 && b > 0.0 && a != b);
+        // The unstable model run anyway, when allowed.
+        let allowed = Batch {
+            models: &models[2..],
+            scenarios: &scenarios[..1],
+            modes: &modes[..1],
+            allow_unstable: true,
+        };
+        assert!(!failed(&&check(&allowed, 1)[0]));
     }
 
     #[test]
-    fn an_unstable_start_fails_without_running() {
-        let bad = Model::resolve(None, &["variant.body=vertical_pitch".into()]).unwrap();
-        let models = [bad];
-        let scenarios = [scenario(1)];
+    fn one_model_on_two_threads_runs_in_pairs_the_same_bits() {
+        let models = [model(&[])];
+        let scenarios: Vec<Scenario> = (1..=4)
+            .map(|seed| scenario(&format!("iso8608:class=C,seed={seed}"), 0.5))
+            .collect();
         let batch = Batch {
             models: &models,
             scenarios: &scenarios,
-            modes: &[Mode::Passive],
+            modes: &[Mode::Pid],
             allow_unstable: false,
         };
-        let got = batch.evaluate(1).unwrap();
-        assert!(
-            matches!(&got[0], Evaluated::Failed(why) if !why.is_empty()),
-            "{got:?}"
+        assert_eq!(batch.block(2), 2);
+        assert_eq!(batch.block(1), 4);
+        let two = check(&batch, 2);
+        assert_eq!(
+            format!("{two:?}"),
+            format!("{:?}", batch.evaluate(1).unwrap())
         );
     }
 }

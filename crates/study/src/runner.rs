@@ -5,7 +5,7 @@
 //! streamed tables are `.partial` until the last run), from which it can resume. The output
 //! directory is locked ([`DirLock`]) for the study's lifetime.
 
-use crate::batch;
+use crate::batch::{self, BlockRun, RunFailure};
 use crate::distribution;
 use crate::error::StudyError;
 use crate::metrics::RunMetrics;
@@ -13,7 +13,7 @@ use crate::plan::{Plan, RunSpec};
 use crate::progress::Progress;
 use crate::resume::{self, Tables};
 use crate::table::{self, RUNS, Status, TIMING};
-use kangaroo_sim::lanes::{LANES, LaneRun, run_lanes};
+use kangaroo_sim::lanes::LANES;
 use kangaroo_sim::output::DirLock;
 use std::fs;
 use std::io::Write;
@@ -168,39 +168,29 @@ fn run(
     Ok(done)
 }
 
-/// Runs `specs` in lanes ([`kangaroo_sim::lanes`]): their controllers, the simulations, the
+/// Runs `specs` in lanes ([`batch::run_block`]): their controllers, the simulations, the
 /// metrics; the trajectories are dropped here. Each run's wall time is its share of the block's.
 fn execute(plan: &Plan, specs: &[RunSpec]) -> Vec<Outcome> {
     let start = Instant::now();
     let scenarios: Vec<_> = specs.iter().map(|s| plan.scenario(s.seed)).collect();
-    let models: Vec<_> = specs.iter().map(|s| &plan.points[s.point].model).collect();
-    let mut controllers: Vec<_> = specs
+    let runs: Vec<_> = specs
         .iter()
-        .zip(&models)
-        .map(|(s, m)| s.mode.controller(m).ok())
-        .collect();
-    let runs = controllers
-        .iter_mut()
-        .zip(models.iter().zip(&scenarios))
-        .filter_map(|(c, (model, scenario))| {
-            c.as_mut().map(|c| LaneRun {
-                model,
-                scenario,
-                controller: c.as_mut(),
-            })
+        .zip(&scenarios)
+        .map(|(s, scenario)| BlockRun {
+            model: &plan.points[s.point].model,
+            scenario,
+            mode: s.mode,
         })
         .collect();
-    let mut results = run_lanes(runs).into_iter();
+    let results = batch::run_block(&runs);
     let wall = start.elapsed().as_secs_f64() / specs.len().max(1) as f64;
-    controllers
-        .iter()
-        .map(|c| {
-            let (status, metrics, rhs) = match c {
-                None => (Status::Controller, None, 0),
-                Some(_) => match results.next() {
-                    Some(Ok(out)) => (Status::Ok, Some(out.metrics), out.stats.rhs_evaluations),
-                    _ => (Status::Failed, None, 0),
-                },
+    results
+        .into_iter()
+        .map(|r| {
+            let (status, metrics, rhs) = match r {
+                Ok(out) => (Status::Ok, Some(out.metrics), out.stats.rhs_evaluations),
+                Err(RunFailure::Controller(_)) => (Status::Controller, None, 0),
+                Err(RunFailure::Run(_)) => (Status::Failed, None, 0),
             };
             Outcome {
                 status,
