@@ -211,31 +211,88 @@ impl HarmonicRoad {
     /// `e^{i(ωt + φ)}` by `e^{iωΔt}` from one grid point to the next (two complex products per
     /// harmonic instead of a `sin_cos`), re-anchored exactly every 1024 points so that rounding
     /// cannot accumulate beyond ~1e-13 relative. Pure arithmetic: the same on every platform.
+    ///
+    /// Between two anchors the harmonics are taken [`GRID_GROUP`] at a time over every point,
+    /// their phasors rotated side by side (independent recurrences the compiler puts in
+    /// vector registers), and added to each point in harmonic order: the same operations in
+    /// the same order as one point at a time, so the same bits.
     pub fn grid(&self, step: f64, count: usize) -> Vec<RoadSample> {
         let n = self.amplitudes.len();
         let rot: Vec<(f64, f64)> = self.omegas.iter().map(|w| (w * step).sin_cos()).collect();
-        let mut ph = vec![(0.0, 0.0); n];
-        let mut out = Vec::with_capacity(count);
-        for k in 0..count {
-            if k % REANCHOR == 0 {
-                let t = k as f64 * step;
-                for (i, p) in ph.iter_mut().enumerate() {
-                    *p = (self.omegas[i] * t + self.phases[i]).sin_cos();
+        // `a · ω · s` is `(a · ω) · s`: the products once per harmonic, the same bits.
+        let aw: Vec<f64> = self
+            .amplitudes
+            .iter()
+            .zip(&self.omegas)
+            .map(|(a, w)| a * w)
+            .collect();
+        let aww: Vec<f64> = aw.iter().zip(&self.omegas).map(|(a, w)| a * w).collect();
+        let mut out = vec![RoadSample::default(); count];
+        for (c, points) in out.chunks_mut(REANCHOR).enumerate() {
+            let t = (c * REANCHOR) as f64 * step;
+            let mut i = 0;
+            while i < n {
+                let g = GRID_GROUP.min(n - i);
+                let h = Harmonics {
+                    a: &self.amplitudes[i..i + g],
+                    aw: &aw[i..i + g],
+                    aww: &aww[i..i + g],
+                    rot: &rot[i..i + g],
+                };
+                let anchor = |j: usize| (self.omegas[i + j] * t + self.phases[i + j]).sin_cos();
+                if g == GRID_GROUP {
+                    h.add_group::<GRID_GROUP>(std::array::from_fn(anchor), points);
+                } else {
+                    for j in 0..g {
+                        h.at(j).add_group::<1>([anchor(j)], points);
+                    }
                 }
+                i += g;
             }
-            let mut r = RoadSample::default();
-            for i in 0..n {
-                let (s, c) = ph[i];
-                let (a, w) = (self.amplitudes[i], self.omegas[i]);
-                r.z += a * c;
-                r.vz -= a * w * s;
-                r.az -= a * w * w * c;
-                let (sr, cr) = rot[i];
-                ph[i] = (s * cr + c * sr, c * cr - s * sr);
-            }
-            out.push(r);
         }
         out
+    }
+}
+
+/// Harmonics added to a table side by side by [`HarmonicRoad::grid`].
+pub const GRID_GROUP: usize = 8;
+
+/// Consecutive harmonics of a [`HarmonicRoad`] with their per-harmonic products.
+struct Harmonics<'a> {
+    a: &'a [f64],
+    aw: &'a [f64],
+    aww: &'a [f64],
+    rot: &'a [(f64, f64)],
+}
+
+impl Harmonics<'_> {
+    /// Harmonic `j` alone.
+    fn at(&self, j: usize) -> Self {
+        Harmonics {
+            a: &self.a[j..=j],
+            aw: &self.aw[j..=j],
+            aww: &self.aww[j..=j],
+            rot: &self.rot[j..=j],
+        }
+    }
+
+    /// Adds the `G` harmonics, phasors `(sin, cos)` at the first point `ph`, to `points`.
+    #[inline(always)]
+    fn add_group<const G: usize>(&self, mut ph: [(f64, f64); G], points: &mut [RoadSample]) {
+        let a: [f64; G] = std::array::from_fn(|j| self.a[j]);
+        let aw: [f64; G] = std::array::from_fn(|j| self.aw[j]);
+        let aww: [f64; G] = std::array::from_fn(|j| self.aww[j]);
+        let rot: [(f64, f64); G] = std::array::from_fn(|j| self.rot[j]);
+        for r in points {
+            for j in 0..G {
+                let (s, c) = ph[j];
+                r.z += a[j] * c;
+                r.vz -= aw[j] * s;
+                r.az -= aww[j] * c;
+                let (sr, cr) = rot[j];
+                ph[j] = (s * cr + c * sr, c * cr - s * sr);
+            }
+        }
     }
 }
 
@@ -255,6 +312,60 @@ impl Road for HarmonicRoad {
 #[cfg(test)]
 mod grid_tests {
     use super::*;
+
+    /// The table one point at a time, every harmonic in turn: what [`HarmonicRoad::grid`]
+    /// must equal bit for bit.
+    fn grid_point_by_point(road: &HarmonicRoad, step: f64, count: usize) -> Vec<RoadSample> {
+        let n = road.amplitudes.len();
+        let rot: Vec<(f64, f64)> = road.omegas.iter().map(|w| (w * step).sin_cos()).collect();
+        let mut ph = vec![(0.0, 0.0); n];
+        let mut out = Vec::with_capacity(count);
+        for k in 0..count {
+            if k % REANCHOR == 0 {
+                let t = k as f64 * step;
+                for (i, p) in ph.iter_mut().enumerate() {
+                    *p = (road.omegas[i] * t + road.phases[i]).sin_cos();
+                }
+            }
+            let mut r = RoadSample::default();
+            for i in 0..n {
+                let (s, c) = ph[i];
+                let (a, w) = (road.amplitudes[i], road.omegas[i]);
+                r.z += a * c;
+                r.vz -= a * w * s;
+                r.az -= a * w * w * c;
+                let (sr, cr) = rot[i];
+                ph[i] = (s * cr + c * sr, c * cr - s * sr);
+            }
+            out.push(r);
+        }
+        out
+    }
+
+    #[test]
+    fn grid_is_the_point_by_point_sum_bit_for_bit() {
+        let psd = RoadPsd::class(crate::IsoClass::C);
+        // 200 harmonics (groups only), 13 (groups and a remainder), 3 (remainder only); counts
+        // across re-anchors and not a multiple of them.
+        for (harmonics, count) in [(200, 2500), (13, 1025), (3, 7), (5, 0)] {
+            let params = HarmonicParams {
+                harmonics,
+                ..HarmonicParams::default()
+            };
+            let road = HarmonicRoad::new(&psd, &params, 3, 16.7).unwrap();
+            let bits = |g: &[RoadSample]| -> Vec<[u64; 3]> {
+                g.iter()
+                    .map(|r| [r.z.to_bits(), r.vz.to_bits(), r.az.to_bits()])
+                    .collect()
+            };
+            let got = road.grid(2.5e-4, count);
+            assert_eq!(got.len(), count);
+            assert!(
+                bits(&got) == bits(&grid_point_by_point(&road, 2.5e-4, count)),
+                "{harmonics} harmonics, {count} points"
+            );
+        }
+    }
 
     #[test]
     fn grid_matches_direct_sampling() {
