@@ -11,6 +11,7 @@ use crate::document::Block;
 use crate::error::ReportError;
 use crate::report_tables as t;
 use kangaroo_road::RoadSpec;
+use kangaroo_sim::lanes::RoadTables;
 use kangaroo_sim::{Mode, Model, Scenario};
 use kangaroo_study::evaluate::{Batch, Evaluated, MUSCLE_SATURATED};
 
@@ -118,6 +119,8 @@ pub fn control_study(
     let seeds = config.seeds as usize;
     let mut rows = Vec::new();
     let tuned = tuned_models()?;
+    // The tuned models run the same roads as the modes: each road tabulated once.
+    let roads = RoadTables::default();
     for (m, modes, file) in std::iter::once((model.clone(), Mode::EVERY.to_vec(), None)).chain(
         tuned
             .iter()
@@ -129,6 +132,7 @@ pub fn control_study(
             scenarios: &scenarios,
             modes: &modes,
             allow_unstable: false,
+            roads: Some(&roads),
         };
         let runs = batch
             .evaluate(config.threads)

@@ -249,6 +249,7 @@ pub fn reachability(model: &Model, config: &ReachConfig) -> Result<Reachability,
             scenarios: &scenarios,
             modes: &modes,
             allow_unstable: false,
+            roads: None,
         };
         match batch.evaluate(1) {
             Ok(runs) => (0..modes.len())

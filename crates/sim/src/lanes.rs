@@ -24,8 +24,9 @@ use crate::run_state::{RunState, Setup, mechanics, run_alone};
 use crate::scenario::Scenario;
 use kangaroo_control::Controller;
 use kangaroo_mechanics::{External, Faults, Lanes, LineActuators, MechError, Real, Workspace};
-use kangaroo_road::Road;
+use kangaroo_road::{Road, RoadError, RoadSpec};
 use std::convert::Infallible;
+use std::sync::{Arc, Mutex};
 
 /// Runs evaluated together: four `f64` lanes (one AVX2 register).
 pub const LANES: usize = 4;
@@ -40,14 +41,82 @@ pub struct LaneRun<'a> {
     pub controller: &'a mut dyn Controller,
 }
 
+/// Tabulated roads kept from one call of [`run_lanes_with`] to the next, e.g. the training
+/// roads that every point of a tuning runs: a run on a road, speed and duration already built
+/// takes its table (the same table it would build, so the same bits). At most
+/// [`RoadTables::CAPACITY`] tables are kept (≈ 1 MB each for a 10 s random road); roads past
+/// them are built for their call only. Shared between threads.
+#[derive(Default)]
+pub struct RoadTables(Mutex<Vec<Kept>>);
+
+/// A kept table: the road, speed [km/h] and duration [s] it was built for.
+type Kept = (RoadSpec, f64, f64, Arc<dyn Road>);
+
+impl RoadTables {
+    /// Tables kept at most.
+    pub const CAPACITY: usize = 64;
+
+    /// Tables kept now.
+    pub fn len(&self) -> usize {
+        self.0.lock().map_or(0, |t| t.len())
+    }
+
+    /// `true` when no table is kept.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The table of `sc`'s road, kept or built (and kept while there is room).
+    fn get(&self, sc: &Scenario) -> Result<Arc<dyn Road>, RoadError> {
+        let same = |(road, speed, duration, _): &&Kept| {
+            *road == sc.road && *speed == sc.speed_kmh && *duration == sc.duration
+        };
+        if let Some(k) = self
+            .0
+            .lock()
+            .ok()
+            .and_then(|t| t.iter().find(same).cloned())
+        {
+            return Ok(k.3);
+        }
+        let road: Arc<dyn Road> = Arc::from(sc.road.build_tabulated(
+            sc.speed_mps(),
+            sc.duration,
+            ROAD_TABLE_STEP,
+        )?);
+        if let Ok(mut t) = self.0.lock()
+            && t.len() < Self::CAPACITY
+            && !t.iter().any(|k| same(&k))
+        {
+            t.push((sc.road.clone(), sc.speed_kmh, sc.duration, road.clone()));
+        }
+        Ok(road)
+    }
+}
+
+impl std::fmt::Debug for RoadTables {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "RoadTables({} kept)", self.len())
+    }
+}
+
 /// Runs every run of `runs` as [`crate::run`] would, lanes of compatible runs together, and
 /// returns their outputs in the order given. Runs with the same road, speed and duration share
 /// one tabulated road.
 pub fn run_lanes(runs: Vec<LaneRun<'_>>) -> Vec<Result<RunOutput, RunError>> {
+    run_lanes_with(runs, None)
+}
+
+/// As [`run_lanes`], taking the roads' tables from `tables` where it holds them and keeping
+/// the ones it builds there.
+pub fn run_lanes_with(
+    runs: Vec<LaneRun<'_>>,
+    tables: Option<&RoadTables>,
+) -> Vec<Result<RunOutput, RunError>> {
     let count = runs.len();
     let mut out: Vec<Option<Result<RunOutput, RunError>>> = (0..count).map(|_| None).collect();
     // Roads, each built once.
-    let mut roads: Vec<Box<dyn Road>> = Vec::new();
+    let mut roads: Vec<Arc<dyn Road>> = Vec::new();
     let mut road_of = vec![usize::MAX; count];
     for (i, r) in runs.iter().enumerate() {
         let sc = r.scenario;
@@ -60,10 +129,14 @@ pub fn run_lanes(runs: Vec<LaneRun<'_>>) -> Vec<Result<RunOutput, RunError>> {
             road_of[i] = road_of[j];
             continue;
         }
-        match sc
-            .road
-            .build_tabulated(sc.speed_mps(), sc.duration, ROAD_TABLE_STEP)
-        {
+        let road = match tables {
+            Some(t) => t.get(sc),
+            None => sc
+                .road
+                .build_tabulated(sc.speed_mps(), sc.duration, ROAD_TABLE_STEP)
+                .map(Arc::from),
+        };
+        match road {
             Ok(road) => {
                 road_of[i] = roads.len();
                 roads.push(road);

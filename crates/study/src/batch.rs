@@ -4,7 +4,7 @@
 //! the number of threads or on which job finished first. The runs of one job
 //! ([`run_block`]: an ensemble block, a block of a design study's scenarios) run in lanes.
 
-use kangaroo_sim::lanes::{LaneRun, run_lanes};
+use kangaroo_sim::lanes::{LaneRun, RoadTables, run_lanes_with};
 use kangaroo_sim::{Mode, Model, ModelError, RunError, RunOutput, Scenario};
 use std::collections::BTreeMap;
 use std::ops::ControlFlow;
@@ -162,9 +162,13 @@ pub enum RunFailure {
 
 /// Runs the runs of one job as [`kangaroo_sim::run`] would each, in lanes
 /// ([`kangaroo_sim::lanes`]: the runs of one leg, `rk4`, step, sample period and length
-/// together, the runs of one road on one table), and returns their outputs in the order given.
-/// Every output is bit for bit that of the run made alone.
-pub fn run_block(runs: &[BlockRun<'_>]) -> Vec<Result<RunOutput, RunFailure>> {
+/// together, the runs of one road on one table, taken from `tables` where it holds it), and
+/// returns their outputs in the order given. Every output is bit for bit that of the run made
+/// alone.
+pub fn run_block(
+    runs: &[BlockRun<'_>],
+    tables: Option<&RoadTables>,
+) -> Vec<Result<RunOutput, RunFailure>> {
     let mut controllers: Vec<_> = runs.iter().map(|r| r.mode.controller(r.model)).collect();
     let lanes = controllers
         .iter_mut()
@@ -177,7 +181,7 @@ pub fn run_block(runs: &[BlockRun<'_>]) -> Vec<Result<RunOutput, RunFailure>> {
             })
         })
         .collect();
-    let mut outputs = run_lanes(lanes).into_iter();
+    let mut outputs = run_lanes_with(lanes, tables).into_iter();
     controllers
         .into_iter()
         .map(|c| match c {

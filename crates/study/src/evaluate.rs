@@ -4,7 +4,7 @@
 
 use crate::batch::{self, BlockRun, PoolError, RunFailure};
 use crate::metrics::RunMetrics;
-use kangaroo_sim::lanes::LANES;
+use kangaroo_sim::lanes::{LANES, RoadTables};
 use kangaroo_sim::{Mode, Model, RunOutput, Scenario, StartCheck};
 
 /// The cross product of models, scenarios and modes to run.
@@ -19,6 +19,9 @@ pub struct Batch<'a> {
     /// Run models whose start is not an exact, stable equilibrium ([`StartCheck`]); when
     /// `false` their runs are [`Evaluated::Failed`] without being simulated.
     pub allow_unstable: bool,
+    /// Road tables kept between batches (e.g. a tuning's training roads, which every point
+    /// runs); `None`: each job builds its own.
+    pub roads: Option<&'a RoadTables>,
 }
 
 /// The outcome of one run.
@@ -94,7 +97,10 @@ impl Batch<'_> {
                     })
                 })
                 .collect();
-            batch::run_block(&runs).into_iter().map(evaluated).collect()
+            batch::run_block(&runs, self.roads)
+                .into_iter()
+                .map(evaluated)
+                .collect()
         })?;
         Ok(blocks.into_iter().flatten().collect())
     }
@@ -223,6 +229,7 @@ mod tests {
             scenarios: &scenarios,
             modes: &modes,
             allow_unstable: false,
+            roads: None,
         };
         assert_eq!(batch.block(1), 4);
         let got = check(&batch, 1);
@@ -247,28 +254,32 @@ mod tests {
             scenarios: &scenarios[..1],
             modes: &modes[..1],
             allow_unstable: true,
+            roads: None,
         };
         assert!(!failed(&&check(&allowed, 1)[0]));
     }
 
     #[test]
-    fn one_model_on_two_threads_runs_in_pairs_the_same_bits() {
+    fn one_model_on_two_threads_runs_in_pairs_and_on_kept_road_tables_the_same_bits() {
         let models = [model(&[])];
         let scenarios: Vec<Scenario> = (1..=4)
             .map(|seed| scenario(&format!("iso8608:class=C,seed={seed}"), 0.5))
             .collect();
+        let tables = RoadTables::default();
         let batch = Batch {
             models: &models,
             scenarios: &scenarios,
             modes: &[Mode::Pid],
             allow_unstable: false,
+            roads: Some(&tables),
         };
         assert_eq!(batch.block(2), 2);
         assert_eq!(batch.block(1), 4);
         let two = check(&batch, 2);
-        assert_eq!(
-            format!("{two:?}"),
-            format!("{:?}", batch.evaluate(1).unwrap())
-        );
+        assert_eq!(tables.len(), 4, "one table per road kept");
+        // Again, every road from the kept tables.
+        let kept = check(&batch, 1);
+        assert_eq!(format!("{two:?}"), format!("{kept:?}"));
+        assert_eq!(tables.len(), 4);
     }
 }

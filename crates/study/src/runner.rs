@@ -182,7 +182,7 @@ fn execute(plan: &Plan, specs: &[RunSpec]) -> Vec<Outcome> {
             mode: s.mode,
         })
         .collect();
-    let results = batch::run_block(&runs);
+    let results = batch::run_block(&runs, None);
     let wall = start.elapsed().as_secs_f64() / specs.len().max(1) as f64;
     results
         .into_iter()

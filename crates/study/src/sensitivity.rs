@@ -14,6 +14,7 @@ use crate::param_space::ParamSpace;
 pub use crate::sensitivity_space::parse_seeds;
 use crate::sensitivity_space::{ROAD_PREFIX, parse_space, scenario};
 use crate::sobol::{SobolDesign, SobolIndices};
+use kangaroo_sim::lanes::RoadTables;
 use kangaroo_sim::{Mode, Model, Scenario};
 use serde::Serialize;
 
@@ -199,8 +200,10 @@ impl SensitivityPlan {
         }
     }
 
-    /// Runs one point (on the calling thread): every seed, the metrics' means.
-    pub fn evaluate(&self, u: &[f64]) -> PointResult {
+    /// Runs one point (on the calling thread): every seed, the metrics' means; the road tables
+    /// from `roads` where it holds them (the seeds' roads are the same at every point unless
+    /// a `road.KEY` parameter moves them).
+    pub fn evaluate(&self, u: &[f64], roads: &RoadTables) -> PointResult {
         let fail = |why: String| PointResult {
             values: vec![f64::NAN; self.metrics.len()],
             failed: Some(why),
@@ -235,6 +238,7 @@ impl SensitivityPlan {
             scenarios: &scenarios,
             modes: &[mode],
             allow_unstable: self.allow_unstable,
+            roads: Some(roads),
         };
         let runs = match batch.evaluate(1) {
             Ok(r) => r,

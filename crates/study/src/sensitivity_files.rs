@@ -13,6 +13,7 @@ use crate::error::StudyError;
 use crate::progress::Progress;
 use crate::sensitivity::{Design, Indices, PointResult, SensitivityPlan};
 use kangaroo_analysis::number::number;
+use kangaroo_sim::lanes::RoadTables;
 use kangaroo_sim::output::write_atomic;
 use serde::Serialize;
 use std::fs;
@@ -163,11 +164,12 @@ pub fn run_sensitivity(
     }
     let mut io_error = None;
     let rest = &points[resumed..];
+    let roads = RoadTables::default();
     batch::run_ordered(
         rest.len(),
         None,
         threads,
-        |i| plan.evaluate(&rest[i]),
+        |i| plan.evaluate(&rest[i], &roads),
         |i, r| {
             let row = row(plan, resumed + i, &rest[i], &r);
             if let Err(e) = writeln!(w, "{row}").and_then(|_| w.flush()) {

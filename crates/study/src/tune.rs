@@ -15,6 +15,7 @@ use crate::nelder_mead::{self, Options};
 use crate::objective::{Constraint, penalised};
 use crate::param_space::{Axis, ParamSpace};
 use crate::progress::Progress;
+use kangaroo_sim::lanes::RoadTables;
 use kangaroo_sim::{Mode, Model, Scenario};
 use serde::Serialize;
 
@@ -158,6 +159,14 @@ pub fn start_point(space: &ParamSpace, model: &Model) -> Vec<f64> {
         .collect()
 }
 
+/// Where a tuning's runs go: the pool's threads, the progress, and the road tables kept for
+/// the whole tuning (every point runs the same training roads).
+struct Workers<'a> {
+    threads: usize,
+    progress: &'a dyn Progress,
+    roads: &'a RoadTables,
+}
+
 /// Means over `scenarios` of each of `names` for each of `models` in `mode`, on the pool.
 fn means(
     models: &[Model],
@@ -165,19 +174,19 @@ fn means(
     mode: Mode,
     names: &[String],
     spec: &TuneSpec,
-    threads: usize,
-    progress: &dyn Progress,
+    workers: &Workers<'_>,
 ) -> Result<Vec<Result<Vec<f64>, String>>, StudyError> {
     let batch = Batch {
         models,
         scenarios,
         modes: &[mode],
         allow_unstable: spec.allow_unstable,
+        roads: Some(workers.roads),
     };
     let runs = batch
-        .evaluate(threads)
+        .evaluate(workers.threads)
         .map_err(|e| StudyError::input("--threads", e.threads, e))?;
-    runs.iter().for_each(|_| progress.run_done());
+    runs.iter().for_each(|_| workers.progress.run_done());
     Ok((0..models.len())
         .map(|m| {
             let mut sums = vec![0.0; names.len()];
@@ -216,6 +225,12 @@ pub fn tune(spec: &TuneSpec, threads: usize, progress: &dyn Progress) -> Result<
     );
     let base = Model::resolve(spec.model_file, &spec.sets)
         .map_err(|e| StudyError::input("--model/--set", "", e))?;
+    let roads = RoadTables::default();
+    let workers = Workers {
+        threads,
+        progress,
+        roads: &roads,
+    };
     let passive = |scenarios: &[Scenario]| -> Result<Vec<f64>, StudyError> {
         means(
             std::slice::from_ref(&base),
@@ -223,8 +238,7 @@ pub fn tune(spec: &TuneSpec, threads: usize, progress: &dyn Progress) -> Result<
             Mode::Passive,
             &names,
             spec,
-            threads,
-            progress,
+            &workers,
         )?
         .remove(0)
         .map_err(|why| {
@@ -254,7 +268,7 @@ pub fn tune(spec: &TuneSpec, threads: usize, progress: &dyn Progress) -> Result<
             .iter()
             .filter_map(|m| m.as_ref().ok().cloned())
             .collect();
-        let mut got = means(&ok, &spec.train, spec.mode, &names, spec, threads, progress)
+        let mut got = means(&ok, &spec.train, spec.mode, &names, spec, &workers)
             .unwrap_or_else(|e| vec![Err(e.to_string()); ok.len()])
             .into_iter();
         points
@@ -282,7 +296,7 @@ pub fn tune(spec: &TuneSpec, threads: usize, progress: &dyn Progress) -> Result<
     })?;
     let points = [start.clone(), evaluations[best].u.clone()];
     let tables = [&spec.train, &spec.validate]
-        .map(|scenarios| table(spec, &names, &cons, &points, scenarios, threads, progress));
+        .map(|scenarios| table(spec, &names, &cons, &points, scenarios, &workers));
     let [training, validation] = tables;
     Ok(Tuned {
         space: spec.space.clone(),
@@ -361,8 +375,7 @@ fn table(
     cons: &[usize],
     points: &[Vec<f64>; 2],
     scenarios: &[Scenario],
-    threads: usize,
-    progress: &dyn Progress,
+    workers: &Workers<'_>,
 ) -> Result<Vec<Row>, StudyError> {
     let base = Model::resolve(spec.model_file, &spec.sets)
         .map_err(|e| StudyError::input("--model/--set", "", e))?;
@@ -373,17 +386,14 @@ fn table(
         Mode::Passive,
         names,
         spec,
-        threads,
-        progress,
+        workers,
     )?
     .remove(0);
     let models: Vec<Model> = points
         .iter()
         .map(|u| spec.space.model(spec.model_file, &spec.sets, u))
         .collect::<Result<_, _>>()?;
-    let tuned = means(
-        &models, scenarios, spec.mode, names, spec, threads, progress,
-    )?;
+    let tuned = means(&models, scenarios, spec.mode, names, spec, workers)?;
     let reference = passive.as_ref().ok().cloned();
     for (system, mode, r) in [("passive", Mode::Passive, passive.clone())]
         .into_iter()
