@@ -1,6 +1,7 @@
-//! The runs of a design study (`tune`, `sensitivity`): every model (a point of a parameter
-//! space) on every scenario (a road seed) in every mode, on the batch pool, their metrics back
-//! in a fixed order. Nothing is recorded: the metrics accumulate inside each run.
+//! The runs of a design study (`tune`, `sensitivity`, `reproduce`'s reachability sample and
+//! control study): every model (a point of a parameter space) on every scenario (a road seed)
+//! in every mode, on the batch pool, in lanes, their metrics back in a fixed order. Nothing is
+//! recorded: the metrics accumulate inside each run.
 
 use crate::batch::{self, BlockRun, PoolError, RunFailure};
 use crate::metrics::RunMetrics;
