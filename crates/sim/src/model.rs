@@ -101,6 +101,7 @@ impl Model {
         }
         for set in sets {
             let (key, value) = parse_set(set)?;
+            let (key, value) = element_set(&merged, set, key, value)?;
             let mut patch = value;
             for part in key.rsplit('.') {
                 let mut t = toml::map::Map::new();
@@ -173,6 +174,46 @@ fn read_model_text(name: &str, text: &str) -> Result<Value, ModelError> {
     } else {
         toml::from_str(text).map_err(|e| err(e.to_string()))
     }
+}
+
+/// An override of one element of an array, `fuzzy.k_u.0=200` (index from 0), as the override
+/// of the whole array with that element replaced; any other override as it is.
+fn element_set(
+    merged: &Value,
+    set: &str,
+    key: String,
+    value: Value,
+) -> Result<(String, Value), ModelError> {
+    let Some((array_key, index)) = key.rsplit_once('.') else {
+        return Ok((key, value));
+    };
+    let Ok(index) = index.trim().parse::<usize>() else {
+        return Ok((key, value));
+    };
+    let found = array_key.split('.').try_fold(merged, |v, part| {
+        v.as_table().and_then(|t| t.get(part.trim()))
+    });
+    let Some(Value::Array(items)) = found else {
+        return Err(ModelError::Set {
+            set: set.into(),
+            why: format!(
+                "`{array_key}` is not an array, so `.{index}` cannot index it; set the key itself"
+            ),
+        });
+    };
+    if index >= items.len() {
+        return Err(ModelError::Set {
+            set: set.into(),
+            why: format!(
+                "`{array_key}` has {} elements: the index is 0 to {}",
+                items.len(),
+                items.len().saturating_sub(1)
+            ),
+        });
+    }
+    let mut items = items.clone();
+    items[index] = value;
+    Ok((array_key.to_string(), Value::Array(items)))
 }
 
 /// Splits `a.b.c=value`, reading the value as TOML (a bare word is a string).

@@ -87,3 +87,22 @@ fn malformed_set_is_explained() {
         .to_string();
     assert!(msg.contains("dotted.key=value"), "{msg}");
 }
+
+#[test]
+fn set_overrides_one_element_of_an_array_and_names_the_bounds() {
+    let m = Model::resolve(None, &sets(&["fuzzy.k_u.1=-50", "fuzzy.k_u.2=-300.5"])).unwrap();
+    let d = Model::default();
+    assert_eq!(m.fuzzy.k_u[0], d.fuzzy.k_u[0]);
+    assert_eq!(m.fuzzy.k_u[1], -50.0);
+    assert_eq!(m.fuzzy.k_u[2], -300.5);
+    let msg = Model::resolve(None, &sets(&["fuzzy.k_u.3=1"]))
+        .unwrap_err()
+        .to_string();
+    assert!(msg.contains("fuzzy.k_u") && msg.contains("0 to 2"), "{msg}");
+    let msg = Model::resolve(None, &sets(&["leg.body.mass.0=1"]))
+        .unwrap_err()
+        .to_string();
+    assert!(msg.contains("`leg.body.mass` is not an array"), "{msg}");
+    // A bad element value is refused like a bad value of the whole array.
+    assert!(Model::resolve(None, &sets(&["fuzzy.k_u.0=fast"])).is_err());
+}

@@ -125,8 +125,8 @@ impl Tuned {
     }
 }
 
-/// The unit coordinates of `model`'s current values of the space's keys: a number mapped
-/// into the range (clamped to it), a choice to its level; ½ where the key has no value.
+/// The unit coordinates of `model`'s current values of the space's keys (an array's element
+/// by its index, `fuzzy.k_u.0`): a number mapped into the range (clamped to it), a choice to its level; ½ where the key has no value.
 pub fn start_point(space: &ParamSpace, model: &Model) -> Vec<f64> {
     let value = toml::Value::try_from(model).ok();
     space
@@ -134,8 +134,12 @@ pub fn start_point(space: &ParamSpace, model: &Model) -> Vec<f64> {
         .iter()
         .map(|p| {
             let mut v = value.as_ref();
-            for part in p.key.split('.') {
-                v = v.and_then(|t| t.get(part.trim()));
+            for part in p.key.split('.').map(str::trim) {
+                // An array's element by its index (`fuzzy.k_u.0`), as `--set` takes it.
+                v = v.and_then(|t| match (t, part.parse::<usize>()) {
+                    (toml::Value::Array(a), Ok(i)) => a.get(i),
+                    _ => t.get(part),
+                });
             }
             match (&p.axis, v) {
                 (Axis::Range { lo, hi, log, .. }, Some(v)) => {
@@ -440,4 +444,33 @@ fn table(
         });
     }
     Ok(rows)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_start_is_the_models_values_array_elements_included() {
+        let space = ParamSpace::parse(
+            &[
+                "fuzzy.k_u.1=-700..-5".into(),
+                "fuzzy.k_e=0.03..3:log".into(),
+                "pid.foot.kp=0..240".into(),
+            ],
+            None,
+            &[],
+        )
+        .unwrap();
+        let model = Model::default();
+        let u = start_point(&space, &model);
+        let lin = |x: f64, lo: f64, hi: f64| (x - lo) / (hi - lo);
+        assert!(
+            (u[0] - lin(model.fuzzy.k_u[1], -700.0, -5.0)).abs() < 1e-12,
+            "{u:?}"
+        );
+        let log = (model.fuzzy.k_e / 0.03).ln() / 100f64.ln();
+        assert!((u[1] - log).abs() < 1e-12, "{u:?}");
+        assert!((u[2] - 0.5).abs() < 1e-12, "{u:?}");
+    }
 }
