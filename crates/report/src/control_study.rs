@@ -37,7 +37,12 @@ const TYRE_LOAD_RMS: usize = 2;
 
 /// The tuned model files, each for one mode: (mode, file under the repository, its text).
 /// Each is read on top of the paper's model; the command that wrote it is in the file.
-pub const TUNED: [(Mode, &str, &str); 2] = [
+pub const TUNED: [(Mode, &str, &str); 3] = [
+    (
+        Mode::Fuzzy,
+        "data/tuned/fuzzy-class-c-60.toml",
+        include_str!("../../../data/tuned/fuzzy-class-c-60.toml"),
+    ),
     (
         Mode::Pid,
         "data/tuned/pid-class-c-60.toml",

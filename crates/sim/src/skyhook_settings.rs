@@ -35,7 +35,7 @@ impl Default for SkyhookSettings {
         Self {
             c_sky: 5170.0,
             c_ground: 1000.0,
-            blend: 0.8,
+            blend: 0.99,
             velocity: VelocitySource::Integrated,
             cutoff_hz: 2.0,
         }
