@@ -63,8 +63,8 @@ pub fn tuned_models() -> Result<Vec<(Mode, &'static str, Model)>, ReportError> {
         .collect()
 }
 
-/// The first road seed of the study: the tuned settings (the embedded ones of `skyhook` and
-/// `lqr`, the files of [`TUNED`]) were tuned on seeds 1–4, so the study runs on held-out roads.
+/// The first road seed of the study: the tuned settings (the embedded ones of `skyhook`,
+/// `hybrid` and `lqr`, the files of [`TUNED`]) were tuned on seeds 1–4, so the study runs on held-out roads.
 pub const CONTROL_FIRST_SEED: u64 = 5;
 
 /// How the study is run.
@@ -284,8 +284,8 @@ pub fn control_section(rows: &[ControlRow], config: &ControlStudyConfig) -> Vec<
         Block::Para(format!(
             "Every controller mode, the paper's fuzzy and PID with their paper settings, and \
              after them each mode on its tuned model file (`kangaroo tune`, the command in the \
-             file; tuned on class C at 60 km/h, seeds 1–4; the embedded `skyhook` and `lqr` \
-             settings are tuned the same way, and the LQR's cost is on the Wk-weighted \
+             file; tuned on class C at 60 km/h, seeds 1–4; the embedded `skyhook`, `hybrid` \
+             and `lqr` settings are tuned the same way, and the LQR's cost is on the Wk-weighted \
              acceleration, the file `lqr-flat` its flat-cost counterpart), beside \
              `passive` (no muscles) and `bias` (muscles fitted and held at their bias pressure, \
              never commanded: the plant the active modes control). ISO 8608 roads, `band={}`, \
