@@ -4,7 +4,7 @@
 
 use crate::error::ReportError;
 use crate::figures::draw::{Axes, Layout, svg};
-use crate::figures::panel::Stroke;
+use crate::figures::panel::{Stroke, on_axis, scatter_axis};
 use crate::figures::{Panel, Series};
 use crate::frontier::{Frontier, SystemPoint};
 use crate::output_dir::OutputDir;
@@ -150,20 +150,13 @@ impl Frontier {
 
     /// The plot: the curve and every point, body-acceleration RMS over tyre-load RMS.
     pub fn panel(&self) -> Panel {
-        let mut xs: Vec<f64> = self
-            .curve
-            .iter()
-            .map(|p| p.dynamic_tyre_load_rms_n)
-            .chain(self.points.iter().map(|p| p.dynamic_tyre_load_rms_n))
-            .filter(|x| x.is_finite())
-            .collect();
-        xs.sort_by(f64::total_cmp);
-        xs.dedup();
-        let at = |pts: &[(f64, f64)]| -> Vec<f64> {
-            xs.iter()
-                .map(|x| pts.iter().find(|p| p.0 == *x).map_or(f64::NAN, |p| p.1))
-                .collect()
-        };
+        let xs = scatter_axis(
+            self.curve
+                .iter()
+                .map(|p| p.dynamic_tyre_load_rms_n)
+                .chain(self.points.iter().map(|p| p.dynamic_tyre_load_rms_n)),
+        );
+        let at = |pts: &[(f64, f64)]| on_axis(&xs, pts);
         let curve: Vec<(f64, f64)> = self
             .curve
             .iter()

@@ -5,7 +5,7 @@
 
 use crate::error::ReportError;
 use crate::figures::draw::{Axes, Layout, svg};
-use crate::figures::panel::Stroke;
+use crate::figures::panel::{Stroke, on_axis, scatter_axis};
 use crate::figures::{Panel, Series};
 use crate::output_dir::OutputDir;
 use kangaroo_study::pareto::FrontPoint;
@@ -127,33 +127,18 @@ impl ParetoFront<'_> {
             .map(|p| point(&p.tuned.validation, 0))
             .into_iter()
             .collect();
-        let mut xs: Vec<f64> = front
-            .iter()
-            .chain(&passive)
-            .map(|p| p.0)
-            .filter(|x| x.is_finite())
-            .collect();
-        xs.sort_by(f64::total_cmp);
-        xs.dedup();
-        let at = |pts: &[(f64, f64)]| -> Vec<f64> {
-            xs.iter()
-                .map(|x| pts.iter().find(|p| p.0 == *x).map_or(f64::NAN, |p| p.1))
+        let xs = scatter_axis(front.iter().chain(&passive).map(|p| p.0));
+        let at = |pts: &[(f64, f64)]| on_axis(&xs, pts);
+        // The front's points whose bound was met on the training seeds, or not.
+        let met = |feasible: bool| -> Vec<(f64, f64)> {
+            self.points
+                .iter()
+                .zip(&front)
+                .filter(|(p, _)| p.tuned.best().feasible == feasible)
+                .map(|(_, xy)| *xy)
                 .collect()
         };
-        let feasible: Vec<(f64, f64)> = self
-            .points
-            .iter()
-            .zip(&front)
-            .filter(|(p, _)| p.tuned.best().feasible)
-            .map(|(_, xy)| *xy)
-            .collect();
-        let infeasible: Vec<(f64, f64)> = self
-            .points
-            .iter()
-            .zip(&front)
-            .filter(|(p, _)| !p.tuned.best().feasible)
-            .map(|(_, xy)| *xy)
-            .collect();
+        let (feasible, infeasible) = (met(true), met(false));
         let mode = self
             .points
             .first()

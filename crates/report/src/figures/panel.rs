@@ -63,6 +63,22 @@ pub struct Span {
     pub mark: Mark,
 }
 
+/// A shared x axis for scattered points: every finite x of `xs`, sorted, each once.
+pub fn scatter_axis(xs: impl IntoIterator<Item = f64>) -> Vec<f64> {
+    let mut xs: Vec<f64> = xs.into_iter().filter(|x| x.is_finite()).collect();
+    xs.sort_by(f64::total_cmp);
+    xs.dedup();
+    xs
+}
+
+/// The y of points `(x, y)` on the axis `xs` of [`scatter_axis`]: at each x the first point's y
+/// there, NaN (nothing drawn) where none is.
+pub fn on_axis(xs: &[f64], points: &[(f64, f64)]) -> Vec<f64> {
+    xs.iter()
+        .map(|x| points.iter().find(|p| p.0 == *x).map_or(f64::NAN, |p| p.1))
+        .collect()
+}
+
 /// A panel of a figure.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Panel {
