@@ -26,6 +26,59 @@ pub struct Global {
     pub sets: Vec<String>,
 }
 
+impl Global {
+    /// The global options as the command line gives them, in order, on either side of the
+    /// subcommand: clap hands an option marked `global` that is given both before and after
+    /// the subcommand only the values after it (clap-rs/clap#1570), which would drop
+    /// `kangaroo --set a=1 simulate --set b=2`'s first override without a word. `args` is the
+    /// whole command line, program name first; `parsed` what clap made of it. A `--model`
+    /// given twice, one on each side, is an error, as it is on one side.
+    pub fn from_command_line(
+        args: impl IntoIterator<Item = std::ffi::OsString>,
+        parsed: Global,
+    ) -> Result<Global, String> {
+        let mut sets = Vec::new();
+        let mut models = Vec::new();
+        let mut args = args
+            .into_iter()
+            .skip(1)
+            .map(|a| a.to_string_lossy().into_owned());
+        while let Some(a) = args.next() {
+            let (flag, inline) = match a.split_once('=') {
+                Some((f, v)) => (f.to_string(), Some(v.to_string())),
+                None => (a.clone(), None),
+            };
+            let into = match flag.as_str() {
+                "--" => break,
+                "--set" => &mut sets,
+                "--model" => &mut models,
+                _ => continue,
+            };
+            if let Some(v) = inline.or_else(|| args.next()) {
+                into.push(v);
+            }
+        }
+        if models.len() > 1 {
+            return Err(format!(
+                "--model is given {} times ({}): give one model file, and --set for the keys \
+                 to change on top of it",
+                models.len(),
+                models.join(", ")
+            ));
+        }
+        // What clap parsed stands unless the command line holds more of it (the values of
+        // both sides of the subcommand).
+        Ok(Global {
+            model: parsed.model.or_else(|| models.pop().map(PathBuf::from)),
+            sets: if sets.len() > parsed.sets.len() {
+                sets
+            } else {
+                parsed.sets
+            },
+        })
+    }
+}
+
 /// Subcommands.
 #[derive(Debug, Subcommand)]
 pub enum Command {

@@ -65,7 +65,14 @@ fn default_sigpipe() {}
 
 fn main() -> ExitCode {
     default_sigpipe();
-    let cli = args::Cli::parse();
+    let mut cli = args::Cli::parse();
+    cli.global = match args::Global::from_command_line(std::env::args_os(), cli.global) {
+        Ok(g) => g,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::from(2);
+        }
+    };
     let result = match &cli.command {
         args::Command::Model(a) => model_cmd::run(&cli.global, a),
         args::Command::Modes(a) => modes_cmd::run(&cli.global, a),

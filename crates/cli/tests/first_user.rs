@@ -725,3 +725,46 @@ fn an_ensemble_with_an_unstable_grid_point_is_refused_unless_allowed() {
     assert!(o.status.success(), "{}", stderr(&o));
     std::fs::remove_dir_all(&out).ok();
 }
+
+#[test]
+fn global_options_on_both_sides_of_the_subcommand_all_apply_in_order() {
+    // Was: the overrides before the subcommand were dropped without a word when the
+    // subcommand had its own.
+    let o = kangaroo(&[
+        "--set",
+        "leg.body.mass=500",
+        "--set=fuzzy.k_u.1=-80",
+        "model",
+        "--format",
+        "json",
+        "--set",
+        "solver.step=0.001",
+        "--set",
+        "leg.body.mass=510",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let m: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(m["leg"]["body"]["mass"], 510.0, "the later override wins");
+    assert_eq!(m["fuzzy"]["k_u"][1], -80.0);
+    assert_eq!(m["solver"]["step"], 0.001);
+    let file = scratch("two-models");
+    std::fs::create_dir_all(&file).unwrap();
+    let a = file.join("a.toml");
+    std::fs::write(&a, "[leg.body]\nmass = 400.0\n").unwrap();
+    let a = a.to_str().unwrap();
+    let o = kangaroo(&["--model", a, "model", "--model", a]);
+    refused(&o, &["--model is given 2 times", "--set"]);
+    let o = kangaroo(&[
+        "--model",
+        a,
+        "model",
+        "--format",
+        "json",
+        "--set",
+        "solver.step=0.001",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let m: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(m["leg"]["body"]["mass"], 400.0);
+    assert_eq!(m["solver"]["step"], 0.001);
+}

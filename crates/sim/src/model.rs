@@ -176,44 +176,81 @@ fn read_model_text(name: &str, text: &str) -> Result<Value, ModelError> {
     }
 }
 
-/// An override of one element of an array, `fuzzy.k_u.0=200` (index from 0), as the override
-/// of the whole array with that element replaced; any other override as it is.
+/// An override of one element of an array, `fuzzy.k_u.0=200` or `pid.output_limits.0.1=500`
+/// (indices from 0), as the override of the whole array with that element replaced; any other
+/// override as it is (a misspelt key before an index then gets the usual unknown-key error).
 fn element_set(
     merged: &Value,
     set: &str,
     key: String,
     value: Value,
 ) -> Result<(String, Value), ModelError> {
-    let Some((array_key, index)) = key.rsplit_once('.') else {
+    let parts: Vec<&str> = key.split('.').map(str::trim).collect();
+    let is_index = |p: &str| {
+        let digits = p.strip_prefix('-').unwrap_or(p);
+        !digits.is_empty() && digits.bytes().all(|b| b.is_ascii_digit())
+    };
+    let Some(k) = parts.iter().position(|p| is_index(p)) else {
         return Ok((key, value));
     };
-    let Ok(index) = index.trim().parse::<usize>() else {
+    let array_key = parts[..k].join(".");
+    let Some(found) = parts[..k]
+        .iter()
+        .try_fold(merged, |v, part| v.as_table().and_then(|t| t.get(*part)))
+    else {
         return Ok((key, value));
     };
-    let found = array_key.split('.').try_fold(merged, |v, part| {
-        v.as_table().and_then(|t| t.get(part.trim()))
-    });
-    let Some(Value::Array(items)) = found else {
-        return Err(ModelError::Set {
-            set: set.into(),
-            why: format!(
-                "`{array_key}` is not an array, so `.{index}` cannot index it; set the key itself"
-            ),
-        });
+    let fail = |why: String| ModelError::Set {
+        set: set.into(),
+        why,
     };
-    if index >= items.len() {
-        return Err(ModelError::Set {
-            set: set.into(),
-            why: format!(
-                "`{array_key}` has {} elements: the index is 0 to {}",
+    if !found.is_array() {
+        return Err(fail(format!(
+            "`{array_key}` is not an array, so `.{}` cannot index it; set the key itself",
+            parts[k]
+        )));
+    }
+    let replaced = replace_element(found, &array_key, &parts[k..], value).map_err(fail)?;
+    Ok((array_key, replaced))
+}
+
+/// `array` with the element at the path of indices `indices` replaced by `value` (an integer
+/// taken as a float where the element is one); `name` is the array's key, for messages.
+fn replace_element(
+    array: &Value,
+    name: &str,
+    indices: &[&str],
+    value: Value,
+) -> Result<Value, String> {
+    let Some((first, rest)) = indices.split_first() else {
+        return match (array, value) {
+            (Value::Float(_), Value::Integer(i)) => Ok(Value::Float(i as f64)),
+            (old, new) if std::mem::discriminant(old) == std::mem::discriminant(&new) => Ok(new),
+            (old, new) => Err(format!(
+                "`{name}` = {new} is not allowed: expected a {} like the present {old}",
+                old.type_str()
+            )),
+        };
+    };
+    let Value::Array(items) = array else {
+        return Err(format!(
+            "`{name}` is not an array, so `.{first}` cannot index it; set `{name}` itself"
+        ));
+    };
+    let index = first
+        .parse::<usize>()
+        .ok()
+        .filter(|&i| i < items.len())
+        .ok_or_else(|| {
+            format!(
+                "`{name}` has {} elements: the index is 0 to {}, not {first}",
                 items.len(),
                 items.len().saturating_sub(1)
-            ),
-        });
-    }
+            )
+        })?;
     let mut items = items.clone();
-    items[index] = value;
-    Ok((array_key.to_string(), Value::Array(items)))
+    items[index] = replace_element(&items[index], &format!("{name}.{index}"), rest, value)?;
+    Ok(Value::Array(items))
 }
 
 /// Splits `a.b.c=value`, reading the value as TOML (a bare word is a string).

@@ -103,6 +103,26 @@ fn set_overrides_one_element_of_an_array_and_names_the_bounds() {
         .unwrap_err()
         .to_string();
     assert!(msg.contains("`leg.body.mass` is not an array"), "{msg}");
-    // A bad element value is refused like a bad value of the whole array.
-    assert!(Model::resolve(None, &sets(&["fuzzy.k_u.0=fast"])).is_err());
+    // A bad element value is refused, naming the element and the type it takes.
+    let msg = Model::resolve(None, &sets(&["fuzzy.k_u.0=fast"]))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        msg.contains("`fuzzy.k_u.0` = \"fast\"") && msg.contains("float"),
+        "{msg}"
+    );
+    let msg = Model::resolve(None, &sets(&["fuzzy.k_u.-1=1"]))
+        .unwrap_err()
+        .to_string();
+    assert!(msg.contains("0 to 2, not -1"), "{msg}");
+    // An element of an element; a misspelt key before an index is an unknown key.
+    let m = Model::resolve(None, &sets(&["pid.output_limits.0.1=500"])).unwrap();
+    assert_eq!(m.pid.output_limits[0], [d.pid.output_limits[0][0], 500.0]);
+    let msg = Model::resolve(None, &sets(&["fuzzy.k_ux.1=3"]))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        msg.contains("fuzzy.k_u") && !msg.contains("not an array"),
+        "{msg}"
+    );
 }
