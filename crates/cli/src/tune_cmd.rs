@@ -11,7 +11,7 @@ use kangaroo_study::nelder_mead::Options;
 use kangaroo_study::objective::{Constraint, metric_name, metric_names};
 use kangaroo_study::param_space::ParamSpace;
 use kangaroo_study::pareto::{pareto, parse_sweep};
-use kangaroo_study::tune::{Row, TuneSpec, Tuned, tune};
+use kangaroo_study::tune::{Row, TuneSpec, Tuned, start_outside, tune};
 use kangaroo_study::{Bar, StudyError};
 use std::path::{Path, PathBuf};
 
@@ -114,6 +114,12 @@ pub fn run(g: &Global, a: &TuneArgs) -> Result<(), Failure> {
     let model = crate::model_cmd::resolve(g)?;
     let mode = Mode::parse(&a.mode)?;
     let space = ParamSpace::parse(&a.param, file, &g.sets).map_err(input)?;
+    for (key, x) in start_outside(&space, &model) {
+        eprintln!(
+            "note: the model's {key} = {x} lies outside its --param range: the search starts \
+             from the range's nearest end"
+        );
+    }
     let names = metric_names(&kangaroo_sim::run::stop_names(&model));
     let objective = metric_name("--objective", &a.objective, &names).map_err(input)?;
     let constraints = a
@@ -128,6 +134,21 @@ pub fn run(g: &Global, a: &TuneArgs) -> Result<(), Failure> {
         .map(|p| parse_sweep(p, &names))
         .transpose()
         .map_err(input)?;
+    if let Some(sweep) = &sweep {
+        let metric = &sweep[0].metric;
+        if *metric == objective {
+            eprintln!(
+                "note: --pareto bounds the objective {objective} itself: a bound above its \
+                 unbounded minimum does not change the result"
+            );
+        }
+        for c in constraints.iter().filter(|c| c.metric == *metric) {
+            eprintln!(
+                "note: --constraint \"{}\" is replaced by each bound of --pareto (on the same metric)",
+                c.text
+            );
+        }
+    }
     if a.max_evals < 1 {
         return Err(Failure::Input(anyhow!(
             "--max-evals {}: give at least 1 (each point runs every training seed)",

@@ -47,6 +47,11 @@ fn bad_flags_exit_with_code_2_naming_the_flag() {
             "at least two bounds",
         ),
         ("--pareto", "dynamic_tyre_load_rms<=1,2", "did you mean"),
+        (
+            "--pareto",
+            "dynamic_tyre_load_rms_n<=1,,2",
+            "bound 2 is empty",
+        ),
     ] {
         // `--mode` is required: given once, with the bad value or a good one.
         let (mode, other, other_value) = if flag == "--mode" {
@@ -180,6 +185,8 @@ fn a_front_loosens_its_bound_without_losing_comfort_on_the_training_seeds() {
         PARAM,
         "--pareto",
         &sweep,
+        "--constraint",
+        "dynamic_tyre_load_rms_n<=1.1*passive",
         "--duration",
         "0.5",
         "--train-seeds",
@@ -193,7 +200,12 @@ fn a_front_loosens_its_bound_without_losing_comfort_on_the_training_seeds() {
         dir.to_str().unwrap(),
     ]);
     let text = String::from_utf8_lossy(&o.stdout).to_string();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    assert!(
+        err.contains("--constraint \"dynamic_tyre_load_rms_n<=1.1*passive\" is replaced"),
+        "{err}"
+    );
     let csv = std::fs::read_to_string(dir.join("pareto.csv")).unwrap();
     let lines: Vec<&str> = csv.lines().collect();
     assert_eq!(lines.len(), 2 + bounds.len(), "{csv}");

@@ -41,7 +41,14 @@ pub fn parse_sweep(text: &str, metrics: &[String]) -> Result<Vec<Constraint>, St
     };
     let metric = crate::objective::metric_name("--pareto", metric.trim(), metrics)?;
     let bounds: Vec<&str> = list.split(',').map(str::trim).collect();
-    if bounds.len() < 2 || bounds.iter().any(|b| b.is_empty()) {
+    if let Some(i) = bounds.iter().position(|b| b.is_empty()) {
+        return Err(bad(format!(
+            "bound {} is empty: give the bounds separated by single commas, e.g. \
+             `dynamic_tyre_load_rms_n<=0.9*passive,1.1*passive,1.3*passive`",
+            i + 1
+        )));
+    }
+    if bounds.len() < 2 {
         return Err(bad("give at least two bounds, separated by commas, e.g. \
              `dynamic_tyre_load_rms_n<=0.9*passive,1.1*passive,1.3*passive`"
             .into()));

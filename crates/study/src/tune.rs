@@ -126,44 +126,65 @@ impl Tuned {
 }
 
 /// The unit coordinates of `model`'s current values of the space's keys (an array's element
-/// by its index, `fuzzy.k_u.0`): a number mapped into the range (clamped to it), a choice to its level; ½ where the key has no value.
+/// by its index, `fuzzy.k_u.0`): a number mapped into the range (clamped to it), a choice to
+/// its level; ½ where the key has no value.
 pub fn start_point(space: &ParamSpace, model: &Model) -> Vec<f64> {
     let value = toml::Value::try_from(model).ok();
     space
         .params
         .iter()
-        .map(|p| {
-            let mut v = value.as_ref();
-            for part in p.key.split('.').map(str::trim) {
-                // An array's element by its index (`fuzzy.k_u.0`), as `--set` takes it.
-                v = v.and_then(|t| match (t, part.parse::<usize>()) {
-                    (toml::Value::Array(a), Ok(i)) => a.get(i),
-                    _ => t.get(part),
-                });
-            }
-            match (&p.axis, v) {
-                (Axis::Range { lo, hi, log, .. }, Some(v)) => {
-                    let x = v.as_float().or_else(|| v.as_integer().map(|i| i as f64));
-                    match x {
-                        Some(x) if *log && x > 0.0 => (x.ln() - lo.ln()) / (hi.ln() - lo.ln()),
-                        Some(x) if !*log => (x - lo) / (hi - lo),
-                        _ => 0.5,
-                    }
-                    .clamp(0.0, 1.0)
-                }
-                (Axis::Choice(c), Some(v)) => {
-                    let s = v
-                        .as_str()
-                        .map(str::to_string)
-                        .unwrap_or_else(|| v.to_string());
-                    c.iter()
-                        .position(|x| *x == s)
-                        .map_or(0.5, |i| (i as f64 + 0.5) / c.len() as f64)
-                }
+        .map(|p| match (&p.axis, current(value.as_ref(), &p.key)) {
+            (Axis::Range { lo, hi, log, .. }, Some(v)) => match number(v) {
+                Some(x) if *log && x > 0.0 => (x.ln() - lo.ln()) / (hi.ln() - lo.ln()),
+                Some(x) if !*log => (x - lo) / (hi - lo),
                 _ => 0.5,
             }
+            .clamp(0.0, 1.0),
+            (Axis::Choice(c), Some(v)) => {
+                let s = v
+                    .as_str()
+                    .map(str::to_string)
+                    .unwrap_or_else(|| v.to_string());
+                c.iter()
+                    .position(|x| *x == s)
+                    .map_or(0.5, |i| (i as f64 + 0.5) / c.len() as f64)
+            }
+            _ => 0.5,
         })
         .collect()
+}
+
+/// The keys whose value in `model` lies outside their `--param` range, with that value: the
+/// search starts from the range's nearest end instead ([`start_point`]).
+pub fn start_outside(space: &ParamSpace, model: &Model) -> Vec<(String, f64)> {
+    let value = toml::Value::try_from(model).ok();
+    space
+        .params
+        .iter()
+        .filter_map(
+            |p| match (&p.axis, current(value.as_ref(), &p.key).and_then(number)) {
+                (Axis::Range { lo, hi, .. }, Some(x)) if x < lo.min(*hi) || x > lo.max(*hi) => {
+                    Some((p.key.clone(), x))
+                }
+                _ => None,
+            },
+        )
+        .collect()
+}
+
+/// The value of dotted `key` in `model` (an array's element by its index, as `--set` takes it).
+fn current<'a>(model: Option<&'a toml::Value>, key: &str) -> Option<&'a toml::Value> {
+    key.split('.')
+        .map(str::trim)
+        .try_fold(model?, |t, part| match (t, part.parse::<usize>()) {
+            (toml::Value::Array(a), Ok(i)) => a.get(i),
+            _ => t.get(part),
+        })
+}
+
+/// A TOML number as `f64`.
+fn number(v: &toml::Value) -> Option<f64> {
+    v.as_float().or_else(|| v.as_integer().map(|i| i as f64))
 }
 
 /// Where a tuning's runs go: the pool's threads, the progress, and the road tables kept for
@@ -472,5 +493,13 @@ mod tests {
         let log = (model.fuzzy.k_e / 0.03).ln() / 100f64.ln();
         assert!((u[1] - log).abs() < 1e-12, "{u:?}");
         assert!((u[2] - 0.5).abs() < 1e-12, "{u:?}");
+        // pid.foot.kp = 120 lies inside 0..240, k_u.1 = -66.7 inside -700..-5; a range of the
+        // wrong sign is named.
+        assert!(start_outside(&space, &model).is_empty());
+        let wrong = ParamSpace::parse(&["fuzzy.k_u.1=5..700".into()], None, &[]).unwrap();
+        assert_eq!(
+            start_outside(&wrong, &model),
+            vec![("fuzzy.k_u.1".to_string(), model.fuzzy.k_u[1])]
+        );
     }
 }
