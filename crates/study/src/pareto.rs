@@ -130,10 +130,8 @@ mod tests {
                 "dynamic_tyre_load_rms_n<=1.1*passive",
                 "at least two bounds",
             ),
-            (
-                "dynamic_tyre_load_rms_n<=1.1*passive,",
-                "at least two bounds",
-            ),
+            ("dynamic_tyre_load_rms_n<=1.1*passive,", "bound 2 is empty"),
+            ("dynamic_tyre_load_rms_n<=1,,2", "bound 2 is empty"),
             ("dynamic_tyre_load_rms_n<=1,x*passive", "bound `x*passive`"),
             ("dynamic_tyre_load_rms_n<=1,1", "given twice"),
             (
