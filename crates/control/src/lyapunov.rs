@@ -5,17 +5,28 @@
 //! Control: Linear Quadratic Methods*, 1990, §2.3); with `Aᵀ` in place of `A` the same equation
 //! gives a quadratic cost `∫ xᵀ Q x dt`.
 //!
-//! Solved through its Kronecker form `(I ⊗ A + A ⊗ I) vec X = −vec Q` (Horn and Johnson,
-//! *Topics in Matrix Analysis*, §4.4) by an LU factorisation: exact up to rounding and the right
-//! size for this project's state dimensions (at most a few tens, so at most ~10⁵ unknowns'
-//! worth of work per solve). The equation has a unique solution unless two eigenvalues of `A`
-//! sum to zero.
+//! Solved by the Bartels–Stewart method (Bartels and Stewart, *Solution of the matrix
+//! equation AX + XB = C*, Comm. ACM 15, 1972; Golub and Van Loan, *Matrix Computations*,
+//! §7.6.3) on the complex Schur form `A = U T Uᴴ` (`T` upper triangular): `T Y + Y Tᴴ = −Uᴴ Q U`
+//! is solved entry by entry from the bottom right,
+//! `Y_ij = (−C_ij − Σ_{k>i} T_ik Y_kj − Σ_{k>j} Y_ik conj(T_jk)) / (T_ii + conj(T_jj))`, and
+//! `X = U Y Uᴴ`: O(n³), where the Kronecker form `(I ⊗ A + A ⊗ I) vec X = −vec Q` (Horn and
+//! Johnson, *Topics in Matrix Analysis*, §4.4) costs O(n⁶). The equation has a unique
+//! solution unless two eigenvalues of `A` sum to zero (a divisor `T_ii + conj(T_jj)` of zero).
+//! The Schur iteration is bounded; should it not converge, a system of at most
+//! [`KRONECKER_DIM`] states is solved in the Kronecker form by LU instead.
 
 use crate::ControlError;
-use nalgebra::DMatrix;
+use nalgebra::{Complex, DMatrix};
 
-/// Largest state dimension [`lyapunov`] accepts (its Kronecker system has n² unknowns).
-pub const MAX_LYAPUNOV_DIM: usize = 40;
+type Complex64 = Complex<f64>;
+
+/// Largest state dimension [`lyapunov`] accepts.
+pub const MAX_LYAPUNOV_DIM: usize = 200;
+
+/// Largest state dimension solved in the Kronecker form when the Schur iteration does not
+/// converge (its system has n² unknowns).
+pub const KRONECKER_DIM: usize = 40;
 
 /// Solves `A X + X Aᵀ + Q = 0` for `X` (symmetric when `Q` is).
 ///
@@ -34,6 +45,63 @@ pub fn lyapunov(a: &DMatrix<f64>, q: &DMatrix<f64>) -> Result<DMatrix<f64>, Cont
             "reduce the model (fewer coordinates or no pressure states)",
         ));
     }
+    let complex = |m: &DMatrix<f64>| m.map(|v| Complex64::new(v, 0.0));
+    let singular = || {
+        ControlError::invalid(
+            "lyapunov: A",
+            "two eigenvalues summing to zero",
+            "a matrix with no two eigenvalues summing to zero (e.g. a stable one)",
+            "stabilise the system first; a marginally stable mode has no stationary covariance",
+        )
+    };
+    let Some(schur) = complex(a).try_schur(f64::EPSILON, 10_000) else {
+        if n <= KRONECKER_DIM {
+            return kronecker(a, q).map(|x| symmetrise(&x, q));
+        }
+        return Err(ControlError::invalid(
+            "lyapunov: A",
+            "no Schur form found",
+            "a well-scaled matrix",
+            "check the model the matrix was built from",
+        ));
+    };
+    let (u, t) = schur.unpack();
+    let c = u.adjoint() * complex(q) * &u;
+    // A divisor this small against T's size is an eigenvalue pair summing to zero.
+    let tiny = 1e-13 * t.norm().max(f64::MIN_POSITIVE);
+    let mut y = DMatrix::<Complex64>::zeros(n, n);
+    for j in (0..n).rev() {
+        for i in (0..n).rev() {
+            let mut s = -c[(i, j)];
+            for k in i + 1..n {
+                s -= t[(i, k)] * y[(k, j)];
+            }
+            for k in j + 1..n {
+                s -= y[(i, k)] * t[(j, k)].conj();
+            }
+            let d = t[(i, i)] + t[(j, j)].conj();
+            if d.norm() <= tiny {
+                return Err(singular());
+            }
+            y[(i, j)] = s / d;
+        }
+    }
+    let x = (&u * y * u.adjoint()).map(|v| v.re);
+    if x.iter().any(|v| !v.is_finite()) {
+        return Err(ControlError::invalid(
+            "lyapunov: solution",
+            "not finite",
+            "a well-conditioned A",
+            "check that A is stable and well scaled",
+        ));
+    }
+    Ok(symmetrise(&x, q))
+}
+
+/// `A X + X Aᵀ + Q = 0` through its Kronecker form `(I ⊗ A + A ⊗ I) vec X = −vec Q` (Horn and
+/// Johnson, *Topics in Matrix Analysis*, §4.4) by LU: O(n⁶), the fallback of [`lyapunov`].
+fn kronecker(a: &DMatrix<f64>, q: &DMatrix<f64>) -> Result<DMatrix<f64>, ControlError> {
+    let n = a.nrows();
     // Column-major vec: X[(i, j)] is unknown i + n j.
     let mut k = DMatrix::<f64>::zeros(n * n, n * n);
     for j in 0..n {
@@ -54,16 +122,7 @@ pub fn lyapunov(a: &DMatrix<f64>, q: &DMatrix<f64>) -> Result<DMatrix<f64>, Cont
             "stabilise the system first; a marginally stable mode has no stationary covariance",
         )
     })?;
-    let x = DMatrix::from_fn(n, n, |i, j| sol[(i + n * j, 0)]);
-    if x.iter().any(|v| !v.is_finite()) {
-        return Err(ControlError::invalid(
-            "lyapunov: solution",
-            "not finite",
-            "a well-conditioned A",
-            "check that A is stable and well scaled",
-        ));
-    }
-    Ok(symmetrise(&x, q))
+    Ok(DMatrix::from_fn(n, n, |i, j| sol[(i + n * j, 0)]))
 }
 
 /// `true` when every eigenvalue of `a` has a negative real part: by Lyapunov's theorem, exactly
@@ -142,15 +201,32 @@ mod tests {
     #[test]
     fn the_residual_vanishes_on_a_random_stable_system() {
         let mut s = crate::SplitMix64::new(7);
-        let n = 9;
-        let a = DMatrix::from_fn(n, n, |i, j| {
-            s.normal_pair().0 - if i == j { 6.0 } else { 0.0 }
-        });
-        let e = DMatrix::from_fn(n, 2, |_, _| s.normal_pair().0);
-        let q = &e * e.transpose();
-        let x = lyapunov(&a, &q).unwrap();
-        let r = &a * &x + &x * a.transpose() + &q;
-        assert!(r.norm() < 1e-10 * q.norm(), "{}", r.norm());
+        // Small and large random ones, and one far from normal: eigenvalues −1 … −20 with a
+        // strong coupling above the diagonal and a weak random part.
+        for (n, shift, normal) in [(9, 6.0, true), (60, 12.0, true), (20, 0.0, false)] {
+            let a = DMatrix::from_fn(n, n, |i, j| {
+                let r = s.normal_pair().0;
+                match (normal, j as i64 - i as i64) {
+                    (true, 0) => r - shift,
+                    (true, _) => r,
+                    (false, 0) => -(i as f64 + 1.0) + 0.01 * r,
+                    (false, 1) => 40.0,
+                    (false, _) => 0.01 * r,
+                }
+            });
+            // (The non-normal one is stable by construction, its eigenvalues near −1 … −20.)
+            assert!(!normal || is_stable(&a), "n = {n}");
+            let e = DMatrix::from_fn(n, 2, |_, _| s.normal_pair().0);
+            let q = &e * e.transpose();
+            let x = lyapunov(&a, &q).unwrap();
+            let r = &a * &x + &x * a.transpose() + &q;
+            let scale = a.norm() * x.norm() + q.norm();
+            assert!(r.norm() < 1e-12 * scale, "n = {n}: {}", r.norm());
+            if n <= KRONECKER_DIM {
+                let k = kronecker(&a, &q).unwrap();
+                assert!((&k - &x).norm() < 1e-8 * x.norm(), "n = {n}");
+            }
+        }
     }
 
     #[test]
