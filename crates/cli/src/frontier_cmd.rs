@@ -10,6 +10,7 @@ use anyhow::anyhow;
 use clap::Args;
 use kangaroo_report::frontier::{frontier, road_noise};
 use kangaroo_road::RoadSpec;
+use kangaroo_sim::lqr_settings::AccWeighting;
 use std::path::PathBuf;
 
 /// `kangaroo frontier`.
@@ -21,6 +22,11 @@ pub struct FrontierArgs {
     /// Vehicle speed [km/h].
     #[arg(long, default_value_t = 60.0)]
     pub speed: f64,
+    /// The acceleration of the comfort axis: `flat` (the acceleration itself) or `wk` (its ISO
+    /// 2631-1 `Wk`-weighted form a_w, the regulators' cost weighted the same way; measured
+    /// points read `body_acc_wk_rms_mps2`).
+    #[arg(long, value_enum, default_value_t = Weighted::Flat)]
+    pub acc_weighting: Weighted,
     /// Points on the frontier (tyre-load weights, log-spaced).
     #[arg(long, default_value_t = 25)]
     pub points: usize,
@@ -31,6 +37,15 @@ pub struct FrontierArgs {
     /// Output directory (created if missing).
     #[arg(long, default_value = "frontier")]
     pub out: PathBuf,
+}
+
+/// The acceleration of the comfort axis.
+#[derive(Debug, Clone, Copy, clap::ValueEnum)]
+pub enum Weighted {
+    /// The body acceleration itself.
+    Flat,
+    /// The ISO 2631-1 `Wk`-weighted body acceleration.
+    Wk,
 }
 
 /// Runs `kangaroo frontier`.
@@ -59,7 +74,12 @@ pub fn run(g: &Global, a: &FrontierArgs) -> Result<(), Failure> {
     };
     let road = RoadSpec::parse(&a.road).map_err(|e| anyhow!("--road `{}`: {e}", a.road))?;
     let noise = road_noise(&road, a.speed).map_err(|e| Failure::Input(e.into()))?;
-    let mut f = frontier(&model, &noise, a.points).map_err(|e| Failure::Input(e.into()))?;
+    let weighting = match a.acc_weighting {
+        Weighted::Flat => AccWeighting::Flat,
+        Weighted::Wk => AccWeighting::Wk,
+    };
+    let mut f =
+        frontier(&model, &noise, a.points, weighting).map_err(|e| Failure::Input(e.into()))?;
     if let Some((name, text)) = measured {
         let pts = f
             .measured(&name, &text)
@@ -68,8 +88,13 @@ pub fn run(g: &Global, a: &FrontierArgs) -> Result<(), Failure> {
     }
     let files = f.write(&a.out).map_err(|e| Failure::Run(e.into()))?;
     println!(
-        "LQR frontier on `{}` at {} km/h: white road velocity of intensity {:.3e} m²/s through a low-pass at {:.1} Hz; force weight {:.3e} 1/N², deflection RMS at most the passive leg's\n",
-        road, a.speed, f.road_intensity_m2ps, f.road_cutoff_hz, f.force_weight
+        "LQR frontier of {} on `{}` at {} km/h: white road velocity of intensity {:.3e} m²/s through a low-pass at {:.1} Hz; force weight {:.3e} 1/N², deflection RMS at most the passive leg's\n",
+        f.acc_column(),
+        road,
+        a.speed,
+        f.road_intensity_m2ps,
+        f.road_cutoff_hz,
+        f.force_weight
     );
     print!("{}", f.text_table());
     println!("\nwrote {} files to {}", files.len(), a.out.display());

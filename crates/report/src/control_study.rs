@@ -12,6 +12,7 @@ use crate::error::ReportError;
 use crate::report_tables as t;
 use kangaroo_road::RoadSpec;
 use kangaroo_sim::lanes::RoadTables;
+use kangaroo_sim::lqr_settings::AccWeighting;
 use kangaroo_sim::{Mode, Model, Scenario};
 use kangaroo_study::evaluate::{Batch, Evaluated, MUSCLE_SATURATED};
 
@@ -32,6 +33,9 @@ pub const CONTROL_METRICS: [(&str, &str); 8] = [
 
 /// Index in [`CONTROL_METRICS`] of the unweighted body-acceleration RMS (the frontier's axis).
 const BODY_ACC_RMS: usize = 7;
+/// Index in [`CONTROL_METRICS`] of the `Wk`-weighted body-acceleration RMS (the `Wk`
+/// frontier's axis).
+const WK_RMS: usize = 0;
 /// Index in [`CONTROL_METRICS`] of the dynamic tyre load RMS.
 const TYRE_LOAD_RMS: usize = 2;
 
@@ -102,6 +106,10 @@ pub struct ControlRow {
     /// The same for the runs' mean RMS values, relative to the runs' passive leg
     /// ([`crate::frontier::Frontier::above_vs_passive`]).
     pub frontier_run: f64,
+    /// [`ControlRow::frontier_linear`] against the frontier of the `Wk`-weighted acceleration.
+    pub frontier_wk_linear: f64,
+    /// [`ControlRow::frontier_run`] against the frontier of the `Wk`-weighted acceleration.
+    pub frontier_wk_run: f64,
 }
 
 /// Runs every mode of [`Mode::EVERY`] on every case of [`CONTROL_CASES`].
@@ -171,12 +179,21 @@ pub fn control_study(
                         .count(),
                     frontier_linear: f64::NAN,
                     frontier_run: f64::NAN,
+                    frontier_wk_linear: f64::NAN,
+                    frontier_wk_run: f64::NAN,
                 });
             }
         }
     }
     for &(class, speed_kmh) in &CONTROL_CASES {
-        frontier_distances(model, &tuned, config, class, speed_kmh, &mut rows)?;
+        for weighting in [AccWeighting::Flat, AccWeighting::Wk] {
+            let case = Case {
+                class,
+                speed_kmh,
+                weighting,
+            };
+            frontier_distances(model, &tuned, config, case, &mut rows)?;
+        }
     }
     // Each case's rows together, the tuned ones after the study's.
     rows.sort_by_key(|r| {
@@ -187,16 +204,28 @@ pub fn control_study(
     Ok(rows)
 }
 
+/// One case of the study and the acceleration of the frontier it is measured against.
+#[derive(Debug, Clone, Copy)]
+struct Case {
+    class: char,
+    speed_kmh: f64,
+    weighting: AccWeighting,
+}
+
 /// Fills in the frontier distances of the rows of one case: every point against the frontier
 /// of the study's model; a tuned mode's linear point is its own model's.
 fn frontier_distances(
     model: &Model,
     tuned: &[(Mode, &'static str, Model)],
     config: &ControlStudyConfig,
-    class: char,
-    speed_kmh: f64,
+    case: Case,
     rows: &mut [ControlRow],
 ) -> Result<(), ReportError> {
+    let Case {
+        class,
+        speed_kmh,
+        weighting,
+    } = case;
     let spec = format!("iso8608:class={class},band={}", config.band);
     let road = RoadSpec::parse(&spec).map_err(|e| ReportError::Config {
         field: "control study road".into(),
@@ -204,7 +233,7 @@ fn frontier_distances(
         allowed: e.to_string(),
     })?;
     let noise = crate::frontier::road_noise(&road, speed_kmh)?;
-    let f = crate::frontier::frontier(model, &noise, FRONTIER_POINTS)?;
+    let f = crate::frontier::frontier(model, &noise, FRONTIER_POINTS, weighting)?;
     let mut linear: Vec<(Mode, Option<&str>, f64)> = f
         .points
         .iter()
@@ -216,7 +245,7 @@ fn frontier_distances(
         })
         .collect();
     for (mode, file, m) in tuned {
-        let own = crate::frontier::frontier(m, &noise, 2)?;
+        let own = crate::frontier::frontier(m, &noise, 2, weighting)?;
         if let Some(p) = own
             .points
             .iter()
@@ -232,19 +261,27 @@ fn frontier_distances(
             linear.push((*mode, Some(*file), d.above_frontier));
         }
     }
+    let acc = match weighting {
+        AccWeighting::Flat => BODY_ACC_RMS,
+        AccWeighting::Wk => WK_RMS,
+    };
     let case = |r: &ControlRow| r.class == class && r.speed_kmh == speed_kmh;
     let passive = rows
         .iter()
         .find(|r| case(r) && r.mode == Mode::Passive && r.tuned.is_none())
-        .map(|r| (r.means[BODY_ACC_RMS], r.means[TYRE_LOAD_RMS]));
+        .map(|r| (r.means[acc], r.means[TYRE_LOAD_RMS]));
     for r in rows.iter_mut().filter(|r| case(r)) {
-        r.frontier_linear = linear
+        let on_linear = linear
             .iter()
             .find(|(m, file, _)| *m == r.mode && *file == r.tuned)
             .map_or(f64::NAN, |l| l.2);
-        r.frontier_run = passive.map_or(f64::NAN, |pm| {
-            f.above_vs_passive(r.means[BODY_ACC_RMS], r.means[TYRE_LOAD_RMS], pm)
+        let on_runs = passive.map_or(f64::NAN, |pm| {
+            f.above_vs_passive(r.means[acc], r.means[TYRE_LOAD_RMS], pm)
         });
+        match weighting {
+            AccWeighting::Flat => (r.frontier_linear, r.frontier_run) = (on_linear, on_runs),
+            AccWeighting::Wk => (r.frontier_wk_linear, r.frontier_wk_run) = (on_linear, on_runs),
+        }
     }
     Ok(())
 }
@@ -291,14 +328,18 @@ pub fn control_section(rows: &[ControlRow], config: &ControlStudyConfig) -> Vec<
              never commanded: the plant the active modes control). ISO 8608 roads, `band={}`, \
              seeds {}–{} (held out from the tunings), {} s each; every number is the mean over the seeds. In brackets: the \
              ratio to passive, then to bias. `muscles saturated`: the fraction of samples at \
-             which a muscle's command was clamped, mean over the three. The last column is \
-             the distance above the LQR frontier of the case's road (`kangaroo frontier`, \
+             which a muscle's command was clamped, mean over the three. The last two columns \
+             are the distance above the LQR frontier of the case's road (`kangaroo frontier`, \
              linearised leg, deflection no worse than passive): the mode's linear closed \
              loop's body-acceleration RMS over the frontier's at the same tyre-load RMS, minus \
              one; then the same for the runs' means with both RMS values taken relative to \
              the runs' passive leg (the linear road model gives RMS values 15–20 % below a \
              run's). A negative distance is a point below the curve, which only a mode \
-             with more deflection than passive, or a nonlinear effect, can reach.",
+             with more deflection than passive, or a nonlinear effect, can reach. The \
+             first is the frontier of the acceleration itself, the second that of its \
+             Wk-weighted form a_w (`kangaroo frontier --acc-weighting wk`: the regulators' \
+             cost on a_w, the leg augmented with the Wk filter), the measure the modes are \
+             judged by.",
             config.band,
             CONTROL_FIRST_SEED,
             CONTROL_FIRST_SEED + config.seeds.max(1) - 1,
@@ -322,6 +363,7 @@ pub fn control_section(rows: &[ControlRow], config: &ControlStudyConfig) -> Vec<
         let mut header = vec!["mode".to_string()];
         header.extend(CONTROL_METRICS.iter().map(|(_, h)| h.to_string()));
         header.push("above LQR frontier, linear / runs".into());
+        header.push("above Wk LQR frontier, linear / runs".into());
         let table = case
             .iter()
             .map(|r| {
@@ -352,24 +394,34 @@ pub fn control_section(rows: &[ControlRow], config: &ControlStudyConfig) -> Vec<
                     pct(r.frontier_linear),
                     pct(r.frontier_run)
                 ));
+                cells.push(format!(
+                    "{} / {}",
+                    pct(r.frontier_wk_linear),
+                    pct(r.frontier_wk_run)
+                ));
                 cells
             })
             .collect();
         b.push(Block::Heading(3, format!("Class {class}, {speed} km/h")));
         b.push(Block::Table(header, table));
         verdicts.push(verdict(&case, passive, class, speed));
-        let near: Vec<String> = case
-            .iter()
-            .filter(|r| r.mode != Mode::Passive && r.frontier_run.abs() <= 0.1)
-            .map(|r| label(r))
-            .collect();
-        verdicts.push(format!(
-            "Class {class}, {speed} km/h: within 10 % of the frontier in the runs: {}.",
+        let near = |distance: fn(&ControlRow) -> f64| -> String {
+            let near: Vec<String> = case
+                .iter()
+                .filter(|r| r.mode != Mode::Passive && distance(r).abs() <= 0.1)
+                .map(|r| label(r))
+                .collect();
             if near.is_empty() {
                 "none".to_string()
             } else {
                 near.join(", ")
             }
+        };
+        verdicts.push(format!(
+            "Class {class}, {speed} km/h: within 10 % of the frontier in the runs: {}; of the \
+             Wk frontier: {}.",
+            near(|r| r.frontier_run),
+            near(|r| r.frontier_wk_run)
         ));
     }
     b.push(Block::List(verdicts));
@@ -430,7 +482,7 @@ pub fn csv(rows: &[ControlRow]) -> String {
         s += ",";
         s += name;
     }
-    s += ",above_frontier_linear,above_frontier_runs\n";
+    s += ",above_frontier_linear,above_frontier_runs,above_wk_frontier_linear,above_wk_frontier_runs\n";
     for r in rows {
         s += &format!(
             "{},{},{},{},{}",
@@ -440,7 +492,13 @@ pub fn csv(rows: &[ControlRow]) -> String {
             r.tuned.unwrap_or(""),
             r.failed
         );
-        for v in r.means.iter().chain([&r.frontier_linear, &r.frontier_run]) {
+        let distances = [
+            &r.frontier_linear,
+            &r.frontier_run,
+            &r.frontier_wk_linear,
+            &r.frontier_wk_run,
+        ];
+        for v in r.means.iter().chain(distances) {
             s += &format!(",{}", kangaroo_sim::output::number(*v));
         }
         s += "\n";

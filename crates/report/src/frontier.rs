@@ -10,13 +10,19 @@
 //! both axes: the curve of (tyre-load RMS, body-acceleration RMS) is the frontier. A mode's
 //! distance to it is its body-acceleration RMS over the frontier's at the same tyre-load RMS
 //! (interpolated in log ρ), minus one.
+//!
+//! With [`AccWeighting::Wk`] the same holds for the ISO 2631-1 `Wk`-weighted acceleration, the
+//! comfort measure `a_w`: the regulators minimise `E[a_w² + ρ F_t² + q s² + r Σu²]` on the leg
+//! augmented with the analog `Wk` filter ([`kangaroo_sim::lqr_design::gains`]), and every
+//! loop's `a_w` RMS comes from the same Lyapunov equation with the filter on its body
+//! acceleration ([`ClosedLoop::with_output_filter`]).
 
 use crate::error::ReportError;
 use kangaroo_road::{RoadKind, RoadSpec};
 use kangaroo_sim::closed_loop::{ClosedLoop, RoadNoise};
-use kangaroo_sim::linear_law::{lqr_law, mode_law};
+use kangaroo_sim::linear_law::{lqr_law, mode_law, with_weighting};
 use kangaroo_sim::linearise::{BODY_ACC, DEFLECTION, LinearPlant, OUTPUTS, TYRE_LOAD};
-use kangaroo_sim::lqr_design::regulator;
+use kangaroo_sim::lqr_design::{gains, weighting_filter};
 use kangaroo_sim::lqr_settings::{AccWeighting, LqrSettings};
 use kangaroo_sim::{Mode, Model};
 use serde::Serialize;
@@ -28,7 +34,7 @@ pub struct FrontierPoint {
     pub tyre_load_weight: f64,
     /// Deflection weight that holds the deflection at the passive leg's [1/m²].
     pub deflection_weight: f64,
-    /// Body-acceleration RMS [m/s²].
+    /// Body-acceleration RMS [m/s²] (`Wk`-weighted on a `Wk` frontier).
     pub body_acc_rms_mps2: f64,
     /// Dynamic tyre-load RMS [N].
     pub dynamic_tyre_load_rms_n: f64,
@@ -45,7 +51,7 @@ pub struct SystemPoint {
     pub system: String,
     /// `linear` (this model's linear closed loop) or `measured` (a nonlinear run).
     pub source: String,
-    /// Body-acceleration RMS [m/s²].
+    /// Body-acceleration RMS [m/s²] (`Wk`-weighted beside a `Wk` frontier).
     pub body_acc_rms_mps2: f64,
     /// Dynamic tyre-load RMS [N].
     pub dynamic_tyre_load_rms_n: f64,
@@ -70,6 +76,8 @@ pub struct Frontier {
     pub road_cutoff_hz: f64,
     /// The force weight the frontier is drawn at [1/N²].
     pub force_weight: f64,
+    /// The acceleration it is of: the acceleration itself or its `Wk`-weighted form.
+    pub acc_weighting: AccWeighting,
     /// The frontier, by increasing tyre-load weight.
     pub curve: Vec<FrontierPoint>,
     /// Each mode's linear point (modes without a linear form left out).
@@ -98,18 +106,26 @@ pub fn road_noise(road: &RoadSpec, speed_kmh: f64) -> Result<RoadNoise, ReportEr
     Ok(RoadNoise::iso8608(iso.psd.gd_n0, v, n_hi * v))
 }
 
-/// RMS of body acceleration, tyre load, deflection and the three commands of `cl`.
-fn rms(cl: &ClosedLoop, road: &RoadNoise) -> Result<[f64; 6], ReportError> {
-    let r = cl.rms(road).map_err(lin)?;
+/// RMS of body acceleration (weighted by `w`), tyre load, deflection and the three commands
+/// of `cl`.
+fn rms(cl: &ClosedLoop, road: &RoadNoise, w: AccWeighting) -> Result<[f64; 6], ReportError> {
+    let (r, acc) = match w.weighting() {
+        None => {
+            let r = cl.rms(road).map_err(lin)?;
+            let acc = r[BODY_ACC];
+            (r, acc)
+        }
+        Some(w) => {
+            let r = cl
+                .with_output_filter(BODY_ACC, &weighting_filter(w))
+                .rms(road)
+                .map_err(lin)?;
+            let acc = r[r.len() - 1];
+            (r, acc)
+        }
+    };
     let u = OUTPUTS.len();
-    Ok([
-        r[BODY_ACC],
-        r[TYRE_LOAD],
-        r[DEFLECTION],
-        r[u],
-        r[u + 1],
-        r[u + 2],
-    ])
+    Ok([acc, r[TYRE_LOAD], r[DEFLECTION], r[u], r[u + 1], r[u + 2]])
 }
 
 fn lin(e: kangaroo_control::ControlError) -> ReportError {
@@ -120,31 +136,50 @@ fn lin(e: kangaroo_control::ControlError) -> ReportError {
     }
 }
 
-/// The regulator of weights `(ρ, q)` closed around `plant`, its RMS values on `road`.
+/// The regulator of weights `(ρ, q)` (cost on the acceleration weighted as `s` says) closed
+/// around `plant`, its RMS values on `road`.
 fn lqr_rms(
     plant: &LinearPlant,
     s: &LqrSettings,
     road: &RoadNoise,
 ) -> Result<[f64; 6], ReportError> {
-    let k = regulator(plant, s).map_err(lin)?.k;
-    rms(&ClosedLoop::new(plant, &lqr_law(&k)).map_err(lin)?, road)
+    let g = gains(plant, s).map_err(lin)?;
+    let law = match &g.weighting {
+        Some((f, k_w)) => with_weighting(lqr_law(&g.k), plant.nx(), f, k_w),
+        None => lqr_law(&g.k),
+    };
+    rms(
+        &ClosedLoop::new(plant, &law).map_err(lin)?,
+        road,
+        s.acc_weighting,
+    )
 }
 
-/// The frontier of `model` on `road` with `points` tyre-load weights, and every mode's point.
-pub fn frontier(model: &Model, road: &RoadNoise, points: usize) -> Result<Frontier, ReportError> {
+/// The frontier of `model` on `road` with `points` tyre-load weights, of the acceleration
+/// weighted by `weighting`, and every mode's point.
+pub fn frontier(
+    model: &Model,
+    road: &RoadNoise,
+    points: usize,
+    weighting: AccWeighting,
+) -> Result<Frontier, ReportError> {
     let plant = LinearPlant::of_model(model, true)?;
     let (passive_plant, none) = mode_law(model, Mode::Passive)?.expect("passive is linear");
-    let passive = rms(&ClosedLoop::new(&passive_plant, &none).map_err(lin)?, road)?;
+    let passive = rms(
+        &ClosedLoop::new(&passive_plant, &none).map_err(lin)?,
+        road,
+        weighting,
+    )?;
     let limit = passive[2];
     let [lo, hi] = TYRE_WEIGHT_RANGE.map(f64::log10);
     let mut curve = Vec::with_capacity(points);
     for i in 0..points.max(2) {
         let rho = 10f64.powf(lo + (hi - lo) * i as f64 / (points.max(2) - 1) as f64);
         let at = |q: f64| {
-            // The frontier is of the acceleration itself, whatever the mode's weighting.
+            // The frontier's weighting, whatever the model's.
             let s = LqrSettings {
                 acc_weight: 1.0,
-                acc_weighting: AccWeighting::Flat,
+                acc_weighting: weighting,
                 tyre_load_weight: rho,
                 deflection_weight: q,
                 ..model.lqr
@@ -180,6 +215,7 @@ pub fn frontier(model: &Model, road: &RoadNoise, points: usize) -> Result<Fronti
         road_intensity_m2ps: road.intensity,
         road_cutoff_hz: road.cutoff_hz,
         force_weight: model.lqr.force_weight,
+        acc_weighting: weighting,
         curve,
         points: Vec::new(),
     };
@@ -195,7 +231,7 @@ pub fn frontier(model: &Model, road: &RoadNoise, points: usize) -> Result<Fronti
                 .push(f.point(mode.name(), "linear, unstable", nan, nan, nan));
             continue;
         }
-        let r = rms(&cl, road)?;
+        let r = rms(&cl, road, weighting)?;
         f.points
             .push(f.point(mode.name(), "linear", r[0], r[1], r[2]));
     }

@@ -8,18 +8,20 @@ use crate::figures::panel::{Stroke, on_axis, scatter_axis};
 use crate::figures::{Panel, Series};
 use crate::frontier::{Frontier, SystemPoint};
 use crate::output_dir::OutputDir;
+use kangaroo_sim::lqr_settings::AccWeighting;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-/// The `compare.csv` columns a measured point is read from.
-const COLUMNS: [&str; 4] = [
-    "system",
-    "body_acc_rms_mps2",
-    "dynamic_tyre_load_rms_n",
-    "suspension_deflection_rms_m",
-];
-
 impl Frontier {
+    /// The name of its acceleration's column, as in `summary.json` and `compare.csv`:
+    /// `body_acc_rms_mps2`, or `body_acc_wk_rms_mps2` for a `Wk` frontier.
+    pub fn acc_column(&self) -> &'static str {
+        match self.acc_weighting {
+            AccWeighting::Flat => "body_acc_rms_mps2",
+            AccWeighting::Wk => "body_acc_wk_rms_mps2",
+        }
+    }
+
     /// The systems of a `compare.csv` (its text `csv`, named `name` in errors) as measured
     /// points beside the frontier.
     pub fn measured(&self, name: &str, csv: &str) -> Result<Vec<SystemPoint>, ReportError> {
@@ -28,16 +30,23 @@ impl Frontier {
             value: name.into(),
             allowed,
         };
+        // The `compare.csv` columns a measured point is read from.
+        let columns = [
+            "system",
+            self.acc_column(),
+            "dynamic_tyre_load_rms_n",
+            "suspension_deflection_rms_m",
+        ];
         let mut lines = csv.lines();
         let header: Vec<&str> = lines.next().unwrap_or("").split(',').collect();
-        let idx: Vec<usize> = COLUMNS
+        let idx: Vec<usize> = columns
             .iter()
             .map(|c| header.iter().position(|h| h == c))
             .collect::<Option<_>>()
             .ok_or_else(|| {
                 bad(format!(
                     "a compare.csv with the columns {}",
-                    COLUMNS.join(", ")
+                    columns.join(", ")
                 ))
             })?;
         let mut out = Vec::new();
@@ -50,7 +59,7 @@ impl Frontier {
                     .ok_or_else(|| {
                         bad(format!(
                             "a number in column {} of row {}",
-                            COLUMNS[k],
+                            columns[k],
                             row + 2
                         ))
                     })
@@ -73,8 +82,9 @@ impl Frontier {
 
     /// `frontier.csv`: one row per point of the curve.
     pub fn curve_csv(&self) -> String {
-        let mut s = String::from(
-            "tyre_load_weight,deflection_weight,body_acc_rms_mps2,dynamic_tyre_load_rms_n,suspension_deflection_rms_m,foot_command_rms_n,calf_command_rms_n,thigh_command_rms_n\n",
+        let mut s = format!(
+            "tyre_load_weight,deflection_weight,{},dynamic_tyre_load_rms_n,suspension_deflection_rms_m,foot_command_rms_n,calf_command_rms_n,thigh_command_rms_n\n",
+            self.acc_column()
         );
         for p in &self.curve {
             let [a, b, c] = p.command_rms_n;
@@ -93,8 +103,9 @@ impl Frontier {
 
     /// `points.csv`: one row per system point.
     pub fn points_csv(&self) -> String {
-        let mut s = String::from(
-            "system,source,body_acc_rms_mps2,dynamic_tyre_load_rms_n,suspension_deflection_rms_m,above_frontier,above_frontier_vs_passive\n",
+        let mut s = format!(
+            "system,source,{},dynamic_tyre_load_rms_n,suspension_deflection_rms_m,above_frontier,above_frontier_vs_passive\n",
+            self.acc_column()
         );
         for p in &self.points {
             let _ = writeln!(
@@ -163,7 +174,7 @@ impl Frontier {
             .map(|p| (p.dynamic_tyre_load_rms_n, p.body_acc_rms_mps2))
             .collect();
         let mut series = vec![Series {
-            name: "frontier_body_acc_rms_mps2".into(),
+            name: format!("frontier_{}", self.acc_column()),
             label: "LQR frontier (linear)".into(),
             y: at(&curve),
             colour: 0,
@@ -175,7 +186,7 @@ impl Frontier {
             }
             let linear = p.source == "linear";
             series.push(Series {
-                name: format!("{}_{}_body_acc_rms_mps2", p.system, p.source),
+                name: format!("{}_{}_{}", p.system, p.source, self.acc_column()),
                 label: format!("{} ({})", p.system, if linear { "linear" } else { "run" }),
                 y: at(&[(p.dynamic_tyre_load_rms_n, p.body_acc_rms_mps2)]),
                 colour: 1 + i % 5,
@@ -187,7 +198,11 @@ impl Frontier {
             title: "Comfort against road holding: the LQR frontier and each system".into(),
             x_name: "dynamic_tyre_load_rms_n".into(),
             x_label: "dynamic tyre load RMS [N]".into(),
-            y_label: "body acceleration RMS [m/s²]".into(),
+            y_label: match self.acc_weighting {
+                AccWeighting::Flat => "body acceleration RMS [m/s²]",
+                AccWeighting::Wk => "Wk-weighted body acceleration RMS a_w [m/s²]",
+            }
+            .into(),
             x: xs,
             series,
             y_cap: None,

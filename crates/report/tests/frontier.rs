@@ -5,6 +5,7 @@
 use kangaroo_report::frontier::{frontier, road_noise};
 use kangaroo_road::RoadSpec;
 use kangaroo_sim::Model;
+use kangaroo_sim::lqr_settings::AccWeighting;
 
 fn cheap() -> Model {
     let mut m = Model::default();
@@ -25,7 +26,38 @@ fn the_frontier_trades_comfort_for_road_holding_within_the_deflection_limit() {
             < 1e-12
     );
     assert!((road.cutoff_hz - 25.0).abs() < 1e-9);
-    let f = frontier(&cheap(), &road, 9).unwrap();
+    let flat = frontier(&cheap(), &road, 9, AccWeighting::Flat).unwrap();
+    let wk = frontier(&cheap(), &road, 9, AccWeighting::Wk).unwrap();
+    assert_eq!(flat.acc_column(), "body_acc_rms_mps2");
+    assert_eq!(wk.acc_column(), "body_acc_wk_rms_mps2");
+    assert!(
+        wk.curve_csv()
+            .starts_with("tyre_load_weight,deflection_weight,body_acc_wk_rms_mps2,")
+    );
+    // Wk takes off the leg's acceleration above its band: a_w below the acceleration's RMS,
+    // passive and every point of the frontier.
+    let passive_of = |f: &kangaroo_report::frontier::Frontier| {
+        f.points
+            .iter()
+            .find(|p| p.system == "passive")
+            .unwrap()
+            .clone()
+    };
+    assert!(passive_of(&wk).body_acc_rms_mps2 < passive_of(&flat).body_acc_rms_mps2);
+    assert!(
+        wk.curve
+            .iter()
+            .zip(&flat.curve)
+            .all(|(w, a)| w.body_acc_rms_mps2 < a.body_acc_rms_mps2)
+    );
+    for f in [flat, wk] {
+        check(&f);
+    }
+}
+
+/// Along `f` comfort is bought with tyre load within the deflection limit, and no mode's
+/// linear loop with no more deflection than passive lies below it.
+fn check(f: &kangaroo_report::frontier::Frontier) {
     let passive = f.points.iter().find(|p| p.system == "passive").unwrap();
     for w in f.curve.windows(2) {
         assert!(
@@ -63,7 +95,7 @@ fn measured_points_come_from_a_compare_csv_and_bad_ones_name_the_file() {
         60.0,
     )
     .unwrap();
-    let f = frontier(&Model::default(), &road, 4).unwrap();
+    let f = frontier(&Model::default(), &road, 4, AccWeighting::Flat).unwrap();
     let csv = "system,body_acc_rms_mps2,x,dynamic_tyre_load_rms_n,suspension_deflection_rms_m\npassive,1.0,7,700,0.01\nlqr,0.9,7,650,0.009\n";
     let m = f.measured("cmp/compare.csv", csv).unwrap();
     assert_eq!(m.len(), 2);

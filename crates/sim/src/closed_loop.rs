@@ -16,6 +16,7 @@
 //! dynamic tyre load's variance infinite.
 
 use crate::linearise::{LinearPlant, OUTPUTS};
+use crate::lqr_design::StateSpace;
 use kangaroo_control::{ControlError, lyapunov};
 use nalgebra::DMatrix;
 
@@ -143,6 +144,34 @@ impl ClosedLoop {
         Ok(Self { a, e, c, f })
     }
 
+    /// The loop with the single-input, single-output `filter` on its output row `row`
+    /// appended as its last output row (the plant's [`OUTPUTS`] and the commands keep their
+    /// rows): `x_f' = A_f x_f + B_f y_r`, `z = C_f x_f + D_f y_r` with `y_r = C_r x + F_r w`,
+    /// so `[x; x_f]' = [A 0; B_f C_r A_f] [x; x_f] + [E; B_f F_r] w` and
+    /// `z = [D_f C_r  C_f] [x; x_f] + D_f F_r w`. With [`crate::lqr_design::weighting_filter`]
+    /// on the body acceleration, [`ClosedLoop::rms`]'s last value is the ISO 2631-1 weighted
+    /// acceleration's RMS.
+    pub fn with_output_filter(&self, row: usize, filter: &StateSpace) -> Self {
+        let (n, nf, ny) = (self.a.nrows(), filter.a.nrows(), self.c.nrows());
+        let c_r = self.c.rows(row, 1).into_owned();
+        let f_r = self.f.rows(row, 1).into_owned();
+        let mut a = DMatrix::zeros(n + nf, n + nf);
+        a.view_mut((0, 0), (n, n)).copy_from(&self.a);
+        a.view_mut((n, 0), (nf, n)).copy_from(&(&filter.b * &c_r));
+        a.view_mut((n, n), (nf, nf)).copy_from(&filter.a);
+        let mut e = DMatrix::zeros(n + nf, 1);
+        e.view_mut((0, 0), (n, 1)).copy_from(&self.e);
+        e.view_mut((n, 0), (nf, 1)).copy_from(&(&filter.b * &f_r));
+        let mut c = DMatrix::zeros(ny + 1, n + nf);
+        c.view_mut((0, 0), (ny, n)).copy_from(&self.c);
+        c.view_mut((ny, 0), (1, n)).copy_from(&(&filter.d * &c_r));
+        c.view_mut((ny, n), (1, nf)).copy_from(&filter.c);
+        let mut f = DMatrix::zeros(ny + 1, 1);
+        f.view_mut((0, 0), (ny, 1)).copy_from(&self.f);
+        f.view_mut((ny, 0), (1, 1)).copy_from(&(&filter.d * &f_r));
+        Self { a, e, c, f }
+    }
+
     /// `true` when every eigenvalue has a negative real part.
     pub fn stable(&self) -> bool {
         kangaroo_control::is_stable(&self.a)
@@ -173,5 +202,64 @@ impl ClosedLoop {
         let h = crate::linearise::frequency_response(&self.a, &self.e, &self.c, &self.f, omega)?;
         let jw = crate::linearise::Complex64::new(0.0, omega);
         Some(h.iter().map(|v| v * jw).collect())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Model;
+    use crate::linearise::{BODY_ACC, frequency_response};
+    use crate::lqr_design::weighting_filter;
+    use kangaroo_analysis::metrics::weighting::Weighting;
+
+    /// `(1/π) ∫₀^∞ |W(f)|² |H(jω)|² W_road ω_c² / (ω² + ω_c²) dω` of the passive leg's body
+    /// acceleration by the trapezoid rule on a log grid, with `w(f)` the weighting's
+    /// magnitude: the variance the Lyapunov equation gives, by another road.
+    fn integrated_rms(cl: &ClosedLoop, road: &RoadNoise, w: impl Fn(f64) -> f64) -> f64 {
+        let wc = std::f64::consts::TAU * road.cutoff_hz;
+        let (lo, hi, n) = (1e-3_f64.ln(), 1e4_f64.ln(), 40_000);
+        let g = |k: usize| {
+            let f = (lo + (hi - lo) * k as f64 / n as f64).exp();
+            let om = std::f64::consts::TAU * f;
+            let h = frequency_response(&cl.a, &cl.e, &cl.c, &cl.f, om).unwrap()[(BODY_ACC, 0)];
+            // dω = ω d(ln f).
+            w(f).powi(2) * h.norm_sqr() * road.intensity * wc * wc / (om * om + wc * wc) * om
+        };
+        let step = (hi - lo) / n as f64;
+        let sum: f64 = (0..=n)
+            .map(|k| if k == 0 || k == n { 0.5 * g(k) } else { g(k) })
+            .sum();
+        (sum * step / std::f64::consts::PI).sqrt()
+    }
+
+    #[test]
+    fn the_weighted_acceleration_s_rms_is_the_integral_of_the_weighted_spectrum() {
+        let plant = LinearPlant::of_model(&Model::default(), false).unwrap();
+        let cl = ClosedLoop::new(&plant, &LinearLaw::none(plant.nx())).unwrap();
+        let road = RoadNoise::iso8608(16e-6, 60.0 / 3.6, 25.0);
+        let flat = cl.rms(&road).unwrap()[BODY_ACC];
+        let flat_by_integral = integrated_rms(&cl, &road, |_| 1.0);
+        assert!(
+            (flat_by_integral / flat - 1.0).abs() < 1e-4,
+            "{flat} {flat_by_integral}"
+        );
+        let wk = cl.with_output_filter(BODY_ACC, &weighting_filter(Weighting::Wk));
+        let rms = wk.rms(&road).unwrap();
+        assert_eq!(rms.len(), cl.c.nrows() + 1);
+        // The other rows are the loop's own.
+        for (a, b) in rms.iter().zip(&cl.rms(&road).unwrap()) {
+            assert!((a - b).abs() <= 1e-9 * b.abs(), "{a} {b}");
+        }
+        let weighted = *rms.last().unwrap();
+        let by_integral = integrated_rms(&cl, &road, |f| Weighting::Wk.magnitude(f));
+        assert!(
+            (by_integral / weighted - 1.0).abs() < 1e-4,
+            "{weighted} {by_integral}"
+        );
+        assert!(
+            weighted < 0.95 * flat,
+            "Wk takes off more than 5 %: {weighted} {flat}"
+        );
     }
 }

@@ -24,7 +24,7 @@
 
 use crate::error::ModelError;
 use crate::linearise::{BODY_ACC, DEFLECTION, LinearPlant, TYRE_LOAD};
-use crate::lqr_settings::{AccWeighting, LqrSettings};
+use crate::lqr_settings::LqrSettings;
 use crate::model::Model;
 use kangaroo_analysis::metrics::weighting::Weighting;
 use kangaroo_control::{
@@ -145,14 +145,11 @@ fn weighted_care(
 /// The gains of `plant` for the weights of `s`, on the plant augmented with the weighting
 /// filter when the cost is on the weighted acceleration.
 pub fn gains(plant: &LinearPlant, s: &LqrSettings) -> Result<Gains, ControlError> {
-    let weighting = match s.acc_weighting {
-        AccWeighting::Flat => {
-            return Ok(Gains {
-                k: regulator(plant, s)?.k,
-                weighting: None,
-            });
-        }
-        AccWeighting::Wk => Weighting::Wk,
+    let Some(weighting) = s.acc_weighting.weighting() else {
+        return Ok(Gains {
+            k: regulator(plant, s)?.k,
+            weighting: None,
+        });
     };
     let f = weighting_filter(weighting);
     let (nx, nw) = (plant.nx(), f.a.nrows());

@@ -16,6 +16,16 @@ pub enum AccWeighting {
     Wk,
 }
 
+impl AccWeighting {
+    /// The ISO 2631-1 weighting of the acceleration, `None` for the acceleration itself.
+    pub fn weighting(self) -> Option<kangaroo_analysis::metrics::weighting::Weighting> {
+        match self {
+            AccWeighting::Flat => None,
+            AccWeighting::Wk => Some(kangaroo_analysis::metrics::weighting::Weighting::Wk),
+        }
+    }
+}
+
 /// The `[lqr]` section.
 ///
 /// The regulator minimises the expected
