@@ -146,30 +146,23 @@ impl ClosedLoop {
 
     /// The loop with the single-input, single-output `filter` on its output row `row`
     /// appended as its last output row (the plant's [`OUTPUTS`] and the commands keep their
-    /// rows): `x_f' = A_f x_f + B_f y_r`, `z = C_f x_f + D_f y_r` with `y_r = C_r x + F_r w`,
-    /// so `[x; x_f]' = [A 0; B_f C_r A_f] [x; x_f] + [E; B_f F_r] w` and
-    /// `z = [D_f C_r  C_f] [x; x_f] + D_f F_r w`. With [`crate::lqr_design::weighting_filter`]
-    /// on the body acceleration, [`ClosedLoop::rms`]'s last value is the ISO 2631-1 weighted
-    /// acceleration's RMS.
+    /// rows), the road velocity its input ([`StateSpace::with_output_filter`]). With
+    /// [`crate::lqr_design::weighting_filter`] on the body acceleration, [`ClosedLoop::rms`]'s
+    /// last value is the ISO 2631-1 weighted acceleration's RMS.
     pub fn with_output_filter(&self, row: usize, filter: &StateSpace) -> Self {
-        let (n, nf, ny) = (self.a.nrows(), filter.a.nrows(), self.c.nrows());
-        let c_r = self.c.rows(row, 1).into_owned();
-        let f_r = self.f.rows(row, 1).into_owned();
-        let mut a = DMatrix::zeros(n + nf, n + nf);
-        a.view_mut((0, 0), (n, n)).copy_from(&self.a);
-        a.view_mut((n, 0), (nf, n)).copy_from(&(&filter.b * &c_r));
-        a.view_mut((n, n), (nf, nf)).copy_from(&filter.a);
-        let mut e = DMatrix::zeros(n + nf, 1);
-        e.view_mut((0, 0), (n, 1)).copy_from(&self.e);
-        e.view_mut((n, 0), (nf, 1)).copy_from(&(&filter.b * &f_r));
-        let mut c = DMatrix::zeros(ny + 1, n + nf);
-        c.view_mut((0, 0), (ny, n)).copy_from(&self.c);
-        c.view_mut((ny, 0), (1, n)).copy_from(&(&filter.d * &c_r));
-        c.view_mut((ny, n), (1, nf)).copy_from(&filter.c);
-        let mut f = DMatrix::zeros(ny + 1, 1);
-        f.view_mut((0, 0), (ny, 1)).copy_from(&self.f);
-        f.view_mut((ny, 0), (1, 1)).copy_from(&(&filter.d * &f_r));
-        Self { a, e, c, f }
+        let s = StateSpace {
+            a: self.a.clone(),
+            b: self.e.clone(),
+            c: self.c.clone(),
+            d: self.f.clone(),
+        }
+        .with_output_filter(row, filter);
+        Self {
+            a: s.a,
+            e: s.b,
+            c: s.c,
+            f: s.d,
+        }
     }
 
     /// `true` when every eigenvalue has a negative real part.

@@ -57,6 +57,39 @@ pub struct StateSpace {
     pub d: DMatrix<f64>,
 }
 
+impl StateSpace {
+    /// This system with the single-input, single-output `filter` on its output row `row`
+    /// appended as its last output row (the other rows kept): `x_f' = A_f x_f + B_f y_r`,
+    /// `z = C_f x_f + D_f y_r` with `y_r = C_r x + D_r u`, so
+    /// `[x; x_f]' = [A 0; B_f C_r A_f] [x; x_f] + [B; B_f D_r] u` and
+    /// `z = [D_f C_r  C_f] [x; x_f] + D_f D_r u`.
+    pub fn with_output_filter(&self, row: usize, filter: &StateSpace) -> StateSpace {
+        let (n, nf, ny, nu) = (
+            self.a.nrows(),
+            filter.a.nrows(),
+            self.c.nrows(),
+            self.b.ncols(),
+        );
+        let c_r = self.c.rows(row, 1).into_owned();
+        let d_r = self.d.rows(row, 1).into_owned();
+        let mut a = DMatrix::zeros(n + nf, n + nf);
+        a.view_mut((0, 0), (n, n)).copy_from(&self.a);
+        a.view_mut((n, 0), (nf, n)).copy_from(&(&filter.b * &c_r));
+        a.view_mut((n, n), (nf, nf)).copy_from(&filter.a);
+        let mut b = DMatrix::zeros(n + nf, nu);
+        b.view_mut((0, 0), (n, nu)).copy_from(&self.b);
+        b.view_mut((n, 0), (nf, nu)).copy_from(&(&filter.b * &d_r));
+        let mut c = DMatrix::zeros(ny + 1, n + nf);
+        c.view_mut((0, 0), (ny, n)).copy_from(&self.c);
+        c.view_mut((ny, 0), (1, n)).copy_from(&(&filter.d * &c_r));
+        c.view_mut((ny, n), (1, nf)).copy_from(&filter.c);
+        let mut d = DMatrix::zeros(ny + 1, nu);
+        d.view_mut((0, 0), (ny, nu)).copy_from(&self.d);
+        d.view_mut((ny, 0), (1, nu)).copy_from(&(&filter.d * &d_r));
+        StateSpace { a, b, c, d }
+    }
+}
+
 /// The ISO 2631-1 weighting `w` as one single-input, single-output system: its analog
 /// sections ([`Weighting::analog_sections`]) in cascade, each
 /// `(b0 s² + b1 s + b2) / (s² + a1 s + a2)` in controllable form with its first state scaled
@@ -153,23 +186,20 @@ pub fn gains(plant: &LinearPlant, s: &LqrSettings) -> Result<Gains, ControlError
     };
     let f = weighting_filter(weighting);
     let (nx, nw) = (plant.nx(), f.a.nrows());
-    let c = rows(&plant.c, &WEIGHTED);
-    let d = rows(&plant.d, &WEIGHTED);
-    let (ca, da) = (c.rows(0, 1).into_owned(), d.rows(0, 1).into_owned());
-    let mut a = DMatrix::zeros(nx + nw, nx + nw);
-    a.view_mut((0, 0), (nx, nx)).copy_from(&plant.a);
-    a.view_mut((nx, 0), (nw, nx)).copy_from(&(&f.b * &ca));
-    a.view_mut((nx, nx), (nw, nw)).copy_from(&f.a);
-    let mut b = DMatrix::zeros(nx + nw, 3);
-    b.view_mut((0, 0), (nx, 3)).copy_from(&plant.b);
-    b.view_mut((nx, 0), (nw, 3)).copy_from(&(&f.b * &da));
-    let mut cw = DMatrix::zeros(3, nx + nw);
-    cw.view_mut((0, 0), (3, nx)).copy_from(&c);
-    cw.view_mut((0, 0), (1, nx)).copy_from(&(&f.d * &ca));
-    cw.view_mut((0, nx), (1, nw)).copy_from(&f.c);
-    let mut dw = d.clone();
-    dw.view_mut((0, 0), (1, 3)).copy_from(&(&f.d * &da));
-    let k = weighted_care(&a, &b, &cw, &dw, s)?.k;
+    // The weighted outputs with the acceleration (their first) through the filter.
+    let weighted = StateSpace {
+        a: plant.a.clone(),
+        b: plant.b.clone(),
+        c: rows(&plant.c, &WEIGHTED),
+        d: rows(&plant.d, &WEIGHTED),
+    }
+    .with_output_filter(0, &f);
+    let last = WEIGHTED.len();
+    let (cw, dw) = (
+        rows(&weighted.c, &[last, 1, 2]),
+        rows(&weighted.d, &[last, 1, 2]),
+    );
+    let k = weighted_care(&weighted.a, &weighted.b, &cw, &dw, s)?.k;
     Ok(Gains {
         k: k.columns(0, nx).into_owned(),
         weighting: Some((f, k.columns(nx, nw).into_owned())),
@@ -182,19 +212,27 @@ pub fn weighting_feedback(
     k_w: &DMatrix<f64>,
     ts: f64,
 ) -> Result<WeightingFeedback, ControlError> {
-    let n = f.a.nrows();
-    let mut big = DMatrix::zeros(n + 1, n + 1);
-    big.view_mut((0, 0), (n, n)).copy_from(&f.a);
-    big.view_mut((0, n), (n, 1)).copy_from(&f.b);
+    let (phi, gamma) = zero_order_hold(&f.a, &f.b, ts);
+    WeightingFeedback::new(&row_vecs(&phi), gamma.as_slice(), &row_vecs(k_w))
+}
+
+/// `Φ = e^{A T}` and `Γ = ∫₀^T e^{A τ} dτ B` of `x' = A x + B u` with `u` held over `ts`, both
+/// from one exponential, `exp([A B; 0 0] T) = [Φ Γ; 0 I]` (Van Loan 1978).
+fn zero_order_hold(a: &DMatrix<f64>, b: &DMatrix<f64>, ts: f64) -> (DMatrix<f64>, DMatrix<f64>) {
+    let (n, m) = (a.nrows(), b.ncols());
+    let mut big = DMatrix::zeros(n + m, n + m);
+    big.view_mut((0, 0), (n, n)).copy_from(a);
+    big.view_mut((0, n), (n, m)).copy_from(b);
     let ex = (big * ts).exp();
-    let phi: Vec<Vec<f64>> = (0..n)
-        .map(|i| (0..n).map(|j| ex[(i, j)]).collect())
-        .collect();
-    let gamma: Vec<f64> = (0..n).map(|i| ex[(i, n)]).collect();
-    let gain: Vec<Vec<f64>> = (0..3)
-        .map(|i| k_w.row(i).iter().copied().collect())
-        .collect();
-    WeightingFeedback::new(&phi, &gamma, &gain)
+    (
+        ex.view((0, 0), (n, n)).into_owned(),
+        ex.view((0, n), (n, m)).into_owned(),
+    )
+}
+
+/// The rows of `m`, as the controllers take their matrices.
+fn row_vecs(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
+    m.row_iter().map(|r| r.iter().copied().collect()).collect()
 }
 
 /// `K`, `T` and the weighting filter as the controllers take them.
@@ -243,22 +281,18 @@ pub fn observer_matrices(plant: &LinearPlant, l: &DMatrix<f64>, ts: f64) -> Obse
     let dm = rows(&plant.d, &MEASURED);
     let ao = &plant.a - l * &cm;
     let bu = &plant.b - l * &dm;
-    let m = OBSERVER_MEASUREMENTS;
-    let dim = nx + 3 + m;
-    let mut big = DMatrix::zeros(dim, dim);
-    big.view_mut((0, 0), (nx, nx)).copy_from(&ao);
-    big.view_mut((0, nx), (nx, 3)).copy_from(&bu);
-    big.view_mut((0, nx + 3), (nx, m)).copy_from(l);
-    let ex = (big * ts).exp();
+    // The commands and the measurements, both held over the sample.
+    let mut inputs = DMatrix::zeros(nx, 3 + OBSERVER_MEASUREMENTS);
+    inputs.columns_mut(0, 3).copy_from(&bu);
+    inputs.columns_mut(3, OBSERVER_MEASUREMENTS).copy_from(l);
+    let (phi, gamma) = zero_order_hold(&ao, &inputs, ts);
     ObserverMatrices {
-        phi: (0..nx)
-            .map(|i| (0..nx).map(|j| ex[(i, j)]).collect())
-            .collect(),
+        phi: row_vecs(&phi),
         gamma_u: (0..nx)
-            .map(|i| std::array::from_fn(|j| ex[(i, nx + j)]))
+            .map(|i| std::array::from_fn(|j| gamma[(i, j)]))
             .collect(),
         gamma_y: (0..nx)
-            .map(|i| std::array::from_fn(|j| ex[(i, nx + 3 + j)]))
+            .map(|i| std::array::from_fn(|j| gamma[(i, 3 + j)]))
             .collect(),
     }
 }
@@ -268,8 +302,7 @@ pub fn state_feedback(
     plant: &LinearPlant,
     k: &DMatrix<f64>,
 ) -> Result<StateFeedback, ControlError> {
-    let gain: Vec<Vec<f64>> = (0..3).map(|i| k.row(i).iter().copied().collect()).collect();
-    StateFeedback::new(&gain, plant.road_shift.as_slice())
+    StateFeedback::new(&row_vecs(k), plant.road_shift.as_slice())
 }
 
 fn bad(e: ControlError, model: &Model) -> ModelError {
