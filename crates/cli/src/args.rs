@@ -152,6 +152,11 @@ pub struct ModesArgs {
     /// Print JSON instead of a table.
     #[arg(long)]
     pub json: bool,
+    /// Also the modes of the leg with its muscles fitted and held at their bias pressure (the
+    /// plant of mode `bias` and of every active mode, pressure lag included), beside the
+    /// passive leg's.
+    #[arg(long)]
+    pub muscles: bool,
 }
 
 /// `kangaroo simulate`.

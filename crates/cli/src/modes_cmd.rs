@@ -3,7 +3,7 @@
 use crate::Failure;
 use crate::args::{Global, ModesArgs};
 use crate::model_cmd::resolve;
-use kangaroo_mechanics::{Modes, Variant, modes};
+use kangaroo_mechanics::{Modes, Variant, VibrationMode, modes};
 use kangaroo_sim::run::build_leg;
 
 /// Runs `kangaroo modes`.
@@ -22,23 +22,37 @@ pub fn run(g: &Global, a: &ModesArgs) -> Result<(), Failure> {
         };
         let (leg, eq) = build_leg(&m)?;
         let modes = modes(&leg.system)?;
-        out.push((v, eq, modes));
+        let held = if a.muscles {
+            Some(muscle_modes(&m)?)
+        } else {
+            None
+        };
+        out.push((v, eq, modes, held));
     }
     if a.json {
-        let items: Vec<_> = out
-            .iter()
-            .map(|(v, eq, m)| {
-                serde_json::json!({
-                    "variant": v, "label": v.label(), "default": *v == Variant::default(),
-                    "equilibrium": eq, "modes": m,
+        let items: Vec<_> =
+            out.iter()
+                .map(|(v, eq, m, held)| {
+                    let mut item = serde_json::json!({
+                        "variant": v, "label": v.label(), "default": *v == Variant::default(),
+                        "equilibrium": eq, "modes": m,
+                    });
+                    if let Some(held) = held {
+                        item["muscle_modes"] = serde_json::json!(held
+                        .iter()
+                        .map(|m| serde_json::json!({
+                            "frequency_hz": m.frequency_hz, "damping_ratio": m.damping_ratio,
+                        }))
+                        .collect::<Vec<_>>());
+                    }
+                    item
                 })
-            })
-            .collect();
+                .collect();
         println!("{}", serde_json::to_string_pretty(&items)?);
         return Ok(());
     }
     println!("{LEGEND}\n");
-    for (v, eq, m) in &out {
+    for (v, eq, m, held) in &out {
         print_table(
             v,
             eq.residual
@@ -47,12 +61,63 @@ pub fn run(g: &Global, a: &ModesArgs) -> Result<(), Failure> {
                 .fold(0.0, |a: f64, r| a.max(r.abs())),
             m,
         );
+        if let Some(held) = held {
+            println!(
+                "  with the muscles fitted and held at their bias pressure (the plant of mode `bias`, pressure lag included):"
+            );
+            println!("  {:>10} {:>8}  kind", "f [Hz]", "zeta");
+            for mode in held {
+                let (f, z, what) = kind(mode);
+                println!("  {f:>10} {z:>8}  {what}");
+            }
+            println!();
+        }
     }
     Ok(())
 }
 
+/// The modes of the leg linearised with its muscles held at their bias pressure
+/// ([`kangaroo_sim::linearise::LinearPlant`]): one per eigenvalue λ of its state matrix (one
+/// of each complex pair), read as the passive leg's are, `|λ|/2π` and `−Re λ/|λ|` (±1 for a
+/// real root); real roots first, then by frequency. No mode shapes: the states mix positions,
+/// rates and pressures.
+fn muscle_modes(model: &kangaroo_sim::Model) -> Result<Vec<VibrationMode>, Failure> {
+    let plant = kangaroo_sim::linearise::LinearPlant::of_model(model, true)?;
+    let eigenvalues = kangaroo_control::eigenvalues(&plant.a).ok_or_else(|| {
+        Failure::Run(anyhow::anyhow!(
+            "the eigenvalues of the leg linearised with its muscles were not found"
+        ))
+    })?;
+    let scale = eigenvalues.iter().map(|l| l.norm()).fold(0.0, f64::max);
+    let mut out: Vec<VibrationMode> = eigenvalues
+        .iter()
+        // One of each complex pair; a real root (Im within rounding of zero) once.
+        .filter(|l| l.im >= -1e-12 * scale)
+        .map(|l| {
+            let real = l.im.abs() <= 1e-12 * scale;
+            let norm = l.norm();
+            VibrationMode {
+                frequency_hz: norm / std::f64::consts::TAU,
+                damping_ratio: if real { -l.re.signum() } else { -l.re / norm },
+                undamped_hz: f64::NAN,
+                shape: Vec::new(),
+            }
+        })
+        .collect();
+    out.sort_by(order);
+    Ok(out)
+}
+
+/// The order of the tables: real roots first, then by frequency.
+fn order(a: &VibrationMode, b: &VibrationMode) -> std::cmp::Ordering {
+    let real = |m: &VibrationMode| (m.damping_ratio.abs() - 1.0).abs() < 1e-12;
+    real(b)
+        .cmp(&real(a))
+        .then(a.frequency_hz.total_cmp(&b.frequency_hz))
+}
+
 /// How a mode reads: `(f [Hz] or "-", zeta or "-", what it is)`.
-fn kind(mode: &kangaroo_mechanics::VibrationMode) -> (String, String, String) {
+fn kind(mode: &VibrationMode) -> (String, String, String) {
     let (f, z) = (mode.frequency_hz, mode.damping_ratio);
     if (z.abs() - 1.0).abs() < 1e-12 {
         // A real root λ: |λ| = 2π f is its rate, the sign of −ζ its direction.
@@ -108,13 +173,8 @@ fn print_table(v: &Variant, residual: f64, m: &Modes) {
         "kind",
         m.coords.join(", ")
     );
-    let mut modes: Vec<&kangaroo_mechanics::VibrationMode> = m.modes.iter().collect();
-    let real = |m: &kangaroo_mechanics::VibrationMode| (m.damping_ratio.abs() - 1.0).abs() < 1e-12;
-    modes.sort_by(|a, b| {
-        real(b)
-            .cmp(&real(a))
-            .then(a.frequency_hz.total_cmp(&b.frequency_hz))
-    });
+    let mut modes: Vec<&VibrationMode> = m.modes.iter().collect();
+    modes.sort_by(|a, b| order(a, b));
     for mode in modes {
         let shape = mode
             .shape

@@ -21,6 +21,54 @@ fn model_resolved_includes_the_solved_preloads() {
     assert!(text.contains("[equilibrium.preloads]"), "{text}");
 }
 
+/// Oscillating modes: (frequency [Hz], damping ratio), by frequency.
+type Oscillations = Vec<(f64, f64)>;
+
+/// The oscillating modes of `kangaroo modes --muscles --json`
+/// with `sets`: the passive leg's and the leg's with its muscles held at their bias pressure.
+fn oscillations(sets: &[&str]) -> (Oscillations, Oscillations) {
+    let mut args: Vec<&str> = sets.iter().flat_map(|s| ["--set", s]).collect();
+    args.extend(["modes", "--muscles", "--json"]);
+    let out = kangaroo(&args);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let read = |modes: &serde_json::Value| -> Oscillations {
+        let mut m: Vec<(f64, f64)> = modes
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|m| {
+                (
+                    m["frequency_hz"].as_f64().unwrap(),
+                    m["damping_ratio"].as_f64().unwrap(),
+                )
+            })
+            .filter(|(_, z)| (z.abs() - 1.0).abs() > 1e-9)
+            .collect();
+        m.sort_by(|a, b| a.0.total_cmp(&b.0));
+        m
+    };
+    (read(&v[0]["modes"]["modes"]), read(&v[0]["muscle_modes"]))
+}
+
+#[test]
+fn held_muscles_stiffen_the_body_mode_and_a_lower_bias_with_a_softer_thigh_spring_gives_it_back() {
+    let (passive, held) = oscillations(&[]);
+    assert_eq!((passive.len(), held.len()), (2, 2), "{passive:?} {held:?}");
+    // At 3 bar the body mode is half again as fast and half as damped.
+    assert!(held[0].0 > 1.4 * passive[0].0 && held[0].1 < 0.6 * passive[0].1);
+    // The design option of docs/model.md: 1 bar and a 27 kN/m thigh spring.
+    let (_, option) = oscillations(&["pam.bias_pressure=100000", "leg.thigh.stiffness=27000"]);
+    for (p, o) in passive.iter().zip(&option) {
+        assert!((o.0 / p.0 - 1.0).abs() < 0.02, "{passive:?} {option:?}");
+        assert!((o.1 / p.1 - 1.0).abs() < 0.02, "{passive:?} {option:?}");
+    }
+}
+
 #[test]
 fn modes_reports_the_default_stable_and_the_paper_form_unstable() {
     let out = kangaroo(&["modes", "--all", "--json"]);

@@ -56,7 +56,7 @@ pub use hybrid_damper::{HybridDamper, HybridParams, VelocityEstimate};
 pub use lqr::{Lqr, StateFeedback};
 pub use lqr_observer::{LqrObserver, OBSERVER_MEASUREMENTS, ObserverMatrices};
 pub use lqr_weighting::{MAX_WEIGHTING_STATE, WeightingFeedback};
-pub use lyapunov::{KRONECKER_DIM, MAX_LYAPUNOV_DIM, is_stable, lyapunov};
+pub use lyapunov::{KRONECKER_DIM, MAX_LYAPUNOV_DIM, eigenvalues, is_stable, lyapunov};
 pub use mamdani::Mamdani;
 pub use membership::{MATLAB_SHAPES, MembershipFn, Term, Variable};
 pub use operators::{AggMethod, AndMethod, Connective, ImpMethod, OrMethod};

@@ -54,7 +54,7 @@ pub fn lyapunov(a: &DMatrix<f64>, q: &DMatrix<f64>) -> Result<DMatrix<f64>, Cont
             "stabilise the system first; a marginally stable mode has no stationary covariance",
         )
     };
-    let Some(schur) = complex(a).try_schur(f64::EPSILON, 10_000) else {
+    let Some(schur) = complex_schur(a) else {
         if n <= KRONECKER_DIM {
             return kronecker(a, q).map(|x| symmetrise(&x, q));
         }
@@ -96,6 +96,21 @@ pub fn lyapunov(a: &DMatrix<f64>, q: &DMatrix<f64>) -> Result<DMatrix<f64>, Cont
         ));
     }
     Ok(symmetrise(&x, q))
+}
+
+/// The complex Schur form `A = U T Uᴴ` as `(U, T)`, the iteration bounded; `None` when it
+/// does not converge.
+fn complex_schur(a: &DMatrix<f64>) -> Option<nalgebra::linalg::Schur<Complex64, nalgebra::Dyn>> {
+    a.map(|v| Complex64::new(v, 0.0))
+        .try_schur(f64::EPSILON, 10_000)
+}
+
+/// The eigenvalues of `a` (the diagonal of its complex Schur form, in the form's order);
+/// `None` when the bounded iteration does not converge or `a` is not square and finite.
+pub fn eigenvalues(a: &DMatrix<f64>) -> Option<Vec<Complex64>> {
+    check_square("A", a, a.nrows()).ok()?;
+    let (_, t) = complex_schur(a)?.unpack();
+    Some(t.diagonal().iter().copied().collect())
 }
 
 /// `A X + X Aᵀ + Q = 0` through its Kronecker form `(I ⊗ A + A ⊗ I) vec X = −vec Q` (Horn and
@@ -227,6 +242,22 @@ mod tests {
                 assert!((&k - &x).norm() < 1e-8 * x.norm(), "n = {n}");
             }
         }
+    }
+
+    #[test]
+    fn an_oscillator_s_eigenvalues_are_its_frequency_and_damping() {
+        let (w, z) = (3.0, 0.2);
+        let a = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, -w * w, -2.0 * z * w]);
+        let mut l = eigenvalues(&a).unwrap();
+        l.sort_by(|p, q| p.im.total_cmp(&q.im));
+        let wd = w * (1.0 - z * z).sqrt();
+        for (got, im) in l.iter().zip([-wd, wd]) {
+            assert!(
+                (got.re + z * w).abs() < 1e-12 && (got.im - im).abs() < 1e-12,
+                "{l:?}"
+            );
+        }
+        assert!(eigenvalues(&DMatrix::from_row_slice(1, 2, &[1.0, 2.0])).is_none());
     }
 
     #[test]
