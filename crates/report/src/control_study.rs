@@ -425,7 +425,80 @@ pub fn control_section(rows: &[ControlRow], config: &ControlStudyConfig) -> Vec<
         ));
     }
     b.push(Block::List(verdicts));
+    b.extend(paper_claim(rows));
     b
+}
+
+/// The paper's claim beside ours: its fuzzy and PID controllers against its passive leg, by
+/// the body-acceleration RMS of its Table 7 (`data/paper/table7.csv`, reference values only),
+/// and ours on the same class and speed, by the same measure and by `Wk`; nothing when the
+/// reference file cannot be read.
+fn paper_claim(rows: &[ControlRow]) -> Vec<Block> {
+    let Ok(paper) = crate::paper::paper_table7() else {
+        return Vec::new();
+    };
+    let paper_rms = |class: char, speed: f64, mode: &str| {
+        paper
+            .iter()
+            .find(|r| r.road == format!("class {class}") && r.speed_kmh == speed && r.mode == mode)
+            .and_then(|r| r.a[2])
+    };
+    let ours = |class: char, speed: f64, mode: Mode, metric: usize| {
+        rows.iter()
+            .find(|r| {
+                r.class == class && r.speed_kmh == speed && r.mode == mode && r.tuned.is_none()
+            })
+            .map(|r| r.means[metric])
+    };
+    let ratio = |v: Option<f64>, p: Option<f64>| match (v, p) {
+        (Some(v), Some(p)) if p > 0.0 => format!("{:+.0} %", 100.0 * (v / p - 1.0)),
+        _ => "–".into(),
+    };
+    let mut table = Vec::new();
+    for &(class, speed) in &CONTROL_CASES {
+        let Some(paper_passive) = paper_rms(class, speed, "passive") else {
+            continue;
+        };
+        for mode in [Mode::Fuzzy, Mode::Pid] {
+            table.push(vec![
+                format!("class {class}, {speed} km/h"),
+                format!("`{}`", mode.name()),
+                ratio(paper_rms(class, speed, mode.name()), Some(paper_passive)),
+                ratio(
+                    ours(class, speed, mode, BODY_ACC_RMS),
+                    ours(class, speed, Mode::Passive, BODY_ACC_RMS),
+                ),
+                ratio(
+                    ours(class, speed, mode, WK_RMS),
+                    ours(class, speed, Mode::Passive, WK_RMS),
+                ),
+            ]);
+        }
+    }
+    if table.is_empty() {
+        return Vec::new();
+    }
+    vec![
+        Block::Heading(3, "The paper's claim beside ours".into()),
+        Block::Para(
+            "The paper presents its fuzzy and PID controllers as improving ride comfort over \
+             the passive leg. Its Table 7 (the paper's values, as printed) against ours, each \
+             controller with the paper's settings against the passive leg of the same study, \
+             by the body-acceleration RMS the paper reports and by the Wk a_w that judges \
+             comfort:"
+                .into(),
+        ),
+        Block::Table(
+            vec![
+                "road".into(),
+                "mode".into(),
+                "paper: body acc. RMS vs passive (Table 7)".into(),
+                "ours: body acc. RMS vs passive".into(),
+                "ours: Wk a_w vs passive".into(),
+            ],
+            table,
+        ),
+    ]
 }
 
 /// A row's mode, and the tuned file it ran on.

@@ -58,9 +58,22 @@ fn every_mode_on_every_case_with_ratios_and_an_honest_verdict() {
         .iter()
         .filter(|b| matches!(b, Block::Table(..)))
         .count();
-    assert_eq!(tables, CONTROL_CASES.len());
-    let Some(Block::List(verdicts)) = blocks.last() else {
-        panic!("the section ends with its verdicts");
+    // One table per case, then the paper's claim beside ours.
+    assert_eq!(tables, CONTROL_CASES.len() + 1);
+    let Some(Block::Table(claim_header, claim)) = blocks.last() else {
+        panic!("the section ends with the paper's claim beside ours");
+    };
+    assert!(claim_header[2].starts_with("paper:"), "{claim_header:?}");
+    // Fuzzy and PID on the three random-road cases of Table 7 (class C 90 is not in it); the
+    // paper's ratio is its own Table 7's: class C 60 fuzzy 1.065 / 1.046.
+    assert_eq!(claim.len(), 6, "{claim:?}");
+    assert_eq!(claim[0][..3], ["class C, 60 km/h", "`fuzzy`", "+2 %"]);
+    let Some(Block::List(verdicts)) = blocks
+        .iter()
+        .rev()
+        .find(|b| matches!(b, Block::List(_)))
+    else {
+        panic!("the section has its verdicts");
     };
     // The verdict's best mode is the lowest Wk among the non-passive rows, tuned ones too.
     let best = rows
