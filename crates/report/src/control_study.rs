@@ -481,11 +481,13 @@ fn paper_claim(rows: &[ControlRow]) -> Vec<Block> {
     vec![
         Block::Heading(3, "The paper's claim beside ours".into()),
         Block::Para(
-            "The paper presents its fuzzy and PID controllers as improving ride comfort over \
-             the passive leg. Its Table 7 (the paper's values, as printed) against ours, each \
-             controller with the paper's settings against the passive leg of the same study, \
-             by the body-acceleration RMS the paper reports and by the Wk a_w that judges \
-             comfort:"
+            "The paper concludes that \"the performances of the PAM bionic kangaroo leg \
+             suspension under the fuzzy control mode and the PID control mode were both \
+             better than that of the suspension under the passive mode\" (section 5, judged \
+             by the RMS decrease against the road input). The body-acceleration RMS of its own \
+             Table 7 (the paper's values, as printed) against ours, each controller with the \
+             paper's settings against the passive leg of the same study, and ours by the Wk \
+             a_w that judges comfort:"
                 .into(),
         ),
         Block::Table(

@@ -68,10 +68,7 @@ fn every_mode_on_every_case_with_ratios_and_an_honest_verdict() {
     // paper's ratio is its own Table 7's: class C 60 fuzzy 1.065 / 1.046.
     assert_eq!(claim.len(), 6, "{claim:?}");
     assert_eq!(claim[0][..3], ["class C, 60 km/h", "`fuzzy`", "+2 %"]);
-    let Some(Block::List(verdicts)) = blocks
-        .iter()
-        .rev()
-        .find(|b| matches!(b, Block::List(_)))
+    let Some(Block::List(verdicts)) = blocks.iter().rev().find(|b| matches!(b, Block::List(_)))
     else {
         panic!("the section has its verdicts");
     };
