@@ -24,12 +24,15 @@ fn rhs(c: &mut Criterion) {
             })
         });
     }
-    // The default leg's fixture state in four lanes at once (`System::evaluate_lanes`):
-    // per state, compare with `leg_default` divided by one (`lanes_cost` does it in CPU time).
+    // The default leg's fixture states in four lanes at once (`System::evaluate_lanes`), by
+    // turns as `evaluate_once` does: per state, compare with `leg_default` divided by one
+    // (`lanes_cost` does it in CPU time).
     let f = &cases[0].1;
     let (qu, qdu) = f.state();
     let lanes = |x: &[f64]| -> Vec<F64x4> { x.iter().map(|&v| F64x4::splat(v)).collect() };
-    let (q4, v4) = (lanes(qu), lanes(qdu));
+    let (qm, qdm) = LegFixture::moved(f.system(), qu, qdu, 0.5);
+    let states = [(lanes(qu), lanes(qdu)), (lanes(&qm), lanes(&qdm))];
+    let mut k = 0;
     let ext = External {
         road_z: F64x4::splat(0.01),
         road_vz: F64x4::splat(0.2),
@@ -40,8 +43,10 @@ fn rhs(c: &mut Criterion) {
     g.bench_function("leg_default_x4", |b| {
         b.iter(|| {
             let mut faults = Faults::new([false; 4]);
+            let (q4, v4) = &states[k % 2];
+            k += 1;
             f.system()
-                .evaluate_lanes(black_box(&mut ws), &q4, &v4, &ext, &mut acc, &mut faults);
+                .evaluate_lanes(black_box(&mut ws), q4, v4, &ext, &mut acc, &mut faults);
             black_box(acc[0])
         })
     });

@@ -1,7 +1,7 @@
 //! What one right-hand side of the leg costs alone and in lanes: thread CPU time of
 //! `System::evaluate` on four different states, one after the other, against
 //! `System::evaluate_lanes` of the four states at once (`F64x4`), and whether the lanes give
-//! the same bits.
+//! the same bits. Repetitions alternate between two such sets of states.
 //!
 //! `cargo run --release -p kangaroo-bench --example lanes_cost [evaluations]`
 
@@ -25,16 +25,21 @@ fn main() {
         let sys = f.system();
         let n = sys.dof();
         let (qu, qdu) = f.state();
-        // Four states: the fixture's, moved by a different amount per lane.
-        let states: Vec<(Vec<f64>, Vec<f64>)> = (0..4)
-            .map(|l| {
-                let d = 1e-3 * l as f64;
-                (
-                    qu.iter().map(|q| q + d).collect(),
-                    qdu.iter().map(|v| v - 10.0 * d).collect(),
-                )
-            })
-            .collect();
+        // Four states: the fixture's, moved by a different amount per lane; and a second
+        // set, moved by 0.5 mrad more, which the repetitions take by turns so that no
+        // evaluation starts from its own posture (as in an integration).
+        let set = |extra: f64| -> Vec<(Vec<f64>, Vec<f64>)> {
+            (0..4)
+                .map(|l| {
+                    let d = 1e-3 * l as f64 + extra;
+                    (
+                        qu.iter().map(|q| q + d).collect(),
+                        qdu.iter().map(|v| v - 10.0 * d).collect(),
+                    )
+                })
+                .collect()
+        };
+        let sets = [set(0.0), set(5e-4)];
         let ext = External {
             road_z: 0.01,
             road_vz: 0.2,
@@ -44,8 +49,8 @@ fn main() {
         let mut acc = vec![0.0; n];
         let mut scalar = [[0.0; 8]; 4];
         let t0 = cpu(wall);
-        for _ in 0..reps {
-            for (l, (q, v)) in states.iter().enumerate() {
+        for r in 0..reps {
+            for (l, (q, v)) in sets[r % 2].iter().enumerate() {
                 sys.evaluate(black_box(&mut ws[l]), q, v, &ext, &mut acc)
                     .expect("evaluates");
                 scalar[l][..n].copy_from_slice(&acc);
@@ -57,8 +62,12 @@ fn main() {
                 .map(|i| kangaroo_mechanics::Lanes(std::array::from_fn(|l| f(l, i))))
                 .collect()
         };
-        let q4 = pack(&|l, i| states[l].0[i]);
-        let v4 = pack(&|l, i| states[l].1[i]);
+        let packed = sets.each_ref().map(|states| {
+            (
+                pack(&|l, i| states[l].0[i]),
+                pack(&|l, i| states[l].1[i]),
+            )
+        });
         let ext4 = External {
             road_z: F64x4::splat(0.01),
             road_vz: F64x4::splat(0.2),
@@ -67,9 +76,10 @@ fn main() {
         let mut ws4 = sys.workspace_of::<F64x4>();
         let mut acc4 = vec![F64x4::splat(0.0); n];
         let t0 = cpu(wall);
-        for _ in 0..reps {
+        for r in 0..reps {
             let mut faults = Faults::new([false; 4]);
-            sys.evaluate_lanes(black_box(&mut ws4), &q4, &v4, &ext4, &mut acc4, &mut faults);
+            let (q4, v4) = &packed[r % 2];
+            sys.evaluate_lanes(black_box(&mut ws4), q4, v4, &ext4, &mut acc4, &mut faults);
             assert!(faults.errors.iter().all(Option::is_none));
         }
         let t_lanes = cpu(wall) - t0;

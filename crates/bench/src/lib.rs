@@ -31,6 +31,11 @@ pub struct LegFixture {
     system: System,
     qu: Vec<f64>,
     qdu: Vec<f64>,
+    /// A second state, half as far again from equilibrium, for [`LegFixture::evaluate_once`]
+    /// to alternate with.
+    other: (Vec<f64>, Vec<f64>),
+    /// Evaluations made by [`LegFixture::evaluate_once`].
+    calls: std::cell::Cell<usize>,
 }
 
 impl LegFixture {
@@ -58,7 +63,31 @@ impl LegFixture {
             };
         }
         let qdu = vec![0.1; qu.len()];
-        Self { system, qu, qdu }
+        let other = Self::moved(&system, &qu, &qdu, 0.5);
+        Self {
+            system,
+            qu,
+            qdu,
+            other,
+            calls: std::cell::Cell::new(0),
+        }
+    }
+
+    /// The state `(qu, qdu)` moved a further `share` of its displacement (5 mm or 0.5°) and
+    /// of its rate (0.1) per coordinate.
+    pub fn moved(system: &System, qu: &[f64], qdu: &[f64], share: f64) -> (Vec<f64>, Vec<f64>) {
+        let q = qu
+            .iter()
+            .zip(system.independent())
+            .map(|(q, &k)| {
+                q + share
+                    * match system.coords[k].kind {
+                        CoordKind::Length => 0.005,
+                        CoordKind::Angle => 0.5f64.to_radians(),
+                    }
+            })
+            .collect();
+        (q, qdu.iter().map(|v| v + share * 0.1).collect())
     }
 
     /// The system.
@@ -71,15 +100,24 @@ impl LegFixture {
         (&self.qu, &self.qdu)
     }
 
-    /// One evaluation of the equations of motion at the fixture state, on a road 1 cm up and
-    /// rising at 0.2 m/s.
+    /// One evaluation of the equations of motion on a road 1 cm up and rising at 0.2 m/s, at
+    /// the fixture state and at [`LegFixture::moved`]'s by turns, so that no evaluation
+    /// starts from its own posture (as in an integration, where each stage moves it; the
+    /// loop closure and the bodies' `sin_cos` would otherwise have nothing to do).
     pub fn evaluate_once(&self, ws: &mut Workspace, qddu: &mut [f64]) -> Result<(), MechError> {
         let ext = External {
             road_z: 0.01,
             road_vz: 0.2,
             actuator: &[0.0; 3],
         };
-        self.system.evaluate(ws, &self.qu, &self.qdu, &ext, qddu)
+        let k = self.calls.get();
+        self.calls.set(k + 1);
+        let (qu, qdu) = if k.is_multiple_of(2) {
+            (&self.qu, &self.qdu)
+        } else {
+            (&self.other.0, &self.other.1)
+        };
+        self.system.evaluate(ws, qu, qdu, &ext, qddu)
     }
 }
 

@@ -32,6 +32,11 @@ pub struct Mamdani {
     agg: Vec<f64>,
     /// Scratch: strongest firing of each output term (max-aggregation path).
     term_w: Vec<f64>,
+    /// Support of each output term on the sample points: the index range outside which its
+    /// membership is 0 (empty for a set that is 0 everywhere).
+    support: Vec<std::ops::Range<usize>>,
+    /// Scratch: the sample points of each output outside which the aggregate is 0.
+    span: Vec<std::ops::Range<usize>>,
     /// Max aggregation and no negated consequent: aggregate per output term, not per rule.
     per_term: bool,
 }
@@ -72,6 +77,13 @@ impl Mamdani {
             }
         }
         let n_out_terms: usize = spec.outputs.iter().map(|v| v.terms.len()).sum();
+        let support = out_mu
+            .chunks(res)
+            .map(|mu| match mu.iter().position(|&m| m != 0.0) {
+                Some(first) => first..res - mu.iter().rev().position(|&m| m != 0.0).unwrap_or(0),
+                None => 0..0,
+            })
+            .collect();
         let per_term = spec.agg_method == crate::AggMethod::Max
             && spec
                 .rules
@@ -80,6 +92,8 @@ impl Mamdani {
         Ok(Self {
             agg: vec![0.0; res * spec.outputs.len()],
             term_w: vec![0.0; n_out_terms],
+            support,
+            span: vec![0..res; spec.outputs.len()],
             per_term,
             in_mu: vec![0.0; n_in_terms],
             spec,
@@ -130,16 +144,28 @@ impl Mamdani {
                 self.in_mu[self.in_first[i] + k] = t.mf.eval(x);
             }
         }
-        self.agg.fill(0.0);
+        // Clear what the last evaluation may have set: each output's span.
+        let res = self.spec.resolution;
+        for (o, span) in self.span.iter_mut().enumerate() {
+            self.agg[o * res + span.start..o * res + span.end].fill(0.0);
+            *span = 0..res;
+        }
         if self.per_term {
             self.aggregate_per_term();
         } else {
             self.aggregate_per_rule();
         }
         for (o, out) in outputs.iter_mut().enumerate() {
+            // Outside its span the aggregate is 0, which adds nothing to any sum of the
+            // defuzzification and is never a maximum of a nonempty set: the same bits.
             let (xs, mu) = self.aggregated(o);
+            let span = self.span[o].clone();
             let [lo, hi] = self.spec.outputs[o].range;
-            let crisp = self.spec.defuzz.apply(xs, mu).filter(|v| v.is_finite());
+            let crisp = self
+                .spec
+                .defuzz
+                .apply(&xs[span.clone()], &mu[span])
+                .filter(|v| v.is_finite());
             *out = crisp.unwrap_or(0.5 * lo + 0.5 * hi);
         }
         Ok(())
@@ -190,19 +216,25 @@ impl Mamdani {
                 }
             }
         }
+        // Each set is implied on its support only: elsewhere imp(w, 0) = 0 leaves the
+        // aggregate (≥ 0) as it is.
         for (o, v) in self.spec.outputs.iter().enumerate() {
             let agg = &mut self.agg[o * res..(o + 1) * res];
+            let mut span = res..0;
             for t in 0..v.terms.len() {
                 let term = self.out_first[o] + t;
                 let w = self.term_w[term];
-                if w <= 0.0 {
+                let on = self.support[term].clone();
+                if w <= 0.0 || on.is_empty() {
                     continue;
                 }
-                let set = &self.out_mu[term * res..(term + 1) * res];
-                for (a, &m) in agg.iter_mut().zip(set) {
+                span = span.start.min(on.start)..span.end.max(on.end);
+                let set = &self.out_mu[term * res + on.start..term * res + on.end];
+                for (a, &m) in agg[on].iter_mut().zip(set) {
                     *a = a.max(self.spec.imp_method.apply(w, m));
                 }
             }
+            self.span[o] = if span.is_empty() { 0..0 } else { span };
         }
     }
 
@@ -248,12 +280,26 @@ impl Mamdani {
 mod tests {
     use super::*;
 
-    /// The per-term path gives bit-identical outputs to the per-rule path.
+    /// The per-term path, which implies each set on its support only and defuzzifies over
+    /// the sets that fired, gives bit-identical outputs and aggregated sets to the per-rule
+    /// path over the whole universe, for every implication and defuzzification.
     #[test]
     fn per_term_aggregation_is_exact() {
-        for imp in [crate::ImpMethod::Min, crate::ImpMethod::Prod] {
+        use crate::Defuzz::*;
+        let methods = [
+            Centroid,
+            Bisector,
+            MeanOfMaximum,
+            SmallestOfMaximum,
+            LargestOfMaximum,
+        ];
+        for (imp, defuzz) in [crate::ImpMethod::Min, crate::ImpMethod::Prod]
+            .into_iter()
+            .flat_map(|imp| methods.map(|d| (imp, d)))
+        {
             let mut spec = crate::paper_spec(101).unwrap();
             spec.imp_method = imp;
+            spec.defuzz = defuzz;
             let mut fast = Mamdani::new(spec).unwrap();
             assert!(fast.per_term);
             let mut slow = fast.clone();
@@ -265,6 +311,9 @@ mod tests {
                     fast.evaluate(&x, &mut a).unwrap();
                     slow.evaluate(&x, &mut b).unwrap();
                     assert_eq!(a.map(f64::to_bits), b.map(f64::to_bits), "at {x:?}");
+                    for o in 0..3 {
+                        assert_eq!(fast.aggregated(o), slow.aggregated(o), "at {x:?}");
+                    }
                 }
             }
         }

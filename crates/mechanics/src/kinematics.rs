@@ -114,14 +114,20 @@ impl<T: Real> BodyKin<T> {
 
     /// Kinematics of the point `r` (body frame) of this body.
     pub fn point(&self, r: Local) -> PointKin<T> {
-        let mut out = PointKin::zero();
-        self.point_into(r, &mut out);
+        let mut out = self.origin;
+        self.add_point(r, &mut out);
         out
     }
 
     /// Kinematics of the point `r` (body frame) of this body, written into `out`.
     pub fn point_into(&self, r: Local, out: &mut PointKin<T>) {
         *out = self.origin;
+        self.add_point(r, out);
+    }
+
+    /// Moves `out`, this frame's origin, to the point `r` (body frame).
+    #[inline]
+    fn add_point(&self, r: Local, out: &mut PointKin<T>) {
         let w = self.rotate(r);
         out.p[0] += w[0];
         out.p[1] += w[1];
@@ -135,8 +141,66 @@ impl<T: Real> BodyKin<T> {
     }
 }
 
+/// A point of a body read off the body's frame: its position, Jacobian entries and bias
+/// acceleration, each the same bits as the entry of [`BodyKin::point`], without copying the
+/// frame's whole Jacobian.
+#[derive(Debug, Clone, Copy)]
+pub struct PointAt<'a, T> {
+    frame: &'a BodyKin<T>,
+    /// The point's offset from the frame origin, in world axes.
+    w: [T; 2],
+}
+
+impl<'a, T: Real> PointAt<'a, T> {
+    /// The point `r` (body frame) of `frame`.
+    #[inline]
+    pub fn new(frame: &'a BodyKin<T>, r: Local) -> Self {
+        Self {
+            frame,
+            w: frame.rotate(r),
+        }
+    }
+
+    /// World position, axis `r` (0 = x, 1 = z) [m].
+    #[inline]
+    pub fn p(&self, r: usize) -> T {
+        self.frame.origin.p[r] + self.w[r]
+    }
+
+    /// `∂p_r/∂q_k`.
+    #[inline]
+    pub fn j(&self, r: usize, k: usize) -> T {
+        let j = self.frame.origin.j[r][k];
+        match (self.frame.angle_coord == Some(k), r) {
+            (false, _) => j,
+            (true, 0) => j - self.w[1],
+            (true, _) => j + self.w[0],
+        }
+    }
+
+    /// Velocity-product acceleration, axis `r` [m/s²].
+    #[inline]
+    pub fn bias(&self, r: usize) -> T {
+        let w2 = self.frame.omega * self.frame.omega;
+        self.frame.origin.bias[r] - w2 * self.w[r]
+    }
+}
+
+/// [`PointAt`] of a point given the body frames and the ground frame ([`BodyKin::ground`]).
+#[inline]
+pub fn point_at<'a, T: Real>(
+    frames: &'a [BodyKin<T>],
+    ground: &'a BodyKin<T>,
+    point: &PointRef,
+) -> PointAt<'a, T> {
+    let (frame, r) = frame(frames, ground, point);
+    PointAt::new(frame, r)
+}
+
 /// Computes every body frame's kinematics at `(q, q̇)` into `out` (one entry per body).
-/// Parents must precede children (checked when the system is built).
+/// Parents must precede children (checked when the system is built). Each entry of `out`
+/// must hold an angle with its own `cs` (as this function or [`BodyKin::ground`] leaves
+/// them): an angle that has not moved keeps its `cs`.
 pub fn bodies<T: Real>(bodies: &[Body], q: &[T], qd: &[T], out: &mut [BodyKin<T>]) {
     let ground = BodyKin::ground();
     for (i, body) in bodies.iter().enumerate() {
@@ -147,6 +211,9 @@ pub fn bodies<T: Real>(bodies: &[Body], q: &[T], qd: &[T], out: &mut [BodyKin<T>
             None => &ground,
         };
         let kin = &mut rest[0];
+        // The last posture's angle, to skip its sin and cos when the angle has not moved
+        // (e.g. a body on independent coordinates during the loop-closure iteration).
+        let (last, last_cs) = (kin.angle, (kin.cs[0], kin.cs[1]));
         let at = joint_at(&body.joint);
         parent.point_into(at, &mut kin.origin);
         kin.angle_coord = parent.angle_coord;
@@ -171,7 +238,7 @@ pub fn bodies<T: Real>(bodies: &[Body], q: &[T], qd: &[T], out: &mut [BodyKin<T>
                 kin.angle = parent.angle + T::splat(angle);
             }
         }
-        let (c, s) = kin.angle.cos_sin();
+        let (c, s) = kin.angle.cos_sin_after(last, last_cs);
         kin.cs = [c, s];
     }
 }

@@ -106,6 +106,22 @@ pub trait Real:
         }
         (c, s)
     }
+    /// [`Real::cos_sin`] of `self`, given `last_cs`, the `cos_sin` of `last`: a lane with
+    /// the bits of `last` takes its values from `last_cs` (the same bits), the others are
+    /// computed.
+    #[inline(always)]
+    fn cos_sin_after(self, last: Self, last_cs: (Self, Self)) -> (Self, Self) {
+        let (mut c, mut s) = last_cs;
+        for i in 0..Self::LANES {
+            let x = self.lane(i);
+            if x.to_bits() != last.lane(i).to_bits() {
+                let (si, ci) = x.sin_cos();
+                c.set_lane(i, ci);
+                s.set_lane(i, si);
+            }
+        }
+        (c, s)
+    }
     /// Whether any lane of `mask` is set.
     #[inline(always)]
     fn any(mask: Self::Mask) -> bool {

@@ -11,8 +11,8 @@
 
 use crate::body::{Body, Coord, Joint, PointRef};
 use crate::error::MechError;
-use crate::kinematics::{self, BodyKin, PointKin};
-use crate::linalg::{MAX_COORDS, SmallMat};
+use crate::kinematics::{self, BodyKin, PointAt, PointKin};
+use crate::linalg::{MAX_COORDS, SmallLu, SmallMat};
 use crate::line::{Line, LineState};
 use crate::real::Real;
 use crate::stop::{AngleStop, StopState};
@@ -107,6 +107,8 @@ pub struct Workspace<T: Real = f64> {
     pub qdd: [T; MAX_COORDS],
     /// Body frames.
     pub frames: Vec<BodyKin<T>>,
+    /// The ground frame, for points fixed to the ground.
+    ground: BodyKin<T>,
     /// Line states.
     pub lines: Vec<LineState<T>>,
     /// Tyre state.
@@ -123,9 +125,8 @@ pub struct Workspace<T: Real = f64> {
     has_last: T::Mask,
     /// Coordinates of the last loop closure.
     q_last: [T; MAX_COORDS],
-    /// Loop-closure Jacobian over the dependent coordinates at the last closure (factorised
-    /// in place by the acceleration solve).
-    jv: SmallMat<T>,
+    /// Loop-closure Jacobian over the dependent coordinates at the last closure, factorised.
+    jv: SmallLu<T>,
     /// Reduced mass matrix of the last evaluation (factorised in place by the solve).
     mr: SmallMat<T>,
     /// Reduced force of the last evaluation (the accelerations after the solve).
@@ -139,10 +140,7 @@ impl<T: Real> Workspace<T> {
     pub fn copy_lane<U: Real>(&self, from: usize, dst: &mut Workspace<U>, to: usize) {
         let c = |x: T, y: &mut U| y.set_lane(to, x.lane(from));
         let arr = |x: &[T], y: &mut [U]| x.iter().zip(y).for_each(|(x, y)| c(*x, y));
-        let mat = |x: &SmallMat<T>, y: &mut SmallMat<U>| {
-            y.n = x.n;
-            x.a.iter().zip(&mut y.a).for_each(|(x, y)| arr(x, y));
-        };
+        let mat = |x: &SmallMat<T>, y: &mut SmallMat<U>| x.copy_lane(from, y, to);
         let point = |x: &PointKin<T>, y: &mut PointKin<U>| {
             arr(&x.p, &mut y.p);
             arr(&x.j[0], &mut y.j[0]);
@@ -179,7 +177,9 @@ impl<T: Real> Workspace<T> {
         c(self.powers.actuator, &mut dst.powers.actuator);
         mat(&self.mass, &mut dst.mass);
         arr(&self.force, &mut dst.force);
-        self.s.iter().zip(&mut dst.s).for_each(|(x, y)| arr(x, y));
+        // Rows of S past the coordinates (the mass matrix's size) are never written.
+        let n = self.mass.n.max(dst.mass.n);
+        self.s.iter().zip(&mut dst.s).take(n).for_each(|(x, y)| arr(x, y));
         arr(&self.s0, &mut dst.s0);
         let has = T::mask_lane(self.has_last, from);
         dst.has_last = U::mask_from(|i| {
@@ -190,7 +190,7 @@ impl<T: Real> Workspace<T> {
             }
         });
         arr(&self.q_last, &mut dst.q_last);
-        mat(&self.jv, &mut dst.jv);
+        self.jv.copy_lane(from, &mut dst.jv, to);
         mat(&self.mr, &mut dst.mr);
         arr(&self.fr, &mut dst.fr);
     }
@@ -392,6 +392,7 @@ impl System {
             qd: [z; MAX_COORDS],
             qdd: [z; MAX_COORDS],
             frames: vec![BodyKin::ground(); self.bodies.len()],
+            ground: BodyKin::ground(),
             lines: vec![LineState::default(); self.lines.len()],
             tyre: TyreState::default(),
             stops: vec![StopState::default(); self.stops.len()],
@@ -402,7 +403,7 @@ impl System {
             s0: [z; MAX_COORDS],
             has_last: T::mask_from(|_| false),
             q_last: [z; MAX_COORDS],
-            jv: SmallMat::zeros(0),
+            jv: SmallLu::empty(),
             mr: SmallMat::zeros(0),
             fr: [z; MAX_COORDS],
         }
@@ -460,23 +461,24 @@ impl System {
         }
         // Lanes still iterating.
         let mut active = T::not(faults.failed);
+        // Every iteration fills all m × m entries before its solve.
+        let mut jac = SmallMat::zeros(m);
         for it in 0..30 {
             // Positions and Jacobians do not depend on the rates; those are fixed up below.
             kinematics::bodies(&self.bodies, &ws.q[..n], &ws.qd[..n], &mut ws.frames);
-            let mut jac = SmallMat::zeros(m);
             let mut rhs = [T::zero(); MAX_COORDS];
             let mut residual = T::zero();
             for (c, lp) in self.loops.iter().enumerate() {
                 let (a, b) = (
-                    kinematics::point(&ws.frames, &lp.a),
-                    kinematics::point(&ws.frames, &lp.b),
+                    kinematics::point_at(&ws.frames, &ws.ground, &lp.a),
+                    kinematics::point_at(&ws.frames, &ws.ground, &lp.b),
                 );
                 for r in 0..2 {
                     let row = 2 * c + r;
-                    rhs[row] = -(a.p[r] - b.p[r]);
+                    rhs[row] = -(a.p(r) - b.p(r));
                     residual = residual.max(rhs[row].abs());
                     for (j, &k) in self.dep.iter().enumerate() {
-                        jac.a[row][j] = a.j[r][k] - b.j[r][k];
+                        jac.a[row][j] = a.j(r, k) - b.j(r, k);
                     }
                 }
             }
@@ -502,18 +504,16 @@ impl System {
                 ws.q[k] = T::select(active, ws.q[k] + rhs[j], ws.q[k]);
             }
         }
-        // Velocities and the partition S = [I; −Φ_v⁻¹ Φ_u] (stored in ws.s, columns = indep).
-        let (jv, ju) = self.loop_jacobians(&ws.frames);
-        ws.jv = jv;
+        // Velocities and the partition S = [I; −Φ_v⁻¹ Φ_u] (stored in ws.s, columns = indep),
+        // one column per solve with the one factorisation of Φ_v.
+        let mut minus_ju = [[T::zero(); MAX_COORDS]; MAX_COORDS];
+        ws.jv = SmallLu::factor(self.loop_jacobians(&ws.frames, &ws.ground, &mut minus_ju));
         let nu = self.indep.len();
-        for col in 0..nu {
-            let mut b = [T::zero(); MAX_COORDS];
-            for (row, br) in b.iter_mut().enumerate().take(m) {
-                *br = -ju[row][col];
-            }
-            let mut lu = jv;
-            let ok = lu.solve_in_place(&mut b[..m]);
-            faults.singular(ok, "loop-closure Jacobian")?;
+        if nu > 0 {
+            faults.singular(ws.jv.ok, "loop-closure Jacobian")?;
+        }
+        for (col, b) in minus_ju.iter_mut().enumerate().take(nu) {
+            ws.jv.solve(&mut b[..m]);
             for k in 0..n {
                 ws.s[k][col] = T::zero();
             }
@@ -531,30 +531,32 @@ impl System {
         Ok(())
     }
 
-    /// Loop Jacobian split into dependent (square) and independent columns.
+    /// Loop Jacobian split into its dependent columns (square, returned) and its independent
+    /// ones, negated and stored by column in `minus_ju` (`minus_ju[c][row]`).
     fn loop_jacobians<T: Real>(
         &self,
         frames: &[BodyKin<T>],
-    ) -> (SmallMat<T>, [[T; MAX_COORDS]; MAX_COORDS]) {
+        ground: &BodyKin<T>,
+        minus_ju: &mut [[T; MAX_COORDS]; MAX_COORDS],
+    ) -> SmallMat<T> {
         let m = self.dep.len();
         let mut jv = SmallMat::zeros(m);
-        let mut ju = [[T::zero(); MAX_COORDS]; MAX_COORDS];
         for (c, lp) in self.loops.iter().enumerate() {
             let (a, b) = (
-                kinematics::point(frames, &lp.a),
-                kinematics::point(frames, &lp.b),
+                kinematics::point_at(frames, ground, &lp.a),
+                kinematics::point_at(frames, ground, &lp.b),
             );
             for r in 0..2 {
                 let row = 2 * c + r;
                 for (j, &k) in self.dep.iter().enumerate() {
-                    jv.a[row][j] = a.j[r][k] - b.j[r][k];
+                    jv.a[row][j] = a.j(r, k) - b.j(r, k);
                 }
                 for (j, &k) in self.indep.iter().enumerate() {
-                    ju[row][j] = a.j[r][k] - b.j[r][k];
+                    minus_ju[j][row] = -(a.j(r, k) - b.j(r, k));
                 }
             }
         }
-        (jv, ju)
+        jv
     }
 
     /// Kinematics of a point at the workspace's current state.
@@ -649,12 +651,15 @@ impl System {
         let m = self.dep.len();
         let mut gamma = [T::zero(); MAX_COORDS];
         for (c, lp) in self.loops.iter().enumerate() {
-            let (a, b) = (self.point(ws, &lp.a), self.point(ws, &lp.b));
-            gamma[2 * c] = -(a.bias[0] - b.bias[0]);
-            gamma[2 * c + 1] = -(a.bias[1] - b.bias[1]);
+            let (a, b) = (
+                kinematics::point_at(&ws.frames, &ws.ground, &lp.a),
+                kinematics::point_at(&ws.frames, &ws.ground, &lp.b),
+            );
+            gamma[2 * c] = -(a.bias(0) - b.bias(0));
+            gamma[2 * c + 1] = -(a.bias(1) - b.bias(1));
         }
-        let ok = ws.jv.solve_in_place(&mut gamma[..m]);
-        faults.singular(ok, "loop-closure Jacobian")?;
+        ws.jv.solve(&mut gamma[..m]);
+        faults.singular(ws.jv.ok, "loop-closure Jacobian")?;
         ws.s0 = [T::zero(); MAX_COORDS];
         for (j, &k) in self.dep.iter().enumerate() {
             ws.s0[k] = gamma[j];
@@ -682,22 +687,32 @@ impl System {
     /// Assembles the full mass matrix and `Q − h` at the frames in `ws`.
     fn assemble<T: Real>(&self, ws: &mut Workspace<T>, ext: &External<'_, T>) {
         let n = self.coords.len();
-        let ground = BodyKin::ground();
-        ws.mass = SmallMat::zeros(n);
+        let ground = &ws.ground;
+        // Only the n × n block is ever written, so only it needs clearing.
+        ws.mass.n = n;
+        for row in &mut ws.mass.a[..n] {
+            row[..n].fill(T::zero());
+        }
         ws.force = [T::zero(); MAX_COORDS];
         for (b, body) in self.bodies.iter().enumerate() {
             if body.mass == 0.0 && body.inertia == 0.0 {
                 continue;
             }
-            let c = ws.frames[b].point(body.centroid);
+            let c = PointAt::new(&ws.frames[b], body.centroid);
+            let mut j = [[T::zero(); MAX_COORDS]; 2];
+            for i in 0..n {
+                j[0][i] = c.j(0, i);
+                j[1][i] = c.j(1, i);
+            }
+            let bias = [c.bias(0), c.bias(1)];
             let mass = T::splat(body.mass);
             let down = T::splat(-self.gravity);
             for i in 0..n {
                 for k in 0..n {
-                    ws.mass.a[i][k] += mass * (c.j[0][i] * c.j[0][k] + c.j[1][i] * c.j[1][k]);
+                    ws.mass.a[i][k] += mass * (j[0][i] * j[0][k] + j[1][i] * j[1][k]);
                 }
                 // Q − h: gravity minus the velocity-product inertia terms.
-                ws.force[i] += mass * (c.j[1][i] * (down - c.bias[1]) - c.j[0][i] * c.bias[0]);
+                ws.force[i] += mass * (j[1][i] * (down - bias[1]) - j[0][i] * bias[0]);
             }
             if let Some(k) = ws.frames[b].angle_coord {
                 ws.mass.a[k][k] += T::splat(body.inertia);
@@ -705,8 +720,8 @@ impl System {
         }
         let mut powers = Powers::<T>::default();
         for (i, line) in self.lines.iter().enumerate() {
-            let (fa, ra) = kinematics::frame(&ws.frames, &ground, &line.from);
-            let (fb, rb) = kinematics::frame(&ws.frames, &ground, &line.to);
+            let (fa, ra) = kinematics::frame(&ws.frames, ground, &line.from);
+            let (fb, rb) = kinematics::frame(&ws.frames, ground, &line.to);
             let (pa, pb) = (fa.position(ra), fb.position(rb));
             let d = [pb[0] - pa[0], pb[1] - pa[1]];
             let length = d[0].hypot(d[1]);
@@ -735,7 +750,7 @@ impl System {
             ws.lines[i] = st;
         }
         if let Some(tyre) = &self.tyre {
-            let (f, r) = kinematics::frame(&ws.frames, &ground, &tyre.at);
+            let (f, r) = kinematics::frame(&ws.frames, ground, &tyre.at);
             let mut jz = [T::zero(); MAX_COORDS];
             f.add_projected_jacobian(r, [T::zero(), T::splat(1.0)], 1.0, &mut jz[..n]);
             let vz: T = (0..n).map(|k| jz[k] * ws.qd[k]).sum();
