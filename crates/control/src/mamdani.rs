@@ -39,6 +39,20 @@ pub struct Mamdani {
     span: Vec<std::ops::Range<usize>>,
     /// Max aggregation and no negated consequent: aggregate per output term, not per rule.
     per_term: bool,
+    /// The rules with their terms resolved to indices, in rule order.
+    compiled: Vec<Compiled>,
+}
+
+/// A rule with its terms resolved to indices: what [`Mamdani::firing`] and the per-term
+/// aggregation read.
+#[derive(Debug, Clone)]
+struct Compiled {
+    /// Antecedents as (index of the input term, negated), "don't care" left out.
+    antecedents: Vec<(usize, bool)>,
+    /// Output terms of the positive consequents (indices into the flat output-term list).
+    terms: Vec<usize>,
+    weight: f64,
+    connective: Connective,
 }
 
 impl Mamdani {
@@ -89,7 +103,24 @@ impl Mamdani {
                 .rules
                 .iter()
                 .all(|r| r.consequents.iter().all(|&k| k >= 0));
+        let compiled = spec
+            .rules
+            .iter()
+            .map(|r| Compiled {
+                antecedents: (r.antecedents.iter().enumerate())
+                    .filter(|&(_, &k)| k != 0)
+                    .map(|(i, &k)| (in_first[i] + k.unsigned_abs() as usize - 1, k < 0))
+                    .collect(),
+                terms: (r.consequents.iter().enumerate())
+                    .filter(|&(_, &k)| k > 0)
+                    .map(|(o, &k)| out_first[o] + k as usize - 1)
+                    .collect(),
+                weight: r.weight,
+                connective: r.connective,
+            })
+            .collect();
         Ok(Self {
+            compiled,
             agg: vec![0.0; res * spec.outputs.len()],
             term_w: vec![0.0; n_out_terms],
             support,
@@ -174,8 +205,8 @@ impl Mamdani {
     /// Generic aggregation: every rule's implied set into the aggregate, point by point.
     fn aggregate_per_rule(&mut self) {
         let res = self.spec.resolution;
-        for rule in &self.spec.rules {
-            let w = rule.weight * self.firing(&rule.antecedents, rule.connective);
+        for (rule, compiled) in self.spec.rules.iter().zip(&self.compiled) {
+            let w = rule.weight * self.firing(compiled);
             if w <= 0.0 {
                 continue;
             }
@@ -204,16 +235,13 @@ impl Mamdani {
     fn aggregate_per_term(&mut self) {
         let res = self.spec.resolution;
         self.term_w.fill(0.0);
-        for rule in &self.spec.rules {
-            let w = rule.weight * self.firing(&rule.antecedents, rule.connective);
+        for rule in &self.compiled {
+            let w = rule.weight * self.firing(rule);
             if w <= 0.0 {
                 continue;
             }
-            for (o, &k) in rule.consequents.iter().enumerate() {
-                if k > 0 {
-                    let term = self.out_first[o] + k as usize - 1;
-                    self.term_w[term] = self.term_w[term].max(w);
-                }
+            for &term in &rule.terms {
+                self.term_w[term] = self.term_w[term].max(w);
             }
         }
         // Each set is implied on its support only: elsewhere imp(w, 0) = 0 leaves the
@@ -230,8 +258,11 @@ impl Mamdani {
                 }
                 span = span.start.min(on.start)..span.end.max(on.end);
                 let set = &self.out_mu[term * res + on.start..term * res + on.end];
-                for (a, &m) in agg[on].iter_mut().zip(set) {
-                    *a = a.max(self.spec.imp_method.apply(w, m));
+                let pairs = agg[on].iter_mut().zip(set);
+                // `ImpMethod::apply` with the method taken out of the loop.
+                match self.spec.imp_method {
+                    crate::ImpMethod::Min => pairs.for_each(|(a, &m)| *a = a.max(w.min(m))),
+                    crate::ImpMethod::Prod => pairs.for_each(|(a, &m)| *a = a.max(w * m)),
                 }
             }
             self.span[o] = if span.is_empty() { 0..0 } else { span };
@@ -239,23 +270,16 @@ impl Mamdani {
     }
 
     /// Combined antecedent degree of one rule, before its weight.
-    fn firing(&self, antecedents: &[i32], connective: Connective) -> f64 {
-        let mut acc = match connective {
-            Connective::And => 1.0,
-            Connective::Or => 0.0,
+    fn firing(&self, rule: &Compiled) -> f64 {
+        let degree = |&(i, negated): &(usize, bool)| {
+            let mu = self.in_mu[i];
+            if negated { 1.0 - mu } else { mu }
         };
-        for (i, &k) in antecedents.iter().enumerate() {
-            if k == 0 {
-                continue;
-            }
-            let mu = self.in_mu[self.in_first[i] + k.unsigned_abs() as usize - 1];
-            let deg = if k > 0 { mu } else { 1.0 - mu };
-            acc = match connective {
-                Connective::And => self.spec.and_method.apply(acc, deg),
-                Connective::Or => self.spec.or_method.apply(acc, deg),
-            };
+        let terms = rule.antecedents.iter().map(degree);
+        match rule.connective {
+            Connective::And => terms.fold(1.0, |acc, d| self.spec.and_method.apply(acc, d)),
+            Connective::Or => terms.fold(0.0, |acc, d| self.spec.or_method.apply(acc, d)),
         }
-        acc
     }
 
     fn check_lengths(&self, n_in: usize, n_out: usize) -> Result<(), ControlError> {
