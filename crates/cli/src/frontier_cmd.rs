@@ -37,6 +37,9 @@ pub struct FrontierArgs {
     /// Output directory (created if missing).
     #[arg(long, default_value = "frontier")]
     pub out: PathBuf,
+    /// Worker threads designing the frontier's points (0: one per core).
+    #[arg(long, default_value_t = 0)]
+    pub threads: usize,
 }
 
 /// The acceleration of the comfort axis.
@@ -79,7 +82,7 @@ pub fn run(g: &Global, a: &FrontierArgs) -> Result<(), Failure> {
         Weighted::Wk => AccWeighting::Wk,
     };
     let mut f =
-        frontier(&model, &noise, a.points, weighting).map_err(|e| Failure::Input(e.into()))?;
+        frontier(&model, &noise, a.points, weighting, a.threads).map_err(|e| Failure::Input(e.into()))?;
     if let Some((name, text)) = measured {
         let pts = f
             .measured(&name, &text)

@@ -233,7 +233,7 @@ fn frontier_distances(
         allowed: e.to_string(),
     })?;
     let noise = crate::frontier::road_noise(&road, speed_kmh)?;
-    let f = crate::frontier::frontier(model, &noise, FRONTIER_POINTS, weighting)?;
+    let f = crate::frontier::frontier(model, &noise, FRONTIER_POINTS, weighting, config.threads)?;
     let mut linear: Vec<(Mode, Option<&str>, f64)> = f
         .points
         .iter()
@@ -245,7 +245,7 @@ fn frontier_distances(
         })
         .collect();
     for (mode, file, m) in tuned {
-        let own = crate::frontier::frontier(m, &noise, 2, weighting)?;
+        let own = crate::frontier::frontier(m, &noise, 2, weighting, config.threads)?;
         if let Some(p) = own
             .points
             .iter()

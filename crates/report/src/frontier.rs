@@ -156,12 +156,15 @@ fn lqr_rms(
 }
 
 /// The frontier of `model` on `road` with `points` tyre-load weights, of the acceleration
-/// weighted by `weighting`, and every mode's point.
+/// weighted by `weighting`, and every mode's point. The points are designed on `threads`
+/// threads of the batch pool (0: one per core); each is computed as alone, so the frontier
+/// does not depend on the thread count.
 pub fn frontier(
     model: &Model,
     road: &RoadNoise,
     points: usize,
     weighting: AccWeighting,
+    threads: usize,
 ) -> Result<Frontier, ReportError> {
     let plant = LinearPlant::of_model(model, true)?;
     let (passive_plant, none) = mode_law(model, Mode::Passive)?.expect("passive is linear");
@@ -172,8 +175,7 @@ pub fn frontier(
     )?;
     let limit = passive[2];
     let [lo, hi] = TYRE_WEIGHT_RANGE.map(f64::log10);
-    let mut curve = Vec::with_capacity(points);
-    for i in 0..points.max(2) {
+    let design = |i: usize| -> Result<FrontierPoint, ReportError> {
         let rho = 10f64.powf(lo + (hi - lo) * i as f64 / (points.max(2) - 1) as f64);
         let at = |q: f64| {
             // The frontier's weighting, whatever the model's.
@@ -202,15 +204,23 @@ pub fn frontier(
             q = 10f64.powf(b);
             r = at(q)?;
         }
-        curve.push(FrontierPoint {
+        Ok(FrontierPoint {
             tyre_load_weight: rho,
             deflection_weight: q,
             body_acc_rms_mps2: r[0],
             dynamic_tyre_load_rms_n: r[1],
             suspension_deflection_rms_m: r[2],
             command_rms_n: [r[3], r[4], r[5]],
-        });
-    }
+        })
+    };
+    let curve = kangaroo_study::batch::run_collect(points.max(2), None, threads, design)
+        .map_err(|e| ReportError::Config {
+            field: "threads".into(),
+            value: threads.to_string(),
+            allowed: format!("a thread count the system can start ({})", e.why),
+        })?
+        .into_iter()
+        .collect::<Result<Vec<_>, _>>()?;
     let mut f = Frontier {
         road_intensity_m2ps: road.intensity,
         road_cutoff_hz: road.cutoff_hz,

@@ -26,8 +26,8 @@ fn the_frontier_trades_comfort_for_road_holding_within_the_deflection_limit() {
             < 1e-12
     );
     assert!((road.cutoff_hz - 25.0).abs() < 1e-9);
-    let flat = frontier(&cheap(), &road, 9, AccWeighting::Flat).unwrap();
-    let wk = frontier(&cheap(), &road, 9, AccWeighting::Wk).unwrap();
+    let flat = frontier(&cheap(), &road, 9, AccWeighting::Flat, 0).unwrap();
+    let wk = frontier(&cheap(), &road, 9, AccWeighting::Wk, 2).unwrap();
     assert_eq!(flat.acc_column(), "body_acc_rms_mps2");
     assert_eq!(wk.acc_column(), "body_acc_wk_rms_mps2");
     assert!(
@@ -95,7 +95,7 @@ fn measured_points_come_from_a_compare_csv_and_bad_ones_name_the_file() {
         60.0,
     )
     .unwrap();
-    let f = frontier(&Model::default(), &road, 4, AccWeighting::Flat).unwrap();
+    let f = frontier(&Model::default(), &road, 4, AccWeighting::Flat, 1).unwrap();
     let csv = "system,body_acc_rms_mps2,x,dynamic_tyre_load_rms_n,suspension_deflection_rms_m\npassive,1.0,7,700,0.01\nlqr,0.9,7,650,0.009\n";
     let m = f.measured("cmp/compare.csv", csv).unwrap();
     assert_eq!(m.len(), 2);
@@ -116,4 +116,21 @@ fn measured_points_come_from_a_compare_csv_and_bad_ones_name_the_file() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("--road") && e.contains("iso8608"), "{e}");
+}
+
+/// The points are designed in parallel, each as alone: the frontier is the same on one
+/// thread and on three.
+#[test]
+fn the_frontier_does_not_depend_on_the_thread_count() {
+    let road = road_noise(
+        &RoadSpec::parse("iso8608:class=D,band=paper").unwrap(),
+        90.0,
+    )
+    .unwrap();
+    let one = frontier(&cheap(), &road, 5, AccWeighting::Flat, 1).unwrap();
+    let three = frontier(&cheap(), &road, 5, AccWeighting::Flat, 3).unwrap();
+    assert_eq!(one.curve, three.curve);
+    assert_eq!(one.curve.len(), 5);
+    // In order of tyre-load weight, as designed.
+    assert!(one.curve.windows(2).all(|w| w[0].tyre_load_weight < w[1].tyre_load_weight));
 }
