@@ -87,7 +87,9 @@ impl Mamdani {
                 }
             }));
             for t in &v.terms {
-                out_mu.extend(xs[start..].iter().map(|&x| t.mf.eval(x)));
+                // `+ 0.0` makes a −0 membership +0, so that no comparison below meets a
+                // signed zero.
+                out_mu.extend(xs[start..].iter().map(|&x| t.mf.eval(x) + 0.0));
             }
         }
         let n_out_terms: usize = spec.outputs.iter().map(|v| v.terms.len()).sum();
@@ -259,10 +261,16 @@ impl Mamdani {
                 span = span.start.min(on.start)..span.end.max(on.end);
                 let set = &self.out_mu[term * res + on.start..term * res + on.end];
                 let pairs = agg[on].iter_mut().zip(set);
-                // `ImpMethod::apply` with the method taken out of the loop.
+                // `ImpMethod::apply` and `f64::max` as plain comparisons, which vectorise to
+                // one min and one max per point: neither operand is NaN (w > 0 and the sets
+                // are finite) or −0 (a ≥ +0, m ≥ +0), so they give the bits of `f64::min`
+                // and `f64::max`.
+                let max = |a: f64, x: f64| if x > a { x } else { a };
                 match self.spec.imp_method {
-                    crate::ImpMethod::Min => pairs.for_each(|(a, &m)| *a = a.max(w.min(m))),
-                    crate::ImpMethod::Prod => pairs.for_each(|(a, &m)| *a = a.max(w * m)),
+                    crate::ImpMethod::Min => pairs.for_each(|(a, &m)| {
+                        *a = max(*a, if m < w { m } else { w });
+                    }),
+                    crate::ImpMethod::Prod => pairs.for_each(|(a, &m)| *a = max(*a, w * m)),
                 }
             }
             self.span[o] = if span.is_empty() { 0..0 } else { span };
