@@ -245,19 +245,9 @@ fn frontier_distances(
         })
         .collect();
     for (mode, file, m) in tuned {
-        let own = crate::frontier::frontier(m, &noise, 2, weighting, config.threads)?;
-        if let Some(p) = own
-            .points
-            .iter()
-            .find(|p| p.system == mode.name() && p.source == "linear")
-        {
-            let d = f.point(
-                &p.system,
-                "linear",
-                p.body_acc_rms_mps2,
-                p.dynamic_tyre_load_rms_n,
-                0.0,
-            );
+        // The tuned mode's own linear point, against the study model's frontier.
+        if let Some(("linear", r)) = crate::frontier::linear_point(m, *mode, &noise, weighting)? {
+            let d = f.point(mode.name(), "linear", r[0], r[1], 0.0);
             linear.push((*mode, Some(*file), d.above_frontier));
         }
     }

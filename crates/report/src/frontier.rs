@@ -230,22 +230,34 @@ pub fn frontier(
         points: Vec::new(),
     };
     for mode in Mode::EVERY {
-        let Some((p, law)) = mode_law(model, mode)? else {
-            continue;
-        };
-        let cl = ClosedLoop::new(&p, &law).map_err(lin)?;
-        if !cl.stable() {
-            // No stationary covariance: the linear form of the mode does not settle.
-            let nan = f64::NAN;
+        if let Some((source, r)) = linear_point(model, mode, road, weighting)? {
             f.points
-                .push(f.point(mode.name(), "linear, unstable", nan, nan, nan));
-            continue;
+                .push(f.point(mode.name(), source, r[0], r[1], r[2]));
         }
-        let r = rms(&cl, road, weighting)?;
-        f.points
-            .push(f.point(mode.name(), "linear", r[0], r[1], r[2]));
     }
     Ok(f)
+}
+
+/// The point of `mode`'s linear form on `road`, as [`frontier`] lists it: its source
+/// (`linear`, or `linear, unstable` with NaN values when the loop does not settle) and its
+/// acceleration (weighted by `weighting`), tyre-load and deflection RMS; `None` for a mode
+/// without a linear form.
+pub fn linear_point(
+    model: &Model,
+    mode: Mode,
+    road: &RoadNoise,
+    weighting: AccWeighting,
+) -> Result<Option<(&'static str, [f64; 3])>, ReportError> {
+    let Some((p, law)) = mode_law(model, mode)? else {
+        return Ok(None);
+    };
+    let cl = ClosedLoop::new(&p, &law).map_err(lin)?;
+    if !cl.stable() {
+        // No stationary covariance: the linear form of the mode does not settle.
+        return Ok(Some(("linear, unstable", [f64::NAN; 3])));
+    }
+    let r = rms(&cl, road, weighting)?;
+    Ok(Some(("linear", [r[0], r[1], r[2]])))
 }
 
 impl Frontier {
