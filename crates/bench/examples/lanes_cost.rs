@@ -62,12 +62,9 @@ fn main() {
                 .map(|i| kangaroo_mechanics::Lanes(std::array::from_fn(|l| f(l, i))))
                 .collect()
         };
-        let packed = sets.each_ref().map(|states| {
-            (
-                pack(&|l, i| states[l].0[i]),
-                pack(&|l, i| states[l].1[i]),
-            )
-        });
+        let packed = sets
+            .each_ref()
+            .map(|states| (pack(&|l, i| states[l].0[i]), pack(&|l, i| states[l].1[i])));
         let ext4 = External {
             road_z: F64x4::splat(0.01),
             road_vz: F64x4::splat(0.2),

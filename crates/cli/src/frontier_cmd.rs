@@ -81,8 +81,8 @@ pub fn run(g: &Global, a: &FrontierArgs) -> Result<(), Failure> {
         Weighted::Flat => AccWeighting::Flat,
         Weighted::Wk => AccWeighting::Wk,
     };
-    let mut f =
-        frontier(&model, &noise, a.points, weighting, a.threads).map_err(|e| Failure::Input(e.into()))?;
+    let mut f = frontier(&model, &noise, a.points, weighting, a.threads)
+        .map_err(|e| Failure::Input(e.into()))?;
     if let Some((name, text)) = measured {
         let pts = f
             .measured(&name, &text)

@@ -179,7 +179,11 @@ impl<T: Real> Workspace<T> {
         arr(&self.force, &mut dst.force);
         // Rows of S past the coordinates (the mass matrix's size) are never written.
         let n = self.mass.n.max(dst.mass.n);
-        self.s.iter().zip(&mut dst.s).take(n).for_each(|(x, y)| arr(x, y));
+        self.s
+            .iter()
+            .zip(&mut dst.s)
+            .take(n)
+            .for_each(|(x, y)| arr(x, y));
         arr(&self.s0, &mut dst.s0);
         let has = T::mask_lane(self.has_last, from);
         dst.has_last = U::mask_from(|i| {

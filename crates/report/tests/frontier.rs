@@ -132,5 +132,9 @@ fn the_frontier_does_not_depend_on_the_thread_count() {
     assert_eq!(one.curve, three.curve);
     assert_eq!(one.curve.len(), 5);
     // In order of tyre-load weight, as designed.
-    assert!(one.curve.windows(2).all(|w| w[0].tyre_load_weight < w[1].tyre_load_weight));
+    assert!(
+        one.curve
+            .windows(2)
+            .all(|w| w[0].tyre_load_weight < w[1].tyre_load_weight)
+    );
 }
