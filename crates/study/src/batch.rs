@@ -68,8 +68,12 @@ pub fn run_ordered<T: Send>(
     work: impl Fn(usize) -> T + Sync,
     mut sink: impl FnMut(usize, T) -> ControlFlow<()>,
 ) -> Result<(), PoolError> {
+    // No more threads than jobs: the workers below are at most one per job.
     let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
+        .num_threads(match threads {
+            0 => 0,
+            t => t.min(count.max(1)),
+        })
         .build()
         .map_err(|e| PoolError {
             threads,
@@ -198,6 +202,13 @@ pub fn run_block(
 mod tests {
     use super::*;
     use std::sync::atomic::{AtomicUsize, Ordering};
+
+    /// A thread count above the number of jobs starts no thread more than there are jobs.
+    #[test]
+    fn no_more_threads_than_jobs() {
+        let got = run_collect(3, None, 100_000, |_| rayon::current_num_threads()).unwrap();
+        assert_eq!(got, vec![3; 3]);
+    }
 
     #[test]
     fn results_come_back_in_index_order_whatever_the_start_order_and_threads() {
