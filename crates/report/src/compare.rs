@@ -1,18 +1,20 @@
 //! `kangaroo compare`: several systems — the leg in each controller mode and the conventional
-//! quarter car — on the same road, run in parallel on the reproduction's job runner, with
-//! their metrics side by side and their time histories kept for overlaid plots.
+//! quarter car — on the same road, run in parallel on the reproduction's job runner (the leg's
+//! runs in blocks in lanes), with their metrics side by side and their time histories kept for
+//! overlaid plots.
 
 use crate::baseline::{Baseline, quarter_car_system, tune};
 use crate::engine::run_all;
 use crate::error::ReportError;
-use crate::leg_run::leg_run;
+use crate::leg_run::trace_of;
 use crate::quarter_car_run::{Sampling, quarter_car_run};
 use crate::trace::Trace;
 use kangaroo_mechanics::modes;
 use kangaroo_road::{RoadKind, RoadSpec};
+use kangaroo_sim::lanes::{LANES, RoadTables};
 use kangaroo_sim::run::{ROAD_TABLE_STEP, build_leg};
 use kangaroo_sim::{Mode, Model, Scenario};
-use kangaroo_study::batch::Cancel;
+use kangaroo_study::batch::{BlockRun, Cancel, RunFailure, run_block};
 use std::time::Instant;
 
 /// Most rows kept per time history (the metrics always see every sample).
@@ -114,13 +116,13 @@ pub fn compare(model: &Model, config: &CompareConfig) -> Result<Comparison, Repo
     let ts = model.control.sample_period;
     let samples = (config.duration_s / ts).round() as usize;
     let record_every = samples.div_ceil(MAX_TRACE_ROWS).max(1);
-    Scenario {
+    let scenario = Scenario {
         road: config.road.clone(),
         speed_kmh: config.speed_kmh,
         duration: config.duration_s,
         record_every,
-    }
-    .validate(ts)?;
+    };
+    scenario.validate(ts)?;
     let baseline = if config.systems.contains(&System::QuarterCar) {
         let (leg, _) = build_leg(model)?;
         let lin = modes(&leg.system).map_err(|source| ReportError::Mechanics {
@@ -131,22 +133,59 @@ pub fn compare(model: &Model, config: &CompareConfig) -> Result<Comparison, Repo
     } else {
         None
     };
-    let work = |i: usize| -> Result<(Trace, f64), ReportError> {
+    let label = format!("compare {}", config.road);
+    // The leg's runs in blocks, each block in lanes on one road table (bit for bit the runs
+    // made alone: `kangaroo_study::batch::run_block`); blocks shrink so that no thread is left
+    // idle; the quarter car alone.
+    let legs: Vec<usize> = (0..config.systems.len())
+        .filter(|&i| matches!(config.systems[i], System::Leg(_)))
+        .collect();
+    let threads = match config.threads {
+        Some(t) if t > 0 => t,
+        _ => std::thread::available_parallelism().map_or(1, |n| n.get()),
+    };
+    let block = legs.len().div_ceil(threads).clamp(1, LANES);
+    let mut jobs: Vec<Vec<usize>> = legs.chunks(block).map(<[usize]>::to_vec).collect();
+    jobs.extend(
+        (0..config.systems.len())
+            .filter(|i| !legs.contains(i))
+            .map(|i| vec![i]),
+    );
+    let tables = RoadTables::default();
+    let work = |j: usize| -> Result<(Vec<Trace>, f64), ReportError> {
         let t0 = Instant::now();
-        let sys = config.systems[i];
-        let label = format!("compare {}", config.road);
-        let trace = match (sys, &baseline) {
-            (System::Leg(mode), _) => leg_run(
-                model,
-                &config.road,
-                None,
-                config.speed_kmh,
-                config.duration_s,
-                mode,
-                record_every,
-                &label,
-            )?,
-            (System::QuarterCar, Some(b)) => {
+        let of = &jobs[j];
+        let mode = |i: usize| match config.systems[i] {
+            System::Leg(mode) => Some(mode),
+            System::QuarterCar => None,
+        };
+        if mode(of[0]).is_some() {
+            let runs: Vec<BlockRun<'_>> = of
+                .iter()
+                .filter_map(|&i| mode(i))
+                .map(|mode| BlockRun {
+                    model,
+                    scenario: &scenario,
+                    mode,
+                })
+                .collect();
+            let traces = run_block(&runs, Some(&tables))
+                .into_iter()
+                .zip(&runs)
+                .map(|(out, r)| {
+                    out.map(|o| trace_of(&o)).map_err(|e| ReportError::Run {
+                        case: format!("{label}, {} mode", r.mode.name()),
+                        source: match e {
+                            RunFailure::Controller(e) => e.into(),
+                            RunFailure::Run(e) => e,
+                        },
+                    })
+                })
+                .collect::<Result<Vec<_>, _>>()?;
+            return Ok((traces, t0.elapsed().as_secs_f64()));
+        }
+        let trace = match &baseline {
+            Some(b) => {
                 let qc = quarter_car_system(&b.params)?;
                 let road = config.road.build_tabulated(
                     config.speed_kmh / 3.6,
@@ -160,34 +199,46 @@ pub fn compare(model: &Model, config: &CompareConfig) -> Result<Comparison, Repo
                 };
                 quarter_car_run(&qc, road.as_ref(), config.duration_s, &sampling, &label)?
             }
-            (System::QuarterCar, None) => {
+            None => {
                 return Err(ReportError::Baseline(
                     "the quarter car was not tuned".into(),
                 ));
             }
         };
-        Ok((trace, t0.elapsed().as_secs_f64()))
+        Ok((vec![trace], t0.elapsed().as_secs_f64()))
     };
-    // The leg costs about ten times the quarter car per simulated second.
-    let cost = |i: usize| match config.systems[i] {
-        System::Leg(_) => 1.0,
+    // The leg costs about ten times the quarter car per simulated second, a block of runs in
+    // lanes about one run per lane pair.
+    let cost = |j: usize| match config.systems[jobs[j][0]] {
+        System::Leg(_) => jobs[j].len().div_ceil(2) as f64,
         System::QuarterCar => 0.1,
     };
     let done = run_all(
-        config.systems.len(),
+        jobs.len(),
         cost,
         work,
         config.threads,
         false,
         &config.cancel,
     )?;
+    // Back in the order of `config.systems`.
+    let mut traces: Vec<Option<Trace>> = vec![None; config.systems.len()];
+    for (of, (t, _)) in jobs.iter().zip(done) {
+        for (&i, t) in of.iter().zip(t) {
+            traces[i] = Some(t);
+        }
+    }
     Ok(Comparison {
         config: config.clone(),
         runs: config
             .systems
             .iter()
             .copied()
-            .zip(done.into_iter().map(|(t, _)| t))
+            .zip(
+                traces
+                    .into_iter()
+                    .map(|t| t.expect("every system has a run")),
+            )
             .collect(),
         baseline,
         wall_time_s: start.elapsed().as_secs_f64(),

@@ -76,7 +76,7 @@ pub fn leg_run_from(
 }
 
 /// The channels, events and metrics a reproduction keeps of a run.
-fn trace_of(out: &RunOutput) -> Trace {
+pub fn trace_of(out: &RunOutput) -> Trace {
     let mut trace = Trace::from_trajectory(&out.trajectory);
     trace.stop_contacts = out.events.bump_stops.iter().map(|s| s.contacts).sum();
     trace.lift_offs = out.events.lift_offs;

@@ -45,6 +45,36 @@ fn every_system_runs_the_same_road_and_the_first_is_the_reference() {
     assert_eq!(cmp.panels().len(), 4);
 }
 
+/// The leg's runs go in blocks, each in lanes: every one is bit for bit its run made alone,
+/// on any thread count, and comes back in the order of the systems.
+#[test]
+fn each_leg_run_is_its_run_made_alone_on_any_thread_count() {
+    let model = Model::default();
+    let road = RoadSpec::parse("iso8608:class=C").unwrap();
+    let systems = System::parse_list("lqr,passive,quarter-car,fuzzy,pid").unwrap();
+    for threads in [1, 3] {
+        let config = CompareConfig {
+            road: road.clone(),
+            speed_kmh: 60.0,
+            duration_s: 0.5,
+            systems: systems.clone(),
+            threads: Some(threads),
+            cancel: Default::default(),
+        };
+        let cmp = compare(&model, &config).unwrap();
+        for ((sys, got), want) in cmp.runs.iter().zip(&systems) {
+            assert_eq!(sys, want);
+            let System::Leg(mode) = *sys else {
+                continue;
+            };
+            let alone =
+                kangaroo_report::leg_run::leg_run(&model, &road, None, 60.0, 0.5, mode, 1, "alone")
+                    .unwrap();
+            assert!(got == &alone, "{} on {threads} threads", sys.name());
+        }
+    }
+}
+
 #[test]
 fn a_bad_system_list_names_the_flag_and_the_choices() {
     for bad in ["passive,skyhok", "pid,pid", ""] {
