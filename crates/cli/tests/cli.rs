@@ -1,13 +1,7 @@
 //! The binary end to end: subcommands, output files and exit codes.
 
-use std::process::Command;
-
-fn kangaroo(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_kangaroo"))
-        .args(args)
-        .output()
-        .expect("binary runs")
-}
+mod common;
+use common::kangaroo;
 
 #[test]
 fn model_resolved_includes_the_solved_preloads() {

@@ -1,21 +1,8 @@
 //! `kangaroo ensemble` end to end: bad flags exit with code 2 naming the flag, and shards run
 //! from the binary merge into the unsharded study's `runs.csv`.
 
-use std::path::PathBuf;
-use std::process::Command;
-
-fn kangaroo(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_kangaroo"))
-        .args(args)
-        .output()
-        .expect("binary runs")
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("kangaroo-cli-ens-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
-}
+mod common;
+use common::{kangaroo, scratch};
 
 #[test]
 fn bad_flags_exit_with_code_2_naming_the_flag() {

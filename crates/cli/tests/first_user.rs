@@ -2,29 +2,14 @@
 //! were nonsense but exited 0, flags that could not take negative values, output paths with
 //! different exit codes, measured roads that ran off their end in silence.
 
-use std::path::PathBuf;
+mod common;
+use common::{kangaroo, scratch, stderr};
+
 use std::process::{Command, Output};
-
-fn kangaroo(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_kangaroo"))
-        .args(args)
-        .output()
-        .expect("binary runs")
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("kangaroo-first-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
-}
 
 /// The `summary.json` that a run wrote into `dir`.
 fn summary_of(dir: &std::path::Path) -> serde_json::Value {
     serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
 fn stdout(o: &Output) -> String {

@@ -1,15 +1,10 @@
 //! `kangaroo fis eval` / `fis surface` end to end, and the bounds on every size flag.
 
+mod common;
+use common::{kangaroo, stderr};
+
 use kangaroo_control::{MAX_RESOLUTION, MAX_SURFACE_POINTS};
 use std::path::PathBuf;
-use std::process::{Command, Output};
-
-fn kangaroo(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_kangaroo"))
-        .args(args)
-        .output()
-        .expect("binary runs")
-}
 
 fn example(name: &str) -> String {
     format!(
@@ -22,10 +17,6 @@ fn scratch(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("kangaroo-fis-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     dir.join(name)
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
 #[test]

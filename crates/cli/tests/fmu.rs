@@ -1,13 +1,7 @@
 //! `kangaroo fmu`: the zip's files, the model inside it, and bad input.
 
-use std::process::Command;
-
-fn kangaroo(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_kangaroo"))
-        .args(args)
-        .output()
-        .expect("binary runs")
-}
+mod common;
+use common::kangaroo;
 
 fn read(zip: &mut zip::ZipArchive<std::fs::File>, name: &str) -> Vec<u8> {
     let mut f = zip

@@ -1,21 +1,8 @@
 //! `kangaroo frontier`: the files, the `Wk` frontier beside the flat one, measured points from
 //! a compare run on either axis, and a bad weighting refused.
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
-
-fn kangaroo(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_kangaroo"))
-        .args(args)
-        .output()
-        .expect("binary runs")
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("kangaroo-frontier-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
-}
+mod common;
+use common::{kangaroo, scratch};
 
 /// The column `name` of the row of `system` in a CSV.
 fn cell(csv: &str, system: &str, name: &str) -> f64 {

@@ -1,14 +1,8 @@
 //! `kangaroo response` end to end: its files, and bad flags refused with exit code 2 and a
 //! message naming the flag, before anything is simulated or written.
 
-use std::process::Command;
-
-fn kangaroo(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_kangaroo"))
-        .args(args)
-        .output()
-        .expect("binary runs")
-}
+mod common;
+use common::kangaroo;
 
 #[test]
 fn response_writes_a_csv_per_system_with_the_exact_response_beside_the_linear_ones() {

@@ -1,16 +1,13 @@
 //! A `reproduce` or `ensemble` killed mid-run (SIGKILL) leaves only complete files under final
 //! names, and `--resume` finishes the rest with the same files as an uninterrupted run.
 
-use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
-use std::process::{Child, Command, Output, Stdio};
-use std::time::{Duration, Instant};
+mod common;
+use common::{kangaroo, scratch};
 
-fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("kangaroo-resume-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
-}
+use std::collections::BTreeMap;
+use std::path::Path;
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
 
 /// `base`, `--out dir`, then `extra`.
 fn command(base: &[&str], dir: &Path, extra: &[&str]) -> Vec<String> {
@@ -20,13 +17,6 @@ fn command(base: &[&str], dir: &Path, extra: &[&str]) -> Vec<String> {
         .chain(extra)
         .map(|s| s.to_string())
         .collect()
-}
-
-fn kangaroo(args: &[String]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_kangaroo"))
-        .args(args)
-        .output()
-        .expect("binary runs")
 }
 
 fn spawn(args: &[String]) -> Child {

@@ -2,21 +2,10 @@
 //! code 2 naming the flag; a study writes its files, the same bytes on 1 and 2 threads, and an
 //! interrupted study resumes to the same samples and indices.
 
-use std::path::{Path, PathBuf};
-use std::process::Command;
+mod common;
+use common::{kangaroo, scratch};
 
-fn kangaroo(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_kangaroo"))
-        .args(args)
-        .output()
-        .expect("binary runs")
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("kangaroo-cli-sens-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
-}
+use std::path::Path;
 
 fn study(method: &str, samples: &str, threads: &str, out: &Path, extra: &[&str]) -> String {
     let mut args = vec![

@@ -3,21 +3,8 @@
 //! reproduces the tuned metrics, and the result does not depend on `--threads`; `--pareto`
 //! traces a front whose training objective does not rise as the bound loosens.
 
-use std::path::PathBuf;
-use std::process::Command;
-
-fn kangaroo(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_kangaroo"))
-        .args(args)
-        .output()
-        .expect("binary runs")
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("kangaroo-cli-tune-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
-}
+mod common;
+use common::{kangaroo, scratch};
 
 const PARAM: &str = "skyhook.c_sky=1000..30000:log";
 

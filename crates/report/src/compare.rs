@@ -14,7 +14,7 @@ use kangaroo_road::{RoadKind, RoadSpec};
 use kangaroo_sim::lanes::{LANES, RoadTables};
 use kangaroo_sim::run::{ROAD_TABLE_STEP, build_leg};
 use kangaroo_sim::{Mode, Model, Scenario};
-use kangaroo_study::batch::{BlockRun, Cancel, RunFailure, run_block};
+use kangaroo_study::batch::{BlockRun, Cancel, run_block};
 use std::time::Instant;
 
 /// Most rows kept per time history (the metrics always see every sample).
@@ -175,10 +175,7 @@ pub fn compare(model: &Model, config: &CompareConfig) -> Result<Comparison, Repo
                 .map(|(out, r)| {
                     out.map(|o| trace_of(&o)).map_err(|e| ReportError::Run {
                         case: format!("{label}, {} mode", r.mode.name()),
-                        source: match e {
-                            RunFailure::Controller(e) => e.into(),
-                            RunFailure::Run(e) => e,
-                        },
+                        source: e.into(),
                     })
                 })
                 .collect::<Result<Vec<_>, _>>()?;

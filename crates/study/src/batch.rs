@@ -164,6 +164,16 @@ pub enum RunFailure {
     Run(RunError),
 }
 
+impl From<RunFailure> for RunError {
+    /// The run's error as [`kangaroo_sim::run`] would have returned it.
+    fn from(f: RunFailure) -> Self {
+        match f {
+            RunFailure::Controller(e) => e.into(),
+            RunFailure::Run(e) => e,
+        }
+    }
+}
+
 /// Runs the runs of one job as [`kangaroo_sim::run`] would each, in lanes
 /// ([`kangaroo_sim::lanes`]: the runs of one leg, `rk4`, step, sample period and length
 /// together, the runs of one road on one table, taken from `tables` where it holds it), and
