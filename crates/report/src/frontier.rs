@@ -3,7 +3,7 @@
 //!
 //! For each tyre-load weight ρ of a log-spaced sweep, the regulator minimising
 //! `E[a² + ρ F_t² + q s² + r Σu²]` (`r` = `lqr.force_weight`, `q` the least deflection weight
-//! that keeps the deflection RMS at or below the passive leg's, found by bisection in log q) is
+//! that keeps the deflection RMS at or below the passive leg's, found by Brent's method in log q) is
 //! closed around the leg with its muscles, and its stationary RMS values on the road come from
 //! the Lyapunov equation ([`ClosedLoop::rms`]). Every regulator is optimal for its weights, so
 //! no linear controller of these muscles with the same force cost and deflection does better on
@@ -18,6 +18,8 @@
 //! acceleration ([`ClosedLoop::with_output_filter`]).
 
 use crate::error::ReportError;
+use argmin::core::{CostFunction, Executor};
+use argmin::solver::brent::BrentRoot;
 use kangaroo_road::{RoadKind, RoadSpec};
 use kangaroo_sim::closed_loop::{ClosedLoop, RoadNoise};
 use kangaroo_sim::linear_law::{lqr_law, mode_law, with_weighting};
@@ -26,6 +28,7 @@ use kangaroo_sim::lqr_design::{gains, weighting_filter};
 use kangaroo_sim::lqr_settings::{AccWeighting, LqrSettings};
 use kangaroo_sim::{Mode, Model};
 use serde::Serialize;
+use std::cell::RefCell;
 
 /// One point of the frontier.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -155,6 +158,95 @@ fn lqr_rms(
     )
 }
 
+/// Bracket of the deflection weight's search, in log₁₀ q.
+pub const DEFLECTION_WEIGHT_LOG_RANGE: [f64; 2] = [-2.0, 10.0];
+
+/// Width in log₁₀ q to which [`least_weight`] brackets the weight (a relative error in q of
+/// 2.3·10⁻¹⁰).
+pub const DEFLECTION_WEIGHT_TOLERANCE: f64 = 1e-10;
+
+/// The least deflection weight `q` whose regulator keeps the deflection RMS (`at(q)[2]`) at
+/// or below `limit`, and that regulator's RMS values: `q = 0` when it already does, else the
+/// root of `ln(deflection / limit)` in log₁₀ q on [`DEFLECTION_WEIGHT_LOG_RANGE`] by Brent's
+/// method (argmin's `BrentRoot`; Brent, *Algorithms for Minimization without Derivatives*,
+/// 1973, ch. 4), the deflection falling as its weight grows. The weight returned is the least
+/// evaluated one that meets the limit, within [`DEFLECTION_WEIGHT_TOLERANCE`] of the root.
+/// Should the limit be met at the bottom of the range, that is the weight; should it be
+/// missed at the top, the top is (and its regulator misses the limit).
+fn least_weight(
+    at: impl Fn(f64) -> Result<[f64; 6], ReportError>,
+    limit: f64,
+) -> Result<(f64, [f64; 6]), ReportError> {
+    let r = at(0.0)?;
+    if r[2] <= limit {
+        return Ok((0.0, r));
+    }
+    let [lo, hi] = DEFLECTION_WEIGHT_LOG_RANGE;
+    // Every evaluation, in log₁₀ q: the answer is read from them.
+    let seen = RefCell::new(Vec::<(f64, [f64; 6])>::new());
+    let first_error = RefCell::new(None);
+    let excess = |m: f64| -> f64 {
+        // Brent's method starts by evaluating the ends again.
+        if let Some((_, r)) = seen.borrow().iter().find(|(x, _)| *x == m) {
+            return (r[2] / limit).ln();
+        }
+        match at(10f64.powf(m)) {
+            Ok(r) => {
+                seen.borrow_mut().push((m, r));
+                (r[2] / limit).ln()
+            }
+            Err(e) => {
+                first_error.borrow_mut().get_or_insert(e);
+                f64::NAN
+            }
+        }
+    };
+    let (f_lo, f_hi) = (excess(lo), excess(hi));
+    if let Some(e) = first_error.take() {
+        return Err(e);
+    }
+    if f_lo > 0.0 && f_hi > 0.0 {
+        let r = seen.borrow()[1].1;
+        return Ok((10f64.powf(hi), r));
+    }
+    if f_lo > 0.0 {
+        let solved = Executor::new(
+            Excess(&excess),
+            BrentRoot::new(lo, hi, DEFLECTION_WEIGHT_TOLERANCE),
+        )
+        .configure(|s| s.max_iters(200))
+        .run();
+        if let Some(e) = first_error.take() {
+            return Err(e);
+        }
+        solved.map_err(|e| ReportError::Input {
+            flag: "lqr".into(),
+            value: String::new(),
+            allowed: format!("a deflection weight meeting the passive deflection ({e})"),
+        })?;
+    }
+    let seen = seen.into_inner();
+    let (m, r) = seen
+        .iter()
+        .filter(|(_, r)| r[2] <= limit)
+        .min_by(|a, b| a.0.total_cmp(&b.0))
+        .copied()
+        .expect("the top of the range or the bottom meets the limit here");
+    Ok((10f64.powf(m), r))
+}
+
+/// `ln(deflection / limit)` at log₁₀ q, the function whose root [`least_weight`] finds.
+struct Excess<'a, F: Fn(f64) -> f64>(&'a F);
+
+impl<F: Fn(f64) -> f64> CostFunction for Excess<'_, F> {
+    type Param = f64;
+    type Output = f64;
+
+    fn cost(&self, m: &f64) -> Result<f64, argmin::core::Error> {
+        Ok((self.0)(*m))
+    }
+}
+
 /// The frontier of `model` on `road` with `points` tyre-load weights, of the acceleration
 /// weighted by `weighting`, and every mode's point. The points are designed on `threads`
 /// threads of the batch pool (0: one per core); each is computed as alone, so the frontier
@@ -188,22 +280,7 @@ pub fn frontier(
             };
             lqr_rms(&plant, &s, road)
         };
-        let mut q = 0.0;
-        let mut r = at(q)?;
-        if r[2] > limit {
-            // Bisection in log q on [1e-2, 1e10] for the least weight that meets the limit.
-            let (mut a, mut b) = (-2.0_f64, 10.0_f64);
-            for _ in 0..40 {
-                let m = 0.5 * (a + b);
-                if at(10f64.powf(m))?[2] > limit {
-                    a = m;
-                } else {
-                    b = m;
-                }
-            }
-            q = 10f64.powf(b);
-            r = at(q)?;
-        }
+        let (q, r) = least_weight(at, limit)?;
         Ok(FrontierPoint {
             tyre_load_weight: rho,
             deflection_weight: q,
@@ -309,5 +386,67 @@ impl Frontier {
         };
         let (a, t) = (acc / passive.0 * al, tyre / passive.1 * tl);
         self.acc_at(t).map_or(f64::NAN, |f| a / f - 1.0)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::cell::Cell;
+
+    /// A deflection RMS falling with its weight as a regulator's does, `1 / (1 + √q)`, with the
+    /// other five values zero; the calls counted.
+    fn deflection(calls: &Cell<usize>) -> impl Fn(f64) -> Result<[f64; 6], ReportError> + '_ {
+        move |q| {
+            calls.set(calls.get() + 1);
+            Ok([0.0, 0.0, 1.0 / (1.0 + q.sqrt()), 0.0, 0.0, 0.0])
+        }
+    }
+
+    #[test]
+    fn the_least_weight_meets_the_limit_next_to_the_root_in_few_designs() {
+        for root in [0.02, 1.0, 5855.7, 3e9] {
+            let calls = Cell::new(0);
+            let limit = 1.0 / (1.0 + f64::sqrt(root));
+            let (q, r) = least_weight(deflection(&calls), limit).unwrap();
+            assert!(r[2] <= limit, "{root}: {r:?} above {limit}");
+            let decades = (q / root).log10();
+            assert!(
+                (0.0..=2.0 * DEFLECTION_WEIGHT_TOLERANCE).contains(&decades)
+                    || (q - root).abs() <= 1e-12 * root,
+                "{root}: {q} is {decades} decades from it"
+            );
+            // The bisection it replaces made 41 designs after the one at q = 0.
+            assert!(calls.get() <= 16, "{root}: {} designs", calls.get());
+        }
+    }
+
+    #[test]
+    fn the_ends_of_the_range_are_kept_as_the_bisection_kept_them() {
+        let calls = Cell::new(0);
+        // Met at q = 0: no search.
+        let (q, _) = least_weight(deflection(&calls), 1.0).unwrap();
+        assert_eq!((q, calls.get()), (0.0, 1));
+        // Met at the bottom of the range: its weight.
+        let (q, r) = least_weight(deflection(&calls), 0.99).unwrap();
+        assert_eq!(q, 10f64.powf(DEFLECTION_WEIGHT_LOG_RANGE[0]));
+        assert!(r[2] <= 0.99);
+        // Missed at the top: the top, and its regulator, which misses the limit.
+        let (q, r) = least_weight(deflection(&calls), 1e-6).unwrap();
+        assert_eq!(q, 10f64.powf(DEFLECTION_WEIGHT_LOG_RANGE[1]));
+        assert!(r[2] > 1e-6);
+        // A design that fails is the search's error.
+        let failing = |q: f64| {
+            if q > 1.0 {
+                Err(ReportError::Input {
+                    flag: "lqr".into(),
+                    value: q.to_string(),
+                    allowed: "a design".into(),
+                })
+            } else {
+                Ok([0.0, 0.0, 1.0, 0.0, 0.0, 0.0])
+            }
+        };
+        assert!(least_weight(failing, 0.5).is_err());
     }
 }
