@@ -59,11 +59,16 @@ pub const TUNED: [(Mode, &str, &str); 3] = [
     ),
 ];
 
-/// The tuned models of [`TUNED`], resolved.
-pub fn tuned_models() -> Result<Vec<(Mode, &'static str, Model)>, ReportError> {
+/// The tuned models of [`TUNED`] as the study of `model` runs them: each file's keys over the
+/// default model, integrated with `model`'s solver (so that every row of a case is run alike).
+pub fn tuned_models(model: &Model) -> Result<Vec<(Mode, &'static str, Model)>, ReportError> {
     TUNED
         .iter()
-        .map(|&(mode, file, text)| Ok((mode, file, Model::resolve(Some((file, text)), &[])?)))
+        .map(|&(mode, file, text)| {
+            let mut m = Model::resolve(Some((file, text)), &[])?;
+            m.solver = model.solver;
+            Ok((mode, file, m))
+        })
         .collect()
 }
 
@@ -135,7 +140,7 @@ pub fn control_study(
     }
     let seeds = config.seeds as usize;
     let mut rows = Vec::new();
-    let tuned = tuned_models()?;
+    let tuned = tuned_models(model)?;
     // The tuned models run the same roads as the modes: each road tabulated once.
     let roads = RoadTables::default();
     for (m, modes, file) in std::iter::once((model.clone(), Mode::EVERY.to_vec(), None)).chain(

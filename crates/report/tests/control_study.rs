@@ -3,6 +3,7 @@
 
 use kangaroo_report::control_study::{
     CONTROL_CASES, CONTROL_METRICS, ControlStudyConfig, TUNED, control_section, control_study, csv,
+    tuned_models,
 };
 use kangaroo_report::document::Block;
 use kangaroo_sim::{Mode, Model};
@@ -114,4 +115,20 @@ fn every_mode_on_every_case_with_ratios_and_an_honest_verdict() {
     let text = csv(&rows);
     assert_eq!(text.lines().count(), rows.len() + 1);
     assert!(text.starts_with("class,speed_kmh,mode,tuned_file,failed_runs,body_acc_wk_rms_mps2"));
+}
+
+/// A tuned row runs the tuned file's settings, integrated as the study's model is: the
+/// study's solver, not the default model's.
+#[test]
+fn the_tuned_models_take_the_study_models_solver() {
+    let mut study = Model::default();
+    study.solver.step = 1e-3;
+    assert_ne!(Model::default().solver, study.solver);
+    let tuned = tuned_models(&study).unwrap();
+    assert_eq!(tuned.len(), TUNED.len());
+    for (mode, file, m) in &tuned {
+        assert_eq!(m.solver, study.solver, "{file}");
+        // The file's own keys are kept: the tuned model is not the study's.
+        assert_ne!(*m, study, "{file} ({})", mode.name());
+    }
 }
