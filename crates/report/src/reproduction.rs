@@ -9,7 +9,7 @@ use crate::control_study::{ControlRow, ControlStudyConfig, control_study};
 use crate::engine::run_all;
 use crate::error::ReportError;
 use crate::job_cache::{CacheDir, JobCache, JobResult as Done};
-use crate::leg_run::{leg_run, reproduction_model};
+use crate::leg_run::{reproduction_model, trace_of};
 use crate::linear_prediction::{LinearPrediction, linear_predictions};
 use crate::quarter_car_run::{Sampling, quarter_car_run};
 use crate::reachability::{ReachConfig, Reachability, reachability};
@@ -19,11 +19,10 @@ use crate::table6::{Table6Out, table6};
 use crate::table7::{Table7Row, table7};
 use crate::trace::Trace;
 use kangaroo_mechanics::modes;
-use kangaroo_road::{Road, RoadError};
-use kangaroo_sim::run::ROAD_TABLE_STEP;
+use kangaroo_sim::lanes::{LANES, RoadTables};
 use kangaroo_sim::run::build_leg;
-use kangaroo_sim::{Mode, Model};
-use std::sync::OnceLock;
+use kangaroo_sim::{Mode, Model, Scenario};
+use kangaroo_study::batch::{BlockRun, run_block};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
@@ -69,9 +68,6 @@ pub struct Reproduction {
     /// commit are the binary's), written to `run.json` and the report.
     pub provenance: Option<kangaroo_sim::provenance::Provenance>,
 }
-
-/// A time-domain road, tabulated by the first job that needs it.
-type SharedRoad = OnceLock<Result<Box<dyn Road>, RoadError>>;
 
 /// One unit of parallel work.
 #[derive(Debug, Clone, Copy)]
@@ -164,76 +160,137 @@ pub fn reproduce_cached(
     };
     // Each time-domain road is tabulated once and shared by its runs in every mode and by the
     // baseline (the same table each would build: the results do not change).
-    let roads: Vec<Vec<SharedRoad>> = cases
-        .iter()
-        .map(|c| c.runs.iter().map(|_| OnceLock::new()).collect())
-        .collect();
-    let road = |case: usize, run: usize| -> Result<&dyn Road, ReportError> {
+    let roads = RoadTables::with_capacity(cases.iter().map(|c| c.runs.len()).sum());
+    let scenario = |case: usize, run: usize| {
         let c = &cases[case];
-        roads[case][run]
-            .get_or_init(|| {
-                c.runs[run]
-                    .1
-                    .build_tabulated(c.speed_kmh / 3.6, c.duration_s, ROAD_TABLE_STEP)
+        Scenario {
+            road: c.runs[run].1.clone(),
+            speed_kmh: c.speed_kmh,
+            duration: c.duration_s,
+            record_every: 1,
+        }
+    };
+    // The scheduled tasks: the leg's runs of up to `LANES` roads of one case in every mode of
+    // the case together, in lanes (`batch::run_block`, each run bit for bit the run made
+    // alone); every other job alone. `tasks[k]` lists its jobs.
+    let mut tasks: Vec<Vec<usize>> = Vec::new();
+    for (c, case) in cases.iter().enumerate() {
+        for first in (0..case.runs.len()).step_by(LANES) {
+            let of = first..(first + LANES).min(case.runs.len());
+            tasks.push(
+                (0..jobs.len())
+                    .filter(|&i| matches!(jobs[i], Job::Leg { case, run, .. } if case == c && of.contains(&run)))
+                    .collect(),
+            );
+        }
+    }
+    tasks.extend(
+        (0..jobs.len())
+            .filter(|&i| !matches!(jobs[i], Job::Leg { .. }))
+            .map(|i| vec![i]),
+    );
+    // A block of runs in lanes costs about one run per lane pair.
+    let task_cost = |k: usize| match tasks[k].as_slice() {
+        [i] => cost(*i),
+        block => block.len().div_ceil(2) as f64 * cost(block[0]),
+    };
+    let leg_block = |block: &[usize]| -> Result<Vec<Done>, ReportError> {
+        let scenarios: Vec<Scenario> = block
+            .iter()
+            .map(|&i| match jobs[i] {
+                Job::Leg { case, run, .. } => scenario(case, run),
+                _ => unreachable!("a block holds leg jobs only"),
             })
-            .as_ref()
-            .map(|r| r.as_ref())
-            .map_err(|e| e.clone().into())
+            .collect();
+        let runs: Vec<BlockRun> = block
+            .iter()
+            .zip(&scenarios)
+            .map(|(&i, scenario)| BlockRun {
+                model: &model,
+                scenario,
+                mode: match jobs[i] {
+                    Job::Leg { mode, .. } => mode,
+                    _ => unreachable!("a block holds leg jobs only"),
+                },
+            })
+            .collect();
+        run_block(&runs, Some(&roads))
+            .into_iter()
+            .zip(block)
+            .map(|(out, &i)| {
+                let Job::Leg { case, run, mode } = jobs[i] else {
+                    unreachable!("a block holds leg jobs only")
+                };
+                let c = &cases[case];
+                out.map(|o| Done::Trace(trace_of(&o)))
+                    .map_err(|e| ReportError::Run {
+                        case: format!("{} {}, {} mode", c.key, c.runs[run].0, mode.name()),
+                        source: e.into(),
+                    })
+            })
+            .collect()
     };
     let compute = |i: usize| -> Result<Done, ReportError> {
         match jobs[i] {
-            Job::Leg { case, run, mode } => {
-                let c = &cases[case];
-                let (name, spec) = &c.runs[run];
-                let label = format!("{} {name}", c.key);
-                let built = Some(road(case, run)?);
-                leg_run(
-                    &model,
-                    spec,
-                    built,
-                    c.speed_kmh,
-                    c.duration_s,
-                    mode,
-                    1,
-                    &label,
-                )
-                .map(Done::Trace)
-            }
+            Job::Leg { .. } => leg_block(&[i]).map(|mut d| d.remove(0)),
             Job::Baseline { case, run } => {
                 let c = &cases[case];
                 let name = &c.runs[run].0;
                 let label = format!("baseline {} {name}", c.key);
-                quarter_car_run(&qc, road(case, run)?, c.duration_s, &sampling(1), &label)
+                let road = roads.table(&scenario(case, run))?;
+                quarter_car_run(&qc, road.as_ref(), c.duration_s, &sampling(1), &label)
                     .map(Done::Trace)
             }
             Job::Sweep { f, system } => sweep.point(system, freqs[f]).map(Done::Point),
         }
     };
     let resumed = AtomicUsize::new(0);
-    let work = |i: usize| -> Result<(Done, f64), ReportError> {
-        let Some(cache) = &cache else {
-            let start = Instant::now();
-            return compute(i).map(|d| (d, start.elapsed().as_secs_f64()));
-        };
-        let key = name(i);
-        if let Some(hit) = cache.load(&key) {
-            resumed.fetch_add(1, Ordering::Relaxed);
-            return Ok(hit);
+    // A task's jobs' results and seconds (a block's time shared out evenly): those kept by an
+    // interrupted run when all of them are, else computed (and kept).
+    let work = |k: usize| -> Result<(Vec<(Done, f64)>, f64), ReportError> {
+        let task = &tasks[k];
+        if let Some(cache) = &cache {
+            let hits: Vec<Option<(Done, f64)>> =
+                task.iter().map(|&i| cache.load(&name(i))).collect();
+            if hits.iter().all(Option::is_some) {
+                resumed.fetch_add(task.len(), Ordering::Relaxed);
+                let hits: Vec<(Done, f64)> = hits.into_iter().flatten().collect();
+                let secs = hits.iter().map(|h| h.1).sum();
+                return Ok((hits, secs));
+            }
         }
         let start = Instant::now();
-        let done = compute(i)?;
-        let secs = start.elapsed().as_secs_f64();
-        cache.store(&key, &done, secs)?;
-        Ok((done, secs))
+        let done = match task.as_slice() {
+            [i] => vec![compute(*i)?],
+            block => leg_block(block)?,
+        };
+        let total = start.elapsed().as_secs_f64();
+        let secs = total / task.len() as f64;
+        if let Some(cache) = &cache {
+            for (&i, d) in task.iter().zip(&done) {
+                cache.store(&name(i), d, secs)?;
+            }
+        }
+        Ok((done.into_iter().map(|d| (d, secs)).collect(), total))
     };
-    let done = run_all(
-        jobs.len(),
-        cost,
+    let by_task = run_all(
+        tasks.len(),
+        task_cost,
         work,
         config.threads,
         config.progress,
         &config.cancel,
     )?;
+    let mut done: Vec<Option<(Done, f64)>> = (0..jobs.len()).map(|_| None).collect();
+    for (task, (results, _)) in tasks.iter().zip(by_task) {
+        for (&i, r) in task.iter().zip(results) {
+            done[i] = Some(r);
+        }
+    }
+    let done: Vec<(Done, f64)> = done
+        .into_iter()
+        .map(|d| d.expect("every job is in one task"))
+        .collect();
 
     let mut leg: Vec<Vec<Vec<Trace>>> = cases
         .iter()
@@ -244,7 +301,8 @@ pub fn reproduce_cached(
     let mut timing: Vec<(String, f64)> = Vec::new();
     for (job, (_, secs)) in jobs.iter().zip(&done) {
         let group = match job {
-            Job::Leg { mode, .. } => format!("time domain, leg, {}", mode.name()),
+            // The modes of a road run together in lanes: one group.
+            Job::Leg { .. } => "time domain, leg (every mode, in lanes)".to_string(),
             Job::Baseline { .. } => "time domain, quarter car".to_string(),
             Job::Sweep { system, .. } => match system {
                 System::Leg(mode) => format!("sweep, leg, {}", mode.name()),

@@ -208,3 +208,45 @@ fn reduced_reproduction_writes_every_file_and_is_thread_count_independent() {
     }
     let _ = (std::fs::remove_dir_all(&d1), std::fs::remove_dir_all(&d2));
 }
+
+/// The leg's time-domain runs are made in lanes, the modes of up to four roads together: each
+/// is bit for bit the run made alone.
+#[test]
+fn each_time_domain_run_is_its_run_made_alone() {
+    let config = ReproduceConfig {
+        threads: Some(2),
+        control_seeds: 0,
+        reach_points: 0,
+        ..tiny()
+    };
+    let r = reproduce(&kangaroo_sim::Model::default(), &config).unwrap();
+    let mut checked = 0;
+    for (case, runs) in r.cases.iter().zip(&r.leg) {
+        for ((name, spec), modes) in case.runs.iter().zip(runs) {
+            assert_eq!(modes.len(), case.modes.len());
+            for (&mode, trace) in case.modes.iter().zip(modes) {
+                let alone = kangaroo_report::leg_run::leg_run(
+                    &r.model,
+                    spec,
+                    None,
+                    case.speed_kmh,
+                    case.duration_s,
+                    mode,
+                    1,
+                    name,
+                )
+                .unwrap();
+                // Compared through their bits: a NaN metric equals itself.
+                assert_eq!(
+                    format!("{trace:?}"),
+                    format!("{alone:?}"),
+                    "{} {name} {}",
+                    case.key,
+                    mode.name()
+                );
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked >= 5 * 3, "{checked} runs checked");
+}

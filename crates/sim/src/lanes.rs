@@ -44,21 +44,38 @@ pub struct LaneRun<'a> {
 /// Tabulated roads kept from one call of [`run_lanes_with`] to the next, e.g. the training
 /// roads that every point of a tuning runs: a run on a road, speed and duration already built
 /// takes its table (the same table it would build, so the same bits). At most
-/// [`RoadTables::CAPACITY`] tables are kept (≈ 1 MB each for a 10 s random road); roads past
-/// them are built for their call only. Shared between threads.
-#[derive(Default)]
-pub struct RoadTables(Mutex<Vec<Kept>>);
+/// [`RoadTables::CAPACITY`] tables are kept by default (≈ 1 MB each for a 10 s random road;
+/// [`RoadTables::with_capacity`] for another bound); roads past them are built for their call
+/// only. Shared between threads.
+pub struct RoadTables {
+    kept: Mutex<Vec<Kept>>,
+    capacity: usize,
+}
 
 /// A kept table: the road, speed [km/h] and duration [s] it was built for.
 type Kept = (RoadSpec, f64, f64, Arc<dyn Road>);
 
+impl Default for RoadTables {
+    fn default() -> Self {
+        Self::with_capacity(Self::CAPACITY)
+    }
+}
+
 impl RoadTables {
-    /// Tables kept at most.
+    /// Tables kept at most by default.
     pub const CAPACITY: usize = 64;
+
+    /// Keeping at most `capacity` tables.
+    pub fn with_capacity(capacity: usize) -> Self {
+        Self {
+            kept: Mutex::new(Vec::new()),
+            capacity,
+        }
+    }
 
     /// Tables kept now.
     pub fn len(&self) -> usize {
-        self.0.lock().map_or(0, |t| t.len())
+        self.kept.lock().map_or(0, |t| t.len())
     }
 
     /// `true` when no table is kept.
@@ -66,13 +83,14 @@ impl RoadTables {
         self.len() == 0
     }
 
-    /// The table of `sc`'s road, kept or built (and kept while there is room).
-    fn get(&self, sc: &Scenario) -> Result<Arc<dyn Road>, RoadError> {
+    /// The table of `sc`'s road, kept or built (and kept while there is room): the road
+    /// [`crate::run`] builds for `sc`.
+    pub fn table(&self, sc: &Scenario) -> Result<Arc<dyn Road>, RoadError> {
         let same = |(road, speed, duration, _): &&Kept| {
             *road == sc.road && *speed == sc.speed_kmh && *duration == sc.duration
         };
         if let Some(k) = self
-            .0
+            .kept
             .lock()
             .ok()
             .and_then(|t| t.iter().find(same).cloned())
@@ -84,8 +102,8 @@ impl RoadTables {
             sc.duration,
             ROAD_TABLE_STEP,
         )?);
-        if let Ok(mut t) = self.0.lock()
-            && t.len() < Self::CAPACITY
+        if let Ok(mut t) = self.kept.lock()
+            && t.len() < self.capacity
             && !t.iter().any(|k| same(&k))
         {
             t.push((sc.road.clone(), sc.speed_kmh, sc.duration, road.clone()));
@@ -130,7 +148,7 @@ pub fn run_lanes_with(
             continue;
         }
         let road = match tables {
-            Some(t) => t.get(sc),
+            Some(t) => t.table(sc),
             None => sc
                 .road
                 .build_tabulated(sc.speed_mps(), sc.duration, ROAD_TABLE_STEP)
