@@ -184,15 +184,32 @@ pub fn reproduce_cached(
             );
         }
     }
+    // The leg's sweep in each mode: up to `LANES` neighbouring frequencies together (runs of
+    // like length: a group of lanes runs as long as its longest run).
+    for mode in Mode::ALL {
+        let of_mode: Vec<usize> = (0..jobs.len())
+            .filter(|&i| matches!(jobs[i], Job::Sweep { system: System::Leg(m), .. } if m == mode))
+            .collect();
+        tasks.extend(of_mode.chunks(LANES).map(<[usize]>::to_vec));
+    }
     tasks.extend(
         (0..jobs.len())
-            .filter(|&i| !matches!(jobs[i], Job::Leg { .. }))
+            .filter(|&i| {
+                !matches!(
+                    jobs[i],
+                    Job::Leg { .. }
+                        | Job::Sweep {
+                            system: System::Leg(_),
+                            ..
+                        }
+                )
+            })
             .map(|i| vec![i]),
     );
-    // A block of runs in lanes costs about one run per lane pair.
-    let task_cost = |k: usize| match tasks[k].as_slice() {
-        [i] => cost(*i),
-        block => block.len().div_ceil(2) as f64 * cost(block[0]),
+    // A block of runs in lanes costs about its longest run per lane pair.
+    let task_cost = |k: usize| {
+        let block = &tasks[k];
+        block.len().div_ceil(2) as f64 * block.iter().map(|&i| cost(i)).fold(0.0, f64::max)
     };
     let leg_block = |block: &[usize]| -> Result<Vec<Done>, ReportError> {
         let scenarios: Vec<Scenario> = block
@@ -247,31 +264,58 @@ pub fn reproduce_cached(
     let resumed = AtomicUsize::new(0);
     // A task's jobs' results and seconds (a block's time shared out evenly): those kept by an
     // interrupted run when all of them are, else computed (and kept).
+    // The jobs of one task computed together: in lanes when there are several.
+    let run_task = |task: &[usize]| -> Result<Vec<Done>, ReportError> {
+        match (task, jobs[task[0]]) {
+            ([i], _) => Ok(vec![compute(*i)?]),
+            (block, Job::Sweep { system, .. }) => {
+                let f: Vec<f64> = block
+                    .iter()
+                    .map(|&i| match jobs[i] {
+                        Job::Sweep { f, .. } => freqs[f],
+                        _ => unreachable!("a sweep block holds sweep jobs only"),
+                    })
+                    .collect();
+                Ok(sweep
+                    .points(system, &f)?
+                    .into_iter()
+                    .map(Done::Point)
+                    .collect())
+            }
+            (block, _) => leg_block(block),
+        }
+    };
+    // A task's jobs' results and seconds (a block's time shared out evenly): those kept by an
+    // interrupted run reused, the others computed together (each the same bits, in lanes or
+    // alone) and kept.
     let work = |k: usize| -> Result<(Vec<(Done, f64)>, f64), ReportError> {
         let task = &tasks[k];
-        if let Some(cache) = &cache {
-            let hits: Vec<Option<(Done, f64)>> =
-                task.iter().map(|&i| cache.load(&name(i))).collect();
-            if hits.iter().all(Option::is_some) {
-                resumed.fetch_add(task.len(), Ordering::Relaxed);
-                let hits: Vec<(Done, f64)> = hits.into_iter().flatten().collect();
-                let secs = hits.iter().map(|h| h.1).sum();
-                return Ok((hits, secs));
-            }
-        }
-        let start = Instant::now();
-        let done = match task.as_slice() {
-            [i] => vec![compute(*i)?],
-            block => leg_block(block)?,
+        let mut results: Vec<Option<(Done, f64)>> = match &cache {
+            Some(cache) => task.iter().map(|&i| cache.load(&name(i))).collect(),
+            None => task.iter().map(|_| None).collect(),
         };
-        let total = start.elapsed().as_secs_f64();
-        let secs = total / task.len() as f64;
-        if let Some(cache) = &cache {
-            for (&i, d) in task.iter().zip(&done) {
-                cache.store(&name(i), d, secs)?;
+        let kept = results.iter().flatten().count();
+        resumed.fetch_add(kept, Ordering::Relaxed);
+        let missing: Vec<usize> = (0..task.len()).filter(|&j| results[j].is_none()).collect();
+        let mut total: f64 = results.iter().flatten().map(|r| r.1).sum();
+        if !missing.is_empty() {
+            let start = Instant::now();
+            let done = run_task(&missing.iter().map(|&j| task[j]).collect::<Vec<_>>())?;
+            let elapsed = start.elapsed().as_secs_f64();
+            let secs = elapsed / missing.len() as f64;
+            total += elapsed;
+            for (&j, d) in missing.iter().zip(done) {
+                if let Some(cache) = &cache {
+                    cache.store(&name(task[j]), &d, secs)?;
+                }
+                results[j] = Some((d, secs));
             }
         }
-        Ok((done.into_iter().map(|d| (d, secs)).collect(), total))
+        let results = results
+            .into_iter()
+            .map(|r| r.expect("every job kept or computed"))
+            .collect();
+        Ok((results, total))
     };
     let by_task = run_all(
         tasks.len(),

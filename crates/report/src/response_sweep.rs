@@ -13,6 +13,7 @@ use crate::sweep::SweepPoint;
 use crate::sweep_engine::SweepEngine;
 use kangaroo_mechanics::modes;
 use kangaroo_sim::Model;
+use kangaroo_sim::lanes::LANES;
 use kangaroo_sim::run::build_leg;
 use kangaroo_study::batch::Cancel;
 use std::time::Instant;
@@ -227,17 +228,39 @@ pub fn response(model: &Model, config: &ResponseConfig) -> Result<Response, Repo
     };
     let engine = SweepEngine::new(model, &config.sweep, baseline.as_ref())?;
     let f_hz = config.sweep.grid.frequencies();
-    let jobs: Vec<(System, f64)> = config
+    // A job is up to `LANES` neighbouring frequencies of one leg system, run in lanes (blocks
+    // shrink so that no thread is left idle), or one frequency of the quarter car.
+    let threads = match config.threads {
+        Some(t) if t > 0 => t,
+        _ => std::thread::available_parallelism().map_or(1, |n| n.get()),
+    };
+    let legs = config
         .systems
         .iter()
-        .flat_map(|&s| f_hz.iter().map(move |&f| (s, f)))
+        .filter(|s| matches!(s, System::Leg(_)))
+        .count();
+    let block = (legs * f_hz.len()).div_ceil(threads).clamp(1, LANES);
+    let jobs: Vec<(System, &[f64])> = config
+        .systems
+        .iter()
+        .flat_map(|&s| {
+            let size = match s {
+                System::Leg(_) => block,
+                System::QuarterCar => 1,
+            };
+            f_hz.chunks(size).map(move |f| (s, f))
+        })
         .collect();
-    let work = |i: usize| -> Result<(SweepPoint, f64), ReportError> {
+    let work = |i: usize| -> Result<(Vec<SweepPoint>, f64), ReportError> {
         let t0 = Instant::now();
         let (s, f) = jobs[i];
-        Ok((engine.point(s, f)?, t0.elapsed().as_secs_f64()))
+        Ok((engine.points(s, f)?, t0.elapsed().as_secs_f64()))
     };
-    let cost = |i: usize| engine.cost(jobs[i].0, jobs[i].1);
+    // A block in lanes costs about its longest run per lane pair.
+    let cost = |i: usize| {
+        let (s, f) = jobs[i];
+        f.len().div_ceil(2) as f64 * f.iter().map(|&f| engine.cost(s, f)).fold(0.0, f64::max)
+    };
     let done = run_all(
         jobs.len(),
         cost,
@@ -246,7 +269,7 @@ pub fn response(model: &Model, config: &ResponseConfig) -> Result<Response, Repo
         config.progress,
         &config.cancel,
     )?;
-    let mut points = done.into_iter().map(|(p, _)| p);
+    let mut points = done.into_iter().flat_map(|(p, _)| p);
     let systems = config
         .systems
         .iter()

@@ -9,14 +9,16 @@ use crate::compare::System;
 use crate::config::{SweepConfig, SweepMethod};
 use crate::error::ReportError;
 use crate::exact::{LinearResponse, Transmissibility};
-use crate::leg_run::{leg_run, leg_run_from};
+use crate::leg_run::trace_of;
 use crate::quarter_car_run::{Sampling, quarter_car_run, quarter_car_run_from};
 use crate::steady_state::{MeterSetup, SteadyMeter};
 use crate::sweep::{SweepPoint, SweepRun, slowest_time_constant};
+use crate::trace::Trace;
 use kangaroo_mechanics::body::PointRef;
 use kangaroo_mechanics::{MechError, modes};
 use kangaroo_sim::run::build_leg;
 use kangaroo_sim::{Mode, Model, RunStart, Scenario};
+use kangaroo_study::batch::{BlockRun, run_block_from};
 
 /// Speed of the vehicle in a sweep run [km/h]: the sine road is a function of time, so it
 /// only labels the scenario.
@@ -167,9 +169,45 @@ impl SweepEngine {
 
     /// One frequency of `system`'s swept response.
     pub fn point(&self, system: System, f_hz: f64) -> Result<SweepPoint, ReportError> {
+        let mut points = self.points(system, &[f_hz])?;
+        Ok(points.remove(0))
+    }
+
+    /// Frequencies `f_hz` of `system`'s swept response, each as [`SweepEngine::point`] gives
+    /// it alone: the leg's runs in lanes (each bit for bit the run made alone; a group of lanes
+    /// runs as long as its longest run, so frequencies of like run length belong together),
+    /// the quarter car's one after the other.
+    pub fn points(&self, system: System, f_hz: &[f64]) -> Result<Vec<SweepPoint>, ReportError> {
+        let mut prepared: Vec<Prepared> = f_hz.iter().map(|&f| self.prepare(system, f)).collect();
+        let traces = match (system, &self.quarter_car) {
+            (System::Leg(mode), _) => self.leg_runs(mode, f_hz, &mut prepared)?,
+            (System::QuarterCar, Some((qc, _))) => f_hz
+                .iter()
+                .zip(&mut prepared)
+                .map(|(&f, p)| self.quarter_car_run(qc, f, p))
+                .collect::<Result<_, _>>()?,
+            (System::QuarterCar, None) => {
+                return Err(ReportError::Baseline(
+                    "the quarter car was not tuned".into(),
+                ));
+            }
+        };
+        Ok(f_hz
+            .iter()
+            .zip(prepared)
+            .zip(traces)
+            .map(|((&f, p), trace)| match p.meter {
+                Some(m) if m.converged() || self.linear(system).is_some() => m.point(),
+                _ => p.run.measure(f, &trace, p.static_tyre_n),
+            })
+            .collect())
+    }
+
+    /// What a run at `f_hz` of `system` starts from and is measured by.
+    fn prepare(&self, system: System, f_hz: f64) -> Prepared {
         let run = self.paper_run(system, f_hz);
         let (lin, static_tyre_n) = self.linear_start(system);
-        let (start, mut meter) = match self.config.method {
+        let (start, meter) = match self.config.method {
             SweepMethod::Paper => (Vec::new(), None),
             SweepMethod::Steady => {
                 let c = &self.config;
@@ -198,74 +236,110 @@ impl SweepEngine {
                 )
             }
         };
-        let mut done = |t: f64, s: &kangaroo_analysis::metrics::Sample| {
-            meter.as_mut().is_some_and(|m| m.push(t, s))
-        };
-        let start = RunStart {
-            offset: &start,
-            done: &mut done,
-        };
-        let label = format!("sweep {} Hz", f_hz);
-        let trace = match (system, &self.quarter_car) {
-            (System::Leg(mode), _) if self.config.method == SweepMethod::Paper => leg_run(
-                &self.model,
-                &run.road,
-                None,
-                SWEEP_SPEED_KMH,
-                run.duration_s,
-                mode,
-                run.record_every,
-                &label,
-            )?,
-            (System::Leg(mode), _) => {
-                // A run started in its steady state is measured by the meter from every
-                // sample (record only the first row); one started at rest keeps the paper's
-                // rows, measured as the paper's are if it does not converge.
-                let samples = run.duration_s / self.model.control.sample_period;
-                let record_every = match self.linear(system) {
-                    Some(_) => (samples.round() as usize).max(1),
-                    None => run.record_every,
-                };
-                let scenario = Scenario {
-                    road: run.road.clone(),
-                    speed_kmh: SWEEP_SPEED_KMH,
-                    duration: run.duration_s,
-                    record_every,
-                };
-                leg_run_from(&self.model, &scenario, mode, start, &label)?
-            }
-            (System::QuarterCar, Some((qc, _))) => {
-                let road = run.road.build_for(10.0, run.duration_s)?;
-                let sampling = Sampling {
-                    period_s: self.model.control.sample_period,
-                    record_every: run.record_every,
-                    solver: self.model.solver,
-                };
-                let label = format!("baseline {label}");
-                match self.config.method {
-                    SweepMethod::Paper => {
-                        quarter_car_run(qc, road.as_ref(), run.duration_s, &sampling, &label)?
+        Prepared {
+            run,
+            start,
+            meter,
+            static_tyre_n,
+        }
+    }
+
+    /// The leg's runs at `f_hz` in `mode`, in lanes, each from its prepared start and ended by
+    /// its meter.
+    fn leg_runs(
+        &self,
+        mode: Mode,
+        f_hz: &[f64],
+        prepared: &mut [Prepared],
+    ) -> Result<Vec<Trace>, ReportError> {
+        let scenarios: Vec<Scenario> = prepared
+            .iter()
+            .map(|p| {
+                let record_every = match (self.config.method, self.linear(System::Leg(mode))) {
+                    // The paper's procedure records the paper's rows.
+                    (SweepMethod::Paper, _) | (SweepMethod::Steady, None) => p.run.record_every,
+                    // A run started in its steady state is measured by the meter from every
+                    // sample (record only the first row); one started at rest keeps the
+                    // paper's rows, measured as the paper's are if it does not converge.
+                    (SweepMethod::Steady, Some(_)) => {
+                        let samples = p.run.duration_s / self.model.control.sample_period;
+                        (samples.round() as usize).max(1)
                     }
-                    SweepMethod::Steady => quarter_car_run_from(
-                        qc,
-                        road.as_ref(),
-                        run.duration_s,
-                        &sampling,
-                        &label,
-                        start,
-                    )?,
+                };
+                Scenario {
+                    road: p.run.road.clone(),
+                    speed_kmh: SWEEP_SPEED_KMH,
+                    duration: p.run.duration_s,
+                    record_every,
                 }
-            }
-            (System::QuarterCar, None) => {
-                return Err(ReportError::Baseline(
-                    "the quarter car was not tuned".into(),
-                ));
-            }
+            })
+            .collect();
+        // Each run's start offset and the `done` of its meter.
+        let mut dones: Vec<_> = prepared
+            .iter_mut()
+            .map(|p| {
+                let Prepared { start, meter, .. } = p;
+                let done = move |t: f64, s: &kangaroo_analysis::metrics::Sample| {
+                    meter.as_mut().is_some_and(|m| m.push(t, s))
+                };
+                (start.as_slice(), done)
+            })
+            .collect();
+        let starts = dones
+            .iter_mut()
+            .map(|(offset, done)| Some(RunStart { offset, done }))
+            .collect();
+        let runs: Vec<BlockRun> = scenarios
+            .iter()
+            .map(|scenario| BlockRun {
+                model: &self.model,
+                scenario,
+                mode,
+            })
+            .collect();
+        run_block_from(&runs, starts, None)
+            .into_iter()
+            .zip(f_hz)
+            .map(|(out, f)| {
+                out.map(|o| trace_of(&o)).map_err(|e| ReportError::Run {
+                    case: format!("sweep {f} Hz, {} mode", mode.name()),
+                    source: e.into(),
+                })
+            })
+            .collect()
+    }
+
+    /// The quarter car's run at `f_hz` from its prepared start, ended by its meter.
+    fn quarter_car_run(
+        &self,
+        qc: &kangaroo_mechanics::System,
+        f_hz: f64,
+        p: &mut Prepared,
+    ) -> Result<Trace, ReportError> {
+        let run = &p.run;
+        let road = run.road.build_for(10.0, run.duration_s)?;
+        let sampling = Sampling {
+            period_s: self.model.control.sample_period,
+            record_every: run.record_every,
+            solver: self.model.solver,
         };
-        Ok(match meter {
-            Some(m) if m.converged() || self.linear(system).is_some() => m.point(),
-            _ => run.measure(f_hz, &trace, static_tyre_n),
-        })
+        let label = format!("baseline sweep {f_hz} Hz");
+        match self.config.method {
+            SweepMethod::Paper => {
+                quarter_car_run(qc, road.as_ref(), run.duration_s, &sampling, &label)
+            }
+            SweepMethod::Steady => {
+                let meter = &mut p.meter;
+                let mut done = |t: f64, s: &kangaroo_analysis::metrics::Sample| {
+                    meter.as_mut().is_some_and(|m| m.push(t, s))
+                };
+                let start = RunStart {
+                    offset: &p.start,
+                    done: &mut done,
+                };
+                quarter_car_run_from(qc, road.as_ref(), run.duration_s, &sampling, &label, start)
+            }
+        }
     }
 
     /// The linearisation a run of `system` starts from (the passive one for every mode of the
@@ -277,4 +351,14 @@ impl SweepEngine {
         };
         (m, m.static_tyre_n)
     }
+}
+
+/// One frequency's run before it is made: the paper's run (road, duration, recording), its
+/// start and its meter.
+struct Prepared {
+    run: SweepRun,
+    /// Offset of the start from rest (empty: at rest).
+    start: Vec<f64>,
+    meter: Option<SteadyMeter>,
+    static_tyre_n: f64,
 }

@@ -123,3 +123,36 @@ fn steady_state_sweep_agrees_with_the_paper_procedure_on_every_fig13_frequency()
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+/// Frequencies swept together in lanes (runs of different lengths, from the steady state or
+/// at rest, each ended by its own meter) are each the frequency swept alone, bit for bit, by
+/// either method.
+#[test]
+fn frequencies_in_lanes_are_each_the_frequency_swept_alone() {
+    let config = ReproduceConfig::quick();
+    let model = reproduction_model(&Model::default(), &config);
+    let freqs = [1.3, 2.0, 7.5, 20.0, 3.1];
+    for method in [SweepMethod::Steady, SweepMethod::Paper] {
+        let sweep = SweepConfig {
+            method,
+            ..config.sweep.clone()
+        };
+        let engine = SweepEngine::new(&model, &sweep, None).unwrap();
+        for mode in [Mode::Passive, Mode::Pid] {
+            let system = System::Leg(mode);
+            let together = engine.points(system, &freqs).unwrap();
+            assert_eq!(together.len(), freqs.len());
+            for (&f, p) in freqs.iter().zip(&together) {
+                let alone = engine.point(system, f).unwrap();
+                assert_eq!(
+                    format!("{p:?}"),
+                    format!("{alone:?}"),
+                    "{method:?} {mode:?} {f} Hz"
+                );
+            }
+            // The runs were of different lengths.
+            let lengths: Vec<f64> = together.iter().map(|p| p.simulated_s).collect();
+            assert!(lengths.windows(2).any(|w| w[0] != w[1]), "{lengths:?}");
+        }
+    }
+}

@@ -10,16 +10,18 @@
 //! without disturbing the others.
 //!
 //! Runs share lanes when they have the same multibody system (so the same leg, variant and
-//! fitted muscles, the same parameters), the same solver, sample period and number of samples,
-//! and a fixed-step solver (`rk4`); any other run is made alone by the scalar loop. A group of
-//! three or four runs is evaluated in four lanes, a pair in two (one SSE2 register: four lanes
-//! cost two runs about what four do), a run without a partner alone by the scalar loop.
+//! fitted muscles, the same parameters), the same solver and sample period, and a fixed-step
+//! solver (`rk4`); any other run is made alone by the scalar loop. A group of three or four
+//! runs is evaluated in four lanes, a pair in two (one SSE2 register: four lanes cost two runs
+//! about what four do), a run without a partner alone by the scalar loop. Runs of different
+//! lengths, or that end early ([`LaneRun::start`]'s `done`), may share a group: it runs until
+//! its longest run ends, so a caller puts runs of like length together.
 
 use crate::error::{ModelError, RunError};
 use crate::integrator::{Integrator, Method, OdeSystem, SolverParams, Stats};
 use crate::model::Model;
 use crate::pam_bank::PAMS;
-use crate::run::{ROAD_TABLE_STEP, RunOutput};
+use crate::run::{ROAD_TABLE_STEP, RunOutput, RunStart};
 use crate::run_state::{RunState, Setup, mechanics, run_alone};
 use crate::scenario::Scenario;
 use kangaroo_control::Controller;
@@ -27,6 +29,9 @@ use kangaroo_mechanics::{External, Faults, Lanes, LineActuators, MechError, Real
 use kangaroo_road::{Road, RoadError, RoadSpec};
 use std::convert::Infallible;
 use std::sync::{Arc, Mutex};
+
+/// A run's `done` ([`RunStart::done`]).
+type DoneFn<'d> = &'d mut dyn FnMut(f64, &kangaroo_analysis::metrics::Sample) -> bool;
 
 /// Runs evaluated together: four `f64` lanes (one AVX2 register).
 pub const LANES: usize = 4;
@@ -39,6 +44,9 @@ pub struct LaneRun<'a> {
     pub scenario: &'a Scenario,
     /// The controller.
     pub controller: &'a mut dyn Controller,
+    /// Where the run starts and when it may end early ([`crate::run::run_on_road_from`]);
+    /// `None`: at rest, for its whole duration.
+    pub start: Option<RunStart<'a>>,
 }
 
 /// Tabulated roads kept from one call of [`run_lanes_with`] to the next, e.g. the training
@@ -186,7 +194,7 @@ pub fn run_lanes_with(
     let mut stops: Vec<_> = (0..count).map(|_| || false).collect();
     let mut dones: Vec<_> = (0..count).map(|_| |_: f64, _: &_| false).collect();
     let mut started: Vec<(usize, &Model, RunState<'_>)> = Vec::new();
-    for (((i, r), setup), (stop, done)) in runs
+    for (((i, r), setup), (stop, no_done)) in runs
         .into_iter()
         .enumerate()
         .zip(&mut setups)
@@ -196,6 +204,10 @@ pub fn run_lanes_with(
             continue;
         };
         let road = roads[road_of[i]].as_ref();
+        let (offset, done): (&[f64], DoneFn<'_>) = match r.start {
+            Some(RunStart { offset, done }) => (offset, done),
+            None => (&[], no_done),
+        };
         match RunState::new(
             setup,
             r.model,
@@ -203,7 +215,7 @@ pub fn run_lanes_with(
             road,
             r.controller,
             stop,
-            &[],
+            offset,
             done,
         ) {
             Ok(st) => started.push((i, r.model, st)),
@@ -215,7 +227,7 @@ pub fn run_lanes_with(
         let (_, m0, s0) = &started[0];
         let lanes_ok = m0.solver.method == Method::Rk4;
         let m0_solver = m0.solver;
-        let key = (m0.solver, m0.control.sample_period, s0.samples, s0.y.len());
+        let key = (m0.solver, m0.control.sample_period, s0.y.len());
         let sys0 = s0.plant.system;
         let mut group = Vec::new();
         let mut rest = Vec::new();
@@ -224,7 +236,7 @@ pub fn run_lanes_with(
             let fits = group.is_empty()
                 || (lanes_ok
                     && group.len() < LANES
-                    && (m.solver, m.control.sample_period, s.samples, s.y.len()) == key
+                    && (m.solver, m.control.sample_period, s.y.len()) == key
                     && s.plant.system == sys0);
             if fits {
                 group.push(run)
@@ -354,7 +366,8 @@ fn run_group<const N: usize>(
             v.0[l] = x;
         }
     }
-    let samples = runs[0].samples;
+    // The group runs until its longest run ends; each lane ends at its own last sample.
+    let samples = runs.iter().map(|r| r.samples).max().unwrap_or(0);
     let mut integrator = Integrator::<Lanes<N>>::new(params, dim);
     let alive: [bool; N] = std::array::from_fn(|l| l < m);
     let mut plant = LanePlant {

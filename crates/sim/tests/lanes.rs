@@ -36,6 +36,7 @@ fn check(
                 model,
                 scenario,
                 controller: c.as_mut(),
+                start: None,
             })
             .collect(),
     );
@@ -133,4 +134,88 @@ fn a_pair_in_two_lanes_three_in_four_and_a_single_run_alone_are_their_scalar_run
             .collect();
         check(&cases);
     }
+}
+
+/// Runs of different lengths, from a start off rest and ended early by their `done`, share
+/// one group of lanes: each is its scalar run from the same start (`run_on_road_from`).
+#[test]
+fn runs_of_different_lengths_and_starts_in_one_group_are_their_scalar_runs() {
+    use kangaroo_sim::run::{ROAD_TABLE_STEP, build_leg};
+    use kangaroo_sim::{RunStart, run_on_road_from};
+    let m = model(Variant::default());
+    let dof = build_leg(&m).unwrap().0.system.dof();
+    // (duration, offset, end after this time): a shorter run, two from an offset, one ended
+    // by its `done`.
+    let mut offset = vec![0.0; 2 * dof];
+    offset[0] = 2e-3;
+    offset[dof] = -0.05;
+    let runs: Vec<(f64, Vec<f64>, f64)> = vec![
+        (0.5, Vec::new(), f64::INFINITY),
+        (0.3, offset.clone(), f64::INFINITY),
+        (0.5, offset, 0.21),
+        (0.4, Vec::new(), 0.105),
+    ];
+    let scenarios: Vec<Scenario> = (0..runs.len())
+        .map(|i| scenario(&format!("iso8608:class=D,seed={}", i + 1), runs[i].0))
+        .collect();
+    let outputs = |lanes: bool| {
+        let mut ctls: Vec<_> = runs
+            .iter()
+            .map(|_| Mode::Fuzzy.controller(&m).unwrap())
+            .collect();
+        let mut dones: Vec<_> = runs
+            .iter()
+            .map(|&(_, _, end)| move |t: f64, _: &_| t >= end)
+            .collect();
+        let starts = runs
+            .iter()
+            .zip(&mut dones)
+            .map(|((_, offset, _), done)| RunStart { offset, done });
+        if lanes {
+            let lanes: Vec<LaneRun> = scenarios
+                .iter()
+                .zip(&mut ctls)
+                .zip(starts)
+                .map(|((scenario, c), start)| LaneRun {
+                    model: &m,
+                    scenario,
+                    controller: c.as_mut(),
+                    start: Some(start),
+                })
+                .collect();
+            return run_lanes(lanes)
+                .into_iter()
+                .map(|r| format!("{r:?}"))
+                .collect::<Vec<_>>();
+        }
+        scenarios
+            .iter()
+            .zip(&mut ctls)
+            .zip(starts)
+            .map(|((sc, c), start)| {
+                let road = sc
+                    .road
+                    .build_tabulated(sc.speed_mps(), sc.duration, ROAD_TABLE_STEP)
+                    .unwrap();
+                format!(
+                    "{:?}",
+                    run_on_road_from(&m, sc, road.as_ref(), c.as_mut(), start)
+                )
+            })
+            .collect()
+    };
+    let (alone, lanes) = (outputs(false), outputs(true));
+    for (i, (a, l)) in alone.iter().zip(&lanes).enumerate() {
+        assert!(a.starts_with("Ok("), "run {i}: {a}");
+        assert_eq!(a, l, "run {i}");
+    }
+    // The runs did end at their own times: the one ended at 0.105 s recorded about a fifth of
+    // the 0.5 s run's rows, the 0.3 s one about three fifths.
+    let ratio = |i: usize| alone[i].len() as f64 / alone[0].len() as f64;
+    assert!(
+        ratio(3) < 0.3 && (0.45..0.75).contains(&ratio(1)),
+        "{} {}",
+        ratio(3),
+        ratio(1)
+    );
 }

@@ -5,7 +5,7 @@
 //! ([`run_block`]: an ensemble block, a block of a design study's scenarios) run in lanes.
 
 use kangaroo_sim::lanes::{LaneRun, RoadTables, run_lanes_with};
-use kangaroo_sim::{Mode, Model, ModelError, RunError, RunOutput, Scenario};
+use kangaroo_sim::{Mode, Model, ModelError, RunError, RunOutput, RunStart, Scenario};
 use std::collections::BTreeMap;
 use std::ops::ControlFlow;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -175,23 +175,40 @@ impl From<RunFailure> for RunError {
 }
 
 /// Runs the runs of one job as [`kangaroo_sim::run`] would each, in lanes
-/// ([`kangaroo_sim::lanes`]: the runs of one leg, `rk4`, step, sample period and length
-/// together, the runs of one road on one table, taken from `tables` where it holds it), and
-/// returns their outputs in the order given. Every output is bit for bit that of the run made
-/// alone.
+/// ([`kangaroo_sim::lanes`]: the runs of one leg, `rk4`, step and sample period together, the
+/// runs of one road on one table, taken from `tables` where it holds it), and returns their
+/// outputs in the order given. Every output is bit for bit that of the run made alone.
 pub fn run_block(
     runs: &[BlockRun<'_>],
     tables: Option<&RoadTables>,
 ) -> Vec<Result<RunOutput, RunFailure>> {
+    run_block_from(runs, runs.iter().map(|_| None).collect(), tables)
+}
+
+/// As [`run_block`], run `i` from `starts[i]` (where it starts, and when it may end early, as
+/// [`kangaroo_sim::run_on_road_from`]; `None`: at rest, for its whole duration). Every output
+/// is bit for bit that of the run made alone from the same start.
+pub fn run_block_from(
+    runs: &[BlockRun<'_>],
+    mut starts: Vec<Option<RunStart<'_>>>,
+    tables: Option<&RoadTables>,
+) -> Vec<Result<RunOutput, RunFailure>> {
+    debug_assert_eq!(runs.len(), starts.len(), "one start per run");
     let mut controllers: Vec<_> = runs.iter().map(|r| r.mode.controller(r.model)).collect();
     let lanes = controllers
         .iter_mut()
         .zip(runs)
-        .filter_map(|(c, r)| {
+        .zip(&mut starts)
+        .filter_map(|((c, r), start)| {
             c.as_mut().ok().map(|c| LaneRun {
                 model: r.model,
                 scenario: r.scenario,
                 controller: c.as_mut(),
+                // Reborrowed for the lanes' run.
+                start: start.as_mut().map(|s| RunStart {
+                    offset: s.offset,
+                    done: &mut *s.done,
+                }),
             })
         })
         .collect();
