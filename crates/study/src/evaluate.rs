@@ -107,17 +107,26 @@ impl Batch<'_> {
     }
 
     /// Scenarios per job: [`LANES`], or fewer when the models have fewer blocks than there are
-    /// threads (e.g. one tuning point on four seeds and two threads: two blocks of two).
+    /// threads (e.g. one tuning point on four seeds and two threads: two blocks of two), and,
+    /// while the jobs are few (under four per thread), when more blocks spread them evenly
+    /// over the threads (one model on twelve seeds and two threads: four blocks of three, not
+    /// three of four, one thread's work twice the other's).
     fn block(&self, threads: usize) -> usize {
         let threads = match threads {
             0 => rayon::current_num_threads(),
             t => t,
         };
-        let jobs_per_model = threads.div_ceil(self.models.len().max(1));
-        self.scenarios
-            .len()
-            .div_ceil(jobs_per_model)
-            .clamp(1, LANES)
+        let models = self.models.len().max(1);
+        let scenarios = self.scenarios.len();
+        let block = scenarios.div_ceil(threads.div_ceil(models)).clamp(1, LANES);
+        let jobs = |b: usize| models * scenarios.div_ceil(b);
+        if jobs(block) >= 4 * threads {
+            return block;
+        }
+        (1..=block)
+            .rev()
+            .find(|&b| jobs(b).is_multiple_of(threads))
+            .unwrap_or(block)
     }
 }
 
@@ -282,5 +291,38 @@ mod tests {
         let kept = check(&batch, 1);
         assert_eq!(format!("{two:?}"), format!("{kept:?}"));
         assert_eq!(tables.len(), 4);
+    }
+
+    /// Blocks of at most `LANES` scenarios, smaller where that leaves a thread idle or, while
+    /// the jobs are few, where that shares them out evenly over the threads.
+    #[test]
+    fn blocks_spread_the_jobs_evenly_over_the_threads() {
+        let scenarios = vec![Scenario::default(); 12];
+        let models = vec![Model::default(); 40];
+        let of = |m: usize, n: usize| Batch {
+            models: &models[..m],
+            scenarios: &scenarios[..n],
+            modes: &[Mode::Passive],
+            allow_unstable: true,
+            roads: None,
+        };
+        // One model, twelve seeds: four blocks of three on two threads (three of four would
+        // give one thread twice the other's work); three of four on one or three threads.
+        assert_eq!(of(1, 12).block(2), 3);
+        assert_eq!(of(1, 12).block(1), 4);
+        assert_eq!(of(1, 12).block(3), 4);
+        // One tuning point on four seeds and two threads: two blocks of two.
+        assert_eq!(of(1, 4).block(2), 2);
+        // Many jobs: blocks of four.
+        assert_eq!(of(40, 7).block(2), 4);
+        assert_eq!(of(3, 5).block(1), 4);
+        for threads in 1..=4 {
+            for n in 1..=12 {
+                assert!(
+                    (1..=LANES).contains(&of(1, n).block(threads)),
+                    "{threads} {n}"
+                );
+            }
+        }
     }
 }
