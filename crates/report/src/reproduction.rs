@@ -170,42 +170,7 @@ pub fn reproduce_cached(
             record_every: 1,
         }
     };
-    // The scheduled tasks: the leg's runs of up to `LANES` roads of one case in every mode of
-    // the case together, in lanes (`batch::run_block`, each run bit for bit the run made
-    // alone); every other job alone. `tasks[k]` lists its jobs.
-    let mut tasks: Vec<Vec<usize>> = Vec::new();
-    for (c, case) in cases.iter().enumerate() {
-        for first in (0..case.runs.len()).step_by(LANES) {
-            let of = first..(first + LANES).min(case.runs.len());
-            tasks.push(
-                (0..jobs.len())
-                    .filter(|&i| matches!(jobs[i], Job::Leg { case, run, .. } if case == c && of.contains(&run)))
-                    .collect(),
-            );
-        }
-    }
-    // The leg's sweep in each mode: up to `LANES` neighbouring frequencies together (runs of
-    // like length: a group of lanes runs as long as its longest run).
-    for mode in Mode::ALL {
-        let of_mode: Vec<usize> = (0..jobs.len())
-            .filter(|&i| matches!(jobs[i], Job::Sweep { system: System::Leg(m), .. } if m == mode))
-            .collect();
-        tasks.extend(of_mode.chunks(LANES).map(<[usize]>::to_vec));
-    }
-    tasks.extend(
-        (0..jobs.len())
-            .filter(|&i| {
-                !matches!(
-                    jobs[i],
-                    Job::Leg { .. }
-                        | Job::Sweep {
-                            system: System::Leg(_),
-                            ..
-                        }
-                )
-            })
-            .map(|i| vec![i]),
-    );
+    let tasks = tasks(&jobs, &cases);
     // A block of runs in lanes costs about its longest run per lane pair.
     let task_cost = |k: usize| {
         let block = &tasks[k];
@@ -262,8 +227,6 @@ pub fn reproduce_cached(
         }
     };
     let resumed = AtomicUsize::new(0);
-    // A task's jobs' results and seconds (a block's time shared out evenly): those kept by an
-    // interrupted run when all of them are, else computed (and kept).
     // The jobs of one task computed together: in lanes when there are several.
     let run_task = |task: &[usize]| -> Result<Vec<Done>, ReportError> {
         match (task, jobs[task[0]]) {
@@ -420,6 +383,49 @@ pub fn reproduce_cached(
         timing,
         provenance: None,
     })
+}
+
+/// The scheduled tasks, each a list of jobs run together: the leg's runs of up to [`LANES`]
+/// roads of one case in every mode of the case, in lanes (`batch::run_block`, each run bit for
+/// bit the run made alone); the leg's sweep in each mode, up to [`LANES`] neighbouring
+/// frequencies together (runs of like length: a group of lanes runs as long as its longest
+/// run); every other job alone.
+fn tasks(jobs: &[Job], cases: &[Case]) -> Vec<Vec<usize>> {
+    let mut tasks: Vec<Vec<usize>> = Vec::new();
+    for (c, case) in cases.iter().enumerate() {
+        for first in (0..case.runs.len()).step_by(LANES) {
+            let of = first..(first + LANES).min(case.runs.len());
+            tasks.push(
+                (0..jobs.len())
+                    .filter(|&i| {
+                        matches!(jobs[i], Job::Leg { case, run, .. } if case == c && of.contains(&run))
+                    })
+                    .collect(),
+            );
+        }
+    }
+    for mode in Mode::ALL {
+        let of_mode: Vec<usize> = (0..jobs.len())
+            .filter(|&i| matches!(jobs[i], Job::Sweep { system: System::Leg(m), .. } if m == mode))
+            .collect();
+        tasks.extend(of_mode.chunks(LANES).map(<[usize]>::to_vec));
+    }
+    let in_lanes = |job: &Job| {
+        matches!(
+            job,
+            Job::Leg { .. }
+                | Job::Sweep {
+                    system: System::Leg(_),
+                    ..
+                }
+        )
+    };
+    tasks.extend(
+        (0..jobs.len())
+            .filter(|&i| !in_lanes(&jobs[i]))
+            .map(|i| vec![i]),
+    );
+    tasks
 }
 
 /// The control study's settings within a reproduction: the reproduction's first band reading.
