@@ -4,10 +4,7 @@ use crate::config::ReproduceConfig;
 use crate::error::ReportError;
 use crate::trace::Trace;
 use kangaroo_road::{Road, RoadSpec};
-use kangaroo_sim::run::ROAD_TABLE_STEP;
-use kangaroo_sim::{
-    Mode, Model, RunError, RunOutput, RunStart, Scenario, run, run_on_road, run_on_road_from,
-};
+use kangaroo_sim::{Mode, Model, RunError, RunOutput, Scenario, run, run_on_road};
 
 /// The model as a reproduction integrates it: the configured solver, if any, replaces the
 /// model's own.
@@ -50,28 +47,6 @@ pub fn leg_run(
         None => run(model, &scenario, controller.as_mut()),
     }
     .map_err(err)?;
-    Ok(trace_of(&out))
-}
-
-/// As [`leg_run`], from `start` (and ending when it says so), the road built here.
-pub fn leg_run_from(
-    model: &Model,
-    scenario: &Scenario,
-    mode: Mode,
-    start: RunStart<'_>,
-    case: &str,
-) -> Result<Trace, ReportError> {
-    let err = |source: RunError| ReportError::Run {
-        case: format!("{case}, {} mode", mode.name()),
-        source,
-    };
-    let road =
-        scenario
-            .road
-            .build_tabulated(scenario.speed_mps(), scenario.duration, ROAD_TABLE_STEP)?;
-    let mut controller = mode.controller(model).map_err(|e| err(e.into()))?;
-    let out = run_on_road_from(model, scenario, road.as_ref(), controller.as_mut(), start)
-        .map_err(err)?;
     Ok(trace_of(&out))
 }
 
