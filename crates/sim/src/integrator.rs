@@ -62,7 +62,8 @@ pub struct Stats {
     pub steps: u64,
     /// Rejected steps.
     pub rejected: u64,
-    /// Right-hand-side evaluations.
+    /// Right-hand-side evaluations made by the integrator (a first stage taken from the
+    /// caller's evaluation, [`Integrator::advance_fixed_from`], is not one).
     pub rhs_evaluations: u64,
 }
 
@@ -124,15 +125,34 @@ impl<T: Real> Integrator<T> {
         t_end: f64,
         y: &mut [T],
     ) -> Result<(), S::Error> {
-        self.fsal_valid = false;
+        self.advance_fixed_from(sys, t, t_end, y, None)
+    }
+
+    /// As [`Integrator::advance_fixed`], the first stage of the first step taken from
+    /// `first`, the right-hand side at `(t, y)` evaluated by the caller (not counted in
+    /// [`Stats::rhs_evaluations`]); `None`: evaluated here.
+    pub fn advance_fixed_from<S: OdeSystem<T>>(
+        &mut self,
+        sys: &mut S,
+        t: f64,
+        t_end: f64,
+        y: &mut [T],
+        first: Option<&[T]>,
+    ) -> Result<(), S::Error> {
         let span = t_end - t;
         let n = (span / self.params.step - 1e-9).ceil().max(1.0) as u64;
         let h = span / n as f64;
         for i in 0..n {
+            self.fsal_valid = false;
+            if let (0, Some(k1)) = (i, first) {
+                self.k[0].copy_from_slice(k1);
+                self.fsal_valid = true;
+            }
             self.stages(sys, t + i as f64 * h, h, y)?;
             y.copy_from_slice(&self.y_new);
             self.stats.steps += 1;
         }
+        self.fsal_valid = false;
         Ok(())
     }
 
@@ -184,8 +204,24 @@ impl Integrator {
         t_end: f64,
         y: &mut [f64],
     ) -> Result<(), StepError<S::Error>> {
+        self.advance_from(sys, t, t_end, y, None)
+    }
+
+    /// As [`Integrator::advance`], with `rk4` the first stage taken from `first`, the
+    /// right-hand side at `(t, y)` evaluated by the caller ([`Integrator::advance_fixed_from`]);
+    /// `dopri5` evaluates its own.
+    pub fn advance_from<S: OdeSystem>(
+        &mut self,
+        sys: &mut S,
+        t: f64,
+        t_end: f64,
+        y: &mut [f64],
+        first: Option<&[f64]>,
+    ) -> Result<(), StepError<S::Error>> {
         match self.params.method {
-            Method::Rk4 => self.advance_fixed(sys, t, t_end, y).map_err(StepError::Rhs),
+            Method::Rk4 => self
+                .advance_fixed_from(sys, t, t_end, y, first)
+                .map_err(StepError::Rhs),
             Method::Dopri5 => {
                 self.fsal_valid = false;
                 self.advance_adaptive(sys, t, t_end, y)
@@ -343,5 +379,46 @@ mod tests {
         int.advance(&mut Oscillator(w), 0.0, 1.0, &mut y).unwrap();
         assert!(int.stats.rejected > 0);
         assert!((y[0] - w.cos()).abs() < 1e-6);
+    }
+
+    /// A first stage handed in is the evaluation the step would make: the same bits, one
+    /// evaluation fewer per sample; with dopri5 it is not used.
+    #[test]
+    fn a_first_stage_handed_in_gives_the_same_steps_with_one_evaluation_fewer() {
+        let w = 2.0 * std::f64::consts::PI;
+        for (method, step) in [
+            (Method::Rk4, 1e-3),
+            (Method::Rk4, 2.5e-4),
+            (Method::Dopri5, 1e-3),
+        ] {
+            let params = SolverParams {
+                method,
+                step,
+                ..SolverParams::default()
+            };
+            let (mut a, mut b) = ([1.0, 0.0], [1.0, 0.0]);
+            let (mut ia, mut ib) = (Integrator::new(params, 2), Integrator::new(params, 2));
+            let mut sys = Oscillator(w);
+            for i in 0..50 {
+                let (t, t_end) = (i as f64 * 1e-3, (i + 1) as f64 * 1e-3);
+                ia.advance(&mut sys, t, t_end, &mut a).unwrap();
+                let mut first = [0.0; 2];
+                sys.rhs(t, &b, &mut first).unwrap();
+                ib.advance_from(&mut sys, t, t_end, &mut b, Some(&first))
+                    .unwrap();
+                assert_eq!(
+                    a.map(f64::to_bits),
+                    b.map(f64::to_bits),
+                    "{method:?} {step}"
+                );
+            }
+            let fewer = ia.stats.rhs_evaluations - ib.stats.rhs_evaluations;
+            assert_eq!(
+                fewer,
+                if method == Method::Rk4 { 50 } else { 0 },
+                "{method:?}"
+            );
+            assert_eq!(ia.stats.steps, ib.stats.steps);
+        }
     }
 }

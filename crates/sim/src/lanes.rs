@@ -365,6 +365,10 @@ fn run_group<const N: usize>(
         for (v, &x) in y.iter_mut().zip(&src.y) {
             v.0[l] = x;
         }
+        // Each run's evaluation at its start, the first stage of its first step.
+        for (v, &x) in dy.iter_mut().zip(&src.dy) {
+            v.0[l] = x;
+        }
     }
     // The group runs until its longest run ends; each lane ends at its own last sample.
     let samples = runs.iter().map(|r| r.samples).max().unwrap_or(0);
@@ -380,6 +384,15 @@ fn run_group<const N: usize>(
         result[l] = Some(Err(e));
         plant.alive[l] = false;
     };
+    // Samples whose first stage the group took from its last evaluation, and those each lane
+    // would have alone (`RunState::begin_sample_reusing`): a lane's counters are its run's
+    // made alone.
+    let (mut group_reused, mut reused) = (0u64, [0u64; N]);
+    let stats = |integrator: &Integrator<Lanes<N>>, group_reused: u64, reused: u64| Stats {
+        rhs_evaluations: integrator.stats.rhs_evaluations + group_reused - reused,
+        ..integrator.stats
+    };
+    let pressure_states = plant.runs[0].plant.pressure_states();
     for k in 0..samples {
         if !plant.alive.iter().any(|&a| a) {
             break;
@@ -387,15 +400,33 @@ fn run_group<const N: usize>(
         let t = (0..m)
             .find(|&l| plant.alive[l])
             .map_or(0.0, |l| plant.runs[l].t);
+        let mut all_reuse = true;
         for l in 0..m {
-            if plant.alive[l]
-                && let Err(e) = plant.runs[l].begin_sample(k)
-            {
-                fail(&mut result, &mut plant, l, e);
+            if !plant.alive[l] {
+                continue;
+            }
+            match plant.runs[l].begin_sample_reusing(k) {
+                Ok(reuse) => {
+                    reused[l] += u64::from(reuse);
+                    all_reuse &= reuse;
+                }
+                Err(e) => fail(&mut result, &mut plant, l, e),
             }
         }
+        if all_reuse {
+            // The pressure rates of the new commands, as the lanes' evaluation writes them.
+            if let Some(p) = pressure_states {
+                for l in (0..m).filter(|&l| plant.alive[l]) {
+                    for (v, &x) in dy[p..p + PAMS].iter_mut().zip(&plant.runs[l].dy[p..]) {
+                        v.0[l] = x;
+                    }
+                }
+            }
+            group_reused += 1;
+        }
         let t_next = plant.runs[0].sample_end(k);
-        let Ok(()) = integrator.advance_fixed(&mut plant, t, t_next, &mut y);
+        let first = all_reuse.then_some(&dy[..]);
+        let Ok(()) = integrator.advance_fixed_from(&mut plant, t, t_next, &mut y, first);
         for l in 0..m {
             if let Some(source) = plant.errors[l].take() {
                 result[l] = Some(Err(RunError::Mechanics {
@@ -432,7 +463,7 @@ fn run_group<const N: usize>(
             let LanePlant { runs, ws, .. } = &mut plant;
             ws.copy_lane(l, &mut runs[l].plant.ws, 0);
             if runs[l].end_sample(k) {
-                result[l] = Some(Ok(integrator.stats));
+                result[l] = Some(Ok(stats(&integrator, group_reused, reused[l])));
                 plant.alive[l] = false;
             }
         }
@@ -441,7 +472,7 @@ fn run_group<const N: usize>(
         if r.is_none() {
             // Ran its samples to the end without `end_sample` saying so (zero samples).
             debug_assert!(samples == 0, "lane {l} neither ended nor failed");
-            *r = Some(Ok(integrator.stats));
+            *r = Some(Ok(stats(&integrator, group_reused, reused[l])));
         }
     }
     result.into_iter().map(|r| r.expect("set above")).collect()

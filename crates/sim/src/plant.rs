@@ -118,7 +118,22 @@ impl<'a> Plant<'a> {
     }
 
     /// The muscles' actual pressures at state `y`, with the lag's derivatives into `dy`.
-    fn pressures(&mut self, y: &[f64], dy: &mut [f64]) {
+    /// What the mechanics of the next evaluation take from the controller, as bits: the held
+    /// commands without muscles, the commanded pressures with instant valves, nothing with
+    /// lagged valves (their pressures are states). When a controller update leaves it as it
+    /// was, the plant's last evaluation at `(t, y)` is still its right-hand side there but for
+    /// the pressure rates, which [`Plant::pressures`] gives again.
+    pub(crate) fn mechanics_input(&self) -> [u64; 3] {
+        match &self.pams {
+            None => self.commands.map(f64::to_bits),
+            Some(b) if b.lag.is_instant() => b.pressure_cmd.map(f64::to_bits),
+            Some(_) => [0; 3],
+        }
+    }
+
+    /// The pressure part of the right-hand side: the lag rates into `dy` (and the lagged
+    /// pressures as the muscles' actual ones), or the commanded pressures with instant valves.
+    pub(crate) fn pressures(&mut self, y: &[f64], dy: &mut [f64]) {
         if let Some(k) = self.pressure_states() {
             let lagged = std::array::from_fn(|i| y[k + i]);
             dy[k..k + PAMS].copy_from_slice(&self.lagged_pressures(&lagged));

@@ -55,7 +55,7 @@ pub(crate) struct RunState<'a> {
     pub(crate) plant: Plant<'a>,
     /// The state, `plant.dim()` numbers.
     pub(crate) y: Vec<f64>,
-    dy: Vec<f64>,
+    pub(crate) dy: Vec<f64>,
     controller: &'a mut dyn Controller,
     stop: &'a mut dyn FnMut() -> bool,
     done: &'a mut dyn FnMut(f64, &Sample) -> bool,
@@ -175,6 +175,22 @@ impl<'a> RunState<'a> {
         Ok(())
     }
 
+    /// [`RunState::begin_sample`], and whether the plant's last evaluation (`dy`, at the
+    /// sample's start) is still the right-hand side there: `true` when the update left the
+    /// mechanics' input as it was ([`Plant::mechanics_input`]; the pressure rates of the new
+    /// command are then written into `dy`). The first stage of the sample's first step is
+    /// then `dy`, bit for bit what evaluating it again would give: the loop closure starts at
+    /// the posture it solved, which meets its tolerance without a correction.
+    pub(crate) fn begin_sample_reusing(&mut self, k: u64) -> Result<bool, RunError> {
+        let input = self.plant.mechanics_input();
+        self.begin_sample(k)?;
+        let same = self.plant.mechanics_input() == input;
+        if same {
+            self.plant.pressures(&self.y, &mut self.dy);
+        }
+        Ok(same)
+    }
+
     /// The end time of sample `k` [s].
     pub(crate) fn sample_end(&self, k: u64) -> f64 {
         (k + 1) as f64 * self.ts
@@ -260,10 +276,16 @@ pub(crate) fn mechanics(t: f64, k: u64) -> impl Fn(MechError) -> RunError {
 pub(crate) fn run_alone(solver: SolverParams, run: &mut RunState<'_>) -> Result<Stats, RunError> {
     let mut integrator = Integrator::new(solver, run.y.len());
     for k in 0..run.samples {
-        run.begin_sample(k)?;
+        let first = run.begin_sample_reusing(k)?;
         let (t, t_next) = (run.t, run.sample_end(k));
         integrator
-            .advance(&mut run.plant, t, t_next, &mut run.y)
+            .advance_from(
+                &mut run.plant,
+                t,
+                t_next,
+                &mut run.y,
+                first.then_some(&run.dy[..]),
+            )
             .map_err(|e| match e {
                 StepError::Rhs(source) => RunError::Mechanics {
                     t,
