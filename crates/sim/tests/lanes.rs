@@ -219,3 +219,27 @@ fn runs_of_different_lengths_and_starts_in_one_group_are_their_scalar_runs() {
         ratio(1)
     );
 }
+
+/// With instant valves a controller's update changes the mechanics (the commanded pressures
+/// are the muscles'), so a sample's first stage is evaluated again unless the commands stayed
+/// as they were; a lane's counters are still its run's made alone, whatever its partners did.
+#[test]
+fn instant_valves_in_lanes_are_their_scalar_runs_counters_included() {
+    let mut m = model(Variant::default());
+    m.pam.pressure_time_constant = 0.0;
+    let mut cases = Vec::new();
+    for (seed, mode) in [
+        (1, Mode::Fuzzy),
+        (2, Mode::Pid),
+        (3, Mode::Skyhook),
+        (4, Mode::Bias),
+    ] {
+        let road = format!("iso8608:class=D,seed={seed}");
+        cases.push((m.clone(), scenario(&road, 0.4), mode));
+    }
+    let out = check(&cases);
+    let rhs = |i: usize| out[i].as_ref().unwrap().stats.rhs_evaluations;
+    // The bias holds its commands: every sample's first stage reused, where the fuzzy
+    // controller's changing commands had the group evaluate it again.
+    assert!(rhs(3) < rhs(0), "bias {} against fuzzy {}", rhs(3), rhs(0));
+}
