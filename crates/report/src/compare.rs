@@ -11,10 +11,10 @@ use crate::quarter_car_run::{Sampling, quarter_car_run};
 use crate::trace::Trace;
 use kangaroo_mechanics::modes;
 use kangaroo_road::{RoadKind, RoadSpec};
-use kangaroo_sim::lanes::{LANES, RoadTables};
+use kangaroo_sim::lanes::RoadTables;
 use kangaroo_sim::run::{ROAD_TABLE_STEP, build_leg};
 use kangaroo_sim::{Mode, Model, Scenario};
-use kangaroo_study::batch::{BlockRun, Cancel, run_block};
+use kangaroo_study::batch::{BlockRun, Cancel, block_size, run_block};
 use std::time::Instant;
 
 /// Most rows kept per time history (the metrics always see every sample).
@@ -140,11 +140,7 @@ pub fn compare(model: &Model, config: &CompareConfig) -> Result<Comparison, Repo
     let legs: Vec<usize> = (0..config.systems.len())
         .filter(|&i| matches!(config.systems[i], System::Leg(_)))
         .collect();
-    let threads = match config.threads {
-        Some(t) if t > 0 => t,
-        _ => std::thread::available_parallelism().map_or(1, |n| n.get()),
-    };
-    let block = legs.len().div_ceil(threads).clamp(1, LANES);
+    let block = block_size(legs.len(), config.threads.unwrap_or(0));
     let mut jobs: Vec<Vec<usize>> = legs.chunks(block).map(<[usize]>::to_vec).collect();
     jobs.extend(
         (0..config.systems.len())

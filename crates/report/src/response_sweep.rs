@@ -13,9 +13,8 @@ use crate::sweep::SweepPoint;
 use crate::sweep_engine::SweepEngine;
 use kangaroo_mechanics::modes;
 use kangaroo_sim::Model;
-use kangaroo_sim::lanes::LANES;
 use kangaroo_sim::run::build_leg;
-use kangaroo_study::batch::Cancel;
+use kangaroo_study::batch::{Cancel, block_size};
 use std::time::Instant;
 
 /// What to sweep.
@@ -230,16 +229,12 @@ pub fn response(model: &Model, config: &ResponseConfig) -> Result<Response, Repo
     let f_hz = config.sweep.grid.frequencies();
     // A job is up to `LANES` neighbouring frequencies of one leg system, run in lanes (blocks
     // shrink so that no thread is left idle), or one frequency of the quarter car.
-    let threads = match config.threads {
-        Some(t) if t > 0 => t,
-        _ => std::thread::available_parallelism().map_or(1, |n| n.get()),
-    };
     let legs = config
         .systems
         .iter()
         .filter(|s| matches!(s, System::Leg(_)))
         .count();
-    let block = (legs * f_hz.len()).div_ceil(threads).clamp(1, LANES);
+    let block = block_size(legs * f_hz.len(), config.threads.unwrap_or(0));
     let jobs: Vec<(System, &[f64])> = config
         .systems
         .iter()

@@ -4,7 +4,7 @@
 //! the number of threads or on which job finished first. The runs of one job
 //! ([`run_block`]: an ensemble block, a block of a design study's scenarios) run in lanes.
 
-use kangaroo_sim::lanes::{LaneRun, RoadTables, run_lanes_with};
+use kangaroo_sim::lanes::{LANES, LaneRun, RoadTables, run_lanes_with};
 use kangaroo_sim::{Mode, Model, ModelError, RunError, RunOutput, RunStart, Scenario};
 use std::collections::BTreeMap;
 use std::ops::ControlFlow;
@@ -142,6 +142,20 @@ pub fn run_collect<T: Send>(
     Ok(out)
 }
 
+/// The threads `threads` means: itself, or one per core for 0.
+pub fn thread_count(threads: usize) -> usize {
+    match threads {
+        0 => std::thread::available_parallelism().map_or(1, |n| n.get()),
+        t => t,
+    }
+}
+
+/// Runs per job when `runs` runs of one model are shared out in lanes on `threads` threads
+/// (0: one per core): [`LANES`] at most, fewer where that would leave a thread idle.
+pub fn block_size(runs: usize, threads: usize) -> usize {
+    runs.div_ceil(thread_count(threads)).clamp(1, LANES)
+}
+
 /// One run of a job: a model on a scenario under a mode's controller.
 #[derive(Debug, Clone, Copy)]
 pub struct BlockRun<'a> {
@@ -229,6 +243,19 @@ pub fn run_block_from(
 mod tests {
     use super::*;
     use std::sync::atomic::{AtomicUsize, Ordering};
+
+    /// Blocks of at most `LANES` runs, smaller where a thread would idle; 0 threads is one per
+    /// core.
+    #[test]
+    fn blocks_leave_no_thread_idle() {
+        assert_eq!(thread_count(3), 3);
+        assert!(thread_count(0) >= 1);
+        assert_eq!(block_size(10, 2), LANES);
+        assert_eq!(block_size(4, 2), 2);
+        assert_eq!(block_size(3, 4), 1);
+        assert_eq!(block_size(0, 3), 1);
+        assert!((1..=LANES).contains(&block_size(7, 0)));
+    }
 
     /// A thread count above the number of jobs starts no thread more than there are jobs.
     #[test]

@@ -112,10 +112,7 @@ impl Batch<'_> {
     /// over the threads (one model on twelve seeds and two threads: four blocks of three, not
     /// three of four, one thread's work twice the other's).
     fn block(&self, threads: usize) -> usize {
-        let threads = match threads {
-            0 => rayon::current_num_threads(),
-            t => t,
-        };
+        let threads = batch::thread_count(threads);
         let models = self.models.len().max(1);
         let scenarios = self.scenarios.len();
         let block = scenarios.div_ceil(threads.div_ceil(models)).clamp(1, LANES);
