@@ -12,7 +12,7 @@ use crate::trace::Trace;
 use kangaroo_mechanics::modes;
 use kangaroo_road::{RoadKind, RoadSpec};
 use kangaroo_sim::lanes::RoadTables;
-use kangaroo_sim::run::{ROAD_TABLE_STEP, build_leg};
+use kangaroo_sim::run::{build_leg, road_table_step};
 use kangaroo_sim::{Mode, Model, Scenario};
 use kangaroo_study::batch::{BlockRun, Cancel, block_size, run_block};
 use std::time::Instant;
@@ -183,7 +183,7 @@ pub fn compare(model: &Model, config: &CompareConfig) -> Result<Comparison, Repo
                 let road = config.road.build_tabulated(
                     config.speed_kmh / 3.6,
                     config.duration_s,
-                    ROAD_TABLE_STEP,
+                    road_table_step(&model.solver, ts),
                 )?;
                 let sampling = Sampling {
                     period_s: ts,

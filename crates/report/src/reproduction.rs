@@ -219,7 +219,7 @@ pub fn reproduce_cached(
                 let c = &cases[case];
                 let name = &c.runs[run].0;
                 let label = format!("baseline {} {name}", c.key);
-                let road = roads.table(&scenario(case, run))?;
+                let road = roads.table(&model, &scenario(case, run))?;
                 quarter_car_run(&qc, road.as_ref(), c.duration_s, &sampling(1), &label)
                     .map(Done::Trace)
             }

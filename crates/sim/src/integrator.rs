@@ -97,6 +97,13 @@ pub struct Integrator<T: Real = f64> {
     pub stats: Stats,
 }
 
+/// The equal steps no longer than `step` that [`Integrator::advance_fixed`] takes over `span`
+/// [s]: their number and their length.
+pub fn fixed_steps(span: f64, step: f64) -> (u64, f64) {
+    let n = (span / step - 1e-9).ceil().max(1.0) as u64;
+    (n, span / n as f64)
+}
+
 impl<T: Real> Integrator<T> {
     /// An integrator for states of dimension `dim`.
     pub fn new(params: SolverParams, dim: usize) -> Self {
@@ -139,9 +146,7 @@ impl<T: Real> Integrator<T> {
         y: &mut [T],
         first: Option<&[T]>,
     ) -> Result<(), S::Error> {
-        let span = t_end - t;
-        let n = (span / self.params.step - 1e-9).ceil().max(1.0) as u64;
-        let h = span / n as f64;
+        let (n, h) = fixed_steps(t_end - t, self.params.step);
         for i in 0..n {
             self.fsal_valid = false;
             if let (0, Some(k1)) = (i, first) {

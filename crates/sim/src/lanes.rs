@@ -21,12 +21,12 @@ use crate::error::{ModelError, RunError};
 use crate::integrator::{Integrator, Method, OdeSystem, SolverParams, Stats};
 use crate::model::Model;
 use crate::pam_bank::PAMS;
-use crate::run::{ROAD_TABLE_STEP, RunOutput, RunStart};
+use crate::run::{RunOutput, RunStart, build_road, road_table_step};
 use crate::run_state::{RunState, Setup, mechanics, run_alone};
 use crate::scenario::Scenario;
 use kangaroo_control::Controller;
 use kangaroo_mechanics::{External, Faults, Lanes, LineActuators, MechError, Real, Workspace};
-use kangaroo_road::{Road, RoadError, RoadSpec};
+use kangaroo_road::{Road, RoadSpec};
 use std::convert::Infallible;
 use std::sync::{Arc, Mutex};
 
@@ -60,8 +60,8 @@ pub struct RoadTables {
     capacity: usize,
 }
 
-/// A kept table: the road, speed [km/h] and duration [s] it was built for.
-type Kept = (RoadSpec, f64, f64, Arc<dyn Road>);
+/// A kept table: the road, speed [km/h], duration [s] and table step [s] it was built for.
+type Kept = (RoadSpec, f64, f64, f64, Arc<dyn Road>);
 
 impl Default for RoadTables {
     fn default() -> Self {
@@ -91,11 +91,12 @@ impl RoadTables {
         self.len() == 0
     }
 
-    /// The table of `sc`'s road, kept or built (and kept while there is room): the road
-    /// [`crate::run`] builds for `sc`.
-    pub fn table(&self, sc: &Scenario) -> Result<Arc<dyn Road>, RoadError> {
-        let same = |(road, speed, duration, _): &&Kept| {
-            *road == sc.road && *speed == sc.speed_kmh && *duration == sc.duration
+    /// The table of `sc`'s road under `model`, kept or built (and kept while there is room):
+    /// the road [`crate::run`] builds for them ([`build_road`]).
+    pub fn table(&self, model: &Model, sc: &Scenario) -> Result<Arc<dyn Road>, ModelError> {
+        let step = road_table_step(&model.solver, model.control.sample_period);
+        let same = |(road, speed, duration, h, _): &&Kept| {
+            *road == sc.road && *speed == sc.speed_kmh && *duration == sc.duration && *h == step
         };
         if let Some(k) = self
             .kept
@@ -103,18 +104,20 @@ impl RoadTables {
             .ok()
             .and_then(|t| t.iter().find(same).cloned())
         {
-            return Ok(k.3);
+            return Ok(k.4);
         }
-        let road: Arc<dyn Road> = Arc::from(sc.road.build_tabulated(
-            sc.speed_mps(),
-            sc.duration,
-            ROAD_TABLE_STEP,
-        )?);
+        let road: Arc<dyn Road> = Arc::from(build_road(model, sc)?);
         if let Ok(mut t) = self.kept.lock()
             && t.len() < self.capacity
             && !t.iter().any(|k| same(&k))
         {
-            t.push((sc.road.clone(), sc.speed_kmh, sc.duration, road.clone()));
+            t.push((
+                sc.road.clone(),
+                sc.speed_kmh,
+                sc.duration,
+                step,
+                road.clone(),
+            ));
         }
         Ok(road)
     }
@@ -127,8 +130,8 @@ impl std::fmt::Debug for RoadTables {
 }
 
 /// Runs every run of `runs` as [`crate::run`] would, lanes of compatible runs together, and
-/// returns their outputs in the order given. Runs with the same road, speed and duration share
-/// one tabulated road.
+/// returns their outputs in the order given. Runs with the same road, speed, duration and
+/// table step share one tabulated road.
 pub fn run_lanes(runs: Vec<LaneRun<'_>>) -> Vec<Result<RunOutput, RunError>> {
     run_lanes_with(runs, None)
 }
@@ -144,35 +147,31 @@ pub fn run_lanes_with(
     // Roads, each built once.
     let mut roads: Vec<Arc<dyn Road>> = Vec::new();
     let mut road_of = vec![usize::MAX; count];
+    let step = |r: &LaneRun<'_>| road_table_step(&r.model.solver, r.model.control.sample_period);
     for (i, r) in runs.iter().enumerate() {
         let sc = r.scenario;
         if let Some(j) = (0..i).find(|&j| {
             road_of[j] != usize::MAX && {
                 let o = runs[j].scenario;
-                o.road == sc.road && o.speed_kmh == sc.speed_kmh && o.duration == sc.duration
+                o.road == sc.road
+                    && o.speed_kmh == sc.speed_kmh
+                    && o.duration == sc.duration
+                    && step(&runs[j]) == step(r)
             }
         }) {
             road_of[i] = road_of[j];
             continue;
         }
         let road = match tables {
-            Some(t) => t.table(sc),
-            None => sc
-                .road
-                .build_tabulated(sc.speed_mps(), sc.duration, ROAD_TABLE_STEP)
-                .map(Arc::from),
+            Some(t) => t.table(r.model, sc),
+            None => build_road(r.model, sc).map(Arc::from),
         };
         match road {
             Ok(road) => {
                 road_of[i] = roads.len();
                 roads.push(road);
             }
-            Err(e) => {
-                out[i] = Some(Err(RunError::from(ModelError::Road {
-                    spec: sc.road.to_string(),
-                    message: e.to_string(),
-                })))
-            }
+            Err(e) => out[i] = Some(Err(RunError::from(e))),
         }
     }
     let mut setups: Vec<Option<Setup>> = runs

@@ -2,7 +2,7 @@
 //! them (zero-order hold), advances the plant, records channels and watches for faults.
 
 use crate::error::{ModelError, RunError};
-use crate::integrator::Stats;
+use crate::integrator::{Method, SolverParams, Stats, fixed_steps};
 use crate::mode::Mode;
 use crate::model::Model;
 use crate::pam_bank::PAMS;
@@ -19,6 +19,41 @@ use serde::Serialize;
 /// sums) [s]: at 0.25 ms it reproduces the exact road's body response to ~1e-13 m/s² on a class D
 /// road at 60 km/h and cuts the run time by 2.5× (`kangaroo_road::Tabulated`).
 pub const ROAD_TABLE_STEP: f64 = 2.5e-4;
+
+/// The step of the road table of a run whose controller samples every `sample_period` [s],
+/// integrated by `solver`: [`ROAD_TABLE_STEP`], or half of RK4's step where that is longer.
+///
+/// RK4 samples the road at the start, the middle and the end of each of its equal steps `h`
+/// ([`fixed_steps`] of each sample period; Butcher nodes `c = 0, ½, ½, 1`), so every time it
+/// asks for falls on a node of a table of step `h/2`, where the quintic is the road's own value,
+/// slope and curvature: the same road as the finer table gives there, for half its cost.
+/// Between nodes (adaptive steps, or `h/2` under [`ROAD_TABLE_STEP`]) the finer table keeps the
+/// interpolation error at its stated bound.
+pub fn road_table_step(solver: &SolverParams, sample_period: f64) -> f64 {
+    match solver.method {
+        Method::Rk4 => {
+            let (_, h) = fixed_steps(sample_period, solver.step);
+            (0.5 * h).max(ROAD_TABLE_STEP)
+        }
+        Method::Dopri5 => ROAD_TABLE_STEP,
+    }
+}
+
+/// The road [`run`] builds for `scenario` under `model`: `scenario.road` tabulated over its
+/// duration with [`road_table_step`] where it is costly to evaluate.
+pub fn build_road(model: &Model, scenario: &Scenario) -> Result<Box<dyn Road>, ModelError> {
+    scenario
+        .road
+        .build_tabulated(
+            scenario.speed_mps(),
+            scenario.duration,
+            road_table_step(&model.solver, model.control.sample_period),
+        )
+        .map_err(|e| ModelError::Road {
+            spec: scenario.road.to_string(),
+            message: e.to_string(),
+        })
+}
 
 /// Contacts with one bump stop.
 #[derive(Debug, Clone, Default, PartialEq, Serialize)]
@@ -186,18 +221,12 @@ pub fn run_with_stop(
 ) -> Result<RunOutput, RunError> {
     model.validate()?;
     scenario.validate(model.control.sample_period)?;
-    let road = scenario
-        .road
-        .build_tabulated(scenario.speed_mps(), scenario.duration, ROAD_TABLE_STEP)
-        .map_err(|e| ModelError::Road {
-            spec: scenario.road.to_string(),
-            message: e.to_string(),
-        })?;
+    let road = build_road(model, scenario)?;
     run_on_road_with_stop(model, scenario, road.as_ref(), controller, stop)
 }
 
-/// As [`run`], on `road` already built from `scenario.road` (as [`run`] builds it: tabulated
-/// with [`ROAD_TABLE_STEP`] over the scenario's duration), so that runs of one road in several
+/// As [`run`], on `road` already built from `scenario.road` (as [`run`] builds it:
+/// [`build_road`]), so that runs of one road in several
 /// modes can share it. The results are those of [`run`] when `road` is built that way.
 pub fn run_on_road(
     model: &Model,

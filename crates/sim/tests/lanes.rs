@@ -140,7 +140,7 @@ fn a_pair_in_two_lanes_three_in_four_and_a_single_run_alone_are_their_scalar_run
 /// one group of lanes: each is its scalar run from the same start (`run_on_road_from`).
 #[test]
 fn runs_of_different_lengths_and_starts_in_one_group_are_their_scalar_runs() {
-    use kangaroo_sim::run::{ROAD_TABLE_STEP, build_leg};
+    use kangaroo_sim::run::{build_leg, build_road};
     use kangaroo_sim::{RunStart, run_on_road_from};
     let m = model(Variant::default());
     let dof = build_leg(&m).unwrap().0.system.dof();
@@ -193,10 +193,7 @@ fn runs_of_different_lengths_and_starts_in_one_group_are_their_scalar_runs() {
             .zip(&mut ctls)
             .zip(starts)
             .map(|((sc, c), start)| {
-                let road = sc
-                    .road
-                    .build_tabulated(sc.speed_mps(), sc.duration, ROAD_TABLE_STEP)
-                    .unwrap();
+                let road = build_road(&m, sc).unwrap();
                 format!(
                     "{:?}",
                     run_on_road_from(&m, sc, road.as_ref(), c.as_mut(), start)
