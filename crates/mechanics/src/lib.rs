@@ -17,6 +17,7 @@ pub mod equilibrium;
 pub mod error;
 pub mod kangaroo;
 pub mod kinematics;
+pub mod lane_math;
 pub mod linalg;
 pub mod line;
 pub mod modes;

@@ -3,10 +3,12 @@
 //!
 //! Every operation on [`Lanes`] is the `f64` operation applied lane by lane, in the same order,
 //! so lane `i` of an evaluation is bit for bit the `f64` evaluation of run `i`: `+ − × ÷` and
-//! `sqrt` are correctly rounded in IEEE 754 whatever the vector width, no operation is fused
-//! (Rust never contracts `a * b + c` into an FMA), and the transcendental functions (`sin_cos`,
-//! `hypot`, `powf`, `tanh`) call the same libm routine for each lane. Branches of the physics
-//! (a bump stop in contact, the tyre off the ground, a clamp) are lane-wise [`Real::select`]s.
+//! `sqrt` are correctly rounded in IEEE 754 whatever the vector width, and no operation is
+//! fused (Rust never contracts `a * b + c` into an FMA). `cos`/`sin` and `hypot` are the
+//! branch-free polynomials of [`crate::lane_math`], written once for any number of lanes and
+//! evaluated side by side; the other transcendental functions (`powf`, `tanh`) call the same
+//! libm routine for each lane. Branches of the physics (a bump stop in contact, the tyre off
+//! the ground, a clamp) are lane-wise [`Real::select`]s.
 
 use std::fmt::Debug;
 use std::iter::Sum;
@@ -89,38 +91,19 @@ pub trait Real:
     fn sqrt(self) -> Self {
         self.map(f64::sqrt)
     }
-    /// `f64::hypot`, lane-wise.
-    #[inline(always)]
-    fn hypot(self, other: Self) -> Self {
-        self.zip_map(other, f64::hypot)
-    }
-    /// `(cos x, sin x)`, lane-wise.
-    #[inline(always)]
-    fn cos_sin(self) -> (Self, Self) {
-        let mut c = self;
-        let mut s = self;
-        for i in 0..Self::LANES {
-            let (si, ci) = self.lane(i).sin_cos();
-            c.set_lane(i, ci);
-            s.set_lane(i, si);
-        }
-        (c, s)
-    }
-    /// [`Real::cos_sin`] of `self`, given `last_cs`, the `cos_sin` of `last`: a lane with
-    /// the bits of `last` takes its values from `last_cs` (the same bits), the others are
-    /// computed.
+    /// `√(x² + y²)`, lane-wise ([`crate::lane_math::hypot`]).
+    fn hypot(self, other: Self) -> Self;
+    /// `(cos x, sin x)`, lane-wise ([`crate::lane_math::cos_sin`]).
+    fn cos_sin(self) -> (Self, Self);
+    /// [`Real::cos_sin`] of `self`, given `last_cs`, the `cos_sin` of `last`: when every lane
+    /// has the bits of `last`, `last_cs` (the same bits) without computing them.
     #[inline(always)]
     fn cos_sin_after(self, last: Self, last_cs: (Self, Self)) -> (Self, Self) {
-        let (mut c, mut s) = last_cs;
-        for i in 0..Self::LANES {
-            let x = self.lane(i);
-            if x.to_bits() != last.lane(i).to_bits() {
-                let (si, ci) = x.sin_cos();
-                c.set_lane(i, ci);
-                s.set_lane(i, si);
-            }
+        if (0..Self::LANES).all(|i| self.lane(i).to_bits() == last.lane(i).to_bits()) {
+            last_cs
+        } else {
+            self.cos_sin()
         }
-        (c, s)
     }
     /// Whether any lane of `mask` is set.
     #[inline(always)]
@@ -189,9 +172,13 @@ impl Real for f64 {
         !a
     }
     #[inline(always)]
+    fn hypot(self, other: Self) -> Self {
+        crate::lane_math::hypot([self], [other])[0]
+    }
+    #[inline(always)]
     fn cos_sin(self) -> (Self, Self) {
-        let (s, c) = self.sin_cos();
-        (c, s)
+        let (c, s) = crate::lane_math::cos_sin([self]);
+        (c[0], s[0])
     }
     #[inline(always)]
     fn any(mask: bool) -> bool {
@@ -342,6 +329,15 @@ impl<const N: usize> Real for Lanes<N> {
     fn not(a: [bool; N]) -> [bool; N] {
         std::array::from_fn(|i| !a[i])
     }
+    #[inline(always)]
+    fn hypot(self, o: Self) -> Self {
+        Self(crate::lane_math::hypot(self.0, o.0))
+    }
+    #[inline(always)]
+    fn cos_sin(self) -> (Self, Self) {
+        let (c, s) = crate::lane_math::cos_sin(self.0);
+        (Self(c), Self(s))
+    }
 }
 
 #[cfg(test)]
@@ -359,7 +355,7 @@ mod tests {
             (|x, y| x * y, |x, y| x * y),
             (|x, y| x / y, |x, y| x / y),
             (|x, y| x.max(y), f64::max),
-            (|x, y| x.hypot(y), f64::hypot),
+            (|x, y| x.hypot(y), <f64 as Real>::hypot),
         ];
         for (v, s) in ops {
             let r = v(a, b);
@@ -368,7 +364,11 @@ mod tests {
             }
         }
         let (c, s) = a.cos_sin();
-        assert_eq!((c.0[2], s.0[2]), (3.25f64.cos(), 3.25f64.sin()));
+        for i in 0..4 {
+            let one = Real::cos_sin(a.0[i]);
+            assert_eq!(format!("{:?}", (c.0[i], s.0[i])), format!("{one:?}"));
+        }
+        assert!((c.0[2] - 3.25f64.cos()).abs() < 1e-15 && (s.0[2] - 3.25f64.sin()).abs() < 1e-15);
         let m = a.gt(b);
         assert_eq!(m, [true, false, true, false]);
         assert_eq!(F64x4::select(m, a, b).0[..3], [1.5, 7.0, 3.25]);
