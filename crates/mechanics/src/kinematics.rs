@@ -200,9 +200,11 @@ pub fn point_at<'a, T: Real>(
 /// Computes every body frame's kinematics at `(q, q̇)` into `out` (one entry per body).
 /// Parents must precede children (checked when the system is built). Each entry of `out`
 /// must hold an angle with its own `cs` (as this function or [`BodyKin::ground`] leaves
-/// them): an angle that has not moved keeps its `cs`.
+/// them): an angle that has not moved keeps its `cs`. Jacobian entries past the `q.len()`
+/// coordinates are left as they are: zero, as no joint of these coordinates writes them.
 pub fn bodies<T: Real>(bodies: &[Body], q: &[T], qd: &[T], out: &mut [BodyKin<T>]) {
     let ground = BodyKin::ground();
+    let n = q.len();
     for (i, body) in bodies.iter().enumerate() {
         // Parents come first: split so the parent is read while the child is written in place.
         let (done, rest) = out.split_at_mut(i);
@@ -215,7 +217,16 @@ pub fn bodies<T: Real>(bodies: &[Body], q: &[T], qd: &[T], out: &mut [BodyKin<T>
         // (e.g. a body on independent coordinates during the loop-closure iteration).
         let (last, last_cs) = (kin.angle, (kin.cs[0], kin.cs[1]));
         let at = joint_at(&body.joint);
-        parent.point_into(at, &mut kin.origin);
+        // `parent.point_into(at, &mut kin.origin)` over the first n Jacobian columns only.
+        let o = &mut kin.origin;
+        o.p = parent.origin.p;
+        o.bias = parent.origin.bias;
+        for (row, from) in o.j.iter_mut().zip(&parent.origin.j) {
+            for (x, &y) in row.iter_mut().zip(from).take(n) {
+                *x = y;
+            }
+        }
+        parent.add_point(at, o);
         kin.angle_coord = parent.angle_coord;
         kin.omega = parent.omega;
         match body.joint {

@@ -177,8 +177,10 @@ impl<T: Real> SmallLu<T> {
             let v = T::mask_lane(x, from);
             U::mask_from(|i| if i == to { v } else { U::mask_lane(y, i) })
         };
-        for (x, y) in self.swap.iter().zip(&mut dst.swap) {
-            for (x, y) in x.iter().zip(y) {
+        // Swaps past the matrix's size are never made.
+        let n = self.lu.n.max(dst.lu.n);
+        for (x, y) in self.swap.iter().zip(&mut dst.swap).take(n) {
+            for (x, y) in x.iter().zip(y).take(n) {
                 *y = lane(*x, *y);
             }
         }

@@ -138,9 +138,41 @@ impl<T: Real> Workspace<T> {
     /// result and the loop-closure history, so that `dst` evaluates that lane on as this
     /// workspace would. Between `f64` and [`crate::Lanes`] workspaces either way.
     pub fn copy_lane<U: Real>(&self, from: usize, dst: &mut Workspace<U>, to: usize) {
+        self.copy_lane_results(from, dst, to);
         let c = |x: T, y: &mut U| y.set_lane(to, x.lane(from));
         let arr = |x: &[T], y: &mut [U]| x.iter().zip(y).for_each(|(x, y)| c(*x, y));
         let mat = |x: &SmallMat<T>, y: &mut SmallMat<U>| x.copy_lane(from, y, to);
+        arr(&self.force, &mut dst.force);
+        // Rows of S past the coordinates (the mass matrix's size) are never written.
+        let n = self.mass.n.max(dst.mass.n);
+        self.s
+            .iter()
+            .zip(&mut dst.s)
+            .take(n)
+            .for_each(|(x, y)| arr(x, y));
+        arr(&self.s0, &mut dst.s0);
+        let has = T::mask_lane(self.has_last, from);
+        dst.has_last = U::mask_from(|i| {
+            if i == to {
+                has
+            } else {
+                U::mask_lane(dst.has_last, i)
+            }
+        });
+        arr(&self.q_last, &mut dst.q_last);
+        self.jv.copy_lane(from, &mut dst.jv, to);
+        mat(&self.mr, &mut dst.mr);
+        arr(&self.fr, &mut dst.fr);
+    }
+
+    /// Copies the results of lane `from`'s last evaluation (the public fields: coordinates,
+    /// rates, accelerations, frames, lines, tyre, stops and powers; and the mass matrix, of
+    /// [`System::kinetic_energy`]) into lane `to` of `dst`, not its loop-closure history: `dst` then
+    /// reads as this workspace's lane but evaluates on from its own history
+    /// ([`Workspace::copy_lane`] copies both).
+    pub fn copy_lane_results<U: Real>(&self, from: usize, dst: &mut Workspace<U>, to: usize) {
+        let c = |x: T, y: &mut U| y.set_lane(to, x.lane(from));
+        let arr = |x: &[T], y: &mut [U]| x.iter().zip(y).for_each(|(x, y)| c(*x, y));
         let point = |x: &PointKin<T>, y: &mut PointKin<U>| {
             arr(&x.p, &mut y.p);
             arr(&x.j[0], &mut y.j[0]);
@@ -175,28 +207,7 @@ impl<T: Real> Workspace<T> {
         c(self.powers.dissipation, &mut dst.powers.dissipation);
         c(self.powers.road, &mut dst.powers.road);
         c(self.powers.actuator, &mut dst.powers.actuator);
-        mat(&self.mass, &mut dst.mass);
-        arr(&self.force, &mut dst.force);
-        // Rows of S past the coordinates (the mass matrix's size) are never written.
-        let n = self.mass.n.max(dst.mass.n);
-        self.s
-            .iter()
-            .zip(&mut dst.s)
-            .take(n)
-            .for_each(|(x, y)| arr(x, y));
-        arr(&self.s0, &mut dst.s0);
-        let has = T::mask_lane(self.has_last, from);
-        dst.has_last = U::mask_from(|i| {
-            if i == to {
-                has
-            } else {
-                U::mask_lane(dst.has_last, i)
-            }
-        });
-        arr(&self.q_last, &mut dst.q_last);
-        self.jv.copy_lane(from, &mut dst.jv, to);
-        mat(&self.mr, &mut dst.mr);
-        arr(&self.fr, &mut dst.fr);
+        self.mass.copy_lane(from, &mut dst.mass, to);
     }
 }
 

@@ -460,7 +460,9 @@ fn run_group<const N: usize>(
                 continue;
             }
             let LanePlant { runs, ws, .. } = &mut plant;
-            ws.copy_lane(l, &mut runs[l].plant.ws, 0);
+            // The run reads its sample's results from its workspace (sensors, events,
+            // metrics) and never evaluates it again: the results without the history.
+            ws.copy_lane_results(l, &mut runs[l].plant.ws, 0);
             if runs[l].end_sample(k) {
                 result[l] = Some(Ok(stats(&integrator, group_reused, reused[l])));
                 plant.alive[l] = false;
