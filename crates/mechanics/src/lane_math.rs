@@ -90,9 +90,11 @@ pub fn cos_sin<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
         c[i] = f64::from_bits(a ^ ((q.wrapping_add(1) & 2) << 62));
         s[i] = f64::from_bits(b ^ ((q & 2) << 62));
     }
-    if x.iter().any(|v| !(v.abs() <= REDUCTION_LIMIT)) {
+    // NaN is not in the range either.
+    let reduced = |v: f64| (-REDUCTION_LIMIT..=REDUCTION_LIMIT).contains(&v);
+    if !x.iter().all(|&v| reduced(v)) {
         for i in 0..N {
-            if !(x[i].abs() <= REDUCTION_LIMIT) {
+            if !reduced(x[i]) {
                 (s[i], c[i]) = x[i].sin_cos();
             }
         }
@@ -116,7 +118,7 @@ pub fn hypot<const N: usize>(x: [f64; N], y: [f64; N]) -> [f64; N] {
         sums[i] = x[i] * x[i] + y[i] * y[i];
         out[i] = sums[i].sqrt();
     }
-    let inside = |s: f64| s >= HYPOT_RANGE[0] && s <= HYPOT_RANGE[1];
+    let inside = |s: f64| (HYPOT_RANGE[0]..=HYPOT_RANGE[1]).contains(&s);
     if !sums.iter().all(|&s| inside(s)) {
         for i in 0..N {
             if !inside(sums[i]) {
