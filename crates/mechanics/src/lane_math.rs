@@ -9,6 +9,9 @@
 //! accurate (|x| > [`REDUCTION_LIMIT`], non-finite values, squares that would overflow or
 //! underflow) take libm's routine for that lane instead.
 
+use std::ops::{Add, Mul, Neg, Sub};
+use wide::f64x4;
+
 /// `2/π`.
 const FRAC_2_PI: f64 = f64::from_bits(0x3FE4_5F30_6DC9_C883);
 /// `π/2` in three parts of 33 significant bits and a tail (fdlibm's `e_rem_pio2.c`, `pio2_1`,
@@ -45,50 +48,24 @@ const C6: f64 = f64::from_bits(0xBDA8_FAE9_BE88_38D4);
 ///
 /// `x = k · π/2 + r` with `k` the nearest integer to `x · 2/π` and `r` by Cody and Waite's
 /// reduction with the three-part `π/2` (Muller, *Elementary Functions*, §11.2); `sin r` and
-/// `cos r` by fdlibm's kernels; the quadrant `k mod 4` swaps and negates them. Error within
-/// 2 ulp of the exact value for |x| ≤ [`REDUCTION_LIMIT`] (tested against libm); other lanes
-/// take [`f64::sin_cos`].
+/// `cos r` by fdlibm's kernels; the quadrant `k mod 4` swaps and negates them. Within 2 ulp of
+/// the exact value for |x| ≤ [`REDUCTION_LIMIT`] (1 ulp of glibc's in the tests); other lanes
+/// take [`f64::sin_cos`]. Four lanes at a time in a `wide::f64x4` (two SSE2 or one AVX
+/// register: the compiler does not vectorise the quadrant's selections by itself), the rest one
+/// by one in `f64`, by the same operations.
 #[inline(always)]
 pub fn cos_sin<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
-    // Step by step over all lanes, selections as bit masks: each loop is one vector operation.
-    let mut quadrant = [0u64; N];
-    let mut r = [0.0; N];
-    for i in 0..N {
-        let shifted = x[i] * FRAC_2_PI + ROUND;
-        quadrant[i] = shifted.to_bits();
-        let k = shifted - ROUND;
-        r[i] = ((x[i] - k * PIO2_1) - k * PIO2_2) - k * PIO2_3;
-    }
-    let mut sin_r = [0.0; N];
-    let mut cos_r = [0.0; N];
-    for i in 0..N {
-        let (r, z) = (r[i], r[i] * r[i]);
-        let w = z * z;
-        // k_sin.c with no tail: r + r³ (S1 + z (S2 + …)).
-        let poly = S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6);
-        sin_r[i] = r + z * r * (S1 + z * poly);
-        // k_cos.c with no tail: 1 − z/2 carried with its rounding error.
-        let poly = z * (C1 + z * (C2 + z * C3)) + w * w * (C4 + z * (C5 + z * C6));
-        let hz = 0.5 * z;
-        let one_minus = 1.0 - hz;
-        cos_r[i] = one_minus + (((1.0 - one_minus) - hz) + z * poly);
-    }
     let mut c = [0.0; N];
     let mut s = [0.0; N];
-    for i in 0..N {
-        // |r| < 2⁻²⁷: sin r = r, cos r = 1 (all ones in `tiny`).
-        let tiny = 0u64.wrapping_sub((r[i].abs() < TINY) as u64);
-        let sin_r = (sin_r[i].to_bits() & !tiny) | (r[i].to_bits() & tiny);
-        let cos_r = (cos_r[i].to_bits() & !tiny) | (1.0f64.to_bits() & tiny);
-        // Quadrant q: (cos, sin) = (cos r, sin r), (−sin r, cos r), (−cos r, −sin r),
-        // (sin r, −cos r) for q = 0, 1, 2, 3: swapped for odd q, cos negated for q = 1, 2,
-        // sin for q = 2, 3.
-        let q = quadrant[i];
-        let odd = 0u64.wrapping_sub(q & 1);
-        let a = (cos_r & !odd) | (sin_r & odd);
-        let b = (sin_r & !odd) | (cos_r & odd);
-        c[i] = f64::from_bits(a ^ ((q.wrapping_add(1) & 2) << 62));
-        s[i] = f64::from_bits(b ^ ((q & 2) << 62));
+    let mut i = 0;
+    while i + 4 <= N {
+        let (cv, sv) = kernel(f64x4::from([x[i], x[i + 1], x[i + 2], x[i + 3]]));
+        c[i..i + 4].copy_from_slice(&cv.to_array());
+        s[i..i + 4].copy_from_slice(&sv.to_array());
+        i += 4;
+    }
+    for j in i..N {
+        (c[j], s[j]) = kernel(x[j]);
     }
     // NaN is not in the range either.
     let reduced = |v: f64| (-REDUCTION_LIMIT..=REDUCTION_LIMIT).contains(&v);
@@ -100,6 +77,90 @@ pub fn cos_sin<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
         }
     }
     (c, s)
+}
+
+/// The operations [`kernel`] needs, on one `f64` or four.
+trait Pack:
+    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Neg<Output = Self>
+{
+    fn splat(v: f64) -> Self;
+    fn abs(self) -> Self;
+    /// `if a < b { then } else { other }`, lane by lane.
+    fn if_lt(a: Self, b: Self, then: Self, other: Self) -> Self;
+    /// `if a == b { then } else { other }`, lane by lane.
+    fn if_eq(a: Self, b: Self, then: Self, other: Self) -> Self;
+}
+
+impl Pack for f64 {
+    #[inline(always)]
+    fn splat(v: f64) -> Self {
+        v
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        f64::abs(self)
+    }
+    #[inline(always)]
+    fn if_lt(a: Self, b: Self, then: Self, other: Self) -> Self {
+        if a < b { then } else { other }
+    }
+    #[inline(always)]
+    fn if_eq(a: Self, b: Self, then: Self, other: Self) -> Self {
+        if a == b { then } else { other }
+    }
+}
+
+impl Pack for f64x4 {
+    #[inline(always)]
+    fn splat(v: f64) -> Self {
+        f64x4::splat(v)
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        f64x4::abs(self)
+    }
+    #[inline(always)]
+    fn if_lt(a: Self, b: Self, then: Self, other: Self) -> Self {
+        a.simd_lt(b).bitselect(then, other)
+    }
+    #[inline(always)]
+    fn if_eq(a: Self, b: Self, then: Self, other: Self) -> Self {
+        a.simd_eq(b).bitselect(then, other)
+    }
+}
+
+/// `(cos x, sin x)` for |x| ≤ [`REDUCTION_LIMIT`] (see [`cos_sin`]).
+#[inline(always)]
+fn kernel<P: Pack>(x: P) -> (P, P) {
+    let sp = P::splat;
+    let k = (x * sp(FRAC_2_PI) + sp(ROUND)) - sp(ROUND);
+    let r = ((x - k * sp(PIO2_1)) - k * sp(PIO2_2)) - k * sp(PIO2_3);
+    let z = r * r;
+    let w = z * z;
+    // k_sin.c with no tail: r + r³ (S1 + z (S2 + …)).
+    let poly = sp(S2) + z * (sp(S3) + z * sp(S4)) + z * w * (sp(S5) + z * sp(S6));
+    let sin_r = r + z * r * (sp(S1) + z * poly);
+    // k_cos.c with no tail: 1 − z/2 carried with its rounding error.
+    let poly =
+        z * (sp(C1) + z * (sp(C2) + z * sp(C3))) + w * w * (sp(C4) + z * (sp(C5) + z * sp(C6)));
+    let hz = sp(0.5) * z;
+    let one_minus = sp(1.0) - hz;
+    let cos_r = one_minus + (((sp(1.0) - one_minus) - hz) + z * poly);
+    // |r| < 2⁻²⁷: sin r = r, cos r = 1.
+    let sin_r = P::if_lt(r.abs(), sp(TINY), r, sin_r);
+    let cos_r = P::if_lt(r.abs(), sp(TINY), sp(1.0), cos_r);
+    // The quadrant q = k − 4 · round(k/4) ∈ {−2, −1, 0, 1, 2} (exact: k is an integer below
+    // 2²⁰): (cos, sin) = (cos r, sin r), (−sin r, cos r), (−cos r, −sin r), (sin r, −cos r)
+    // for q ≡ 0, 1, 2, 3 (mod 4).
+    let q = k - sp(4.0) * ((k * sp(0.25) + sp(ROUND)) - sp(ROUND));
+    let (one, two) = (sp(1.0), sp(2.0));
+    let odd = |t: P, f: P| P::if_eq(q.abs(), one, t, f);
+    let (a, b) = (odd(sin_r, cos_r), odd(cos_r, sin_r));
+    // cos negated for q = 1, ±2; sin for q = ±2, −1 (that is, 3).
+    let half_turn = |t: P, f: P| P::if_eq(q.abs(), two, t, f);
+    let cos = half_turn(-a, P::if_eq(q, one, -a, a));
+    let sin = half_turn(-b, P::if_eq(q, -one, -b, b));
+    (cos, sin)
 }
 
 /// Smallest and largest `x² + y²` whose square root [`hypot`] takes as the answer: away from
