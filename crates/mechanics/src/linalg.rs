@@ -170,6 +170,15 @@ impl<T: Real> SmallLu<T> {
         Self { lu: m, swap, ok }
     }
 
+    /// Factorises, in place of this factorisation, the matrix that `fill` writes over it:
+    /// [`SmallLu::factor`] of it without copying, when `fill` sets the size and every entry
+    /// of the active block (the elimination and the solves touch no other entry, and the
+    /// elimination writes every swap the solves read).
+    pub fn refactor(&mut self, fill: impl FnOnce(&mut SmallMat<T>)) {
+        fill(&mut self.lu);
+        self.ok = eliminate(&mut self.lu, &mut self.swap);
+    }
+
     /// Copies lane `from` of this factorisation into lane `to` of `dst`.
     pub fn copy_lane<U: Real>(&self, from: usize, dst: &mut SmallLu<U>, to: usize) {
         self.lu.copy_lane(from, &mut dst.lu, to);

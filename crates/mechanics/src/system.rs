@@ -131,6 +131,11 @@ pub struct Workspace<T: Real = f64> {
     mr: SmallMat<T>,
     /// Reduced force of the last evaluation (the accelerations after the solve).
     fr: [T; MAX_COORDS],
+    /// Scratch of the loop closure, every entry read written first in each evaluation (so
+    /// never cleared or copied): the Newton iteration's Jacobian over the dependent
+    /// coordinates, and the independent columns of the loop Jacobian, negated, by column.
+    newton: SmallMat<T>,
+    minus_ju: [[T; MAX_COORDS]; MAX_COORDS],
 }
 
 impl<T: Real> Workspace<T> {
@@ -421,6 +426,8 @@ impl System {
             jv: SmallLu::empty(),
             mr: SmallMat::zeros(0),
             fr: [z; MAX_COORDS],
+            newton: SmallMat::zeros(0),
+            minus_ju: [[z; MAX_COORDS]; MAX_COORDS],
         }
     }
 
@@ -477,7 +484,8 @@ impl System {
         // Lanes still iterating.
         let mut active = T::not(faults.failed);
         // Every iteration fills all m × m entries before its solve.
-        let mut jac = SmallMat::zeros(m);
+        let jac = &mut ws.newton;
+        jac.n = m;
         for it in 0..30 {
             // Positions and Jacobians do not depend on the rates; those are fixed up below.
             kinematics::bodies(&self.bodies, &ws.q[..n], &ws.qd[..n], &mut ws.frames);
@@ -521,13 +529,19 @@ impl System {
         }
         // Velocities and the partition S = [I; −Φ_v⁻¹ Φ_u] (stored in ws.s, columns = indep),
         // one column per solve with the one factorisation of Φ_v.
-        let mut minus_ju = [[T::zero(); MAX_COORDS]; MAX_COORDS];
-        ws.jv = SmallLu::factor(self.loop_jacobians(&ws.frames, &ws.ground, &mut minus_ju));
+        let Workspace {
+            frames,
+            ground,
+            jv,
+            minus_ju,
+            ..
+        } = ws;
+        jv.refactor(|a| self.loop_jacobians(frames, ground, a, minus_ju));
         let nu = self.indep.len();
         if nu > 0 {
             faults.singular(ws.jv.ok, "loop-closure Jacobian")?;
         }
-        for (col, b) in minus_ju.iter_mut().enumerate().take(nu) {
+        for (col, b) in ws.minus_ju.iter_mut().enumerate().take(nu) {
             ws.jv.solve(&mut b[..m]);
             for k in 0..n {
                 ws.s[k][col] = T::zero();
@@ -546,16 +560,17 @@ impl System {
         Ok(())
     }
 
-    /// Loop Jacobian split into its dependent columns (square, returned) and its independent
-    /// ones, negated and stored by column in `minus_ju` (`minus_ju[c][row]`).
+    /// Loop Jacobian split into its dependent columns (square, every entry written into `jv`)
+    /// and its independent ones, negated and stored by column in `minus_ju`
+    /// (`minus_ju[c][row]`).
     fn loop_jacobians<T: Real>(
         &self,
         frames: &[BodyKin<T>],
         ground: &BodyKin<T>,
+        jv: &mut SmallMat<T>,
         minus_ju: &mut [[T; MAX_COORDS]; MAX_COORDS],
-    ) -> SmallMat<T> {
-        let m = self.dep.len();
-        let mut jv = SmallMat::zeros(m);
+    ) {
+        jv.n = self.dep.len();
         for (c, lp) in self.loops.iter().enumerate() {
             let (a, b) = (
                 kinematics::point_at(frames, ground, &lp.a),
@@ -571,7 +586,6 @@ impl System {
                 }
             }
         }
-        jv
     }
 
     /// Kinematics of a point at the workspace's current state.
