@@ -101,6 +101,7 @@ impl<T: Real> BodyKin<T> {
 
     /// Adds `scale · uᵀ ∂p/∂q` of the point `r` into `out` (one entry per coordinate), without
     /// building the point's full Jacobian.
+    #[inline(always)]
     pub fn add_projected_jacobian(&self, r: Local, u: [T; 2], scale: f64, out: &mut [T]) {
         let scale = T::splat(scale);
         for (k, o) in out.iter_mut().enumerate() {
@@ -202,6 +203,7 @@ pub fn point_at<'a, T: Real>(
 /// must hold an angle with its own `cs` (as this function or [`BodyKin::ground`] leaves
 /// them): an angle that has not moved keeps its `cs`. Jacobian entries past the `q.len()`
 /// coordinates are left as they are: zero, as no joint of these coordinates writes them.
+#[inline(always)]
 pub fn bodies<T: Real>(bodies: &[Body], q: &[T], qd: &[T], out: &mut [BodyKin<T>]) {
     let ground = BodyKin::ground();
     let n = q.len();
@@ -256,6 +258,7 @@ pub fn bodies<T: Real>(bodies: &[Body], q: &[T], qd: &[T], out: &mut [BodyKin<T>
 
 /// Recomputes only the rate-dependent parts of `frames` (angular velocities and
 /// velocity-product accelerations) for new rates `qd`; positions and Jacobians are kept.
+#[inline(always)]
 pub fn rates<T: Real>(bodies: &[Body], qd: &[T], frames: &mut [BodyKin<T>]) {
     for (i, body) in bodies.iter().enumerate() {
         let (pb, pw, pomega) = match body.parent {
@@ -291,6 +294,7 @@ fn joint_at(joint: &Joint) -> Local {
 
 /// The frame a point is fixed in, and its position there.
 /// `ground` is the ground frame ([`BodyKin::ground`]).
+#[inline(always)]
 pub fn frame<'a, T: Real>(
     frames: &'a [BodyKin<T>],
     ground: &'a BodyKin<T>,

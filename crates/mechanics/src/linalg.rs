@@ -45,6 +45,7 @@ impl<T: Real> SmallMat<T> {
     ///
     /// Lane by lane this is the `f64` elimination: each lane takes its own pivot rows (the
     /// first row of largest magnitude), swaps by select and skips a zero multiplier.
+    #[inline(always)]
     pub fn solve_in_place(&mut self, b: &mut [T]) -> T::Mask {
         let mut swap = no_swaps::<T>();
         let ok = eliminate(self, &mut swap);
@@ -57,6 +58,7 @@ impl<T: Real> SmallMat<T> {
 /// step `k`.
 type Swaps<T> = [[<T as Real>::Mask; MAX_COORDS]; MAX_COORDS];
 
+#[inline(always)]
 fn no_swaps<T: Real>() -> Swaps<T> {
     [[T::mask_from(|_| false); MAX_COORDS]; MAX_COORDS]
 }
@@ -64,6 +66,7 @@ fn no_swaps<T: Real>() -> Swaps<T> {
 /// Gaussian elimination with partial pivoting of `m` in place: the upper triangle becomes
 /// `U`, the entries below it the multipliers, and `swap` the row swaps. Returns, per lane,
 /// whether every pivot is finite and above `1e-300`.
+#[inline(always)]
 fn eliminate<T: Real>(m: &mut SmallMat<T>, swap: &mut Swaps<T>) -> T::Mask {
     let n = m.n;
     let a = &mut m.a;
@@ -117,6 +120,7 @@ fn eliminate<T: Real>(m: &mut SmallMat<T>, swap: &mut Swaps<T>) -> T::Mask {
 /// Solves for `b` in place with an elimination of [`eliminate`]: its swaps and multipliers
 /// in the order it made them, then back substitution. Each lane of `b` goes through what
 /// elimination of the augmented system `[A | b]` would do to it, so the same bits.
+#[inline(always)]
 fn substitute<T: Real>(m: &SmallMat<T>, swap: &Swaps<T>, b: &mut [T]) {
     let n = m.n;
     let a = &m.a;
@@ -174,6 +178,7 @@ impl<T: Real> SmallLu<T> {
     /// [`SmallLu::factor`] of it without copying, when `fill` sets the size and every entry
     /// of the active block (the elimination and the solves touch no other entry, and the
     /// elimination writes every swap the solves read).
+    #[inline(always)]
     pub fn refactor(&mut self, fill: impl FnOnce(&mut SmallMat<T>)) {
         fill(&mut self.lu);
         self.ok = eliminate(&mut self.lu, &mut self.swap);
@@ -198,6 +203,7 @@ impl<T: Real> SmallLu<T> {
 
     /// Solves `A x = b` in place for the factorised `A` (`b` becomes `x`; a lane that is not
     /// [`SmallLu::ok`] gets garbage).
+    #[inline(always)]
     pub fn solve(&self, b: &mut [T]) {
         substitute(&self.lu, &self.swap, b);
     }

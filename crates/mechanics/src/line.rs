@@ -49,6 +49,7 @@ pub struct LineState<T = f64> {
 
 impl<T: Real> LineState<T> {
     /// Total tension [N].
+    #[inline(always)]
     pub fn tension(&self) -> T {
         self.spring + self.damper + self.actuator
     }

@@ -49,6 +49,7 @@ pub struct StopState<T = f64> {
 
 impl StopLaw {
     /// Restoring torque magnitude and its elastic part at penetration `p > 0` and rate `ṗ`.
+    #[inline(always)]
     fn magnitude<T: Real>(&self, p: T, p_rate: T) -> (T, T) {
         match self {
             StopLaw::Linear(l) => l.magnitude(p, p_rate),
@@ -69,6 +70,7 @@ impl AngleStop {
     /// Force law at angle `phi` and rate `omega`.
     /// Lane-wise for lanes of runs: contact is a select, and the law is only evaluated when
     /// some lane is in contact.
+    #[inline(always)]
     pub fn state<T: Real>(&self, phi: T, omega: T) -> StopState<T> {
         let (max, min) = (T::splat(self.max), T::splat(self.min));
         let above = phi.gt(max);

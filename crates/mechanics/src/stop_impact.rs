@@ -47,6 +47,7 @@ impl ImpactStop {
     }
 
     /// Torque magnitude `k pᵉ + STEP(p) ṗ` and its elastic part `k pᵉ`.
+    #[inline(always)]
     pub fn magnitude<T: Real>(&self, p: T, p_rate: T) -> (T, T) {
         let e = self.exponent;
         let elastic = T::splat(self.k) * p.map(|p| p.powf(e));

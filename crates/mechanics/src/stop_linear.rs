@@ -13,6 +13,7 @@ pub struct LinearStop {
 
 impl LinearStop {
     /// Torque magnitude `k p + c ṗ` and its elastic part `k p`.
+    #[inline(always)]
     pub fn magnitude<T: Real>(&self, p: T, p_rate: T) -> (T, T) {
         let elastic = T::splat(self.stiffness) * p;
         (elastic + T::splat(self.damping) * p_rate, elastic)

@@ -439,6 +439,7 @@ impl System {
         faults.into_result()
     }
 
+    #[inline(always)]
     fn set_state_in<T: Real>(
         &self,
         ws: &mut Workspace<T>,
@@ -464,6 +465,7 @@ impl System {
     /// `q_v ≈ q_v,last + S (q_u − q_u,last)`, so one Newton step usually suffices. Each lane
     /// iterates until it has converged, as its own `f64` evaluation would; a converged lane's
     /// coordinates are not moved while the others go on.
+    #[inline(always)]
     fn close_loops<T: Real>(
         &self,
         ws: &mut Workspace<T>,
@@ -563,6 +565,7 @@ impl System {
     /// Loop Jacobian split into its dependent columns (square, every entry written into `jv`)
     /// and its independent ones, negated and stored by column in `minus_ju`
     /// (`minus_ju[c][row]`).
+    #[inline(always)]
     fn loop_jacobians<T: Real>(
         &self,
         frames: &[BodyKin<T>],
@@ -612,7 +615,51 @@ impl System {
     /// bit for bit the `f64` evaluation of lane `i` of the inputs (and of the workspace's
     /// history, which predicts the loop closure). Lanes that fail are marked in `faults` with
     /// their error and do not disturb the others; lanes already marked are not evaluated.
+    ///
+    /// Several lanes on an x86-64 processor with AVX2 are evaluated by the same code compiled
+    /// for AVX2 ([`System::evaluate_lanes_avx2`]): the same operations in the same order on
+    /// wider registers, so the same bits (nothing is fused into an FMA), on one instruction
+    /// per four lanes where the baseline's 128-bit registers take two.
     pub fn evaluate_lanes<T: Real>(
+        &self,
+        ws: &mut Workspace<T>,
+        qu: &[T],
+        qdu: &[T],
+        ext: &External<'_, T>,
+        qddu: &mut [T],
+        faults: &mut Faults<T>,
+    ) {
+        #[cfg(target_arch = "x86_64")]
+        if T::LANES > 1 && std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the processor has AVX2, the only feature the function is compiled for.
+            unsafe { self.evaluate_lanes_avx2(ws, qu, qdu, ext, qddu, faults) };
+            return;
+        }
+        self.evaluate_lanes_here(ws, qu, qdu, ext, qddu, faults);
+    }
+
+    /// [`System::evaluate_lanes`] compiled for AVX2: everything it calls down to the lanes'
+    /// arithmetic is inlined (`#[inline(always)]`), and so compiled for AVX2 too.
+    ///
+    /// # Safety
+    /// The processor must have AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn evaluate_lanes_avx2<T: Real>(
+        &self,
+        ws: &mut Workspace<T>,
+        qu: &[T],
+        qdu: &[T],
+        ext: &External<'_, T>,
+        qddu: &mut [T],
+        faults: &mut Faults<T>,
+    ) {
+        self.evaluate_lanes_here(ws, qu, qdu, ext, qddu, faults);
+    }
+
+    /// [`System::evaluate_lanes`] for the instruction set it is compiled into.
+    #[inline(always)]
+    fn evaluate_lanes_here<T: Real>(
         &self,
         ws: &mut Workspace<T>,
         qu: &[T],
@@ -659,6 +706,7 @@ impl System {
     }
 
     /// Fills `ws.mr` and `ws.fr` with the reduced equations at `(qu, qdu)`.
+    #[inline(always)]
     fn reduce<T: Real>(
         &self,
         ws: &mut Workspace<T>,
@@ -714,6 +762,7 @@ impl System {
     }
 
     /// Assembles the full mass matrix and `Q − h` at the frames in `ws`.
+    #[inline(always)]
     fn assemble<T: Real>(&self, ws: &mut Workspace<T>, ext: &External<'_, T>) {
         let n = self.coords.len();
         let ground = &ws.ground;

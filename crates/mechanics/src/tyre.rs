@@ -37,6 +37,7 @@ pub struct TyreState<T = f64> {
 impl Tyre {
     /// Force law, given the wheel-centre height `z` and velocity `vz` and the road's `zr`, `vr`.
     /// Lane-wise for lanes of runs: lift-off is a select.
+    #[inline(always)]
     pub fn state<T: Real>(&self, z: T, vz: T, zr: T, vr: T) -> TyreState<T> {
         let compression =
             T::splat(self.static_deflection) + zr - (z - T::splat(self.reference_height));
