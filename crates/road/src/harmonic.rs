@@ -216,7 +216,31 @@ impl HarmonicRoad {
     /// their phasors rotated side by side (independent recurrences the compiler puts in
     /// vector registers), and added to each point in harmonic order: the same operations in
     /// the same order as one point at a time, so the same bits.
+    ///
+    /// On an x86-64 processor with AVX2 the same code runs compiled for AVX2 (the same
+    /// operations on wider registers, nothing fused: the same bits).
     pub fn grid(&self, step: f64, count: usize) -> Vec<RoadSample> {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the processor has AVX2, the only feature the function is compiled for.
+            return unsafe { self.grid_avx2(step, count) };
+        }
+        self.grid_here(step, count)
+    }
+
+    /// [`HarmonicRoad::grid`] compiled for AVX2.
+    ///
+    /// # Safety
+    /// The processor must have AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn grid_avx2(&self, step: f64, count: usize) -> Vec<RoadSample> {
+        self.grid_here(step, count)
+    }
+
+    /// [`HarmonicRoad::grid`] for the instruction set it is compiled into.
+    #[inline(always)]
+    fn grid_here(&self, step: f64, count: usize) -> Vec<RoadSample> {
         let n = self.amplitudes.len();
         let rot: Vec<(f64, f64)> = self.omegas.iter().map(|w| (w * step).sin_cos()).collect();
         // `a · ω · s` is `(a · ω) · s`: the products once per harmonic, the same bits.
