@@ -884,3 +884,52 @@ impl System {
         e
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{F64x4, LegParams, PreloadMethod, Variant, equilibrium_leg};
+
+    /// Whatever code `evaluate_lanes` chooses for the processor (AVX2 where it has it), it
+    /// gives the bits of the baseline code (`evaluate_lanes_here` as compiled for every
+    /// x86-64), over a series of evaluations that carries the loop closure's history along.
+    #[test]
+    fn the_dispatched_lanes_are_the_baseline_lanes_bit_for_bit() {
+        for variant in [Variant::default(), Variant::PAPER] {
+            let (leg, _) =
+                equilibrium_leg(&LegParams::default(), variant, PreloadMethod::JointBalance)
+                    .unwrap();
+            let sys = &leg.system;
+            let n = sys.dof();
+            let reference = sys.reference_state();
+            let ext = External {
+                road_z: F64x4::splat(0.01),
+                road_vz: F64x4::splat(0.2),
+                actuator: &[F64x4::splat(0.0); 3],
+            };
+            let (mut ws_a, mut ws_b) = (sys.workspace_of::<F64x4>(), sys.workspace_of::<F64x4>());
+            for step in 0..50 {
+                let d = |l: usize| 1e-4 * step as f64 + 2e-3 * l as f64;
+                let q: Vec<F64x4> = (0..n)
+                    .map(|i| crate::Lanes(std::array::from_fn(|l| reference[i] + d(l))))
+                    .collect();
+                let v: Vec<F64x4> = (0..n)
+                    .map(|i| crate::Lanes(std::array::from_fn(|l| 0.1 - 10.0 * d(l) + i as f64)))
+                    .collect();
+                let (mut acc_a, mut acc_b) = (vec![F64x4::zero(); n], vec![F64x4::zero(); n]);
+                let (mut fa, mut fb) = (Faults::new([false; 4]), Faults::new([false; 4]));
+                sys.evaluate_lanes(&mut ws_a, &q, &v, &ext, &mut acc_a, &mut fa);
+                sys.evaluate_lanes_here(&mut ws_b, &q, &v, &ext, &mut acc_b, &mut fb);
+                assert!(fa.errors.iter().chain(&fb.errors).all(Option::is_none));
+                let bits = |a: &[F64x4]| {
+                    a.iter()
+                        .flat_map(|x| x.0.map(f64::to_bits))
+                        .collect::<Vec<_>>()
+                };
+                assert_eq!(bits(&acc_a), bits(&acc_b), "{variant:?}, evaluation {step}");
+                assert_eq!(bits(&ws_a.q), bits(&ws_b.q));
+                assert!(acc_a.iter().all(|x| x.0.iter().all(|a| a.is_finite())));
+            }
+        }
+    }
+}
