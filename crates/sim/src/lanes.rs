@@ -60,8 +60,18 @@ pub struct RoadTables {
     capacity: usize,
 }
 
-/// A kept table: the road, speed [km/h], duration [s] and table step [s] it was built for.
-type Kept = (RoadSpec, f64, f64, f64, Arc<dyn Road>);
+/// What a road table is built from: the road, speed [km/h], duration [s] and table step [s]
+/// ([`build_road`]); runs with equal keys share one table.
+type TableKey<R> = (R, f64, f64, f64);
+
+/// The [`TableKey`] of `sc`'s road under `model`.
+fn table_key<'a>(model: &Model, sc: &'a Scenario) -> TableKey<&'a RoadSpec> {
+    let step = road_table_step(&model.solver, model.control.sample_period);
+    (&sc.road, sc.speed_kmh, sc.duration, step)
+}
+
+/// A kept table and what it was built from.
+type Kept = (TableKey<RoadSpec>, Arc<dyn Road>);
 
 impl Default for RoadTables {
     fn default() -> Self {
@@ -94,30 +104,24 @@ impl RoadTables {
     /// The table of `sc`'s road under `model`, kept or built (and kept while there is room):
     /// the road [`crate::run`] builds for them ([`build_road`]).
     pub fn table(&self, model: &Model, sc: &Scenario) -> Result<Arc<dyn Road>, ModelError> {
-        let step = road_table_step(&model.solver, model.control.sample_period);
-        let same = |(road, speed, duration, h, _): &&Kept| {
-            *road == sc.road && *speed == sc.speed_kmh && *duration == sc.duration && *h == step
-        };
+        let key = table_key(model, sc);
+        let same =
+            |((road, speed, duration, step), _): &&Kept| (road, *speed, *duration, *step) == key;
         if let Some(k) = self
             .kept
             .lock()
             .ok()
             .and_then(|t| t.iter().find(same).cloned())
         {
-            return Ok(k.4);
+            return Ok(k.1);
         }
         let road: Arc<dyn Road> = Arc::from(build_road(model, sc)?);
         if let Ok(mut t) = self.kept.lock()
             && t.len() < self.capacity
             && !t.iter().any(|k| same(&k))
         {
-            t.push((
-                sc.road.clone(),
-                sc.speed_kmh,
-                sc.duration,
-                step,
-                road.clone(),
-            ));
+            let (spec, speed, duration, step) = key;
+            t.push(((spec.clone(), speed, duration, step), road.clone()));
         }
         Ok(road)
     }
@@ -147,18 +151,10 @@ pub fn run_lanes_with(
     // Roads, each built once.
     let mut roads: Vec<Arc<dyn Road>> = Vec::new();
     let mut road_of = vec![usize::MAX; count];
-    let step = |r: &LaneRun<'_>| road_table_step(&r.model.solver, r.model.control.sample_period);
+    let key = |j: usize| table_key(runs[j].model, runs[j].scenario);
     for (i, r) in runs.iter().enumerate() {
         let sc = r.scenario;
-        if let Some(j) = (0..i).find(|&j| {
-            road_of[j] != usize::MAX && {
-                let o = runs[j].scenario;
-                o.road == sc.road
-                    && o.speed_kmh == sc.speed_kmh
-                    && o.duration == sc.duration
-                    && step(&runs[j]) == step(r)
-            }
-        }) {
+        if let Some(j) = (0..i).find(|&j| road_of[j] != usize::MAX && key(j) == key(i)) {
             road_of[i] = road_of[j];
             continue;
         }

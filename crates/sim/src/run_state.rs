@@ -276,7 +276,7 @@ pub(crate) fn mechanics(t: f64, k: u64) -> impl Fn(MechError) -> RunError {
 pub(crate) fn run_alone(solver: SolverParams, run: &mut RunState<'_>) -> Result<Stats, RunError> {
     let mut integrator = Integrator::new(solver, run.y.len());
     for k in 0..run.samples {
-        let first = run.begin_sample_reusing(k)?;
+        let reuse = run.begin_sample_reusing(k)?;
         let (t, t_next) = (run.t, run.sample_end(k));
         integrator
             .advance_from(
@@ -284,7 +284,7 @@ pub(crate) fn run_alone(solver: SolverParams, run: &mut RunState<'_>) -> Result<
                 t,
                 t_next,
                 &mut run.y,
-                first.then_some(&run.dy[..]),
+                reuse.then_some(&run.dy[..]),
             )
             .map_err(|e| match e {
                 StepError::Rhs(source) => RunError::Mechanics {
