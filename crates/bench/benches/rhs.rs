@@ -3,7 +3,7 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use kangaroo_bench::LegFixture;
-use kangaroo_mechanics::{External, F64x4, Faults, Real, Variant};
+use kangaroo_mechanics::{External, F64x4, Faults, Real, System, Variant};
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -38,15 +38,15 @@ fn rhs(c: &mut Criterion) {
         road_vz: F64x4::splat(0.2),
         actuator: &[F64x4::splat(0.0); 3],
     };
-    let mut ws = f.system().workspace_of::<F64x4>();
-    let mut acc = vec![F64x4::splat(0.0); f.system().dof()];
+    let sys = System::lanes([f.system(); 4]).expect("one system has its own structure");
+    let mut ws = sys.workspace_of::<F64x4>();
+    let mut acc = vec![F64x4::splat(0.0); sys.dof()];
     g.bench_function("leg_default_x4", |b| {
         b.iter(|| {
             let mut faults = Faults::new([false; 4]);
             let (q4, v4) = &states[k % 2];
             k += 1;
-            f.system()
-                .evaluate_lanes(black_box(&mut ws), q4, v4, &ext, &mut acc, &mut faults);
+            sys.evaluate_lanes(black_box(&mut ws), q4, v4, &ext, &mut acc, &mut faults);
             black_box(acc[0])
         })
     });

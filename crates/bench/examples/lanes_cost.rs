@@ -6,7 +6,7 @@
 //! `cargo run --release -p kangaroo-bench --example lanes_cost [evaluations]`
 
 use kangaroo_bench::LegFixture;
-use kangaroo_mechanics::{External, F64x4, Faults, Real, Variant};
+use kangaroo_mechanics::{External, F64x4, Faults, Real, System, Variant};
 use std::hint::black_box;
 
 /// Thread CPU time [s] (wall time where the platform has none).
@@ -70,13 +70,14 @@ fn main() {
             road_vz: F64x4::splat(0.2),
             actuator: &[F64x4::splat(0.0); 3],
         };
-        let mut ws4 = sys.workspace_of::<F64x4>();
+        let sys4 = System::lanes([sys; 4]).expect("one system has its own structure");
+        let mut ws4 = sys4.workspace_of::<F64x4>();
         let mut acc4 = vec![F64x4::splat(0.0); n];
         let t0 = cpu(wall);
         for r in 0..reps {
             let mut faults = Faults::new([false; 4]);
             let (q4, v4) = &packed[r % 2];
-            sys.evaluate_lanes(black_box(&mut ws4), q4, v4, &ext4, &mut acc4, &mut faults);
+            sys4.evaluate_lanes(black_box(&mut ws4), q4, v4, &ext4, &mut acc4, &mut faults);
             assert!(faults.errors.iter().all(Option::is_none));
         }
         let t_lanes = cpu(wall) - t0;

@@ -38,21 +38,38 @@ pub enum Joint {
     },
 }
 
-/// A rigid body of the planar tree.
+/// A rigid body of the planar tree. Its mass and inertia are of the parameter type `P`
+/// ([`crate::System`]'s); its geometry is the system's structure.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Body {
+pub struct Body<P = f64> {
     /// Name used in reports and error messages.
     pub name: String,
     /// Mass [kg]; zero for a massless intermediate body (a slider).
-    pub mass: f64,
+    pub mass: P,
     /// Moment of inertia about the centroid [kg·m²].
-    pub inertia: f64,
+    pub inertia: P,
     /// Centroid in the body frame [m].
     pub centroid: Local,
     /// Parent body index (`None`: the ground). Parents come before their children.
     pub parent: Option<usize>,
     /// The joint to the parent.
     pub joint: Joint,
+}
+
+impl Body {
+    /// The body with each parameter (mass, then inertia) mapped by `f`.
+    pub(crate) fn map_params<Q>(&self, f: &mut dyn FnMut(f64) -> Q) -> Body<Q> {
+        let mass = f(self.mass);
+        let inertia = f(self.inertia);
+        Body {
+            name: self.name.clone(),
+            mass,
+            inertia,
+            centroid: self.centroid,
+            parent: self.parent,
+            joint: self.joint,
+        }
+    }
 }
 
 /// A point on a body (or on the ground, `body: None`).

@@ -204,7 +204,7 @@ pub fn point_at<'a, T: Real>(
 /// them): an angle that has not moved keeps its `cs`. Jacobian entries past the `q.len()`
 /// coordinates are left as they are: zero, as no joint of these coordinates writes them.
 #[inline(always)]
-pub fn bodies<T: Real>(bodies: &[Body], q: &[T], qd: &[T], out: &mut [BodyKin<T>]) {
+pub fn bodies<T: Real, P>(bodies: &[Body<P>], q: &[T], qd: &[T], out: &mut [BodyKin<T>]) {
     let ground = BodyKin::ground();
     let n = q.len();
     for (i, body) in bodies.iter().enumerate() {
@@ -259,7 +259,7 @@ pub fn bodies<T: Real>(bodies: &[Body], q: &[T], qd: &[T], out: &mut [BodyKin<T>
 /// Recomputes only the rate-dependent parts of `frames` (angular velocities and
 /// velocity-product accelerations) for new rates `qd`; positions and Jacobians are kept.
 #[inline(always)]
-pub fn rates<T: Real>(bodies: &[Body], qd: &[T], frames: &mut [BodyKin<T>]) {
+pub fn rates<T: Real, P>(bodies: &[Body<P>], qd: &[T], frames: &mut [BodyKin<T>]) {
     for (i, body) in bodies.iter().enumerate() {
         let (pb, pw, pomega) = match body.parent {
             Some(p) => (

@@ -12,8 +12,10 @@ use crate::real::Real;
 /// `T = T₀ + k (L − L_ref) + c L̇ + F_act`, so the spring's potential is
 /// `V = T₀ (L − L_ref) + ½ k (L − L_ref)²` (Eq. 5 with the preload written as a force) and the
 /// damper's dissipation function is `½ c L̇²` (Eq. 6).
+///
+/// Its spring and damper parameters are of the parameter type `P` ([`crate::System`]'s).
 #[derive(Debug, Clone, PartialEq)]
-pub struct Line {
+pub struct Line<P = f64> {
     /// Name (`foot`, `calf`, `thigh`, `strut`).
     pub name: String,
     /// First attachment point.
@@ -21,13 +23,13 @@ pub struct Line {
     /// Second attachment point.
     pub to: PointRef,
     /// Spring rate k [N/m].
-    pub stiffness: f64,
+    pub stiffness: P,
     /// Damping coefficient c [N·s/m].
-    pub damping: f64,
+    pub damping: P,
     /// Reference length L_ref, the length at the static posture [m].
-    pub reference_length: f64,
+    pub reference_length: P,
     /// Spring tension at the reference length T₀ [N] (negative: compression).
-    pub preload: f64,
+    pub preload: P,
     /// Index into the actuator-force input, if an actuator acts on this line.
     pub actuator: Option<usize>,
 }
@@ -63,6 +65,25 @@ impl LineState {
 }
 
 impl Line {
+    /// The line with each parameter (stiffness, damping, reference length, preload) mapped
+    /// by `f`.
+    pub(crate) fn map_params<Q>(&self, f: &mut dyn FnMut(f64) -> Q) -> Line<Q> {
+        let stiffness = f(self.stiffness);
+        let damping = f(self.damping);
+        let reference_length = f(self.reference_length);
+        let preload = f(self.preload);
+        Line {
+            name: self.name.clone(),
+            from: self.from,
+            to: self.to,
+            stiffness,
+            damping,
+            reference_length,
+            preload,
+            actuator: self.actuator,
+        }
+    }
+
     /// Spring potential energy at length `length` [J] (zero at the reference length).
     pub fn potential(&self, length: f64) -> f64 {
         let e = length - self.reference_length;

@@ -9,29 +9,30 @@ use crate::stop_linear::LinearStop;
 ///
 /// Outside `[min, max]` the stop's law gives a restoring torque from the penetration `p`
 /// (positive, outward) and its rate `ṗ`; the torque never pulls the body further out (a stop
-/// only pushes).
+/// only pushes). The limits and the law's parameters are of the parameter type `P`
+/// ([`crate::System`]'s).
 #[derive(Debug, Clone, PartialEq)]
-pub struct AngleStop {
+pub struct AngleStop<P = f64> {
     /// Name used in reports (`theta1`, …).
     pub name: String,
     /// Body whose absolute angle is limited.
     pub body: usize,
     /// Lower angle limit [rad].
-    pub min: f64,
+    pub min: P,
     /// Upper angle limit [rad].
-    pub max: f64,
+    pub max: P,
     /// The contact law.
-    pub law: StopLaw,
+    pub law: StopLaw<P>,
 }
 
 /// How a stop's torque follows from its penetration and penetration rate. A new law is a file
 /// and one variant here.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub enum StopLaw {
+pub enum StopLaw<P = f64> {
     /// Linear spring and damper from first contact.
-    Linear(LinearStop),
+    Linear(LinearStop<P>),
     /// Adams's IMPACT function: a progressive spring and a damping ramped in with penetration.
-    Impact(ImpactStop),
+    Impact(ImpactStop<P>),
 }
 
 /// A stop's state after an evaluation.
@@ -47,13 +48,23 @@ pub struct StopState<T = f64> {
     pub elastic_torque: T,
 }
 
-impl StopLaw {
+impl<T: Real> StopLaw<T> {
     /// Restoring torque magnitude and its elastic part at penetration `p > 0` and rate `ṗ`.
     #[inline(always)]
-    fn magnitude<T: Real>(&self, p: T, p_rate: T) -> (T, T) {
+    fn magnitude(&self, p: T, p_rate: T) -> (T, T) {
         match self {
             StopLaw::Linear(l) => l.magnitude(p, p_rate),
             StopLaw::Impact(l) => l.magnitude(p, p_rate),
+        }
+    }
+}
+
+impl StopLaw {
+    /// The law with each parameter mapped by `f`.
+    fn map_params<Q>(&self, f: &mut dyn FnMut(f64) -> Q) -> StopLaw<Q> {
+        match self {
+            StopLaw::Linear(l) => StopLaw::Linear(l.map_params(f)),
+            StopLaw::Impact(l) => StopLaw::Impact(l.map_params(f)),
         }
     }
 
@@ -66,13 +77,13 @@ impl StopLaw {
     }
 }
 
-impl AngleStop {
+impl<T: Real> AngleStop<T> {
     /// Force law at angle `phi` and rate `omega`.
     /// Lane-wise for lanes of runs: contact is a select, and the law is only evaluated when
     /// some lane is in contact.
     #[inline(always)]
-    pub fn state<T: Real>(&self, phi: T, omega: T) -> StopState<T> {
-        let (max, min) = (T::splat(self.max), T::splat(self.min));
+    pub fn state(&self, phi: T, omega: T) -> StopState<T> {
+        let (max, min) = (self.max, self.min);
         let above = phi.gt(max);
         let below = phi.lt(min);
         let contact = T::or(above, below);
@@ -89,6 +100,22 @@ impl AngleStop {
             penetration: T::select(contact, p, zero),
             torque: T::select(contact, sign * mag.max(zero), zero),
             elastic_torque: T::select(contact, sign * elastic, zero),
+        }
+    }
+}
+
+impl AngleStop {
+    /// The stop with each parameter (the limits, then the law's) mapped by `f`.
+    pub(crate) fn map_params<Q>(&self, f: &mut dyn FnMut(f64) -> Q) -> AngleStop<Q> {
+        let min = f(self.min);
+        let max = f(self.max);
+        let law = self.law.map_params(f);
+        AngleStop {
+            name: self.name.clone(),
+            body: self.body,
+            min,
+            max,
+            law,
         }
     }
 

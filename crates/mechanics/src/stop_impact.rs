@@ -14,17 +14,30 @@
 
 use crate::real::Real;
 
-/// Adams's IMPACT contact law on a penetration angle.
+/// Adams's IMPACT contact law on a penetration angle. `k`, `c_max` and `d` are of the
+/// parameter type `P` ([`crate::System`]'s); the exponent is part of the law's form.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ImpactStop {
+pub struct ImpactStop<P = f64> {
     /// k in `k pᵉ` [N·m/radᵉ].
-    k: f64,
+    k: P,
     /// Exponent e [-].
     exponent: f64,
     /// Largest damping coefficient c_max [N·m·s/rad].
-    max_damping: f64,
+    max_damping: P,
     /// Penetration d where the damping reaches c_max [rad].
-    full_damping: f64,
+    full_damping: P,
+}
+
+impl<T: Real> ImpactStop<T> {
+    /// Torque magnitude `k pᵉ + STEP(p) ṗ` and its elastic part `k pᵉ`.
+    #[inline(always)]
+    pub fn magnitude(&self, p: T, p_rate: T) -> (T, T) {
+        let e = self.exponent;
+        let elastic = self.k * p.map(|p| p.powf(e));
+        let x = (p / self.full_damping).min(T::splat(1.0));
+        let c = self.max_damping * x * x * (T::splat(3.0) - T::splat(2.0) * x);
+        (elastic + c * p_rate, elastic)
+    }
 }
 
 impl ImpactStop {
@@ -46,14 +59,17 @@ impl ImpactStop {
         }
     }
 
-    /// Torque magnitude `k pᵉ + STEP(p) ṗ` and its elastic part `k pᵉ`.
-    #[inline(always)]
-    pub fn magnitude<T: Real>(&self, p: T, p_rate: T) -> (T, T) {
-        let e = self.exponent;
-        let elastic = T::splat(self.k) * p.map(|p| p.powf(e));
-        let x = (p / T::splat(self.full_damping)).min(T::splat(1.0));
-        let c = T::splat(self.max_damping) * x * x * (T::splat(3.0) - T::splat(2.0) * x);
-        (elastic + c * p_rate, elastic)
+    /// The law with each parameter (k, c_max, d) mapped by `f`.
+    pub(crate) fn map_params<Q>(&self, f: &mut dyn FnMut(f64) -> Q) -> ImpactStop<Q> {
+        let k = f(self.k);
+        let max_damping = f(self.max_damping);
+        let full_damping = f(self.full_damping);
+        ImpactStop {
+            k,
+            exponent: self.exponent,
+            max_damping,
+            full_damping,
+        }
     }
 
     /// `k pᵉ⁺¹ / (e + 1)` [J].

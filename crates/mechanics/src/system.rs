@@ -14,7 +14,7 @@ use crate::error::MechError;
 use crate::kinematics::{self, BodyKin, PointAt, PointKin};
 use crate::linalg::{MAX_COORDS, SmallLu, SmallMat};
 use crate::line::{Line, LineState};
-use crate::real::Real;
+use crate::real::{Lanes, Real};
 use crate::stop::{AngleStop, StopState};
 use crate::tyre::{Tyre, TyreState};
 
@@ -28,22 +28,28 @@ pub struct Coincidence {
 }
 
 /// A complete planar multibody model.
+///
+/// Its parameters (masses, inertias, the lines' springs and dampers, the tyre's, the stops'
+/// limits and laws, gravity) are of type `P`: `f64` for one system, [`crate::Lanes`] for the
+/// systems of several runs evaluated together, one per lane ([`System::lanes`]), which share
+/// the structure (coordinates, bodies' geometry and joints, attachments, loops, the stops'
+/// law forms) and each keep their own parameters.
 #[derive(Debug, Clone, PartialEq)]
-pub struct System {
+pub struct System<P = f64> {
     /// Generalized coordinates.
     pub coords: Vec<Coord>,
     /// Bodies, parents first.
-    pub bodies: Vec<Body>,
+    pub bodies: Vec<Body<P>>,
     /// Line force elements.
-    pub lines: Vec<Line>,
+    pub lines: Vec<Line<P>>,
     /// The tyre, if any.
-    pub tyre: Option<Tyre>,
+    pub tyre: Option<Tyre<P>>,
     /// Bump stops.
-    pub stops: Vec<AngleStop>,
+    pub stops: Vec<AngleStop<P>>,
     /// Loop closures.
     pub loops: Vec<Coincidence>,
     /// Gravitational acceleration [m/s²].
-    pub gravity: f64,
+    pub gravity: P,
     indep: Vec<usize>,
     dep: Vec<usize>,
 }
@@ -377,6 +383,137 @@ impl System {
         })
     }
 
+    /// A workspace sized for this system, holding the reference posture.
+    pub fn workspace(&self) -> Workspace {
+        self.workspace_of()
+    }
+
+    /// Sets the posture from independent coordinates `qu` and rates `qdu`, solving the loop
+    /// closures, and leaves frames with velocities in `ws`.
+    pub fn set_state(&self, ws: &mut Workspace, qu: &[f64], qdu: &[f64]) -> Result<(), MechError> {
+        let mut faults = Faults::new(false);
+        let _ = self.set_state_in(ws, qu, qdu, &mut faults);
+        faults.into_result()
+    }
+
+    /// Evaluates the equations of motion at `(qu, qdu)`: writes the independent accelerations
+    /// into `qddu` and leaves every force, state and power in `ws`. Allocation-free.
+    pub fn evaluate(
+        &self,
+        ws: &mut Workspace,
+        qu: &[f64],
+        qdu: &[f64],
+        ext: &External<'_>,
+        qddu: &mut [f64],
+    ) -> Result<(), MechError> {
+        let mut faults = Faults::new(false);
+        self.evaluate_lanes(ws, qu, qdu, ext, qddu, &mut faults);
+        faults.into_result()
+    }
+
+    /// The reduced equations `M_r q̈_u = f_r` at `(qu, qdu)`: returns `(M_r, f_r)` with
+    /// `M_r = Sᵀ M S` and `f_r = Sᵀ (Q − h − M s₀)` (just `M` and `Q − h` without loops).
+    pub fn reduced(
+        &self,
+        ws: &mut Workspace,
+        qu: &[f64],
+        qdu: &[f64],
+        ext: &External<'_>,
+    ) -> Result<(SmallMat, [f64; MAX_COORDS]), MechError> {
+        let mut faults = Faults::new(false);
+        let _ = self.reduce(ws, qu, qdu, ext, &mut faults);
+        faults.into_result()?;
+        Ok((ws.mr, ws.fr))
+    }
+
+    /// Kinetic energy `½ q̇ᵀ M q̇` at the last evaluation [J].
+    pub fn kinetic_energy(&self, ws: &Workspace) -> f64 {
+        let n = self.coords.len();
+        let mut e = 0.0;
+        for i in 0..n {
+            for k in 0..n {
+                e += ws.qd[i] * ws.mass.a[i][k] * ws.qd[k];
+            }
+        }
+        0.5 * e
+    }
+
+    /// Potential energy (gravity, springs, tyre, stops) at the last evaluation [J], with
+    /// gravity measured from z = 0 and elastic energies from the reference lengths.
+    pub fn potential_energy(&self, ws: &Workspace) -> f64 {
+        let mut e = 0.0;
+        for (b, body) in self.bodies.iter().enumerate() {
+            e += body.mass * self.gravity * ws.frames[b].point(body.centroid).p[1];
+        }
+        for (line, st) in self.lines.iter().zip(&ws.lines) {
+            e += line.potential(st.length);
+        }
+        if let Some(t) = &self.tyre {
+            e += t.potential(&ws.tyre);
+        }
+        for (s, st) in self.stops.iter().zip(&ws.stops) {
+            e += s.potential(st);
+        }
+        e
+    }
+}
+
+impl System {
+    /// The system with each parameter mapped by `f`, in a fixed order (bodies, lines, tyre,
+    /// stops, gravity).
+    fn map_params<Q>(&self, f: &mut dyn FnMut(f64) -> Q) -> System<Q> {
+        let bodies = self.bodies.iter().map(|b| b.map_params(f)).collect();
+        let lines = self.lines.iter().map(|l| l.map_params(f)).collect();
+        let tyre = self.tyre.as_ref().map(|t| t.map_params(f));
+        let stops = self.stops.iter().map(|s| s.map_params(f)).collect();
+        let gravity = f(self.gravity);
+        System {
+            coords: self.coords.clone(),
+            bodies,
+            lines,
+            tyre,
+            stops,
+            loops: self.loops.clone(),
+            gravity,
+            indep: self.indep.clone(),
+            dep: self.dep.clone(),
+        }
+    }
+
+    /// Whether `other` has this system's structure: everything but the parameters equal, and
+    /// the same parameters zero (a massless body stays massless), so that the two can be
+    /// evaluated together in lanes ([`System::lanes`]).
+    pub fn same_structure(&self, other: &System) -> bool {
+        let zero = |v: f64| v == 0.0;
+        self.map_params(&mut |v| zero(v)) == other.map_params(&mut |v| zero(v))
+    }
+
+    /// The systems of `N` runs as one system whose parameters hold one run per lane: lane `i`
+    /// of its evaluation is bit for bit `systems[i]`'s own. `None` unless every system has
+    /// the first one's structure ([`System::same_structure`]).
+    pub fn lanes<const N: usize>(systems: [&System; N]) -> Option<System<Lanes<N>>> {
+        let first = systems.first()?;
+        if !systems.iter().all(|s| first.same_structure(s)) {
+            return None;
+        }
+        let params: Vec<Vec<f64>> = systems
+            .iter()
+            .map(|s| {
+                let mut v = Vec::new();
+                s.map_params(&mut |x| v.push(x));
+                v
+            })
+            .collect();
+        let mut k = 0;
+        Some(first.map_params(&mut |_| {
+            let lanes = Lanes(std::array::from_fn(|l| params[l][k]));
+            k += 1;
+            lanes
+        }))
+    }
+}
+
+impl<T: Real> System<T> {
     /// Number of independent coordinates (degrees of freedom).
     pub fn dof(&self) -> usize {
         self.indep.len()
@@ -395,18 +532,13 @@ impl System {
             .collect()
     }
 
-    /// A workspace sized for this system, holding the reference posture.
-    pub fn workspace(&self) -> Workspace {
-        self.workspace_of()
-    }
-
     /// A workspace of any number type (one evaluation per lane), at the reference posture.
-    pub fn workspace_of<T: Real>(&self) -> Workspace<T> {
-        let mut q = [T::zero(); MAX_COORDS];
+    pub fn workspace_of<U: Real>(&self) -> Workspace<U> {
+        let mut q = [U::zero(); MAX_COORDS];
         for (k, c) in self.coords.iter().enumerate() {
-            q[k] = T::splat(c.reference);
+            q[k] = U::splat(c.reference);
         }
-        let z = T::zero();
+        let z = U::zero();
         Workspace {
             q,
             qd: [z; MAX_COORDS],
@@ -421,7 +553,7 @@ impl System {
             force: [z; MAX_COORDS],
             s: [[z; MAX_COORDS]; MAX_COORDS],
             s0: [z; MAX_COORDS],
-            has_last: T::mask_from(|_| false),
+            has_last: U::mask_from(|_| false),
             q_last: [z; MAX_COORDS],
             jv: SmallLu::empty(),
             mr: SmallMat::zeros(0),
@@ -431,16 +563,8 @@ impl System {
         }
     }
 
-    /// Sets the posture from independent coordinates `qu` and rates `qdu`, solving the loop
-    /// closures, and leaves frames with velocities in `ws`.
-    pub fn set_state(&self, ws: &mut Workspace, qu: &[f64], qdu: &[f64]) -> Result<(), MechError> {
-        let mut faults = Faults::new(false);
-        let _ = self.set_state_in(ws, qu, qdu, &mut faults);
-        faults.into_result()
-    }
-
     #[inline(always)]
-    fn set_state_in<T: Real>(
+    fn set_state_in(
         &self,
         ws: &mut Workspace<T>,
         qu: &[T],
@@ -466,11 +590,7 @@ impl System {
     /// iterates until it has converged, as its own `f64` evaluation would; a converged lane's
     /// coordinates are not moved while the others go on.
     #[inline(always)]
-    fn close_loops<T: Real>(
-        &self,
-        ws: &mut Workspace<T>,
-        faults: &mut Faults<T>,
-    ) -> Result<(), AllFailed> {
+    fn close_loops(&self, ws: &mut Workspace<T>, faults: &mut Faults<T>) -> Result<(), AllFailed> {
         let n = self.coords.len();
         let m = self.dep.len();
         if T::any(ws.has_last) {
@@ -566,7 +686,7 @@ impl System {
     /// and its independent ones, negated and stored by column in `minus_ju`
     /// (`minus_ju[c][row]`).
     #[inline(always)]
-    fn loop_jacobians<T: Real>(
+    fn loop_jacobians(
         &self,
         frames: &[BodyKin<T>],
         ground: &BodyKin<T>,
@@ -592,23 +712,8 @@ impl System {
     }
 
     /// Kinematics of a point at the workspace's current state.
-    pub fn point<T: Real>(&self, ws: &Workspace<T>, p: &PointRef) -> PointKin<T> {
+    pub fn point(&self, ws: &Workspace<T>, p: &PointRef) -> PointKin<T> {
         kinematics::point(&ws.frames, p)
-    }
-
-    /// Evaluates the equations of motion at `(qu, qdu)`: writes the independent accelerations
-    /// into `qddu` and leaves every force, state and power in `ws`. Allocation-free.
-    pub fn evaluate(
-        &self,
-        ws: &mut Workspace,
-        qu: &[f64],
-        qdu: &[f64],
-        ext: &External<'_>,
-        qddu: &mut [f64],
-    ) -> Result<(), MechError> {
-        let mut faults = Faults::new(false);
-        self.evaluate_lanes(ws, qu, qdu, ext, qddu, &mut faults);
-        faults.into_result()
     }
 
     /// [`System::evaluate`] of one independent state per lane: lane `i` of every output is
@@ -620,7 +725,7 @@ impl System {
     /// for AVX2 ([`System::evaluate_lanes_avx2`]): the same operations in the same order on
     /// wider registers, so the same bits (nothing is fused into an FMA), on one instruction
     /// per four lanes where the baseline's 128-bit registers take two.
-    pub fn evaluate_lanes<T: Real>(
+    pub fn evaluate_lanes(
         &self,
         ws: &mut Workspace<T>,
         qu: &[T],
@@ -645,7 +750,7 @@ impl System {
     /// The processor must have AVX2.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    unsafe fn evaluate_lanes_avx2<T: Real>(
+    unsafe fn evaluate_lanes_avx2(
         &self,
         ws: &mut Workspace<T>,
         qu: &[T],
@@ -659,7 +764,7 @@ impl System {
 
     /// [`System::evaluate_lanes`] for the instruction set it is compiled into.
     #[inline(always)]
-    fn evaluate_lanes_here<T: Real>(
+    fn evaluate_lanes_here(
         &self,
         ws: &mut Workspace<T>,
         qu: &[T],
@@ -690,24 +795,9 @@ impl System {
         }
     }
 
-    /// The reduced equations `M_r q̈_u = f_r` at `(qu, qdu)`: returns `(M_r, f_r)` with
-    /// `M_r = Sᵀ M S` and `f_r = Sᵀ (Q − h − M s₀)` (just `M` and `Q − h` without loops).
-    pub fn reduced(
-        &self,
-        ws: &mut Workspace,
-        qu: &[f64],
-        qdu: &[f64],
-        ext: &External<'_>,
-    ) -> Result<(SmallMat, [f64; MAX_COORDS]), MechError> {
-        let mut faults = Faults::new(false);
-        let _ = self.reduce(ws, qu, qdu, ext, &mut faults);
-        faults.into_result()?;
-        Ok((ws.mr, ws.fr))
-    }
-
     /// Fills `ws.mr` and `ws.fr` with the reduced equations at `(qu, qdu)`.
     #[inline(always)]
-    fn reduce<T: Real>(
+    fn reduce(
         &self,
         ws: &mut Workspace<T>,
         qu: &[T],
@@ -763,7 +853,7 @@ impl System {
 
     /// Assembles the full mass matrix and `Q − h` at the frames in `ws`.
     #[inline(always)]
-    fn assemble<T: Real>(&self, ws: &mut Workspace<T>, ext: &External<'_, T>) {
+    fn assemble(&self, ws: &mut Workspace<T>, ext: &External<'_, T>) {
         let n = self.coords.len();
         let ground = &ws.ground;
         // Only the n × n block is ever written, so only it needs clearing.
@@ -773,7 +863,8 @@ impl System {
         }
         ws.force = [T::zero(); MAX_COORDS];
         for (b, body) in self.bodies.iter().enumerate() {
-            if body.mass == 0.0 && body.inertia == 0.0 {
+            // A massless body in one lane is massless in every lane ([`System::lanes`]).
+            if body.mass.lane(0) == 0.0 && body.inertia.lane(0) == 0.0 {
                 continue;
             }
             let c = PointAt::new(&ws.frames[b], body.centroid);
@@ -783,8 +874,8 @@ impl System {
                 j[1][i] = c.j(1, i);
             }
             let bias = [c.bias(0), c.bias(1)];
-            let mass = T::splat(body.mass);
-            let down = T::splat(-self.gravity);
+            let mass = body.mass;
+            let down = -self.gravity;
             for i in 0..n {
                 for k in 0..n {
                     ws.mass.a[i][k] += mass * (j[0][i] * j[0][k] + j[1][i] * j[1][k]);
@@ -793,7 +884,7 @@ impl System {
                 ws.force[i] += mass * (j[1][i] * (down - bias[1]) - j[0][i] * bias[0]);
             }
             if let Some(k) = ws.frames[b].angle_coord {
-                ws.mass.a[k][k] += T::splat(body.inertia);
+                ws.mass.a[k][k] += body.inertia;
             }
         }
         let mut powers = Powers::<T>::default();
@@ -812,9 +903,8 @@ impl System {
             let st = LineState {
                 length,
                 rate,
-                spring: T::splat(line.preload)
-                    + T::splat(line.stiffness) * (length - T::splat(line.reference_length)),
-                damper: T::splat(line.damping) * rate,
+                spring: line.preload + line.stiffness * (length - line.reference_length),
+                damper: line.damping * rate,
                 actuator: line
                     .actuator
                     .map_or(T::zero(), |a| ext.actuator.tension(a, length, rate)),
@@ -836,7 +926,7 @@ impl System {
             for k in 0..n {
                 ws.force[k] += st.force * jz[k];
             }
-            let elastic = T::splat(tyre.stiffness) * st.compression.max(T::zero());
+            let elastic = tyre.stiffness * st.compression.max(T::zero());
             powers.road += st.force * ext.road_vz;
             powers.dissipation += (st.force - elastic) * st.rate;
             ws.tyre = st;
@@ -851,37 +941,6 @@ impl System {
             ws.stops[i] = st;
         }
         ws.powers = powers;
-    }
-
-    /// Kinetic energy `½ q̇ᵀ M q̇` at the last evaluation [J].
-    pub fn kinetic_energy(&self, ws: &Workspace) -> f64 {
-        let n = self.coords.len();
-        let mut e = 0.0;
-        for i in 0..n {
-            for k in 0..n {
-                e += ws.qd[i] * ws.mass.a[i][k] * ws.qd[k];
-            }
-        }
-        0.5 * e
-    }
-
-    /// Potential energy (gravity, springs, tyre, stops) at the last evaluation [J], with
-    /// gravity measured from z = 0 and elastic energies from the reference lengths.
-    pub fn potential_energy(&self, ws: &Workspace) -> f64 {
-        let mut e = 0.0;
-        for (b, body) in self.bodies.iter().enumerate() {
-            e += body.mass * self.gravity * ws.frames[b].point(body.centroid).p[1];
-        }
-        for (line, st) in self.lines.iter().zip(&ws.lines) {
-            e += line.potential(st.length);
-        }
-        if let Some(t) = &self.tyre {
-            e += t.potential(&ws.tyre);
-        }
-        for (s, st) in self.stops.iter().zip(&ws.stops) {
-            e += s.potential(st);
-        }
-        e
     }
 }
 
@@ -899,7 +958,7 @@ mod tests {
             let (leg, _) =
                 equilibrium_leg(&LegParams::default(), variant, PreloadMethod::JointBalance)
                     .unwrap();
-            let sys = &leg.system;
+            let sys = &System::lanes([&leg.system; 4]).unwrap();
             let n = sys.dof();
             let reference = sys.reference_state();
             let ext = External {
@@ -931,5 +990,95 @@ mod tests {
                 assert!(acc_a.iter().all(|x| x.0.iter().all(|a| a.is_finite())));
             }
         }
+    }
+
+    /// Lanes of systems with one structure and their own parameters (masses, inertias,
+    /// springs, dampers, tyre, stops, gravity): each lane of an evaluation is bit for bit its
+    /// own system's `f64` evaluation, over a series that carries the loop closure's history
+    /// along; systems of another structure are refused.
+    #[test]
+    fn lanes_of_other_parameters_are_each_systems_own_evaluation_bit_for_bit() {
+        for variant in [Variant::default(), Variant::PAPER] {
+            let params = |l: usize| {
+                let mut p = LegParams::default();
+                let s = 1.0 + 0.1 * l as f64;
+                p.body.mass *= s;
+                p.tibia.inertia *= 2.0 - s;
+                p.calf.stiffness *= s;
+                p.thigh.damping *= 2.0 - s;
+                p.tyre.stiffness *= s;
+                p.tyre.damping = 100.0 * l as f64 + 1.0;
+                p.stops.stiffness *= s;
+                p.stops.theta2.max_deg -= 3.0 * l as f64;
+                p.gravity *= 1.0 + 0.01 * l as f64;
+                p
+            };
+            let legs: Vec<_> = (0..4)
+                .map(|l| {
+                    equilibrium_leg(&params(l), variant, PreloadMethod::JointBalance)
+                        .unwrap()
+                        .0
+                })
+                .collect();
+            let one: [&System; 4] = std::array::from_fn(|l| &legs[l].system);
+            let sys = System::lanes(one).expect("one structure");
+            assert_ne!(legs[0].system, legs[1].system);
+            let n = sys.dof();
+            let reference = legs[0].system.reference_state();
+            let road = |l: usize| (0.01 + 0.01 * l as f64, 0.2 - 0.1 * l as f64);
+            let ext = External {
+                road_z: crate::Lanes(std::array::from_fn(|l| road(l).0)),
+                road_vz: crate::Lanes(std::array::from_fn(|l| road(l).1)),
+                actuator: &[F64x4::splat(0.0); 3],
+            };
+            let mut ws = sys.workspace_of::<F64x4>();
+            let mut alone: Vec<Workspace> = one.iter().map(|s| s.workspace()).collect();
+            for step in 0..50 {
+                let d = |l: usize| 1e-4 * step as f64 + 2e-3 * l as f64;
+                let q = |l: usize| -> Vec<f64> { (0..n).map(|i| reference[i] + d(l)).collect() };
+                let v = |l: usize| -> Vec<f64> {
+                    (0..n).map(|i| 0.1 - 10.0 * d(l) + i as f64).collect()
+                };
+                let lanes = |x: &dyn Fn(usize) -> Vec<f64>| -> Vec<F64x4> {
+                    (0..n)
+                        .map(|i| crate::Lanes(std::array::from_fn(|l| x(l)[i])))
+                        .collect()
+                };
+                let mut acc = vec![F64x4::zero(); n];
+                let mut faults = Faults::new([false; 4]);
+                sys.evaluate_lanes(&mut ws, &lanes(&q), &lanes(&v), &ext, &mut acc, &mut faults);
+                assert!(faults.errors.iter().all(Option::is_none));
+                for l in 0..4 {
+                    let ext = External {
+                        road_z: road(l).0,
+                        road_vz: road(l).1,
+                        actuator: &[0.0; 3],
+                    };
+                    let mut a = vec![0.0; n];
+                    one[l]
+                        .evaluate(&mut alone[l], &q(l), &v(l), &ext, &mut a)
+                        .unwrap();
+                    let lane: Vec<u64> = acc.iter().map(|x| x.0[l].to_bits()).collect();
+                    let own: Vec<u64> = a.iter().map(|x| x.to_bits()).collect();
+                    assert_eq!(lane, own, "{variant:?}, lane {l}, evaluation {step}");
+                    assert_eq!(ws.tyre.force.0[l].to_bits(), alone[l].tyre.force.to_bits());
+                    assert_eq!(ws.powers.dissipation.0[l], alone[l].powers.dissipation);
+                }
+            }
+        }
+        // Another structure (the paper's variant against the default) is not one group.
+        let leg = |v| {
+            equilibrium_leg(&LegParams::default(), v, PreloadMethod::JointBalance)
+                .unwrap()
+                .0
+        };
+        let (a, b) = (leg(Variant::default()), leg(Variant::PAPER));
+        assert!(a.system.same_structure(&a.system) && !a.system.same_structure(&b.system));
+        assert!(System::lanes([&a.system, &b.system]).is_none());
+        // Nor a massless body against a massive one.
+        let mut c = a.system.clone();
+        c.bodies[0].mass = if c.bodies[0].mass == 0.0 { 1.0 } else { 0.0 };
+        c.bodies[0].inertia = if c.bodies[0].inertia == 0.0 { 1.0 } else { 0.0 };
+        assert!(!a.system.same_structure(&c));
     }
 }

@@ -9,18 +9,19 @@ use crate::real::Real;
 /// With `δ = δ₀ + z_road − Δz_w` the compression (δ₀ the static deflection, Δz_w the wheel
 /// centre's rise from the reference posture), the upward force on the wheel is
 /// `F = max(0, k δ + c δ̇)` while `δ > 0` and zero otherwise.
+/// Its parameters are of the parameter type `P` ([`crate::System`]'s).
 #[derive(Debug, Clone, PartialEq)]
-pub struct Tyre {
+pub struct Tyre<P = f64> {
     /// Wheel centre.
     pub at: PointRef,
     /// Radial stiffness k_t [N/m].
-    pub stiffness: f64,
+    pub stiffness: P,
     /// Damping c_t [N·s/m].
-    pub damping: f64,
+    pub damping: P,
     /// Static compression δ₀ under the vehicle's weight [m] (solved).
-    pub static_deflection: f64,
+    pub static_deflection: P,
     /// Wheel-centre height at the reference posture [m].
-    pub reference_height: f64,
+    pub reference_height: P,
 }
 
 /// The tyre's state after an evaluation.
@@ -34,21 +35,37 @@ pub struct TyreState<T = f64> {
     pub force: T,
 }
 
-impl Tyre {
+impl<T: Real> Tyre<T> {
     /// Force law, given the wheel-centre height `z` and velocity `vz` and the road's `zr`, `vr`.
-    /// Lane-wise for lanes of runs: lift-off is a select.
+    /// Lane-wise for lanes of runs (each lane its own parameters): lift-off is a select.
     #[inline(always)]
-    pub fn state<T: Real>(&self, z: T, vz: T, zr: T, vr: T) -> TyreState<T> {
-        let compression =
-            T::splat(self.static_deflection) + zr - (z - T::splat(self.reference_height));
+    pub fn state(&self, z: T, vz: T, zr: T, vr: T) -> TyreState<T> {
+        let compression = self.static_deflection + zr - (z - self.reference_height);
         let rate = vr - vz;
-        let pressing =
-            (T::splat(self.stiffness) * compression + T::splat(self.damping) * rate).max(T::zero());
+        let pressing = (self.stiffness * compression + self.damping * rate).max(T::zero());
         let force = T::select(compression.gt(T::zero()), pressing, T::zero());
         TyreState {
             compression,
             rate,
             force,
+        }
+    }
+}
+
+impl Tyre {
+    /// The tyre with each parameter (stiffness, damping, static deflection, reference height)
+    /// mapped by `f`.
+    pub(crate) fn map_params<Q>(&self, f: &mut dyn FnMut(f64) -> Q) -> Tyre<Q> {
+        let stiffness = f(self.stiffness);
+        let damping = f(self.damping);
+        let static_deflection = f(self.static_deflection);
+        let reference_height = f(self.reference_height);
+        Tyre {
+            at: self.at,
+            stiffness,
+            damping,
+            static_deflection,
+            reference_height,
         }
     }
 

@@ -9,9 +9,11 @@
 //! its operation order). A run that fails, diverges or ends early leaves its lane empty
 //! without disturbing the others.
 //!
-//! Runs share lanes when they have the same multibody system (so the same leg, variant and
-//! fitted muscles, the same parameters), the same solver and sample period, and a fixed-step
-//! solver (`rk4`); any other run is made alone by the scalar loop. A group of three or four
+//! Runs share lanes when their multibody systems have one structure (the same variant,
+//! geometry and stop law: [`System::same_structure`]) whatever their parameters (masses,
+//! inertias, springs, dampers, tyre, stops: each lane evaluates its own, [`System::lanes`]),
+//! the same solver and sample period, and a fixed-step solver (`rk4`); any other run is made
+//! alone by the scalar loop. Muscles, controllers, roads and events are each run's own. A group of three or four
 //! runs is evaluated in four lanes, a pair in two (one SSE2 register: four lanes cost two runs
 //! about what four do), a run without a partner alone by the scalar loop. Runs of different
 //! lengths, or that end early ([`LaneRun::start`]'s `done`), may share a group: it runs until
@@ -25,7 +27,9 @@ use crate::run::{RunOutput, RunStart, build_road, road_table_step};
 use crate::run_state::{RunState, Setup, mechanics, run_alone};
 use crate::scenario::Scenario;
 use kangaroo_control::Controller;
-use kangaroo_mechanics::{External, Faults, Lanes, LineActuators, MechError, Real, Workspace};
+use kangaroo_mechanics::{
+    External, Faults, Lanes, LineActuators, MechError, Real, System, Workspace,
+};
 use kangaroo_road::{Road, RoadSpec};
 use std::convert::Infallible;
 use std::sync::{Arc, Mutex};
@@ -217,35 +221,29 @@ pub fn run_lanes_with(
             Err(e) => out[i] = Some(Err(e)),
         }
     }
-    // Groups of compatible runs, in the order given.
-    while !started.is_empty() {
-        let (_, m0, s0) = &started[0];
-        let lanes_ok = m0.solver.method == Method::Rk4;
-        let m0_solver = m0.solver;
-        let key = (m0.solver, m0.control.sample_period, s0.y.len());
-        let sys0 = s0.plant.system;
-        let mut group = Vec::new();
-        let mut rest = Vec::new();
-        for run in started {
-            let (_, m, s) = &run;
-            let fits = group.is_empty()
-                || (lanes_ok
-                    && group.len() < LANES
-                    && (m.solver, m.control.sample_period, s.y.len()) == key
-                    && s.plant.system == sys0);
-            if fits {
-                group.push(run)
-            } else {
-                rest.push(run)
-            }
-        }
-        started = rest;
-        let size = group.len();
+    let keys: Vec<LaneKey<'_>> = started
+        .iter()
+        .map(|(_, m, s)| LaneKey {
+            solver: m.solver,
+            sample_period: m.control.sample_period,
+            dim: s.y.len(),
+            system: s.plant.system,
+        })
+        .collect();
+    let groups = lane_groups(&keys);
+    let mut started: Vec<Option<_>> = started.into_iter().map(Some).collect();
+    for members in groups {
+        let solver = keys[members[0]].solver;
+        let lanes_ok = keys[members[0]].batched();
+        let mut group: Vec<(usize, &Model, RunState<'_>)> = members
+            .iter()
+            .map(|&k| started[k].take().expect("a run is in one group"))
+            .collect();
         let states = group.iter_mut().map(|(_, _, s)| s);
-        let results = match size {
-            3.. if lanes_ok => run_group::<LANES>(m0_solver, states.collect()),
-            2 if lanes_ok => run_group::<2>(m0_solver, states.collect()),
-            _ => states.map(|s| run_alone(m0_solver, s)).collect(),
+        let results = match members.len() {
+            3.. if lanes_ok => run_group::<LANES>(solver, states.collect()),
+            2 if lanes_ok => run_group::<2>(solver, states.collect()),
+            _ => states.map(|s| run_alone(solver, s)).collect(),
         };
         for ((i, _, st), r) in group.into_iter().zip(results) {
             out[i] = Some(r.map(|stats| st.finish(stats)));
@@ -256,10 +254,62 @@ pub fn run_lanes_with(
         .collect()
 }
 
+/// What decides whether two started runs may share lanes.
+struct LaneKey<'s> {
+    solver: SolverParams,
+    sample_period: f64,
+    /// State dimension.
+    dim: usize,
+    system: &'s System,
+}
+
+impl LaneKey<'_> {
+    /// Runs of a fixed-step solver are batched; the others are made alone.
+    fn batched(&self) -> bool {
+        self.solver.method == Method::Rk4
+    }
+
+    /// Whether a run of key `other` may share this run's lanes: the same solver, sample
+    /// period and state, and systems of one structure (each lane keeps its parameters).
+    fn fits(&self, other: &LaneKey<'_>) -> bool {
+        self.batched()
+            && (self.solver, self.sample_period, self.dim)
+                == (other.solver, other.sample_period, other.dim)
+            && self.system.same_structure(other.system)
+    }
+}
+
+/// The groups of runs evaluated together, in the order given: the first run not yet in a
+/// group opens one, and the later runs that fit it join, up to [`LANES`].
+fn lane_groups(keys: &[LaneKey<'_>]) -> Vec<Vec<usize>> {
+    let mut taken = vec![false; keys.len()];
+    let mut groups = Vec::new();
+    for first in 0..keys.len() {
+        if taken[first] {
+            continue;
+        }
+        taken[first] = true;
+        let mut group = vec![first];
+        for k in first + 1..keys.len() {
+            if group.len() == LANES {
+                break;
+            }
+            if !taken[k] && keys[first].fits(&keys[k]) {
+                taken[k] = true;
+                group.push(k);
+            }
+        }
+        groups.push(group);
+    }
+    groups
+}
+
 /// The lanes' plants as one system: each lane's road, pressures and actuators, the mechanics
 /// of all lanes in one evaluation.
 struct LanePlant<'r, 'a, const N: usize> {
     runs: Vec<&'r mut RunState<'a>>,
+    /// The runs' multibody systems, each lane its run's parameters.
+    sys: System<Lanes<N>>,
     ws: Workspace<Lanes<N>>,
     /// Lanes still running.
     alive: [bool; N],
@@ -289,7 +339,7 @@ impl<const N: usize> OdeSystem<Lanes<N>> for LanePlant<'_, '_, N> {
     type Error = Infallible;
 
     fn rhs(&mut self, t: f64, y: &[Lanes<N>], dy: &mut [Lanes<N>]) -> Result<(), Infallible> {
-        let sys = self.runs[0].plant.system;
+        let sys = &self.sys;
         let n = sys.dof();
         let mut road = [Lanes::<N>::zero(); 2];
         for (l, run) in self.runs.iter_mut().enumerate() {
@@ -349,7 +399,9 @@ fn run_group<const N: usize>(
     let m = runs.len();
     debug_assert!((1..=N).contains(&m), "{m} runs in {N} lanes");
     let mut result: Vec<Option<Result<Stats, RunError>>> = (0..m).map(|_| None).collect();
-    let sys = runs[0].plant.system;
+    // Unused lanes evaluate the last run's system (their results are never read).
+    let sys = System::lanes(std::array::from_fn(|l| runs[l.min(m - 1)].plant.system))
+        .expect("a group's systems share one structure");
     let mut ws = sys.workspace_of::<Lanes<N>>();
     let dim = runs[0].y.len();
     let mut y = vec![Lanes::<N>::zero(); dim];
@@ -371,6 +423,7 @@ fn run_group<const N: usize>(
     let alive: [bool; N] = std::array::from_fn(|l| l < m);
     let mut plant = LanePlant {
         runs,
+        sys,
         ws,
         alive,
         errors: std::array::from_fn(|_| None),
@@ -473,4 +526,69 @@ fn run_group<const N: usize>(
         }
     }
     result.into_iter().map(|r| r.expect("set above")).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use kangaroo_mechanics::{LegParams, PreloadMethod, Variant, equilibrium_leg};
+
+    fn system(variant: Variant, scale: f64) -> System {
+        let mut p = LegParams::default();
+        p.body.mass *= scale;
+        p.calf.stiffness *= scale;
+        p.tyre.damping = 500.0 * scale;
+        equilibrium_leg(&p, variant, PreloadMethod::JointBalance)
+            .unwrap()
+            .0
+            .system
+    }
+
+    /// Runs of other parameters share lanes; another structure, solver, sample period or
+    /// state does not, and an adaptive run is alone.
+    #[test]
+    fn runs_of_one_structure_share_lanes_whatever_their_parameters() {
+        let solver = SolverParams {
+            method: Method::Rk4,
+            step: 1e-3,
+            ..SolverParams::default()
+        };
+        let adaptive = SolverParams {
+            method: Method::Dopri5,
+            ..solver
+        };
+        let systems: Vec<System> = (0..6)
+            .map(|k| system(Variant::default(), 1.0 + 0.1 * k as f64))
+            .chain([system(Variant::PAPER, 1.0), system(Variant::PAPER, 1.2)])
+            .collect();
+        let key = |k: usize, solver, sample_period, dim| LaneKey {
+            solver,
+            sample_period,
+            dim,
+            system: &systems[k],
+        };
+        let keys = [
+            key(0, solver, 1e-3, 20),
+            key(6, solver, 1e-3, 20),
+            key(1, solver, 1e-3, 20),
+            key(2, adaptive, 1e-3, 20),
+            key(3, solver, 1e-3, 20),
+            key(7, solver, 1e-3, 20),
+            key(4, solver, 2e-3, 20),
+            key(5, solver, 1e-3, 21),
+            key(5, solver, 1e-3, 20),
+            key(5, solver, 1e-3, 20),
+        ];
+        assert_eq!(
+            lane_groups(&keys),
+            vec![
+                vec![0, 2, 4, 8],
+                vec![1, 5],
+                vec![3],
+                vec![6],
+                vec![7],
+                vec![9]
+            ]
+        );
+    }
 }

@@ -122,6 +122,30 @@ fn variants_stop_contacts_and_failures_in_lanes_are_their_scalar_runs() {
     assert!(out.iter().filter(|r| r.is_ok()).count() > out.len() / 2);
 }
 
+/// Models of one structure and their own parameters (masses, inertia, springs, dampers, tyre,
+/// stops, muscles' bias pressure, a controller gain) share lanes: each lane is its model's
+/// scalar run.
+#[test]
+fn models_of_other_parameters_in_lanes_are_their_scalar_runs() {
+    let mut cases = Vec::new();
+    for k in 0..8 {
+        let mut m = model(Variant::default());
+        let s = 1.0 + 0.05 * k as f64;
+        m.leg.body.mass *= s;
+        m.leg.tibia.inertia *= 2.0 - s;
+        m.leg.calf.stiffness *= s;
+        m.leg.thigh.damping *= 2.0 - s;
+        m.leg.tyre.stiffness *= s;
+        m.leg.tyre.damping = 50.0 * k as f64 + 1.0;
+        m.leg.stops.stiffness *= s;
+        m.pam.bias_pressure *= 2.0 - s;
+        m.pid.foot.kp *= s;
+        let road = format!("iso8608:class=E,seed={}", k % 3 + 1);
+        cases.push((m, scenario(&road, 0.5), [Mode::Passive, Mode::Pid][k % 2]));
+    }
+    check(&cases);
+}
+
 #[test]
 fn a_pair_in_two_lanes_three_in_four_and_a_single_run_alone_are_their_scalar_runs() {
     let m = model(Variant::default());
