@@ -69,9 +69,12 @@ impl Batch<'_> {
     /// Runs the batch on `threads` threads (0: one per core). The result is in
     /// [`Batch::index`] order and does not depend on the number of threads.
     ///
-    /// A job is one model on a block of consecutive scenarios in every mode, run in lanes
-    /// ([`batch::run_block`]; each run bit for bit the run made alone, the runs of one road on
-    /// one table): blocks of [`LANES`] scenarios, smaller where that leaves a thread idle.
+    /// A job is a block of consecutive (model, scenario) pairs in [`Batch::index`] order, in
+    /// every mode, run in lanes ([`batch::run_block`]; each run bit for bit the run made
+    /// alone, the runs of one road on one table): the runs of several models share lanes
+    /// where their systems have one structure (e.g. points of a design study that move
+    /// springs, dampers or masses). Blocks of [`LANES`] pairs, smaller where that leaves a
+    /// thread idle.
     pub fn evaluate(&self, threads: usize) -> Result<Vec<Evaluated>, PoolError> {
         let starts: Vec<Option<String>> = if self.allow_unstable {
             vec![None; self.models.len()]
@@ -80,43 +83,48 @@ impl Batch<'_> {
                 start_problem(&self.models[i])
             })?
         };
+        let pairs = self.models.len() * self.scenarios.len();
         let block = self.block(threads);
-        let per_model = self.scenarios.len().div_ceil(block);
-        let blocks = batch::run_collect(self.models.len() * per_model, None, threads, |j| {
-            let (point, b) = (j / per_model, j % per_model);
-            let scenarios = &self.scenarios[b * block..((b + 1) * block).min(self.scenarios.len())];
-            if let Some(why) = &starts[point] {
-                return vec![Evaluated::Failed(why.clone()); scenarios.len() * self.modes.len()];
-            }
-            let runs: Vec<BlockRun> = scenarios
-                .iter()
-                .flat_map(|scenario| {
-                    self.modes.iter().map(|&mode| BlockRun {
+        let blocks = batch::run_collect(pairs.div_ceil(block), None, threads, |j| {
+            let mut out: Vec<Option<Evaluated>> = Vec::new();
+            let mut runs = Vec::new();
+            let mut at = Vec::new();
+            for pair in j * block..((j + 1) * block).min(pairs) {
+                let (point, s) = (pair / self.scenarios.len(), pair % self.scenarios.len());
+                for &mode in self.modes {
+                    if let Some(why) = &starts[point] {
+                        out.push(Some(Evaluated::Failed(why.clone())));
+                        continue;
+                    }
+                    at.push(out.len());
+                    out.push(None);
+                    runs.push(BlockRun {
                         model: &self.models[point],
-                        scenario,
+                        scenario: &self.scenarios[s],
                         mode,
-                    })
-                })
-                .collect();
-            batch::run_block(&runs, self.roads)
-                .into_iter()
-                .map(evaluated)
-                .collect()
+                    });
+                }
+            }
+            for (k, r) in at.into_iter().zip(batch::run_block(&runs, self.roads)) {
+                out[k] = Some(evaluated(r));
+            }
+            out.into_iter()
+                .map(|r| r.expect("every run evaluated or refused"))
+                .collect::<Vec<_>>()
         })?;
         Ok(blocks.into_iter().flatten().collect())
     }
 
-    /// Scenarios per job: [`LANES`], or fewer when the models have fewer blocks than there are
-    /// threads (e.g. one tuning point on four seeds and two threads: two blocks of two), and,
-    /// while the jobs are few (under four per thread), when more blocks spread them evenly
-    /// over the threads (one model on twelve seeds and two threads: four blocks of three, not
-    /// three of four, one thread's work twice the other's).
+    /// (Model, scenario) pairs per job: [`LANES`], or fewer when there are fewer pairs than
+    /// lanes on every thread (e.g. one tuning point on four seeds and two threads: two blocks
+    /// of two), and, while the jobs are few (under four per thread), when more blocks spread
+    /// them evenly over the threads (one model on twelve seeds and two threads: four blocks of
+    /// three, not three of four, one thread's work twice the other's).
     fn block(&self, threads: usize) -> usize {
         let threads = batch::thread_count(threads);
-        let models = self.models.len().max(1);
-        let scenarios = self.scenarios.len();
-        let block = scenarios.div_ceil(threads.div_ceil(models)).clamp(1, LANES);
-        let jobs = |b: usize| models * scenarios.div_ceil(b);
+        let pairs = self.models.len() * self.scenarios.len();
+        let block = pairs.div_ceil(threads).clamp(1, LANES);
+        let jobs = |b: usize| pairs.div_ceil(b);
         if jobs(block) >= 4 * threads {
             return block;
         }
@@ -225,7 +233,8 @@ mod tests {
             model(&["variant.body=vertical_pitch"]),
         ];
         // Four random roads and a bump that throws the impact-law leg beyond what it can take
-        // (its run fails), all of one length: one block of four in lanes and one run alone.
+        // (its run fails), all of one length: blocks of four (model, road) pairs, which take
+        // in runs of two models.
         let mut scenarios: Vec<Scenario> = (1..=4)
             .map(|seed| scenario(&format!("iso8608:class=D,seed={seed}"), 1.5))
             .collect();
@@ -266,6 +275,41 @@ mod tests {
         assert!(!failed(&&check(&allowed, 1)[0]));
     }
 
+    /// Points that move springs, dampers and masses (one structure) on one road in one mode:
+    /// blocks of four points in lanes, each run its point's run made alone.
+    #[test]
+    fn points_of_other_parameters_share_lanes_and_are_their_scalar_runs() {
+        let models: Vec<Model> = (0..6)
+            .map(|k| {
+                model(&[
+                    &format!("leg.calf.stiffness={}", 15000 + 3000 * k),
+                    &format!("leg.thigh.damping={}", 200 + 100 * k),
+                    &format!("leg.body.mass={}", 300 + 20 * k),
+                ])
+            })
+            .collect();
+        let scenarios = [scenario("iso8608:class=D,seed=3", 0.5)];
+        let batch = Batch {
+            models: &models,
+            scenarios: &scenarios,
+            modes: &[Mode::Passive],
+            allow_unstable: false,
+            roads: None,
+        };
+        assert_eq!(batch.block(1), 4);
+        let got = check(&batch, 1);
+        assert!(
+            got.iter().all(|r| matches!(r, Evaluated::Ok { .. })),
+            "{got:?}"
+        );
+        let acc: Vec<f64> = got
+            .iter()
+            .map(|r| r.metric("body_acc_rms_mps2").unwrap())
+            .collect();
+        assert!(acc.windows(2).all(|w| w[0] != w[1]), "{acc:?}");
+        assert_eq!(format!("{got:?}"), format!("{:?}", check(&batch, 2)));
+    }
+
     #[test]
     fn one_model_on_two_threads_runs_in_pairs_and_on_kept_road_tables_the_same_bits() {
         let models = [model(&[])];
@@ -290,8 +334,8 @@ mod tests {
         assert_eq!(tables.len(), 4);
     }
 
-    /// Blocks of at most `LANES` scenarios, smaller where that leaves a thread idle or, while
-    /// the jobs are few, where that shares them out evenly over the threads.
+    /// Blocks of at most `LANES` (model, scenario) pairs, smaller where that leaves a thread
+    /// idle or, while the jobs are few, where that shares them out evenly over the threads.
     #[test]
     fn blocks_spread_the_jobs_evenly_over_the_threads() {
         let scenarios = vec![Scenario::default(); 12];
@@ -310,9 +354,12 @@ mod tests {
         assert_eq!(of(1, 12).block(3), 4);
         // One tuning point on four seeds and two threads: two blocks of two.
         assert_eq!(of(1, 4).block(2), 2);
-        // Many jobs: blocks of four.
+        // Many jobs: blocks of four, across models (40 points on one seed: ten blocks of
+        // four points, not forty runs alone).
         assert_eq!(of(40, 7).block(2), 4);
         assert_eq!(of(3, 5).block(1), 4);
+        assert_eq!(of(40, 1).block(2), 4);
+        assert_eq!(of(10, 3).block(2), 4);
         for threads in 1..=4 {
             for n in 1..=12 {
                 assert!(

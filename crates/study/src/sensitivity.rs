@@ -204,10 +204,58 @@ impl SensitivityPlan {
     /// from `roads` where it holds them (the seeds' roads are the same at every point unless
     /// a `road.KEY` parameter moves them).
     pub fn evaluate(&self, u: &[f64], roads: &RoadTables) -> PointResult {
+        let mut r = self.evaluate_points(std::slice::from_ref(&u.to_vec()), roads);
+        r.remove(0)
+    }
+
+    /// Runs several points (on the calling thread), each as [`SensitivityPlan::evaluate`]
+    /// does and with the same result: neighbouring points on the same roads make one batch,
+    /// so that their runs share lanes (points that move springs, dampers or masses have one
+    /// structure; each lane keeps its point's parameters).
+    pub fn evaluate_points(&self, us: &[Vec<f64>], roads: &RoadTables) -> Vec<PointResult> {
         let fail = |why: String| PointResult {
             values: vec![f64::NAN; self.metrics.len()],
             failed: Some(why),
         };
+        let mut out: Vec<Option<PointResult>> = us.iter().map(|_| None).collect();
+        // Runs of points `first..` on the same scenarios.
+        let mut models: Vec<Model> = Vec::new();
+        let mut first = 0;
+        let mut shared: Option<Vec<Scenario>> = None;
+        for (i, u) in us.iter().enumerate() {
+            let prepared = self.prepare(u);
+            let joins = matches!((&prepared, &shared), (Ok((_, sc)), Some(s)) if sc == s);
+            if !joins && let Some(scenarios) = shared.take() {
+                let results = self.run_points(&models, &scenarios, roads);
+                for (k, r) in results.into_iter().enumerate() {
+                    out[first + k] = Some(r);
+                }
+                models.clear();
+            }
+            match prepared {
+                Ok((model, scenarios)) => {
+                    if !joins {
+                        first = i;
+                        shared = Some(scenarios);
+                    }
+                    models.push(model);
+                }
+                Err(why) => out[i] = Some(fail(why)),
+            }
+        }
+        if let Some(scenarios) = shared {
+            let results = self.run_points(&models, &scenarios, roads);
+            for (k, r) in results.into_iter().enumerate() {
+                out[first + k] = Some(r);
+            }
+        }
+        out.into_iter()
+            .map(|r| r.expect("every point run or refused"))
+            .collect()
+    }
+
+    /// The model and the scenarios (one per seed) of the point at `u`.
+    fn prepare(&self, u: &[f64]) -> Result<(Model, Vec<Scenario>), String> {
         let (road_sets, model_sets): (Vec<String>, Vec<String>) = self
             .space
             .sets(u)
@@ -219,51 +267,69 @@ impl SensitivityPlan {
             .model_file
             .as_ref()
             .map(|(n, t)| (n.as_str(), t.as_str()));
-        let model = match Model::resolve(file, &sets) {
-            Ok(m) => m,
-            Err(e) => return fail(e.to_string()),
-        };
-        let scenarios: Result<Vec<Scenario>, String> = self
+        let model = Model::resolve(file, &sets).map_err(|e| e.to_string())?;
+        let scenarios = self
             .seeds
             .iter()
             .map(|&s| scenario(&self.road, &road_sets, s, self.speed_kmh, self.duration))
-            .collect();
-        let scenarios = match scenarios {
-            Ok(s) => s,
-            Err(e) => return fail(e),
+            .collect::<Result<Vec<Scenario>, String>>()?;
+        Ok((model, scenarios))
+    }
+
+    /// Each of `models` on every one of `scenarios` in the plan's mode, in one batch: each
+    /// point's metrics' means over the seeds, or why it failed.
+    fn run_points(
+        &self,
+        models: &[Model],
+        scenarios: &[Scenario],
+        roads: &RoadTables,
+    ) -> Vec<PointResult> {
+        let fail = |why: String| PointResult {
+            values: vec![f64::NAN; self.metrics.len()],
+            failed: Some(why),
         };
+        if scenarios.is_empty() {
+            return models
+                .iter()
+                .map(|_| fail("no road seed to run: give --seeds".into()))
+                .collect();
+        }
         let mode = Mode::parse(&self.mode).expect("checked by new");
         let batch = Batch {
-            models: std::slice::from_ref(&model),
-            scenarios: &scenarios,
+            models,
+            scenarios,
             modes: &[mode],
             allow_unstable: self.allow_unstable,
             roads: Some(roads),
         };
         let runs = match batch.evaluate(1) {
             Ok(r) => r,
-            Err(e) => return fail(e.to_string()),
+            Err(e) => return models.iter().map(|_| fail(e.to_string())).collect(),
         };
-        if let Some(why) = runs.iter().find_map(|r| match r {
-            Evaluated::Failed(why) => Some(why.clone()),
-            Evaluated::Ok { .. } => None,
-        }) {
-            return fail(why);
-        }
-        let values = self
-            .metrics
-            .iter()
-            .map(|m| {
-                runs.iter()
-                    .map(|r| r.metric(m).unwrap_or(f64::NAN))
-                    .sum::<f64>()
-                    / runs.len() as f64
+        runs.chunks(scenarios.len())
+            .map(|runs| {
+                if let Some(why) = runs.iter().find_map(|r| match r {
+                    Evaluated::Failed(why) => Some(why.clone()),
+                    Evaluated::Ok { .. } => None,
+                }) {
+                    return fail(why);
+                }
+                let values = self
+                    .metrics
+                    .iter()
+                    .map(|m| {
+                        runs.iter()
+                            .map(|r| r.metric(m).unwrap_or(f64::NAN))
+                            .sum::<f64>()
+                            / runs.len() as f64
+                    })
+                    .collect();
+                PointResult {
+                    values,
+                    failed: None,
+                }
             })
-            .collect();
-        PointResult {
-            values,
-            failed: None,
-        }
+            .collect()
     }
 
     /// The indices of metric `m` (index into the plan's metrics) from every point's result.

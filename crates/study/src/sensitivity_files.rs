@@ -97,6 +97,19 @@ struct MetricIndices<'a> {
     indices: &'a Indices,
 }
 
+/// Points per job of a study on `seeds` seeds with `points` points left on `threads`
+/// threads: the fewest whose runs fill whole groups of lanes (four points on one or three
+/// seeds, two on two, one on four), fewer where that would leave a thread without a job.
+fn points_per_job(seeds: usize, points: usize, threads: usize) -> usize {
+    let seeds = seeds.max(1);
+    let lanes = kangaroo_sim::lanes::LANES;
+    let gcd = (1..=lanes.min(seeds))
+        .rev()
+        .find(|&d| lanes.is_multiple_of(d) && seeds.is_multiple_of(d))
+        .unwrap_or(1);
+    (lanes / gcd).min(points.div_ceil(threads.max(1))).max(1)
+}
+
 /// Runs (or, with `resume`, continues) `plan` into `dir` on `threads` threads.
 pub fn run_sensitivity(
     plan: &SensitivityPlan,
@@ -165,21 +178,27 @@ pub fn run_sensitivity(
     let mut io_error = None;
     let rest = &points[resumed..];
     let roads = RoadTables::default();
+    // A job is a few neighbouring points, whose runs fill the lanes together.
+    let per_job = points_per_job(plan.seeds.len(), rest.len(), batch::thread_count(threads));
+    let jobs: Vec<&[Vec<f64>]> = rest.chunks(per_job).collect();
     batch::run_ordered(
-        rest.len(),
+        jobs.len(),
         None,
         threads,
-        |i| plan.evaluate(&rest[i], &roads),
-        |i, r| {
-            let row = row(plan, resumed + i, &rest[i], &r);
-            if let Err(e) = writeln!(w, "{row}").and_then(|_| w.flush()) {
-                io_error = Some(e);
-                return ControlFlow::Break(());
+        |j| plan.evaluate_points(jobs[j], &roads),
+        |j, done| {
+            for (k, r) in done.into_iter().enumerate() {
+                let i = j * per_job + k;
+                let row = row(plan, resumed + i, &rest[i], &r);
+                if let Err(e) = writeln!(w, "{row}").and_then(|_| w.flush()) {
+                    io_error = Some(e);
+                    return ControlFlow::Break(());
+                }
+                for _ in &plan.seeds {
+                    progress.run_done();
+                }
+                results.push(r);
             }
-            for _ in &plan.seeds {
-                progress.run_done();
-            }
-            results.push(r);
             ControlFlow::Continue(())
         },
     )
@@ -333,4 +352,22 @@ fn write_indices(
         writeln!(w)
     })
     .map_err(StudyError::writing(&path))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::points_per_job;
+
+    /// Jobs whose runs fill groups of four lanes, none of the threads left idle.
+    #[test]
+    fn jobs_fill_the_lanes_without_idling_a_thread() {
+        assert_eq!(points_per_job(1, 100, 2), 4);
+        assert_eq!(points_per_job(3, 100, 2), 4);
+        assert_eq!(points_per_job(2, 100, 2), 2);
+        assert_eq!(points_per_job(4, 100, 2), 1);
+        assert_eq!(points_per_job(6, 100, 2), 2);
+        assert_eq!(points_per_job(3, 5, 2), 3);
+        assert_eq!(points_per_job(1, 1, 8), 1);
+        assert_eq!(points_per_job(3, 0, 2), 1);
+    }
 }
