@@ -456,9 +456,7 @@ impl System {
         }
         e
     }
-}
 
-impl System {
     /// The system with each parameter mapped by `f`, in a fixed order (bodies, lines, tyre,
     /// stops, gravity).
     fn map_params<Q>(&self, f: &mut dyn FnMut(f64) -> Q) -> System<Q> {
@@ -484,6 +482,9 @@ impl System {
     /// the same parameters zero (a massless body stays massless), so that the two can be
     /// evaluated together in lanes ([`System::lanes`]).
     pub fn same_structure(&self, other: &System) -> bool {
+        if std::ptr::eq(self, other) || self == other {
+            return true;
+        }
         let zero = |v: f64| v == 0.0;
         self.map_params(&mut |v| zero(v)) == other.map_params(&mut |v| zero(v))
     }

@@ -1,12 +1,13 @@
 //! The Python extension module `kangaroo._kangaroo`, wrapped by the pure-Python package
-//! `kangaroo` (python/kangaroo): the model, one run, a road profile, comparisons, frequency
-//! responses, the reproduction and ensembles, with every
+//! `kangaroo` (python/kangaroo): the model, one run, many models' runs in lanes, a road
+//! profile, comparisons, frequency responses, the reproduction and ensembles, with every
 //! result as numpy arrays or the dicts the command line writes as JSON.
 #![warn(missing_docs)]
 
 mod compare;
 mod ensemble;
 mod errors;
+mod evaluate;
 mod interrupt;
 mod json;
 mod model;
@@ -32,6 +33,7 @@ fn _kangaroo(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(reproduce::reproduce, m)?)?;
     m.add_function(wrap_pyfunction!(ensemble::ensemble, m)?)?;
     m.add_function(wrap_pyfunction!(ensemble::merge, m)?)?;
+    m.add_function(wrap_pyfunction!(evaluate::evaluate, m)?)?;
     m.add("CHANNELS", kangaroo_sim::trajectory::COLUMNS.to_vec())?;
     m.add("MEASUREMENTS", py_controller::MEASUREMENTS.to_vec())?;
     m.add(

@@ -15,6 +15,9 @@ same numbers as the same run there.
   ``trajectory.csv`` name, ``summary`` (the content of ``summary.json``), ``to_pandas()``.
   ``controller=obj`` runs a controller written in Python: ``obj.update(t, measurements)``
   returns ``[f_foot, f_calf, f_thigh]`` [N] once per controller sample.
+- :func:`evaluate`: many models (the points of a parameter sweep) on the seeds of a road in
+  each mode, their run metrics as numpy arrays ``[model, seed, mode]``; runs of models of one
+  structure share SIMD lanes, each the run :func:`simulate` makes.
 - :func:`road`: a road profile as numpy arrays.
 - :func:`compare`: systems side by side on one road, as ``kangaroo compare``.
 - :func:`response`: the stepped-sine frequency response of systems, as ``kangaroo response``;
@@ -27,7 +30,7 @@ same numbers as the same run there.
 Errors are :class:`ModelError` (a ``ValueError``; attributes ``key``, ``value``, ``allowed``,
 ``suggestion``) and :class:`RunError` (a ``RuntimeError``; attribute ``t``). Ctrl-C stops a
 run within 0.1 s of simulated time (``STOP_CHECK_SAMPLES`` controller samples); in a batch
-(:func:`compare`, :func:`response`, :func:`reproduce`, :func:`ensemble`) it starts no further run
+(:func:`compare`, :func:`response`, :func:`reproduce`, :func:`ensemble`, :func:`evaluate`) it starts no further run
 and raises ``KeyboardInterrupt`` once the runs in flight are done (an interrupted study or
 reproduction resumes with ``resume=True``).
 """
@@ -65,6 +68,8 @@ __all__ = [
     "Result",
     "RunError",
     "ensemble",
+    "evaluate",
+    "Evaluation",
     "merge",
     "road",
     "simulate",
@@ -381,6 +386,98 @@ def ensemble(
         bool(resume),
         bool(allow_unstable),
     )
+
+
+class Evaluation:
+    """The runs of :func:`evaluate`: ``ev[name]`` is the metric ``name`` (as in ``summary.json``
+    ``metrics``) as an array of shape ``(models, seeds, modes)``, NaN where the run failed;
+    ``metrics`` lists the names, ``failed`` the failed runs as ``(model, seed, mode, why)``,
+    ``rhs_evaluations`` the right-hand sides of each run, ``seeds`` and ``modes`` the axes."""
+
+    def __init__(self, raw: Dict[str, Any], seeds: List[int], modes: List[str]):
+        shape = tuple(raw["shape"])
+        self._metrics = {k: np.asarray(v).reshape(shape) for k, v in raw["metrics"].items()}
+        self.shape = shape
+        self.seeds = seeds
+        self.modes = modes
+        self.failed = [tuple(f) for f in raw["failed"]]
+        self.rhs_evaluations = np.asarray(raw["rhs_evaluations"]).reshape(shape)
+        self.wall_time_s = float(raw["wall_time_s"])
+
+    @property
+    def metrics(self) -> List[str]:
+        """The metric names, in ``summary.json`` order."""
+        return list(self._metrics)
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        try:
+            return self._metrics[name]
+        except KeyError:
+            raise KeyError(
+                f"no metric {name!r}; the metrics are: {', '.join(self._metrics)}"
+            ) from None
+
+    def __contains__(self, name: object) -> bool:
+        return name in self._metrics
+
+    def to_pandas(self):
+        """One row per run: ``model``, ``seed``, ``mode`` and every metric (needs pandas)."""
+        import pandas as pd
+
+        m, s, k = np.meshgrid(
+            np.arange(self.shape[0]), self.seeds, self.modes, indexing="ij"
+        )
+        data = {"model": m.ravel(), "seed": s.ravel(), "mode": k.ravel()}
+        data.update({n: v.ravel() for n, v in self._metrics.items()})
+        return pd.DataFrame(data)
+
+    def __repr__(self) -> str:
+        return (
+            f"Evaluation({self.shape[0]} models × {len(self.seeds)} seeds × "
+            f"{len(self.modes)} modes, {len(self.failed)} failed)"
+        )
+
+
+def evaluate(
+    models: Sequence[Model],
+    road: str = "iso8608:class=C",
+    seeds: Sequence[int] = (1,),
+    speed_kmh: float = 60.0,
+    duration: float = 10.0,
+    modes: Union[str, Sequence[str]] = "passive",
+    threads: int = 0,
+    allow_unstable: bool = False,
+) -> Evaluation:
+    """Runs every model on every seed of ``road`` in every mode, as a design study does
+    (``kangaroo sensitivity``, ``kangaroo tune``): in parallel on ``threads`` threads (0: one
+    per core) and in SIMD lanes, the runs of models that differ in springs, dampers, masses,
+    tyre, stops, muscles or controller gains sharing them; each run's metrics are those of
+    :func:`simulate` on the same model, road, seed and mode. Nothing is recorded.
+
+    A model whose start is not an exact, stable equilibrium is refused run by run (its runs
+    are in ``failed``) unless ``allow_unstable``. Returns an :class:`Evaluation`; e.g.
+    ``ev["body_acc_wk_rms_mps2"].mean(axis=1)`` is each model's mean over the seeds in each
+    mode. The GIL is released; Ctrl-C raises ``KeyboardInterrupt`` after at most 16 models'
+    runs."""
+    models = list(models)
+    for i, m in enumerate(models):
+        if not isinstance(m, Model):
+            raise TypeError(f"models[{i}] is a {type(m).__name__}, not a kangaroo.Model")
+    if isinstance(modes, str):
+        modes = [m.strip() for m in modes.split(",")]
+    modes = list(modes)
+    seeds = [int(s) for s in seeds]
+    raw = _kangaroo.evaluate(
+        models,
+        road,
+        seeds,
+        float(speed_kmh),
+        float(duration),
+        modes,
+        int(threads),
+        bool(allow_unstable),
+    )
+    return Evaluation(raw, seeds, list(raw["modes"]))
 
 
 def merge(dirs: Sequence[PathLike], out: PathLike) -> int:
