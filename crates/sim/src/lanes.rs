@@ -1,5 +1,5 @@
-//! Runs in lanes: up to [`LANES`] independent runs of one leg integrated in lockstep, their
-//! plant right-hand sides evaluated together, one run per SIMD lane
+//! Runs in lanes: up to [`LANES`] independent runs of legs of one structure integrated in
+//! lockstep, their plant right-hand sides evaluated together, one run per SIMD lane
 //! ([`kangaroo_mechanics::Lanes`]).
 //!
 //! Each run keeps its own road, controller, muscles, events and metrics; at every controller
@@ -13,11 +13,12 @@
 //! geometry and stop law: [`System::same_structure`]) whatever their parameters (masses,
 //! inertias, springs, dampers, tyre, stops: each lane evaluates its own, [`System::lanes`]),
 //! the same solver and sample period, and a fixed-step solver (`rk4`); any other run is made
-//! alone by the scalar loop. Muscles, controllers, roads and events are each run's own. A group of three or four
-//! runs is evaluated in four lanes, a pair in two (one SSE2 register: four lanes cost two runs
-//! about what four do), a run without a partner alone by the scalar loop. Runs of different
-//! lengths, or that end early ([`LaneRun::start`]'s `done`), may share a group: it runs until
-//! its longest run ends, so a caller puts runs of like length together.
+//! alone by the scalar loop. Muscles, controllers, roads and events are each run's own. A
+//! group of three or four runs is evaluated in four lanes, a pair in two (one SSE2 register:
+//! four lanes cost two runs about what four do), a run without a partner alone by the scalar
+//! loop. Runs of different lengths, or that end early ([`LaneRun::start`]'s `done`), may
+//! share a group: it runs until its longest run ends, so a caller puts runs of like length
+//! together.
 
 use crate::error::{ModelError, RunError};
 use crate::integrator::{Integrator, Method, OdeSystem, SolverParams, Stats};

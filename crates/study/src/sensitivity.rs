@@ -341,3 +341,46 @@ impl SensitivityPlan {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Points run together are each the point run alone: points on other roads (a `road.`
+    /// parameter), of another structure (the stop law), whose runs fail (bumps the leg
+    /// cannot take), and points that share a batch.
+    #[test]
+    fn points_run_together_are_each_the_point_run_alone() {
+        let args = SensitivityArgs {
+            params: vec![
+                "leg.calf.stiffness=15000..30000".into(),
+                "leg.stops.law=linear,impact".into(),
+                "road.height=0.05..0.6".into(),
+            ],
+            metrics: vec!["body_acc_wk_rms_mps2".into(), "body_acc_rms_mps2".into()],
+            road: "bump:height=0.1".into(),
+            speed_kmh: 60.0,
+            duration: 1.5,
+            seeds: vec![1],
+            mode: "passive".into(),
+            method: "morris".into(),
+            samples: 3,
+            levels: 4,
+            design_seed: 5,
+            allow_unstable: false,
+        };
+        let sets = vec!["solver.step=0.001".to_string()];
+        let plan = SensitivityPlan::new(&args, None, &sets).unwrap();
+        let points = plan.points();
+        let roads = RoadTables::default();
+        let together = plan.evaluate_points(&points, &roads);
+        let alone: Vec<PointResult> = points.iter().map(|u| plan.evaluate(u, &roads)).collect();
+        assert_eq!(format!("{together:?}"), format!("{alone:?}"));
+        let failed = together.iter().filter(|r| r.failed.is_some()).count();
+        assert!(
+            failed > 0 && failed < points.len(),
+            "{failed} of {} failed",
+            points.len()
+        );
+    }
+}
