@@ -126,4 +126,27 @@ def ensemble(
     resume: bool = ...,
     allow_unstable: bool = ...,
 ) -> Dict[str, Any]: ...
+class Evaluation:
+    shape: Tuple[int, int, int]
+    seeds: List[int]
+    modes: List[str]
+    failed: List[Tuple[int, int, str, str]]
+    rhs_evaluations: npt.NDArray[np.uint64]
+    wall_time_s: float
+    @property
+    def metrics(self) -> List[str]: ...
+    def __getitem__(self, name: str) -> FloatArray: ...
+    def __contains__(self, name: object) -> bool: ...
+    def to_pandas(self) -> Any: ...
+
+def evaluate(
+    models: Sequence[Model],
+    road: str = ...,
+    seeds: Sequence[int] = ...,
+    speed_kmh: float = ...,
+    duration: float = ...,
+    modes: Union[str, Sequence[str]] = ...,
+    threads: int = ...,
+    allow_unstable: bool = ...,
+) -> Evaluation: ...
 def merge(dirs: Sequence[PathLike], out: PathLike) -> int: ...
