@@ -7,7 +7,7 @@
 use crate::errors::{bad_arg, from_model};
 use crate::interrupt::cancellable;
 use crate::model::Model;
-use crate::simulate::road_spec;
+use kangaroo_road::RoadSpec;
 use kangaroo_sim::lanes::RoadTables;
 use kangaroo_sim::{Mode, Scenario};
 use kangaroo_study::batch::Cancel;
@@ -16,15 +16,12 @@ use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
-/// Models handed to one batch between two checks for Ctrl-C.
-const MODELS_PER_CHECK: usize = 16;
-
 /// Runs every model on every seed in every mode; see `kangaroo.evaluate`
-/// (python/kangaroo/__init__.py). Returns a dict: `metrics` (name → flat array in
-/// `[model, seed, mode]` order, NaN where a run failed or has no such metric), `shape`, `modes`
-/// (their names),
-/// `failed` (`(model, seed, mode, why)` tuples), `rhs_evaluations` (flat array) and
-/// `wall_time_s`.
+/// (python/kangaroo/__init__.py). `seeds` `None` runs the road as given. Returns a dict:
+/// `metrics` (name → flat array in `[model, seed, mode]` order, NaN where a run failed or has
+/// no such metric), `shape`, `seeds` (the seed of each scenario, `None` for a road that is not
+/// random), `modes` (their names), `failed` (`(model, seed, mode, why)` index tuples),
+/// `rhs_evaluations` (flat array, 0 for a failed run) and `wall_time_s`.
 #[pyfunction]
 #[pyo3(signature = (models, road, seeds, speed_kmh, duration, modes, threads, allow_unstable))]
 #[allow(clippy::too_many_arguments)]
@@ -32,76 +29,87 @@ pub fn evaluate<'py>(
     py: Python<'py>,
     models: Vec<Model>,
     road: &str,
-    seeds: Vec<u64>,
+    seeds: Option<Vec<i128>>,
     speed_kmh: f64,
     duration: f64,
     modes: Vec<String>,
-    threads: usize,
+    threads: i64,
     allow_unstable: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
     if models.is_empty() {
         return Err(bad_arg(py, "models", "[]", "at least one kangaroo.Model"));
     }
-    if seeds.is_empty() {
-        return Err(bad_arg(py, "seeds", "[]", "at least one road seed"));
-    }
     if modes.is_empty() {
         return Err(bad_arg(py, "modes", "[]", "at least one mode name"));
     }
+    let threads = usize::try_from(threads)
+        .map_err(|_| bad_arg(py, "threads", threads, "0 (one per core) or more"))?;
     let modes = modes
         .iter()
         .map(|m| Mode::parse(m).map_err(|e| from_model(py, &e)))
         .collect::<PyResult<Vec<Mode>>>()?;
-    if seeds.len() > 1 && !road_spec(py, road, None)?.set_seed(1) {
-        return Err(bad_arg(
-            py,
-            "seeds",
-            format!("{seeds:?}"),
-            &format!("one seed: the road `{road}` is not random (or use an iso8608 road)"),
-        ));
-    }
-    let random = road_spec(py, road, None)?.set_seed(1);
-    let scenarios = seeds
-        .iter()
-        .map(|&s| {
-            Ok(Scenario {
-                road: road_spec(py, road, random.then_some(s))?,
-                speed_kmh,
-                duration,
-                record_every: Scenario::RECORD_START_ONLY,
+    let spec = RoadSpec::parse(road).map_err(|e| bad_arg(py, "road", road, &e.to_string()))?;
+    let random = spec.clone().set_seed(1);
+    let roads: Vec<(RoadSpec, Option<u64>)> = match seeds {
+        None => vec![(spec.clone(), spec.seed())],
+        Some(seeds) if seeds.is_empty() => {
+            return Err(bad_arg(
+                py,
+                "seeds",
+                "[]",
+                "at least one road seed, or None",
+            ));
+        }
+        Some(_) if !random => {
+            return Err(bad_arg(
+                py,
+                "seeds",
+                "a list",
+                &format!("None: the road `{road}` is not random (or use an iso8608 road)"),
+            ));
+        }
+        Some(seeds) => seeds
+            .into_iter()
+            .map(|s| {
+                let seed = u64::try_from(s)
+                    .map_err(|_| bad_arg(py, "seeds", s, "whole numbers from 0 to 2⁶⁴ − 1"))?;
+                let mut r = spec.clone();
+                r.set_seed(seed);
+                Ok((r, Some(seed)))
             })
+            .collect::<PyResult<_>>()?,
+    };
+    let scenarios: Vec<Scenario> = roads
+        .iter()
+        .map(|(road, _)| Scenario {
+            road: road.clone(),
+            speed_kmh,
+            duration,
+            record_every: Scenario::RECORD_START_ONLY,
         })
-        .collect::<PyResult<Vec<Scenario>>>()?;
+        .collect();
     let inner: Vec<kangaroo_sim::Model> = models.into_iter().map(|m| m.inner).collect();
-    for (i, m) in inner.iter().enumerate() {
+    for m in &inner {
         scenarios[0]
             .validate(m.control.sample_period)
-            .map_err(|e| bad_arg(py, "duration", duration, &format!("model {i}: {e}")))?;
+            .map_err(|e| from_model(py, &e))?;
     }
     let start = std::time::Instant::now();
     let cancel = Cancel::new();
     // Every model runs the same seeds' roads: each tabulated once (up to `RoadTables`'s bound).
-    let roads = RoadTables::default();
-    let runs = cancellable(py, &cancel, || {
-        let mut runs = Vec::new();
-        for chunk in inner.chunks(MODELS_PER_CHECK) {
-            if cancel.is_cancelled() {
-                break;
-            }
-            let batch = Batch {
-                models: chunk,
-                scenarios: &scenarios,
-                modes: &modes,
-                allow_unstable,
-                roads: Some(&roads),
-            };
-            runs.extend(batch.evaluate(threads)?);
-        }
-        Ok::<_, kangaroo_study::batch::PoolError>(runs)
-    })?
-    .map_err(|e| bad_arg(py, "threads", e.threads, &e.why))?;
+    let tables = RoadTables::default();
+    let batch = Batch {
+        models: &inner,
+        scenarios: &scenarios,
+        modes: &modes,
+        allow_unstable,
+        roads: Some(&tables),
+    };
+    let runs = cancellable(py, &cancel, || batch.evaluate_until(threads, &cancel))?
+        .map_err(|e| bad_arg(py, "threads", e.threads, &e.why))?
+        .ok_or_else(|| bad_arg(py, "evaluate", "interrupted", "a run to its end"))?;
     let wall = start.elapsed().as_secs_f64();
-    let shape = (inner.len(), seeds.len(), modes.len());
+    let shape = (inner.len(), scenarios.len(), modes.len());
     // The metric names of the first model's runs (known before any run, so there even when
     // every run failed), then any other run's.
     let stops = kangaroo_sim::run::stop_names(&inner[0]);
@@ -137,12 +145,13 @@ pub fn evaluate<'py>(
             } => rhs.push(*rhs_evaluations),
             Evaluated::Failed(why) => {
                 rhs.push(0);
-                failed.append((m, seeds[s], modes[o].name(), why.as_str()))?;
+                failed.append((m, s, o, why.as_str()))?;
             }
         }
     }
     out.set_item("metrics", metrics)?;
     out.set_item("shape", shape)?;
+    out.set_item("seeds", roads.iter().map(|r| r.1).collect::<Vec<_>>())?;
     out.set_item("modes", modes.iter().map(|m| m.name()).collect::<Vec<_>>())?;
     out.set_item("failed", failed)?;
     out.set_item("rhs_evaluations", PyArray1::from_vec(py, rhs))?;

@@ -57,10 +57,11 @@ def test_failed_runs_are_listed_and_nan():
     assert ev.shape == (2, 1, 1)
     failed = {f[0] for f in ev.failed}
     assert 0 in failed
+    assert ev.seeds == [None] and ev.modes == ["passive"]
     for model, seed, mode, why in ev.failed:
-        assert seed == 1 and mode == "passive" and why
-        assert np.isnan(ev["body_acc_rms_mps2"][model, 0, 0])
-        assert ev.rhs_evaluations[model, 0, 0] == 0
+        assert (seed, mode) == (0, 0) and why
+        assert np.isnan(ev["body_acc_rms_mps2"][model, seed, mode])
+        assert ev.rhs_evaluations[model, seed, mode] == 0
     if 1 not in failed:
         assert ev["body_acc_rms_mps2"][1, 0, 0] > 0
     # One road the leg takes: nothing fails.
@@ -76,8 +77,19 @@ def test_to_pandas_has_a_row_per_run():
     assert list(df.columns[:3]) == ["model", "seed", "mode"]
     row = df[(df.model == 1) & (df.seed == 4) & (df["mode"] == "fuzzy")]
     assert row["body_acc_wk_rms_mps2"].item() == ev["body_acc_wk_rms_mps2"][1, 1, 1]
+    assert list(ev) == ev.metrics and "stop_contact_s.theta1" in ev and "comfort_band" not in ev
     with pytest.raises(KeyError, match="no metric"):
         ev["body_acc"]
+
+
+def test_a_road_runs_as_given_without_seeds_and_the_same_model_twice_is_warned():
+    m = kangaroo.Model().set("solver.step", 0.001)
+    ev = kangaroo.evaluate([m], road="iso8608:class=D,seed=3", duration=0.3)
+    assert ev.seeds == [3]
+    again = kangaroo.evaluate([m], road="iso8608:class=D", seeds=np.array([3]), duration=0.3)
+    assert ev["body_acc_rms_mps2"][0, 0, 0] == again["body_acc_rms_mps2"][0, 0, 0]
+    with pytest.warns(UserWarning, match=r"models\[0\] is in the list more than once"):
+        kangaroo.evaluate([m, m], road="bump", duration=0.2)
 
 
 @pytest.mark.parametrize(
@@ -85,11 +97,15 @@ def test_to_pandas_has_a_row_per_run():
     [
         (dict(models=[]), "models"),
         (dict(seeds=[]), "seeds"),
+        (dict(seeds=[-1]), "seeds"),
         (dict(modes=[]), "modes"),
         (dict(modes="pdi"), "--mode"),
         (dict(road="bump:height=0.05", seeds=[1, 2]), "seeds"),
+        (dict(road="bump:height=0.05", seeds=[5]), "seeds"),
         (dict(road="iso8608:class=Z"), "road"),
-        (dict(duration=-1.0), "duration"),
+        (dict(duration=-1.0), "--duration"),
+        (dict(speed_kmh=-10.0), "--speed"),
+        (dict(threads=-1), "threads"),
     ],
 )
 def test_bad_input_names_the_argument(kwargs, key):
@@ -100,6 +116,20 @@ def test_bad_input_names_the_argument(kwargs, key):
     assert e.value.key == key
 
 
-def test_a_model_list_holds_models():
-    with pytest.raises(TypeError, match=r"models\[1\]"):
-        kangaroo.evaluate([kangaroo.Model(), "leg.body.mass=300"], duration=0.1)
+@pytest.mark.parametrize(
+    "kwargs, match",
+    [
+        (dict(models=[kangaroo.Model(), "leg.body.mass=300"]), r"models\[1\]"),
+        (dict(models=kangaroo.Model()), "give a list"),
+        (dict(seeds="12"), "the string"),
+        (dict(seeds=[1.7]), "whole numbers"),
+        (dict(modes=None), "modes is None"),
+        (dict(allow_unstable="no"), "True or False"),
+        (dict(threads=1.5), "integer"),
+    ],
+)
+def test_wrong_types_are_refused(kwargs, match):
+    args = dict(models=[kangaroo.Model()], duration=0.1)
+    args.update(kwargs)
+    with pytest.raises(TypeError, match=match):
+        kangaroo.evaluate(**args)

@@ -156,6 +156,14 @@ impl RoadSpec {
         }
     }
 
+    /// The seed of a random road (`None` for a road that is not random).
+    pub fn seed(&self) -> Option<u64> {
+        match &self.kind {
+            RoadKind::Iso8608(r) => Some(r.seed),
+            _ => None,
+        }
+    }
+
     /// Sets the seed of a random road; `false` (and no change) for a road that has none.
     pub fn set_seed(&mut self, seed: u64) -> bool {
         match &mut self.kind {

@@ -3,10 +3,11 @@
 //! in every mode, on the batch pool, in lanes, their metrics back in a fixed order. Nothing is
 //! recorded: the metrics accumulate inside each run.
 
-use crate::batch::{self, BlockRun, PoolError, RunFailure};
+use crate::batch::{self, BlockRun, Cancel, PoolError, RunFailure};
 use crate::metrics::RunMetrics;
 use kangaroo_sim::lanes::{LANES, RoadTables};
 use kangaroo_sim::{Mode, Model, RunOutput, Scenario, StartCheck};
+use std::ops::ControlFlow;
 
 /// The cross product of models, scenarios and modes to run.
 #[derive(Debug, Clone, Copy)]
@@ -76,6 +77,19 @@ impl Batch<'_> {
     /// springs, dampers or masses). Blocks of [`LANES`] pairs, smaller where that leaves a
     /// thread idle.
     pub fn evaluate(&self, threads: usize) -> Result<Vec<Evaluated>, PoolError> {
+        let never = Cancel::new();
+        Ok(self
+            .evaluate_until(threads, &never)?
+            .expect("a batch nobody cancels runs to its end"))
+    }
+
+    /// As [`Batch::evaluate`], starting no further job once `cancel` is set: `None` if it was
+    /// set before the last job was done (the jobs in flight finish, their results dropped).
+    pub fn evaluate_until(
+        &self,
+        threads: usize,
+        cancel: &Cancel,
+    ) -> Result<Option<Vec<Evaluated>>, PoolError> {
         let starts: Vec<Option<String>> = if self.allow_unstable {
             vec![None; self.models.len()]
         } else {
@@ -85,34 +99,51 @@ impl Batch<'_> {
         };
         let pairs = self.models.len() * self.scenarios.len();
         let block = self.block(threads);
-        let blocks = batch::run_collect(pairs.div_ceil(block), None, threads, |j| {
-            let mut out: Vec<Option<Evaluated>> = Vec::new();
-            let mut runs = Vec::new();
-            let mut at = Vec::new();
-            for pair in j * block..((j + 1) * block).min(pairs) {
-                let (point, s) = (pair / self.scenarios.len(), pair % self.scenarios.len());
-                for &mode in self.modes {
-                    if let Some(why) = &starts[point] {
-                        out.push(Some(Evaluated::Failed(why.clone())));
-                        continue;
+        let jobs = pairs.div_ceil(block);
+        let mut runs = Vec::with_capacity(self.len());
+        let mut done = 0;
+        batch::run_ordered(
+            jobs,
+            None,
+            threads,
+            |j| {
+                let mut out: Vec<Option<Evaluated>> = Vec::new();
+                let mut runs = Vec::new();
+                let mut at = Vec::new();
+                for pair in j * block..((j + 1) * block).min(pairs) {
+                    let (point, s) = (pair / self.scenarios.len(), pair % self.scenarios.len());
+                    for &mode in self.modes {
+                        if let Some(why) = &starts[point] {
+                            out.push(Some(Evaluated::Failed(why.clone())));
+                            continue;
+                        }
+                        at.push(out.len());
+                        out.push(None);
+                        runs.push(BlockRun {
+                            model: &self.models[point],
+                            scenario: &self.scenarios[s],
+                            mode,
+                        });
                     }
-                    at.push(out.len());
-                    out.push(None);
-                    runs.push(BlockRun {
-                        model: &self.models[point],
-                        scenario: &self.scenarios[s],
-                        mode,
-                    });
                 }
-            }
-            for (k, r) in at.into_iter().zip(batch::run_block(&runs, self.roads)) {
-                out[k] = Some(evaluated(r));
-            }
-            out.into_iter()
-                .map(|r| r.expect("every run evaluated or refused"))
-                .collect::<Vec<_>>()
-        })?;
-        Ok(blocks.into_iter().flatten().collect())
+                for (k, r) in at.into_iter().zip(batch::run_block(&runs, self.roads)) {
+                    out[k] = Some(evaluated(r));
+                }
+                out.into_iter()
+                    .map(|r| r.expect("every run evaluated or refused"))
+                    .collect::<Vec<_>>()
+            },
+            |_, block| {
+                runs.extend(block);
+                done += 1;
+                if cancel.is_cancelled() {
+                    ControlFlow::Break(())
+                } else {
+                    ControlFlow::Continue(())
+                }
+            },
+        )?;
+        Ok((done == jobs).then_some(runs))
     }
 
     /// (Model, scenario) pairs per job: [`LANES`], or fewer when there are fewer pairs than

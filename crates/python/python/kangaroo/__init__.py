@@ -37,7 +37,9 @@ reproduction resumes with ``resume=True``).
 
 from __future__ import annotations
 
+import operator
 import os
+import warnings
 from typing import Any, Dict, Iterator, List, Optional, Sequence, Union
 
 import numpy as np
@@ -389,30 +391,37 @@ def ensemble(
 
 
 class Evaluation:
-    """The runs of :func:`evaluate`: ``ev[name]`` is the metric ``name`` (as in ``summary.json``
-    ``metrics``) as an array of shape ``(models, seeds, modes)``, NaN where the run failed;
-    ``metrics`` lists the names, ``failed`` the failed runs as ``(model, seed, mode, why)``,
-    ``rhs_evaluations`` the right-hand sides of each run, ``seeds`` and ``modes`` the axes."""
+    """The runs of :func:`evaluate`. ``ev[name]`` is the run metric ``name`` as an array of
+    shape ``(models, seeds, modes)``, NaN where the run failed. The metrics are the study
+    commands' ``runs.csv`` columns (``kangaroo ensemble``): those of ``summary.json``
+    ``metrics``, each bump stop's contact time as ``stop_contact_s.<joint>``, and
+    ``muscle_saturated_fraction`` (the time share the muscles' commands were clipped, over the
+    muscles); ``metrics`` lists them, ``iter(ev)`` goes over them.
 
-    def __init__(self, raw: Dict[str, Any], seeds: List[int], modes: List[str]):
+    ``seeds`` and ``modes`` are the axes (a seed is ``None`` for a road that is not random);
+    ``failed`` lists the failed runs as ``(model, seed, mode, why)`` with *indices* into the
+    axes, so ``ev[name][m, s, k]`` is NaN for each; ``rhs_evaluations`` is each run's number of
+    right-hand-side evaluations (0 for a failed run); ``wall_time_s`` the batch's wall time."""
+
+    def __init__(self, raw: Dict[str, Any]):
         shape = tuple(raw["shape"])
         self._metrics = {k: np.asarray(v).reshape(shape) for k, v in raw["metrics"].items()}
         self.shape = shape
-        self.seeds = seeds
-        self.modes = modes
+        self.seeds: List[Optional[int]] = list(raw["seeds"])
+        self.modes: List[str] = list(raw["modes"])
         self.failed = [tuple(f) for f in raw["failed"]]
         self.rhs_evaluations = np.asarray(raw["rhs_evaluations"]).reshape(shape)
         self.wall_time_s = float(raw["wall_time_s"])
 
     @property
     def metrics(self) -> List[str]:
-        """The metric names, in ``summary.json`` order."""
+        """The metric names, in ``runs.csv`` column order."""
         return list(self._metrics)
 
     def __getitem__(self, name: str) -> np.ndarray:
         try:
             return self._metrics[name]
-        except KeyError:
+        except (KeyError, TypeError):
             raise KeyError(
                 f"no metric {name!r}; the metrics are: {', '.join(self._metrics)}"
             ) from None
@@ -420,14 +429,28 @@ class Evaluation:
     def __contains__(self, name: object) -> bool:
         return name in self._metrics
 
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._metrics)
+
+    def __len__(self) -> int:
+        return len(self._metrics)
+
     def to_pandas(self):
-        """One row per run: ``model``, ``seed``, ``mode`` and every metric (needs pandas)."""
+        """One row per run: ``model`` (its index), ``seed``, ``mode`` and every metric (needs
+        pandas)."""
         import pandas as pd
 
         m, s, k = np.meshgrid(
-            np.arange(self.shape[0]), self.seeds, self.modes, indexing="ij"
+            np.arange(self.shape[0]),
+            np.arange(self.shape[1]),
+            np.arange(self.shape[2]),
+            indexing="ij",
         )
-        data = {"model": m.ravel(), "seed": s.ravel(), "mode": k.ravel()}
+        data = {
+            "model": m.ravel(),
+            "seed": [self.seeds[i] for i in s.ravel()],
+            "mode": [self.modes[i] for i in k.ravel()],
+        }
         data.update({n: v.ravel() for n, v in self._metrics.items()})
         return pd.DataFrame(data)
 
@@ -441,7 +464,7 @@ class Evaluation:
 def evaluate(
     models: Sequence[Model],
     road: str = "iso8608:class=C",
-    seeds: Sequence[int] = (1,),
+    seeds: Optional[Sequence[int]] = None,
     speed_kmh: float = 60.0,
     duration: float = 10.0,
     modes: Union[str, Sequence[str]] = "passive",
@@ -452,21 +475,49 @@ def evaluate(
     (``kangaroo sensitivity``, ``kangaroo tune``): in parallel on ``threads`` threads (0: one
     per core) and in SIMD lanes, the runs of models that differ in springs, dampers, masses,
     tyre, stops, muscles or controller gains sharing them; each run's metrics are those of
-    :func:`simulate` on the same model, road, seed and mode. Nothing is recorded.
+    :func:`simulate` on the same model, road, seed, speed and mode (whose defaults differ:
+    ``simulate`` drives a flat road at 36 km/h for 5 s). Nothing is recorded.
 
-    A model whose start is not an exact, stable equilibrium is refused run by run (its runs
-    are in ``failed``) unless ``allow_unstable``. Returns an :class:`Evaluation`; e.g.
-    ``ev["body_acc_wk_rms_mps2"].mean(axis=1)`` is each model's mean over the seeds in each
-    mode. The GIL is released; Ctrl-C raises ``KeyboardInterrupt`` after at most 16 models'
-    runs."""
+    ``seeds``: the road seeds every model runs (a list, ``range`` or integer array), replacing
+    the seed of a random road; ``None`` runs the road as given (its own seed, or a road that is
+    not random). ``modes``: a list or a comma-separated string of ``MODES``.
+
+    ``Model.set`` changes a model in place, so build each point of a sweep from its own
+    ``Model()`` (or ``copy.copy(base)``); the same model object twice in ``models`` is
+    warned about. A model whose start is not an exact, stable equilibrium has its runs in
+    ``failed`` unless ``allow_unstable``. Returns an :class:`Evaluation`; e.g.
+    ``np.nanmean(ev["body_acc_wk_rms_mps2"], axis=1)`` is each model's mean over the seeds in
+    each mode. The GIL is released; Ctrl-C starts no further block of runs and raises
+    ``KeyboardInterrupt`` once the runs in flight are done."""
+    if isinstance(models, Model):
+        raise TypeError("models is one kangaroo.Model: give a list of them, e.g. [model]")
     models = list(models)
     for i, m in enumerate(models):
         if not isinstance(m, Model):
             raise TypeError(f"models[{i}] is a {type(m).__name__}, not a kangaroo.Model")
+    ids = [id(m) for m in models]
+    if len(set(ids)) < len(ids):
+        first = next(i for i, x in enumerate(ids) if ids.count(x) > 1)
+        warnings.warn(
+            f"models[{first}] is in the list more than once (the same object: Model.set changes "
+            "a model in place); its runs repeat. Build each point from its own Model() or "
+            "copy.copy(base).",
+            stacklevel=2,
+        )
     if isinstance(modes, str):
         modes = [m.strip() for m in modes.split(",")]
+    elif modes is None:
+        raise TypeError("modes is None: give a mode name, a comma-separated string or a list")
     modes = list(modes)
-    seeds = [int(s) for s in seeds]
+    if seeds is not None:
+        if isinstance(seeds, (str, bytes)):
+            raise TypeError(f"seeds is the string {seeds!r}: give a list of integers, e.g. [1, 2, 3]")
+        try:
+            seeds = [operator.index(s) for s in seeds]
+        except TypeError:
+            raise TypeError(f"seeds must be whole numbers, got {list(seeds)!r}") from None
+    if not isinstance(allow_unstable, (bool, np.bool_)):
+        raise TypeError(f"allow_unstable is a {type(allow_unstable).__name__}: give True or False")
     raw = _kangaroo.evaluate(
         models,
         road,
@@ -474,10 +525,10 @@ def evaluate(
         float(speed_kmh),
         float(duration),
         modes,
-        int(threads),
+        operator.index(threads),
         bool(allow_unstable),
     )
-    return Evaluation(raw, seeds, list(raw["modes"]))
+    return Evaluation(raw)
 
 
 def merge(dirs: Sequence[PathLike], out: PathLike) -> int:

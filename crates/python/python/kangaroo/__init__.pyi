@@ -128,21 +128,23 @@ def ensemble(
 ) -> Dict[str, Any]: ...
 class Evaluation:
     shape: Tuple[int, int, int]
-    seeds: List[int]
+    seeds: List[Optional[int]]
     modes: List[str]
-    failed: List[Tuple[int, int, str, str]]
+    failed: List[Tuple[int, int, int, str]]
     rhs_evaluations: npt.NDArray[np.uint64]
     wall_time_s: float
     @property
     def metrics(self) -> List[str]: ...
     def __getitem__(self, name: str) -> FloatArray: ...
     def __contains__(self, name: object) -> bool: ...
+    def __iter__(self) -> Iterator[str]: ...
+    def __len__(self) -> int: ...
     def to_pandas(self) -> Any: ...
 
 def evaluate(
     models: Sequence[Model],
     road: str = ...,
-    seeds: Sequence[int] = ...,
+    seeds: Optional[Sequence[int]] = ...,
     speed_kmh: float = ...,
     duration: float = ...,
     modes: Union[str, Sequence[str]] = ...,
