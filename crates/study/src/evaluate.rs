@@ -341,6 +341,30 @@ mod tests {
         assert_eq!(format!("{got:?}"), format!("{:?}", check(&batch, 2)));
     }
 
+    /// A cancelled batch starts no further job and says so; an uncancelled one runs to its end.
+    #[test]
+    fn a_cancelled_batch_stops_between_jobs() {
+        let models = [model(&[])];
+        let scenarios: Vec<Scenario> = (1..=8)
+            .map(|seed| scenario(&format!("iso8608:class=C,seed={seed}"), 0.2))
+            .collect();
+        let batch = Batch {
+            models: &models,
+            scenarios: &scenarios,
+            modes: &[Mode::Passive],
+            allow_unstable: true,
+            roads: None,
+        };
+        let cancel = Cancel::new();
+        cancel.cancel();
+        assert_eq!(batch.evaluate_until(1, &cancel).unwrap(), None);
+        let all = batch.evaluate_until(1, &Cancel::new()).unwrap().unwrap();
+        assert_eq!(
+            format!("{all:?}"),
+            format!("{:?}", batch.evaluate(1).unwrap())
+        );
+    }
+
     #[test]
     fn one_model_on_two_threads_runs_in_pairs_and_on_kept_road_tables_the_same_bits() {
         let models = [model(&[])];
