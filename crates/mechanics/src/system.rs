@@ -145,9 +145,9 @@ pub struct Workspace<T: Real = f64> {
 }
 
 impl<T: Real> Workspace<T> {
-    /// Copies lane `from` of this workspace into lane `to` of `dst` (of the same system): every
-    /// result and the loop-closure history, so that `dst` evaluates that lane on as this
-    /// workspace would. Between `f64` and [`crate::Lanes`] workspaces either way.
+    /// Copies lane `from` of this workspace into lane `to` of `dst` (of a system of the same
+    /// structure): every result and the loop-closure history, so that `dst` evaluates that
+    /// lane on as this workspace would. Between `f64` and [`crate::Lanes`] workspaces either way.
     pub fn copy_lane<U: Real>(&self, from: usize, dst: &mut Workspace<U>, to: usize) {
         self.copy_lane_results(from, dst, to);
         let c = |x: T, y: &mut U| y.set_lane(to, x.lane(from));

@@ -49,7 +49,7 @@ pub fn evaluate<'py>(
         .map(|m| Mode::parse(m).map_err(|e| from_model(py, &e)))
         .collect::<PyResult<Vec<Mode>>>()?;
     let spec = RoadSpec::parse(road).map_err(|e| bad_arg(py, "road", road, &e.to_string()))?;
-    let random = spec.clone().set_seed(1);
+    let random = spec.seed().is_some();
     let roads: Vec<(RoadSpec, Option<u64>)> = match seeds {
         None => vec![(spec.clone(), spec.seed())],
         Some(seeds) if seeds.is_empty() => {
@@ -107,7 +107,7 @@ pub fn evaluate<'py>(
     };
     let runs = cancellable(py, &cancel, || batch.evaluate_until(threads, &cancel))?
         .map_err(|e| bad_arg(py, "threads", e.threads, &e.why))?
-        .ok_or_else(|| bad_arg(py, "evaluate", "interrupted", "a run to its end"))?;
+        .ok_or_else(|| crate::errors::runtime("the batch was stopped before its end"))?;
     let wall = start.elapsed().as_secs_f64();
     let shape = (inner.len(), scenarios.len(), modes.len());
     // The metric names of the first model's runs (known before any run, so there even when

@@ -213,45 +213,31 @@ impl SensitivityPlan {
     /// so that their runs share lanes (points that move springs, dampers or masses have one
     /// structure; each lane keeps its point's parameters).
     pub fn evaluate_points(&self, us: &[Vec<f64>], roads: &RoadTables) -> Vec<PointResult> {
-        let fail = |why: String| PointResult {
-            values: vec![f64::NAN; self.metrics.len()],
-            failed: Some(why),
+        type Prepared = Result<(Model, Vec<Scenario>), String>;
+        let prepared: Vec<Prepared> = us.iter().map(|u| self.prepare(u)).collect();
+        // Neighbouring points on the same roads, one batch; a refused point alone.
+        let same_roads = |a: &Prepared, b: &Prepared| match (a, b) {
+            (Ok((_, x)), Ok((_, y))) => x == y,
+            _ => false,
         };
-        let mut out: Vec<Option<PointResult>> = us.iter().map(|_| None).collect();
-        // Runs of points `first..` on the same scenarios.
-        let mut models: Vec<Model> = Vec::new();
-        let mut first = 0;
-        let mut shared: Option<Vec<Scenario>> = None;
-        for (i, u) in us.iter().enumerate() {
-            let prepared = self.prepare(u);
-            let joins = matches!((&prepared, &shared), (Ok((_, sc)), Some(s)) if sc == s);
-            if !joins && let Some(scenarios) = shared.take() {
-                let results = self.run_points(&models, &scenarios, roads);
-                for (k, r) in results.into_iter().enumerate() {
-                    out[first + k] = Some(r);
+        let mut out = Vec::with_capacity(us.len());
+        for group in prepared.chunk_by(same_roads) {
+            match &group[0] {
+                Err(why) => out.push(PointResult {
+                    values: vec![f64::NAN; self.metrics.len()],
+                    failed: Some(why.clone()),
+                }),
+                Ok((_, scenarios)) => {
+                    let models: Vec<Model> = group
+                        .iter()
+                        .flatten()
+                        .map(|(model, _)| model.clone())
+                        .collect();
+                    out.extend(self.run_points(&models, scenarios, roads));
                 }
-                models.clear();
-            }
-            match prepared {
-                Ok((model, scenarios)) => {
-                    if !joins {
-                        first = i;
-                        shared = Some(scenarios);
-                    }
-                    models.push(model);
-                }
-                Err(why) => out[i] = Some(fail(why)),
             }
         }
-        if let Some(scenarios) = shared {
-            let results = self.run_points(&models, &scenarios, roads);
-            for (k, r) in results.into_iter().enumerate() {
-                out[first + k] = Some(r);
-            }
-        }
-        out.into_iter()
-            .map(|r| r.expect("every point run or refused"))
-            .collect()
+        out
     }
 
     /// The model and the scenarios (one per seed) of the point at `u`.
