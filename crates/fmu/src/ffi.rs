@@ -1,19 +1,84 @@
 //! What the FMI 3.0 and 2.0 C layers share: the instance behind the host's pointer, its logger,
 //! and calls that catch panics, so that no failure unwinds into or aborts the host.
+//!
+//! The host's instance pointer is not an address but an id into a registry of live instances.
+//! Ids count up from 1 and are never reused, so a call on a freed or never-made instance is
+//! recognised without touching freed memory: it returns an error and logs nothing (the freed
+//! instance's logger may be gone with it), and a second free is ignored. A misused host can
+//! get an error from this library, never a crash.
 
 use crate::instance::{FmuError, Instance, State};
+use std::collections::BTreeMap;
 use std::ffi::{CStr, c_char, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::sync::{Mutex, MutexGuard};
 
 /// Logs one error message through the host's callback.
 pub(crate) type LogFn = Box<dyn Fn(&str)>;
 
-/// What the host's instance pointer points to.
+/// What the host's instance pointer stands for.
 pub(crate) struct Handle {
     /// The instance.
     pub inst: Instance,
     /// The host's logger.
     pub log: LogFn,
+}
+
+/// A live instance in the registry: idle, or lent to the call that runs on it now.
+enum Slot {
+    /// Waiting for the host's next call.
+    Idle(Box<Handle>),
+    /// Taken by a call in progress (another call on the same instance meanwhile is the host's
+    /// error, answered as such).
+    Busy,
+}
+
+// SAFETY: a handle holds the host's logger environment and callback, which the FMI standard
+// lets the host call from any thread as long as calls on one instance are serialised; the
+// registry hands a handle to one call at a time (`Slot::Busy` meanwhile).
+unsafe impl Send for Slot {}
+
+/// The live instances by id, and the next id to give.
+struct Registry {
+    next: usize,
+    live: BTreeMap<usize, Slot>,
+}
+
+static REGISTRY: Mutex<Registry> = Mutex::new(Registry {
+    next: 1,
+    live: BTreeMap::new(),
+});
+
+/// The registry, whether or not a panic elsewhere poisoned its lock (its map stays consistent:
+/// every change is one insert or remove).
+fn registry() -> MutexGuard<'static, Registry> {
+    REGISTRY.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+/// Runs `f` on the handle behind the host's pointer `ptr`, or returns `None` when `ptr` is no
+/// live instance (null, freed, never made, or busy in another call).
+pub(crate) fn with_handle<R>(ptr: *mut c_void, f: impl FnOnce(&mut Handle) -> R) -> Option<R> {
+    let id = ptr.addr();
+    let mut h = {
+        let mut reg = registry();
+        let Some(slot) = reg.live.get_mut(&id) else {
+            return None;
+        };
+        match std::mem::replace(slot, Slot::Busy) {
+            Slot::Idle(h) => h,
+            Slot::Busy => return None,
+        }
+    };
+    let r = catch_unwind(AssertUnwindSafe(|| f(&mut h)));
+    let mut reg = registry();
+    // A free during the call (the host's error) removed the slot: the handle goes now.
+    if let Some(slot) = reg.live.get_mut(&id) {
+        *slot = Slot::Idle(h);
+    } else {
+        drop(reg);
+        let _ = catch_unwind(AssertUnwindSafe(move || drop(h)));
+    }
+    r.ok()
 }
 
 /// The text of a panic's payload.
@@ -37,43 +102,39 @@ pub(crate) unsafe fn c_str(p: *const c_char, what: &str) -> Result<String, FmuEr
     Ok(s.to_string_lossy().into_owned())
 }
 
-/// Runs `f` on the instance behind `ptr`; `false` when it failed (the message is logged) or
-/// panicked (the instance then refuses every call but reset and free). `what` names the FMI
-/// function in the message.
-///
-/// # Safety
-/// `ptr` is null or a pointer returned by this library's instantiate function, not yet freed.
-pub(crate) unsafe fn call(
+/// Runs `f` on the instance behind `ptr`; `false` when it failed (the message is logged),
+/// panicked (the instance then refuses every call but reset and free) or `ptr` is no live
+/// instance (nothing is logged: there is no logger to trust). `what` names the FMI function in
+/// the message.
+pub(crate) fn call(
     ptr: *mut c_void,
     what: &str,
     f: impl FnOnce(&mut Instance) -> Result<(), FmuError>,
 ) -> bool {
-    if ptr.is_null() {
-        return false;
-    }
-    // SAFETY: the caller guarantees a live handle; FMI calls on one instance are serialised.
-    let h = unsafe { &mut *ptr.cast::<Handle>() };
-    if h.inst.state == State::Error {
-        (h.log)(&format!(
-            "{what}: the instance failed earlier; only reset and free are allowed"
-        ));
-        return false;
-    }
-    match catch_unwind(AssertUnwindSafe(|| f(&mut h.inst))) {
-        Ok(Ok(())) => true,
-        Ok(Err(e)) => {
-            (h.log)(&format!("{what}: {e}"));
-            false
-        }
-        Err(p) => {
-            h.inst.state = State::Error;
+    with_handle(ptr, |h| {
+        if h.inst.state == State::Error {
             (h.log)(&format!(
-                "{what}: internal error: {}",
-                panic_text(p.as_ref())
+                "{what}: the instance failed earlier; only reset and free are allowed"
             ));
-            false
+            return false;
         }
-    }
+        match catch_unwind(AssertUnwindSafe(|| f(&mut h.inst))) {
+            Ok(Ok(())) => true,
+            Ok(Err(e)) => {
+                (h.log)(&format!("{what}: {e}"));
+                false
+            }
+            Err(p) => {
+                h.inst.state = State::Error;
+                (h.log)(&format!(
+                    "{what}: internal error: {}",
+                    panic_text(p.as_ref())
+                ));
+                false
+            }
+        }
+    })
+    .unwrap_or(false)
 }
 
 fn check_counts(
@@ -150,7 +211,14 @@ pub(crate) fn instantiate(
         Instance::new(std::path::Path::new(&dir), &token?)
     }));
     match made {
-        Ok(Ok(inst)) => Box::into_raw(Box::new(Handle { inst, log })).cast(),
+        Ok(Ok(inst)) => {
+            let mut reg = registry();
+            let id = reg.next;
+            reg.next += 1;
+            reg.live
+                .insert(id, Slot::Idle(Box::new(Handle { inst, log })));
+            std::ptr::without_provenance_mut(id)
+        }
         Ok(Err(e)) => {
             log(&format!("instantiate: {e}"));
             std::ptr::null_mut()
@@ -165,14 +233,11 @@ pub(crate) fn instantiate(
     }
 }
 
-/// Frees an instance made by [`instantiate`].
-///
-/// # Safety
-/// `ptr` is null or a live pointer from [`instantiate`], not used afterwards.
-pub(crate) unsafe fn free(ptr: *mut c_void) {
-    if !ptr.is_null() {
-        // SAFETY: the caller guarantees ownership is handed back once.
-        let h = unsafe { Box::from_raw(ptr.cast::<Handle>()) };
+/// Frees an instance made by [`instantiate`]; a pointer that is no live instance (null, freed
+/// already, never made) is ignored.
+pub(crate) fn free(ptr: *mut c_void) {
+    let slot = registry().live.remove(&ptr.addr());
+    if let Some(Slot::Idle(h)) = slot {
         let _ = catch_unwind(AssertUnwindSafe(move || drop(h)));
     }
 }

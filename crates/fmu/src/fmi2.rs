@@ -6,7 +6,7 @@
 // Every function's safety contract is the FMI 2.0 standard's: the host passes the pointers and
 // array lengths it describes, and calls one instance from one thread at a time.
 
-use crate::ffi::{self, Handle, c_str, call, pairs, pairs_mut};
+use crate::ffi::{self, c_str, call, pairs, pairs_mut, with_handle};
 use crate::instance::{FmuError, Instance, State};
 use std::ffi::{CString, c_char, c_void};
 
@@ -85,7 +85,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     _n: usize,
     _categories: *const *const c_char,
 ) -> Status {
-    status(!c.is_null())
+    status(with_handle(c, |_| ()).is_some())
 }
 
 /// `fmi2Instantiate` of the FMI 2.0 standard (co-simulation only).
@@ -118,7 +118,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
 /// `fmi2FreeInstance` of the FMI 2.0 standard.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2FreeInstance(c: *mut c_void) {
-    unsafe { ffi::free(c) }
+    ffi::free(c)
 }
 
 /// `fmi2SetupExperiment` of the FMI 2.0 standard.
@@ -131,45 +131,39 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     _stop_time_defined: i32,
     _stop_time: f64,
 ) -> Status {
-    status(unsafe { call(c, "fmi2SetupExperiment", |i| i.setup(start_time)) })
+    status(call(c, "fmi2SetupExperiment", |i| i.setup(start_time)))
 }
 
 /// `fmi2EnterInitializationMode` of the FMI 2.0 standard.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: *mut c_void) -> Status {
-    status(unsafe {
-        call(c, "fmi2EnterInitializationMode", |i| {
-            i.enter_initialization(i.start_time())
-        })
-    })
+    status(call(c, "fmi2EnterInitializationMode", |i| {
+        i.enter_initialization(i.start_time())
+    }))
 }
 
 /// `fmi2ExitInitializationMode` of the FMI 2.0 standard.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: *mut c_void) -> Status {
-    status(unsafe { call(c, "fmi2ExitInitializationMode", |i| i.exit_initialization()) })
+    status(call(c, "fmi2ExitInitializationMode", |i| {
+        i.exit_initialization()
+    }))
 }
 
 /// `fmi2Terminate` of the FMI 2.0 standard.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2Terminate(c: *mut c_void) -> Status {
-    status(unsafe { call(c, "fmi2Terminate", |i| i.terminate()) })
+    status(call(c, "fmi2Terminate", |i| i.terminate()))
 }
 
 /// `fmi2Reset` of the FMI 2.0 standard.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2Reset(c: *mut c_void) -> Status {
-    if c.is_null() {
-        return ERROR;
-    }
-    // SAFETY: a live handle, per the standard.
-    unsafe { (*c.cast::<Handle>()).inst.state = State::Instantiated };
-    status(unsafe {
-        call(c, "fmi2Reset", |i| {
-            i.reset();
-            Ok(())
-        })
-    })
+    let reset = with_handle(c, |h| {
+        h.inst.state = State::Instantiated;
+        h.inst.reset();
+    });
+    status(reset.is_some())
 }
 
 /// A getter over arrays, through `f(instance, vr) -> value`.
@@ -237,11 +231,9 @@ macro_rules! unsupported {
         #[doc = concat!("`", stringify!($name), "` of the FMI 2.0 standard: not supported.")]
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $name(c: *mut c_void, $(_: $arg),*) -> Status {
-            unsafe {
-                call(c, stringify!($name), |_| Err(FmuError(
-                    "not supported: this FMU is co-simulation only, with Real variables, Boolean stop-contact outputs and the Integer actuation".into()
-                )))
-            };
+            call(c, stringify!($name), |_| Err(FmuError(
+                "not supported: this FMU is co-simulation only, with Real variables, Boolean stop-contact outputs and the Integer actuation".into()
+            )));
             ERROR
         }
     )*};
@@ -279,25 +271,26 @@ unsupported! {
 /// `fmi2DoStep` of the FMI 2.0 standard.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2DoStep(c: *mut c_void, t: f64, h: f64, _no_set_prior: i32) -> Status {
-    status(unsafe {
-        call(c, "fmi2DoStep", |i| {
-            let r = i.do_step(t, h);
-            if r.is_err() {
-                i.state = State::Error;
-            }
-            r
-        })
-    })
+    status(call(c, "fmi2DoStep", |i| {
+        let r = i.do_step(t, h);
+        if r.is_err() {
+            i.state = State::Error;
+        }
+        r
+    }))
 }
 
 /// `fmi2GetRealStatus` of the FMI 2.0 standard: `fmi2LastSuccessfulTime`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetRealStatus(c: *mut c_void, kind: i32, value: *mut f64) -> Status {
-    if c.is_null() || value.is_null() || kind != LAST_SUCCESSFUL_TIME {
+    if value.is_null() || kind != LAST_SUCCESSFUL_TIME {
         return ERROR;
     }
-    // SAFETY: a live handle and an out-argument, per the standard.
-    unsafe { *value = (*c.cast::<Handle>()).inst.time() };
+    let Some(time) = with_handle(c, |h| h.inst.time()) else {
+        return ERROR;
+    };
+    // SAFETY: an out-argument, per the standard.
+    unsafe { *value = time };
     OK
 }
 
@@ -308,10 +301,13 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     kind: i32,
     value: *mut i32,
 ) -> Status {
-    if c.is_null() || value.is_null() || kind != TERMINATED {
+    if value.is_null() || kind != TERMINATED {
         return ERROR;
     }
-    // SAFETY: a live handle and an out-argument, per the standard.
-    unsafe { *value = i32::from((*c.cast::<Handle>()).inst.state == State::Error) };
+    let Some(failed) = with_handle(c, |h| h.inst.state == State::Error) else {
+        return ERROR;
+    };
+    // SAFETY: an out-argument, per the standard.
+    unsafe { *value = i32::from(failed) };
     OK
 }

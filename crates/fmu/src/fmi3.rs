@@ -6,7 +6,7 @@
 // Every function's safety contract is the FMI 3.0 standard's: the host passes the pointers and
 // array lengths it describes, and calls one instance from one thread at a time.
 
-use crate::ffi::{self, Handle, c_str, call, pairs, pairs_mut};
+use crate::ffi::{self, c_str, call, pairs, pairs_mut, with_handle};
 use crate::instance::{FmuError, Instance, State};
 use std::ffi::{CString, c_char, c_void};
 
@@ -48,7 +48,7 @@ pub unsafe extern "C" fn fmi3SetDebugLogging(
     _n: usize,
     _categories: *const *const c_char,
 ) -> Status {
-    status(!instance.is_null())
+    status(with_handle(instance, |_| ()).is_some())
 }
 
 /// `fmi3InstantiateCoSimulation` of the FMI 3.0 standard.
@@ -114,7 +114,7 @@ pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
 /// `fmi3FreeInstance` of the FMI 3.0 standard.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3FreeInstance(instance: *mut c_void) {
-    unsafe { ffi::free(instance) }
+    ffi::free(instance)
 }
 
 /// `fmi3EnterInitializationMode` of the FMI 3.0 standard.
@@ -127,44 +127,33 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
     _stop_time_defined: bool,
     _stop_time: f64,
 ) -> Status {
-    status(unsafe {
-        call(instance, "fmi3EnterInitializationMode", |i| {
-            i.enter_initialization(start_time)
-        })
-    })
+    status(call(instance, "fmi3EnterInitializationMode", |i| {
+        i.enter_initialization(start_time)
+    }))
 }
 
 /// `fmi3ExitInitializationMode` of the FMI 3.0 standard.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: *mut c_void) -> Status {
-    status(unsafe {
-        call(instance, "fmi3ExitInitializationMode", |i| {
-            i.exit_initialization()
-        })
-    })
+    status(call(instance, "fmi3ExitInitializationMode", |i| {
+        i.exit_initialization()
+    }))
 }
 
 /// `fmi3Terminate` of the FMI 3.0 standard.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3Terminate(instance: *mut c_void) -> Status {
-    status(unsafe { call(instance, "fmi3Terminate", |i| i.terminate()) })
+    status(call(instance, "fmi3Terminate", |i| i.terminate()))
 }
 
 /// `fmi3Reset` of the FMI 3.0 standard.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3Reset(instance: *mut c_void) -> Status {
-    if instance.is_null() {
-        return ERROR;
-    }
-    // SAFETY: a live handle, per the standard.
-    let h = unsafe { &mut *instance.cast::<Handle>() };
-    h.inst.state = State::Instantiated;
-    status(unsafe {
-        call(instance, "fmi3Reset", |i| {
-            i.reset();
-            Ok(())
-        })
-    })
+    let reset = with_handle(instance, |h| {
+        h.inst.state = State::Instantiated;
+        h.inst.reset();
+    });
+    status(reset.is_some())
 }
 
 /// A getter of one type over arrays, through `f(instance, vr) -> value`.
@@ -229,11 +218,9 @@ macro_rules! unsupported {
         #[doc = concat!("`", stringify!($name), "` of the FMI 3.0 standard.")]
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $name(instance: *mut c_void, $(_: $arg),*) -> Status {
-            unsafe {
-                call(instance, stringify!($name), |_| Err(FmuError(
-                    "not supported: this FMU is co-simulation only, with Float64 variables, Boolean stop-contact outputs and the Int64 actuation".into()
-                )))
-            };
+            call(instance, stringify!($name), |_| Err(FmuError(
+                "not supported: this FMU is co-simulation only, with Float64 variables, Boolean stop-contact outputs and the Int64 actuation".into()
+            )));
             ERROR
         }
     )*};
@@ -314,17 +301,15 @@ pub unsafe extern "C" fn fmi3DoStep(
     last_successful_time: *mut f64,
 ) -> Status {
     let mut reached = current;
-    let ok = unsafe {
-        call(instance, "fmi3DoStep", |i| {
-            let r = i.do_step(current, step);
-            if r.is_err() {
-                i.state = State::Error;
-            } else {
-                reached = current + step;
-            }
-            r
-        })
-    };
+    let ok = call(instance, "fmi3DoStep", |i| {
+        let r = i.do_step(current, step);
+        if r.is_err() {
+            i.state = State::Error;
+        } else {
+            reached = current + step;
+        }
+        r
+    });
     // SAFETY: out-arguments from the host, each null or valid.
     unsafe {
         for (p, v) in [
