@@ -6,6 +6,7 @@ the shared library beside itself)."""
 
 import os
 import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -172,3 +173,27 @@ def test_python_pid_around_the_fmu_matches_pid_mode(work):
         print(f"PID around the FMU, {name}: max relative difference {rel:.3e} (t = {when} s), after 0.1 s {later:.3e}")
         assert rel < min(1e-5, w_h**2 / 2), f"{name}: {rel:.3e}"
         assert later < 1e-6, f"{name} after 0.1 s: {later:.3e}"
+
+
+@pytest.mark.parametrize("fmi", ["3", "2"])
+def test_every_call_after_free_instance_is_an_error_and_the_host_survives(work, fmi):
+    """Regression: a doStep, a getter or a second free after freeInstance crashed the host."""
+    script = Path(__file__).with_name("after_free.py")
+    p = subprocess.run(
+        [sys.executable, str(script), str(export(work, fmi)), fmi], capture_output=True, text=True, timeout=120
+    )
+    print(p.stdout)
+    assert p.returncode == 0, f"exit {p.returncode} (a negative code is the signal that killed the host):\n{p.stdout}\n{p.stderr}"
+    assert "host survived" in p.stdout
+    assert p.stdout.count(": error status") == 11
+
+
+def test_an_unbounded_step_is_refused_at_export(work):
+    """Regression: the FMU's doStep(0, 1e-3) with solver.step = 1e-300 never returned."""
+    out = work / "unbounded.fmu"
+    p = subprocess.run(
+        [str(cli()), "--set", "solver.step=1e-300", "fmu", "--out", str(out)],
+        capture_output=True, text=True, timeout=60,
+    )
+    assert p.returncode == 2 and "solver.step" in p.stderr, p.stderr
+    assert not out.exists()
