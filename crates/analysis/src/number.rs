@@ -32,6 +32,21 @@ pub fn number(x: f64) -> String {
     }
 }
 
+/// Longest number an error message writes out in plain digits; a longer one (`1e308` is 309
+/// digits, `1e-300` 302) is written in exponent form.
+const LONGEST_PLAIN: usize = 24;
+
+/// A value as an error message shows it: as given (`0.0001`, `18446744073709551615`, `abc`),
+/// except a number too long to read in plain digits, which is written in exponent form with
+/// all its digits (`1e308`, not 309 digits).
+pub fn in_message(value: impl std::fmt::Display) -> String {
+    let text = value.to_string();
+    match text.parse::<f64>() {
+        Ok(x) if text.len() > LONGEST_PLAIN && x.is_finite() => format!("{x:e}"),
+        _ => text,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -49,5 +64,19 @@ mod tests {
         assert_eq!(number(-0.0), "0");
         assert_eq!(number(0.009000000000000001), "0.009");
         assert_eq!(number(2.5e20), "2.5e20");
+    }
+
+    #[test]
+    fn messages_write_huge_and_tiny_numbers_in_exponent_form_and_the_rest_as_given() {
+        assert_eq!(in_message(1e308), "1e308");
+        assert_eq!(in_message(-1e-300), "-1e-300");
+        assert_eq!(
+            in_message(1.2345678901234567e-200),
+            "1.2345678901234567e-200"
+        );
+        assert_eq!(in_message(0.0001), "0.0001");
+        assert_eq!(in_message(u64::MAX), "18446744073709551615");
+        assert_eq!(in_message("3bar"), "3bar");
+        assert_eq!(in_message(f64::NAN), "NaN");
     }
 }

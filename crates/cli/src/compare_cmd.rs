@@ -42,6 +42,7 @@ pub struct CompareArgs {
 /// Runs `kangaroo compare`.
 pub fn run(g: &Global, a: &CompareArgs) -> Result<(), Failure> {
     let model = resolve(g)?;
+    crate::out_path::out_dir("--out", &a.out)?;
     let road = RoadSpec::parse(&a.road).map_err(|e| anyhow!("--road `{}`: {e}", a.road))?;
     let road = match a.seed {
         Some(seed) => CompareConfig::with_seed(road, seed),

@@ -91,8 +91,8 @@ pub fn run(a: &FisArgs) -> Result<(), Failure> {
 fn eval(a: &EvalArgs) -> Result<(), Failure> {
     let mut m = load(&a.system)?;
     let path = &a.input;
-    let text =
-        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    let text = kangaroo_sim::input_file::read_text(path)
+        .with_context(|| format!("reading {}", path.display()))?;
     let rows = points::read(&text, m.spec()).with_context(|| format!("{}", path.display()))?;
     emit(
         &a.system.out,
@@ -149,8 +149,8 @@ fn surface(a: &SurfaceArgs) -> Result<(), Failure> {
 /// Reads the system, applies `--num-points` and says whether it fits the leg's loop.
 fn load(s: &SystemArgs) -> Result<Mamdani, Failure> {
     let path = &s.file;
-    let text =
-        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    let text = kangaroo_sim::input_file::read_text(path)
+        .with_context(|| format!("reading {}", path.display()))?;
     let spec = from_fis(&text).with_context(|| format!("{}", path.display()))?;
     if !(2..=MAX_RESOLUTION).contains(&s.num_points) {
         return Err(anyhow!(

@@ -70,7 +70,7 @@ pub fn run(g: &Global, a: &FrontierArgs) -> Result<(), Failure> {
     let measured = match &a.measured {
         Some(p) => Some((
             p.display().to_string(),
-            std::fs::read_to_string(p)
+            kangaroo_sim::input_file::read_text(p)
                 .map_err(|e| Failure::Input(anyhow!("--measured `{}`: {e}", p.display())))?,
         )),
         None => None,

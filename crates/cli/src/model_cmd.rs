@@ -9,7 +9,7 @@ use kangaroo_sim::run::build_leg;
 /// The model file named by `--model`, as `(name, text)`, if any.
 pub fn model_file(g: &Global) -> Result<Option<(String, String)>, Failure> {
     let Some(p) = &g.model else { return Ok(None) };
-    let text = std::fs::read_to_string(p)
+    let text = kangaroo_sim::input_file::read_text(p)
         .with_context(|| format!("reading model file {}", p.display()))?;
     Ok(Some((p.display().to_string(), text)))
 }

@@ -1,6 +1,7 @@
 //! Output locations, checked before any work starts: one rule for every subcommand. A path that
-//! cannot be created (e.g. under a regular file) is bad input (exit code 2), found before a long
-//! run rather than after it.
+//! cannot be created (e.g. under a regular file) or a directory that cannot be written (a
+//! read-only file system, a directory without write permission) is bad input (exit code 2),
+//! found before a long run rather than after it.
 
 use crate::Failure;
 use anyhow::anyhow;
@@ -14,12 +15,7 @@ pub fn out_dir(flag: &str, dir: &Path) -> Result<(), Failure> {
             dir.display()
         )));
     }
-    std::fs::create_dir_all(dir).map_err(|e| {
-        Failure::Input(anyhow!(
-            "{flag} {}: cannot create the output directory ({e}); give a path under a writable directory",
-            dir.display()
-        ))
-    })
+    make_writable(flag, dir, dir)
 }
 
 /// Creates the directory that will hold the output file `file`, if missing.
@@ -30,8 +26,27 @@ pub fn out_file(flag: &str, file: &Path) -> Result<(), Failure> {
             file.display()
         )));
     }
-    match file.parent().filter(|p| !p.as_os_str().is_empty()) {
-        Some(parent) => out_dir(flag, parent),
-        None => Ok(()),
-    }
+    let parent = file
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    make_writable(flag, file, parent)
+}
+
+/// Creates `dir` if missing and checks that files can be written in it; errors name `given`.
+fn make_writable(flag: &str, given: &Path, dir: &Path) -> Result<(), Failure> {
+    std::fs::create_dir_all(dir).map_err(|e| {
+        Failure::Input(anyhow!(
+            "{flag} {}: cannot create the directory {} ({e}); give a path under a writable directory",
+            given.display(),
+            dir.display()
+        ))
+    })?;
+    kangaroo_sim::output::check_writable(dir).map_err(|e| {
+        Failure::Input(anyhow!(
+            "{flag} {}: cannot write in {} ({e}); give a path in a writable directory",
+            given.display(),
+            dir.display()
+        ))
+    })
 }

@@ -94,6 +94,13 @@ pub fn run(g: &Global, a: &ReproduceArgs) -> Result<(), Failure> {
     } else {
         String::new()
     };
+    if rep.recomputed > 0 {
+        eprintln!(
+            "note: {} kept results in {} failed their checksum (a changed or damaged file) and were computed again",
+            rep.recomputed,
+            a.out.join(".cache").display()
+        );
+    }
     println!(
         "reproduced section 5: {} simulations{resumed} in {:.2} s ({:.2} s with the files); wrote {} files to {} (open {})",
         rep.jobs,

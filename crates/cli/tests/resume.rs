@@ -143,6 +143,39 @@ fn killed_reproduce_leaves_complete_files_and_resumes_to_the_same_results() {
         }
     }
     assert!(a.keys().filter(|n| n.ends_with(".csv")).count() >= 10);
+
+    // Regression: one flipped byte in a kept result was read back as a changed number. It now
+    // fails its checksum, is computed again with a note, and the files are the same.
+    let kept: Vec<_> = std::fs::read_dir(cut.join(".cache"))
+        .unwrap()
+        .flat_map(|fp| std::fs::read_dir(fp.unwrap().path()).unwrap())
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "bin"))
+        .collect();
+    let victim = kept
+        .iter()
+        .max_by_key(|p| p.metadata().unwrap().len())
+        .unwrap();
+    let mut bytes = std::fs::read(victim).unwrap();
+    let mid = bytes.len() / 2;
+    bytes[mid] ^= 0x01;
+    std::fs::write(victim, bytes).unwrap();
+    let o = kangaroo(&command(&BASE, &cut, &["--threads", "1", "--resume"]));
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let note = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        note.contains("1 kept results") && note.contains("checksum"),
+        "{note}"
+    );
+    let again = visible(&cut);
+    for (name, bytes) in &again {
+        if !["run.json", "report.md", "report.html"].contains(&name.as_str()) {
+            assert!(
+                bytes == &b[name],
+                "{name} differs after a corrupt kept result"
+            );
+        }
+    }
     // Provenance in run.json and the report, a table of contents with anchors.
     let run: serde_json::Value = serde_json::from_slice(&b["run.json"]).unwrap();
     assert_eq!(run["provenance"]["command_line"][1], "reproduce");

@@ -61,6 +61,18 @@ pub fn from_model(py: Python<'_>, e: &kangaroo_sim::ModelError) -> PyErr {
         E::Toml { origin, message } => {
             model_error(py, msg, Some(origin), None, Some(message), None)
         }
+        E::TooMuchWork {
+            product,
+            limit,
+            fix,
+        } => model_error(
+            py,
+            msg,
+            Some("duration"),
+            Some(product),
+            Some(&format!("at most {limit}: {fix}")),
+            None,
+        ),
         E::UnstableStart(_) => model_error(
             py,
             msg,
@@ -82,6 +94,7 @@ pub fn from_run(py: Python<'_>, e: &kangaroo_sim::RunError) -> PyErr {
         E::Mechanics { t, .. }
         | E::Diverged { t, .. }
         | E::StepTooSmall { t, .. }
+        | E::WorkLimit { t, .. }
         | E::Interrupted { t, .. } => *t,
     };
     let err = RunError::new_err(e.to_string());

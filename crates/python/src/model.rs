@@ -46,7 +46,7 @@ impl Model {
     /// write it) on top of the paper's model; it sets only the keys it changes.
     #[staticmethod]
     fn from_toml(py: Python<'_>, path: std::path::PathBuf) -> PyResult<Self> {
-        let text = std::fs::read_to_string(&path)?;
+        let text = kangaroo_sim::input_file::read_text(&path)?;
         Self::resolve(py, Some((path.display().to_string(), text)), Vec::new())
     }
 

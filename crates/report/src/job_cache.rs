@@ -5,8 +5,10 @@
 //! job finishes. The fingerprint hashes the crate version, the model as integrated and the
 //! configuration (less the thread count and the progress bar, on which no result depends), so
 //! a result of another model or configuration is never reused; each file repeats it and its
-//! job's name. Numbers are stored as their IEEE-754 bits, so a loaded result is exactly the
-//! computed one; a file that does not decode is ignored and its job run again.
+//! job's name, and ends with a CRC-32 of all its other bytes (which detects every error of up to
+//! 32 consecutive bits). Numbers are stored as their IEEE-754 bits, so a loaded result is
+//! exactly the computed one; a file that does not decode or whose checksum differs is a
+//! corrupt result ([`Cached::Corrupt`]), counted, and its job run again.
 
 use crate::config::ReproduceConfig;
 use crate::error::ReportError;
@@ -39,6 +41,19 @@ pub(crate) enum JobResult {
     Point(SweepPoint),
 }
 
+/// What the cache holds of one job.
+// A result is moved once per job; boxing it would buy nothing.
+#[allow(clippy::large_enum_variant)]
+#[derive(Debug)]
+pub(crate) enum Cached {
+    /// Its result and the seconds it took.
+    Kept(JobResult, f64),
+    /// Nothing (not resuming, or the job never finished).
+    Absent,
+    /// A file that does not decode or fails its checksum: the job is run again.
+    Corrupt,
+}
+
 /// An open cache: the directory of one fingerprint.
 #[derive(Debug)]
 pub(crate) struct JobCache {
@@ -47,7 +62,7 @@ pub(crate) struct JobCache {
     resume: bool,
 }
 
-const MAGIC: &[u8; 16] = b"kangaroo-job-v3\n";
+const MAGIC: &[u8; 16] = b"kangaroo-job-v4\n";
 
 impl JobCache {
     /// Opens the cache of `model` (as integrated) under `config`, removing the results of every
@@ -93,12 +108,17 @@ impl JobCache {
     }
 
     /// The result of `job` and the seconds it took, if it finished before (and resuming).
-    pub fn load(&self, job: &str) -> Option<(JobResult, f64)> {
+    pub fn load(&self, job: &str) -> Cached {
         if !self.resume {
-            return None;
+            return Cached::Absent;
         }
-        let bytes = fs::read(self.path(job)).ok()?;
-        decode(&bytes, self.fingerprint, job)
+        let Ok(bytes) = fs::read(self.path(job)) else {
+            return Cached::Absent;
+        };
+        match decode(&bytes, self.fingerprint, job) {
+            Some((result, secs)) => Cached::Kept(result, secs),
+            None => Cached::Corrupt,
+        }
     }
 
     /// Keeps the result of `job`, which took `secs` seconds.
@@ -203,6 +223,8 @@ fn encode(fingerprint: u64, job: &str, result: &JobResult, secs: f64) -> Vec<u8>
             .for_each(|x| f(&mut b, x));
         }
     }
+    let crc = crc32fast::hash(&b);
+    b.extend_from_slice(&crc.to_le_bytes());
     b
 }
 
@@ -251,7 +273,11 @@ impl Reader<'_> {
 }
 
 fn decode(bytes: &[u8], fingerprint: u64, job: &str) -> Option<(JobResult, f64)> {
-    let mut r = Reader(bytes);
+    let (body, crc) = bytes.split_at_checked(bytes.len().checked_sub(4)?)?;
+    if crc32fast::hash(body).to_le_bytes() != crc {
+        return None;
+    }
+    let mut r = Reader(body);
     if r.take(MAGIC.len())? != MAGIC || r.u()? != fingerprint {
         return None;
     }
@@ -326,6 +352,15 @@ mod tests {
             assert!(decode(&bytes, 7, "leg impulse pothole").is_none());
             for cut in [0, 20, bytes.len() - 1] {
                 assert!(decode(&bytes[..cut], 7, "leg impulse bump").is_none());
+            }
+            // Regression: one flipped byte in a kept file was read back as a changed result.
+            for i in 0..bytes.len() {
+                let mut flipped = bytes.clone();
+                flipped[i] ^= 0x10;
+                assert!(
+                    decode(&flipped, 7, "leg impulse bump").is_none(),
+                    "byte {i} flipped and still decoded"
+                );
             }
         }
     }

@@ -108,6 +108,10 @@ pub fn quarter_car_run_from(
             .map_err(|e| match e {
                 StepError::Rhs(e) => fail(t0, e.to_string()),
                 StepError::StepTooSmall { t, h } => fail(t, format!("step fell to {h} s")),
+                StepError::WorkLimit { t, rhs } => fail(
+                    t,
+                    format!("{rhs} right-hand sides, the most one run may make"),
+                ),
             })?;
         plant
             .rhs(t1, &y, &mut dy)

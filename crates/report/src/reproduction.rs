@@ -8,7 +8,7 @@ use crate::config::ReproduceConfig;
 use crate::control_study::{ControlRow, ControlStudyConfig, control_study};
 use crate::engine::run_all;
 use crate::error::ReportError;
-use crate::job_cache::{CacheDir, JobCache, JobResult as Done};
+use crate::job_cache::{CacheDir, Cached, JobCache, JobResult as Done};
 use crate::leg_run::{reproduction_model, trace_of};
 use crate::linear_prediction::{LinearPrediction, linear_predictions};
 use crate::quarter_car_run::{Sampling, quarter_car_run};
@@ -61,6 +61,8 @@ pub struct Reproduction {
     pub jobs: usize,
     /// Jobs whose results were reused from the cache of an interrupted run.
     pub resumed: usize,
+    /// Jobs whose kept results were corrupt (they failed their checksum) and were run again.
+    pub recomputed: usize,
     /// Seconds of computation per group of jobs, summed over threads (not deterministic: never
     /// written to a CSV).
     pub timing: Vec<(String, f64)>,
@@ -227,6 +229,7 @@ pub fn reproduce_cached(
         }
     };
     let resumed = AtomicUsize::new(0);
+    let recomputed = AtomicUsize::new(0);
     // The jobs of one task computed together: in lanes when there are several.
     let run_task = |task: &[usize]| -> Result<Vec<Done>, ReportError> {
         match (task, jobs[task[0]]) {
@@ -254,7 +257,17 @@ pub fn reproduce_cached(
     let work = |k: usize| -> Result<(Vec<(Done, f64)>, f64), ReportError> {
         let task = &tasks[k];
         let mut results: Vec<Option<(Done, f64)>> = match &cache {
-            Some(cache) => task.iter().map(|&i| cache.load(&name(i))).collect(),
+            Some(cache) => task
+                .iter()
+                .map(|&i| match cache.load(&name(i)) {
+                    Cached::Kept(result, secs) => Some((result, secs)),
+                    Cached::Absent => None,
+                    Cached::Corrupt => {
+                        recomputed.fetch_add(1, Ordering::Relaxed);
+                        None
+                    }
+                })
+                .collect(),
             None => task.iter().map(|_| None).collect(),
         };
         let kept = results.iter().flatten().count();
@@ -380,6 +393,7 @@ pub fn reproduce_cached(
         wall_time_s: start.elapsed().as_secs_f64(),
         jobs: jobs.len(),
         resumed: resumed.into_inner(),
+        recomputed: recomputed.into_inner(),
         timing,
         provenance: None,
     })

@@ -21,7 +21,7 @@ pub fn read_trajectory(path: &Path) -> Result<Channels, ReportError> {
         value: path.display().to_string(),
         allowed: format!("a trajectory.csv written by `kangaroo simulate` ({why})"),
     };
-    let text = std::fs::read_to_string(path).map_err(|e| bad(e.to_string()))?;
+    let text = kangaroo_sim::input_file::read_text(path).map_err(|e| bad(e.to_string()))?;
     let mut lines = text.lines();
     let names: Vec<&str> = lines
         .next()

@@ -63,11 +63,12 @@ impl Bump {
 
 /// Checks the fields shared by bumps and steps.
 pub(crate) fn validate_event(height: f64, length: f64, start: f64) -> Result<(), RoadError> {
-    if !(height.is_finite() && height != 0.0) {
+    let max = crate::limits::MAX_HEIGHT;
+    if !(crate::limits::within(height.abs(), 0.0, max) && height != 0.0) {
         return Err(RoadError::bad_value(
             "height",
             height,
-            "a finite non-zero number",
+            &format!("a non-zero number in [-{max}, {max}] (metres: 50 mm is 0.05)"),
             "m",
         ));
     }

@@ -111,6 +111,31 @@ pub enum RoadError {
         /// What is wrong and how to fix it.
         message: String,
     },
+    /// The road evaluates to a non-finite height, slope or curvature: keys whose values are
+    /// each in range make a road beyond what double precision holds.
+    #[error(
+        "the road is not finite at t = {t} s ({what} = {value}): its keys are each in range but together beyond double precision; make the heights, frequencies or band smaller, or the speed higher"
+    )]
+    NotFinite {
+        /// Time [s].
+        t: f64,
+        /// `z`, `vz` or `az`.
+        what: &'static str,
+        /// The value.
+        value: f64,
+    },
+}
+
+impl RoadError {
+    /// [`RoadError::NotFinite`] when `s` at time `t` is not finite.
+    pub fn check_finite(t: f64, s: &crate::RoadSample) -> Result<(), RoadError> {
+        for (what, value) in [("z", s.z), ("vz", s.vz), ("az", s.az)] {
+            if !value.is_finite() {
+                return Err(RoadError::NotFinite { t, what, value });
+            }
+        }
+        Ok(())
+    }
 }
 
 fn suggest(s: &Option<String>) -> String {
@@ -125,7 +150,7 @@ impl RoadError {
     pub fn bad_value(key: &str, value: impl ToString, allowed: &str, unit: &str) -> Self {
         RoadError::BadValue {
             key: key.to_string(),
-            value: value.to_string(),
+            value: kangaroo_analysis::number::in_message(value.to_string()),
             allowed: allowed.to_string(),
             unit: unit.to_string(),
         }
@@ -134,13 +159,16 @@ impl RoadError {
 
 /// Checks that `speed` is a usable vehicle speed [m/s].
 pub(crate) fn check_speed(speed: f64) -> Result<(), RoadError> {
-    if speed.is_finite() && speed > 0.0 {
+    if speed.is_finite() && speed >= crate::limits::MIN_SPEED {
         Ok(())
     } else {
         Err(RoadError::bad_value(
             "speed",
             speed,
-            "a finite number > 0",
+            &format!(
+                "a finite number of at least {:.6} (0.1 km/h)",
+                crate::limits::MIN_SPEED
+            ),
             "m/s",
         ))
     }

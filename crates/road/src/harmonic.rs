@@ -87,11 +87,12 @@ impl HarmonicParams {
                 "cycles/m",
             ));
         }
-        if !(self.n_max.is_finite() && self.n_max > self.n_min) {
+        let top = crate::limits::MAX_WAVENUMBER;
+        if !(self.n_max.is_finite() && self.n_max > self.n_min && self.n_max <= top) {
             return Err(RoadError::bad_value(
                 "n_max",
                 self.n_max,
-                &format!("a finite number > n_min = {}", self.n_min),
+                &format!("a number > n_min = {} and at most {top}", self.n_min),
                 "cycles/m",
             ));
         }
@@ -106,11 +107,12 @@ impl HarmonicParams {
                         "Hz",
                     ));
                 }
-                if !(hi.is_finite() && hi > lo) {
+                let top = crate::limits::MAX_FREQUENCY;
+                if !(hi.is_finite() && hi > lo && hi <= top) {
                     return Err(RoadError::bad_value(
                         "f_max",
                         hi,
-                        &format!("a finite number > f_min = {lo}"),
+                        &format!("a number > f_min = {lo} and at most {top:e}"),
                         "Hz",
                     ));
                 }

@@ -58,6 +58,7 @@ mod harmonic;
 mod iso8608;
 mod iso8608_road;
 mod keys;
+pub mod limits;
 mod measured;
 mod profile_columns;
 mod rng;

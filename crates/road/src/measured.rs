@@ -60,10 +60,13 @@ pub struct MeasuredProfile {
 impl MeasuredProfile {
     /// Reads and parses the CSV file at `path`.
     pub fn from_file(path: &str) -> Result<Self, RoadError> {
-        let text = std::fs::read_to_string(path).map_err(|e| RoadError::Io {
-            path: path.to_string(),
-            message: e.to_string(),
-        })?;
+        let text =
+            kangaroo_analysis::input_file::read_text(std::path::Path::new(path)).map_err(|e| {
+                RoadError::Io {
+                    path: path.to_string(),
+                    message: e.to_string(),
+                }
+            })?;
         Self::from_csv(&text, path)
     }
 
@@ -135,6 +138,16 @@ impl MeasuredProfile {
                 return Err(err(
                     line_no,
                     "distance and elevation must be finite (no NaN or inf)".into(),
+                ));
+            }
+            let top = crate::limits::MAX_ELEVATION;
+            if y.abs() > top {
+                return Err(err(
+                    line_no,
+                    format!(
+                        "elevation {} m is beyond ±{top:e} m: check the header's unit (z_mm for millimetres)",
+                        kangaroo_analysis::number::in_message(y)
+                    ),
                 ));
             }
             if let Some(&prev) = xs.last().filter(|&&prev| x <= prev) {

@@ -1,5 +1,6 @@
 //! Sinusoidal road input, the excitation of the paper's frequency-response method.
 
+use crate::limits::{MAX_FREQUENCY, MAX_HEIGHT, within};
 use serde::{Deserialize, Serialize};
 
 use crate::{Road, RoadError, RoadSample};
@@ -30,19 +31,19 @@ impl Default for Sine {
 impl Sine {
     /// Checks that every field is usable.
     pub fn validate(&self) -> Result<(), RoadError> {
-        if !(self.amplitude.is_finite() && self.amplitude >= 0.0) {
+        if !within(self.amplitude, 0.0, MAX_HEIGHT) {
             return Err(RoadError::bad_value(
                 "amplitude",
                 self.amplitude,
-                "a finite number >= 0",
+                &format!("a number in [0, {MAX_HEIGHT}] (metres: 10 mm is 0.01)"),
                 "m",
             ));
         }
-        if !(self.frequency.is_finite() && self.frequency > 0.0) {
+        if !(within(self.frequency, 0.0, MAX_FREQUENCY) && self.frequency > 0.0) {
             return Err(RoadError::bad_value(
                 "frequency",
                 self.frequency,
-                "a finite number > 0",
+                &format!("a number in (0, {MAX_FREQUENCY:e}]"),
                 "Hz",
             ));
         }

@@ -96,6 +96,17 @@ impl RoadSpec {
                 if !(size.is_finite() && size > 0.0) {
                     return Err(RoadError::bad_value(key, size, what, "m"));
                 }
+                if size > crate::limits::MAX_HEIGHT {
+                    return Err(RoadError::bad_value(
+                        key,
+                        size,
+                        &format!(
+                            "at most {} (metres: 50 mm is 0.05)",
+                            crate::limits::MAX_HEIGHT
+                        ),
+                        "m",
+                    ));
+                }
                 let b = Bump {
                     height: if pothole { -size } else { size },
                     length: p.f64("length")?.unwrap_or(d.length),
@@ -172,6 +183,25 @@ impl RoadSpec {
                 true
             }
             _ => false,
+        }
+    }
+
+    /// The road's highest frequency in time at `speed_mps` [m/s] [Hz] and the key that sets
+    /// it: a sine's `frequency`, a sweep's larger end, the upper edge of a random road's band
+    /// (`f_max`, or `n_max` met at the speed); `None` for a road without one (flat, a single
+    /// event, a measured profile).
+    pub fn highest_frequency(&self, speed_mps: f64) -> Option<(&'static str, f64)> {
+        match &self.kind {
+            RoadKind::Sine(s) => Some(("frequency", s.frequency)),
+            RoadKind::Sweep(s) if s.f_end >= s.f_start => Some(("f_end", s.f_end)),
+            RoadKind::Sweep(s) => Some(("f_start", s.f_start)),
+            RoadKind::Iso8608(r) if r.method == crate::IsoMethod::Harmonic => {
+                Some(match r.harmonic.f_max {
+                    Some(f) => ("f_max", f),
+                    None => ("n_max", r.harmonic.n_max * speed_mps),
+                })
+            }
+            _ => None,
         }
     }
 

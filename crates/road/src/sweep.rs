@@ -1,5 +1,6 @@
 //! Sine sweep (chirp): a sine whose frequency moves from `f_start` to `f_end` over `duration`.
 
+use crate::limits::{MAX_FREQUENCY, MAX_HEIGHT, within};
 use serde::{Deserialize, Serialize};
 
 use crate::{Road, RoadError, RoadSample};
@@ -51,24 +52,29 @@ impl Default for Sweep {
 impl Sweep {
     /// Checks that every field is usable.
     pub fn validate(&self) -> Result<(), RoadError> {
-        let pos = |key: &str, v: f64, unit: &str| {
-            if v.is_finite() && v > 0.0 {
+        let pos = |key: &str, v: f64, hi: f64, unit: &str| {
+            if within(v, 0.0, hi) && v > 0.0 {
                 Ok(())
             } else {
-                Err(RoadError::bad_value(key, v, "a finite number > 0", unit))
+                Err(RoadError::bad_value(
+                    key,
+                    v,
+                    &format!("a number in (0, {hi:e}]"),
+                    unit,
+                ))
             }
         };
-        if !(self.amplitude.is_finite() && self.amplitude >= 0.0) {
+        if !within(self.amplitude, 0.0, MAX_HEIGHT) {
             return Err(RoadError::bad_value(
                 "amplitude",
                 self.amplitude,
-                "a finite number >= 0",
+                &format!("a number in [0, {MAX_HEIGHT}] (metres: 10 mm is 0.01)"),
                 "m",
             ));
         }
-        pos("f_start", self.f_start, "Hz")?;
-        pos("f_end", self.f_end, "Hz")?;
-        pos("duration", self.duration, "s")
+        pos("f_start", self.f_start, MAX_FREQUENCY, "Hz")?;
+        pos("f_end", self.f_end, MAX_FREQUENCY, "Hz")?;
+        pos("duration", self.duration, f64::MAX, "s")
     }
 
     /// Phase φ and its first two time derivatives at `t`.

@@ -37,6 +37,9 @@ impl<R: Road> Tabulated<R> {
                 "-",
             ));
         }
+        for (i, s) in samples.iter().enumerate() {
+            RoadError::check_finite(i as f64 * step, s)?;
+        }
         let coef = samples
             .windows(2)
             .map(|w| quintic(w[0], w[1], step))

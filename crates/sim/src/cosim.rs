@@ -12,7 +12,7 @@
 
 use crate::error::{ModelError, RunError};
 use crate::guard::Guard;
-use crate::integrator::{Integrator, OdeSystem, StepError};
+use crate::integrator::{Integrator, OdeSystem};
 use crate::model::Model;
 use crate::pam_bank::{PAMS, PamBank};
 use crate::plant::{Plant, PlantParts};
@@ -174,11 +174,15 @@ impl CoSim {
         if !(h.is_finite() && h > 0.0) {
             return Err(ModelError::Invalid {
                 key: "communicationStepSize".into(),
-                value: h.to_string(),
+                value: kangaroo_analysis::number::in_message(h),
                 allowed: "a finite step > 0 [s]".into(),
             }
             .into());
         }
+        let solver = self.integrator.params();
+        crate::work::check_run(&solver, h, h, "communicationStepSize")?;
+        // The adaptive method's count of right-hand sides is bounded per communication step.
+        self.integrator.stats = Default::default();
         let (t, t_next) = (self.t, self.t + h);
         let az = self.road.now.az;
         self.road.jerk = match self.last_acc {
@@ -259,14 +263,7 @@ fn advance(
     }
     integrator
         .advance(plant, t, t_next, y)
-        .map_err(|e| match e {
-            StepError::Rhs(source) => RunError::Mechanics {
-                t,
-                sample: 0,
-                source,
-            },
-            StepError::StepTooSmall { t, h } => RunError::StepTooSmall { t, h },
-        })?;
+        .map_err(|e| e.into_run_error(t, 0))?;
     let sys = plant.system;
     let n = plant.dof();
     if let Some((i, value, why)) = guard.check(&y[..2 * n]) {

@@ -49,6 +49,16 @@ pub enum ModelError {
         /// What is wrong, from the road layer.
         message: String,
     },
+    /// A run or study that would ask for more work than one may ([`crate::work`]).
+    #[error("{product} is more than the limit of {limit}; give {fix}")]
+    TooMuchWork {
+        /// The product of the flags and keys that make the work, and its value.
+        product: String,
+        /// The limit, with its unit.
+        limit: String,
+        /// What to change.
+        fix: String,
+    },
     /// The run would start away from a stable equilibrium ([`crate::start_check`]).
     #[error("{0}")]
     UnstableStart(String),
@@ -98,6 +108,16 @@ pub enum RunError {
         t: f64,
         /// Step [s].
         h: f64,
+    },
+    /// An adaptive run used up its right-hand sides ([`crate::work::MAX_RHS_PER_RUN`]).
+    #[error(
+        "the adaptive run made {rhs} right-hand sides by t = {t:.6} s, the most one run may make; loosen solver.rtol/atol, raise solver.min_step or use solver.method = \"rk4\""
+    )]
+    WorkLimit {
+        /// Time reached [s].
+        t: f64,
+        /// Right-hand sides made.
+        rhs: u64,
     },
     /// The caller asked the run to stop ([`crate::run::run_with_stop`]).
     #[error("run interrupted at t = {t:.6} s (sample {sample})")]

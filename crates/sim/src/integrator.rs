@@ -79,6 +79,25 @@ pub enum StepError<E> {
         /// Step size when given up [s].
         h: f64,
     },
+    /// The adaptive run made [`crate::work::MAX_RHS_PER_RUN`] right-hand sides.
+    WorkLimit {
+        /// Time reached [s].
+        t: f64,
+        /// Right-hand sides made.
+        rhs: u64,
+    },
+}
+
+impl StepError<kangaroo_mechanics::MechError> {
+    /// The run error of a failed advance from time `t` in controller sample `sample`.
+    pub fn into_run_error(self, t: f64, sample: u64) -> crate::RunError {
+        use crate::RunError;
+        match self {
+            StepError::Rhs(source) => RunError::Mechanics { t, sample, source },
+            StepError::StepTooSmall { t, h } => RunError::StepTooSmall { t, h },
+            StepError::WorkLimit { t, rhs } => RunError::WorkLimit { t, rhs },
+        }
+    }
 }
 
 /// An integrator with preallocated stage storage. With `T` = [`kangaroo_mechanics::Lanes`]
@@ -105,6 +124,11 @@ pub fn fixed_steps(span: f64, step: f64) -> (u64, f64) {
 }
 
 impl<T: Real> Integrator<T> {
+    /// The solver settings it integrates with.
+    pub fn params(&self) -> SolverParams {
+        self.params
+    }
+
     /// An integrator for states of dimension `dim`.
     pub fn new(params: SolverParams, dim: usize) -> Self {
         let tableau = match params.method {
@@ -279,6 +303,12 @@ impl Integrator {
                 if self.h < p.min_step {
                     return Err(StepError::StepTooSmall { t, h: self.h });
                 }
+            }
+            if self.stats.rhs_evaluations > crate::work::MAX_RHS_PER_RUN {
+                return Err(StepError::WorkLimit {
+                    t,
+                    rhs: self.stats.rhs_evaluations,
+                });
             }
         }
         Ok(())

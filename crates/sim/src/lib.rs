@@ -44,8 +44,10 @@ pub mod summary;
 pub mod tableau;
 pub mod trajectory;
 mod validate;
+pub mod work;
 
 pub use error::{ModelError, RunError};
+pub use kangaroo_analysis::input_file;
 pub use mode::Mode;
 pub use model::Model;
 pub use run::{RunOutput, RunStart, run, run_mode, run_on_road, run_on_road_from, run_with_stop};

@@ -1,33 +1,93 @@
 //! Writing result files so that an interrupted run never leaves a truncated file that looks
-//! whole: each file is written to a temporary name beside it and renamed when complete.
+//! whole, and two writers of one file never mix their bytes: each file is written to a
+//! temporary file of a unique name beside it (`.NAME.XXXXXX.partial`), flushed to disk and
+//! renamed over `NAME` when complete. Each writer leaves one complete file; the last rename
+//! wins. A write that fails (a full disk, an error of the caller's) removes its temporary file
+//! and leaves any earlier `NAME` as it was.
 
 use std::fs;
 use std::io::{self, Write};
 use std::path::Path;
+
+/// A temporary file beside `path`, of a unique name that starts with `.NAME.` and ends with
+/// `suffix`, with the permissions a plain [`fs::File::create`] gives (0666 less the umask).
+fn temporary_beside(path: &Path, suffix: &str) -> io::Result<tempfile::NamedTempFile> {
+    let name = path
+        .file_name()
+        .ok_or_else(|| io::Error::other(format!("{} is not a file path", path.display())))?;
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    let prefix = format!(".{}.", name.to_string_lossy());
+    let mut b = tempfile::Builder::new();
+    b.prefix(&prefix).suffix(suffix);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        b.permissions(fs::Permissions::from_mode(0o666));
+    }
+    b.tempfile_in(dir)
+}
+
+/// Checks that files can be written in the directory `dir`, by making and removing one there
+/// as [`write_atomic`] makes its temporary files.
+pub fn check_writable(dir: &Path) -> io::Result<()> {
+    let probe = temporary_beside(&dir.join("kangaroo-write-check"), ".partial");
+    // The operating system's reason alone, without the temporary file's name.
+    probe
+        .map(drop)
+        .map_err(|e| io::Error::new(e.kind(), plain_reason(&e)))
+}
+
+/// An error's text without the path a wrapper appended (`… at path "…"`).
+fn plain_reason(e: &io::Error) -> String {
+    let text = e.to_string();
+    match text.find(" at path ") {
+        Some(i) => text[..i].to_string(),
+        None => text,
+    }
+}
+
+/// Flushes `tmp` to disk and renames it to `path`.
+fn persist(tmp: tempfile::NamedTempFile, path: &Path) -> io::Result<()> {
+    tmp.as_file().sync_all()?;
+    tmp.persist(path).map(|_| ()).map_err(|e| e.error)
+}
 
 /// Writes `path` atomically with whatever `fill` writes.
 pub fn write_atomic(
     path: &Path,
     fill: impl FnOnce(&mut dyn Write) -> io::Result<()>,
 ) -> io::Result<()> {
-    let name = path
-        .file_name()
-        .ok_or_else(|| io::Error::other(format!("{} is not a file path", path.display())))?;
-    let tmp = path.with_file_name(format!(".{}.partial", name.to_string_lossy()));
-    let result = (|| {
-        let mut w = io::BufWriter::new(fs::File::create(&tmp)?);
+    let mut tmp = temporary_beside(path, ".partial")?;
+    {
+        let mut w = io::BufWriter::new(tmp.as_file_mut());
         fill(&mut w)?;
-        w.into_inner()
-            .map_err(io::IntoInnerError::into_error)?
-            .sync_all()
-    })();
-    match result {
-        Ok(()) => fs::rename(&tmp, path),
-        Err(e) => {
-            let _ = fs::remove_file(&tmp);
-            Err(e)
-        }
+        w.flush()?;
     }
+    persist(tmp, path)
+}
+
+/// Writes `path` atomically through a writer that takes a path of its own, such as a plot
+/// backend that encodes by the file's extension: `fill` writes the temporary path it is given,
+/// which ends with `path`'s extension. `io` makes the caller's error of a failure to create,
+/// flush or rename the file.
+pub fn write_atomic_via_path<E>(
+    path: &Path,
+    fill: impl FnOnce(&Path) -> Result<(), E>,
+    io: impl FnOnce(io::Error) -> E,
+) -> Result<(), E> {
+    let ext = path
+        .extension()
+        .map(|e| format!(".{}", e.to_string_lossy()))
+        .unwrap_or_default();
+    let tmp = match temporary_beside(path, &format!(".partial{ext}")) {
+        Ok(tmp) => tmp,
+        Err(e) => return Err(io(e)),
+    };
+    fill(tmp.path())?;
+    persist(tmp, path).map_err(io)
 }
 
 /// An exclusive hold on an output directory, so that two processes never write one study or

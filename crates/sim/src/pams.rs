@@ -126,7 +126,7 @@ impl PamSettings {
         };
         ModelError::Invalid {
             key,
-            value: value.to_string(),
+            value: kangaroo_analysis::number::in_message(value),
             allowed: format!("a value in {range} [{unit}] ({fix})"),
         }
     }

@@ -41,19 +41,31 @@ pub fn road_table_step(solver: &SolverParams, sample_period: f64) -> f64 {
 
 /// The road [`run`] builds for `scenario` under `model`: `scenario.road` tabulated over its
 /// duration with [`road_table_step`] where it is costly to evaluate.
+///
+/// The road is probed at [`ROAD_PROBES`] instants spread over the run (and a table is checked
+/// at every node as it is built): a road that is not finite there is an error before the run.
 pub fn build_road(model: &Model, scenario: &Scenario) -> Result<Box<dyn Road>, ModelError> {
-    scenario
+    let error = |e: kangaroo_road::RoadError| ModelError::Road {
+        spec: scenario.road.to_string(),
+        message: e.to_string(),
+    };
+    let road = scenario
         .road
         .build_tabulated(
             scenario.speed_mps(),
             scenario.duration,
             road_table_step(&model.solver, model.control.sample_period),
         )
-        .map_err(|e| ModelError::Road {
-            spec: scenario.road.to_string(),
-            message: e.to_string(),
-        })
+        .map_err(error)?;
+    for i in 0..=ROAD_PROBES {
+        let t = scenario.duration * i as f64 / ROAD_PROBES as f64;
+        kangaroo_road::RoadError::check_finite(t, &road.sample(t)).map_err(error)?;
+    }
+    Ok(road)
 }
+
+/// Instants at which [`build_road`] checks that a road is finite, beside its start.
+pub const ROAD_PROBES: usize = 1000;
 
 /// Contacts with one bump stop.
 #[derive(Debug, Clone, Default, PartialEq, Serialize)]

@@ -5,7 +5,7 @@
 
 use crate::error::{ModelError, RunError};
 use crate::guard::Guard;
-use crate::integrator::{Integrator, OdeSystem, SolverParams, Stats, StepError};
+use crate::integrator::{Integrator, OdeSystem, SolverParams, Stats};
 use crate::model::Model;
 use crate::pam_bank::PamBank;
 use crate::plant::Plant;
@@ -34,6 +34,12 @@ impl Setup {
     ) -> Result<Self, RunError> {
         model.validate()?;
         scenario.validate(model.control.sample_period)?;
+        crate::work::check_run(
+            &model.solver,
+            model.control.sample_period,
+            scenario.duration,
+            "--duration",
+        )?;
         let (mut leg, mut equilibrium) = build_leg(model)?;
         let bank = if controller.is_active() {
             let bank = PamBank::fit(&model.pam, &mut leg.system)?;
@@ -286,14 +292,7 @@ pub(crate) fn run_alone(solver: SolverParams, run: &mut RunState<'_>) -> Result<
                 &mut run.y,
                 reuse.then_some(&run.dy[..]),
             )
-            .map_err(|e| match e {
-                StepError::Rhs(source) => RunError::Mechanics {
-                    t,
-                    sample: k,
-                    source,
-                },
-                StepError::StepTooSmall { t, h } => RunError::StepTooSmall { t, h },
-            })?;
+            .map_err(|e| e.into_run_error(t, k))?;
         run.advanced(k)?;
         run.evaluate(k)?;
         if run.end_sample(k) {

@@ -42,15 +42,16 @@ impl Scenario {
         let bad = |key: &str, value: f64, allowed: String| {
             Err(ModelError::Invalid {
                 key: key.into(),
-                value: value.to_string(),
+                value: kangaroo_analysis::number::in_message(value),
                 allowed,
             })
         };
-        if !(self.speed_kmh > 0.0 && self.speed_kmh.is_finite() && self.speed_kmh <= 400.0) {
+        let slowest = kangaroo_road::limits::MIN_SPEED * 3.6;
+        if !(self.speed_kmh >= slowest && self.speed_kmh.is_finite() && self.speed_kmh <= 400.0) {
             return bad(
                 "--speed",
                 self.speed_kmh,
-                "a speed in (0, 400] [km/h]".into(),
+                format!("a speed in [{slowest:.1}, 400] [km/h]"),
             );
         }
         if !(self.duration.is_finite() && self.duration > sample_period && self.duration <= 1.0e5) {
@@ -61,6 +62,19 @@ impl Scenario {
                     "a time longer than control.sample_period = {sample_period} s and at most 1e5 [s]"
                 ),
             );
+        }
+        let nyquist = 0.5 / sample_period;
+        if let Some((key, f)) = self.road.highest_frequency(self.speed_mps())
+            && f > nyquist
+        {
+            return Err(ModelError::Road {
+                spec: self.road.to_string(),
+                message: format!(
+                    "`{key}` gives the road a frequency of {} Hz at {} km/h, above {nyquist} Hz, half the controller's sample rate (control.sample_period = {sample_period} s): the controller and the record would alias it; lower `{key}` or shorten control.sample_period",
+                    kangaroo_analysis::number::in_message(f),
+                    self.speed_kmh
+                ),
+            });
         }
         if self.record_every == 0 {
             return bad(

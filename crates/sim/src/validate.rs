@@ -22,7 +22,7 @@ impl Check {
         if !ok || !value.is_finite() {
             self.0.push(ModelError::Invalid {
                 key: key.into(),
-                value: value.to_string(),
+                value: kangaroo_analysis::number::in_message(value),
                 allowed: allowed.into(),
             });
         }
@@ -164,20 +164,27 @@ impl Model {
             ),
         );
         c.rule(
-            s.step > 0.0 && s.step <= ts,
+            s.step >= crate::work::MIN_STEP && s.step <= ts,
             "solver.step",
             s.step,
-            &format!("a step in (0, control.sample_period = {ts}] [s]"),
+            &format!(
+                "a step in [{:e}, control.sample_period = {ts}] [s]",
+                crate::work::MIN_STEP
+            ),
         );
         if s.method == Method::Dopri5 {
             c.positive("solver.rtol", s.rtol, "-");
             c.positive("solver.atol", s.atol, "state units");
             c.positive("solver.max_step", s.max_step, "s");
             c.rule(
-                s.min_step > 0.0 && s.min_step < s.max_step,
+                s.min_step >= crate::work::MIN_ADAPTIVE_STEP && s.min_step < s.max_step,
                 "solver.min_step",
                 s.min_step,
-                &format!("a step in (0, solver.max_step = {}) [s]", s.max_step),
+                &format!(
+                    "a step in [{:e}, solver.max_step = {}) [s]",
+                    crate::work::MIN_ADAPTIVE_STEP,
+                    s.max_step
+                ),
             );
         }
         let f = &self.fuzzy;

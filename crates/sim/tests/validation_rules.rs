@@ -280,12 +280,22 @@ const MODEL_RULES: &[Rule] = &[
     (
         &["solver.step=0.01"],
         "solver.step",
-        "a step in (0, control.sample_period = 0.001] [s]",
+        "a step in [1e-7, control.sample_period = 0.001] [s]",
+    ),
+    (
+        &["solver.step=1e-300"],
+        "solver.step",
+        "a step in [1e-7, control.sample_period = 0.001] [s]",
+    ),
+    (
+        &[DOPRI, "solver.min_step=1e-300"],
+        "solver.min_step",
+        "a step in [1e-12, solver.max_step = 0.001) [s]",
     ),
     (
         &["solver.step=0"],
         "solver.step",
-        "a step in (0, control.sample_period = 0.001] [s]",
+        "a step in [1e-7, control.sample_period = 0.001] [s]",
     ),
     (
         &[DOPRI, "solver.rtol=0"],
@@ -305,12 +315,12 @@ const MODEL_RULES: &[Rule] = &[
     (
         &[DOPRI, "solver.min_step=0.01"],
         "solver.min_step",
-        "a step in (0, solver.max_step = 0.001) [s]",
+        "a step in [1e-12, solver.max_step = 0.001) [s]",
     ),
     (
         &[DOPRI, "solver.min_step=0"],
         "solver.min_step",
-        "a step in (0, solver.max_step = 0.001) [s]",
+        "a step in [1e-12, solver.max_step = 0.001) [s]",
     ),
     (&["fuzzy.k_e=0"], "fuzzy.k_e", "a positive number [s²/m]"),
     (
@@ -586,14 +596,22 @@ fn every_scenario_rule_names_its_flag_and_what_is_allowed() {
         record_every: 1,
     };
     assert!(ok.validate(1e-3).is_ok());
-    let rules: [(Scenario, &str, &str); 6] = [
+    let rules: [(Scenario, &str, &str); 7] = [
+        (
+            Scenario {
+                speed_kmh: 1e-200,
+                ..ok.clone()
+            },
+            "--speed",
+            "a speed in [0.1, 400] [km/h]",
+        ),
         (
             Scenario {
                 speed_kmh: 0.0,
                 ..ok.clone()
             },
             "--speed",
-            "a speed in (0, 400] [km/h]",
+            "a speed in [0.1, 400] [km/h]",
         ),
         (
             Scenario {
@@ -601,7 +619,7 @@ fn every_scenario_rule_names_its_flag_and_what_is_allowed() {
                 ..ok.clone()
             },
             "--speed",
-            "a speed in (0, 400] [km/h]",
+            "a speed in [0.1, 400] [km/h]",
         ),
         (
             Scenario {
@@ -609,7 +627,7 @@ fn every_scenario_rule_names_its_flag_and_what_is_allowed() {
                 ..ok.clone()
             },
             "--speed",
-            "a speed in (0, 400] [km/h]",
+            "a speed in [0.1, 400] [km/h]",
         ),
         (
             Scenario {

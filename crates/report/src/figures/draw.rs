@@ -244,9 +244,18 @@ pub fn svg(name: &str, panels: &[Panel], layout: &Layout) -> Result<String, Repo
 /// The panels as a PNG file at `path`.
 pub fn png(path: &Path, panels: &[Panel], layout: &Layout) -> Result<(), ReportError> {
     font()?;
-    let root = BitMapBackend::new(path, layout.size(panels.len())).into_drawing_area();
-    draw(&root, panels, layout).map_err(|message| ReportError::Plot {
-        name: path.display().to_string(),
-        message,
-    })
+    kangaroo_sim::output::write_atomic_via_path(
+        path,
+        |tmp| {
+            let root = BitMapBackend::new(tmp, layout.size(panels.len())).into_drawing_area();
+            draw(&root, panels, layout).map_err(|message| ReportError::Plot {
+                name: path.display().to_string(),
+                message,
+            })
+        },
+        |source| ReportError::Io {
+            path: path.display().to_string(),
+            source,
+        },
+    )
 }

@@ -47,10 +47,17 @@ pub fn write(
             source,
         },
     )?;
-    {
-        let root = BitMapBackend::new(&png_path, size).into_drawing_area();
-        draw(&root, keys, indices).map_err(err(&png_path))?;
-    }
+    kangaroo_sim::output::write_atomic_via_path(
+        &png_path,
+        |tmp| {
+            let root = BitMapBackend::new(tmp, size).into_drawing_area();
+            draw(&root, keys, indices).map_err(err(&png_path))
+        },
+        |source| ReportError::Io {
+            path: png_path.display().to_string(),
+            source,
+        },
+    )?;
     Ok(vec![svg_path, png_path])
 }
 
