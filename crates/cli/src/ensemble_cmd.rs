@@ -66,8 +66,8 @@ fn failure(e: StudyError) -> Failure {
 
 /// Runs `kangaroo ensemble`.
 pub fn run(g: &Global, a: &EnsembleArgs) -> Result<(), Failure> {
-    crate::out_path::out_dir("--out", &a.out)?;
     if !a.merge.is_empty() {
+        crate::out_path::out_dir("--out", &a.out)?;
         let m = merge(&a.merge, &a.out).map_err(failure)?;
         write_provenance(&a.out, &crate::model_cmd::resolve(g)?)?;
         println!(
@@ -98,6 +98,7 @@ pub fn run(g: &Global, a: &EnsembleArgs) -> Result<(), Failure> {
     let model = crate::model_cmd::resolve(g)?;
     plan.require_stable_starts(a.allow_unstable)
         .map_err(failure)?;
+    crate::out_path::out_dir("--out", &a.out)?;
     let bar = Bar::new(plan.shard_runs(), !a.quiet);
     let study = if a.resume { resume_study } else { run_study };
     let done = study(&plan, &a.out, a.threads, &bar).map_err(failure)?;

@@ -40,7 +40,8 @@ pub struct SensitivityCmdArgs {
     #[arg(long, default_value = "morris")]
     pub method: String,
     /// Morris trajectories r (points: r (k + 1)), or the Sobol' base sample N (points:
-    /// N (k + 2); a power of two).
+    /// N (k + 2); a power of two, 2 … 65536). A study of more than 10⁷ runs (points × seeds)
+    /// is refused.
     #[arg(long, allow_negative_numbers = true, default_value_t = 10)]
     pub samples: usize,
     /// Morris grid levels p (even).

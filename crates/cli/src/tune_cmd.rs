@@ -180,7 +180,6 @@ pub fn run(g: &Global, a: &TuneArgs) -> Result<(), Failure> {
             })
             .collect()
     };
-    crate::out_path::out_dir("--out", &a.out)?;
     let spec = TuneSpec {
         space,
         model_file: file,
@@ -197,11 +196,10 @@ pub fn run(g: &Global, a: &TuneArgs) -> Result<(), Failure> {
         allow_unstable: a.allow_unstable,
         start: None,
     };
-    // The passive leg and every point on the training seeds, then passive, start and tuned on
-    // both sets of seeds; once per bound of a front.
-    let per_tuning = (1 + a.max_evals as usize) * train.len() + 3 * (train.len() + validate.len());
     let tunings = sweep.as_ref().map_or(1, Vec::len);
-    let bar = Bar::new((tunings * per_tuning) as u64, !a.quiet);
+    let runs = spec.runs(tunings).map_err(input)?;
+    crate::out_path::out_dir("--out", &a.out)?;
+    let bar = Bar::new(runs, !a.quiet);
     if let Some(sweep) = &sweep {
         return front(a, g, &spec, sweep, &bar);
     }

@@ -41,6 +41,7 @@ pub mod sensitivity_files;
 mod sensitivity_space;
 pub mod shard;
 pub mod sobol;
+pub mod study_size;
 pub mod table;
 pub mod tune;
 

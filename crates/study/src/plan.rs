@@ -11,9 +11,6 @@ use kangaroo_road::{RoadKind, RoadSpec};
 use kangaroo_sim::{Mode, Model, ModelError, Scenario};
 use serde::Serialize;
 
-/// The largest number of runs one study may hold (before sharding).
-pub const MAX_RUNS: u64 = 1 << 40;
-
 /// A study's flags as given, before validation.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlanArgs {
@@ -167,18 +164,22 @@ impl Plan {
         }
         let modes = parse_modes(&args.modes)?;
         let grid = parse_grid(&args.grid)?;
+        let grid_len = grid
+            .iter()
+            .try_fold(1u64, |n, a| n.checked_mul(a.values.len() as u64))
+            .unwrap_or(u64::MAX);
+        crate::study_size::check_runs(
+            "--count",
+            args.count,
+            &[&[
+                ("--count", args.count),
+                ("modes", modes.len() as u64),
+                ("grid points", grid_len),
+            ]],
+            "give fewer roads, modes or grid values, or split the study into several over \
+             --seed-start",
+        )?;
         let points = grid_points(&grid, model_file, sets)?;
-        let total = (points.len() as u64)
-            .checked_mul(args.count)
-            .and_then(|r| r.checked_mul(modes.len() as u64))
-            .filter(|&r| r <= MAX_RUNS);
-        if total.is_none() {
-            return Err(StudyError::input(
-                "--count",
-                args.count,
-                format!("at most {MAX_RUNS} runs in all (count × modes × grid points)"),
-            ));
-        }
         let shard = args.shard.as_deref().map(Shard::parse).transpose()?;
         let plan = Self {
             road,

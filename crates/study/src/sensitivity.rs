@@ -177,6 +177,26 @@ impl SensitivityPlan {
                 ));
             }
         };
+        let (per_sample, fix) = match design {
+            Design::Morris(_) => (
+                ("(parameters + 1)", k as u64 + 1),
+                "give fewer trajectories (10–20 are usual), parameters or seeds",
+            ),
+            Design::Sobol(_) => (
+                ("(parameters + 2)", k as u64 + 2),
+                "give a smaller base sample (256–1024 are usual), fewer parameters or seeds",
+            ),
+        };
+        crate::study_size::check_runs(
+            "--samples",
+            args.samples,
+            &[&[
+                ("--samples", args.samples as u64),
+                per_sample,
+                ("seeds", args.seeds.len() as u64),
+            ]],
+            fix,
+        )?;
         Ok(Self {
             space,
             metrics: args.metrics.clone(),

@@ -91,7 +91,7 @@ pub struct SobolIndices {
 }
 
 impl SobolDesign {
-    /// A design, checked: 2 ≤ N ≤ 2¹⁶ and 2k ≤ the sequence's dimensions.
+    /// A design, checked: N a power of two, 2 ≤ N ≤ 2¹⁶, and 2k ≤ the sequence's dimensions.
     pub fn new(dim: usize, base: usize, seed: u32) -> Result<Self, StudyError> {
         if !(2..=MAX_BASE_SAMPLES).contains(&base) {
             return Err(StudyError::input(
@@ -99,6 +99,19 @@ impl SobolDesign {
                 base,
                 format!(
                     "Sobol' needs a base sample N in 2..={MAX_BASE_SAMPLES} (a power of two, e.g. 256)"
+                ),
+            ));
+        }
+        if !base.is_power_of_two() {
+            let below = 1usize << base.ilog2();
+            return Err(StudyError::input(
+                "--samples",
+                base,
+                format!(
+                    "Sobol' needs a base sample N that is a power of two, whose points the \
+                     sequence balances (a sample of another size weights its parts unevenly and \
+                     biases the indices); the nearest are {below} and {}",
+                    2 * below
                 ),
             ));
         }
@@ -316,5 +329,20 @@ mod tests {
         }
         let e = SobolDesign::new(2, 1, 0).unwrap_err().to_string();
         assert!(e.contains("--samples") && e.contains("power of two"), "{e}");
+    }
+
+    /// A base sample that is not a power of two is refused with the nearest that are.
+    #[test]
+    fn a_base_sample_not_a_power_of_two_is_refused_with_the_nearest() {
+        for (n, below, above) in [(3, 2, 4), (100, 64, 128), (65535, 32768, 65536)] {
+            let e = SobolDesign::new(2, n, 0).unwrap_err().to_string();
+            assert!(
+                e.starts_with(&format!("--samples `{n}`"))
+                    && e.contains("power of two")
+                    && e.contains(&format!("{below} and {above}")),
+                "{e}"
+            );
+        }
+        assert!(SobolDesign::new(2, 65536, 0).is_ok());
     }
 }

@@ -57,6 +57,35 @@ pub struct TuneSpec<'a> {
     pub start: Option<Vec<f64>>,
 }
 
+impl TuneSpec<'_> {
+    /// The runs of `tunings` tunings of this spec (one, or one per bound of a front), checked
+    /// against the study limit ([`crate::study_size`]): per tuning the passive leg and every
+    /// point of the budget on the training seeds, then the passive leg, the start and the
+    /// tuned point on both sets of seeds.
+    pub fn runs(&self, tunings: usize) -> Result<u64, StudyError> {
+        let (train, validate) = (self.train.len() as u64, self.validate.len() as u64);
+        let max_evals = self.options.max_evals as u64;
+        crate::study_size::check_runs(
+            "--max-evals",
+            max_evals,
+            &[
+                &[
+                    ("bounds", tunings as u64),
+                    ("(--max-evals + 1)", max_evals.saturating_add(1)),
+                    ("training seeds", train),
+                ],
+                &[
+                    ("bounds", tunings as u64),
+                    ("3", 3),
+                    ("(training + validation seeds)", train + validate),
+                ],
+            ],
+            "give a smaller --max-evals (a few tens per parameter are usual), fewer seeds or \
+             --pareto bounds",
+        )
+    }
+}
+
 /// One evaluated point.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Evaluation {
