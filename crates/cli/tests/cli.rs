@@ -163,3 +163,36 @@ fn bad_input_exits_with_code_2_and_names_the_key() {
     );
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// A run whose results overflow (a fuzzy gain of 1e200 makes commands whose RMS is infinite)
+/// is a failed run, exit code 1 with the quantity named, not a `summary.json` with `null` in
+/// it; `--allow-unstable`, which concerns only the start, does not change that.
+#[test]
+fn a_run_whose_results_overflow_exits_1_naming_the_quantity() {
+    let dir = common::scratch("overflow");
+    for extra in [&[][..], &["--allow-unstable"][..]] {
+        let mut args = vec![
+            "--set",
+            "fuzzy.k_u.1=1e200",
+            "simulate",
+            "--mode",
+            "fuzzy",
+            "--road",
+            "bump",
+            "--duration",
+            "1",
+            "--out",
+            dir.to_str().unwrap(),
+        ];
+        args.extend(extra);
+        let o = kangaroo(&args);
+        let err = common::stderr(&o);
+        assert_eq!(o.status.code(), Some(1), "{extra:?}: {err}");
+        assert!(
+            err.contains("command of the calf line") && err.contains("overflows the range"),
+            "{err}"
+        );
+        assert!(!dir.join("summary.json").exists(), "{extra:?}");
+    }
+    let _ = std::fs::remove_dir_all(dir);
+}

@@ -79,6 +79,7 @@ pub fn from_run(py: Python<'_>, e: &kangaroo_sim::RunError) -> PyErr {
     use kangaroo_sim::RunError as E;
     let t = match e {
         E::Model(m) => return from_model(py, m),
+        E::NonFinite { .. } => return RunError::new_err(e.to_string()),
         E::Mechanics { t, .. }
         | E::Diverged { t, .. }
         | E::StepTooSmall { t, .. }

@@ -99,6 +99,21 @@ pub enum RunError {
         /// Step [s].
         h: f64,
     },
+    /// A result of the run that is not a finite number (a metric, or a statistic of a
+    /// recorded channel), or a controller command so large that its square, which its
+    /// channel's RMS takes, is not: a value of the run overflowed the range of a 64-bit float,
+    /// e.g. through a controller gain far out of scale, so the run is as failed as a diverging
+    /// one. Every run is checked at each sample's command and as it finishes, alone or in
+    /// lanes.
+    #[error(
+        "the run's {quantity} = {value:e} overflows the range of a 64-bit float (±1.8e308; a statistic or the square an RMS takes of it is not a finite number); check the model's gains and units (a --set value far out of scale does this)"
+    )]
+    NonFinite {
+        /// What is not finite, e.g. the statistic `rms` of channel `calf_pam_command_n`.
+        quantity: String,
+        /// Its value (NaN or ±inf).
+        value: f64,
+    },
     /// The caller asked the run to stop ([`crate::run::run_with_stop`]).
     #[error("run interrupted at t = {t:.6} s (sample {sample})")]
     Interrupted {

@@ -247,7 +247,7 @@ pub fn run_lanes_with(
             _ => states.map(|s| run_alone(solver, s)).collect(),
         };
         for ((i, _, st), r) in group.into_iter().zip(results) {
-            out[i] = Some(r.map(|stats| st.finish(stats)));
+            out[i] = Some(r.and_then(|stats| st.finish(stats)));
         }
     }
     out.into_iter()

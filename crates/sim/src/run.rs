@@ -289,5 +289,5 @@ fn run_loop(
         &mut setup, model, scenario, road, controller, stop, offset, done,
     )?;
     let stats = run_alone(model.solver, &mut run)?;
-    Ok(run.finish(stats))
+    run.finish(stats)
 }

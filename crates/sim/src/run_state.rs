@@ -164,6 +164,18 @@ impl<'a> RunState<'a> {
         let plant = &mut self.plant;
         let sensors = self.rec.sensors(plant, self.t);
         plant.commands = self.controller.update(&sensors);
+        // A command out of scale fails the run here, whether or not its row is recorded,
+        // as its channel's statistics would at the end (`require_finite`).
+        if let Some((line, &c)) = crate::pams::PAM_LINES
+            .iter()
+            .zip(&plant.commands)
+            .find(|(_, c)| !square_is_finite(**c))
+        {
+            return Err(RunError::NonFinite {
+                quantity: format!("command of the {line} line at t = {:.6} s", self.t),
+                value: c,
+            });
+        }
         if let Some(bank) = plant.pams.as_mut()
             && !self.controller.holds_pressure()
         {
@@ -241,8 +253,12 @@ impl<'a> RunState<'a> {
         k + 1 == self.samples
     }
 
-    /// What the run produced, with the integrator's counters `stats`.
-    pub(crate) fn finish(self, stats: Stats) -> RunOutput {
+    /// What the run produced, with the integrator's counters `stats`; every run ends here,
+    /// alone or in lanes. A result that is not a finite number (a metric, or the minimum,
+    /// maximum, mean or RMS of a recorded channel, which `summary.json` would hold as `null`)
+    /// fails the run with [`RunError::NonFinite`], as the divergence guard fails a state that
+    /// is not.
+    pub(crate) fn finish(self, stats: Stats) -> Result<RunOutput, RunError> {
         let mut events = self.events;
         let duration = self.ran as f64 * self.ts;
         for p in &mut events.pams {
@@ -252,14 +268,44 @@ impl<'a> RunState<'a> {
                 0.0
             };
         }
-        RunOutput {
+        let out = RunOutput {
             trajectory: self.traj,
             stats,
             events,
             equilibrium: self.equilibrium,
             metrics: self.metrics.finish(),
+        };
+        require_finite(&out)?;
+        Ok(out)
+    }
+}
+
+/// `true` when `x` and its square are finite numbers (|x| ≤ √f64::MAX ≈ 1.3e154), as a
+/// channel's RMS needs.
+fn square_is_finite(x: f64) -> bool {
+    (x * x).is_finite()
+}
+
+/// [`RunError::NonFinite`] for the first metric or channel statistic of `out` that is not a
+/// finite number.
+fn require_finite(out: &RunOutput) -> Result<(), RunError> {
+    let fail = |quantity: String, value: f64| Err(RunError::NonFinite { quantity, value });
+    if let Some((name, v)) = out.metrics.values.iter().find(|(_, v)| !v.is_finite()) {
+        return fail(format!("metric `{name}`"), *v);
+    }
+    for (name, s) in out.trajectory.stats() {
+        for (stat, v) in [
+            ("min", s.min),
+            ("max", s.max),
+            ("mean", s.mean),
+            ("rms", s.rms),
+        ] {
+            if !v.is_finite() {
+                return fail(format!("statistic `{stat}` of channel `{name}`"), v);
+            }
         }
     }
+    Ok(())
 }
 
 /// A mechanics error at time `t` of sample `k`.
