@@ -5,7 +5,7 @@
 use crate::Failure;
 use crate::args::Global;
 use clap::Args;
-use kangaroo_study::{Bar, Plan, PlanArgs, StudyError, merge, resume_study, run_study};
+use kangaroo_study::{Bar, Plan, PlanArgs, merge, resume_study, run_study};
 use std::path::PathBuf;
 
 /// `kangaroo ensemble`.
@@ -56,19 +56,11 @@ pub struct EnsembleArgs {
     pub out: PathBuf,
 }
 
-fn failure(e: StudyError) -> Failure {
-    if e.is_input() {
-        Failure::Input(e.into())
-    } else {
-        Failure::Run(e.into())
-    }
-}
-
 /// Runs `kangaroo ensemble`.
 pub fn run(g: &Global, a: &EnsembleArgs) -> Result<(), Failure> {
     if !a.merge.is_empty() {
         crate::out_path::out_dir("--out", &a.out)?;
-        let m = merge(&a.merge, &a.out).map_err(failure)?;
+        let m = merge(&a.merge, &a.out).map_err(Failure::study)?;
         write_provenance(&a.out, &crate::model_cmd::resolve(g)?)?;
         println!(
             "merged {} shards, {} runs, into {}",
@@ -94,15 +86,18 @@ pub fn run(g: &Global, a: &EnsembleArgs) -> Result<(), Failure> {
         file.as_ref().map(|(n, t)| (n.as_str(), t.as_str())),
         &g.sets,
     )
-    .map_err(failure)?;
+    .map_err(Failure::study)?;
     let model = crate::model_cmd::resolve(g)?;
     plan.require_stable_starts(a.allow_unstable)
-        .map_err(failure)?;
+        .map_err(Failure::study)?;
     crate::out_path::out_dir("--out", &a.out)?;
     let bar = Bar::new(plan.shard_runs(), !a.quiet);
     let study = if a.resume { resume_study } else { run_study };
-    let done = study(&plan, &a.out, a.threads, &bar).map_err(failure)?;
+    let done = study(&plan, &a.out, a.threads, &bar).map_err(Failure::study)?;
     write_provenance(&a.out, &model)?;
+    if let Some(note) = &done.failures {
+        eprintln!("warning: {note}");
+    }
     let resumed = if done.resumed > 0 {
         format!("{} kept from the interrupted study, ", done.resumed)
     } else {

@@ -38,6 +38,18 @@ pub enum Failure {
     Run(anyhow::Error),
 }
 
+impl Failure {
+    /// A study error, by its own classification ([`kangaroo_study::StudyError::is_input`]):
+    /// bad input, or a study that failed (a file it could not write, no run that succeeded).
+    pub fn study(e: kangaroo_study::StudyError) -> Self {
+        if e.is_input() {
+            Failure::Input(e.into())
+        } else {
+            Failure::Run(e.into())
+        }
+    }
+}
+
 impl<E: Into<anyhow::Error>> From<E> for Failure {
     fn from(e: E) -> Self {
         Failure::Input(e.into())

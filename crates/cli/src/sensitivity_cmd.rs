@@ -5,9 +5,9 @@
 use crate::Failure;
 use crate::args::Global;
 use clap::Args;
+use kangaroo_study::Bar;
 use kangaroo_study::sensitivity::{SensitivityArgs, SensitivityPlan, parse_seeds};
 use kangaroo_study::sensitivity_files::run_sensitivity;
-use kangaroo_study::{Bar, StudyError};
 use std::path::PathBuf;
 
 /// `kangaroo sensitivity`.
@@ -67,14 +67,6 @@ pub struct SensitivityCmdArgs {
     pub out: PathBuf,
 }
 
-fn failure(e: StudyError) -> Failure {
-    if e.is_input() {
-        Failure::Input(e.into())
-    } else {
-        Failure::Run(e.into())
-    }
-}
-
 /// Runs `kangaroo sensitivity`.
 pub fn run(g: &Global, a: &SensitivityCmdArgs) -> Result<(), Failure> {
     let args = SensitivityArgs {
@@ -83,7 +75,7 @@ pub fn run(g: &Global, a: &SensitivityCmdArgs) -> Result<(), Failure> {
         road: a.road.clone(),
         speed_kmh: a.speed,
         duration: a.duration,
-        seeds: parse_seeds(&a.seeds).map_err(failure)?,
+        seeds: parse_seeds(&a.seeds).map_err(Failure::study)?,
         mode: a.mode.clone(),
         method: a.method.clone(),
         samples: a.samples,
@@ -91,12 +83,12 @@ pub fn run(g: &Global, a: &SensitivityCmdArgs) -> Result<(), Failure> {
         design_seed: a.design_seed,
         allow_unstable: a.allow_unstable,
     };
-    let plan =
-        SensitivityPlan::new(&args, crate::model_cmd::model_file(g)?, &g.sets).map_err(failure)?;
+    let plan = SensitivityPlan::new(&args, crate::model_cmd::model_file(g)?, &g.sets)
+        .map_err(Failure::study)?;
     crate::out_path::out_dir("--out", &a.out)?;
     let points = plan.points().len();
     let bar = Bar::new((points * plan.seeds.len()) as u64, !a.quiet);
-    let done = run_sensitivity(&plan, &a.out, a.threads, &bar, a.resume).map_err(failure)?;
+    let done = run_sensitivity(&plan, &a.out, a.threads, &bar, a.resume).map_err(Failure::study)?;
     let keys: Vec<String> = plan.space.params.iter().map(|p| p.key.clone()).collect();
     kangaroo_report::figures::sensitivity::write(&a.out, &keys, &done.indices)
         .map_err(|e| Failure::Run(e.into()))?;
@@ -105,6 +97,9 @@ pub fn run(g: &Global, a: &SensitivityCmdArgs) -> Result<(), Failure> {
     } else {
         String::new()
     };
+    if let Some(note) = &done.failures {
+        eprintln!("warning: {note}");
+    }
     for s in kangaroo_study::sensitivity_files::spans(&plan, &done.results) {
         println!("{}: {} … {} over the points", s.metric, s.min, s.max);
     }

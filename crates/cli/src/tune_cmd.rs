@@ -7,12 +7,12 @@ use crate::args::Global;
 use anyhow::anyhow;
 use clap::Args;
 use kangaroo_sim::{Mode, Model, Scenario};
+use kangaroo_study::Bar;
 use kangaroo_study::nelder_mead::Options;
 use kangaroo_study::objective::{Constraint, metric_name, metric_names};
 use kangaroo_study::param_space::ParamSpace;
 use kangaroo_study::pareto::{pareto, parse_sweep};
 use kangaroo_study::tune::{Row, TuneSpec, Tuned, start_outside, tune};
-use kangaroo_study::{Bar, StudyError};
 use std::path::{Path, PathBuf};
 
 /// `kangaroo tune`.
@@ -68,14 +68,6 @@ pub struct TuneArgs {
     pub out: PathBuf,
 }
 
-fn input(e: StudyError) -> Failure {
-    if e.is_input() {
-        Failure::Input(e.into())
-    } else {
-        Failure::Run(e.into())
-    }
-}
-
 /// Seeds `A..B` (inclusive) or `a,b,c`.
 fn seeds(flag: &str, s: &str) -> Result<Vec<u64>, Failure> {
     let bad = || {
@@ -113,7 +105,7 @@ pub fn run(g: &Global, a: &TuneArgs) -> Result<(), Failure> {
     let file = file.as_ref().map(|(n, t)| (n.as_str(), t.as_str()));
     let model = crate::model_cmd::resolve(g)?;
     let mode = Mode::parse(&a.mode)?;
-    let space = ParamSpace::parse(&a.param, file, &g.sets).map_err(input)?;
+    let space = ParamSpace::parse(&a.param, file, &g.sets).map_err(Failure::study)?;
     for (key, x) in start_outside(&space, &model) {
         eprintln!(
             "note: the model's {key} = {x} lies outside its --param range: the search starts \
@@ -121,19 +113,19 @@ pub fn run(g: &Global, a: &TuneArgs) -> Result<(), Failure> {
         );
     }
     let names = metric_names(&kangaroo_sim::run::stop_names(&model));
-    let objective = metric_name("--objective", &a.objective, &names).map_err(input)?;
+    let objective = metric_name("--objective", &a.objective, &names).map_err(Failure::study)?;
     let constraints = a
         .constraint
         .iter()
         .map(|c| Constraint::parse(c, &names))
         .collect::<Result<Vec<_>, _>>()
-        .map_err(input)?;
+        .map_err(Failure::study)?;
     let sweep = a
         .pareto
         .as_deref()
         .map(|p| parse_sweep(p, &names))
         .transpose()
-        .map_err(input)?;
+        .map_err(Failure::study)?;
     if let Some(sweep) = &sweep {
         let metric = &sweep[0].metric;
         if *metric == objective {
@@ -197,7 +189,7 @@ pub fn run(g: &Global, a: &TuneArgs) -> Result<(), Failure> {
         start: None,
     };
     let tunings = sweep.as_ref().map_or(1, Vec::len);
-    let runs = spec.runs(tunings).map_err(input)?;
+    let runs = spec.runs(tunings).map_err(Failure::study)?;
     crate::out_path::out_dir("--out", &a.out)?;
     let bar = Bar::new(runs, !a.quiet);
     if let Some(sweep) = &sweep {
@@ -205,11 +197,14 @@ pub fn run(g: &Global, a: &TuneArgs) -> Result<(), Failure> {
     }
     let started = std::time::Instant::now();
     use kangaroo_study::Progress;
-    let tuned = tune(&spec, a.threads, &bar).map_err(input)?;
+    let tuned = tune(&spec, a.threads, &bar).map_err(Failure::study)?;
     bar.finish();
     let wall = started.elapsed().as_secs_f64();
     let best = tuned.best();
-    let tuned_model = spec.space.model(file, &g.sets, &best.u).map_err(input)?;
+    let tuned_model = spec
+        .space
+        .model(file, &g.sets, &best.u)
+        .map_err(Failure::study)?;
     write(&a.out, &tuned, &tuned_model)?;
     let runs = tuned.evaluations.len() * train.len();
     println!(
@@ -252,7 +247,7 @@ fn front(
     use kangaroo_study::Progress;
     let started = std::time::Instant::now();
     let (file, train) = (spec.model_file, &spec.train);
-    let front = pareto(spec, sweep, a.threads, bar).map_err(input)?;
+    let front = pareto(spec, sweep, a.threads, bar).map_err(Failure::study)?;
     bar.finish();
     let wall = started.elapsed().as_secs_f64();
     for (k, p) in front.iter().enumerate() {
@@ -261,7 +256,7 @@ fn front(
         let model = spec
             .space
             .model(file, &g.sets, &p.tuned.best().u)
-            .map_err(input)?;
+            .map_err(Failure::study)?;
         write(&dir, &p.tuned, &model)?;
         println!(
             "{} (bound-{}): {}{}",

@@ -108,7 +108,7 @@ pub fn from_study(py: Python<'_>, e: &kangaroo_study::StudyError) -> PyErr {
             None,
         ),
         E::Io { .. } => pyo3::exceptions::PyOSError::new_err(msg),
-        E::Interrupted { .. } => RunError::new_err(msg),
+        E::Interrupted { .. } | E::NoneSucceeded { .. } => RunError::new_err(msg),
     }
 }
 

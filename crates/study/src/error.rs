@@ -34,6 +34,19 @@ pub enum StudyError {
         /// The study's directory.
         dir: PathBuf,
     },
+    /// Every run (or every point) of a study failed, so its outputs summarise nothing (NaN
+    /// indices, empty distributions); the files are written all the same, for the reasons.
+    #[error("no {unit} succeeded: {failed} of {total} failed; the first failure: {first}")]
+    NoneSucceeded {
+        /// What failed: `run`, or `point` (a design study's point, all of whose runs it needs).
+        unit: &'static str,
+        /// How many failed (all of them).
+        failed: u64,
+        /// How many the study holds.
+        total: u64,
+        /// The first failure in study order, with the run or point it belongs to.
+        first: String,
+    },
     /// Reading or writing a study file failed.
     #[error("{what} {path}: {source}")]
     Io {
@@ -44,6 +57,32 @@ pub enum StudyError {
         /// The I/O error.
         source: std::io::Error,
     },
+}
+
+/// The one rule on a study's failed runs (or points), `failed` of `total`, whose first
+/// failure in study order is `first`: none failed is `Ok(None)`; some failed is `Ok` with a
+/// note to show (the study's numbers leave them out); all failed is
+/// [`StudyError::NoneSucceeded`], a failed study.
+pub fn failures(
+    unit: &'static str,
+    failed: u64,
+    total: u64,
+    first: Option<String>,
+) -> Result<Option<String>, StudyError> {
+    let first = || first.clone().unwrap_or_else(|| "not known".into());
+    match failed {
+        0 => Ok(None),
+        f if f >= total => Err(StudyError::NoneSucceeded {
+            unit,
+            failed,
+            total,
+            first: first(),
+        }),
+        _ => Ok(Some(format!(
+            "{failed} of {total} {unit}s failed and are left out; the first failure: {}",
+            first()
+        ))),
+    }
 }
 
 impl StudyError {

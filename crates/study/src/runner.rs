@@ -30,6 +30,8 @@ pub struct StudyDone {
     pub resumed: u64,
     /// Runs that did not complete (empty metrics in `runs.csv`).
     pub failed: u64,
+    /// When some runs failed: how many, and the first failure ([`crate::error::failures`]).
+    pub failures: Option<String>,
     /// Wall time of the whole study [s].
     pub wall_time_s: f64,
     /// Right-hand-side evaluations over all runs.
@@ -42,13 +44,17 @@ pub struct StudyDone {
 struct Outcome {
     status: Status,
     metrics: Option<RunMetrics>,
+    /// Why the run failed, if it did.
+    failure: Option<String>,
     wall_time_s: f64,
     rhs_evaluations: u64,
 }
 
 /// Runs `plan` (its shard) on `threads` threads (0: one per core), writing `plan.json`,
 /// `runs.csv`, `timing.csv` and the distributions into `dir`, and removing the outputs of any
-/// earlier study there.
+/// earlier study there. A study none of whose runs succeeded writes its files and is
+/// [`StudyError::NoneSucceeded`]; one with some failed runs says so in
+/// [`StudyDone::failures`].
 pub fn run_study(
     plan: &Plan,
     dir: &Path,
@@ -90,6 +96,7 @@ fn run(
         runs: kept.rows,
         resumed: kept.rows,
         failed: kept.failed,
+        failures: None,
         wall_time_s: 0.0,
         rhs_evaluations: kept.rhs_evaluations,
         dir: dir.to_path_buf(),
@@ -106,6 +113,13 @@ fn run(
     let block = LANES * plan.modes.len();
     let runs_of = |j: usize| j * block..((j + 1) * block).min(remaining);
     let mut written: Result<(), StudyError> = Ok(());
+    // The first failure in run order; one among the kept rows is known only by its status.
+    let mut first_failure = (kept.failed > 0).then(|| {
+        format!(
+            "a run kept from the interrupted study (its status is in {})",
+            RUNS
+        )
+    });
     let mut cancelled = false;
     batch::run_ordered(
         remaining.div_ceil(block),
@@ -131,6 +145,16 @@ fn run(
                     });
                 done.runs += 1;
                 done.failed += u64::from(o.status != Status::Ok);
+                if first_failure.is_none()
+                    && let Some(why) = &o.failure
+                {
+                    first_failure = Some(format!(
+                        "run {} (seed {}, {}): {why}",
+                        spec.index,
+                        spec.seed,
+                        spec.mode.name()
+                    ));
+                }
                 done.rhs_evaluations += o.rhs_evaluations;
                 // On a write error hand out no more work: the runs in flight are dropped.
                 if written.is_err() {
@@ -165,6 +189,7 @@ fn run(
     fs::rename(&timing_tmp, dir.join(TIMING)).map_err(StudyError::writing(&timing_tmp))?;
     distribution::write(dir)?;
     done.wall_time_s = start.elapsed().as_secs_f64();
+    done.failures = crate::error::failures("run", done.failed, done.runs, first_failure)?;
     Ok(done)
 }
 
@@ -187,14 +212,20 @@ fn execute(plan: &Plan, specs: &[RunSpec]) -> Vec<Outcome> {
     results
         .into_iter()
         .map(|r| {
-            let (status, metrics, rhs) = match r {
-                Ok(out) => (Status::Ok, Some(out.metrics), out.stats.rhs_evaluations),
-                Err(RunFailure::Controller(_)) => (Status::Controller, None, 0),
-                Err(RunFailure::Run(_)) => (Status::Failed, None, 0),
+            let (status, metrics, rhs, failure) = match r {
+                Ok(out) => (
+                    Status::Ok,
+                    Some(out.metrics),
+                    out.stats.rhs_evaluations,
+                    None,
+                ),
+                Err(e @ RunFailure::Controller(_)) => (Status::Controller, None, 0, Some(e)),
+                Err(e @ RunFailure::Run(_)) => (Status::Failed, None, 0, Some(e)),
             };
             Outcome {
                 status,
                 metrics,
+                failure: failure.map(|e| e.to_string()),
                 wall_time_s: wall,
                 rhs_evaluations: rhs,
             }

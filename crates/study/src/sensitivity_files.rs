@@ -43,6 +43,8 @@ pub struct SensitivityDone {
     pub resumed: usize,
     /// Points with a failed run.
     pub failed: usize,
+    /// When some points failed: how many, and the first failure ([`crate::error::failures`]).
+    pub failures: Option<String>,
     /// Wall time of this invocation [s].
     pub wall_time_s: f64,
     /// The output directory.
@@ -110,7 +112,10 @@ fn points_per_job(seeds: usize, points: usize, threads: usize) -> usize {
     (lanes / gcd).min(points.div_ceil(threads.max(1))).max(1)
 }
 
-/// Runs (or, with `resume`, continues) `plan` into `dir` on `threads` threads.
+/// Runs (or, with `resume`, continues) `plan` into `dir` on `threads` threads. A study none of
+/// whose points has a value (each has a failed run) writes its files and is
+/// [`StudyError::NoneSucceeded`]; one with some failed points says so in
+/// [`SensitivityDone::failures`].
 pub fn run_sensitivity(
     plan: &SensitivityPlan,
     dir: &Path,
@@ -214,12 +219,18 @@ pub fn run_sensitivity(
         .collect();
     let failed = results.iter().filter(|r| r.failed.is_some()).count();
     write_indices(plan, dir, &indices, &results, points.len(), failed)?;
+    let first = results
+        .iter()
+        .enumerate()
+        .find_map(|(i, r)| r.failed.as_ref().map(|why| format!("point {i}: {why}")));
+    let failures = crate::error::failures("point", failed as u64, points.len() as u64, first)?;
     Ok(SensitivityDone {
         points,
         results,
         indices,
         resumed,
         failed,
+        failures,
         wall_time_s: start.elapsed().as_secs_f64(),
         dir: dir.to_path_buf(),
     })
