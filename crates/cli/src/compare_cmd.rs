@@ -31,9 +31,14 @@ pub struct CompareArgs {
     /// of the ratios.
     #[arg(long, default_value = "passive,fuzzy,pid,quarter-car")]
     pub systems: String,
-    /// Worker threads (default: one per core); the results do not depend on it.
-    #[arg(long, value_name = "N")]
-    pub threads: Option<usize>,
+    /// Worker threads (0: one per core); the results do not depend on it.
+    #[arg(
+        long,
+        allow_negative_numbers = true,
+        value_name = "N",
+        default_value_t = 0
+    )]
+    pub threads: usize,
     /// Output directory (created if missing).
     #[arg(long, default_value = "compare")]
     pub out: PathBuf,
@@ -52,7 +57,7 @@ pub fn run(g: &Global, a: &CompareArgs) -> Result<(), Failure> {
         speed_kmh: a.speed,
         duration_s: a.duration,
         systems: System::parse_list(&a.systems)?,
-        threads: a.threads,
+        threads: Some(a.threads),
         cancel: Default::default(),
     };
     let cmp = compare(&model, &config).map_err(|e| match e {

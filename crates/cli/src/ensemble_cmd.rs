@@ -32,8 +32,13 @@ pub struct EnsembleArgs {
     /// Simulated time of each run [s].
     #[arg(long, allow_negative_numbers = true, default_value_t = 10.0)]
     pub duration: f64,
-    /// Worker threads (0: one per core).
-    #[arg(long, allow_negative_numbers = true, default_value_t = 0)]
+    /// Worker threads (0: one per core); the results do not depend on it.
+    #[arg(
+        long,
+        allow_negative_numbers = true,
+        value_name = "N",
+        default_value_t = 0
+    )]
     pub threads: usize,
     /// Run only the runs with index % n == i, for a job array (`i/n`).
     #[arg(long, value_name = "I/N")]

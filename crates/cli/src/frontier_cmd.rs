@@ -37,8 +37,14 @@ pub struct FrontierArgs {
     /// Output directory (created if missing).
     #[arg(long, default_value = "frontier")]
     pub out: PathBuf,
-    /// Worker threads designing the frontier's points (0: one per core).
-    #[arg(long, default_value_t = 0)]
+    /// Worker threads designing the frontier's points (0: one per core); the results do not
+    /// depend on it.
+    #[arg(
+        long,
+        allow_negative_numbers = true,
+        value_name = "N",
+        default_value_t = 0
+    )]
     pub threads: usize,
 }
 

@@ -19,9 +19,14 @@ pub struct ReproduceArgs {
     /// No progress bar (there is none either when stderr is not a terminal).
     #[arg(long)]
     pub quiet: bool,
-    /// Worker threads (default: one per core); the results do not depend on it.
-    #[arg(long, allow_negative_numbers = true, value_name = "N")]
-    pub threads: Option<usize>,
+    /// Worker threads (0: one per core); the results do not depend on it.
+    #[arg(
+        long,
+        allow_negative_numbers = true,
+        value_name = "N",
+        default_value_t = 0
+    )]
+    pub threads: usize,
     /// A reduced grid for a quick look: short runs, three seeds, six frequencies, three
     /// measured periods (the report and the console say it is quick).
     #[arg(long)]
@@ -51,7 +56,7 @@ fn config(a: &ReproduceArgs) -> Result<ReproduceConfig, ReportError> {
     } else {
         ReproduceConfig::default()
     };
-    c.threads = a.threads;
+    c.threads = Some(a.threads);
     c.progress = !a.quiet;
     if a.model_solver {
         c.solver = None;

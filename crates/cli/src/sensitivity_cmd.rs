@@ -50,8 +50,13 @@ pub struct SensitivityCmdArgs {
     /// Seed of the design (Morris starting points, Sobol' scrambling).
     #[arg(long, allow_negative_numbers = true, default_value_t = 1)]
     pub design_seed: u64,
-    /// Worker threads (0: one per core).
-    #[arg(long, allow_negative_numbers = true, default_value_t = 0)]
+    /// Worker threads (0: one per core); the results do not depend on it.
+    #[arg(
+        long,
+        allow_negative_numbers = true,
+        value_name = "N",
+        default_value_t = 0
+    )]
     pub threads: usize,
     /// Keep the points an interrupted study with the same flags left in --out; run the rest.
     #[arg(long)]

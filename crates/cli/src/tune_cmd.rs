@@ -55,7 +55,12 @@ pub struct TuneArgs {
     #[arg(long, allow_negative_numbers = true, default_value_t = 60)]
     pub max_evals: i64,
     /// Worker threads (0: one per core); the results do not depend on it.
-    #[arg(long, allow_negative_numbers = true, default_value_t = 0)]
+    #[arg(
+        long,
+        allow_negative_numbers = true,
+        value_name = "N",
+        default_value_t = 0
+    )]
     pub threads: usize,
     /// Run points whose start is not a stable equilibrium.
     #[arg(long)]

@@ -66,7 +66,7 @@ fn bad_response_flags_exit_with_code_2_and_name_the_flag() {
         (vec!["--freqs", "-2"], "--freqs"),
         (vec!["--systems", "passive,skyhok"], "--systems"),
         (vec!["--systems", "pid,pid"], "--systems"),
-        (vec!["--threads", "0"], "--threads"),
+        (vec!["--threads", "-1"], "--threads"),
     ] {
         let mut all = vec!["response", "--quiet", "--out", out_dir];
         all.extend(&args);

@@ -79,7 +79,7 @@ pub struct CompareConfig {
     pub duration_s: f64,
     /// The systems, the first being the reference of the ratios.
     pub systems: Vec<System>,
-    /// Worker threads (`None`: one per core).
+    /// Worker threads (`None` or 0: one per core).
     pub threads: Option<usize>,
     /// Set it to end the comparison early ([`ReportError::Interrupted`]).
     pub cancel: Cancel,

@@ -52,7 +52,8 @@ pub struct ReproduceConfig {
     /// reached?" ([`crate::reachability`]), run beside the nominal setting in all three modes
     /// on every Table 7 case (48; 0 leaves the section out).
     pub reach_points: usize,
-    /// Worker threads; `None`: one per core. Results do not depend on it.
+    /// Worker threads; `None` or 0: one per core, as everywhere on the batch pool
+    /// ([`kangaroo_study::batch::thread_count`]). Results do not depend on it.
     pub threads: Option<usize>,
     /// Show a progress bar on a terminal.
     pub progress: bool,
@@ -175,13 +176,6 @@ impl ReproduceConfig {
                 field: "bands".into(),
                 value: format!("{:?}", self.bands),
                 allowed: "one or more distinct band readings (paper, iso)".into(),
-            });
-        }
-        if self.threads == Some(0) {
-            return Err(ReportError::Config {
-                field: "threads".into(),
-                value: "0".into(),
-                allowed: "1 or more (or unset for one per core)".into(),
             });
         }
         Ok(())

@@ -12,7 +12,7 @@ use std::ops::ControlFlow;
 type Timed<T> = Result<(T, f64), ReportError>;
 
 /// Runs `work(i)` for `i` in `0..count`, heaviest first by `cost(i)`, on `threads` threads
-/// (`None`: one per core), until `cancel` is set (then no further job starts and the
+/// (`None` or 0: one per core), until `cancel` is set (then no further job starts and the
 /// result is [`ReportError::Interrupted`]). Each job returns its result with the seconds it took (for the
 /// timing breakdown only: results never depend on it); they come back in index order.
 pub fn run_all<T: Send>(

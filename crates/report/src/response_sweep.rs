@@ -24,7 +24,7 @@ pub struct ResponseConfig {
     pub systems: Vec<System>,
     /// Frequencies, amplitude and method (`sweep.grid.explicit_hz` holds the frequencies).
     pub sweep: SweepConfig,
-    /// Worker threads (`None`: one per core).
+    /// Worker threads (`None` or 0: one per core).
     pub threads: Option<usize>,
     /// Show a progress bar on a terminal.
     pub progress: bool,
@@ -60,7 +60,7 @@ pub struct ResponseRequest {
     pub amplitude_m: f64,
     /// How each frequency is simulated.
     pub method: SweepMethod,
-    /// Worker threads (`None`: one per core).
+    /// Worker threads (`None` or 0: one per core).
     pub threads: Option<usize>,
     /// Show a progress bar on a terminal.
     pub progress: bool,
@@ -93,13 +93,6 @@ impl ResponseRequest {
                 flag: "--amplitude".into(),
                 value: a.to_string(),
                 allowed: "a road amplitude in (0, 0.2] m (the paper sweeps 0.01–0.05 m)".into(),
-            });
-        }
-        if self.threads == Some(0) {
-            return Err(ReportError::Input {
-                flag: "--threads".into(),
-                value: "0".into(),
-                allowed: "1 or more (or leave it out for one per core)".into(),
             });
         }
         let (flag, f) = match &self.frequencies {
