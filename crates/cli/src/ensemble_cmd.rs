@@ -5,7 +5,7 @@
 use crate::Failure;
 use crate::args::Global;
 use clap::Args;
-use kangaroo_study::{Bar, Plan, PlanArgs, StudyError, merge, resume_study, run_study};
+use kangaroo_study::{Bar, Plan, PlanArgs, merge, resume_study, run_study};
 use std::path::PathBuf;
 
 /// `kangaroo ensemble`.
@@ -32,8 +32,13 @@ pub struct EnsembleArgs {
     /// Simulated time of each run [s].
     #[arg(long, allow_negative_numbers = true, default_value_t = 10.0)]
     pub duration: f64,
-    /// Worker threads (0: one per core).
-    #[arg(long, allow_negative_numbers = true, default_value_t = 0)]
+    /// Worker threads (0: one per core); the results do not depend on it.
+    #[arg(
+        long,
+        allow_negative_numbers = true,
+        value_name = "N",
+        default_value_t = 0
+    )]
     pub threads: usize,
     /// Run only the runs with index % n == i, for a job array (`i/n`).
     #[arg(long, value_name = "I/N")]
@@ -56,19 +61,11 @@ pub struct EnsembleArgs {
     pub out: PathBuf,
 }
 
-fn failure(e: StudyError) -> Failure {
-    if e.is_input() {
-        Failure::Input(e.into())
-    } else {
-        Failure::Run(e.into())
-    }
-}
-
 /// Runs `kangaroo ensemble`.
 pub fn run(g: &Global, a: &EnsembleArgs) -> Result<(), Failure> {
-    crate::out_path::out_dir("--out", &a.out)?;
     if !a.merge.is_empty() {
-        let m = merge(&a.merge, &a.out).map_err(failure)?;
+        crate::out_path::out_dir("--out", &a.out)?;
+        let m = merge(&a.merge, &a.out).map_err(Failure::study)?;
         write_provenance(&a.out, &crate::model_cmd::resolve(g)?)?;
         println!(
             "merged {} shards, {} runs, into {}",
@@ -94,14 +91,18 @@ pub fn run(g: &Global, a: &EnsembleArgs) -> Result<(), Failure> {
         file.as_ref().map(|(n, t)| (n.as_str(), t.as_str())),
         &g.sets,
     )
-    .map_err(failure)?;
+    .map_err(Failure::study)?;
     let model = crate::model_cmd::resolve(g)?;
     plan.require_stable_starts(a.allow_unstable)
-        .map_err(failure)?;
+        .map_err(Failure::study)?;
+    crate::out_path::out_dir("--out", &a.out)?;
     let bar = Bar::new(plan.shard_runs(), !a.quiet);
     let study = if a.resume { resume_study } else { run_study };
-    let done = study(&plan, &a.out, a.threads, &bar).map_err(failure)?;
+    let done = study(&plan, &a.out, a.threads, &bar).map_err(Failure::study)?;
     write_provenance(&a.out, &model)?;
+    if let Some(note) = &done.failures {
+        eprintln!("warning: {note}");
+    }
     let resumed = if done.resumed > 0 {
         format!("{} kept from the interrupted study, ", done.resumed)
     } else {

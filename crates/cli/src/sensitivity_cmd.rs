@@ -5,9 +5,9 @@
 use crate::Failure;
 use crate::args::Global;
 use clap::Args;
+use kangaroo_study::Bar;
 use kangaroo_study::sensitivity::{SensitivityArgs, SensitivityPlan, parse_seeds};
 use kangaroo_study::sensitivity_files::run_sensitivity;
-use kangaroo_study::{Bar, StudyError};
 use std::path::PathBuf;
 
 /// `kangaroo sensitivity`.
@@ -40,7 +40,8 @@ pub struct SensitivityCmdArgs {
     #[arg(long, default_value = "morris")]
     pub method: String,
     /// Morris trajectories r (points: r (k + 1)), or the Sobol' base sample N (points:
-    /// N (k + 2); a power of two).
+    /// N (k + 2); a power of two, 2 … 65536). A study of more than 10⁷ runs (points × seeds)
+    /// is refused.
     #[arg(long, allow_negative_numbers = true, default_value_t = 10)]
     pub samples: usize,
     /// Morris grid levels p (even).
@@ -49,8 +50,13 @@ pub struct SensitivityCmdArgs {
     /// Seed of the design (Morris starting points, Sobol' scrambling).
     #[arg(long, allow_negative_numbers = true, default_value_t = 1)]
     pub design_seed: u64,
-    /// Worker threads (0: one per core).
-    #[arg(long, allow_negative_numbers = true, default_value_t = 0)]
+    /// Worker threads (0: one per core); the results do not depend on it.
+    #[arg(
+        long,
+        allow_negative_numbers = true,
+        value_name = "N",
+        default_value_t = 0
+    )]
     pub threads: usize,
     /// Keep the points an interrupted study with the same flags left in --out; run the rest.
     #[arg(long)]
@@ -66,14 +72,6 @@ pub struct SensitivityCmdArgs {
     pub out: PathBuf,
 }
 
-fn failure(e: StudyError) -> Failure {
-    if e.is_input() {
-        Failure::Input(e.into())
-    } else {
-        Failure::Run(e.into())
-    }
-}
-
 /// Runs `kangaroo sensitivity`.
 pub fn run(g: &Global, a: &SensitivityCmdArgs) -> Result<(), Failure> {
     let args = SensitivityArgs {
@@ -82,7 +80,7 @@ pub fn run(g: &Global, a: &SensitivityCmdArgs) -> Result<(), Failure> {
         road: a.road.clone(),
         speed_kmh: a.speed,
         duration: a.duration,
-        seeds: parse_seeds(&a.seeds).map_err(failure)?,
+        seeds: parse_seeds(&a.seeds).map_err(Failure::study)?,
         mode: a.mode.clone(),
         method: a.method.clone(),
         samples: a.samples,
@@ -90,12 +88,12 @@ pub fn run(g: &Global, a: &SensitivityCmdArgs) -> Result<(), Failure> {
         design_seed: a.design_seed,
         allow_unstable: a.allow_unstable,
     };
-    let plan =
-        SensitivityPlan::new(&args, crate::model_cmd::model_file(g)?, &g.sets).map_err(failure)?;
+    let plan = SensitivityPlan::new(&args, crate::model_cmd::model_file(g)?, &g.sets)
+        .map_err(Failure::study)?;
     crate::out_path::out_dir("--out", &a.out)?;
     let points = plan.points().len();
     let bar = Bar::new((points * plan.seeds.len()) as u64, !a.quiet);
-    let done = run_sensitivity(&plan, &a.out, a.threads, &bar, a.resume).map_err(failure)?;
+    let done = run_sensitivity(&plan, &a.out, a.threads, &bar, a.resume).map_err(Failure::study)?;
     let keys: Vec<String> = plan.space.params.iter().map(|p| p.key.clone()).collect();
     kangaroo_report::figures::sensitivity::write(&a.out, &keys, &done.indices)
         .map_err(|e| Failure::Run(e.into()))?;
@@ -104,6 +102,9 @@ pub fn run(g: &Global, a: &SensitivityCmdArgs) -> Result<(), Failure> {
     } else {
         String::new()
     };
+    if let Some(note) = &done.failures {
+        eprintln!("warning: {note}");
+    }
     for s in kangaroo_study::sensitivity_files::spans(&plan, &done.results) {
         println!("{}: {} … {} over the points", s.metric, s.min, s.max);
     }

@@ -7,12 +7,12 @@ use crate::args::Global;
 use anyhow::anyhow;
 use clap::Args;
 use kangaroo_sim::{Mode, Model, Scenario};
+use kangaroo_study::Bar;
 use kangaroo_study::nelder_mead::Options;
 use kangaroo_study::objective::{Constraint, metric_name, metric_names};
 use kangaroo_study::param_space::ParamSpace;
 use kangaroo_study::pareto::{pareto, parse_sweep};
 use kangaroo_study::tune::{Row, TuneSpec, Tuned, start_outside, tune};
-use kangaroo_study::{Bar, StudyError};
 use std::path::{Path, PathBuf};
 
 /// `kangaroo tune`.
@@ -55,7 +55,12 @@ pub struct TuneArgs {
     #[arg(long, allow_negative_numbers = true, default_value_t = 60)]
     pub max_evals: i64,
     /// Worker threads (0: one per core); the results do not depend on it.
-    #[arg(long, allow_negative_numbers = true, default_value_t = 0)]
+    #[arg(
+        long,
+        allow_negative_numbers = true,
+        value_name = "N",
+        default_value_t = 0
+    )]
     pub threads: usize,
     /// Run points whose start is not a stable equilibrium.
     #[arg(long)]
@@ -66,14 +71,6 @@ pub struct TuneArgs {
     /// Output directory (created if missing).
     #[arg(long, default_value = "tune")]
     pub out: PathBuf,
-}
-
-fn input(e: StudyError) -> Failure {
-    if e.is_input() {
-        Failure::Input(e.into())
-    } else {
-        Failure::Run(e.into())
-    }
 }
 
 /// Seeds `A..B` (inclusive) or `a,b,c`.
@@ -113,7 +110,7 @@ pub fn run(g: &Global, a: &TuneArgs) -> Result<(), Failure> {
     let file = file.as_ref().map(|(n, t)| (n.as_str(), t.as_str()));
     let model = crate::model_cmd::resolve(g)?;
     let mode = Mode::parse(&a.mode)?;
-    let space = ParamSpace::parse(&a.param, file, &g.sets).map_err(input)?;
+    let space = ParamSpace::parse(&a.param, file, &g.sets).map_err(Failure::study)?;
     for (key, x) in start_outside(&space, &model) {
         eprintln!(
             "note: the model's {key} = {x} lies outside its --param range: the search starts \
@@ -121,19 +118,19 @@ pub fn run(g: &Global, a: &TuneArgs) -> Result<(), Failure> {
         );
     }
     let names = metric_names(&kangaroo_sim::run::stop_names(&model));
-    let objective = metric_name("--objective", &a.objective, &names).map_err(input)?;
+    let objective = metric_name("--objective", &a.objective, &names).map_err(Failure::study)?;
     let constraints = a
         .constraint
         .iter()
         .map(|c| Constraint::parse(c, &names))
         .collect::<Result<Vec<_>, _>>()
-        .map_err(input)?;
+        .map_err(Failure::study)?;
     let sweep = a
         .pareto
         .as_deref()
         .map(|p| parse_sweep(p, &names))
         .transpose()
-        .map_err(input)?;
+        .map_err(Failure::study)?;
     if let Some(sweep) = &sweep {
         let metric = &sweep[0].metric;
         if *metric == objective {
@@ -180,7 +177,6 @@ pub fn run(g: &Global, a: &TuneArgs) -> Result<(), Failure> {
             })
             .collect()
     };
-    crate::out_path::out_dir("--out", &a.out)?;
     let spec = TuneSpec {
         space,
         model_file: file,
@@ -197,21 +193,23 @@ pub fn run(g: &Global, a: &TuneArgs) -> Result<(), Failure> {
         allow_unstable: a.allow_unstable,
         start: None,
     };
-    // The passive leg and every point on the training seeds, then passive, start and tuned on
-    // both sets of seeds; once per bound of a front.
-    let per_tuning = (1 + a.max_evals as usize) * train.len() + 3 * (train.len() + validate.len());
     let tunings = sweep.as_ref().map_or(1, Vec::len);
-    let bar = Bar::new((tunings * per_tuning) as u64, !a.quiet);
+    let runs = spec.runs(tunings).map_err(Failure::study)?;
+    crate::out_path::out_dir("--out", &a.out)?;
+    let bar = Bar::new(runs, !a.quiet);
     if let Some(sweep) = &sweep {
         return front(a, g, &spec, sweep, &bar);
     }
     let started = std::time::Instant::now();
     use kangaroo_study::Progress;
-    let tuned = tune(&spec, a.threads, &bar).map_err(input)?;
+    let tuned = tune(&spec, a.threads, &bar).map_err(Failure::study)?;
     bar.finish();
     let wall = started.elapsed().as_secs_f64();
     let best = tuned.best();
-    let tuned_model = spec.space.model(file, &g.sets, &best.u).map_err(input)?;
+    let tuned_model = spec
+        .space
+        .model(file, &g.sets, &best.u)
+        .map_err(Failure::study)?;
     write(&a.out, &tuned, &tuned_model)?;
     let runs = tuned.evaluations.len() * train.len();
     println!(
@@ -254,7 +252,7 @@ fn front(
     use kangaroo_study::Progress;
     let started = std::time::Instant::now();
     let (file, train) = (spec.model_file, &spec.train);
-    let front = pareto(spec, sweep, a.threads, bar).map_err(input)?;
+    let front = pareto(spec, sweep, a.threads, bar).map_err(Failure::study)?;
     bar.finish();
     let wall = started.elapsed().as_secs_f64();
     for (k, p) in front.iter().enumerate() {
@@ -263,7 +261,7 @@ fn front(
         let model = spec
             .space
             .model(file, &g.sets, &p.tuned.best().u)
-            .map_err(input)?;
+            .map_err(Failure::study)?;
         write(&dir, &p.tuned, &model)?;
         println!(
             "{} (bound-{}): {}{}",

@@ -91,6 +91,7 @@ pub fn from_run(py: Python<'_>, e: &kangaroo_sim::RunError) -> PyErr {
     use kangaroo_sim::RunError as E;
     let t = match e {
         E::Model(m) => return from_model(py, m),
+        E::NonFinite { .. } => return RunError::new_err(e.to_string()),
         E::Mechanics { t, .. }
         | E::Diverged { t, .. }
         | E::StepTooSmall { t, .. }
@@ -120,7 +121,7 @@ pub fn from_study(py: Python<'_>, e: &kangaroo_study::StudyError) -> PyErr {
             None,
         ),
         E::Io { .. } => pyo3::exceptions::PyOSError::new_err(msg),
-        E::Interrupted { .. } => RunError::new_err(msg),
+        E::Interrupted { .. } | E::NoneSucceeded { .. } => RunError::new_err(msg),
     }
 }
 
