@@ -1,13 +1,13 @@
 //! `kangaroo.compare`: the leg in several modes and the quarter car on one road, as
 //! `kangaroo compare` (`kangaroo_report::compare`), returned as the `compare.json` content.
 
+use crate::args;
 use crate::errors::from_report;
 use crate::interrupt::cancellable;
 use crate::model::Model;
 use kangaroo_report::{CompareConfig, System, compare as compare_systems};
 use kangaroo_study::batch::Cancel;
 use pyo3::prelude::*;
-use std::path::PathBuf;
 
 /// Compares `systems` on one road; see `kangaroo.compare`. Writes the CLI's files into `out`
 /// when given; returns the `compare.json` content.
@@ -18,19 +18,20 @@ pub fn compare<'py>(
     py: Python<'py>,
     model: &Model,
     road: &str,
-    speed_kmh: f64,
-    duration: f64,
-    seed: Option<u64>,
+    speed_kmh: &Bound<'py, PyAny>,
+    duration: &Bound<'py, PyAny>,
+    seed: Option<&Bound<'py, PyAny>>,
     systems: &str,
-    threads: Option<usize>,
-    out: Option<PathBuf>,
+    threads: Option<&Bound<'py, PyAny>>,
+    out: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
+    let out = args::optional(out, |o| args::path("out", o))?;
     let config = CompareConfig {
         road: crate::simulate::road_spec(py, road, seed)?,
-        speed_kmh,
-        duration_s: duration,
+        speed_kmh: args::number("speed_kmh", speed_kmh)?,
+        duration_s: args::number("duration", duration)?,
         systems: System::parse_list(systems).map_err(|e| from_report(py, &e))?,
-        threads,
+        threads: args::optional(threads, |t| args::integer("threads", t, args::THREADS))?,
         cancel: Cancel::default(),
     };
     let model = &model.inner;

@@ -1,6 +1,7 @@
 //! `kangaroo.ensemble` and `kangaroo.merge`: a study (or one shard of it) written to a
 //! directory exactly as `kangaroo ensemble` writes it, and the merge of shard directories.
 
+use crate::args;
 use crate::errors::from_study;
 use crate::interrupt::cancellable;
 use crate::model::Model;
@@ -29,31 +30,36 @@ impl Progress for Stoppable<'_> {
 pub fn ensemble<'py>(
     py: Python<'py>,
     model: &Model,
-    out: PathBuf,
+    out: &Bound<'py, PyAny>,
     road: String,
-    count: u64,
-    seed_start: u64,
+    count: &Bound<'py, PyAny>,
+    seed_start: &Bound<'py, PyAny>,
     modes: String,
     grid: Vec<String>,
-    speed_kmh: f64,
-    duration: f64,
+    speed_kmh: &Bound<'py, PyAny>,
+    duration: &Bound<'py, PyAny>,
     shard: Option<String>,
-    threads: usize,
-    resume: bool,
-    allow_unstable: bool,
+    threads: &Bound<'py, PyAny>,
+    resume: &Bound<'py, PyAny>,
+    allow_unstable: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let args = PlanArgs {
+    let out = args::path("out", out)?;
+    let whole = "a whole number from 0 to 2⁶⁴ − 1";
+    let threads = args::integer("threads", threads, args::THREADS)?;
+    let resume = args::flag("resume", resume)?;
+    let allow_unstable = args::flag("allow_unstable", allow_unstable)?;
+    let plan_args = PlanArgs {
         road,
-        count,
-        seed_start,
+        count: args::integer("count", count, whole)?,
+        seed_start: args::integer("seed_start", seed_start, whole)?,
         modes,
         grid,
-        speed_kmh,
-        duration,
+        speed_kmh: args::number("speed_kmh", speed_kmh)?,
+        duration: args::number("duration", duration)?,
         shard,
     };
     let file = model.file.as_ref().map(|(n, t)| (n.as_str(), t.as_str()));
-    let plan = Plan::new(&args, file, &model.sets).map_err(|e| from_study(py, &e))?;
+    let plan = Plan::new(&plan_args, file, &model.sets).map_err(|e| from_study(py, &e))?;
     plan.require_stable_starts(allow_unstable)
         .map_err(|e| from_study(py, &e))?;
     let study = if resume { resume_study } else { run_study };
@@ -75,7 +81,13 @@ pub fn ensemble<'py>(
 /// Merges shard directories into `out`, as `kangaroo ensemble --merge`; returns the number
 /// of runs merged.
 #[pyfunction]
-pub fn merge(py: Python<'_>, dirs: Vec<PathBuf>, out: PathBuf) -> PyResult<u64> {
+pub fn merge<'py>(
+    py: Python<'py>,
+    dirs: &Bound<'py, PyAny>,
+    out: &Bound<'py, PyAny>,
+) -> PyResult<u64> {
+    let dirs: Vec<PathBuf> = args::each("dirs", dirs, args::path)?;
+    let out = args::path("out", out)?;
     let m = py
         .detach(|| merge_shards(&dirs, &out))
         .map_err(|e| from_study(py, &e))?;

@@ -4,6 +4,7 @@
 //! made alone), their metrics back as numpy arrays indexed `[model, seed, mode]`. Nothing is
 //! recorded.
 
+use crate::args;
 use crate::errors::{bad_arg, from_model};
 use crate::interrupt::cancellable;
 use crate::model::Model;
@@ -29,12 +30,12 @@ pub fn evaluate<'py>(
     py: Python<'py>,
     models: Vec<Model>,
     road: &str,
-    seeds: Option<Vec<i128>>,
-    speed_kmh: f64,
-    duration: f64,
+    seeds: Option<&Bound<'py, PyAny>>,
+    speed_kmh: &Bound<'py, PyAny>,
+    duration: &Bound<'py, PyAny>,
     modes: Vec<String>,
-    threads: i64,
-    allow_unstable: bool,
+    threads: &Bound<'py, PyAny>,
+    allow_unstable: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyDict>> {
     if models.is_empty() {
         return Err(bad_arg(py, "models", "[]", "at least one kangaroo.Model"));
@@ -42,8 +43,16 @@ pub fn evaluate<'py>(
     if modes.is_empty() {
         return Err(bad_arg(py, "modes", "[]", "at least one mode name"));
     }
-    let threads = usize::try_from(threads)
-        .map_err(|_| bad_arg(py, "threads", threads, "0 (one per core) or more"))?;
+    let threads: usize = args::integer("threads", threads, "0 (one per core) or more")?;
+    let allow_unstable = args::flag("allow_unstable", allow_unstable)?;
+    let (speed_kmh, duration) = (
+        args::number("speed_kmh", speed_kmh)?,
+        args::number("duration", duration)?,
+    );
+    let whole = "whole numbers from 0 to 2⁶⁴ − 1";
+    let seeds = args::optional(seeds, |s| {
+        args::each("seeds", s, |name, x| args::integer::<u64>(name, x, whole))
+    })?;
     let modes = modes
         .iter()
         .map(|m| Mode::parse(m).map_err(|e| from_model(py, &e)))
@@ -70,14 +79,12 @@ pub fn evaluate<'py>(
         }
         Some(seeds) => seeds
             .into_iter()
-            .map(|s| {
-                let seed = u64::try_from(s)
-                    .map_err(|_| bad_arg(py, "seeds", s, "whole numbers from 0 to 2⁶⁴ − 1"))?;
+            .map(|seed| {
                 let mut r = spec.clone();
                 r.set_seed(seed);
-                Ok((r, Some(seed)))
+                (r, Some(seed))
             })
-            .collect::<PyResult<_>>()?,
+            .collect(),
     };
     let scenarios: Vec<Scenario> = roads
         .iter()

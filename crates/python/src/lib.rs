@@ -4,6 +4,7 @@
 //! result as numpy arrays or the dicts the command line writes as JSON.
 #![warn(missing_docs)]
 
+mod args;
 mod compare;
 mod ensemble;
 mod errors;
@@ -34,6 +35,8 @@ fn _kangaroo(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(ensemble::ensemble, m)?)?;
     m.add_function(wrap_pyfunction!(ensemble::merge, m)?)?;
     m.add_function(wrap_pyfunction!(evaluate::evaluate, m)?)?;
+    m.add_function(wrap_pyfunction!(args::check_path, m)?)?;
+    m.add_function(wrap_pyfunction!(args::check_count, m)?)?;
     m.add("CHANNELS", kangaroo_sim::trajectory::COLUMNS.to_vec())?;
     m.add("MEASUREMENTS", py_controller::MEASUREMENTS.to_vec())?;
     m.add(

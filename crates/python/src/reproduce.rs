@@ -1,6 +1,7 @@
 //! `kangaroo.reproduce`: every case of the paper's section 5 written to a directory, as
 //! `kangaroo reproduce` writes it (`kangaroo_report::reproduce_cached`, resumable).
 
+use crate::args;
 use crate::errors::{bad_arg, from_report};
 use crate::interrupt::cancellable;
 use crate::model::Model;
@@ -9,7 +10,6 @@ use kangaroo_sim::output::DirLock;
 use kangaroo_sim::provenance::Provenance;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use std::path::PathBuf;
 
 /// Reproduces section 5 into `out`; see `kangaroo.reproduce`. Returns what it did (`jobs`,
 /// `resumed`, `wall_time_s`, `files`, `config`, `dir`).
@@ -19,21 +19,23 @@ use std::path::PathBuf;
 pub fn reproduce<'py>(
     py: Python<'py>,
     model: &Model,
-    out: PathBuf,
-    quick: bool,
-    threads: Option<usize>,
-    model_solver: bool,
-    resume: bool,
+    out: &Bound<'py, PyAny>,
+    quick: &Bound<'py, PyAny>,
+    threads: Option<&Bound<'py, PyAny>>,
+    model_solver: &Bound<'py, PyAny>,
+    resume: &Bound<'py, PyAny>,
     sweep: Option<&str>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let mut config = if quick {
+    let out = args::path("out", out)?;
+    let resume = args::flag("resume", resume)?;
+    let mut config = if args::flag("quick", quick)? {
         ReproduceConfig::quick()
     } else {
         ReproduceConfig::default()
     };
-    config.threads = threads;
+    config.threads = args::optional(threads, |t| args::integer("threads", t, args::THREADS))?;
     config.progress = false;
-    if model_solver {
+    if args::flag("model_solver", model_solver)? {
         config.solver = None;
     }
     match sweep {

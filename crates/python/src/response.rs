@@ -1,13 +1,13 @@
 //! `kangaroo.response`: the stepped-sine frequency response of systems, as `kangaroo response`
 //! (`kangaroo_report::response`), returned as the `response.json` content.
 
+use crate::args;
 use crate::errors::{bad_arg, from_report};
 use crate::interrupt::cancellable;
 use crate::model::Model;
 use kangaroo_report::figures::draw::Axes;
 use kangaroo_report::{Frequencies, ResponseRequest, SweepMethod, response as sweep};
 use pyo3::prelude::*;
-use std::path::PathBuf;
 
 /// Sweeps `systems`; see `kangaroo.response`. Writes the CLI's files into `out` when given;
 /// returns the `response.json` content.
@@ -18,17 +18,21 @@ pub fn response<'py>(
     py: Python<'py>,
     model: &Model,
     systems: String,
-    f_min: f64,
-    f_max: f64,
-    points: usize,
-    freqs: Option<Vec<f64>>,
-    amplitude: f64,
+    f_min: &Bound<'py, PyAny>,
+    f_max: &Bound<'py, PyAny>,
+    points: &Bound<'py, PyAny>,
+    freqs: Option<&Bound<'py, PyAny>>,
+    amplitude: &Bound<'py, PyAny>,
     method: &str,
-    threads: Option<usize>,
-    model_solver: bool,
+    threads: Option<&Bound<'py, PyAny>>,
+    model_solver: &Bound<'py, PyAny>,
     linear_frequency: bool,
-    out: Option<PathBuf>,
+    out: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
+    let out = args::optional(out, |o| args::path("out", o))?;
+    let (f_min, f_max) = (args::number("f_min", f_min)?, args::number("f_max", f_max)?);
+    let points = args::integer("points", points, "a whole number of 0 or more")?;
+    let freqs = args::optional(freqs, |f| args::each("freqs", f, args::number))?;
     let method = match method {
         "steady" => SweepMethod::Steady,
         "paper" => SweepMethod::Paper,
@@ -44,11 +48,11 @@ pub fn response<'py>(
                 points,
             },
         },
-        amplitude_m: amplitude,
+        amplitude_m: args::number("amplitude", amplitude)?,
         method,
-        threads,
+        threads: args::optional(threads, |t| args::integer("threads", t, args::THREADS))?,
         progress: false,
-        model_solver,
+        model_solver: args::flag("model_solver", model_solver)?,
     };
     let (model, config) = request
         .prepare(&model.inner)

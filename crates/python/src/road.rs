@@ -1,6 +1,7 @@
 //! `kangaroo.road`: a road profile as a vehicle at a fixed speed sees it, as `kangaroo road`
 //! writes it, as numpy arrays.
 
+use crate::args;
 use crate::errors::bad_arg;
 use numpy::PyArray1;
 use pyo3::prelude::*;
@@ -16,12 +17,15 @@ const MAX_SAMPLES: f64 = 1e7;
 pub fn road<'py>(
     py: Python<'py>,
     spec: &str,
-    speed_kmh: f64,
-    duration: f64,
-    seed: Option<u64>,
-    dt: f64,
+    speed_kmh: &Bound<'py, PyAny>,
+    duration: &Bound<'py, PyAny>,
+    seed: Option<&Bound<'py, PyAny>>,
+    dt: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let road = crate::simulate::road_spec(py, spec, seed)?;
+    let speed_kmh = args::number("speed_kmh", speed_kmh)?;
+    let duration = args::number("duration", duration)?;
+    let dt = args::number("dt", dt)?;
     if !(speed_kmh > 0.0 && speed_kmh <= 400.0) {
         return Err(bad_arg(
             py,

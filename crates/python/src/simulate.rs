@@ -1,6 +1,7 @@
 //! `kangaroo.simulate`: one run, as `kangaroo simulate` makes it, returned as numpy arrays by
 //! channel name and the `summary.json` content; the GIL is released while the run integrates.
 
+use crate::args;
 use crate::errors::{bad_arg, from_model, from_run};
 use crate::interrupt::Interrupt;
 use crate::model::Model;
@@ -19,8 +20,11 @@ use std::time::Instant;
 pub fn road_spec(
     py: Python<'_>,
     road: &str,
-    seed: Option<u64>,
+    seed: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<kangaroo_road::RoadSpec> {
+    let seed: Option<u64> = args::optional(seed, |s| {
+        args::integer("seed", s, "a whole number from 0 to 2⁶⁴ − 1")
+    })?;
     let mut spec = kangaroo_road::RoadSpec::parse(road)
         .map_err(|e| bad_arg(py, "road", road, &e.to_string()))?;
     if let Some(seed) = seed
@@ -46,30 +50,28 @@ pub fn simulate<'py>(
     py: Python<'py>,
     model: &Model,
     road: &str,
-    speed_kmh: f64,
-    duration: f64,
+    speed_kmh: &Bound<'py, PyAny>,
+    duration: &Bound<'py, PyAny>,
     mode: &str,
-    seed: Option<u64>,
-    record_every: usize,
+    seed: Option<&Bound<'py, PyAny>>,
+    record_every: &Bound<'py, PyAny>,
     controller: Option<&Bound<'py, PyAny>>,
-    allow_unstable: bool,
+    allow_unstable: &Bound<'py, PyAny>,
 ) -> PyResult<(Bound<'py, PyDict>, Bound<'py, PyAny>)> {
     let model_py = model;
     let model = &model.inner;
+    let at_least_one = "a whole number of at least 1";
+    let record_every: usize = args::integer("record_every", record_every, at_least_one)?;
+    if record_every == 0 {
+        return Err(bad_arg(py, "record_every", 0, at_least_one));
+    }
+    let allow_unstable = args::flag("allow_unstable", allow_unstable)?;
     let scenario = Scenario {
         road: road_spec(py, road, seed)?,
-        speed_kmh,
-        duration,
+        speed_kmh: args::number("speed_kmh", speed_kmh)?,
+        duration: args::number("duration", duration)?,
         record_every,
     };
-    if record_every == 0 {
-        return Err(bad_arg(
-            py,
-            "record_every",
-            0,
-            "a whole number of at least 1",
-        ));
-    }
     scenario
         .validate(model.control.sample_period)
         .map_err(|e| from_model(py, &e))?;

@@ -28,7 +28,11 @@ same numbers as the same run there.
   ``kangaroo.dask.ensemble(client, ...)`` spreads the shards over a Dask cluster.
 
 Errors are :class:`ModelError` (a ``ValueError``; attributes ``key``, ``value``, ``allowed``,
-``suggestion``) and :class:`RunError` (a ``RuntimeError``; attribute ``t``). Ctrl-C stops a
+``suggestion``) and :class:`RunError` (a ``RuntimeError``; attribute ``t``). Arguments are
+taken as given, never converted: a flag must be a ``bool`` (not a str or an int), a whole
+number an ``int`` (not a float, not a bool), a number an ``int`` or ``float`` (not a bool or a
+str), each a ``TypeError`` naming the argument otherwise; a path must not be empty (``"."`` is
+the current directory). Ctrl-C stops a
 run within 0.1 s of simulated time (``STOP_CHECK_SAMPLES`` controller samples); in a batch
 (:func:`compare`, :func:`response`, :func:`reproduce`, :func:`ensemble`, :func:`evaluate`) it starts no further run
 and raises ``KeyboardInterrupt`` once the runs in flight are done (an interrupted study or
@@ -37,7 +41,6 @@ reproduction resumes with ``resume=True``).
 
 from __future__ import annotations
 
-import operator
 import os
 import warnings
 from typing import Any, Dict, Iterator, List, Optional, Sequence, Union
@@ -170,15 +173,7 @@ def simulate(
     if model is None:
         model = Model()
     channels, summary = _kangaroo.simulate(
-        model,
-        road,
-        float(speed_kmh),
-        float(duration),
-        mode,
-        seed,
-        int(record_every),
-        controller,
-        bool(allow_unstable),
+        model, road, speed_kmh, duration, mode, seed, record_every, controller, allow_unstable,
     )
     return Result(channels, summary)
 
@@ -195,7 +190,7 @@ def road(
     Returns numpy arrays ``t_s``, ``x_m``, ``z_m``, ``vz_mps``, ``az_mps2`` (the columns of
     ``kangaroo road``).
     """
-    return _kangaroo.road(spec, float(speed_kmh), float(duration), seed, float(dt))
+    return _kangaroo.road(spec, speed_kmh, duration, seed, dt)
 
 
 def compare(
@@ -218,10 +213,7 @@ def compare(
         model = Model()
     if not isinstance(systems, str):
         systems = ",".join(systems)
-    return _kangaroo.compare(
-        model, road, float(speed_kmh), float(duration), seed, systems, threads,
-        None if out is None else os.fspath(out),
-    )
+    return _kangaroo.compare(model, road, speed_kmh, duration, seed, systems, threads, out)
 
 
 class Response:
@@ -307,10 +299,8 @@ def response(
     if frequency_axis not in ("log", "linear"):
         raise ModelError(f"`frequency_axis` = {frequency_axis!r} is not allowed: expected `log` or `linear`")
     raw = _kangaroo.response(
-        model, systems, float(f_min), float(f_max), int(points),
-        None if freqs is None else [float(f) for f in freqs],
-        float(amplitude), sweep, threads, bool(model_solver), frequency_axis == "linear",
-        None if out is None else os.fspath(out),
+        model, systems, f_min, f_max, points, freqs, amplitude, sweep, threads, model_solver,
+        frequency_axis == "linear", out,
     )
     return Response(raw)
 
@@ -336,9 +326,7 @@ def reproduce(
     """
     if model is None:
         model = Model()
-    return _kangaroo.reproduce(
-        model, os.fspath(out), bool(quick), threads, bool(model_solver), bool(resume), sweep,
-    )
+    return _kangaroo.reproduce(model, out, quick, threads, model_solver, resume, sweep)
 
 
 def ensemble(
@@ -374,19 +362,8 @@ def ensemble(
     if not isinstance(modes, str):
         modes = ",".join(modes)
     return _kangaroo.ensemble(
-        model,
-        os.fspath(out),
-        road,
-        int(count),
-        int(seed_start),
-        modes,
-        list(grid),
-        float(speed_kmh),
-        float(duration),
-        shard,
-        int(threads),
-        bool(resume),
-        bool(allow_unstable),
+        model, out, road, count, seed_start, modes, list(grid), speed_kmh, duration, shard,
+        threads, resume, allow_unstable,
     )
 
 
@@ -512,26 +489,12 @@ def evaluate(
     if seeds is not None:
         if isinstance(seeds, (str, bytes)):
             raise TypeError(f"seeds is the string {seeds!r}: give a list of integers, e.g. [1, 2, 3]")
-        try:
-            seeds = [operator.index(s) for s in seeds]
-        except TypeError:
-            raise TypeError(f"seeds must be whole numbers, got {list(seeds)!r}") from None
-    if not isinstance(allow_unstable, (bool, np.bool_)):
-        raise TypeError(f"allow_unstable is a {type(allow_unstable).__name__}: give True or False")
-    raw = _kangaroo.evaluate(
-        models,
-        road,
-        seeds,
-        float(speed_kmh),
-        float(duration),
-        modes,
-        operator.index(threads),
-        bool(allow_unstable),
-    )
+        seeds = list(seeds)
+    raw = _kangaroo.evaluate(models, road, seeds, speed_kmh, duration, modes, threads, allow_unstable)
     return Evaluation(raw)
 
 
 def merge(dirs: Sequence[PathLike], out: PathLike) -> int:
     """Merges shard directories into ``out``, as ``kangaroo ensemble --merge``; returns the
     number of runs."""
-    return _kangaroo.merge([os.fspath(d) for d in dirs], os.fspath(out))
+    return _kangaroo.merge(list(dirs), out)

@@ -21,6 +21,7 @@ from pathlib import Path
 from typing import Any, Dict, Optional
 
 import kangaroo
+from kangaroo import _kangaroo
 
 __all__ = ["ensemble", "run_shard"]
 
@@ -51,18 +52,17 @@ def ensemble(
     for key in ("shard", "resume", "out"):
         if key in study:
             raise kangaroo.ModelError(f"`{key}` is chosen by kangaroo.dask.ensemble; leave it out")
+    # The checks of every function of the package, before any shard runs.
+    out = Path(_kangaroo._path("out", out))
     if shards is None:
         shards = max(1, sum(client.nthreads().values()))
-    if int(shards) < 1:
-        raise kangaroo.ModelError(f"`shards` = {shards} is not allowed: expected 1 or more")
-    shards = int(shards)
+    shards = _kangaroo._count("shards", shards, 1)
     study = dict(study, threads=threads_per_shard)
     futures = [
         client.submit(run_shard, i, shards, model, study, pure=False, key=f"kangaroo-shard-{i}-of-{shards}-{os.getpid()}-{id(study)}")
         for i in range(shards)
     ]
     results = client.gather(futures)
-    out = Path(out)
     shard_root = out / "shards"
     if shard_root.exists():
         shutil.rmtree(shard_root)
