@@ -16,7 +16,7 @@ use pyo3::prelude::*;
 #[allow(clippy::too_many_arguments)]
 pub fn compare<'py>(
     py: Python<'py>,
-    model: &Model,
+    model: &Bound<'py, Model>,
     road: &str,
     speed_kmh: &Bound<'py, PyAny>,
     duration: &Bound<'py, PyAny>,
@@ -34,7 +34,8 @@ pub fn compare<'py>(
         threads: args::optional(threads, |t| args::integer("threads", t, args::THREADS))?,
         cancel: Cancel::default(),
     };
-    let model = &model.inner;
+    let model = Model::snapshot(model).inner;
+    let model = &*model;
     let cmp = cancellable(py, &config.cancel, || compare_systems(model, &config))?
         .map_err(|e| from_report(py, &e))?;
     if let Some(dir) = out {

@@ -29,7 +29,7 @@ impl Progress for Stoppable<'_> {
 #[allow(clippy::too_many_arguments)]
 pub fn ensemble<'py>(
     py: Python<'py>,
-    model: &Model,
+    model: &Bound<'py, Model>,
     out: &Bound<'py, PyAny>,
     road: String,
     count: &Bound<'py, PyAny>,
@@ -58,6 +58,7 @@ pub fn ensemble<'py>(
         duration: args::number("duration", duration)?,
         shard,
     };
+    let model = Model::snapshot(model);
     let file = model.file.as_ref().map(|(n, t)| (n.as_str(), t.as_str()));
     let plan = Plan::new(&plan_args, file, &model.sets).map_err(|e| from_study(py, &e))?;
     plan.require_stable_starts(allow_unstable)

@@ -95,7 +95,10 @@ pub fn evaluate<'py>(
             record_every: Scenario::RECORD_START_ONLY,
         })
         .collect();
-    let inner: Vec<kangaroo_sim::Model> = models.into_iter().map(|m| m.inner).collect();
+    let inner: Vec<kangaroo_sim::Model> = models
+        .into_iter()
+        .map(|m| std::sync::Arc::unwrap_or_clone(m.inner))
+        .collect();
     for m in &inner {
         scenarios[0]
             .validate(m.control.sample_period)

@@ -1,10 +1,15 @@
 //! `kangaroo.Model`: the paper's model, a model file and `set` overrides, resolved by
 //! `kangaroo_sim::Model::resolve` exactly as the command line's `--model` and `--set`.
+//!
+//! The resolved model is shared, never changed in place: `set` makes a new one, and a run
+//! takes a [`Model::snapshot`] before it releases the GIL, so that a model another thread
+//! changes meanwhile leaves the run as it started (copy on write).
 
 use crate::errors::{bad_arg, from_model};
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
+use std::sync::Arc;
 
 /// A simulation model: the embedded paper model, optionally a model file, then `set`
 /// overrides, validated at each step.
@@ -15,11 +20,17 @@ pub struct Model {
     pub(crate) file: Option<(String, String)>,
     /// `dotted.key=value` overrides, in order.
     pub(crate) sets: Vec<String>,
-    /// The resolved model.
-    pub(crate) inner: kangaroo_sim::Model,
+    /// The resolved model, shared by the runs that took a snapshot of it.
+    pub(crate) inner: Arc<kangaroo_sim::Model>,
 }
 
 impl Model {
+    /// The model as it is now, for a run: its borrow ends here, so that `set` on another
+    /// thread (or in a Python controller) works while the run goes on with this snapshot.
+    pub(crate) fn snapshot(model: &Bound<'_, Self>) -> Self {
+        model.borrow().clone()
+    }
+
     fn resolve(
         py: Python<'_>,
         file: Option<(String, String)>,
@@ -30,7 +41,11 @@ impl Model {
             &sets,
         )
         .map_err(|e| from_model(py, &e))?;
-        Ok(Self { file, sets, inner })
+        Ok(Self {
+            file,
+            sets,
+            inner: Arc::new(inner),
+        })
     }
 }
 
@@ -51,7 +66,8 @@ impl Model {
     }
 
     /// Sets one key, as `--set key=value` does (same keys, validation and did-you-mean);
-    /// returns the model, so calls chain. On error the model is unchanged.
+    /// returns the model, so calls chain. On error the model is unchanged. A run already
+    /// under way (on another thread) keeps the model it started with.
     fn set<'py>(
         mut slf: PyRefMut<'py, Self>,
         key: &str,
@@ -75,7 +91,7 @@ impl Model {
     /// (what `kangaroo model --resolved --format json` prints).
     fn resolved<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let (_, eq) = kangaroo_sim::run::build_leg(&self.inner).map_err(|e| from_model(py, &e))?;
-        let mut value = serde_json::to_value(&self.inner).map_err(crate::errors::runtime)?;
+        let mut value = serde_json::to_value(&*self.inner).map_err(crate::errors::runtime)?;
         value["equilibrium"] = serde_json::to_value(&eq).map_err(crate::errors::runtime)?;
         crate::json::to_py(py, &value)
     }

@@ -18,7 +18,7 @@ use pyo3::types::PyDict;
 #[allow(clippy::too_many_arguments)]
 pub fn reproduce<'py>(
     py: Python<'py>,
-    model: &Model,
+    model: &Bound<'py, Model>,
     out: &Bound<'py, PyAny>,
     quick: &Bound<'py, PyAny>,
     threads: Option<&Bound<'py, PyAny>>,
@@ -45,7 +45,8 @@ pub fn reproduce<'py>(
         Some(other) => return Err(bad_arg(py, "sweep", other, "`steady` or `paper`")),
     }
     config.validate().map_err(|e| from_report(py, &e))?;
-    let model = &model.inner;
+    let model = Model::snapshot(model).inner;
+    let model = &*model;
     std::fs::create_dir_all(&out).map_err(|e| {
         pyo3::exceptions::PyOSError::new_err(format!("out `{}`: {e}", out.display()))
     })?;

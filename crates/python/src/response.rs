@@ -16,7 +16,7 @@ use pyo3::prelude::*;
 #[allow(clippy::too_many_arguments)]
 pub fn response<'py>(
     py: Python<'py>,
-    model: &Model,
+    model: &Bound<'py, Model>,
     systems: String,
     f_min: &Bound<'py, PyAny>,
     f_max: &Bound<'py, PyAny>,
@@ -55,7 +55,7 @@ pub fn response<'py>(
         model_solver: args::flag("model_solver", model_solver)?,
     };
     let (model, config) = request
-        .prepare(&model.inner)
+        .prepare(&Model::snapshot(model).inner)
         .map_err(|e| from_report(py, &e))?;
     let r = cancellable(py, &config.cancel, || sweep(&model, &config))?
         .map_err(|e| from_report(py, &e))?;

@@ -48,7 +48,7 @@ pub fn road_spec(
 #[allow(clippy::too_many_arguments)]
 pub fn simulate<'py>(
     py: Python<'py>,
-    model: &Model,
+    model: &Bound<'py, Model>,
     road: &str,
     speed_kmh: &Bound<'py, PyAny>,
     duration: &Bound<'py, PyAny>,
@@ -58,8 +58,8 @@ pub fn simulate<'py>(
     controller: Option<&Bound<'py, PyAny>>,
     allow_unstable: &Bound<'py, PyAny>,
 ) -> PyResult<(Bound<'py, PyDict>, Bound<'py, PyAny>)> {
-    let model_py = model;
-    let model = &model.inner;
+    let model_py = Model::snapshot(model);
+    let model = &*model_py.inner;
     let at_least_one = "a whole number of at least 1";
     let record_every: usize = args::integer("record_every", record_every, at_least_one)?;
     if record_every == 0 {

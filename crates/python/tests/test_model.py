@@ -73,3 +73,30 @@ def test_modes_match_the_cli(cli):
 def test_a_model_pickles():
     m = kangaroo.Model().set("leg.tyre.stiffness", 2.5e5)
     assert pickle.loads(pickle.dumps(m)) == m
+
+
+def test_set_while_another_thread_simulates_the_model_leaves_that_run_as_it_started():
+    import threading
+
+    started, go_on = threading.Event(), threading.Event()
+
+    class Waits:
+        """A controller that holds the run at its first sample until told to go on."""
+
+        def update(self, t, measurements):
+            started.set()
+            go_on.wait(timeout=30)
+            return [0.0, 0.0, 0.0]
+
+    m = kangaroo.Model()
+    done = {}
+    worker = threading.Thread(target=lambda: done.setdefault("r", kangaroo.simulate(m, duration=0.05, controller=Waits())))
+    worker.start()
+    try:
+        assert started.wait(timeout=30)
+        m.set("leg.tyre.stiffness", 2.5e5)  # while the run holds the model
+    finally:
+        go_on.set()
+        worker.join(timeout=60)
+    assert m.resolved()["leg"]["tyre"]["stiffness"] == 2.5e5
+    assert done["r"].summary["model"]["leg"]["tyre"]["stiffness"] == kangaroo.Model().resolved()["leg"]["tyre"]["stiffness"]
