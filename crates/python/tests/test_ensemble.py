@@ -54,13 +54,32 @@ def test_dask_ensemble_on_a_two_worker_local_cluster(tmp_path, cli_rows):
 
 
 def test_the_slurm_array_commands_merge_into_the_cli_study(root, cli, tmp_path, cli_rows):
-    script = root / "examples" / "slurm" / "ensemble.sbatch"
-    env = dict(os.environ, KANGAROO=str(cli), STUDY=str(tmp_path), SHARDS="3", COUNT="6", MODES="passive,pid",
+    slurm = root / "examples" / "slurm"
+    env = dict(os.environ, KANGAROO=str(cli), STUDY=str(tmp_path), COUNT="6", MODES="passive,pid",
                DURATION="0.5", SPEED="60")
     for i in range(3):
-        subprocess.run(["bash", str(script)], env=dict(env, SLURM_ARRAY_TASK_ID=str(i)), check=True)
-    subprocess.run(["bash", str(script), "merge"], env=env, check=True, capture_output=True)
+        task = dict(env, SLURM_ARRAY_TASK_ID=str(i), SLURM_ARRAY_TASK_COUNT="3")
+        subprocess.run(["bash", str(slurm / "ensemble.sbatch")], env=task, check=True)
+    subprocess.run(["bash", str(slurm / "merge.sbatch")], env=dict(env, SHARDS="3"), check=True, capture_output=True)
     assert (tmp_path / "merged" / "runs.csv").read_text() == cli_rows
+
+
+def test_the_slurm_merge_is_one_task_told_the_shard_count(root, cli, tmp_path):
+    """The merge is its own script without --array (an array's tasks would race on one
+    directory), and the shard count is required, never guessed from an array."""
+    slurm = root / "examples" / "slurm"
+    merge = (slurm / "merge.sbatch").read_text()
+    assert "#SBATCH --array" not in merge and "#SBATCH --ntasks=1" in merge
+    env = dict(os.environ, KANGAROO=str(cli), STUDY=str(tmp_path), SLURM_ARRAY_TASK_COUNT="4")
+    env.pop("SHARDS", None)
+    p = subprocess.run(["bash", str(slurm / "merge.sbatch")], env=env, capture_output=True, text=True)
+    assert p.returncode != 0 and "give SHARDS" in p.stderr
+    p = subprocess.run(["bash", str(slurm / "merge.sbatch")], env=dict(env, SHARDS="2", SLURM_ARRAY_TASK_ID="1"),
+                       capture_output=True, text=True)
+    assert p.returncode == 2 and "not as a job array" in p.stderr
+    p = subprocess.run(["bash", str(slurm / "ensemble.sbatch"), "merge"], env=env, capture_output=True, text=True)
+    assert p.returncode == 2 and "merge.sbatch" in p.stderr
+    assert not (tmp_path / "merged").exists()
 
 
 def test_an_unstable_grid_point_is_refused_unless_allowed(tmp_path):
