@@ -203,6 +203,7 @@ impl Plan {
                 } => StudyError::input(&key, value, allowed),
                 other => StudyError::input("--duration", args.duration, other),
             })?;
+        crate::study_size::check_work(plan.total_runs(), &plan.base, plan.duration)?;
         Ok(plan)
     }
 

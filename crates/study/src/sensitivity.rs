@@ -187,7 +187,7 @@ impl SensitivityPlan {
                 "give a smaller base sample (256–1024 are usual), fewer parameters or seeds",
             ),
         };
-        crate::study_size::check_runs(
+        let runs = crate::study_size::check_runs(
             "--samples",
             args.samples,
             &[&[
@@ -197,6 +197,7 @@ impl SensitivityPlan {
             ]],
             fix,
         )?;
+        crate::study_size::check_work(runs, &base, args.duration)?;
         Ok(Self {
             space,
             metrics: args.metrics.clone(),

@@ -65,6 +65,32 @@ pub fn check_runs(
     }
 }
 
+/// Most right-hand sides one study may ask for: 10¹², about five days of one core at the
+/// leg's ≈ 0.4 µs per evaluation (each run is also bounded, by
+/// [`kangaroo_sim::work::MAX_RHS_PER_RUN`]).
+pub const MAX_RHS: f64 = 1.0e12;
+
+/// Checks a study of `runs` runs of `duration` [s] each on `model`'s solver against
+/// [`MAX_RHS`]; an adaptive solver's work is not known before it runs and is bounded per run.
+pub fn check_work(runs: u64, model: &kangaroo_sim::Model, duration: f64) -> Result<(), StudyError> {
+    let ts = model.control.sample_period;
+    let Some(per_run) = kangaroo_sim::work::planned_rhs(&model.solver, ts, duration) else {
+        return Ok(());
+    };
+    let total = runs as f64 * per_run;
+    if total <= MAX_RHS {
+        return Ok(());
+    }
+    Err(StudyError::input(
+        "--duration",
+        duration,
+        format!(
+            "runs × right-hand sides per run = {runs} × {per_run:.3e} = {total:.3e} right-hand              sides (--duration {duration} s at solver.step {} s), more than the {MAX_RHS:.0e} one              study may ask for (about five days of one core); give fewer runs, a shorter              --duration or a longer solver.step",
+            model.solver.step
+        ),
+    ))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -90,5 +116,13 @@ mod tests {
         let huge: &[Factor<'_>] = &[("a", u64::MAX), ("b", u64::MAX), ("c", u64::MAX)];
         let e = check_runs("--samples", u64::MAX, &[huge], "").unwrap_err();
         assert!(e.to_string().contains("more than 2¹²⁸ runs"), "{e}");
+    }
+
+    #[test]
+    fn a_study_of_too_many_right_hand_sides_is_refused() {
+        let m = kangaroo_sim::Model::default();
+        assert!(check_work(3000, &m, 10.0).is_ok(), "1.2e9 right-hand sides");
+        let e = check_work(MAX_RUNS, &m, 1000.0).unwrap_err().to_string();
+        assert!(e.contains("right-hand sides") && e.contains("1e12"), "{e}");
     }
 }
