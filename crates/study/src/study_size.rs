@@ -85,7 +85,10 @@ pub fn check_work(runs: u64, model: &kangaroo_sim::Model, duration: f64) -> Resu
         "--duration",
         duration,
         format!(
-            "runs × right-hand sides per run = {runs} × {per_run:.3e} = {total:.3e} right-hand              sides (--duration {duration} s at solver.step {} s), more than the {MAX_RHS:.0e} one              study may ask for (about five days of one core); give fewer runs, a shorter              --duration or a longer solver.step",
+            "runs × right-hand sides per run = {runs} × {per_run:.3e} = {total:.3e} right-hand \
+             sides (--duration {duration} s at solver.step {} s), more than the {MAX_RHS:.0e} \
+             one study may ask for (about five days of one core); give fewer runs, a shorter \
+             --duration or a longer solver.step",
             model.solver.step
         ),
     ))
