@@ -8,14 +8,36 @@
 # in target/test-venv (KANGAROO_VENV to put it elsewhere) and reused on the next run. The
 # extension is built in the dev profile into the workspace's target directory, so that it
 # shares the dependencies `cargo test` has just built.
+#
+#   scripts/test-all.sh                 # every test (about 10-17 minutes on 2 cores, cold)
+#   scripts/test-all.sh --rust-only     # cargo test --workspace alone
+#   scripts/test-all.sh --python-only   # the Python package and FMU tests alone (builds what they need)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
 
-cargo test --workspace --locked
-# The FMU tests export with the CLI, which packs the shared library built beside it.
-cargo build --locked -p kangaroo-cli -p kangaroo-fmu
+rust=1
+python_tests=1
+for arg in "$@"; do
+    case "$arg" in
+        --rust-only) python_tests=0 ;;
+        --python-only) rust=0 ;;
+        -h | --help) sed -n '2,14p' "$0"; exit 0 ;;
+        *) echo "test-all: unknown option '$arg' (--rust-only, --python-only)" >&2; exit 2 ;;
+    esac
+done
+
+if [[ $rust == 1 ]]; then
+    cargo test --workspace --locked
+fi
+# The FMU tests export with the CLI, which packs the shared library built beside it. Built
+# with --all-targets, so with the dev-dependencies' features that `cargo test` just used:
+# nothing is compiled again.
+cargo build --locked --all-targets -p kangaroo-cli -p kangaroo-fmu
 echo "test-all: Rust tests done at ${SECONDS} s" >&2
+if [[ $python_tests == 0 ]]; then
+    exit 0
+fi
 
 python=${PYTHON:-python3}
 venv=${KANGAROO_VENV:-$root/target/test-venv}

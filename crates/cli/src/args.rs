@@ -166,7 +166,7 @@ pub struct SimulateArgs {
     #[arg(long, default_value = "flat")]
     pub road: String,
     /// Vehicle speed [km/h] (used by roads defined over distance; time-based roads ignore it).
-    #[arg(long, default_value_t = 36.0, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 36.0, allow_negative_numbers = true, value_parser = crate::args::speed_kmh)]
     pub speed: f64,
     /// Simulated time [s].
     #[arg(long, default_value_t = 5.0, allow_negative_numbers = true)]
@@ -174,9 +174,8 @@ pub struct SimulateArgs {
     /// Seed of a random road (overrides the spec's `seed`).
     #[arg(long, allow_negative_numbers = true)]
     pub seed: Option<u64>,
-    /// Controller mode (any case): passive, fuzzy, pid (the paper's), bias (muscles held at
-    /// their bias pressure, no control), skyhook, groundhook, hybrid (`[skyhook]` in the model).
-    #[arg(long, default_value = "passive")]
+    /// Controller mode (any case); `--help` lists every mode.
+    #[arg(long, default_value = "passive", long_help = mode_help())]
     pub mode: String,
     /// Record every n-th controller sample (the summary's statistics use the recorded rows).
     #[arg(long, default_value_t = 1, allow_negative_numbers = true)]
@@ -193,6 +192,23 @@ pub struct SimulateArgs {
     pub plot: bool,
 }
 
+/// A `--speed`: km/h as a plain number, or with a unit (`60km/h`, `16.7m/s`).
+pub fn speed_kmh(text: &str) -> Result<f64, String> {
+    if let Ok(v) = text.trim().parse::<f64>() {
+        return Ok(v);
+    }
+    kangaroo_sim::units::convert(text, "km/h")?
+        .ok_or_else(|| format!("`{text}` is not a speed: give km/h, e.g. 60 or 60km/h or 16.7m/s"))
+}
+
+/// The long help of `--mode`: every mode of the registry with what it is.
+fn mode_help() -> String {
+    format!(
+        "Controller mode (any case), one of:\n{}",
+        kangaroo_sim::Mode::help_list()
+    )
+}
+
 /// The `--road` spec, its seed replaced by `--seed` if given; bad input names the flag.
 pub fn road_with_seed(
     spec: &str,
@@ -200,6 +216,9 @@ pub fn road_with_seed(
 ) -> Result<kangaroo_road::RoadSpec, crate::Failure> {
     let mut road = kangaroo_road::RoadSpec::parse(spec)
         .map_err(|e| anyhow::anyhow!("--road `{spec}`: {e}"))?;
+    if let Some(note) = kangaroo_road::RoadSpec::ignored_seed(spec) {
+        eprintln!("{note}");
+    }
     if let Some(seed) = seed
         && !road.set_seed(seed)
     {

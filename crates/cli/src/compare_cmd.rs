@@ -18,7 +18,7 @@ pub struct CompareArgs {
     #[arg(long, default_value = "iso8608:class=C")]
     pub road: String,
     /// Vehicle speed [km/h].
-    #[arg(long, default_value_t = 60.0)]
+    #[arg(long, default_value_t = 60.0, value_parser = crate::args::speed_kmh)]
     pub speed: f64,
     /// Simulated time [s].
     #[arg(long, default_value_t = 10.0)]

@@ -27,7 +27,7 @@ pub struct EnsembleArgs {
     #[arg(long, value_name = "KEY=V1,V2,...")]
     pub grid: Vec<String>,
     /// Vehicle speed [km/h].
-    #[arg(long, allow_negative_numbers = true, default_value_t = 60.0)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 60.0, value_parser = crate::args::speed_kmh)]
     pub speed: f64,
     /// Simulated time of each run [s].
     #[arg(long, allow_negative_numbers = true, default_value_t = 10.0)]

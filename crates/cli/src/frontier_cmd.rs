@@ -20,7 +20,7 @@ pub struct FrontierArgs {
     #[arg(long, default_value = "iso8608:class=C,band=paper")]
     pub road: String,
     /// Vehicle speed [km/h].
-    #[arg(long, default_value_t = 60.0)]
+    #[arg(long, default_value_t = 60.0, value_parser = crate::args::speed_kmh)]
     pub speed: f64,
     /// The acceleration of the comfort axis: `flat` (the acceleration itself) or `wk` (its ISO
     /// 2631-1 `Wk`-weighted form a_w, the regulators' cost weighted the same way; measured

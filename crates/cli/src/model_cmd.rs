@@ -17,10 +17,14 @@ pub fn model_file(g: &Global) -> Result<Option<(String, String)>, Failure> {
 /// Resolves the model from the global options.
 pub fn resolve(g: &Global) -> Result<Model, Failure> {
     let file = model_file(g)?;
-    Ok(Model::resolve(
+    let model = Model::resolve(
         file.as_ref().map(|(n, t)| (n.as_str(), t.as_str())),
         &g.sets,
-    )?)
+    )?;
+    for note in kangaroo_sim::model::set_notes(&g.sets) {
+        eprintln!("{note}");
+    }
+    Ok(model)
 }
 
 /// Runs `kangaroo model`.

@@ -17,7 +17,7 @@ pub struct RoadArgs {
     #[arg(long, default_value = "iso8608:class=C")]
     pub road: String,
     /// Vehicle speed [km/h].
-    #[arg(long, allow_negative_numbers = true, default_value_t = 36.0)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 36.0, value_parser = crate::args::speed_kmh)]
     pub speed: f64,
     /// Length of the profile in time [s].
     #[arg(long, allow_negative_numbers = true, default_value_t = 20.0)]

@@ -25,7 +25,7 @@ pub struct SensitivityCmdArgs {
     #[arg(long, default_value = "iso8608:class=C")]
     pub road: String,
     /// Vehicle speed [km/h].
-    #[arg(long, allow_negative_numbers = true, default_value_t = 60.0)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 60.0, value_parser = crate::args::speed_kmh)]
     pub speed: f64,
     /// Simulated time of each run [s].
     #[arg(long, allow_negative_numbers = true, default_value_t = 10.0)]

@@ -3,9 +3,10 @@
 use crate::{Commands, Controller, Sensors};
 
 /// Holds every muscle at the pressure it was fitted at, its bias, and commands nothing: the
-/// plant that every active mode controls, with the muscles' own stiffness and friction but no
-/// control. The fair baseline for an active result. (A zero command through the `bias`
-/// realisation would instead hold the bias *tension*, moving the pressure against friction.)
+/// hardware without a controller, valves shut, the muscles' own stiffness and friction acting.
+/// The baseline an active result must beat to be worth its air. (A zero command through the
+/// realisation, [`crate::ZeroCommand`], instead holds the bias *tension*, moving the pressure
+/// against the muscles' friction: the plant a control law acts on, at rest.)
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct Bias;
 

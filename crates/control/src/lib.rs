@@ -47,6 +47,7 @@ mod rule;
 mod sensor;
 mod spec;
 mod surface;
+mod zero_command;
 
 pub use bias::Bias;
 pub use defuzz::Defuzz;
@@ -70,6 +71,7 @@ pub use rule::Rule;
 pub use sensor::{MAX_DELAY_SAMPLES, Sensed, SensorOptions, SplitMix64};
 pub use spec::{DEFAULT_RESOLUTION, MAX_RESOLUTION, MamdaniSpec};
 pub use surface::{MAX_SURFACE_POINTS, Surface};
+pub use zero_command::ZeroCommand;
 
 /// What a controller can measure at a sampling instant. All SI units.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]

@@ -71,6 +71,26 @@ def test_commands_are_held_and_realised_by_the_muscles():
     assert not np.array_equal(r["body_acc_mps2"], bias["body_acc_mps2"])
 
 
+class Zeros:
+    def update(self, t, m):
+        return [0.0, 0.0, 0.0]
+
+
+def test_a_controller_returning_zeros_is_the_zero_command_mode():
+    """Regression: the docs said a controller returning zeros is the `bias` mode; it is the
+    `zero-command` mode, bit for bit (the realisation holds the bias tension against the
+    muscles' friction), and differs from `bias`, whose muscles hold their pressure."""
+    road, duration = "sine:amplitude=0.01,frequency=1.5", 5.0
+    zeros = kangaroo.simulate(road=road, duration=duration, controller=Zeros())
+    zero = kangaroo.simulate(road=road, duration=duration, mode="zero-command")
+    bias = kangaroo.simulate(road=road, duration=duration, mode="bias")
+    for name in ["body_acc_mps2", "body_z_m", "foot_pam_pressure_bar", "calf_pam_force_n"]:
+        np.testing.assert_array_equal(zeros[name], zero[name], err_msg=name)
+    rms = lambda r: float(np.sqrt(np.mean(r["body_acc_mps2"] ** 2)))
+    print(f"body-acceleration RMS: zeros {rms(zeros):.4f}, zero-command {rms(zero):.4f}, bias {rms(bias):.4f} m/s²")
+    assert abs(rms(zero) / rms(bias) - 1.0) > 0.01, "the two baselines differ by the muscles' friction"
+
+
 def test_an_exception_in_update_is_raised_as_it_was():
     class Fails:
         def update(self, t, m):

@@ -1,6 +1,8 @@
 //! Our values for the statements section 5 makes about Figs. 12 and 13, whose images the text
 //! does not carry. Band statements are checked on band means of the swept transmissibility,
-//! active over passive: "reduces" when the ratio is below 0.95, "equivalent" within ±10 %.
+//! active over passive: "reduces" when the ratio is below 0.95, "equivalent" within ±10 %. A
+//! statement with a number holds when ours is within [`NUMBER_AGREEMENT`] of it; one that
+//! names the largest of several when ours names the same.
 
 use crate::error::ReportError;
 use crate::figures::fig12::{JOINTS, joint_changes};
@@ -18,9 +20,36 @@ pub struct ClaimCheck {
     pub paper: PaperClaim,
     /// Our value or finding.
     pub ours: String,
+    /// Whether our runs support the statement (`None`: not computed).
+    pub holds: Option<bool>,
 }
 
-fn largest(values: &[f64], names: &[&str]) -> String {
+/// Relative distance within which a number of ours agrees with the paper's.
+pub const NUMBER_AGREEMENT: f64 = 0.2;
+
+/// Whether `ours` is within [`NUMBER_AGREEMENT`] of the paper's `value`.
+fn agrees(ours: f64, value: &str) -> Option<bool> {
+    let paper: f64 = value.parse().ok()?;
+    Some(ours.is_finite() && (ours - paper).abs() <= NUMBER_AGREEMENT * paper.abs())
+}
+
+/// A band mean of fuzzy and PID over passive.
+struct BandRatios {
+    fuzzy: f64,
+    pid: f64,
+}
+
+impl BandRatios {
+    fn equivalent(x: f64) -> bool {
+        (x - 1.0).abs() <= 0.1
+    }
+    fn reduces(x: f64) -> bool {
+        x < 0.95
+    }
+}
+
+/// The largest of `values` by name, and whether it is the paper's `named`.
+fn largest(values: &[f64], names: &[&str], named: &str) -> (String, Option<bool>) {
     let i = (0..values.len())
         .max_by(|&a, &b| values[a].total_cmp(&values[b]))
         .unwrap_or(0);
@@ -29,12 +58,23 @@ fn largest(values: &[f64], names: &[&str]) -> String {
         .zip(values)
         .map(|(n, v)| format!("{n} {v:.4}"))
         .collect();
-    format!("{} (peak |change|: {})", names[i], list.join(", "))
+    (
+        format!("{} (peak |change|: {})", names[i], list.join(", ")),
+        Some(names[i] == named),
+    )
 }
 
-fn band(r: &FrequencyResponse, lo: f64, hi: f64, v: fn(&SweepPoint) -> f64) -> String {
+fn band(r: &FrequencyResponse, lo: f64, hi: f64, v: fn(&SweepPoint) -> f64) -> BandRatios {
     let mean = |m: usize| FrequencyResponse::band_mean(&r.leg[m], lo, hi, v);
     let (p, f, d) = (mean(0), mean(1), mean(2));
+    BandRatios {
+        fuzzy: f / p,
+        pid: d / p,
+    }
+}
+
+fn band_text(b: &BandRatios) -> String {
+    let (f, d) = (b.fuzzy, b.pid);
     let word = |x: f64| {
         if x < 0.95 {
             "reduces"
@@ -48,10 +88,10 @@ fn band(r: &FrequencyResponse, lo: f64, hi: f64, v: fn(&SweepPoint) -> f64) -> S
     };
     format!(
         "band mean over passive: fuzzy {:.3} ({}), PID {:.3} ({})",
-        f / p,
-        word(f / p),
-        d / p,
-        word(d / p)
+        f,
+        word(f),
+        d,
+        word(d)
     )
 }
 
@@ -83,34 +123,58 @@ pub fn claims(rep: &Reproduction) -> Result<Vec<ClaimCheck>, ReportError> {
     let r = &rep.response;
     let mut out = Vec::new();
     for c in paper_claims()? {
-        let ours = match (c.id.as_str(), up, down) {
+        let number = |x: f64, text: String| (text, agrees(x, &c.value));
+        let banded = |b: BandRatios, holds: fn(&BandRatios) -> bool| {
+            let ok = b.fuzzy.is_finite() && b.pid.is_finite();
+            (band_text(&b), ok.then(|| holds(&b)))
+        };
+        let (ours, holds) = match (c.id.as_str(), up, down) {
             ("impulse_up_reduction", Some(u), _) => {
-                format!("{:.1} %", 100.0 * (1.0 - ext(&u.body_z, true) / height(0)))
+                let x = 100.0 * (1.0 - ext(&u.body_z, true) / height(0));
+                number(x, format!("{x:.1} %"))
             }
             ("impulse_down_reduction", _, Some(d)) => {
-                format!("{:.1} %", 100.0 * (1.0 + ext(&d.body_z, false) / height(1)))
+                let x = 100.0 * (1.0 + ext(&d.body_z, false) / height(1));
+                number(x, format!("{x:.1} %"))
             }
             ("impulse_acc_max_ratio", Some(u), Some(d)) => {
-                format!("{:.3}", ext(&u.body_acc, true) / ext(&d.body_acc, true))
+                let x = ext(&u.body_acc, true) / ext(&d.body_acc, true);
+                number(x, format!("{x:.3}"))
             }
             ("impulse_acc_min_ratio", Some(u), Some(d)) => {
-                format!("{:.3}", ext(&u.body_acc, false) / ext(&d.body_acc, false))
+                let x = ext(&u.body_acc, false) / ext(&d.body_acc, false);
+                number(x, format!("{x:.3}"))
             }
             ("largest_spring", Some(u), _) => {
                 let v: Vec<f64> = u.springs.iter().map(|s| peak_abs(s)).collect();
-                largest(&v, &["foot", "calf", "thigh"])
+                largest(&v, &["foot", "calf", "thigh"], &c.value)
             }
             ("largest_joint", Some(u), _) => {
                 let v: Vec<f64> = joint_changes(u).iter().map(|s| peak_abs(s)).collect();
-                largest(&v, &JOINTS)
+                largest(&v, &JOINTS, &c.value)
             }
-            ("low_band", ..) => band(r, 0.0, 1.0, |p| p.body_acc),
-            ("mid_band_acc", ..) => band(r, 1.0, 10.0, |p| p.body_acc),
-            ("mid_band_defl", ..) => band(r, 1.0, 10.0, |p| p.deflection),
-            ("high_band", ..) => band(r, 10.0, 25.0 + 1e-9, |p| p.body_acc),
-            _ => "not computed".into(),
+            // Equivalent to passive; PID slightly better than fuzzy.
+            ("low_band", ..) => banded(band(r, 0.0, 1.0, |p| p.body_acc), |b| {
+                BandRatios::equivalent(b.fuzzy) && BandRatios::equivalent(b.pid) && b.pid <= b.fuzzy
+            }),
+            // Both reduce; fuzzy better than PID.
+            ("mid_band_acc", ..) => banded(band(r, 1.0, 10.0, |p| p.body_acc), |b| {
+                BandRatios::reduces(b.fuzzy) && BandRatios::reduces(b.pid) && b.fuzzy < b.pid
+            }),
+            // Not greatly affected.
+            ("mid_band_defl", ..) => banded(band(r, 1.0, 10.0, |p| p.deflection), |b| {
+                BandRatios::equivalent(b.fuzzy) && BandRatios::equivalent(b.pid)
+            }),
+            ("high_band", ..) => banded(band(r, 10.0, 25.0 + 1e-9, |p| p.body_acc), |b| {
+                BandRatios::equivalent(b.fuzzy) && BandRatios::equivalent(b.pid)
+            }),
+            _ => ("not computed".into(), None),
         };
-        out.push(ClaimCheck { paper: c, ours });
+        out.push(ClaimCheck {
+            paper: c,
+            ours,
+            holds,
+        });
     }
     Ok(out)
 }

@@ -58,7 +58,17 @@ impl System {
             let s = System::all()
                 .into_iter()
                 .find(|s| s.name().eq_ignore_ascii_case(item))
-                .ok_or_else(|| bad(&format!("`{item}` is not a system")))?;
+                .ok_or_else(|| {
+                    let hint = names
+                        .iter()
+                        .min_by_key(|n| kangaroo_road::edit_distance(&item.to_ascii_lowercase(), n))
+                        .filter(|n| {
+                            kangaroo_road::edit_distance(&item.to_ascii_lowercase(), n) <= 2
+                        })
+                        .map(|n| format!(" (did you mean `{n}`?)"))
+                        .unwrap_or_default();
+                    bad(&format!("`{item}` is not a system{hint}"))
+                })?;
             if out.contains(&s) {
                 return Err(bad(&format!("`{item}` is given twice")));
             }

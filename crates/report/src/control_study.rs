@@ -1,7 +1,8 @@
 //! "What control can do on this leg": every controller mode the project has (the paper's with
 //! their paper settings), and the modes of the tuned model files in `data/tuned/` ([`TUNED`]),
-//! beside `passive` (no muscles) and `bias` (the muscles fitted and held
-//! at their bias pressure: the plant every active mode controls), on ISO 8608 class C and D
+//! beside `passive` (no muscles), `bias` (the muscles fitted and held at their bias pressure:
+//! the hardware without a controller) and `zero-command` (every command zero, realised as the
+//! active modes' are: the plant a control law acts on, at rest), on ISO 8608 class C and D
 //! roads at 60 and 90 km/h, each metric the mean over a few road seeds.
 //!
 //! The runs go through the study layer's evaluator ([`kangaroo_study::evaluate::Batch`]) on the
@@ -319,8 +320,12 @@ pub fn control_section(rows: &[ControlRow], config: &ControlStudyConfig) -> Vec<
              file; tuned on class C at 60 km/h, seeds 1–4; the embedded `skyhook`, `hybrid` \
              and `lqr` settings are tuned the same way, and the LQR's cost is on the Wk-weighted \
              acceleration, the file `lqr-flat` its flat-cost counterpart), beside \
-             `passive` (no muscles) and `bias` (muscles fitted and held at their bias pressure, \
-             never commanded: the plant the active modes control). ISO 8608 roads, `band={}`, \
+             `passive` (no muscles), `bias` (muscles fitted and held at their bias pressure, \
+             never commanded: the hardware without a controller, the muscles' friction acting; \
+             the baseline an active mode must beat to be worth its air) and `zero-command` (every \
+             command zero, realised as the active modes' commands are, so that the valves hold \
+             the bias tension against the muscles' friction: the plant a control law acts on, \
+             at rest; its difference from `bias` is the realisation's own). ISO 8608 roads, `band={}`, \
              seeds {}–{} (held out from the tunings), {} s each; every number is the mean over the seeds. In brackets: the \
              ratio to passive, then to bias. `muscles saturated`: the fraction of samples at \
              which a muscle's command was clamped, mean over the three. The last two columns \

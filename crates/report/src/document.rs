@@ -16,6 +16,8 @@ pub enum Block {
     Table(Vec<String>, Vec<Vec<String>>),
     /// A figure: file stem under the output directory (`fig12`), caption, and the SVG text.
     Figure(String, String, String),
+    /// The findings: a boxed list right after the title, before the table of contents.
+    Findings(Vec<String>),
 }
 
 fn escape(s: &str) -> String {
@@ -63,12 +65,19 @@ fn contents(blocks: &[Block]) -> Vec<(u8, &str)> {
 }
 
 /// Whether the table of contents goes after block `i`: after the title (the first level-1
-/// heading), or before everything when there is none.
+/// heading), or after the findings that follow the title, or before everything when there is
+/// no title.
 fn contents_after(blocks: &[Block], i: usize) -> bool {
-    let title = blocks
+    let Some(title) = blocks
         .iter()
-        .position(|b| matches!(b, Block::Heading(1, _)));
-    title == Some(i)
+        .position(|b| matches!(b, Block::Heading(1, _)))
+    else {
+        return false;
+    };
+    match blocks.get(title + 1) {
+        Some(Block::Findings(_)) => i == title + 1,
+        _ => i == title,
+    }
 }
 
 /// Markdown, with a table of contents after the title and figures linked as `stem.svg` beside
@@ -113,6 +122,13 @@ pub fn markdown(blocks: &[Block]) -> String {
                     "![{caption}]({stem}.svg)\n\n*{caption}* ([PNG]({stem}.png))\n"
                 );
             }
+            Block::Findings(items) => {
+                s.push_str("> **Findings**\n>\n");
+                for i in items {
+                    let _ = writeln!(s, "> - {i}");
+                }
+                s.push('\n');
+            }
         }
         if contents_after(blocks, i) && !toc.is_empty() {
             s.push_str("Contents:\n\n");
@@ -130,7 +146,8 @@ const STYLE: &str = "body{font-family:sans-serif;max-width:1200px;margin:2em aut
 color:#222}table{border-collapse:collapse;margin:1em 0;font-size:0.85em}td,th{border:1px solid \
 #ccc;padding:3px 6px;text-align:right}th{background:#f3f3f3}td:first-child,td:nth-child(2)\
 {text-align:left}figure{margin:1em 0}figure svg{max-width:100%;height:auto}code{background:\
-#f3f3f3;padding:0 3px}";
+#f3f3f3;padding:0 3px}aside.findings{border:1px solid #8aa;background:#f4f9f9;padding:0.5em \
+1em;margin:1em 0}";
 
 /// A self-contained HTML page: inline style, SVG figures inlined, no external resource.
 pub fn html(title: &str, blocks: &[Block]) -> String {
@@ -177,6 +194,13 @@ pub fn html(title: &str, blocks: &[Block]) -> String {
                     "<figure>\n{body}\n<figcaption>{}</figcaption>\n</figure>",
                     inline(caption)
                 );
+            }
+            Block::Findings(items) => {
+                s.push_str("<aside class=\"findings\">\n<p><strong>Findings</strong></p>\n<ul>\n");
+                for i in items {
+                    let _ = writeln!(s, "<li>{}</li>", inline(i));
+                }
+                s.push_str("</ul>\n</aside>\n");
             }
         }
         if contents_after(blocks, i) && !toc.is_empty() {

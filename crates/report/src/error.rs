@@ -7,7 +7,10 @@ use kangaroo_sim::{ModelError, RunError};
 #[derive(Debug, thiserror::Error)]
 pub enum ReportError {
     /// A configuration field is out of range.
-    #[error("reproduce configuration `{field}` = {value}: expected {allowed}")]
+    #[error(
+        "reproduce configuration `{field}` = {value}: {}",
+        kangaroo_sim::error::expected(allowed)
+    )]
     Config {
         /// The field.
         field: String,
@@ -17,7 +20,7 @@ pub enum ReportError {
         allowed: String,
     },
     /// A command-line input is out of range.
-    #[error("{flag} `{value}`: expected {allowed}")]
+    #[error("{flag} `{value}`: {}", kangaroo_sim::error::expected(allowed))]
     Input {
         /// The flag.
         flag: String,

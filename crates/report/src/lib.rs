@@ -22,6 +22,7 @@ mod engine;
 pub mod error;
 pub mod exact;
 pub mod figures;
+pub mod findings;
 pub mod frontier;
 mod frontier_output;
 pub mod job_cache;

@@ -79,18 +79,19 @@ fn table7_csv(rep: &Reproduction) -> String {
 
 fn claims_csv(checks: &[crate::claims::ClaimCheck]) -> String {
     let q = |s: &str| format!("\"{}\"", s.replace('"', "'"));
-    let mut s = String::from("id,figure,claim,paper_value,unit,ours\n");
+    let mut s = String::from("id,figure,claim,paper_value,unit,ours,holds\n");
     for c in checks {
         let p = &c.paper;
         let _ = writeln!(
             s,
-            "{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{}",
             p.id,
             p.figure,
             q(&p.claim),
             p.value,
             p.unit,
-            q(&c.ours)
+            q(&c.ours),
+            c.holds.map_or("", |h| if h { "yes" } else { "no" })
         );
     }
     s

@@ -216,10 +216,10 @@ fn discussion(rep: &Reproduction) -> Vec<String> {
 
 /// The whole report.
 pub fn document(rep: &Reproduction, figs: &Figures, checks: &[ClaimCheck]) -> Vec<Block> {
-    let mut b = vec![Block::Heading(
-        1,
-        "Reproduction of the paper's section 5".into(),
-    )];
+    let mut b = vec![
+        Block::Heading(1, "Reproduction of the paper's section 5".into()),
+        Block::Findings(crate::findings::findings(rep, checks)),
+    ];
     if rep.config.quick {
         b.push(para(format!(
             "{}. Table 6 keeps its one definition.",

@@ -269,6 +269,7 @@ pub fn claims(checks: &[ClaimCheck]) -> Block {
                 c.paper.claim.clone(),
                 v,
                 c.ours.clone(),
+                c.holds.map_or("–", |h| if h { "yes" } else { "no" }).into(),
             ]
         })
         .collect();
@@ -278,6 +279,7 @@ pub fn claims(checks: &[ClaimCheck]) -> Block {
             "paper says".into(),
             "paper value".into(),
             "ours".into(),
+            "holds".into(),
         ],
         rows,
     )

@@ -167,6 +167,27 @@ impl RoadSpec {
         }
     }
 
+    /// The note to show for `spec` when it gives a `seed` to a road that is not random, which
+    /// parsing accepts and ignores (so that one loop over seeds drives every road kind).
+    pub fn ignored_seed(spec: &str) -> Option<String> {
+        let parsed = RoadSpec::parse(spec).ok()?;
+        let given = spec
+            .split_once(':')
+            .map(|(_, rest)| rest)
+            .unwrap_or("")
+            .split(',')
+            .any(|p| {
+                p.split_once('=')
+                    .is_some_and(|(k, _)| k.trim().eq_ignore_ascii_case("seed"))
+            });
+        (given && parsed.seed().is_none()).then(|| {
+            format!(
+                "note: `seed` is ignored: a `{}` road is not random",
+                parsed.kind_name()
+            )
+        })
+    }
+
     /// The seed of a random road (`None` for a road that is not random).
     pub fn seed(&self) -> Option<u64> {
         match &self.kind {

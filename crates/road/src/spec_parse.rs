@@ -39,6 +39,11 @@ impl Pairs {
                 return Err(malformed(format!("`{piece}` is not key=value")));
             };
             let k = k.trim().to_ascii_lowercase();
+            // A seed on a road that is not random is taken and ignored, so that one loop over
+            // seeds can drive every kind ([`crate::RoadSpec::ignored_seed`] says so).
+            if k == "seed" && keys.iter().all(|d| d.name != "seed") {
+                continue;
+            }
             let Some(doc) = keys.iter().find(|d| d.name == k) else {
                 return Err(RoadError::UnknownKey {
                     kind: kind.to_string(),

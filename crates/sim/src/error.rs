@@ -32,7 +32,7 @@ pub enum ModelError {
         why: String,
     },
     /// A value outside what is allowed.
-    #[error("`{key}` = {value} is not allowed: expected {allowed}")]
+    #[error("`{key}` = {value} is not allowed: {}", expected(allowed))]
     Invalid {
         /// Dotted key.
         key: String,
@@ -65,6 +65,24 @@ pub enum ModelError {
     /// The mechanics rejected the model (e.g. no static balance).
     #[error("model: {0}")]
     Mechanics(#[from] MechError),
+}
+
+/// What an error says is allowed: `expected …` before a description of the allowed values
+/// (`a positive number [m]`, `one of …`, `at most …`), the text as it is when it is already a
+/// sentence of its own (`control.sample_period = 0.005 s is too long …`, `unknown key …`), so
+/// that no message reads "expected unknown key".
+pub fn expected(allowed: &str) -> String {
+    const DESCRIPTIONS: [&str; 16] = [
+        "a ", "an ", "one ", "at ", "the ", "zero", "whole", "positive", "non-", "finite", "[",
+        "(", "-", "+", "true", "either",
+    ];
+    let is_description = allowed.starts_with(|c: char| c.is_ascii_digit())
+        || DESCRIPTIONS.iter().any(|d| allowed.starts_with(d));
+    if is_description {
+        format!("expected {allowed}")
+    } else {
+        allowed.to_string()
+    }
 }
 
 /// A run that started but could not finish.

@@ -43,6 +43,7 @@ pub mod start_check;
 pub mod summary;
 pub mod tableau;
 pub mod trajectory;
+pub mod units;
 mod validate;
 pub mod work;
 

@@ -187,7 +187,7 @@ pub fn mode_law(model: &Model, mode: Mode) -> Result<Option<(LinearPlant, Linear
         ))
     };
     let law = match mode {
-        Mode::Passive | Mode::Bias | Mode::Fuzzy => LinearLaw::none(nx),
+        Mode::Passive | Mode::Bias | Mode::ZeroCommand | Mode::Fuzzy => LinearLaw::none(nx),
         Mode::Skyhook => sky(1.0)?,
         Mode::Groundhook => sky(0.0)?,
         Mode::Hybrid => sky(model.skyhook.blend)?,

@@ -9,7 +9,7 @@ use crate::run::build_leg;
 use kangaroo_control::fis::from_fis;
 use kangaroo_control::{
     Bias, Commands, ControlError, Controller, FuzzyController, HybridDamper, HybridParams, Mamdani,
-    PaperPid, Passive, Sensed, SensorOptions, Sensors, check_loop_shape, paper_spec,
+    PaperPid, Passive, Sensed, SensorOptions, Sensors, ZeroCommand, check_loop_shape, paper_spec,
 };
 use serde::{Deserialize, Serialize};
 
@@ -23,9 +23,12 @@ pub enum Mode {
     Fuzzy,
     /// One PID per line, section 4.3, realised by the muscles.
     Pid,
-    /// Muscles fitted and held at their bias pressure, never commanded: the plant every active
-    /// mode controls.
+    /// Muscles fitted and held at their bias pressure, never commanded: the hardware without
+    /// a controller, the muscles' friction acting.
     Bias,
+    /// Every command zero, realised as every active mode's commands are (the bias tension
+    /// held, the muscles' friction compensated): the plant a control law acts on, at rest.
+    ZeroCommand,
     /// Skyhook damping of the body's absolute velocity (`[skyhook]`).
     Skyhook,
     /// Groundhook damping of the wheel's absolute velocity (`[skyhook]`).
@@ -66,8 +69,14 @@ const REGISTRY: &[(Mode, &str, &str, Build)] = &[
     (
         Mode::Bias,
         "bias",
-        "muscles at their bias pressure, no command (baseline of the active modes)",
+        "muscles held at their bias pressure, no controller (the hardware's baseline)",
         |_| Ok(Box::new(Bias)),
+    ),
+    (
+        Mode::ZeroCommand,
+        "zero-command",
+        "every command zero, realised like an active mode's (a control law's plant at rest)",
+        |_| Ok(Box::new(ZeroCommand)),
     ),
     (
         Mode::Skyhook,
@@ -106,11 +115,12 @@ impl Mode {
     pub const ALL: [Mode; 3] = [Mode::Passive, Mode::Fuzzy, Mode::Pid];
 
     /// Every mode the project has, the paper's first.
-    pub const EVERY: [Mode; 9] = [
+    pub const EVERY: [Mode; 10] = [
         Mode::Passive,
         Mode::Fuzzy,
         Mode::Pid,
         Mode::Bias,
+        Mode::ZeroCommand,
         Mode::Skyhook,
         Mode::Groundhook,
         Mode::Hybrid,
@@ -133,6 +143,15 @@ impl Mode {
     /// What the mode is, in a few words.
     pub fn description(self) -> &'static str {
         self.entry().2
+    }
+
+    /// Every mode with what it is, one per line, for a command's help.
+    pub fn help_list() -> String {
+        Self::EVERY
+            .iter()
+            .map(|m| format!("  {}: {}", m.name(), m.description()))
+            .collect::<Vec<_>>()
+            .join("\n")
     }
 
     /// Parses a `--mode` value, ignoring case (`Fuzzy` is `fuzzy`); an unknown name is an error

@@ -271,9 +271,36 @@ fn parse_set(set: &str) -> Result<(String, Value), ModelError> {
     let raw = raw.trim();
     let value = match toml::from_str::<toml::Table>(&format!("v = {raw}")) {
         Ok(mut t) => t.remove("v").unwrap_or(Value::String(raw.into())),
-        Err(_) => Value::String(raw.into()),
+        Err(_) => with_unit(key, raw, set)?.unwrap_or(Value::String(raw.into())),
     };
     Ok((key.to_string(), value))
+}
+
+/// A `--set` value with a unit suffix (`3bar`, `26.88kN/m`) in the key's own unit, or `None`
+/// when it has none ([`crate::units`]).
+fn with_unit(key: &str, raw: &str, set: &str) -> Result<Option<Value>, ModelError> {
+    let comments = crate::model_comments::key_comments();
+    let unit = crate::model_comments::key_unit(&comments, key).unwrap_or_else(|| "-".into());
+    crate::units::convert(raw, &unit)
+        .map(|v| v.map(Value::Float))
+        .map_err(|why| ModelError::Set {
+            set: set.into(),
+            why,
+        })
+}
+
+/// Notes for `--set` values that are plain numbers implausible in their key's unit
+/// (`pam.bias_pressure=3` is 3 Pa), for the caller to show; the model is resolved as given.
+pub fn set_notes(sets: &[String]) -> Vec<String> {
+    let comments = crate::model_comments::key_comments();
+    sets.iter()
+        .filter_map(|set| {
+            let (key, raw) = set.split_once('=')?;
+            let value: f64 = raw.trim().parse().ok()?;
+            let unit = crate::model_comments::key_unit(&comments, key.trim())?;
+            crate::units::implausible(key.trim(), value, &unit)
+        })
+        .collect()
 }
 
 /// Merges `patch` into `into`, checking each key against `schema` (the default model).

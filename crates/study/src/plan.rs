@@ -282,7 +282,9 @@ fn parse_modes(list: &str) -> Result<Vec<Mode>, StudyError> {
     for name in list.split(',').map(str::trim) {
         let mode = Mode::parse(name).map_err(|e| {
             let allowed = match e {
-                kangaroo_sim::ModelError::Invalid { allowed, .. } => allowed,
+                kangaroo_sim::ModelError::Invalid { allowed, .. } => {
+                    allowed.trim_start_matches("one of ").to_string()
+                }
                 other => other.to_string(),
             };
             StudyError::input(

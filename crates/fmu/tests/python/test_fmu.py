@@ -103,6 +103,31 @@ def test_passive_leg_on_a_sine_road_matches_kangaroo_simulate(work, fmi):
         assert rel < 1e-6, f"{name}: {rel:.3e}"
 
 
+@pytest.mark.parametrize("actuation,mode", [(2, "zero-command"), (3, "bias")])
+def test_the_fmu_at_rest_is_the_baseline_of_the_same_name(work, actuation, mode):
+    """pam_force with zero commands is `zero-command` (the realisation holds the bias tension
+    against the muscles' friction); pam_pressure at the bias pressure, the start value of the
+    pressure commands, is `bias` (the pressure held)."""
+    ref = simulate(work, mode)
+    names = ["road_z_m", "road_vz_mps", "road_acc_mps2"]
+    signal = np.zeros(len(ref), dtype=[("time", float)] + [(n, float) for n in names])
+    signal["time"] = ref["t_s"]
+    for n in names:
+        signal[n] = ref[n]
+    r = simulate_fmu(
+        str(export(work, "3")),
+        start_values={"actuation": actuation},
+        input=signal,
+        stop_time=DURATION,
+        step_size=STEP,
+        output_interval=STEP,
+        output=["body_acc_mps2"],
+    )
+    rel = relative(r["body_acc_mps2"], ref["body_acc_mps2"])
+    print(f"actuation {actuation} against --mode {mode}: max relative difference {rel:.3e}")
+    assert rel < 1e-3, f"{rel:.3e}"
+
+
 class Pid:
     """crates/control/src/pid.rs in Python: filtered derivative, clamping anti-windup."""
 
