@@ -61,9 +61,7 @@ pub(crate) fn with_handle<R>(ptr: *mut c_void, f: impl FnOnce(&mut Handle) -> R)
     let id = ptr.addr();
     let mut h = {
         let mut reg = registry();
-        let Some(slot) = reg.live.get_mut(&id) else {
-            return None;
-        };
+        let slot = reg.live.get_mut(&id)?;
         match std::mem::replace(slot, Slot::Busy) {
             Slot::Idle(h) => h,
             Slot::Busy => return None,
