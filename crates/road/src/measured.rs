@@ -4,15 +4,17 @@
 //! or spaces). A header names the columns with their units (`x_m,z_mm`, or the output of
 //! `kangaroo road` as it is: [`crate::profile_columns`]); without one, the two columns are
 //! metres. Lines that are empty or start with `#` are skipped. Distances must increase
-//! strictly; at least 4 points are needed. The profile is a natural cubic spline in distance
-//! (C²), met at `x = x_first + v t`: `ż = v dz/dx` and `z̈ = v² d²z/dx²` exactly.
+//! strictly; at least 4 points are needed, spaced so that the spline's height, slope and
+//! curvature are finite numbers (points 1e-300 m apart that differ in height are refused, and
+//! so is a speed at which its rates overflow). The profile is a natural cubic spline in
+//! distance (C²), met at `x = x_first + v t`: `ż = v dz/dx` and `z̈ = v² d²z/dx²` exactly.
 //!
 //! A run longer than the profile is an error unless the spec says what lies beyond its end
 //! ([`Extend`]): the last height held, or the profile driven again from its start.
 
 use crate::error::check_speed;
 use crate::profile_columns::Columns;
-use crate::spline::CubicSpline;
+use crate::spline::{Bounds, CubicSpline};
 use crate::{Road, RoadError, RoadSample};
 use serde::{Deserialize, Serialize};
 
@@ -55,6 +57,7 @@ impl Extend {
 pub struct MeasuredProfile {
     spline: CubicSpline,
     points: usize,
+    bounds: Bounds,
 }
 
 impl MeasuredProfile {
@@ -76,6 +79,7 @@ impl MeasuredProfile {
         };
         let mut xs: Vec<f64> = Vec::new();
         let mut ys: Vec<f64> = Vec::new();
+        let mut lines: Vec<usize> = Vec::new();
         let mut columns: Option<Columns> = None;
         // A byte-order mark (spreadsheets write one) is not part of the first header name.
         let text = text.strip_prefix('\u{feff}').unwrap_or(text);
@@ -145,6 +149,7 @@ impl MeasuredProfile {
             }
             xs.push(x);
             ys.push(y);
+            lines.push(line_no);
         }
         if xs.len() < MIN_POINTS {
             return Err(RoadError::ProfileTooShort {
@@ -153,9 +158,25 @@ impl MeasuredProfile {
             });
         }
         let points = xs.len();
+        let (spline, bounds) = CubicSpline::checked(xs, ys);
+        let bounds = bounds.map_err(|k| {
+            let (x, y) = spline.knot(k);
+            let (x0, y0) = spline.knot(k.saturating_sub(1));
+            err(
+                lines[k],
+                format!(
+                    "the spline overflows at distance {x:?} m, elevation {y:?} m (previous point \
+                     {x0:?} m, {y0:?} m): its height, slope or curvature there is not a finite \
+                     number, because the points are too close for their change in elevation or \
+                     too far apart or high; drop or merge points, or check the units in the \
+                     header"
+                ),
+            )
+        })?;
         Ok(MeasuredProfile {
-            spline: CubicSpline::new(xs, ys),
+            spline,
             points,
+            bounds,
         })
     }
 
@@ -188,6 +209,23 @@ impl MeasuredProfile {
         duration: f64,
     ) -> Result<MeasuredRoad, RoadError> {
         check_speed(speed)?;
+        // v dz/dx and v² d²z/dx² must stay finite.
+        let rates = [
+            speed * self.bounds.slope,
+            speed * speed * self.bounds.curvature,
+        ];
+        if !rates.iter().all(|r| r.is_finite()) {
+            return Err(RoadError::bad_value(
+                "speed",
+                speed,
+                &format!(
+                    "a speed at which this profile's vertical velocity and acceleration stay \
+                     finite (its slope reaches {:e}, its curvature {:e} 1/m); lower the speed",
+                    self.bounds.slope, self.bounds.curvature
+                ),
+                "m/s",
+            ));
+        }
         let driven = speed * duration;
         if extend == Extend::Error && driven > self.length() * (1.0 + 1e-12) {
             return Err(RoadError::ProfileEnds {

@@ -7,6 +7,15 @@
 //! `h_{i−1} M_{i−1} + 2 (h_{i−1} + h_i) M_i + h_i M_{i+1} = 6 (Δy_i/h_i − Δy_{i−1}/h_{i−1})`
 //! with `M_0 = M_n = 0`. Outside the knots the spline holds its end value (slope and curvature 0).
 
+/// Upper bounds of a spline's |dz/dx| and |d²z/dx²| over its knots' span.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Bounds {
+    /// Bound on the slope |dz/dx| [-].
+    pub slope: f64,
+    /// Bound on the curvature |d²z/dx²| [1/m].
+    pub curvature: f64,
+}
+
 /// A natural cubic spline through knots with strictly increasing abscissae.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct CubicSpline {
@@ -19,11 +28,68 @@ pub(crate) struct CubicSpline {
 
 impl CubicSpline {
     /// The spline through `(x, y)`. The caller guarantees `x.len() == y.len() >= 2`, strictly
-    /// increasing finite `x` and finite `y`.
+    /// increasing finite `x` and finite `y`, spaced so that nothing overflows (as [`checked`]
+    /// verifies for data it does not make itself).
+    ///
+    /// [`checked`]: CubicSpline::checked
     pub(crate) fn new(x: Vec<f64>, y: Vec<f64>) -> Self {
+        Self::build(x, y).0
+    }
+
+    /// The spline through `(x, y)` (same requirements on the knots as [`CubicSpline::new`])
+    /// with bounds on its slope and curvature, or the index of the first knot at which its
+    /// value, slope or curvature is not finite (knots so close, far apart or high that the
+    /// arithmetic overflows).
+    pub(crate) fn checked(x: Vec<f64>, y: Vec<f64>) -> (Self, Result<Bounds, usize>) {
+        let (spline, bad) = Self::build(x, y);
+        let bounds = match bad {
+            Some(k) => Err(k),
+            None => spline.bounds(),
+        };
+        (spline, bounds)
+    }
+
+    /// Knot `k` as `(x, y)`.
+    pub(crate) fn knot(&self, k: usize) -> (f64, f64) {
+        (self.x[k], self.y[k])
+    }
+
+    /// Bounds on slope and curvature, or the first knot at which they are not finite.
+    fn bounds(&self) -> Result<Bounds, usize> {
+        let spline = self;
+        let (x, y, m) = (&spline.x, &spline.y, &spline.m);
+        if let Some(k) = m.iter().position(|m| !m.is_finite()) {
+            return Err(k);
+        }
+        let mut bounds = Bounds {
+            slope: 0.0,
+            curvature: 0.0,
+        };
+        for i in 0..x.len() - 1 {
+            let h = x[i + 1] - x[i];
+            let mm = m[i].abs() + m[i + 1].abs();
+            // |S| ≤ |y_i| + |y_{i+1}| + (|M_i| + |M_{i+1}|) h², |S'| ≤ |Δy/h| + (|M_i| + |M_{i+1}|) h
+            // and every intermediate of `eval` is below these.
+            let value = y[i].abs() + y[i + 1].abs() + mm * h * h;
+            let slope = ((y[i + 1] - y[i]) / h).abs() + mm * h;
+            if !(h.is_finite() && value.is_finite() && slope.is_finite()) {
+                return Err(i + 1);
+            }
+            bounds.slope = bounds.slope.max(slope);
+            bounds.curvature = bounds.curvature.max(mm);
+        }
+        if !(spline.end() - spline.start()).is_finite() {
+            return Err(x.len() - 1);
+        }
+        Ok(bounds)
+    }
+
+    /// The spline, and the first knot whose equation did not stay finite.
+    fn build(x: Vec<f64>, y: Vec<f64>) -> (Self, Option<usize>) {
         let n = x.len();
         debug_assert!(n >= 2 && y.len() == n);
         let mut m = vec![0.0; n];
+        let mut bad = None;
         if n > 2 {
             // Thomas algorithm on the interior equations i = 1 … n−2.
             let mut c_prime = vec![0.0; n];
@@ -35,6 +101,12 @@ impl CubicSpline {
                 let diag = 2.0 * (h0 + h1) - h0 * c_prime[i - 1];
                 c_prime[i] = h1 / diag;
                 d_prime[i] = (rhs - h0 * d_prime[i - 1]) / diag;
+                let finite = [rhs, diag, c_prime[i], d_prime[i]]
+                    .iter()
+                    .all(|v| v.is_finite());
+                if !finite && bad.is_none() {
+                    bad = Some(i);
+                }
             }
             for i in (1..n - 1).rev() {
                 m[i] = d_prime[i] - c_prime[i] * m[i + 1];
@@ -45,7 +117,7 @@ impl CubicSpline {
             .windows(2)
             .all(|w| ((w[1] - w[0]) - h).abs() <= 1e-9 * h)
             .then_some(h);
-        CubicSpline { x, y, m, uniform }
+        (CubicSpline { x, y, m, uniform }, bad)
     }
 
     /// First knot abscissa.

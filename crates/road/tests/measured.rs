@@ -1,6 +1,6 @@
 //! Measured CSV profiles: parsing, interpolation through the points, and clear errors.
 
-use kangaroo_road::{MeasuredProfile, Road, RoadError, RoadSpec};
+use kangaroo_road::{Extend, MeasuredProfile, Road, RoadError, RoadSpec};
 
 #[test]
 fn passes_through_the_points_with_a_header_and_comments() {
@@ -159,4 +159,31 @@ fn a_byte_order_mark_before_the_header_is_ignored() {
     let csv = "\u{feff}x_m,z_mm\n0,0\n1,10\n2,0\n3,-10\n";
     let p = MeasuredProfile::from_csv(csv, "bom.csv").unwrap();
     assert!((p.at_distance(1.0).0 - 0.01).abs() < 1e-15);
+}
+
+#[test]
+fn points_too_close_for_the_spline_name_the_line() {
+    // 1e-300 m apart and 0.45 m higher: the curvature overflows.
+    let csv = "x_m,z_m\n0,0\n1e-300,0\n2e-300,0\n3e-300,0.45\n";
+    let (line, msg) = line_of(csv);
+    assert!((3..=5).contains(&line), "{line}: {msg}");
+    assert!(
+        msg.contains("overflows") && msg.contains("drop or merge"),
+        "{msg}"
+    );
+    // Spaced 1 m apart, the same heights are a road.
+    assert!(MeasuredProfile::from_csv("x_m,z_m\n0,0\n1,0\n2,0\n3,0.45\n", "ok.csv").is_ok());
+}
+
+#[test]
+fn a_speed_at_which_a_steep_profile_overflows_is_refused() {
+    let p = MeasuredProfile::from_csv("0,0\n1,1e300\n2,0\n3,0\n", "steep.csv").unwrap();
+    let err = p.clone().drive(1e300, Extend::Hold, 1.0).unwrap_err();
+    assert!(err.to_string().contains("`speed`"), "{err}");
+    let road = p.drive(1.0, Extend::Hold, 1.0).unwrap();
+    let s = road.sample(0.5);
+    assert!(
+        s.z.is_finite() && s.vz.is_finite() && s.az.is_finite(),
+        "{s:?}"
+    );
 }
