@@ -57,6 +57,7 @@ impl Bump {
     pub fn at_speed(&self, speed: f64) -> Result<BumpRoad, RoadError> {
         self.validate()?;
         check_speed(speed)?;
+        check_event_peaks("height", self.height, self.length, speed)?;
         Ok(BumpRoad { bump: *self, speed })
     }
 }
@@ -88,6 +89,23 @@ pub(crate) fn validate_event(height: f64, length: f64, start: f64) -> Result<(),
         ));
     }
     Ok(())
+}
+
+/// Checks that an event of `height` over `length` met at `speed` has finite rates: the unit
+/// shapes' slopes stay below 4 and their curvatures below 24, bump or rise, cosine or quintic.
+pub(crate) fn check_event_peaks(
+    key: &str,
+    height: f64,
+    length: f64,
+    speed: f64,
+) -> Result<(), RoadError> {
+    let rate = speed / length;
+    let h = height.abs();
+    crate::error::check_peaks(
+        &format!("{key}, length"),
+        format!("{key}={height:?}, length={length:?} at {speed:?} m/s"),
+        &[h, 4.0 * h * rate, 24.0 * h * rate * rate],
+    )
 }
 
 /// A [`Bump`] met at a fixed vehicle speed.

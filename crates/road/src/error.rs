@@ -132,6 +132,30 @@ impl RoadError {
     }
 }
 
+/// Checks that a road's bounds on its height [m], vertical velocity [m/s] and acceleration
+/// [m/s²] (and any further quantity its samples compute, such as a phase) are finite numbers:
+/// parameters that are each finite can still overflow together (an amplitude of 1e308 m at
+/// 1 Hz). `keys` names the parameters and `values` gives them.
+pub(crate) fn check_peaks(keys: &str, values: String, peaks: &[f64]) -> Result<(), RoadError> {
+    if peaks.iter().all(|p| p.is_finite()) {
+        return Ok(());
+    }
+    let at = |i: usize| peaks.get(i).map_or(String::from("-"), |p| format!("{p:e}"));
+    Err(RoadError::bad_value(
+        keys,
+        values,
+        &format!(
+            "values for which the road's height, vertical velocity and acceleration are finite \
+             numbers (here up to {} m, {} m/s, {} m/s²); lower the height or the frequency, or \
+             lengthen the event",
+            at(0),
+            at(1),
+            at(2)
+        ),
+        "-",
+    ))
+}
+
 /// Checks that `speed` is a usable vehicle speed [m/s].
 pub(crate) fn check_speed(speed: f64) -> Result<(), RoadError> {
     if speed.is_finite() && speed > 0.0 {

@@ -194,6 +194,19 @@ impl HarmonicRoad {
             road.omegas.push(std::f64::consts::TAU * centre * speed);
             road.phases.push(std::f64::consts::TAU * stream.uniform());
         }
+        let sum = |f: &dyn Fn(f64, f64) -> f64| -> f64 {
+            (road.amplitudes.iter().zip(&road.omegas))
+                .map(|(&a, &w)| f(a, w).abs())
+                .sum()
+        };
+        crate::error::check_peaks(
+            "n_min, n_max, f_min, f_max, gd_n0",
+            format!(
+                "band {lo:?}–{hi:?} cycles/m at {speed:?} m/s, Gd(n0)={:?} m³",
+                psd.gd_n0
+            ),
+            &[sum(&|a, _| a), sum(&|a, w| a * w), sum(&|a, w| a * w * w)],
+        )?;
         Ok(road)
     }
 

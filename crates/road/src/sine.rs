@@ -54,7 +54,13 @@ impl Sine {
                 "rad",
             ));
         }
-        Ok(())
+        let w = std::f64::consts::TAU * self.frequency;
+        let a = self.amplitude;
+        crate::error::check_peaks(
+            "amplitude, frequency",
+            format!("amplitude={a:?}, frequency={:?}", self.frequency),
+            &[a, a * w, a * w * w],
+        )
     }
 }
 

@@ -207,6 +207,7 @@ impl RoadSpec {
             }
             RoadKind::Sweep(s) => {
                 s.validate()?;
+                s.check_until(duration_s)?;
                 Box::new(*s)
             }
             RoadKind::Bump(b) => Box::new(b.at_speed(speed_mps)?),

@@ -50,6 +50,7 @@ impl Step {
     pub fn at_speed(&self, speed: f64) -> Result<StepRoad, RoadError> {
         self.validate()?;
         check_speed(speed)?;
+        crate::bump::check_event_peaks("height", self.height, self.length, speed)?;
         Ok(StepRoad { step: *self, speed })
     }
 }

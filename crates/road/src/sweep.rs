@@ -68,7 +68,27 @@ impl Sweep {
         }
         pos("f_start", self.f_start, "Hz")?;
         pos("f_end", self.f_end, "Hz")?;
-        pos("duration", self.duration, "s")
+        pos("duration", self.duration, "s")?;
+        self.check_until(self.duration)
+    }
+
+    /// Checks that the phase and the rates stay finite numbers up to `t_end` [s] (beyond
+    /// `duration` the frequency keeps moving by the same law).
+    pub(crate) fn check_until(&self, t_end: f64) -> Result<(), RoadError> {
+        let t_end = t_end.max(self.duration);
+        let (p0, dp0, d2p0) = self.phase(0.0);
+        let (p1, dp1, d2p1) = self.phase(t_end);
+        let dp = dp0.abs().max(dp1.abs());
+        let d2p = d2p0.abs().max(d2p1.abs());
+        let a = self.amplitude;
+        crate::error::check_peaks(
+            "amplitude, f_start, f_end, duration",
+            format!(
+                "amplitude={a:?}, f_start={:?}, f_end={:?}, duration={:?} over {t_end:?} s",
+                self.f_start, self.f_end, self.duration
+            ),
+            &[a, a * dp, a * (d2p + dp * dp), p0, p1],
+        )
     }
 
     /// Phase φ and its first two time derivatives at `t`.

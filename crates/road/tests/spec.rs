@@ -230,3 +230,22 @@ fn a_table_too_large_for_memory_falls_back_to_the_exact_road() {
         assert_eq!(long.sample(t), exact.sample(t));
     }
 }
+
+#[test]
+fn values_whose_rates_overflow_are_refused_naming_the_keys() {
+    for (spec, key) in [
+        ("sine:amplitude=1e308", "amplitude"),
+        ("sine:frequency=1e308", "frequency"),
+        ("sweep:duration=1e-300", "duration"),
+        ("bump:length=5e-324", "length"),
+        ("step:height=1e308", "height"),
+        ("iso8608:n_max=1e308", "n_max"),
+    ] {
+        // Refused when read (time-based roads) or when built at a speed.
+        let err = match RoadSpec::parse(spec).and_then(|s| s.build_for(10.0, 1.0)) {
+            Err(e) => e.to_string(),
+            Ok(_) => panic!("{spec} was accepted"),
+        };
+        assert!(err.contains(key) && err.contains("finite"), "{spec}: {err}");
+    }
+}
