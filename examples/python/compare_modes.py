@@ -22,7 +22,7 @@ def main(path: str = "compare_modes.png", duration: float = 5.0) -> dict:
     fig, ax = plt.subplots(figsize=(8, 4))
     for mode in ("passive", "fuzzy", "pid"):
         r = kangaroo.simulate(model, road="iso8608:class=D", speed_kmh=60, duration=duration, mode=mode, seed=1)
-        rms[mode] = r.metrics["body_acc_mps2"]["rms"]
+        rms[mode] = r.channel_stats["body_acc_mps2"]["rms"]
         ax.plot(r.t, r["body_acc_mps2"], lw=0.8, label=f"{mode} (RMS {rms[mode]:.3f} m/s²)")
         print(f"{mode:8s} body acceleration RMS {rms[mode]:.4f} m/s²")
     ax.set_xlabel("t [s]")

@@ -1,6 +1,7 @@
 """The same run through the CLI and through Python gives the same numbers: trajectory.csv is
 the Python arrays rounded to 12 significant digits (`kangaroo_sim::output::rounded`), and the
-summary's statistics are equal to the last bit."""
+summary's statistics and run metrics (`Result.channel_stats`, `Result.metrics`) are equal to the
+last bit."""
 
 import csv
 import json
@@ -34,7 +35,8 @@ def test_cli_and_python_agree(cli, tmp_path, mode):
     for i, name in enumerate(kangaroo.CHANNELS):
         np.testing.assert_array_equal(table[:, i], rounded(r[name]), err_msg=name)
     summary = json.loads((out / "summary.json").read_text())
-    assert summary["channels"] == r.summary["channels"]
+    assert summary["channels"] == r.channel_stats
+    assert summary["metrics"] == r.metrics
     for key in ("events", "equilibrium", "model", "scenario", "start", "mode"):
         assert summary[key] == r.summary[key], key
     for key in ("steps", "rejected", "rhs_evaluations", "method"):

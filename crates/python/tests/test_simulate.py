@@ -16,8 +16,19 @@ def test_channels_time_and_summary():
     acc = r["body_acc_mps2"]
     assert s["channels"]["body_acc_mps2"]["max"] == float(f"{acc.max():.11e}")  # summary.json rounds to 12 digits
     assert s["channels"]["body_acc_mps2"]["rms"] == pytest.approx(np.sqrt(np.mean(acc**2)), rel=1e-11)
-    assert r.metrics is s["channels"]
+    assert r.channel_stats is s["channels"]
+    assert r.channel_stats["body_acc_mps2"]["rms"] == s["channels"]["body_acc_mps2"]["rms"]
     assert {"provenance", "model", "equilibrium", "events", "solver"} <= s.keys()
+
+
+def test_metrics_are_the_run_metrics_of_the_summary():
+    r = kangaroo.simulate(road="sine:amplitude=0.01,frequency=1.5", duration=1.0, mode="pid")
+    m = r.metrics
+    assert m is r.summary["metrics"]
+    assert {"body_acc_wk_rms_mps2", "comfort_band", "dynamic_tyre_load_rms_n", "suspension_deflection_rms_m"} <= m.keys()
+    assert m["body_acc_wk_rms_mps2"] > 0 and isinstance(m["comfort_band"], str)
+    # Channel names are not metric names: the statistics are channel_stats.
+    assert "body_acc_mps2" not in m and "body_acc_mps2" in r.channel_stats
 
 
 def test_to_pandas_indexes_by_time():

@@ -12,7 +12,9 @@ same numbers as the same run there.
 - :class:`Model`: the paper's model, ``Model.from_toml(path)``, ``model.set(key, value)``
   (the keys, validation and did-you-mean of ``--set``), ``model.resolved()``, ``model.modes()``.
 - :func:`simulate`: one run; a :class:`Result` with ``t``, every channel by its
-  ``trajectory.csv`` name, ``summary`` (the content of ``summary.json``), ``to_pandas()``.
+  ``trajectory.csv`` name, ``metrics`` (the run metrics of ``summary.json``),
+  ``channel_stats`` (each channel's min, max, mean and RMS), ``summary`` (the content of
+  ``summary.json``), ``to_pandas()``.
   ``controller=obj`` runs a controller written in Python: ``obj.update(t, measurements)``
   returns ``[f_foot, f_calf, f_thigh]`` [N] once per controller sample.
 - :func:`evaluate`: many models (the points of a parameter sweep) on the seeds of a road in
@@ -88,8 +90,11 @@ class Result:
 
     ``result["body_acc_mps2"]`` is a channel by its ``trajectory.csv`` name (SI units, the
     unit in the name, angles in degrees); ``result.t`` is time [s]; ``result.summary`` is the
-    content of ``summary.json`` (channel statistics, the resolved model and scenario, the
-    static balance, events, solver work); ``result.metrics`` its channel statistics.
+    content of ``summary.json`` (run metrics, channel statistics, the resolved model and
+    scenario, the static balance, events, solver work); ``result.metrics`` its run metrics
+    (ride comfort, road holding, working space, energy: ``summary["metrics"]``, what
+    ``kangaroo simulate`` writes there); ``result.channel_stats`` its per-channel min, max,
+    mean and RMS (``summary["channels"]``).
     """
 
     def __init__(self, channels: Dict[str, np.ndarray], summary: Dict[str, Any]):
@@ -107,8 +112,24 @@ class Result:
         return list(self._channels)
 
     @property
-    def metrics(self) -> Dict[str, Dict[str, float]]:
-        """Min, max, mean and RMS of every channel (``summary["channels"]``)."""
+    def metrics(self) -> Dict[str, Any]:
+        """The run metrics, ``summary["metrics"]``: the same names and numbers ``kangaroo
+        simulate`` writes under ``metrics`` in ``summary.json`` and ``kangaroo ensemble`` as
+        the columns of ``runs.csv`` (ISO 2631-1 ride comfort such as
+        ``body_acc_wk_rms_mps2`` and ``comfort_band``, road holding such as
+        ``dynamic_tyre_load_rms_n``, working space such as ``suspension_deflection_rms_m``
+        and ``stop_contact_s`` per joint, energy and air use), accumulated at every
+        controller sample whatever ``record_every``.
+
+        Until the rename this name held the per-channel statistics, now
+        :attr:`channel_stats`.
+        """
+        return self.summary["metrics"]
+
+    @property
+    def channel_stats(self) -> Dict[str, Dict[str, float]]:
+        """Min, max, mean and RMS of every recorded channel, by channel name
+        (``summary["channels"]``), e.g. ``result.channel_stats["body_acc_mps2"]["rms"]``."""
         return self.summary["channels"]
 
     def __getitem__(self, name: str) -> np.ndarray:
