@@ -58,11 +58,19 @@ impl Model {
     }
 
     /// A model file (TOML, or JSON as `kangaroo model --format json` and `summary.json`
-    /// write it) on top of the paper's model; it sets only the keys it changes.
+    /// write it) on top of the paper's model, as `--model path`; it sets only the keys it
+    /// changes.
     #[staticmethod]
-    fn from_toml(py: Python<'_>, path: std::path::PathBuf) -> PyResult<Self> {
+    fn from_file(py: Python<'_>, path: std::path::PathBuf) -> PyResult<Self> {
         let text = kangaroo_sim::input_file::read_text(&path)?;
         Self::resolve(py, Some((path.display().to_string(), text)), Vec::new())
+    }
+
+    /// The same as `Model.from_file(path)`, kept under its older name (it reads JSON model
+    /// files too, not only TOML).
+    #[staticmethod]
+    fn from_toml(py: Python<'_>, path: std::path::PathBuf) -> PyResult<Self> {
+        Self::from_file(py, path)
     }
 
     /// Sets one key, as `--set key=value` does (same keys, validation and did-you-mean);
@@ -96,7 +104,7 @@ impl Model {
         crate::json::to_py(py, &value)
     }
 
-    /// The resolved model as TOML text (loads back with `Model.from_toml`).
+    /// The resolved model as TOML text (loads back with `Model.from_file`).
     fn to_toml(&self) -> String {
         self.inner.to_toml()
     }

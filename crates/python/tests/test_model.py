@@ -48,14 +48,29 @@ def test_an_unsupported_python_value_is_a_model_error():
         kangaroo.Model().set("leg.tyre.stiffness", {"a": 1})
 
 
-def test_from_toml_reads_a_partial_model_and_round_trips(tmp_path):
+def test_from_file_reads_a_partial_model_and_round_trips(tmp_path):
     p = tmp_path / "leg.toml"
     p.write_text("[leg.tyre]\nstiffness = 300000.0\n")
-    m = kangaroo.Model.from_toml(p)
+    m = kangaroo.Model.from_file(p)
     assert m.resolved()["leg"]["tyre"]["stiffness"] == 3e5
     full = tmp_path / "full.toml"
     full.write_text(m.to_toml())
-    assert kangaroo.Model.from_toml(full) == m
+    assert kangaroo.Model.from_file(full) == m
+    with pytest.raises(FileNotFoundError):
+        kangaroo.Model.from_file(tmp_path / "missing.toml")
+
+
+def test_from_file_reads_a_json_model_file(tmp_path):
+    p = tmp_path / "leg.json"
+    p.write_text(json.dumps({"leg": {"tyre": {"stiffness": 300000.0}}}))
+    assert kangaroo.Model.from_file(p).resolved()["leg"]["tyre"]["stiffness"] == 3e5
+
+
+def test_from_toml_is_an_alias_of_from_file(tmp_path):
+    p = tmp_path / "leg.toml"
+    p.write_text("[leg.tyre]\nstiffness = 300000.0\n")
+    assert kangaroo.Model.from_toml(p) == kangaroo.Model.from_file(p)
+    assert "from_file" in kangaroo.Model.from_toml.__doc__
     with pytest.raises(FileNotFoundError):
         kangaroo.Model.from_toml(tmp_path / "missing.toml")
 
@@ -100,3 +115,4 @@ def test_set_while_another_thread_simulates_the_model_leaves_that_run_as_it_star
         worker.join(timeout=60)
     assert m.resolved()["leg"]["tyre"]["stiffness"] == 2.5e5
     assert done["r"].summary["model"]["leg"]["tyre"]["stiffness"] == kangaroo.Model().resolved()["leg"]["tyre"]["stiffness"]
+

@@ -9,7 +9,8 @@ same numbers as the same run there.
 >>> r["body_acc_mps2"].shape
 (1001,)
 
-- :class:`Model`: the paper's model, ``Model.from_toml(path)``, ``model.set(key, value)``
+- :class:`Model`: the paper's model, ``Model.from_file(path)`` (a TOML or JSON model file;
+  ``Model.from_toml`` is an alias of it), ``model.set(key, value)``
   (the keys, validation and did-you-mean of ``--set``), ``model.resolved()``, ``model.modes()``.
 - :func:`simulate`: one run; a :class:`Result` with ``t``, every channel by its
   ``trajectory.csv`` name, ``metrics`` (the run metrics of ``summary.json``),
