@@ -126,3 +126,41 @@ def test_a_number_must_be_an_int_or_a_float(call, name, value, tmp_path, monkeyp
 def test_an_int_is_a_number():
     r = kangaroo.simulate(duration=1, speed_kmh=np.float32(36), record_every=100)
     assert r.summary["scenario"]["duration"] == 1.0 and len(r) == 11
+
+
+@pytest.mark.parametrize(
+    "call, key, says",
+    [
+        (lambda: kangaroo.simulate(speed_kmh=1000, **SHORT), "speed_kmh", "`speed_kmh` = 1000 is not allowed"),
+        (lambda: kangaroo.simulate(duration=-1), "duration", "`duration` = -1 is not allowed"),
+        (lambda: kangaroo.simulate(duration=0.01, record_every=20), "record_every", "(duration / control.sample_period)"),
+        (lambda: kangaroo.simulate(duration=1e5), "duration", "use record_every 20 or more, or a duration of at most 5000 s"),
+        (lambda: kangaroo.simulate(mode="skyhok", **SHORT), "mode", "(did you mean `skyhook`?)"),
+        (lambda: kangaroo.evaluate([kangaroo.Model()], speed_kmh=0.0, **SHORT), "speed_kmh", "`speed_kmh` = 0"),
+        (lambda: kangaroo.ensemble("never", count=0, **SHORT), "count", "count `0`: a number of roads"),
+        (lambda: kangaroo.ensemble("never", road="bump", count=1, **SHORT), "road", "road `bump`: a random road"),
+        (lambda: kangaroo.ensemble("never", count=2, seed_start=2**64 - 1, **SHORT), "seed_start", "seed_start `18446744073709551615`"),
+        (lambda: kangaroo.ensemble("never", count=1, speed_kmh=500, **SHORT), "speed_kmh", "speed_kmh `500`"),
+        (lambda: kangaroo.ensemble("never", count=10**12), "count", "count × modes × grid points"),
+        (lambda: kangaroo.response(systems="passive", f_min=5.0, f_max=1.0), "f_min/f_max/points", "f_min/f_max/points `"),
+        (lambda: kangaroo.compare(systems="", **SHORT), "systems", "systems `"),
+    ],
+)
+def test_errors_name_the_python_argument_not_the_flag(call, key, says, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    with pytest.raises(kangaroo.ModelError) as e:
+        call()
+    message = str(e.value)
+    assert e.value.key == key, message
+    assert says in message, message
+    assert "--" not in message and "--" not in (e.value.allowed or ""), message
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_an_unstable_start_says_which_argument_allows_it():
+    m = kangaroo.Model().set("variant.metatarsal", "revolute")
+    with pytest.raises(kangaroo.ModelError) as e:
+        kangaroo.simulate(m, **SHORT)
+    assert e.value.key == "allow_unstable"
+    assert "pass allow_unstable=True to run it anyway" in str(e.value), str(e.value)
+    assert "--allow-unstable" not in str(e.value)

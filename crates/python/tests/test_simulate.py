@@ -47,12 +47,13 @@ def test_an_unknown_channel_suggests_the_nearest():
 @pytest.mark.parametrize(
     "kwargs, key",
     [
-        (dict(mode="pdi"), "--mode"),
+        (dict(mode="pdi"), "mode"),
         (dict(road="iso8608:class=Z"), "road"),
         (dict(road="flat", seed=3), "seed"),
-        (dict(speed_kmh=-1), "--speed"),
-        (dict(duration=0), "--duration"),
+        (dict(speed_kmh=-1), "speed_kmh"),
+        (dict(duration=0), "duration"),
         (dict(record_every=0), "record_every"),
+        (dict(duration=0.01, record_every=11), "record_every"),
     ],
 )
 def test_bad_input_is_a_model_error_naming_the_argument(kwargs, key):
@@ -60,6 +61,9 @@ def test_bad_input_is_a_model_error_naming_the_argument(kwargs, key):
         kangaroo.simulate(**kwargs)
     assert e.value.key == key, str(e.value)
     assert e.value.allowed
+    # The Python argument, never the command-line flag, in the message and attributes.
+    assert f"`{key}`" in str(e.value) or str(e.value).startswith(key), str(e.value)
+    assert "--" not in str(e.value) and "--" not in e.value.allowed, str(e.value)
 
 
 def test_an_unstable_start_is_refused_unless_allowed():
