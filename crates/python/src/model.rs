@@ -143,6 +143,35 @@ impl Model {
         Ok(d)
     }
 
+    /// How an upward force on the body is shared between the three muscle lines, as the
+    /// skyhook, groundhook and hybrid modes share theirs (`kangaroo_sim::allocation`): a dict
+    /// with `lines` (`["foot", "calf", "thigh"]`, the order of a controller's commands) and two
+    /// numpy arrays, one entry per line, at the static posture at rest:
+    ///
+    /// - `leverage` g [N/N]: the upward force on the body height `z_body` that one newton of
+    ///   tension on the line gives (by virtual work `−∂l/∂z_body`, the loop closed: a line
+    ///   that shortens as the body rises pulls it up). Tension is positive, a line pulls. In
+    ///   the paper's leg the foot's is positive, the calf's and thigh's negative.
+    /// - `tension_per_newton` a [N/N]: the tension of each line per newton of upward body
+    ///   force, `a = g / Σ g²`, the least-squares tensions that give it (`g · a = 1`): a body
+    ///   force F upward (F > 0) is the tensions `F a`, which pull the body up by `F`. A
+    ///   controller's command `F a` asks for that body force, as a change around the bias
+    ///   tension.
+    ///
+    /// A variant without a body height coordinate, or a leg whose lines cannot move the body,
+    /// is a `ModelError`.
+    fn allocation<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let leverage =
+            kangaroo_sim::allocation::line_leverage(&self.inner).map_err(|e| from_model(py, &e))?;
+        let tension = kangaroo_sim::allocation::body_force_allocation(&self.inner)
+            .map_err(|e| from_model(py, &e))?;
+        let d = PyDict::new(py);
+        d.set_item("lines", ["foot", "calf", "thigh"])?;
+        d.set_item("leverage", PyArray1::from_slice(py, &leverage))?;
+        d.set_item("tension_per_newton", PyArray1::from_slice(py, &tension))?;
+        Ok(d)
+    }
+
     /// A model from the file and overrides that made it (what pickling keeps).
     #[staticmethod]
     fn _from_parts(

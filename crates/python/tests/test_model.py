@@ -116,3 +116,56 @@ def test_set_while_another_thread_simulates_the_model_leaves_that_run_as_it_star
     assert m.resolved()["leg"]["tyre"]["stiffness"] == 2.5e5
     assert done["r"].summary["model"]["leg"]["tyre"]["stiffness"] == kangaroo.Model().resolved()["leg"]["tyre"]["stiffness"]
 
+
+def test_allocation_shares_an_upward_body_force_by_leverage():
+    a = kangaroo.Model().allocation()
+    assert a["lines"] == ["foot", "calf", "thigh"]
+    g, t = a["leverage"], a["tension_per_newton"]
+    assert g.shape == t.shape == (3,)
+    # The paper's leg: more foot tension lifts the body, more calf or thigh tension lowers it.
+    assert g[0] > 0 and g[1] < 0 and g[2] < 0
+    # One newton of upward body force, as tensions, pulls the body up by one newton ...
+    np.testing.assert_allclose(g @ t, 1.0, rtol=1e-12)
+    # ... by the least tensions that do: t = g / |g|², each line in proportion to its leverage.
+    np.testing.assert_allclose(t, g / (g @ g), rtol=1e-15)
+    assert np.all(np.sign(t) == np.sign(g))
+
+
+def test_allocation_follows_the_model_geometry():
+    paper = kangaroo.Model().allocation()["leverage"]
+    # The thigh line ends at the front end of the body rod: a longer rod changes its leverage.
+    longer = kangaroo.Model().set("leg.body.length", 0.3).allocation()["leverage"]
+    assert longer[2] != paper[2] and np.all(np.isfinite(longer))
+
+
+def test_allocation_is_the_one_the_skyhook_mode_uses():
+    model = kangaroo.Model().set("skyhook.velocity", "measured")
+    t = model.allocation()["tension_per_newton"]
+    c_sky = model.resolved()["skyhook"]["c_sky"]
+    r = kangaroo.simulate(model, road="bump", duration=1.0, mode="skyhook")
+    # The command held after each sample is F · t with F = −c_sky v_body at that sample.
+    force = -1.0 * c_sky * r["body_vel_mps"][:-1]
+    assert np.abs(force).max() > 10.0
+    for i, line in enumerate(model.allocation()["lines"]):
+        np.testing.assert_array_equal(r[f"{line}_pam_command_n"][1:], t[i] * force, err_msg=line)
+
+
+class Constant:
+    """Commands the same line tensions at every sample."""
+
+    def __init__(self, commands):
+        self.commands = [float(c) for c in commands]
+
+    def update(self, t, m):
+        return self.commands
+
+
+@pytest.mark.parametrize("force", [200.0, -200.0])
+def test_an_upward_body_force_through_the_allocation_lifts_the_body(force):
+    model = kangaroo.Model()
+    t = model.allocation()["tension_per_newton"]
+    run = dict(road="flat", duration=2.0)
+    pushed = kangaroo.simulate(model, controller=Constant(force * t), **run)
+    held = kangaroo.simulate(model, controller=Constant([0.0, 0.0, 0.0]), **run)
+    lift = pushed["body_z_m"][-1] - held["body_z_m"][-1]
+    assert np.sign(lift) == np.sign(force) and abs(lift) > 1e-4, lift

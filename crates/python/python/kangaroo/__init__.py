@@ -11,7 +11,8 @@ same numbers as the same run there.
 
 - :class:`Model`: the paper's model, ``Model.from_file(path)`` (a TOML or JSON model file;
   ``Model.from_toml`` is an alias of it), ``model.set(key, value)``
-  (the keys, validation and did-you-mean of ``--set``), ``model.resolved()``, ``model.modes()``.
+  (the keys, validation and did-you-mean of ``--set``), ``model.resolved()``, ``model.modes()``,
+  ``model.allocation()`` (how a body force is shared between the three lines).
 - :func:`simulate`: one run; a :class:`Result` with ``t``, every channel by its
   ``trajectory.csv`` name, ``metrics`` (the run metrics of ``summary.json``),
   ``channel_stats`` (each channel's min, max, mean and RMS), ``summary`` (the content of
