@@ -8,7 +8,8 @@ import kangaroo
 
 
 class Zero:
-    """Commands nothing: the muscles stay at their bias, as the built-in `bias` mode."""
+    """Commands nothing: the muscles hold their bias tension, as the built-in `zero-command`
+    mode (not `bias`, whose muscles hold their pressure)."""
 
     def __init__(self):
         self.calls = []

@@ -16,8 +16,19 @@ def test_channels_time_and_summary():
     acc = r["body_acc_mps2"]
     assert s["channels"]["body_acc_mps2"]["max"] == float(f"{acc.max():.11e}")  # summary.json rounds to 12 digits
     assert s["channels"]["body_acc_mps2"]["rms"] == pytest.approx(np.sqrt(np.mean(acc**2)), rel=1e-11)
-    assert r.metrics is s["channels"]
+    assert r.channel_stats is s["channels"]
+    assert r.channel_stats["body_acc_mps2"]["rms"] == s["channels"]["body_acc_mps2"]["rms"]
     assert {"provenance", "model", "equilibrium", "events", "solver"} <= s.keys()
+
+
+def test_metrics_are_the_run_metrics_of_the_summary():
+    r = kangaroo.simulate(road="sine:amplitude=0.01,frequency=1.5", duration=1.0, mode="pid")
+    m = r.metrics
+    assert m is r.summary["metrics"]
+    assert {"body_acc_wk_rms_mps2", "comfort_band", "dynamic_tyre_load_rms_n", "suspension_deflection_rms_m"} <= m.keys()
+    assert m["body_acc_wk_rms_mps2"] > 0 and isinstance(m["comfort_band"], str)
+    # Channel names are not metric names: the statistics are channel_stats.
+    assert "body_acc_mps2" not in m and "body_acc_mps2" in r.channel_stats
 
 
 def test_to_pandas_indexes_by_time():
@@ -36,12 +47,13 @@ def test_an_unknown_channel_suggests_the_nearest():
 @pytest.mark.parametrize(
     "kwargs, key",
     [
-        (dict(mode="pdi"), "--mode"),
+        (dict(mode="pdi"), "mode"),
         (dict(road="iso8608:class=Z"), "road"),
         (dict(road="flat", seed=3), "seed"),
-        (dict(speed_kmh=-1), "--speed"),
-        (dict(duration=0), "--duration"),
+        (dict(speed_kmh=-1), "speed_kmh"),
+        (dict(duration=0), "duration"),
         (dict(record_every=0), "record_every"),
+        (dict(duration=0.01, record_every=11), "record_every"),
     ],
 )
 def test_bad_input_is_a_model_error_naming_the_argument(kwargs, key):
@@ -49,6 +61,9 @@ def test_bad_input_is_a_model_error_naming_the_argument(kwargs, key):
         kangaroo.simulate(**kwargs)
     assert e.value.key == key, str(e.value)
     assert e.value.allowed
+    # The Python argument, never the command-line flag, in the message and attributes.
+    assert f"`{key}`" in str(e.value) or str(e.value).startswith(key), str(e.value)
+    assert "--" not in str(e.value) and "--" not in e.value.allowed, str(e.value)
 
 
 def test_an_unstable_start_is_refused_unless_allowed():
