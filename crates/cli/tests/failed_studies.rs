@@ -111,7 +111,7 @@ fn a_sensitivity_study_without_a_point_that_succeeded_exits_1() {
         );
     }
     // Half the points on class H: the study stands, and says how many failed.
-    let (code, err) = study("some", "iso8608:class=C", "road.class=C,H");
+    let (code, err) = study("some-points", "iso8608:class=C", "road.class=C,H");
     assert_eq!(code, Some(0), "{err}");
     assert!(
         err.contains("warning: 2 of 4 points failed") && err.contains("point 1: "),

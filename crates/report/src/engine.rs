@@ -23,11 +23,26 @@ pub fn run_all<T: Send>(
     progress: bool,
     cancel: &Cancel,
 ) -> Result<Vec<(T, f64)>, ReportError> {
+    run_all_sized(count, cost, |_| 1, work, threads, progress, cancel)
+}
+
+/// [`run_all`] of jobs that each hold `size(i)` simulations, which the progress counts (so
+/// that it ends at the number of simulations the run reports, not at its number of jobs).
+pub fn run_all_sized<T: Send>(
+    count: usize,
+    cost: impl Fn(usize) -> f64 + Sync,
+    size: impl Fn(usize) -> u64 + Sync,
+    work: impl Fn(usize) -> Timed<T> + Sync,
+    threads: Option<usize>,
+    progress: bool,
+    cancel: &Cancel,
+) -> Result<Vec<(T, f64)>, ReportError> {
     let mut order: Vec<usize> = (0..count).collect();
     order.sort_by(|&a, &b| cost(b).total_cmp(&cost(a)).then(a.cmp(&b)));
-    let bar = progress_bar(count as u64, progress);
+    let total: u64 = (0..count).map(&size).sum();
+    let bar = progress_bar(total, progress);
     let lines = (progress && !std::io::stderr().is_terminal())
-        .then(|| kangaroo_sim::progress::PlainLines::new("simulations", count as u64));
+        .then(|| kangaroo_sim::progress::PlainLines::new("simulations", total));
     // Results come back in job order, so the first failure seen is the first in job order,
     // whatever order the jobs finished in; no job starts after it.
     let mut done: Vec<(T, f64)> = Vec::with_capacity(count);
@@ -41,9 +56,9 @@ pub fn run_all<T: Send>(
                 return Err(ReportError::Interrupted);
             }
             let r = work(i);
-            bar.inc(1);
+            bar.inc(size(i));
             if let Some(l) = &lines {
-                l.inc();
+                l.add(size(i));
             }
             r
         },

@@ -6,7 +6,7 @@ use crate::cases::{Case, cases};
 use crate::compare::System;
 use crate::config::ReproduceConfig;
 use crate::control_study::{ControlRow, ControlStudyConfig, control_study};
-use crate::engine::run_all;
+use crate::engine::run_all_sized;
 use crate::error::ReportError;
 use crate::job_cache::{CacheDir, Cached, JobCache, JobResult as Done};
 use crate::leg_run::{reproduction_model, trace_of};
@@ -293,9 +293,10 @@ pub fn reproduce_cached(
             .collect();
         Ok((results, total))
     };
-    let by_task = run_all(
+    let by_task = run_all_sized(
         tasks.len(),
         task_cost,
+        |k| tasks[k].len() as u64,
         work,
         config.threads,
         config.progress,

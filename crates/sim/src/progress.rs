@@ -34,7 +34,12 @@ impl PlainLines {
 
     /// One more item done; prints a line if the interval has passed.
     pub fn inc(&self) {
-        let done = self.done.fetch_add(1, Ordering::Relaxed) + 1;
+        self.add(1);
+    }
+
+    /// `n` more items done; prints a line if the interval has passed.
+    pub fn add(&self, n: u64) {
+        let done = self.done.fetch_add(n, Ordering::Relaxed) + n;
         let Ok(mut last) = self.last.lock() else {
             return;
         };
