@@ -246,6 +246,11 @@ fn values_whose_rates_overflow_are_refused_naming_the_keys() {
             Err(e) => e.to_string(),
             Ok(_) => panic!("{spec} was accepted"),
         };
-        assert!(err.contains(key) && err.contains("finite"), "{spec}: {err}");
+        // Named by the key's physical range (kangaroo_road::limits) or, within it, by the
+        // overflow of the road's rates.
+        assert!(
+            err.contains(&format!("`{key}")) || err.contains(&format!(", {key}")),
+            "{spec}: {err}"
+        );
     }
 }
