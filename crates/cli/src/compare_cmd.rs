@@ -1,6 +1,8 @@
-//! `kangaroo compare`: the leg in each controller mode and the quarter car on the same road,
-//! one table of metrics with ratios to the first system, `DIR/compare.csv`, `compare.json`,
-//! `compare.md` and overlaid time histories (`compare.svg`, `compare.png`).
+//! `kangaroo compare`: the leg in each controller mode and the quarter car on the same road (on
+//! every seed of `--seeds`), one console table of the chosen metrics over the seeds with the
+//! paired ratios to the first system (`--all`: every metric), `DIR/compare.csv` (the means),
+//! `compare_seeds.csv` (every run), `compare.json`, `compare.md` and overlaid time histories
+//! (`compare.svg`, `compare.png`).
 
 use crate::Failure;
 use crate::args::Global;
@@ -9,6 +11,8 @@ use anyhow::anyhow;
 use clap::Args;
 use kangaroo_report::{CompareConfig, ReportError, System, compare};
 use kangaroo_road::RoadSpec;
+use kangaroo_study::sensitivity::parse_seeds;
+use kangaroo_study::summary;
 use std::path::PathBuf;
 
 /// `kangaroo compare`.
@@ -26,6 +30,17 @@ pub struct CompareArgs {
     /// Seed of a random road (replaces the road's own `seed`).
     #[arg(long)]
     pub seed: Option<u64>,
+    /// Seeds of a random road, every system run on each: FIRST..LAST (inclusive, e.g. 1..20)
+    /// or a list `1,2,5`; compare.csv holds the means over them, compare_seeds.csv every run.
+    #[arg(long, value_name = "SEEDS", conflicts_with = "seed")]
+    pub seeds: Option<String>,
+    /// Comma-separated metrics of the console table (names as in summary.json `metrics`);
+    /// by default a_w, VDV, dynamic tyre load, suspension deflection and air use.
+    #[arg(long, value_delimiter = ',', conflicts_with = "all")]
+    pub metric: Vec<String>,
+    /// Print every metric's mean with its ratio to the first system instead.
+    #[arg(long)]
+    pub all: bool,
     /// Comma-separated systems: the leg in any mode (passive, fuzzy, pid, bias, skyhook,
     /// groundhook, hybrid, lqr, lqr-observer) and quarter-car; the first is the reference
     /// of the ratios.
@@ -53,11 +68,18 @@ pub fn run(g: &Global, a: &CompareArgs) -> Result<(), Failure> {
         Some(seed) => CompareConfig::with_seed(road, seed),
         None => road,
     };
+    let seeds = match &a.seeds {
+        Some(list) => parse_seeds(list).map_err(Failure::study)?,
+        None => Vec::new(),
+    };
+    let known = kangaroo_study::objective::metric_names(&kangaroo_sim::run::stop_names(&model));
+    let metrics = summary::select("--metric", &a.metric, &known).map_err(Failure::study)?;
     let config = CompareConfig {
         road,
         speed_kmh: a.speed,
         duration_s: a.duration,
         systems: System::parse_list(&a.systems)?,
+        seeds,
         threads: Some(a.threads),
         cancel: Default::default(),
     };
@@ -69,16 +91,30 @@ pub fn run(g: &Global, a: &CompareArgs) -> Result<(), Failure> {
         other => Failure::Input(other.into()),
     })?;
     let files = cmp.write(&a.out).map_err(|e| Failure::Run(e.into()))?;
+    // With --seeds the road as given, its seed replaced by each.
+    let (road, seeds) = match &a.seeds {
+        Some(list) => (
+            a.road.clone(),
+            format!(", {} seeds ({list}),", cmp.seeds.len()),
+        ),
+        None => (config.road.to_string(), String::new()),
+    };
     println!(
-        "compared {} systems on `{}` at {} km/h for {} s in {:.2} s (ratios to {}):\n",
+        "compared {} systems on `{road}` at {} km/h for {} s{seeds} in {:.2} s (ratios to {}):\n",
         cmp.runs.len(),
-        config.road,
         config.speed_kmh,
         config.duration_s,
         cmp.wall_time_s,
         config.systems[0].name()
     );
-    print!("{}", cmp.text_table(110));
+    if a.all {
+        print!("{}", cmp.text_table(110));
+    } else {
+        print!(
+            "{}",
+            summary::text(&cmp.summary(&metrics), &summary::ratio_note("system"))
+        );
+    }
     println!("\nwrote {} files to {}", files.len(), a.out.display());
     Ok(())
 }

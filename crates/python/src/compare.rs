@@ -31,6 +31,7 @@ pub fn compare<'py>(
         speed_kmh: args::number("speed_kmh", speed_kmh)?,
         duration_s: args::number("duration", duration)?,
         systems: System::parse_list(systems).map_err(|e| from_report(py, &e))?,
+        seeds: Vec::new(),
         threads: args::optional(threads, |t| args::integer("threads", t, args::THREADS))?,
         cancel: Cancel::default(),
     };

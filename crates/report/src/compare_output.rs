@@ -1,6 +1,8 @@
 //! The outputs of a [`Comparison`]: the table of metrics with ratios to the first system (text
 //! and Markdown), `compare.csv` (a `system` column, then one column per metric named as in
-//! `summary.json`), `compare.json`, and the overlaid time histories as CSV, SVG and PNG.
+//! `summary.json`, each the mean over the seeds), `compare_seeds.csv` (every system on every
+//! seed), `compare.json`, the console table over the seeds, and the overlaid time histories of
+//! the first seed as CSV, SVG and PNG.
 
 use crate::compare::Comparison;
 use crate::error::ReportError;
@@ -10,21 +12,23 @@ use crate::figures::{Panel, Series};
 use crate::output_dir::OutputDir;
 use crate::trace::Trace;
 use kangaroo_analysis::metrics::COMFORT_BAND;
+use kangaroo_study::summary::{GroupValues, MetricBlock, short as fmt};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 impl Comparison {
     /// The numeric metric names, in column order (the first system's).
     pub fn metric_names(&self) -> Vec<String> {
-        self.runs
+        self.means
             .first()
-            .map(|(_, t)| t.metrics.values.iter().map(|(n, _)| n.clone()).collect())
+            .map(|m| m.values.iter().map(|(n, _)| n.clone()).collect())
             .unwrap_or_default()
     }
 
-    /// Value of metric `name` for run `i`, and its ratio to the first system's.
+    /// Mean over the seeds of metric `name` for system `i`, and its ratio to the first
+    /// system's (every system runs on every seed, so this is the paired ratio).
     fn cell(&self, i: usize, name: &str) -> (f64, Option<f64>) {
-        let get = |j: usize| self.runs[j].1.metrics.get(name).unwrap_or(f64::NAN);
+        let get = |j: usize| self.means[j].get(name).unwrap_or(f64::NAN);
         let (v, r) = (get(i), get(0));
         (
             v,
@@ -32,16 +36,57 @@ impl Comparison {
         )
     }
 
-    /// `compare.csv`: one row per system.
+    /// `compare.csv`: one row per system, each metric its mean over the seeds.
     pub fn csv(&self) -> String {
         let names = self.metric_names();
         let mut s = format!("system,{},{COMFORT_BAND}\n", names.join(","));
-        for (sys, t) in &self.runs {
+        for (sys, m) in self.config.systems.iter().zip(&self.means) {
             s.push_str(sys.name());
-            s.push_str(&t.metrics.csv_cells(&names));
+            s.push_str(&m.csv_cells(&names));
             s.push('\n');
         }
         s
+    }
+
+    /// `compare_seeds.csv`: one row per system and seed (systems in order, each over the
+    /// seeds in order; the seed empty for a road without one).
+    pub fn seeds_csv(&self) -> String {
+        let names = self.metric_names();
+        let mut s = format!("system,seed,{},{COMFORT_BAND}\n", names.join(","));
+        for (sys, runs) in self.config.systems.iter().zip(&self.per_seed) {
+            for (seed, m) in self.seeds.iter().zip(runs) {
+                let seed = seed.map(|s| s.to_string()).unwrap_or_default();
+                let _ = writeln!(s, "{},{seed}{}", sys.name(), m.csv_cells(&names));
+            }
+        }
+        s
+    }
+
+    /// The console table's blocks: per metric of `metrics`, each system's statistics over
+    /// the seeds and its paired ratio to the first system.
+    pub fn summary(&self, metrics: &[String]) -> Vec<MetricBlock> {
+        metrics
+            .iter()
+            .map(|name| {
+                let groups: Vec<GroupValues> = self
+                    .config
+                    .systems
+                    .iter()
+                    .zip(&self.per_seed)
+                    .map(|(sys, runs)| GroupValues {
+                        group: sys.name().into(),
+                        reference: 0,
+                        by_seed: self
+                            .seeds
+                            .iter()
+                            .zip(runs)
+                            .map(|(seed, m)| (seed.unwrap_or(0), m.get(name).unwrap_or(f64::NAN)))
+                            .collect(),
+                    })
+                    .collect();
+                MetricBlock::new(name, &groups)
+            })
+            .collect()
     }
 
     /// `compare.json`: the road, speed and duration, and per system its metrics and their
@@ -49,17 +94,19 @@ impl Comparison {
     pub fn json(&self) -> serde_json::Value {
         let names = self.metric_names();
         let systems: Vec<serde_json::Value> = self
-            .runs
+            .config
+            .systems
             .iter()
+            .zip(&self.means)
             .enumerate()
-            .map(|(i, (sys, t))| {
+            .map(|(i, (sys, m))| {
                 let ratios: serde_json::Map<String, serde_json::Value> = names
                     .iter()
                     .map(|n| (n.clone(), self.cell(i, n).1.into()))
                     .collect();
                 serde_json::json!({
                     "system": sys.name(),
-                    "metrics": t.metrics,
+                    "metrics": m,
                     "ratio_to_first": ratios,
                 })
             })
@@ -68,7 +115,8 @@ impl Comparison {
             "road": self.config.road.to_string(),
             "speed_kmh": self.config.speed_kmh,
             "duration_s": self.config.duration_s,
-            "reference": self.runs.first().map(|(s, _)| s.name()),
+            "seeds": self.seeds,
+            "reference": self.config.systems.first().map(|s| s.name()),
             "baseline": self.baseline,
             "systems": systems,
         })
@@ -80,7 +128,7 @@ impl Comparison {
         let names = self.metric_names();
         let mut s = format!("| system | {} | {COMFORT_BAND} |\n", names.join(" | "));
         let _ = writeln!(s, "|---{}|---|", "|---:".repeat(names.len()));
-        for (i, (sys, t)) in self.runs.iter().enumerate() {
+        for (i, (sys, m)) in self.config.systems.iter().zip(&self.means).enumerate() {
             let _ = write!(s, "| {} |", sys.name());
             for n in &names {
                 let (v, r) = self.cell(i, n);
@@ -93,13 +141,14 @@ impl Comparison {
                     }
                 }
             }
-            let _ = writeln!(s, " {} |", t.metrics.comfort_band);
+            let _ = writeln!(s, " {} |", m.comfort_band);
         }
         s
     }
 
-    /// The table for a terminal: one block per group of columns that fits `width` characters,
-    /// rows = systems, each cell the value and its ratio to the first system's.
+    /// The table of every metric for a terminal (`--all`): one block per group of columns
+    /// that fits `width` characters, rows = systems, each cell the mean over the seeds and its
+    /// ratio to the first system's.
     pub fn text_table(&self, width: usize) -> String {
         let names = self.metric_names();
         let cell = |i: usize, n: &str| {
@@ -148,18 +197,13 @@ impl Comparison {
             out.push('\n');
             start += cols.len();
         }
-        for (sys, t) in &self.runs {
-            let _ = writeln!(
-                out,
-                "{:<sys_w$}  comfort: {}",
-                sys.name(),
-                t.metrics.comfort_band
-            );
+        for (sys, m) in self.config.systems.iter().zip(&self.means) {
+            let _ = writeln!(out, "{:<sys_w$}  comfort: {}", sys.name(), m.comfort_band);
         }
         out
     }
 
-    /// Overlaid time histories: body acceleration, body displacement, tyre load, deflection.
+    /// Overlaid time histories of the first seed: body acceleration, body displacement, tyre load, deflection.
     pub fn panels(&self) -> Vec<Panel> {
         let x = self
             .runs
@@ -205,11 +249,13 @@ impl Comparison {
         ]
     }
 
-    /// Writes `compare.csv`, `compare.json`, `compare.md`, `compare_history.csv` and the
-    /// figure `compare.svg` / `compare.png` into `dir`; returns the paths written.
+    /// Writes `compare.csv`, `compare_seeds.csv`, `compare.json`, `compare.md`,
+    /// `compare_history.csv` and the figure `compare.svg` / `compare.png` into `dir`; returns
+    /// the paths written.
     pub fn write(&self, dir: &Path) -> Result<Vec<PathBuf>, ReportError> {
         let mut out = OutputDir::create(dir)?;
         out.put("compare.csv", &self.csv())?;
+        out.put("compare_seeds.csv", &self.seeds_csv())?;
         out.put("compare.json", &format!("{:#}\n", self.json()))?;
         out.put("compare.md", &self.markdown())?;
         let panels = self.panels();
@@ -230,29 +276,5 @@ impl Comparison {
         let png = out.png("compare", &panels, &layout)?;
         out.written.push(png);
         Ok(out.written)
-    }
-}
-
-/// Four significant digits, without a "-0" for values that round to zero.
-fn fmt(v: f64) -> String {
-    if v == 0.0 || !v.is_finite() {
-        return if v.is_nan() {
-            "—".into()
-        } else {
-            format!("{}", v.abs())
-        };
-    }
-    if v.fract() == 0.0 && v.abs() < 1e6 {
-        return format!("{v}");
-    }
-    let digits = (3 - v.abs().log10().floor() as i32).clamp(0, 6) as usize;
-    let s = format!("{v:.digits$}");
-    if s.trim_start_matches('-')
-        .chars()
-        .all(|c| c == '0' || c == '.')
-    {
-        s.trim_start_matches('-').to_string()
-    } else {
-        s
     }
 }

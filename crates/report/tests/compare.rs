@@ -12,6 +12,7 @@ fn every_system_runs_the_same_road_and_the_first_is_the_reference() {
         speed_kmh: 36.0,
         duration_s: 1.5,
         systems: System::parse_list("pid,passive,quarter-car").unwrap(),
+        seeds: Vec::new(),
         threads: Some(2),
         cancel: Default::default(),
     };
@@ -58,6 +59,7 @@ fn each_leg_run_is_its_run_made_alone_on_any_thread_count() {
             speed_kmh: 60.0,
             duration_s: 0.5,
             systems: systems.clone(),
+            seeds: Vec::new(),
             threads: Some(threads),
             cancel: Default::default(),
         };

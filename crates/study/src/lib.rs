@@ -42,6 +42,7 @@ mod sensitivity_space;
 pub mod shard;
 pub mod sobol;
 pub mod study_size;
+pub mod summary;
 pub mod table;
 pub mod tune;
 
