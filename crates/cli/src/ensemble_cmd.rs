@@ -1,12 +1,15 @@
 //! `kangaroo ensemble`: seeded random roads × modes × a parameter grid, in parallel, written to
 //! `DIR/runs.csv`, `DIR/distribution.csv` and `DIR/distribution.json`; or `--merge` of shard
-//! directories into one study.
+//! directories into one study. Either prints one table of the chosen metrics per mode over the
+//! roads, with the paired ratio to the first mode.
 
 use crate::Failure;
 use crate::args::Global;
 use clap::Args;
+use kangaroo_study::summary;
+use kangaroo_study::table::RUNS;
 use kangaroo_study::{Bar, Plan, PlanArgs, merge, resume_study, run_study};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// `kangaroo ensemble`.
 #[derive(Debug, Args)]
@@ -56,6 +59,13 @@ pub struct EnsembleArgs {
     /// Run grid points whose start is not a stable equilibrium (see `kangaroo modes --all`).
     #[arg(long)]
     pub allow_unstable: bool,
+    /// Comma-separated metrics of the console table (names as in summary.json `metrics`);
+    /// by default a_w, VDV, dynamic tyre load, suspension deflection and air use.
+    #[arg(long, value_delimiter = ',', conflicts_with = "all")]
+    pub metric: Vec<String>,
+    /// Print every metric in the console table.
+    #[arg(long)]
+    pub all: bool,
     /// Output directory (created if missing).
     #[arg(long, default_value = "ensemble")]
     pub out: PathBuf,
@@ -67,13 +77,15 @@ pub fn run(g: &Global, a: &EnsembleArgs) -> Result<(), Failure> {
         crate::out_path::out_dir("--out", &a.out)?;
         let m = merge(&a.merge, &a.out).map_err(Failure::study)?;
         write_provenance(&a.out, &crate::model_cmd::resolve(g)?)?;
+        let known = summary::run_metrics(&a.out.join(RUNS)).map_err(Failure::study)?;
+        let metrics = table_metrics(a, &known)?;
         println!(
-            "merged {} shards, {} runs, into {}",
+            "merged {} shards, {} runs, into {}\n",
             a.merge.len(),
             m.runs,
             m.dir.display()
         );
-        return Ok(());
+        return print_table(&a.out, &metrics);
     }
     let file = crate::model_cmd::model_file(g)?;
     let args = PlanArgs {
@@ -95,6 +107,11 @@ pub fn run(g: &Global, a: &EnsembleArgs) -> Result<(), Failure> {
     let model = crate::model_cmd::resolve(g)?;
     plan.require_stable_starts(a.allow_unstable)
         .map_err(Failure::study)?;
+    let known: Vec<String> = kangaroo_study::metrics::columns(&plan)
+        .into_iter()
+        .filter(|c| !kangaroo_study::metrics::is_text(c))
+        .collect();
+    let metrics = table_metrics(a, &known)?;
     crate::out_path::out_dir("--out", &a.out)?;
     let bar = Bar::new(plan.shard_runs(), !a.quiet);
     let study = if a.resume { resume_study } else { run_study };
@@ -117,6 +134,23 @@ pub fn run(g: &Global, a: &EnsembleArgs) -> Result<(), Failure> {
         done.rhs_evaluations,
         done.dir.display()
     );
+    println!();
+    print_table(&a.out, &metrics)
+}
+
+/// The metrics of the console table: every one with `--all`, else `--metric`'s or the
+/// compact set, checked against `known`.
+fn table_metrics(a: &EnsembleArgs, known: &[String]) -> Result<Vec<String>, Failure> {
+    if a.all {
+        return Ok(known.to_vec());
+    }
+    summary::select("--metric", &a.metric, known).map_err(Failure::study)
+}
+
+/// Prints the table of `metrics` over the runs of the study in `dir`.
+fn print_table(dir: &Path, metrics: &[String]) -> Result<(), Failure> {
+    let blocks = summary::of_runs(&dir.join(RUNS), metrics).map_err(Failure::study)?;
+    print!("{}", summary::text(&blocks, &summary::ratio_note("mode")));
     Ok(())
 }
 

@@ -1,5 +1,6 @@
-//! `kangaroo ensemble` end to end: bad flags exit with code 2 naming the flag, and shards run
-//! from the binary merge into the unsharded study's `runs.csv`.
+//! `kangaroo ensemble` end to end: bad flags exit with code 2 naming the flag, shards run
+//! from the binary merge into the unsharded study's `runs.csv`, and the console table's
+//! statistics and paired ratios are those of `runs.csv`.
 
 mod common;
 use common::{kangaroo, scratch};
@@ -12,6 +13,7 @@ fn bad_flags_exit_with_code_2_naming_the_flag() {
         ("--shard", "3/2"),
         ("--modes", "passive,skyhok"),
         ("--grid", "leg.tyre.stifness=1,2"),
+        ("--metric", "body_acc_wk"),
     ] {
         let o = kangaroo(&[
             "ensemble",
@@ -76,4 +78,68 @@ fn shards_merge_into_the_unsharded_runs() {
     for d in [all, a, b, merged] {
         let _ = std::fs::remove_dir_all(d);
     }
+}
+
+/// The values of column `name` of the runs of `mode` in `runs.csv`, in run order.
+fn values(runs: &str, mode: &str, name: &str) -> Vec<f64> {
+    let mut lines = runs.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = header.iter().position(|h| *h == name).unwrap();
+    lines
+        .map(|l| l.split(',').collect::<Vec<_>>())
+        .filter(|c| c[2] == mode)
+        .map(|c| c[col].parse().unwrap())
+        .collect()
+}
+
+#[test]
+fn the_console_table_holds_the_runs_statistics_and_paired_ratios() {
+    let out = scratch("table");
+    let o = kangaroo(&[
+        "ensemble",
+        "--count",
+        "3",
+        "--modes",
+        "passive,skyhook",
+        "--duration",
+        "0.5",
+        "--quiet",
+        "--metric",
+        "body_acc_wk_rms_mps2,dynamic_tyre_load_rms_n",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let console = String::from_utf8_lossy(&o.stdout);
+    let runs = std::fs::read_to_string(out.join("runs.csv")).unwrap();
+    for metric in ["body_acc_wk_rms_mps2", "dynamic_tyre_load_rms_n"] {
+        let block = console
+            .split("\n\n")
+            .find(|b| b.starts_with(metric))
+            .unwrap_or_else(|| panic!("{metric}: {console}"));
+        let row = |mode: &str| -> Vec<String> {
+            let line = block.lines().find(|l| l.starts_with(mode)).unwrap();
+            line.split_whitespace().map(str::to_string).collect()
+        };
+        // Every seed ran in both modes, so the paired ratio is the ratio of the means.
+        let (p, s) = (
+            values(&runs, "passive", metric),
+            values(&runs, "skyhook", metric),
+        );
+        let ratio = s.iter().sum::<f64>() / p.iter().sum::<f64>();
+        let shown: f64 = row("skyhook")[6].parse().unwrap();
+        assert!(
+            (shown - ratio).abs() <= 5e-4,
+            "{metric}: {shown} vs {ratio}"
+        );
+        assert_eq!(row("passive")[6], "1");
+        let mean: f64 = row("passive")[2].parse().unwrap();
+        let want = p.iter().sum::<f64>() / 3.0;
+        assert!(
+            (mean - want).abs() <= 1e-3 * want,
+            "{metric}: {mean} vs {want}"
+        );
+    }
+    assert!(!console.contains("air_free_lps") && console.contains("paired by seed"));
+    let _ = std::fs::remove_dir_all(out);
 }
