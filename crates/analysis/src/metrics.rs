@@ -163,13 +163,13 @@ impl Metrics {
 
     /// The cells of a CSV row over the columns `names`, each after a comma (empty where this
     /// run has no such metric, e.g. the quarter car's bump stops), then the comfort band; values
-    /// in Rust's shortest round-trip form.
+    /// as [`crate::number::number`] writes them.
     pub fn csv_cells(&self, names: &[String]) -> String {
         let mut s = String::new();
         for n in names {
             s.push(',');
             if let Some(v) = self.get(n) {
-                s.push_str(&v.to_string());
+                s.push_str(&crate::number::number(v));
             }
         }
         s.push(',');

@@ -87,7 +87,8 @@ pub fn run(a: &RoadArgs) -> Result<(), Failure> {
         for k in 0..=n {
             let t = k as f64 * a.dt;
             let s = road.sample(t);
-            writeln!(w, "{t},{},{},{},{}", v * t, s.z, s.vz, s.az)?;
+            let cells = [t, v * t, s.z, s.vz, s.az].map(kangaroo_sim::output::number);
+            writeln!(w, "{}", cells.join(","))?;
         }
         Ok(())
     })

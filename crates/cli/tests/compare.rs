@@ -3,7 +3,7 @@
 //! ratios, and the flag's errors.
 
 mod common;
-use common::{kangaroo, scratch, stderr};
+use common::{float_noise, kangaroo, scratch, stderr};
 
 /// The column `name` of a CSV, as text per row.
 fn column<'a>(csv: &'a str, name: &str) -> Vec<&'a str> {
@@ -93,6 +93,11 @@ fn seeds_run_every_system_on_every_seed_and_compare_csv_holds_their_means() {
         );
     }
     assert!(console.contains("paired by seed"), "{console}");
+    // Every file's numbers rounded as result files are.
+    for f in ["compare.csv", "compare_seeds.csv", "compare_history.csv"] {
+        let text = std::fs::read_to_string(out.join(f)).unwrap();
+        assert_eq!(float_noise(&text), None, "{f}");
+    }
     // The frontier reads the means as it reads one run's compare.csv.
     let f = dir.join("frontier");
     let o = kangaroo(&[

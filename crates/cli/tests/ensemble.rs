@@ -3,7 +3,7 @@
 //! statistics and paired ratios are those of `runs.csv`.
 
 mod common;
-use common::{kangaroo, scratch};
+use common::{float_noise, kangaroo, scratch};
 
 #[test]
 fn bad_flags_exit_with_code_2_naming_the_flag() {
@@ -141,5 +141,9 @@ fn the_console_table_holds_the_runs_statistics_and_paired_ratios() {
         );
     }
     assert!(!console.contains("air_free_lps") && console.contains("paired by seed"));
+    for f in ["runs.csv", "distribution.csv", "timing.csv"] {
+        let text = std::fs::read_to_string(out.join(f)).unwrap();
+        assert_eq!(float_noise(&text), None, "{f}");
+    }
     let _ = std::fs::remove_dir_all(out);
 }

@@ -62,7 +62,9 @@ impl Surface {
         for (i, &e) in self.e.iter().enumerate() {
             for (j, &ec) in self.ec.iter().enumerate() {
                 let f = self.forces[i * self.ec.len() + j];
-                s.push_str(&format!("{e},{ec},{},{},{}\n", f[0], f[1], f[2]));
+                let cells = [e, ec, f[0], f[1], f[2]].map(kangaroo_analysis::number::number);
+                s.push_str(&cells.join(","));
+                s.push('\n');
             }
         }
         s

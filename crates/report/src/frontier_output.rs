@@ -8,6 +8,7 @@ use crate::figures::panel::{Stroke, on_axis, scatter_axis};
 use crate::figures::{Panel, Series};
 use crate::frontier::{Frontier, SystemPoint};
 use crate::output_dir::OutputDir;
+use kangaroo_analysis::number::number;
 use kangaroo_sim::lqr_settings::AccWeighting;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -88,15 +89,17 @@ impl Frontier {
         );
         for p in &self.curve {
             let [a, b, c] = p.command_rms_n;
-            let _ = writeln!(
-                s,
-                "{},{},{},{},{},{a},{b},{c}",
+            let cells = [
                 p.tyre_load_weight,
                 p.deflection_weight,
                 p.body_acc_rms_mps2,
                 p.dynamic_tyre_load_rms_n,
-                p.suspension_deflection_rms_m
-            );
+                p.suspension_deflection_rms_m,
+                a,
+                b,
+                c,
+            ];
+            let _ = writeln!(s, "{}", cells.map(number).join(","));
         }
         s
     }
@@ -110,14 +113,18 @@ impl Frontier {
         for p in &self.points {
             let _ = writeln!(
                 s,
-                "{},{},{},{},{},{},{}",
+                "{},{},{}",
                 p.system,
                 p.source,
-                p.body_acc_rms_mps2,
-                p.dynamic_tyre_load_rms_n,
-                p.suspension_deflection_rms_m,
-                p.above_frontier,
-                p.above_frontier_vs_passive
+                [
+                    p.body_acc_rms_mps2,
+                    p.dynamic_tyre_load_rms_n,
+                    p.suspension_deflection_rms_m,
+                    p.above_frontier,
+                    p.above_frontier_vs_passive
+                ]
+                .map(number)
+                .join(",")
             );
         }
         s

@@ -1,6 +1,7 @@
 //! Writing a reproduction: CSV and JSON for every table and curve, SVG and PNG figures, and the
-//! Markdown and HTML reports. CSV numbers use Rust's shortest round-trip form, so the files are
-//! byte-identical for identical results.
+//! Markdown and HTML reports. Computed CSV numbers are rounded to 12 significant digits and
+//! written shortest ([`kangaroo_analysis::number::number`]), so the files are byte-identical for
+//! identical results.
 
 use crate::claims::claims;
 use crate::document::{html, markdown};
@@ -12,11 +13,12 @@ use crate::figures::fig13::{baseline_panels, fig13};
 use crate::output_dir::OutputDir;
 use crate::report_doc::{Figures, document};
 use crate::reproduction::Reproduction;
+use kangaroo_analysis::number::number;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 fn opt(x: Option<f64>) -> String {
-    x.map_or(String::new(), |v| v.to_string())
+    x.map_or(String::new(), number)
 }
 
 /// Column names of `table6.csv`.
@@ -31,10 +33,14 @@ fn table6_csv(rep: &Reproduction) -> String {
         let _ = write!(
             s,
             "{},{},{},{},{}",
-            r.road, r.speed_kmh, r.band, r.record_s, r.records
+            r.road,
+            r.speed_kmh,
+            r.band,
+            number(r.record_s),
+            r.records
         );
         for v in r.z.iter().chain(&r.a).chain(&r.z_sd).chain(&r.a_sd) {
-            let _ = write!(s, ",{v}");
+            let _ = write!(s, ",{}", number(*v));
         }
         for v in r.expected_rms.iter().chain(&r.paper_z).chain(&r.paper_a) {
             let _ = write!(s, ",{}", opt(*v));
@@ -58,10 +64,17 @@ fn table7_csv(rep: &Reproduction) -> String {
         let _ = write!(
             s,
             "{},{},{},{},{},{},{},{}",
-            r.model, r.case, r.road, r.speed_kmh, r.band, r.mode, r.records, r.record_s
+            r.model,
+            r.case,
+            r.road,
+            r.speed_kmh,
+            r.band,
+            r.mode,
+            r.records,
+            number(r.record_s)
         );
         for v in r.z.iter().chain(&r.a).chain(&r.z_sd).chain(&r.a_sd) {
-            let _ = write!(s, ",{v}");
+            let _ = write!(s, ",{}", number(*v));
         }
         let p = r.paper.as_ref();
         for i in 0..8 {
@@ -71,7 +84,10 @@ fn table7_csv(rep: &Reproduction) -> String {
         let _ = writeln!(
             s,
             ",{},{},{},{}",
-            r.beyond_limits, r.max_beyond_deg, r.stop_contacts, r.lift_offs
+            number(r.beyond_limits),
+            number(r.max_beyond_deg),
+            r.stop_contacts,
+            r.lift_offs
         );
     }
     s

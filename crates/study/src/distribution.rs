@@ -8,7 +8,7 @@
 
 use crate::error::StudyError;
 use crate::table::{LEADING, RUNS};
-use kangaroo_sim::output::write_atomic;
+use kangaroo_sim::output::{number, write_atomic};
 use serde::Serialize;
 use std::collections::HashMap;
 use std::fs;
@@ -111,7 +111,13 @@ pub fn write(dir: &Path) -> Result<Vec<Group>, StudyError> {
             }
             csv.push_str(&format!(
                 "{},{name},{},{},{},{},{},{}\n",
-                g.mode, s.n, s.mean, s.std, s.p5, s.p50, s.p95
+                g.mode,
+                s.n,
+                number(s.mean),
+                number(s.std),
+                number(s.p5),
+                number(s.p50),
+                number(s.p95)
             ));
         }
     }

@@ -138,7 +138,9 @@ fn run(
                         writeln!(
                             timing_w,
                             "{},{},{}",
-                            spec.index, o.wall_time_s, o.rhs_evaluations
+                            spec.index,
+                            kangaroo_sim::output::number(o.wall_time_s),
+                            o.rhs_evaluations
                         )
                         .and_then(|()| timing_w.flush())
                         .map_err(StudyError::writing(&timing_tmp))

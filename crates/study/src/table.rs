@@ -1,5 +1,6 @@
-//! The study's files and their row formats. Numbers use Rust's shortest round-trip formatting,
-//! so a file is identical on every machine and reads back to the same values.
+//! The study's files and their row formats. Computed numbers are rounded to 12 significant
+//! digits and written shortest ([`kangaroo_sim::output::number`]), so a file is identical on
+//! every machine.
 //!
 //! - `runs.csv`: `run,seed,mode,<grid keys>,status,<metrics>`, one row per run in run order;
 //!   deterministic (the same bytes for any thread count or sharding).

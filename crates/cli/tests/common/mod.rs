@@ -29,3 +29,22 @@ pub fn scratch(name: &str) -> PathBuf {
 pub fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
+
+/// Significant digits of a number cell as written (`0.0249174` has 6; text cells have 0).
+pub fn significant_digits(cell: &str) -> usize {
+    if cell.parse::<f64>().is_err() {
+        return 0;
+    }
+    let mantissa = cell.split(['e', 'E']).next().unwrap_or("");
+    let digits: String = mantissa.chars().filter(|c| c.is_ascii_digit()).collect();
+    digits.trim_start_matches('0').trim_end_matches('0').len()
+}
+
+/// The first cell of the CSV `text` with more significant digits than result files write
+/// (12, `kangaroo_analysis::number`), if any.
+pub fn float_noise(text: &str) -> Option<String> {
+    text.lines()
+        .flat_map(|l| l.split(','))
+        .find(|c| significant_digits(c) > 12)
+        .map(str::to_string)
+}

@@ -1,5 +1,6 @@
 //! One plotted panel: an x axis and named series on it, written as CSV and JSON and drawn.
 
+use kangaroo_analysis::number::number;
 use serde::Serialize;
 use std::fmt::Write as _;
 
@@ -103,8 +104,8 @@ pub struct Panel {
 }
 
 impl Panel {
-    /// The panel as CSV: a header of column names, then one row per x, numbers in Rust's
-    /// shortest round-trip form (identical on every machine).
+    /// The panel as CSV: a header of column names, then one row per x, numbers as
+    /// [`kangaroo_analysis::number::number`] writes them (identical on every machine).
     pub fn to_csv(&self) -> String {
         let mut s = self.x_name.clone();
         for c in &self.series {
@@ -113,9 +114,9 @@ impl Panel {
         }
         s.push('\n');
         for (i, x) in self.x.iter().enumerate() {
-            let _ = write!(s, "{x}");
+            s.push_str(&number(*x));
             for c in &self.series {
-                let _ = write!(s, ",{}", c.y.get(i).copied().unwrap_or(f64::NAN));
+                let _ = write!(s, ",{}", number(c.y.get(i).copied().unwrap_or(f64::NAN)));
             }
             s.push('\n');
         }
