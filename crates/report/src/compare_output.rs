@@ -6,7 +6,7 @@
 
 use crate::compare::Comparison;
 use crate::error::ReportError;
-use crate::figures::draw::{Axes, Layout, svg};
+use crate::figures::draw::{Axes, Layout, svg, system_colour};
 use crate::figures::panel::Stroke;
 use crate::figures::{Panel, Series};
 use crate::output_dir::OutputDir;
@@ -226,7 +226,7 @@ impl Comparison {
                         name: format!("{}_{id}_{unit}", sys.name().replace('-', "_")),
                         label: sys.name().into(),
                         y: ch(t).to_vec(),
-                        colour: i,
+                        colour: system_colour(sys.name()),
                         stroke: if i == 0 {
                             Stroke::Solid
                         } else {

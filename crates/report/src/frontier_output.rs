@@ -3,7 +3,7 @@
 //! measured points of a `kangaroo compare` run (`compare.csv`) to put beside the linear ones.
 
 use crate::error::ReportError;
-use crate::figures::draw::{Axes, Layout, svg};
+use crate::figures::draw::{Axes, Layout, REFERENCE_COLOUR, svg, system_colour};
 use crate::figures::panel::{Stroke, on_axis, scatter_axis};
 use crate::figures::{Panel, Series};
 use crate::frontier::{Frontier, SystemPoint};
@@ -184,10 +184,10 @@ impl Frontier {
             name: format!("frontier_{}", self.acc_column()),
             label: "LQR frontier (linear)".into(),
             y: at(&curve),
-            colour: 0,
+            colour: REFERENCE_COLOUR,
             stroke: Stroke::Solid,
         }];
-        for (i, p) in self.points.iter().enumerate() {
+        for p in &self.points {
             if !p.body_acc_rms_mps2.is_finite() {
                 continue;
             }
@@ -196,7 +196,7 @@ impl Frontier {
                 name: format!("{}_{}_{}", p.system, p.source, self.acc_column()),
                 label: format!("{} ({})", p.system, if linear { "linear" } else { "run" }),
                 y: at(&[(p.dynamic_tyre_load_rms_n, p.body_acc_rms_mps2)]),
-                colour: 1 + i % 5,
+                colour: system_colour(&p.system),
                 stroke: if linear { Stroke::Dot } else { Stroke::Ring },
             });
         }

@@ -4,7 +4,7 @@
 
 use crate::error::ReportError;
 use crate::exact::Transmissibility;
-use crate::figures::draw::{Axes, Layout, svg};
+use crate::figures::draw::{Axes, Layout, svg, system_colour};
 use crate::figures::panel::Stroke;
 use crate::figures::{Panel, Series};
 use crate::output_dir::OutputDir;
@@ -139,12 +139,12 @@ impl Response {
             .iter()
             .map(|q| {
                 let mut series = Vec::new();
-                for (i, s) in self.systems.iter().enumerate() {
+                for s in &self.systems {
                     series.push(Series {
                         name: format!("{}_{}", stem(s), q.column),
                         label: s.system.name().into(),
                         y: s.points.iter().map(q.swept).collect(),
-                        colour: i,
+                        colour: system_colour(s.system.name()),
                         stroke: Stroke::Solid,
                     });
                     if let Some(exact) = &s.exact {
@@ -155,7 +155,7 @@ impl Response {
                                 .iter()
                                 .map(|e| e.map_or(f64::NAN, |e| (q.exact)(&e)))
                                 .collect(),
-                            colour: i,
+                            colour: system_colour(s.system.name()),
                             stroke: Stroke::Dashed,
                         });
                     }

@@ -12,15 +12,51 @@ use std::sync::OnceLock;
 /// DejaVu Sans (see `assets/LICENSE-DejaVu.txt`).
 const FONT: &[u8] = include_bytes!("../../assets/DejaVuSans.ttf");
 
-/// Line colours: passive, fuzzy, PID, baseline, then extras.
-const PALETTE: [RGBColor; 6] = [
+/// Line colours, one per system in the order of [`SYSTEM_COLOURS`] (passive, fuzzy, PID and
+/// the baseline first, as the paper's figures have them), then grey for reference curves.
+const PALETTE: [RGBColor; 11] = [
     RGBColor(0, 0, 0),
     RGBColor(214, 39, 40),
     RGBColor(31, 119, 180),
     RGBColor(44, 160, 44),
     RGBColor(148, 103, 189),
     RGBColor(255, 127, 14),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(188, 189, 34),
+    RGBColor(23, 190, 207),
+    RGBColor(127, 127, 127),
 ];
+
+/// Every system's colour (an index into the palette), the same in every figure: `compare`,
+/// `frontier`, `response` and the paper's figures.
+const SYSTEM_COLOURS: [&str; 10] = [
+    "passive",
+    "fuzzy",
+    "pid",
+    "quarter-car",
+    "bias",
+    "skyhook",
+    "groundhook",
+    "hybrid",
+    "lqr",
+    "lqr-observer",
+];
+
+/// The colour of a reference curve that is no system (the LQR frontier).
+pub const REFERENCE_COLOUR: usize = SYSTEM_COLOURS.len();
+
+/// The colour of the system or mode `name` ([`SYSTEM_COLOURS`]); any other name gets the
+/// reference colour.
+pub fn system_colour(name: &str) -> usize {
+    SYSTEM_COLOURS
+        .iter()
+        .position(|s| s.eq_ignore_ascii_case(name))
+        .unwrap_or(REFERENCE_COLOUR)
+}
+
+/// Width of the margin right of every plot that holds its legend [px].
+const LEGEND_PX: u32 = 170;
 
 /// Shading of a marked span.
 fn mark_colour(mark: Mark) -> RGBColor {
@@ -76,13 +112,14 @@ impl Layout {
 macro_rules! chart_body {
     ($chart:ident, $p:ident, $layout:ident, $y0:ident, $y1:ident, $e:ident) => {
         let (p, layout, y0, y1, e, chart) = ($p, $layout, $y0, $y1, &$e, &mut $chart);
+        let x_span = p.x.last().copied().unwrap_or(1.0) - p.x.first().copied().unwrap_or(0.0);
         chart
             .configure_mesh()
             .x_desc(&p.x_label)
             .y_desc(&p.y_label)
             .label_style(("sans-serif", 12))
-            .x_label_formatter(&|v| tick(*v))
-            .y_label_formatter(&|v| tick(*v))
+            .x_label_formatter(&|v| tick_on(*v, x_span))
+            .y_label_formatter(&|v| tick_on(*v, y1 - y0))
             .light_line_style(RGBColor(235, 235, 235))
             .draw()
             .map_err(e)?;
@@ -151,14 +188,6 @@ macro_rules! chart_body {
             .label(&s.label)
             .legend(legend);
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK.mix(0.4))
-            .label_font(("sans-serif", 11))
-            .draw()
-            .map_err(e)?;
     };
 }
 
@@ -186,6 +215,7 @@ where
             let mut b = ChartBuilder::on(area);
             b.caption(&p.title, ("sans-serif", 15))
                 .margin(10)
+                .margin_right(10 + LEGEND_PX)
                 .x_label_area_size(34)
                 .y_label_area_size(62);
             b
@@ -217,14 +247,69 @@ where
                 chart_body!(chart, p, layout, y0, y1, e);
             }
         }
+        legend(area, p).map_err(e)?;
     }
     root.present().map_err(e)
+}
+
+/// The legend of panel `p` in the margin reserved right of its plot, off the data: one entry
+/// per kind of shaded span and per series, each with its swatch.
+fn legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    p: &Panel,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let (w, _) = area.dim_in_pixel();
+    let x = w as i32 - LEGEND_PX as i32;
+    let font = ("sans-serif", 11).into_font().color(&BLACK);
+    let mut y = 40;
+    let entry = |label: &str, y: &mut i32| {
+        let r = area.draw(&Text::new(
+            label.to_string(),
+            (x + 22, *y - 6),
+            font.clone(),
+        ));
+        *y += 15;
+        r
+    };
+    for mark in [Mark::StopContact, Mark::LiftOff] {
+        if p.spans.iter().any(|s| s.mark == mark) {
+            let fill = mark_colour(mark).mix(0.25).filled();
+            area.draw(&Rectangle::new([(x, y - 5), (x + 16, y + 5)], fill))?;
+            entry(mark.label(), &mut y)?;
+        }
+    }
+    for s in &p.series {
+        let colour = PALETTE[s.colour % PALETTE.len()];
+        let line = colour.stroke_width(1);
+        match s.stroke {
+            Stroke::Solid => area.draw(&PathElement::new(vec![(x, y), (x + 16, y)], line))?,
+            Stroke::Dashed => {
+                area.draw(&PathElement::new(vec![(x, y), (x + 6, y)], line))?;
+                area.draw(&PathElement::new(vec![(x + 10, y), (x + 16, y)], line))?;
+            }
+            Stroke::Dot => area.draw(&Circle::new((x + 8, y), 3, colour.filled()))?,
+            Stroke::Ring => area.draw(&Circle::new((x + 8, y), 3, colour.stroke_width(2)))?,
+        }
+        entry(&s.label, &mut y)?;
+    }
+    Ok(())
 }
 
 /// A tick label: the value rounded to 12 significant digits and written shortest, so that a
 /// grid value of −0.0 or 0.30000000000000004 reads `0` or `0.3`.
 pub(crate) fn tick(v: f64) -> String {
     kangaroo_analysis::number::number(v)
+}
+
+/// A tick label on an axis spanning `span`: [`tick`], and `0` for a value within a
+/// billionth of the span of zero (a grid value such as −1.38777878078e-17, the rounding error
+/// of the ticks' steps).
+pub(crate) fn tick_on(v: f64, span: f64) -> String {
+    if v.abs() <= 1e-9 * span.abs() {
+        "0".into()
+    } else {
+        tick(v)
+    }
 }
 
 /// The panels as an SVG document.
@@ -258,4 +343,31 @@ pub fn png(path: &Path, panels: &[Panel], layout: &Layout) -> Result<(), ReportE
             source,
         },
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ticks_near_zero_read_zero_and_the_rest_as_written() {
+        assert_eq!(tick_on(-1.3877787807814457e-17, 0.4), "0");
+        assert_eq!(tick_on(0.30000000000000004, 1.0), "0.3");
+        assert_eq!(tick_on(1e-12, 1e-11), "1e-12");
+    }
+
+    #[test]
+    fn every_system_has_a_colour_of_its_own() {
+        let mut names: Vec<&str> = kangaroo_sim::Mode::EVERY.iter().map(|m| m.name()).collect();
+        names.push("quarter-car");
+        let mut colours: Vec<usize> = names.iter().map(|n| system_colour(n)).collect();
+        assert!(colours.iter().all(|&c| c < REFERENCE_COLOUR), "{names:?}");
+        colours.sort();
+        colours.dedup();
+        assert_eq!(colours.len(), names.len());
+        assert!(PALETTE.len() > REFERENCE_COLOUR);
+        // The paper's figures colour passive, fuzzy, PID and the baseline 0, 1, 2, 3.
+        let paper = ["passive", "fuzzy", "pid", "quarter-car"].map(system_colour);
+        assert_eq!(paper, [0, 1, 2, 3]);
+    }
 }

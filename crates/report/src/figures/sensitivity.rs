@@ -3,7 +3,7 @@
 //! interactions), for Sobol' bars of S1 and ST per parameter with their 95 % bootstrap
 //! intervals as whiskers. Written as `DIR/morris.svg`/`.png` or `DIR/sobol.svg`/`.png`.
 
-use super::draw::{font, tick};
+use super::draw::{font, tick_on};
 use crate::error::ReportError;
 use kangaroo_study::sensitivity::Indices;
 use plotters::coord::Shift;
@@ -97,8 +97,8 @@ where
                     .x_desc("μ* (mean |elementary effect| per unit range)")
                     .y_desc("σ of the elementary effects")
                     .label_style(("sans-serif", 12))
-                    .x_label_formatter(&|v| tick(*v))
-                    .y_label_formatter(&|v| tick(*v))
+                    .x_label_formatter(&|v| tick_on(*v, xmax))
+                    .y_label_formatter(&|v| tick_on(*v, ymax))
                     .light_line_style(RGBColor(235, 235, 235))
                     .draw()
                     .map_err(e)?;
@@ -153,7 +153,7 @@ where
                         }
                     })
                     .y_desc("index (95 % bootstrap interval)")
-                    .y_label_formatter(&|v| tick(*v))
+                    .y_label_formatter(&|v| tick_on(*v, top * 1.05 - bottom + 0.05))
                     .label_style(("sans-serif", 12))
                     .light_line_style(RGBColor(235, 235, 235))
                     .draw()
