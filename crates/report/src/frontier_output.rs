@@ -3,11 +3,12 @@
 //! measured points of a `kangaroo compare` run (`compare.csv`) to put beside the linear ones.
 
 use crate::error::ReportError;
-use crate::figures::draw::{Axes, Layout, svg};
+use crate::figures::draw::{Axes, Layout, REFERENCE_COLOUR, svg, system_colour};
 use crate::figures::panel::{Stroke, on_axis, scatter_axis};
 use crate::figures::{Panel, Series};
 use crate::frontier::{Frontier, SystemPoint};
 use crate::output_dir::OutputDir;
+use kangaroo_analysis::number::number;
 use kangaroo_sim::lqr_settings::AccWeighting;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -88,15 +89,17 @@ impl Frontier {
         );
         for p in &self.curve {
             let [a, b, c] = p.command_rms_n;
-            let _ = writeln!(
-                s,
-                "{},{},{},{},{},{a},{b},{c}",
+            let cells = [
                 p.tyre_load_weight,
                 p.deflection_weight,
                 p.body_acc_rms_mps2,
                 p.dynamic_tyre_load_rms_n,
-                p.suspension_deflection_rms_m
-            );
+                p.suspension_deflection_rms_m,
+                a,
+                b,
+                c,
+            ];
+            let _ = writeln!(s, "{}", cells.map(number).join(","));
         }
         s
     }
@@ -110,14 +113,18 @@ impl Frontier {
         for p in &self.points {
             let _ = writeln!(
                 s,
-                "{},{},{},{},{},{},{}",
+                "{},{},{}",
                 p.system,
                 p.source,
-                p.body_acc_rms_mps2,
-                p.dynamic_tyre_load_rms_n,
-                p.suspension_deflection_rms_m,
-                p.above_frontier,
-                p.above_frontier_vs_passive
+                [
+                    p.body_acc_rms_mps2,
+                    p.dynamic_tyre_load_rms_n,
+                    p.suspension_deflection_rms_m,
+                    p.above_frontier,
+                    p.above_frontier_vs_passive
+                ]
+                .map(number)
+                .join(",")
             );
         }
         s
@@ -177,10 +184,10 @@ impl Frontier {
             name: format!("frontier_{}", self.acc_column()),
             label: "LQR frontier (linear)".into(),
             y: at(&curve),
-            colour: 0,
+            colour: REFERENCE_COLOUR,
             stroke: Stroke::Solid,
         }];
-        for (i, p) in self.points.iter().enumerate() {
+        for p in &self.points {
             if !p.body_acc_rms_mps2.is_finite() {
                 continue;
             }
@@ -189,7 +196,7 @@ impl Frontier {
                 name: format!("{}_{}_{}", p.system, p.source, self.acc_column()),
                 label: format!("{} ({})", p.system, if linear { "linear" } else { "run" }),
                 y: at(&[(p.dynamic_tyre_load_rms_n, p.body_acc_rms_mps2)]),
-                colour: 1 + i % 5,
+                colour: system_colour(&p.system),
                 stroke: if linear { Stroke::Dot } else { Stroke::Ring },
             });
         }
