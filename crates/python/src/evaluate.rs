@@ -55,7 +55,14 @@ pub fn evaluate<'py>(
     })?;
     let modes = modes
         .iter()
-        .map(|m| Mode::parse(m).map_err(|e| from_model(py, &e)))
+        .map(|m| {
+            Mode::parse(m).map_err(|e| match e {
+                kangaroo_sim::ModelError::Invalid { value, allowed, .. } => {
+                    bad_arg(py, "modes", format!("{value:?}"), &allowed)
+                }
+                other => from_model(py, &other),
+            })
+        })
         .collect::<PyResult<Vec<Mode>>>()?;
     let spec = RoadSpec::parse(road).map_err(|e| bad_arg(py, "road", road, &e.to_string()))?;
     let random = spec.seed().is_some();

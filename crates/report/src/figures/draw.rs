@@ -14,7 +14,7 @@ const FONT: &[u8] = include_bytes!("../../assets/DejaVuSans.ttf");
 
 /// Line colours, one per system in the order of [`SYSTEM_COLOURS`] (passive, fuzzy, PID and
 /// the baseline first, as the paper's figures have them), then grey for reference curves.
-const PALETTE: [RGBColor; 11] = [
+const PALETTE: [RGBColor; 12] = [
     RGBColor(0, 0, 0),
     RGBColor(214, 39, 40),
     RGBColor(31, 119, 180),
@@ -25,12 +25,13 @@ const PALETTE: [RGBColor; 11] = [
     RGBColor(227, 119, 194),
     RGBColor(188, 189, 34),
     RGBColor(23, 190, 207),
+    RGBColor(0, 90, 80),
     RGBColor(127, 127, 127),
 ];
 
 /// Every system's colour (an index into the palette), the same in every figure: `compare`,
 /// `frontier`, `response` and the paper's figures.
-const SYSTEM_COLOURS: [&str; 10] = [
+const SYSTEM_COLOURS: [&str; 11] = [
     "passive",
     "fuzzy",
     "pid",
@@ -41,6 +42,7 @@ const SYSTEM_COLOURS: [&str; 10] = [
     "hybrid",
     "lqr",
     "lqr-observer",
+    "zero-command",
 ];
 
 /// The colour of a reference curve that is no system (the LQR frontier).
