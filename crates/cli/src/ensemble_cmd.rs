@@ -1,7 +1,8 @@
 //! `kangaroo ensemble`: seeded random roads × modes × a parameter grid, in parallel, written to
-//! `DIR/runs.csv`, `DIR/distribution.csv` and `DIR/distribution.json`; or `--merge` of shard
-//! directories into one study. Either prints one table of the chosen metrics per mode over the
-//! roads, with the paired ratio to the first mode.
+//! `DIR/runs.csv`, `DIR/distribution.csv` and `DIR/distribution.json`, with the box plot of the
+//! distributions in `DIR/distribution.svg` and `DIR/distribution.png`; or `--merge` of shard
+//! directories into one study, plot included. Either prints one table of the chosen metrics
+//! per mode over the roads, with the paired ratio to the first mode.
 
 use crate::Failure;
 use crate::args::Global;
@@ -77,6 +78,7 @@ pub fn run(g: &Global, a: &EnsembleArgs) -> Result<(), Failure> {
         crate::out_path::out_dir("--out", &a.out)?;
         let m = merge(&a.merge, &a.out).map_err(Failure::study)?;
         write_provenance(&a.out, &crate::model_cmd::resolve(g)?)?;
+        write_plot(&a.out)?;
         let known = summary::run_metrics(&a.out.join(RUNS)).map_err(Failure::study)?;
         let metrics = table_metrics(a, &known)?;
         println!(
@@ -117,6 +119,7 @@ pub fn run(g: &Global, a: &EnsembleArgs) -> Result<(), Failure> {
     let study = if a.resume { resume_study } else { run_study };
     let done = study(&plan, &a.out, a.threads, &bar).map_err(Failure::study)?;
     write_provenance(&a.out, &model)?;
+    write_plot(&a.out)?;
     if let Some(note) = &done.failures {
         eprintln!("warning: {note}");
     }
@@ -152,6 +155,14 @@ fn print_table(dir: &Path, metrics: &[String]) -> Result<(), Failure> {
     let blocks = summary::of_runs(&dir.join(RUNS), metrics).map_err(Failure::study)?;
     print!("{}", summary::text(&blocks, &summary::ratio_note("mode")));
     Ok(())
+}
+
+/// `DIR/distribution.svg` and `DIR/distribution.png`: the box plot of the study's runs in `dir`,
+/// drawn by the report layer from `runs.csv` once the study's files are written.
+fn write_plot(dir: &Path) -> Result<(), Failure> {
+    kangaroo_report::figures::distribution::write(dir)
+        .map(|_| ())
+        .map_err(|e| Failure::Run(e.into()))
 }
 
 /// `DIR/provenance.json`: who made the study's files, when, with what (kept apart from

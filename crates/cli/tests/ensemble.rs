@@ -1,5 +1,6 @@
 //! `kangaroo ensemble` end to end: bad flags exit with code 2 naming the flag, shards run
-//! from the binary merge into the unsharded study's `runs.csv`, and the console table's
+//! from the binary merge into the unsharded study's `runs.csv` and its distribution plot, the
+//! plot has one box per mode (per grid point and mode) and metric, and the console table's
 //! statistics and paired ratios are those of `runs.csv`.
 
 mod common;
@@ -68,16 +69,72 @@ fn shards_merge_into_the_unsharded_runs() {
         merged.to_str().unwrap(),
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    for f in ["runs.csv", "distribution.csv", "distribution.json"] {
-        assert_eq!(
-            std::fs::read(all.join(f)).unwrap(),
-            std::fs::read(merged.join(f)).unwrap(),
-            "{f}"
+    for f in [
+        "runs.csv",
+        "distribution.csv",
+        "distribution.json",
+        "distribution.svg",
+        "distribution.png",
+    ] {
+        assert!(
+            std::fs::read(all.join(f)).unwrap() == std::fs::read(merged.join(f)).unwrap(),
+            "{f} of the merged shards differs from the one-machine study's"
         );
     }
+    // Two modes, five metrics, no grid: ten boxes.
+    assert_eq!(boxes(&all), 10);
     for d in [all, a, b, merged] {
         let _ = std::fs::remove_dir_all(d);
     }
+}
+
+/// The boxes of the distribution plot in `dir`: its SVG's translucent rectangles (the legend's
+/// swatches are opaque). Checks that the PNG is one too.
+fn boxes(dir: &std::path::Path) -> usize {
+    let png = std::fs::read(dir.join("distribution.png")).unwrap();
+    assert!(png.starts_with(b"\x89PNG\r\n\x1a\n") && png.ends_with(b"IEND\xaeB`\x82"));
+    let svg = std::fs::read_to_string(dir.join("distribution.svg")).unwrap();
+    assert!(svg.trim_end().ends_with("</svg>"));
+    svg.match_indices("<rect")
+        .filter(|(i, _)| {
+            let end = svg[*i..].find('>').map_or(svg.len(), |e| i + e);
+            svg[*i..end].contains("opacity=\"0.3\"")
+        })
+        .count()
+}
+
+#[test]
+fn the_distribution_plot_has_one_box_per_grid_point_mode_and_metric() {
+    let out = scratch("plot");
+    let o = kangaroo(&[
+        "ensemble",
+        "--count",
+        "3",
+        "--modes",
+        "passive,skyhook,pid",
+        "--grid",
+        "leg.tyre.mass=30,40",
+        "--duration",
+        "0.2",
+        "--quiet",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    // Two grid points × three modes × the five metrics of the compact set.
+    assert_eq!(boxes(&out), 30);
+    let svg = std::fs::read_to_string(out.join("distribution.svg")).unwrap();
+    for label in [
+        "tyre.mass=30",
+        "tyre.mass=40",
+        "skyhook",
+        "5th and 95th percentiles",
+        "first to the third quartile",
+        "median",
+    ] {
+        assert!(svg.contains(label), "{label}");
+    }
+    let _ = std::fs::remove_dir_all(out);
 }
 
 /// The values of column `name` of the runs of `mode` in `runs.csv`, in run order.

@@ -21,6 +21,22 @@ pub const CSV: &str = "distribution.csv";
 pub const JSON: &str = "distribution.json";
 /// Both distribution files.
 pub const FILES: [&str; 2] = [CSV, JSON];
+/// The box plot of the distributions as SVG, drawn by the report layer from `runs.csv`.
+pub const PLOT_SVG: &str = "distribution.svg";
+/// The same box plot as PNG.
+pub const PLOT_PNG: &str = "distribution.png";
+/// Both plot files.
+pub const PLOTS: [&str; 2] = [PLOT_SVG, PLOT_PNG];
+
+/// The `p` quantile (0 ≤ p ≤ 1) of the non-empty sorted `x`: linear interpolation between
+/// order statistics (Hyndman & Fan type 7), as every percentile of the study files.
+pub fn quantile(x: &[f64], p: f64) -> f64 {
+    let n = x.len();
+    let h = (n - 1) as f64 * p;
+    let (lo, frac) = (h.floor() as usize, h - h.floor());
+    let hi = (lo + 1).min(n - 1);
+    x[lo] + frac * (x[hi] - x[lo])
+}
 
 /// Statistics of one metric in one group. Failed runs (empty cells) are left out.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -61,20 +77,52 @@ impl Stats {
             0.0
         };
         x.sort_by(f64::total_cmp);
-        let q = |p: f64| {
-            let h = (n - 1) as f64 * p;
-            let (lo, frac) = (h.floor() as usize, h - h.floor());
-            let hi = (lo + 1).min(n - 1);
-            x[lo] + frac * (x[hi] - x[lo])
-        };
         Self {
             n: n as u64,
             mean,
             std,
-            p5: q(0.05),
-            p50: q(0.5),
-            p95: q(0.95),
+            p5: quantile(x, 0.05),
+            p50: quantile(x, 0.5),
+            p95: quantile(x, 0.95),
         }
+    }
+}
+
+/// The five numbers of a box in the distribution plot: whiskers at the 5th and 95th
+/// percentiles, the box from the first to the third quartile, a line at the median (all by
+/// [`quantile`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BoxStats {
+    /// Finite values.
+    pub n: u64,
+    /// 5th percentile.
+    pub p5: f64,
+    /// First quartile.
+    pub q1: f64,
+    /// Median.
+    pub p50: f64,
+    /// Third quartile.
+    pub q3: f64,
+    /// 95th percentile.
+    pub p95: f64,
+}
+
+impl BoxStats {
+    /// The box of the finite values of `x` (the rest left out); `None` when there is none.
+    pub fn of(x: &[f64]) -> Option<Self> {
+        let mut x: Vec<f64> = x.iter().copied().filter(|v| v.is_finite()).collect();
+        if x.is_empty() {
+            return None;
+        }
+        x.sort_by(f64::total_cmp);
+        Some(Self {
+            n: x.len() as u64,
+            p5: quantile(&x, 0.05),
+            q1: quantile(&x, 0.25),
+            p50: quantile(&x, 0.5),
+            q3: quantile(&x, 0.75),
+            p95: quantile(&x, 0.95),
+        })
     }
 }
 
@@ -239,5 +287,9 @@ mod tests {
         assert!((s.std - 11f64.sqrt()).abs() < 1e-12);
         assert_eq!(Stats::of(&mut [2.5]).std, 0.0);
         assert!(Stats::of(&mut []).mean.is_nan());
+        let b = BoxStats::of(&[9.0, f64::NAN, 1.0, 5.0, 3.0, 7.0]).unwrap();
+        assert_eq!((b.n, b.q1, b.p50, b.q3), (5, 3.0, 5.0, 7.0));
+        assert!((b.p5 - 1.4).abs() < 1e-12 && (b.p95 - 8.6).abs() < 1e-12);
+        assert_eq!(BoxStats::of(&[f64::NAN]), None);
     }
 }

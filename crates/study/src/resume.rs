@@ -78,6 +78,7 @@ pub(crate) fn open(plan: &Plan, dir: &Path, resume: bool) -> Result<Tables, Stud
             .into_iter()
             .cloned()
             .chain(crate::distribution::FILES.iter().map(|f| dir.join(f)))
+            .chain(crate::distribution::PLOTS.iter().map(|f| dir.join(f)))
         {
             match fs::remove_file(&stale) {
                 Err(e) if e.kind() != std::io::ErrorKind::NotFound => {

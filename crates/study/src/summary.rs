@@ -211,11 +211,23 @@ fn header(runs: &Path) -> Result<(Vec<String>, usize), StudyError> {
     Ok((cols, status))
 }
 
-/// The blocks of `metrics` (columns of `runs.csv` at `runs`) over an ensemble's runs: a
-/// group per mode at each grid point, in order of first appearance, named `mode` (or
-/// `mode key=value ...` with a grid) and paired with the first mode at its grid point. One
-/// pass over the file per metric, so memory holds one number per run.
+/// The blocks of `metrics` (columns of `runs.csv` at `runs`) over an ensemble's runs, the
+/// groups of [`values_of_runs`].
 pub fn of_runs(runs: &Path, metrics: &[String]) -> Result<Vec<MetricBlock>, StudyError> {
+    Ok(values_of_runs(runs, metrics)?
+        .iter()
+        .map(|(name, groups)| MetricBlock::new(name, groups))
+        .collect())
+}
+
+/// The values of each of `metrics` (columns of `runs.csv` at `runs`) over an ensemble's runs:
+/// a group per mode at each grid point, in order of first appearance, named `mode` (or
+/// `mode key=value ...` with a grid) and paired with the first mode at its grid point. One
+/// pass over the file per metric.
+pub fn values_of_runs(
+    runs: &Path,
+    metrics: &[String],
+) -> Result<Vec<(String, Vec<GroupValues>)>, StudyError> {
     let (cols, status) = header(runs)?;
     let keys = &cols[LEADING.len()..status];
     let mut blocks = Vec::with_capacity(metrics.len());
@@ -264,7 +276,7 @@ pub fn of_runs(runs: &Path, metrics: &[String]) -> Result<Vec<MetricBlock>, Stud
             let v = cells[col].parse().unwrap_or(f64::NAN);
             groups[g].by_seed.push((seed, v));
         }
-        blocks.push(MetricBlock::new(name, &groups));
+        blocks.push((name.clone(), groups));
     }
     Ok(blocks)
 }

@@ -56,7 +56,12 @@ pub fn system_colour(name: &str) -> usize {
 }
 
 /// Width of the margin right of every plot that holds its legend [px].
-const LEGEND_PX: u32 = 170;
+pub(crate) const LEGEND_PX: u32 = 170;
+
+/// The palette's colour `index` ([`system_colour`], [`REFERENCE_COLOUR`]).
+pub(crate) fn colour(index: usize) -> RGBColor {
+    PALETTE[index % PALETTE.len()]
+}
 
 /// Shading of a marked span.
 fn mark_colour(mark: Mark) -> RGBColor {
@@ -102,7 +107,8 @@ pub struct Axes {
 }
 
 impl Layout {
-    fn size(&self, panels: usize) -> (u32, u32) {
+    /// The size of a figure of `panels` panels (width, height) [px].
+    pub(crate) fn size(&self, panels: usize) -> (u32, u32) {
         let rows = panels.div_ceil(self.cols.max(1)) as u32;
         (self.panel_px.0 * self.cols as u32, self.panel_px.1 * rows)
     }
