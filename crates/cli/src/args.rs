@@ -95,7 +95,8 @@ pub enum Command {
     /// Write a road profile (t, x, z, vz, az) or compare the Table 6 road statistics.
     Road(crate::road_cmd::RoadArgs),
     /// Run N seeded random roads × modes × a parameter grid in parallel; write one summary row
-    /// per run (DIR/runs.csv) and each metric's distribution (DIR/distribution.csv, .json).
+    /// per run (DIR/runs.csv), each metric's distribution (DIR/distribution.csv, .json) and
+    /// its box plot per mode (DIR/distribution.svg, .png).
     Ensemble(crate::ensemble_cmd::EnsembleArgs),
     /// Reproduce every table and figure of the paper's section 5 beside the paper's values,
     /// with a conventional quarter-car baseline (DIR/report.html, report.md, CSV, JSON, plots).

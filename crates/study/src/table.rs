@@ -7,6 +7,9 @@
 //! - `timing.csv`: `run,wall_time_s,rhs_evaluations`, which varies from machine to machine.
 //! - `plan.json`: what identifies the study (see [`crate::Plan::record`]).
 //! - `distribution.csv` / `distribution.json`: see [`crate::distribution`].
+//! - `distribution.svg` / `distribution.png`: the box plot of `runs.csv`, drawn by the report
+//!   layer once the `kangaroo ensemble` command has written the study (named by
+//!   [`crate::distribution::PLOTS`]).
 
 use crate::error::StudyError;
 use crate::metrics::{RunMetrics, columns};
