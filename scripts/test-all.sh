@@ -31,9 +31,9 @@ if [[ $rust == 1 ]]; then
     cargo test --workspace --locked
 fi
 # The FMU tests export with the CLI, which packs the shared library built beside it. Built
-# with --all-targets, so with the dev-dependencies' features that `cargo test` just used:
+# with --tests, so with the dev-dependencies' features that `cargo test` just used: after it,
 # nothing is compiled again.
-cargo build --locked --all-targets -p kangaroo-cli -p kangaroo-fmu
+cargo build --locked --tests -p kangaroo-cli -p kangaroo-fmu
 echo "test-all: Rust tests done at ${SECONDS} s" >&2
 if [[ $python_tests == 0 ]]; then
     exit 0
