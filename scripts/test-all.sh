@@ -31,8 +31,8 @@ if [[ $rust == 1 ]]; then
     cargo test --workspace --locked
 fi
 # The FMU tests export with the CLI, which packs the shared library built beside it. Built
-# with --tests, so with the dev-dependencies' features that `cargo test` just used: after it,
-# nothing is compiled again.
+# with --tests, so with the dev-dependencies' features that `cargo test` just used: no
+# dependency is compiled again (a plain `cargo build` recompiled 24 crates, ≈ 3 minutes).
 cargo build --locked --tests -p kangaroo-cli -p kangaroo-fmu
 echo "test-all: Rust tests done at ${SECONDS} s" >&2
 if [[ $python_tests == 0 ]]; then
