@@ -193,6 +193,20 @@ pub struct SimulateArgs {
     pub plot: bool,
 }
 
+/// `--threads`, the one rule of every subcommand that runs a batch.
+#[derive(Debug, Clone, Copy, Args)]
+pub struct Threads {
+    /// Worker threads (0: one per core); the results do not depend on it.
+    #[arg(
+        id = "threads",
+        long = "threads",
+        allow_negative_numbers = true,
+        value_name = "N",
+        default_value_t = 0
+    )]
+    pub count: usize,
+}
+
 /// A `--speed`: km/h as a plain number, or with a unit (`60km/h`, `16.7m/s`).
 pub fn speed_kmh(text: &str) -> Result<f64, String> {
     if let Ok(v) = text.trim().parse::<f64>() {

@@ -46,14 +46,8 @@ pub struct CompareArgs {
     /// of the ratios.
     #[arg(long, default_value = "passive,fuzzy,pid,quarter-car")]
     pub systems: String,
-    /// Worker threads (0: one per core); the results do not depend on it.
-    #[arg(
-        long,
-        allow_negative_numbers = true,
-        value_name = "N",
-        default_value_t = 0
-    )]
-    pub threads: usize,
+    #[command(flatten)]
+    pub threads: crate::args::Threads,
     /// Output directory (created if missing).
     #[arg(long, default_value = "compare")]
     pub out: PathBuf,
@@ -80,7 +74,7 @@ pub fn run(g: &Global, a: &CompareArgs) -> Result<(), Failure> {
         duration_s: a.duration,
         systems: System::parse_list(&a.systems)?,
         seeds,
-        threads: Some(a.threads),
+        threads: Some(a.threads.count),
         cancel: Default::default(),
     };
     let cmp = compare(&model, &config).map_err(|e| match e {

@@ -36,14 +36,8 @@ pub struct EnsembleArgs {
     /// Simulated time of each run [s].
     #[arg(long, allow_negative_numbers = true, default_value_t = 10.0)]
     pub duration: f64,
-    /// Worker threads (0: one per core); the results do not depend on it.
-    #[arg(
-        long,
-        allow_negative_numbers = true,
-        value_name = "N",
-        default_value_t = 0
-    )]
-    pub threads: usize,
+    #[command(flatten)]
+    pub threads: crate::args::Threads,
     /// Run only the runs with index % n == i, for a job array (`i/n`).
     #[arg(long, value_name = "I/N")]
     pub shard: Option<String>,
@@ -117,7 +111,7 @@ pub fn run(g: &Global, a: &EnsembleArgs) -> Result<(), Failure> {
     crate::out_path::out_dir("--out", &a.out)?;
     let bar = Bar::new(plan.shard_runs(), !a.quiet);
     let study = if a.resume { resume_study } else { run_study };
-    let done = study(&plan, &a.out, a.threads, &bar).map_err(Failure::study)?;
+    let done = study(&plan, &a.out, a.threads.count, &bar).map_err(Failure::study)?;
     write_provenance(&a.out, &model)?;
     write_plot(&a.out)?;
     if let Some(note) = &done.failures {

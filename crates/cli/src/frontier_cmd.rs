@@ -37,15 +37,8 @@ pub struct FrontierArgs {
     /// Output directory (created if missing).
     #[arg(long, default_value = "frontier")]
     pub out: PathBuf,
-    /// Worker threads designing the frontier's points (0: one per core); the results do not
-    /// depend on it.
-    #[arg(
-        long,
-        allow_negative_numbers = true,
-        value_name = "N",
-        default_value_t = 0
-    )]
-    pub threads: usize,
+    #[command(flatten)]
+    pub threads: crate::args::Threads,
 }
 
 /// The acceleration of the comfort axis.
@@ -87,7 +80,7 @@ pub fn run(g: &Global, a: &FrontierArgs) -> Result<(), Failure> {
         Weighted::Flat => AccWeighting::Flat,
         Weighted::Wk => AccWeighting::Wk,
     };
-    let mut f = frontier(&model, &noise, a.points, weighting, a.threads)
+    let mut f = frontier(&model, &noise, a.points, weighting, a.threads.count)
         .map_err(|e| Failure::Input(e.into()))?;
     if let Some((name, text)) = measured {
         let pts = f

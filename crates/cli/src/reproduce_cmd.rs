@@ -19,14 +19,8 @@ pub struct ReproduceArgs {
     /// No progress bar (there is none either when stderr is not a terminal).
     #[arg(long)]
     pub quiet: bool,
-    /// Worker threads (0: one per core); the results do not depend on it.
-    #[arg(
-        long,
-        allow_negative_numbers = true,
-        value_name = "N",
-        default_value_t = 0
-    )]
-    pub threads: usize,
+    #[command(flatten)]
+    pub threads: crate::args::Threads,
     /// A reduced grid for a quick look: short runs, three seeds, six frequencies, three
     /// measured periods (the report and the console say it is quick).
     #[arg(long)]
@@ -56,7 +50,7 @@ fn config(a: &ReproduceArgs) -> Result<ReproduceConfig, ReportError> {
     } else {
         ReproduceConfig::default()
     };
-    c.threads = Some(a.threads);
+    c.threads = Some(a.threads.count);
     c.progress = !a.quiet;
     if a.model_solver {
         c.solver = None;

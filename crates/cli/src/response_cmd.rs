@@ -80,14 +80,8 @@ pub struct ResponseArgs {
     /// Scale of the plots' frequency axes.
     #[arg(long, value_enum, default_value = "log")]
     pub frequency_axis: FrequencyAxis,
-    /// Worker threads (0: one per core); the results do not depend on it.
-    #[arg(
-        long,
-        allow_negative_numbers = true,
-        value_name = "N",
-        default_value_t = 0
-    )]
-    pub threads: usize,
+    #[command(flatten)]
+    pub threads: crate::args::Threads,
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
@@ -128,7 +122,7 @@ fn config(a: &ResponseArgs, model: &Model) -> Result<(Model, ResponseConfig), Re
         frequencies,
         amplitude_m: a.amplitude,
         method: a.sweep.method(),
-        threads: Some(a.threads),
+        threads: Some(a.threads.count),
         progress: !a.quiet,
         model_solver: a.model_solver,
     }

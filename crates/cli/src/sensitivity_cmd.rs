@@ -50,14 +50,8 @@ pub struct SensitivityCmdArgs {
     /// Seed of the design (Morris starting points, Sobol' scrambling).
     #[arg(long, allow_negative_numbers = true, default_value_t = 1)]
     pub design_seed: u64,
-    /// Worker threads (0: one per core); the results do not depend on it.
-    #[arg(
-        long,
-        allow_negative_numbers = true,
-        value_name = "N",
-        default_value_t = 0
-    )]
-    pub threads: usize,
+    #[command(flatten)]
+    pub threads: crate::args::Threads,
     /// Keep the points an interrupted study with the same flags left in --out; run the rest.
     #[arg(long)]
     pub resume: bool,
@@ -93,7 +87,8 @@ pub fn run(g: &Global, a: &SensitivityCmdArgs) -> Result<(), Failure> {
     crate::out_path::out_dir("--out", &a.out)?;
     let points = plan.points().len();
     let bar = Bar::new((points * plan.seeds.len()) as u64, !a.quiet);
-    let done = run_sensitivity(&plan, &a.out, a.threads, &bar, a.resume).map_err(Failure::study)?;
+    let done =
+        run_sensitivity(&plan, &a.out, a.threads.count, &bar, a.resume).map_err(Failure::study)?;
     let keys: Vec<String> = plan.space.params.iter().map(|p| p.key.clone()).collect();
     kangaroo_report::figures::sensitivity::write(&a.out, &keys, &done.indices)
         .map_err(|e| Failure::Run(e.into()))?;

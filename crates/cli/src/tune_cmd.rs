@@ -54,14 +54,8 @@ pub struct TuneArgs {
     /// Most points evaluated (each on every training seed).
     #[arg(long, allow_negative_numbers = true, default_value_t = 60)]
     pub max_evals: i64,
-    /// Worker threads (0: one per core); the results do not depend on it.
-    #[arg(
-        long,
-        allow_negative_numbers = true,
-        value_name = "N",
-        default_value_t = 0
-    )]
-    pub threads: usize,
+    #[command(flatten)]
+    pub threads: crate::args::Threads,
     /// Run points whose start is not a stable equilibrium.
     #[arg(long)]
     pub allow_unstable: bool,
@@ -202,7 +196,7 @@ pub fn run(g: &Global, a: &TuneArgs) -> Result<(), Failure> {
     }
     let started = std::time::Instant::now();
     use kangaroo_study::Progress;
-    let tuned = tune(&spec, a.threads, &bar).map_err(Failure::study)?;
+    let tuned = tune(&spec, a.threads.count, &bar).map_err(Failure::study)?;
     bar.finish();
     let wall = started.elapsed().as_secs_f64();
     let best = tuned.best();
@@ -252,7 +246,7 @@ fn front(
     use kangaroo_study::Progress;
     let started = std::time::Instant::now();
     let (file, train) = (spec.model_file, &spec.train);
-    let front = pareto(spec, sweep, a.threads, bar).map_err(Failure::study)?;
+    let front = pareto(spec, sweep, a.threads.count, bar).map_err(Failure::study)?;
     bar.finish();
     let wall = started.elapsed().as_secs_f64();
     for (k, p) in front.iter().enumerate() {
