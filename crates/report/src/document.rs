@@ -230,6 +230,30 @@ mod tests {
     use super::*;
 
     #[test]
+    fn the_findings_come_after_the_title_and_before_the_contents() {
+        let blocks = vec![
+            Block::Heading(1, "Report".into()),
+            Block::Findings(vec!["lqr is best".into()]),
+            Block::Para("intro".into()),
+            Block::Heading(2, "Table 6".into()),
+        ];
+        let md = markdown(&blocks);
+        let (f, c, i) = (
+            md.find("> **Findings**").unwrap(),
+            md.find("Contents:").unwrap(),
+            md.find("intro").unwrap(),
+        );
+        assert!(f < c && c < i, "{md}");
+        assert!(md.contains("> - lqr is best"), "{md}");
+        let page = html("r", &blocks);
+        let (f, c) = (
+            page.find("<aside class=\"findings\">").unwrap(),
+            page.find("<nav>").unwrap(),
+        );
+        assert!(f < c, "{page}");
+    }
+
+    #[test]
     fn the_contents_link_every_section_by_its_anchor() {
         let blocks = vec![
             Block::Heading(1, "Report".into()),

@@ -5,7 +5,7 @@
 //! reproduced and, where not, why in one line.
 
 use crate::claims::ClaimCheck;
-use crate::control_study::{CONTROL_CASES, ControlRow};
+use crate::control_study::{CONTROL_CASES, CONTROL_METRICS, ControlRow};
 use crate::reachability_table::Verdict;
 use crate::reproduction::Reproduction;
 use kangaroo_sim::Mode;
@@ -50,7 +50,7 @@ fn claims_line(checks: &[ClaimCheck]) -> String {
 }
 
 /// The mode with the lowest Wk a_w on each road of the control study, with its Wk, tyre-load
-/// and deflection ratios to passive.
+/// and deflection ratios to passive and the air it uses.
 fn best_modes(rows: &[ControlRow]) -> Vec<String> {
     let mut out = Vec::new();
     for &(class, speed) in &CONTROL_CASES {
@@ -70,17 +70,22 @@ fn best_modes(rows: &[ControlRow]) -> Vec<String> {
             .min_by(|a, b| a.means[0].total_cmp(&b.means[0]));
         let Some(best) = best else { continue };
         let ratio = |j: usize| best.means[j] / passive.means[j];
-        let tuned = best
+        let air = CONTROL_METRICS
+            .iter()
+            .position(|(name, _)| *name == "air_free_lps");
+        let file = best
             .tuned
-            .map(|f| format!(" (tuned, `{f}`)"))
+            .map(|f| format!(" on its tuned model file `{f}`"))
             .unwrap_or_default();
         out.push(format!(
-            "Class {class} at {speed} km/h: the lowest Wk a_w is `{}`{tuned}'s, {:.2}× passive, \
-             with {:.2}× its dynamic tyre load and {:.2}× its deflection RMS.",
+            "Class {class} at {speed} km/h: the lowest Wk a_w is `{}`'s{file}, {:.2}× passive's, \
+             with {:.2}× passive's dynamic tyre load and {:.2}× its deflection RMS, for {} l/s of \
+             free air.",
             best.mode.name(),
             ratio(0),
             ratio(2),
-            ratio(3)
+            ratio(3),
+            crate::report_tables::num(air.map_or(f64::NAN, |j| best.means[j]))
         ));
     }
     out

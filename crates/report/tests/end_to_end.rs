@@ -196,6 +196,37 @@ fn reduced_reproduction_writes_every_file_and_is_thread_count_independent() {
     let md = std::fs::read_to_string(d1.join("report.md")).unwrap();
     assert!(md.contains("Table 7") && md.contains("paper"));
     assert!(md.contains("QUICK reproduction"), "a quick report says so");
+    // The findings come before the contents, and name the mode that control.csv has lowest.
+    let findings = md.find("> **Findings**").expect("a findings box");
+    assert!(findings < md.find("Contents:").unwrap());
+    let control = std::fs::read_to_string(d1.join("control.csv")).unwrap();
+    let mut lines = control.lines();
+    let head: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = |n: &str| head.iter().position(|h| *h == n).unwrap();
+    let (wk, mode, class, speed) = (
+        col("body_acc_wk_rms_mps2"),
+        col("mode"),
+        col("class"),
+        col("speed_kmh"),
+    );
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    let best = rows
+        .iter()
+        .filter(|r| r[class] == "C" && r[speed] == "60" && r[mode] != "passive")
+        .min_by(|a, b| {
+            let v = |r: &Vec<&str>| r[wk].parse::<f64>().unwrap_or(f64::INFINITY);
+            v(a).total_cmp(&v(b))
+        })
+        .unwrap();
+    let line = md[findings..]
+        .lines()
+        .find(|l| l.contains("Class C at 60 km/h"))
+        .expect("a line for class C at 60 km/h");
+    assert!(
+        line.contains(&format!("`{}`'s", best[mode])),
+        "{line} / best {}",
+        best[mode]
+    );
     assert!(
         md.contains("band=iso") && md.contains("10 × 10 s"),
         "both readings, records"
