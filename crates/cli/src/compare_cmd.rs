@@ -9,7 +9,7 @@ use crate::args::Global;
 use crate::model_cmd::resolve;
 use anyhow::anyhow;
 use clap::Args;
-use kangaroo_report::{CompareConfig, ReportError, System, compare};
+use kangaroo_report::{CompareConfig, System, compare};
 use kangaroo_road::RoadSpec;
 use kangaroo_study::sensitivity::parse_seeds;
 use kangaroo_study::summary;
@@ -77,14 +77,8 @@ pub fn run(g: &Global, a: &CompareArgs) -> Result<(), Failure> {
         threads: Some(a.threads.count),
         cancel: Default::default(),
     };
-    let cmp = compare(&model, &config).map_err(|e| match e {
-        ReportError::Run { .. } | ReportError::Baseline(_) | ReportError::Mechanics { .. } => {
-            Failure::Run(e.into())
-        }
-        ReportError::Model(m) => Failure::Input(m.into()),
-        other => Failure::Input(other.into()),
-    })?;
-    let files = cmp.write(&a.out).map_err(|e| Failure::Run(e.into()))?;
+    let cmp = compare(&model, &config).map_err(Failure::report)?;
+    let files = cmp.write(&a.out).map_err(Failure::report)?;
     // With --seeds the road as given, its seed replaced by each.
     let (road, seeds) = match &a.seeds {
         Some(list) => (

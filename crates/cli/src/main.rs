@@ -39,6 +39,15 @@ pub enum Failure {
 }
 
 impl Failure {
+    /// A report error, by its own classification ([`kangaroo_report::error::ReportError::is_input`]).
+    pub fn report(e: kangaroo_report::error::ReportError) -> Self {
+        if e.is_input() {
+            Failure::Input(e.into())
+        } else {
+            Failure::Run(e.into())
+        }
+    }
+
     /// A study error, by its own classification ([`kangaroo_study::StudyError::is_input`]):
     /// bad input, or a study that failed (a file it could not write, no run that succeeded).
     pub fn study(e: kangaroo_study::StudyError) -> Self {

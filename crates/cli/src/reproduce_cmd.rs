@@ -78,10 +78,7 @@ pub fn run(g: &Global, a: &ReproduceArgs) -> Result<(), Failure> {
         dir: a.out.join(".cache"),
         resume: a.resume,
     };
-    let mut rep = reproduce_cached(&model, &cfg, Some(&cache)).map_err(|e| match e {
-        ReportError::Config { .. } | ReportError::Model(_) => Failure::Input(e.into()),
-        other => Failure::Run(other.into()),
-    })?;
+    let mut rep = reproduce_cached(&model, &cfg, Some(&cache)).map_err(Failure::report)?;
     rep.provenance = Some(crate::provenance(&model));
     let files = rep
         .write(&a.out)

@@ -133,12 +133,7 @@ fn config(a: &ResponseArgs, model: &Model) -> Result<(Model, ResponseConfig), Re
 pub fn run(g: &Global, a: &ResponseArgs) -> Result<(), Failure> {
     let (model, config) = config(a, &resolve(g)?)?;
     crate::out_path::out_dir("--out", &a.out)?;
-    let r = response(&model, &config).map_err(|e| match e {
-        ReportError::Run { .. } | ReportError::Baseline(_) | ReportError::Mechanics { .. } => {
-            Failure::Run(e.into())
-        }
-        other => Failure::Input(other.into()),
-    })?;
+    let r = response(&model, &config).map_err(Failure::report)?;
     let axes = Axes {
         linear_frequency: a.frequency_axis == FrequencyAxis::Linear,
         log_y: true,

@@ -86,6 +86,26 @@ pub enum ReportError {
 }
 
 impl ReportError {
+    /// `true` for errors caused by the user's input (exit code 2 on the command line): a
+    /// configuration or flag out of range, a model or road that cannot be built as given;
+    /// `false` for a run, a build or a file that failed (exit code 1), and for the project's
+    /// own reference data (`data/paper/`), which no input of the user's can mend.
+    pub fn is_input(&self) -> bool {
+        match self {
+            ReportError::Config { .. }
+            | ReportError::Input { .. }
+            | ReportError::Model(_)
+            | ReportError::Road(_) => true,
+            ReportError::Mechanics { .. }
+            | ReportError::Run { .. }
+            | ReportError::Baseline(_)
+            | ReportError::Reference { .. }
+            | ReportError::Io { .. }
+            | ReportError::Interrupted
+            | ReportError::Plot { .. } => false,
+        }
+    }
+
     /// `Ok` when the configuration field `field` holds a finite `v > 0`; otherwise the
     /// [`ReportError::Config`] that says so.
     pub fn require_positive(field: &str, v: f64) -> Result<(), ReportError> {
