@@ -234,12 +234,15 @@ pub fn road_with_seed(
     if let Some(note) = kangaroo_road::RoadSpec::ignored_seed(spec) {
         eprintln!("{note}");
     }
+    // As `seed=` in the spec: a seed on a road that is not random is ignored with a note, so
+    // that one loop over seeds drives every road.
     if let Some(seed) = seed
         && !road.set_seed(seed)
     {
-        return Err(crate::Failure::Input(anyhow::anyhow!(
-            "--seed {seed}: the road `{spec}` is not random and has no seed; drop --seed or use an iso8608 road"
-        )));
+        eprintln!(
+            "note: --seed {seed} is ignored: a `{}` road is not random",
+            road.kind_name()
+        );
     }
     Ok(road)
 }

@@ -41,16 +41,23 @@ pub struct CompareArgs {
     /// Print every metric's mean with its ratio to the first system instead.
     #[arg(long)]
     pub all: bool,
-    /// Comma-separated systems: the leg in any mode (passive, fuzzy, pid, bias, skyhook,
-    /// groundhook, hybrid, lqr, lqr-observer) and quarter-car; the first is the reference
-    /// of the ratios.
-    #[arg(long, default_value = "passive,fuzzy,pid,quarter-car")]
+    /// Comma-separated systems: the leg in any mode (`kangaroo simulate --help` lists them)
+    /// and quarter-car; the first is the reference of the ratios.
+    #[arg(long, default_value = "passive,fuzzy,pid,quarter-car", long_help = systems_help())]
     pub systems: String,
     #[command(flatten)]
     pub threads: crate::args::Threads,
     /// Output directory (created if missing).
     #[arg(long, default_value = "compare")]
     pub out: PathBuf,
+}
+
+/// The long help of `--systems`: every system, the leg's modes from the registry.
+fn systems_help() -> String {
+    format!(
+        "Comma-separated systems, the first the reference of the ratios; the leg in any mode:\n{}\n  quarter-car: the two-mass quarter car of the same body mode",
+        kangaroo_sim::Mode::help_list()
+    )
 }
 
 /// Runs `kangaroo compare`.

@@ -155,8 +155,21 @@ fn simulate_takes_a_seed_and_echoes_the_road_as_typed() {
         std::fs::read_to_string(out.join("trajectory.csv")).unwrap()
     };
     assert_ne!(run("1"), run("2"), "the seed changes the road");
-    let o = kangaroo(&["simulate", "--road", "sine", "--seed", "2"]);
-    refused(&o, &["--seed", "not random"]);
+    // A seed on a road that is not random is ignored with a note, as `seed=` in the spec is,
+    // so that one loop over seeds drives every road.
+    let o = kangaroo(&[
+        "simulate",
+        "--road",
+        "sine",
+        "--seed",
+        "2",
+        "--duration",
+        "0.05",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stderr(&o).contains("--seed 2 is ignored: a `sine` road is not random"));
     let o = kangaroo(&[
         "simulate",
         "--road",

@@ -260,7 +260,10 @@ pub fn bad_arg(py: Python<'_>, key: &str, value: impl ToString, allowed: &str) -
     let value = value.to_string();
     model_error(
         py,
-        format!("`{key}` = {value} is not allowed: expected {allowed}"),
+        format!(
+            "`{key}` = {value} is not allowed: {}",
+            kangaroo_sim::error::expected(allowed)
+        ),
         Some(key),
         Some(&value),
         Some(allowed),

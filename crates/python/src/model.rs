@@ -83,7 +83,16 @@ impl Model {
     ) -> PyResult<PyRefMut<'py, Self>> {
         let py = slf.py();
         let mut sets = slf.sets.clone();
-        sets.push(format!("{key}={}", toml_literal(key, value)?));
+        let set = format!("{key}={}", toml_literal(key, value)?);
+        for note in kangaroo_sim::model::set_notes(std::slice::from_ref(&set)) {
+            PyErr::warn(
+                py,
+                &py.get_type::<pyo3::exceptions::PyUserWarning>(),
+                &std::ffi::CString::new(note.trim_start_matches("note: ")).unwrap_or_default(),
+                1,
+            )?;
+        }
+        sets.push(set);
         let next = Self::resolve(py, slf.file.clone(), sets)?;
         *slf = next;
         Ok(slf)
@@ -248,6 +257,10 @@ fn toml_literal(key: &str, v: &Bound<'_, PyAny>) -> PyResult<String> {
     }
     if v.is_instance_of::<PyString>() {
         let s: String = v.extract()?;
+        // A number with a unit (`"3bar"`) is read as `--set` reads it, converted to the key's unit.
+        if kangaroo_sim::units::has_unit(&s) {
+            return Ok(s);
+        }
         return serde_json::to_string(&s).map_err(crate::errors::runtime);
     }
     if v.is_instance_of::<PyList>() || v.is_instance_of::<PyTuple>() {

@@ -15,7 +15,14 @@ pub const TABLE6_AGREEMENT: f64 = 0.05;
 
 /// The findings, one line each.
 pub fn findings(rep: &Reproduction, checks: &[ClaimCheck]) -> Vec<String> {
-    let mut out = vec![claims_line(checks)];
+    let mut out = Vec::new();
+    if rep.config.quick {
+        out.push(format!(
+            "{}: these lines are a quick look, not the reproduction's results.",
+            rep.config.describe()
+        ));
+    }
+    out.push(claims_line(checks));
     out.extend(best_modes(&rep.control));
     out.push(table6_line(rep));
     out.push(table7_line(rep));

@@ -70,6 +70,11 @@ fn split(text: &str) -> Option<(f64, &str)> {
     (!suffix.is_empty()).then_some((number, suffix))
 }
 
+/// Whether `text` is a number followed by a unit (`3bar`, `26.88 kN/m`).
+pub fn has_unit(text: &str) -> bool {
+    split(text).is_some()
+}
+
 /// `text` with a unit suffix converted to `target` (the key's unit, e.g. `Pa`): `Ok(None)` when
 /// `text` has no unit suffix; an error saying why when the unit is unknown or measures another
 /// quantity than `target`.
