@@ -50,6 +50,36 @@ pub enum Weighted {
     Wk,
 }
 
+/// Checks that the compare run of `--measured` (its `compare.json` beside the CSV, where
+/// there is one) was on `road` at `speed` [km/h], its seeds aside: points of another road
+/// measured against this road's frontier mean nothing.
+fn same_road(measured: &std::path::Path, road: &RoadSpec, speed: f64) -> Result<(), Failure> {
+    let json = measured.with_file_name("compare.json");
+    let Ok(text) = kangaroo_sim::input_file::read_text(&json) else {
+        return Ok(());
+    };
+    let Ok(v) = serde_json::from_str::<serde_json::Value>(&text) else {
+        return Ok(());
+    };
+    let (Some(theirs), Some(their_speed)) = (v["road"].as_str(), v["speed_kmh"].as_f64()) else {
+        return Ok(());
+    };
+    let Ok(mut them) = RoadSpec::parse(theirs) else {
+        return Ok(());
+    };
+    let mut ours = road.clone();
+    them.set_seed(0);
+    ours.set_seed(0);
+    if them != ours || (their_speed - speed).abs() > 1e-9 * speed.max(1.0) {
+        return Err(Failure::Input(anyhow!(
+            "--measured `{}`: its compare run was on `{theirs}` at {their_speed} km/h (`{}`), not on `{road}` at {speed} km/h; give that run's --road and --speed, or a compare run on this road",
+            measured.display(),
+            json.display()
+        )));
+    }
+    Ok(())
+}
+
 /// Runs `kangaroo frontier`.
 pub fn run(g: &Global, a: &FrontierArgs) -> Result<(), Failure> {
     let model = resolve(g)?;
@@ -75,6 +105,9 @@ pub fn run(g: &Global, a: &FrontierArgs) -> Result<(), Failure> {
         None => None,
     };
     let road = RoadSpec::parse(&a.road).map_err(|e| anyhow!("--road `{}`: {e}", a.road))?;
+    if let Some(p) = &a.measured {
+        same_road(p, &road, a.speed)?;
+    }
     let noise = road_noise(&road, a.speed).map_err(|e| Failure::Input(e.into()))?;
     let weighting = match a.acc_weighting {
         Weighted::Flat => AccWeighting::Flat,

@@ -37,6 +37,8 @@ fn the_wk_frontier_is_of_a_w_and_takes_a_compare_run_s_measured_a_w() {
         let out = dir.join(w);
         let o = kangaroo(&[
             "frontier",
+            "--road",
+            "iso8608:class=C",
             "--points",
             "4",
             "--acc-weighting",
@@ -84,6 +86,25 @@ fn the_wk_frontier_is_of_a_w_and_takes_a_compare_run_s_measured_a_w() {
     assert_eq!(
         measured_row(flat, "body_acc_rms_mps2"),
         cell(&compare, "lqr", "body_acc_rms_mps2")
+    );
+    // Regression: a compare run of another road or speed was measured against this frontier
+    // without a word.
+    let o = kangaroo(&[
+        "frontier",
+        "--road",
+        "iso8608:class=C",
+        "--speed",
+        "90",
+        "--measured",
+        measured.to_str().unwrap(),
+        "--out",
+        dir.join("other").to_str().unwrap(),
+    ]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("at 60 km/h") && err.contains("not on"),
+        "{err}"
     );
     let o = kangaroo(&[
         "frontier",
