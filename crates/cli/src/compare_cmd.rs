@@ -95,8 +95,9 @@ pub fn run(g: &Global, a: &CompareArgs) -> Result<(), Failure> {
         None => (config.road.to_string(), String::new()),
     };
     println!(
-        "compared {} systems on `{road}` at {} km/h for {} s{seeds} in {:.2} s (ratios to {}):\n",
+        "compared {} system{} on `{road}` at {} km/h for {} s{seeds} in {:.2} s (ratios to {}):\n",
         cmp.runs.len(),
+        if cmp.runs.len() == 1 { "" } else { "s" },
         config.speed_kmh,
         config.duration_s,
         cmp.wall_time_s,
