@@ -26,6 +26,21 @@ pub fn out_file(flag: &str, file: &Path) -> Result<(), Failure> {
             file.display()
         )));
     }
+    // A device or a pipe (`/dev/stdout`) is written directly: it only has to open.
+    if let Ok(m) = std::fs::metadata(file)
+        && !m.is_file()
+    {
+        return std::fs::OpenOptions::new()
+            .write(true)
+            .open(file)
+            .map(drop)
+            .map_err(|e| {
+                Failure::Input(anyhow!(
+                    "{flag} {}: cannot write to it ({e})",
+                    file.display()
+                ))
+            });
+    }
     let parent = file
         .parent()
         .filter(|p| !p.as_os_str().is_empty())

@@ -4,13 +4,76 @@
 //! renamed over `NAME` when complete. Each writer leaves one complete file; the last rename
 //! wins. A write that fails (a full disk, an error of the caller's) removes its temporary file
 //! and leaves any earlier `NAME` as it was.
+//!
+//! A `NAME` that is a symbolic link is written through: its target is replaced. One that is
+//! not a regular file (`/dev/null`, `/dev/stdout`, a named pipe) is written directly, never
+//! replaced. A temporary file names the process that writes it (`.NAME.PID.XXXXXX.partial`),
+//! so that one left by a killed writer is removed the next time `NAME` is written.
 
 use std::fs;
 use std::io::{self, Write};
 use std::path::Path;
 
-/// A temporary file beside `path`, of a unique name that starts with `.NAME.` and ends with
-/// `suffix`, with the permissions a plain [`fs::File::create`] gives (0666 less the umask).
+/// Where a write to `path` goes: the target of a symbolic link (followed to the end), else
+/// `path`; and whether that is a file other than a regular one (a device, a pipe), which is
+/// written directly rather than replaced.
+fn destination(path: &Path) -> (std::path::PathBuf, bool) {
+    let mut p = path.to_path_buf();
+    for _ in 0..40 {
+        match fs::symlink_metadata(&p) {
+            Ok(m) if m.file_type().is_symlink() => match fs::read_link(&p) {
+                Ok(target) => {
+                    p = match p.parent() {
+                        Some(dir) if target.is_relative() => dir.join(target),
+                        _ => target,
+                    }
+                }
+                Err(_) => break,
+            },
+            Ok(m) => return (p, !m.is_file() && !m.is_dir()),
+            Err(_) => break,
+        }
+    }
+    (p, false)
+}
+
+/// Removes the temporary files beside `path` that a writer which no longer runs left behind
+/// (killed before it could remove them), as far as the system says which processes run.
+fn sweep_stale(path: &Path) {
+    let (Some(name), Some(dir)) = (path.file_name(), path.parent()) else {
+        return;
+    };
+    let dir = if dir.as_os_str().is_empty() {
+        Path::new(".")
+    } else {
+        dir
+    };
+    let prefix = format!(".{}.", name.to_string_lossy());
+    let Ok(entries) = fs::read_dir(dir) else {
+        return;
+    };
+    for e in entries.flatten() {
+        let file = e.file_name().to_string_lossy().into_owned();
+        let Some(rest) = file.strip_prefix(&prefix) else {
+            continue;
+        };
+        if !file.contains(".partial") {
+            continue;
+        }
+        let pid = rest.split('.').next().and_then(|p| p.parse::<u32>().ok());
+        if let Some(pid) = pid
+            && pid != std::process::id()
+            && Path::new("/proc/self").exists()
+            && !Path::new(&format!("/proc/{pid}")).exists()
+        {
+            let _ = fs::remove_file(e.path());
+        }
+    }
+}
+
+/// A temporary file beside `path`, of a unique name that starts with `.NAME.PID.` and ends
+/// with `suffix`, with the permissions a plain [`fs::File::create`] gives (0666 less the
+/// umask).
 fn temporary_beside(path: &Path, suffix: &str) -> io::Result<tempfile::NamedTempFile> {
     let name = path
         .file_name()
@@ -19,7 +82,8 @@ fn temporary_beside(path: &Path, suffix: &str) -> io::Result<tempfile::NamedTemp
         Some(d) if !d.as_os_str().is_empty() => d,
         _ => Path::new("."),
     };
-    let prefix = format!(".{}.", name.to_string_lossy());
+    sweep_stale(path);
+    let prefix = format!(".{}.{}.", name.to_string_lossy(), std::process::id());
     let mut b = tempfile::Builder::new();
     b.prefix(&prefix).suffix(suffix);
     #[cfg(unix)]
@@ -60,6 +124,13 @@ pub fn write_atomic(
     path: &Path,
     fill: impl FnOnce(&mut dyn Write) -> io::Result<()>,
 ) -> io::Result<()> {
+    let (path, special) = destination(path);
+    if special {
+        let mut w = io::BufWriter::new(fs::OpenOptions::new().write(true).open(&path)?);
+        fill(&mut w)?;
+        return w.flush();
+    }
+    let path = path.as_path();
     let mut tmp = temporary_beside(path, ".partial")?;
     {
         let mut w = io::BufWriter::new(tmp.as_file_mut());
@@ -78,6 +149,11 @@ pub fn write_atomic_via_path<E>(
     fill: impl FnOnce(&Path) -> Result<(), E>,
     io: impl FnOnce(io::Error) -> E,
 ) -> Result<(), E> {
+    let (path, special) = destination(path);
+    if special {
+        return fill(&path);
+    }
+    let path = path.as_path();
     let ext = path
         .extension()
         .map(|e| format!(".{}", e.to_string_lossy()))

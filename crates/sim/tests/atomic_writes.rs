@@ -4,6 +4,7 @@
 //! leaves the earlier file as it was and no temporary file behind.
 
 use kangaroo_sim::output::{write_atomic, write_atomic_via_path};
+use std::io::Write as _;
 use std::path::Path;
 
 fn temp_dir(tag: &str) -> std::path::PathBuf {
@@ -104,4 +105,68 @@ fn a_written_file_has_the_permissions_of_a_created_one() {
     write_atomic(&atomic, |f| f.write_all(b"x")).unwrap();
     let mode = |p: &Path| std::fs::metadata(p).unwrap().permissions().mode() & 0o777;
     assert_eq!(mode(&atomic), mode(&plain));
+}
+
+/// Regression: `kangaroo road --out /dev/null`, run as root, replaced `/dev/null` with a
+/// regular file, and an output that was a symbolic link was replaced by a file instead of
+/// writing its target.
+#[cfg(unix)]
+#[test]
+fn a_link_is_written_through_and_a_device_is_written_not_replaced() {
+    use std::os::unix::fs::FileTypeExt;
+    let dir = temp_dir("special");
+    let target = dir.join("target.csv");
+    std::fs::write(&target, "old\n").unwrap();
+    let link = dir.join("link.csv");
+    std::os::unix::fs::symlink("target.csv", &link).unwrap();
+    write_atomic(&link, |f| f.write_all(b"new\n")).unwrap();
+    assert!(
+        std::fs::symlink_metadata(&link)
+            .unwrap()
+            .file_type()
+            .is_symlink()
+    );
+    assert_eq!(std::fs::read_to_string(&target).unwrap(), "new\n");
+    let null = Path::new("/dev/null");
+    if std::fs::metadata(null).is_ok_and(|m| m.file_type().is_char_device()) {
+        write_atomic(null, |f| f.write_all(b"x\n")).unwrap();
+        assert!(
+            std::fs::metadata(null)
+                .unwrap()
+                .file_type()
+                .is_char_device()
+        );
+        let r: Result<(), String> = write_atomic_via_path(
+            null,
+            |p| std::fs::write(p, b"y").map_err(|e| e.to_string()),
+            |e| e.to_string(),
+        );
+        assert!(r.is_ok());
+        assert!(
+            std::fs::metadata(null)
+                .unwrap()
+                .file_type()
+                .is_char_device()
+        );
+    }
+    assert!(leftovers(&dir).is_empty(), "{:?}", leftovers(&dir));
+}
+
+/// Regression: a writer killed before it could remove its temporary file left it for good.
+/// The next write of the same file removes a temporary file of a process that no longer runs.
+#[cfg(target_os = "linux")]
+#[test]
+fn a_killed_writers_temporary_file_is_removed_by_the_next_write() {
+    let dir = temp_dir("stale");
+    let path = dir.join("runs.csv");
+    // No process has this id (above the kernel's pid_max).
+    let stale = dir.join(".runs.csv.4194999.abcdef.partial");
+    std::fs::write(&stale, "half").unwrap();
+    // A live writer's (this process's) is left alone.
+    let live = dir.join(format!(".runs.csv.{}.ghijkl.partial", std::process::id()));
+    std::fs::write(&live, "half").unwrap();
+    write_atomic(&path, |f| f.write_all(b"whole\n")).unwrap();
+    assert!(!stale.exists(), "the stale temporary file is removed");
+    assert!(live.exists(), "a running writer's is kept");
+    let _ = std::fs::remove_file(live);
 }
