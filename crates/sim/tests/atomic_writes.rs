@@ -4,7 +4,6 @@
 //! leaves the earlier file as it was and no temporary file behind.
 
 use kangaroo_sim::output::{write_atomic, write_atomic_via_path};
-use std::io::Write as _;
 use std::path::Path;
 
 fn temp_dir(tag: &str) -> std::path::PathBuf {
