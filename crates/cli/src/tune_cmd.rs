@@ -157,6 +157,16 @@ pub fn run(g: &Global, a: &TuneArgs) -> Result<(), Failure> {
             a.train_seeds
         )));
     }
+    // Training and validation seeds are different roads only on a random road.
+    let road = kangaroo_road::RoadSpec::parse(&a.road)
+        .map_err(|e| Failure::Input(anyhow!("--road `{}`: {e}", a.road)))?;
+    if road.seed().is_none() {
+        return Err(Failure::Input(anyhow!(
+            "--road `{}`: a `{}` road is not random, so its training and validation seeds would be the same road; give an iso8608 road",
+            a.road,
+            road.kind_name()
+        )));
+    }
     let scenarios = |list: &[u64]| -> Result<Vec<Scenario>, Failure> {
         list.iter()
             .map(|&seed| {
@@ -190,6 +200,8 @@ pub fn run(g: &Global, a: &TuneArgs) -> Result<(), Failure> {
     let tunings = sweep.as_ref().map_or(1, Vec::len);
     let runs = spec.runs(tunings).map_err(Failure::study)?;
     crate::out_path::out_dir("--out", &a.out)?;
+    let _lock = kangaroo_sim::output::DirLock::acquire(&a.out)
+        .map_err(|e| Failure::Input(anyhow::anyhow!("--out: {e}")))?;
     let bar = Bar::new(runs, !a.quiet);
     if let Some(sweep) = &sweep {
         return front(a, g, &spec, sweep, &bar);
@@ -198,6 +210,29 @@ pub fn run(g: &Global, a: &TuneArgs) -> Result<(), Failure> {
     use kangaroo_study::Progress;
     let tuned = tune(&spec, a.threads.count, &bar).map_err(Failure::study)?;
     bar.finish();
+    // A tuning none of whose points ran is a failed study (exit 1), and writes no tuned model.
+    let failed: Vec<&kangaroo_study::tune::Evaluation> = tuned
+        .evaluations
+        .iter()
+        .filter(|e| e.failed.is_some())
+        .collect();
+    let first = failed.first().map(|e| {
+        format!(
+            "{}: {}",
+            e.sets.join(" "),
+            e.failed.as_deref().unwrap_or("")
+        )
+    });
+    if let Some(note) = kangaroo_study::error::failures(
+        "point",
+        failed.len() as u64,
+        tuned.evaluations.len() as u64,
+        first,
+    )
+    .map_err(Failure::study)?
+    {
+        eprintln!("warning: {note}");
+    }
     let wall = started.elapsed().as_secs_f64();
     let best = tuned.best();
     let tuned_model = spec

@@ -118,3 +118,34 @@ fn a_sensitivity_study_without_a_point_that_succeeded_exits_1() {
         "{err}"
     );
 }
+
+#[test]
+fn a_tuning_none_of_whose_points_ran_exits_1_and_writes_no_model() {
+    // Regression: every evaluation failed, yet exit 0 and a tuned.toml with a 200-digit gain.
+    let out = scratch("tune");
+    let o = kangaroo(&[
+        "tune",
+        "--mode",
+        "fuzzy",
+        "--param",
+        "fuzzy.k_u.1=1e199..1e200",
+        "--objective",
+        "body_acc_rms_mps2",
+        "--train-seeds",
+        "1",
+        "--validate-seeds",
+        "2",
+        "--max-evals",
+        "3",
+        "--duration",
+        "1",
+        "--quiet",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.contains("no point succeeded"), "{err}");
+    assert!(!out.join("tuned.toml").exists());
+    let _ = std::fs::remove_dir_all(out);
+}
