@@ -44,6 +44,9 @@ struct Registry {
     live: BTreeMap<usize, Slot>,
 }
 
+/// The odd multiplier of the instance ids (the 64-bit golden-ratio constant).
+const ID_SCRAMBLE: usize = 0x9E37_79B9_7F4A_7C15_u64 as usize;
+
 static REGISTRY: Mutex<Registry> = Mutex::new(Registry {
     next: 1,
     live: BTreeMap::new(),
@@ -211,7 +214,10 @@ pub(crate) fn instantiate(
     match made {
         Ok(Ok(inst)) => {
             let mut reg = registry();
-            let id = reg.next;
+            // The n-th instance's id is n times an odd constant: distinct for every n (the
+            // product is a bijection of the integers modulo 2^64), never small, so that a
+            // small integer or a stray pointer a host passes is no live instance.
+            let id = reg.next.wrapping_mul(ID_SCRAMBLE);
             reg.next += 1;
             reg.live
                 .insert(id, Slot::Idle(Box::new(Handle { inst, log })));

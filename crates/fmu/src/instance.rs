@@ -221,7 +221,8 @@ impl Instance {
         self.expect(&[State::Step], "do a step")?;
         let sim = self.sim()?;
         let now = sim.time();
-        if (t - now).abs() > 1e-9 * now.abs().max(1.0) {
+        // `!(… <= …)`: a NaN communication point is refused too.
+        if !((t - now).abs() <= 1e-9 * now.abs().max(1.0)) {
             return err(format!(
                 "currentCommunicationPoint = {t}: the FMU is at t = {now} s; steps must follow each other"
             ));

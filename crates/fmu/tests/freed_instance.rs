@@ -163,3 +163,53 @@ fn fmi2_calls_on_a_freed_instance_are_errors() {
         fmi2::fmi2FreeInstance(c);
     }
 }
+
+#[test]
+fn a_small_integer_or_a_nan_time_is_no_call_on_a_live_instance() {
+    // Regression: ids were 1, 2, 3…, so a host passing the integer 1 reached a live instance
+    // (and its error put that instance into the failed state); a NaN communication point was
+    // taken as the current time.
+    let mut logged = 0usize;
+    let inst = instantiate3("small", &mut logged);
+    unsafe {
+        assert_eq!(
+            fmi3::fmi3EnterInitializationMode(inst, false, 0.0, 0.0, false, 0.0),
+            OK
+        );
+        assert_eq!(fmi3::fmi3ExitInitializationMode(inst), OK);
+    }
+    for small in 1usize..=64 {
+        let p = std::ptr::without_provenance_mut(small);
+        assert_eq!(unsafe { fmi3::fmi3Terminate(p) }, ERROR);
+    }
+    let (mut e, mut t, mut r, mut last) = (false, false, false, 0.0);
+    let step = |current: f64, e: &mut bool, t: &mut bool, r: &mut bool, last: &mut f64| unsafe {
+        fmi3::fmi3DoStep(inst, current, 1e-3, true, e, t, r, last)
+    };
+    assert_eq!(
+        step(0.0, &mut e, &mut t, &mut r, &mut last),
+        OK,
+        "still live and well"
+    );
+    let mut logged2 = 0usize;
+    let other = instantiate3("nan", &mut logged2);
+    unsafe {
+        fmi3::fmi3EnterInitializationMode(other, false, 0.0, 0.0, false, 0.0);
+        fmi3::fmi3ExitInitializationMode(other);
+        assert_eq!(
+            fmi3::fmi3DoStep(
+                other,
+                f64::NAN,
+                1e-3,
+                true,
+                &mut e,
+                &mut t,
+                &mut r,
+                &mut last
+            ),
+            ERROR
+        );
+        fmi3::fmi3FreeInstance(other);
+        fmi3::fmi3FreeInstance(inst);
+    }
+}
