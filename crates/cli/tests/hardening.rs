@@ -80,6 +80,11 @@ fn roads_that_would_be_nan_or_infinite_are_refused_naming_the_key() {
         ("iso8608:n_max=1e155", "n_max"),
         ("iso8608:f_min=0.5,f_max=1e300", "f_max"),
         ("sine:frequency=600", "frequency"),
+        ("sine:frequency=500", "frequency"),
+        ("iso8608:n_min=1e-300", "n_min"),
+        ("iso8608:f_min=1e-300,f_max=1e-299", "f_min"),
+        ("iso8608:gd_n0=1e300", "gd_n0"),
+        ("iso8608:method=filtered,n00=1e-300", "n00"),
     ] {
         let m = refused(&["simulate", "--road", road, "--duration", "1", "--out", out]);
         assert!(m.contains(&format!("`{key}`")), "{road}: {m}");

@@ -221,8 +221,9 @@ impl Instance {
         self.expect(&[State::Step], "do a step")?;
         let sim = self.sim()?;
         let now = sim.time();
-        // `!(… <= …)`: a NaN communication point is refused too.
-        if !((t - now).abs() <= 1e-9 * now.abs().max(1.0)) {
+        // Written so that a NaN communication point is refused too.
+        let follows = (t - now).abs() <= 1e-9 * now.abs().max(1.0);
+        if !follows {
             return err(format!(
                 "currentCommunicationPoint = {t}: the FMU is at t = {now} s; steps must follow each other"
             ));

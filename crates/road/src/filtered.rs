@@ -52,11 +52,12 @@ impl Default for FilteredParams {
 impl FilteredParams {
     /// Checks that every field is usable.
     pub fn validate(&self) -> Result<(), RoadError> {
-        if !(self.n00.is_finite() && self.n00 > 0.0) {
+        let low = crate::limits::MIN_WAVENUMBER;
+        if !(self.n00.is_finite() && self.n00 >= low) {
             return Err(RoadError::bad_value(
                 "n00",
                 self.n00,
-                "a finite number > 0",
+                &format!("a number of at least {low} (a 1 km wavelength)"),
                 "cycles/m",
             ));
         }

@@ -79,11 +79,12 @@ impl Default for HarmonicParams {
 impl HarmonicParams {
     /// Checks that every field is usable.
     pub fn validate(&self) -> Result<(), RoadError> {
-        if !(self.n_min.is_finite() && self.n_min > 0.0) {
+        let low = crate::limits::MIN_WAVENUMBER;
+        if !(self.n_min.is_finite() && self.n_min >= low) {
             return Err(RoadError::bad_value(
                 "n_min",
                 self.n_min,
-                "a finite number > 0",
+                &format!("a number of at least {low} (a 1 km wavelength)"),
                 "cycles/m",
             ));
         }
@@ -99,11 +100,12 @@ impl HarmonicParams {
         match (self.f_min, self.f_max) {
             (None, None) => {}
             (Some(lo), Some(hi)) => {
-                if !(lo.is_finite() && lo > 0.0) {
+                let low = crate::limits::MIN_FREQUENCY;
+                if !(lo.is_finite() && lo >= low) {
                     return Err(RoadError::bad_value(
                         "f_min",
                         lo,
-                        "a finite number > 0",
+                        &format!("a number of at least {low}"),
                         "Hz",
                     ));
                 }

@@ -120,11 +120,12 @@ impl RoadPsd {
 
     /// Checks that both fields are usable.
     pub fn validate(&self) -> Result<(), RoadError> {
-        if !(self.gd_n0.is_finite() && self.gd_n0 > 0.0) {
+        let top = crate::limits::MAX_GD_N0;
+        if !(self.gd_n0.is_finite() && self.gd_n0 > 0.0 && self.gd_n0 <= top) {
             return Err(RoadError::bad_value(
                 "gd_n0",
                 self.gd_n0,
-                "a finite number > 0",
+                &format!("a number in (0, {top}] (class H is 0.016384)"),
                 "m^3",
             ));
         }

@@ -15,6 +15,20 @@ pub const MAX_FREQUENCY: f64 = 1.0e4;
 /// than the tyre's contact patch resolves (ISO 8608's band ends at 2.83).
 pub const MAX_WAVENUMBER: f64 = 100.0;
 
+/// Lowest spatial frequency of a random road [cycles/m]: a 1 km wavelength (ISO 8608's band
+/// starts at 0.011); below it the spectrum's `n^-w` makes road heights beyond any road.
+pub const MIN_WAVENUMBER: f64 = 1.0e-3;
+
+/// Lowest temporal frequency of a random road's band [Hz].
+pub const MIN_FREQUENCY: f64 = 1.0e-2;
+
+/// Largest displacement PSD at n0 = 0.1 cycles/m [m³]: 60 times class H's 16384e-6.
+pub const MAX_GD_N0: f64 = 1.0;
+
+/// Smallest distance between two points of a measured profile [m]: 1 µm (a profilometer
+/// samples every few millimetres; closer points make the spline's curvature unbounded).
+pub const MIN_SPACING: f64 = 1.0e-6;
+
 /// Lowest vehicle speed [m/s]: 0.1 km/h (a road given in distance is met at the speed, so a
 /// crawl turns its spatial band into frequencies too low to integrate over any duration).
 pub const MIN_SPEED: f64 = 0.1 / 3.6;

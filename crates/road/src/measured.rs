@@ -154,6 +154,15 @@ impl MeasuredProfile {
                     ),
                 ));
             }
+            let spacing = crate::limits::MIN_SPACING;
+            if let Some(&prev) = xs.last().filter(|&&prev| x > prev && x - prev < spacing) {
+                return Err(err(
+                    line_no,
+                    format!(
+                        "distance {x} m is closer than {spacing} m to the previous point at {prev} m: merge the points, or check the header's unit (x_mm for millimetres)"
+                    ),
+                ));
+            }
             if let Some(&prev) = xs.last().filter(|&&prev| x <= prev) {
                 return Err(err(
                     line_no,

@@ -168,7 +168,8 @@ fn points_too_close_for_the_spline_name_the_line() {
     let (line, msg) = line_of(csv);
     assert!((3..=5).contains(&line), "{line}: {msg}");
     assert!(
-        msg.contains("overflows") && msg.contains("drop or merge"),
+        (msg.contains("overflows") && msg.contains("drop or merge"))
+            || (msg.contains("closer than") && msg.contains("merge the points")),
         "{msg}"
     );
     // Spaced 1 m apart, the same heights are a road.

@@ -65,12 +65,12 @@ impl Scenario {
         }
         let nyquist = 0.5 / sample_period;
         if let Some((key, f)) = self.road.highest_frequency(self.speed_mps())
-            && f > nyquist
+            && f >= nyquist
         {
             return Err(ModelError::Road {
                 spec: self.road.to_string(),
                 message: format!(
-                    "`{key}` gives the road a frequency of {} Hz at {} km/h, above {nyquist} Hz, half the controller's sample rate (control.sample_period = {sample_period} s): the controller and the record would alias it; lower `{key}` or shorten control.sample_period",
+                    "`{key}` gives the road a frequency of {} Hz at {} km/h, not below {nyquist} Hz, half the controller's sample rate (control.sample_period = {sample_period} s): the controller and the record would alias it; lower `{key}` or shorten control.sample_period",
                     kangaroo_analysis::number::in_message(f),
                     self.speed_kmh
                 ),
