@@ -149,3 +149,28 @@ fn a_tuning_none_of_whose_points_ran_exits_1_and_writes_no_model() {
     assert!(!out.join("tuned.toml").exists());
     let _ = std::fs::remove_dir_all(out);
 }
+
+#[test]
+fn a_sensitivity_study_that_computes_no_index_exits_1() {
+    // Regression: half the points failed, the rest made no whole trajectory, and the study
+    // wrote NaN indices with exit 0.
+    let (code, err) = run(
+        "no-index",
+        &[
+            "sensitivity",
+            "--param",
+            "leg.foot.damping=1e-300..1e300:log",
+            "--metric",
+            "body_acc_rms_mps2",
+            "--samples",
+            "2",
+            "--seeds",
+            "1",
+        ],
+    );
+    assert_eq!(code, Some(1), "{err}");
+    assert!(
+        err.contains("no sensitivity index could be computed"),
+        "{err}"
+    );
+}

@@ -224,7 +224,9 @@ pub fn from_study(py: Python<'_>, e: &kangaroo_study::StudyError) -> PyErr {
             None,
         ),
         E::Io { .. } => pyo3::exceptions::PyOSError::new_err(msg),
-        E::Interrupted { .. } | E::NoneSucceeded { .. } => RunError::new_err(python_text(&msg)),
+        E::Interrupted { .. } | E::NoneSucceeded { .. } | E::NoIndex { .. } => {
+            RunError::new_err(python_text(&msg))
+        }
     }
 }
 

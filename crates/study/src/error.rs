@@ -34,6 +34,19 @@ pub enum StudyError {
         /// The study's directory.
         dir: PathBuf,
     },
+    /// A sensitivity study whose points that ran make no whole Morris trajectory or Sobol'
+    /// row, so that no index could be computed.
+    #[error(
+        "no sensitivity index could be computed: {failed} of {total} points failed and the rest make no whole trajectory or row; the first failure: {first}"
+    )]
+    NoIndex {
+        /// Points that failed.
+        failed: u64,
+        /// Points of the study.
+        total: u64,
+        /// The first failure.
+        first: String,
+    },
     /// Every run (or every point) of a study failed, so its outputs summarise nothing (NaN
     /// indices, empty distributions); the files are written all the same, for the reasons.
     #[error("no {unit} succeeded: {failed} of {total} failed; the first failure: {first}")]

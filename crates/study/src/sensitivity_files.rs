@@ -223,7 +223,21 @@ pub fn run_sensitivity(
         .iter()
         .enumerate()
         .find_map(|(i, r)| r.failed.as_ref().map(|why| format!("point {i}: {why}")));
-    let failures = crate::error::failures("point", failed as u64, points.len() as u64, first)?;
+    let failures =
+        crate::error::failures("point", failed as u64, points.len() as u64, first.clone())?;
+    // Points that ran but too few to compute any index (a Morris trajectory needs both of its
+    // points, a Sobol' row all of its): the study has no answer, as if none had run.
+    let computed = |i: &Indices| match i {
+        Indices::Morris(v) => v.iter().any(|m| m.effects > 0 && m.mu_star.is_finite()),
+        Indices::Sobol(s) => s.rows > 0 && s.params.iter().any(|p| p.s1.value.is_finite()),
+    };
+    if failed > 0 && !indices.iter().any(|(_, i)| computed(i)) {
+        return Err(StudyError::NoIndex {
+            failed: failed as u64,
+            total: points.len() as u64,
+            first: first.unwrap_or_else(|| "not known".into()),
+        });
+    }
     Ok(SensitivityDone {
         points,
         results,
