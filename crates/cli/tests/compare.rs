@@ -102,6 +102,8 @@ fn seeds_run_every_system_on_every_seed_and_compare_csv_holds_their_means() {
     let f = dir.join("frontier");
     let o = kangaroo(&[
         "frontier",
+        "--road",
+        "iso8608:class=D",
         "--points",
         "3",
         "--measured",

@@ -110,11 +110,13 @@ fn a_sensitivity_study_without_a_point_that_succeeded_exits_1() {
             "{method}: {err}"
         );
     }
-    // Half the points on class H: the study stands, and says how many failed.
+    // Half the points on class H, the second point of each trajectory: no elementary effect
+    // can be formed, so the study has no index and fails, saying how many points failed.
     let (code, err) = study("some-points", "iso8608:class=C", "road.class=C,H");
-    assert_eq!(code, Some(0), "{err}");
+    assert_eq!(code, Some(1), "{err}");
     assert!(
-        err.contains("warning: 2 of 4 points failed") && err.contains("point 1: "),
+        err.contains("no sensitivity index could be computed: 2 of 4 points failed")
+            && err.contains("point 1: "),
         "{err}"
     );
 }
