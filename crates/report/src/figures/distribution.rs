@@ -145,12 +145,6 @@ pub fn write(dir: &Path) -> Result<Vec<PathBuf>, ReportError> {
     Ok(vec![svg_path, png_path])
 }
 
-/// A grid key's label: its last two parts (`tyre.stiffness`).
-fn short_key(key: &str) -> String {
-    let parts: Vec<&str> = key.split('.').collect();
-    parts[parts.len().saturating_sub(2)..].join(".")
-}
-
 /// Width of `text` in the tick font [px] (an estimate by its length if the font cannot tell).
 fn text_px(text: &str) -> u32 {
     ("sans-serif", 12)
@@ -197,7 +191,7 @@ fn figure(values: &[(String, Vec<GroupValues>)]) -> Result<Figure, ReportError> 
                     let label = point
                         .split(' ')
                         .map(|kv| match kv.split_once('=') {
-                            Some((k, v)) => format!("{}={v}", short_key(k)),
+                            Some((k, v)) => format!("{}={v}", super::sensitivity::short(k)),
                             None => kv.to_string(),
                         })
                         .collect();

@@ -62,7 +62,7 @@ pub fn write(
 }
 
 /// A parameter's label: the last two parts of its key (`tyre.stiffness`).
-fn short(key: &str) -> String {
+pub(crate) fn short(key: &str) -> String {
     let parts: Vec<&str> = key.split('.').collect();
     parts[parts.len().saturating_sub(2)..].join(".")
 }
