@@ -170,7 +170,7 @@ pub struct SimulateArgs {
     #[arg(long, default_value_t = 36.0, allow_negative_numbers = true, value_parser = crate::args::speed_kmh)]
     pub speed: f64,
     /// Simulated time [s].
-    #[arg(long, default_value_t = 5.0, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 5.0, allow_negative_numbers = true, value_parser = crate::args::seconds)]
     pub duration: f64,
     /// Seed of a random road (overrides the spec's `seed`).
     #[arg(long, allow_negative_numbers = true)]
@@ -214,6 +214,15 @@ pub fn speed_kmh(text: &str) -> Result<f64, String> {
     }
     kangaroo_sim::units::convert(text, "km/h")?
         .ok_or_else(|| format!("`{text}` is not a speed: give km/h, e.g. 60 or 60km/h or 16.7m/s"))
+}
+
+/// A `--duration`: seconds as a plain number, or with a unit (`500ms`, `10s`).
+pub fn seconds(text: &str) -> Result<f64, String> {
+    if let Ok(v) = text.trim().parse::<f64>() {
+        return Ok(v);
+    }
+    kangaroo_sim::units::convert(text, "s")?
+        .ok_or_else(|| format!("`{text}` is not a duration: give seconds, e.g. 10 or 10s or 500ms"))
 }
 
 /// The long help of `--mode`: every mode of the registry with what it is.

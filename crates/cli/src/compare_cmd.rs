@@ -25,7 +25,7 @@ pub struct CompareArgs {
     #[arg(long, default_value_t = 60.0, value_parser = crate::args::speed_kmh)]
     pub speed: f64,
     /// Simulated time [s].
-    #[arg(long, default_value_t = 10.0)]
+    #[arg(long, default_value_t = 10.0, value_parser = crate::args::seconds)]
     pub duration: f64,
     /// Seed of a random road (replaces the road's own `seed`).
     #[arg(long)]

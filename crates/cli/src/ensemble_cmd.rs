@@ -34,7 +34,7 @@ pub struct EnsembleArgs {
     #[arg(long, allow_negative_numbers = true, default_value_t = 60.0, value_parser = crate::args::speed_kmh)]
     pub speed: f64,
     /// Simulated time of each run [s].
-    #[arg(long, allow_negative_numbers = true, default_value_t = 10.0)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 10.0, value_parser = crate::args::seconds)]
     pub duration: f64,
     #[command(flatten)]
     pub threads: crate::args::Threads,

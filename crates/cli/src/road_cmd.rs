@@ -20,7 +20,7 @@ pub struct RoadArgs {
     #[arg(long, allow_negative_numbers = true, default_value_t = 36.0, value_parser = crate::args::speed_kmh)]
     pub speed: f64,
     /// Length of the profile in time [s].
-    #[arg(long, allow_negative_numbers = true, default_value_t = 20.0)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 20.0, value_parser = crate::args::seconds)]
     pub duration: f64,
     /// Sample interval [s].
     #[arg(long, allow_negative_numbers = true, default_value_t = 1e-3)]

@@ -135,3 +135,30 @@ fn values_take_the_unit_a_user_types() {
     };
     assert_eq!(road("60km/h", "a.csv"), road("60", "b.csv"));
 }
+
+#[test]
+fn a_duration_takes_a_unit_too() {
+    let dir = scratch("duration");
+    let run = |d: &str| {
+        let o = kangaroo(&[
+            "simulate",
+            "--road",
+            "bump",
+            "--duration",
+            d,
+            "--out",
+            dir.to_str().unwrap(),
+        ]);
+        (
+            o.status.code(),
+            String::from_utf8_lossy(&o.stdout).into_owned(),
+            stderr(&o),
+        )
+    };
+    let (code, out, err) = run("500ms");
+    assert_eq!(code, Some(0), "{err}");
+    assert!(out.contains("simulated 0.5 s"), "{out}");
+    let (code, _, err) = run("5kg");
+    assert_eq!(code, Some(2));
+    assert!(err.contains("unit of mass, not of time"), "{err}");
+}

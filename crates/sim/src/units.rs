@@ -102,7 +102,7 @@ pub fn convert(text: &str, target: &str) -> Result<Option<f64>, String> {
     };
     if quantity != want {
         return Err(format!(
-            "`{given}` is a unit of {quantity}, the key's [{target}] one of {want}"
+            "`{given}` is a unit of {quantity}, not of {want} [{target}]"
         ));
     }
     // Rounded as result numbers are (12 digits), so that 16.67m/s reads 60.012 km/h.
