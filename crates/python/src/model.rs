@@ -62,8 +62,9 @@ impl Model {
     /// changes.
     #[staticmethod]
     fn from_file(py: Python<'_>, path: std::path::PathBuf) -> PyResult<Self> {
+        // The same OSError subclass (FileNotFoundError, PermissionError…), naming the file.
         let text = kangaroo_sim::input_file::read_text(&path).map_err(|e| {
-            pyo3::exceptions::PyOSError::new_err(format!("reading {}: {e}", path.display()))
+            std::io::Error::new(e.kind(), format!("reading {}: {e}", path.display()))
         })?;
         Self::resolve(py, Some((path.display().to_string(), text)), Vec::new())
     }
