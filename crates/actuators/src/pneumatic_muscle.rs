@@ -123,9 +123,30 @@ impl PneumaticMuscle {
         &self.pneumatics
     }
 
-    /// Chamber volume [m³] at `length` \[m\]: braid plus dead volume.
+    /// Chamber volume [m³] at `length` \[m\]: braid plus dead volume. The braid's volume is
+    /// taken at the length clamped to the working stroke ([`PneumaticMuscle::working_length`]).
     pub fn chamber_volume(&self, length: f64) -> f64 {
-        volume(&self.params, length) + self.pneumatics.dead_volume
+        volume(&self.params, self.working_length(length, 0.0).0) + self.pneumatics.dead_volume
+    }
+
+    /// `length` \[m\] and its `rate` [m/s] clamped to the muscle's working stroke
+    /// (`min_contraction` … `max_contraction`), the rate 0 outside it. The force law is clamped
+    /// there too ([`crate::Pam::contraction`]); the braid's volume formula would go on to a
+    /// volume of 0 at a stretch of 1/cos θ0 (a contraction of −7.9 % for the DMSP-20), which
+    /// a braid cannot reach.
+    pub fn working_length(&self, length: f64, rate: f64) -> (f64, f64) {
+        let (l0, m) = (self.params.nominal_length, &self.params.muscle);
+        let (shortest, longest) = (
+            l0 * (1.0 - m.max_contraction),
+            l0 * (1.0 - m.min_contraction),
+        );
+        if length < shortest {
+            (shortest, 0.0)
+        } else if length > longest {
+            (longest, 0.0)
+        } else {
+            (length, rate)
+        }
     }
 
     /// The fastest rate of the muscle's pneumatics at `length` \[m\] and a supply at the
@@ -173,7 +194,8 @@ impl PneumaticMuscle {
     }
 
     /// The right-hand side at `state`, with the spool driven by `drive`, the muscle at `length`
-    /// \[m\] changing at `length_rate` [m/s] and the supply at absolute pressure `supply` \[Pa\].
+    /// \[m\] changing at `length_rate` [m/s] (both clamped to the working stroke,
+    /// [`PneumaticMuscle::working_length`]) and the supply at absolute pressure `supply` \[Pa\].
     pub fn derivative(
         &self,
         state: &AirState,
@@ -193,7 +215,8 @@ impl PneumaticMuscle {
             }
         };
         let flows = self.flows(state.spool, state.pressure, supply);
-        let v = self.chamber_volume(length);
+        let (length, length_rate) = self.working_length(length, length_rate);
+        let v = volume(&self.params, length) + self.pneumatics.dead_volume;
         let dv = volume_rate(&self.params, length, length_rate);
         AirStep {
             rate: AirRate {

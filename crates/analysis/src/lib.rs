@@ -29,6 +29,7 @@ mod psd;
 mod stats;
 
 pub use input_file::{MAX_INPUT_BYTES, read_text};
+pub use metrics::compressed_air::{ABSENT_WITHOUT_VALVES, AirPricing, ValveSample};
 pub use metrics::error::{MAX_SAMPLE_PERIOD, MetricsError};
 pub use metrics::iso2631::comfort_band;
 pub use metrics::weighting::{Weighting, WeightingFilter};

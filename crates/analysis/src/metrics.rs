@@ -5,11 +5,16 @@
 //!
 //! One file per family: ISO 2631-1 comfort ([`iso2631`], on the weightings of [`weighting`]),
 //! unweighted body motion ([`body_motion`]), road holding ([`road_holding`]), working space
-//! ([`working_space`]) and energy ([`energy`]).
+//! ([`working_space`]), energy ([`energy`]) and compressed air ([`compressed_air`]).
 //!
 //! ```
 //! use kangaroo_analysis::{MetricsAccumulator, MetricsSetup, Sample};
-//! let setup = MetricsSetup { sample_period_s: 1e-3, static_tyre_load_n: 5000.0, stops: vec![] };
+//! let setup = MetricsSetup {
+//!     sample_period_s: 1e-3,
+//!     static_tyre_load_n: 5000.0,
+//!     stops: vec![],
+//!     air: Default::default(),
+//! };
 //! let mut m = MetricsAccumulator::new(&setup).unwrap();
 //! for _ in 0..1000 {
 //!     m.push(&Sample { tyre_force_n: 5000.0, ..Sample::default() }, []);
@@ -20,6 +25,7 @@
 //! ```
 
 mod body_motion;
+pub(crate) mod compressed_air;
 mod energy;
 pub(crate) mod error;
 pub(crate) mod iso2631;
@@ -27,6 +33,7 @@ mod road_holding;
 pub(crate) mod weighting;
 mod working_space;
 
+use crate::metrics::compressed_air::{AirPricing, CompressedAir, ValveSample};
 use crate::metrics::error::MetricsError;
 use serde::ser::{Serialize, SerializeMap, Serializer};
 
@@ -39,6 +46,8 @@ pub struct MetricsSetup {
     pub static_tyre_load_n: f64,
     /// Names of the bump stops (joints), in the order of the contact flags pushed.
     pub stops: Vec<String>,
+    /// What the compressed air costs.
+    pub air: AirPricing,
 }
 
 /// One instant of a run.
@@ -58,6 +67,10 @@ pub struct Sample {
     pub muscle_power_w: f64,
     /// Free-air content of the muscles, `Σ p_abs V / p_atm` [l] (0 without muscles).
     pub air_content_l: f64,
+    /// The same per muscle (foot, calf, thigh) [l].
+    pub muscle_air_content_l: [f64; 3],
+    /// What valve-fed muscles measure (`None` with an ideal or lagged pressure).
+    pub valve: Option<ValveSample>,
 }
 
 /// All accumulators of one run.
@@ -68,6 +81,7 @@ pub struct MetricsAccumulator {
     road: road_holding::RoadHolding,
     space: working_space::WorkingSpace,
     energy: energy::Energy,
+    air: CompressedAir,
     first: bool,
 }
 
@@ -81,6 +95,7 @@ impl MetricsAccumulator {
             road: road_holding::RoadHolding::new(setup.static_tyre_load_n, dt),
             space: working_space::WorkingSpace::new(&setup.stops, dt),
             energy: energy::Energy::new(dt),
+            air: CompressedAir::new(setup.air, dt),
             first: true,
         })
     }
@@ -95,6 +110,7 @@ impl MetricsAccumulator {
         self.space.push(s.deflection_m, touching, first);
         self.energy
             .push(s.damper_power_w, s.muscle_power_w, s.air_content_l);
+        self.air.push(s.muscle_air_content_l, s.valve.as_ref());
         self.first = false;
     }
 
@@ -106,6 +122,7 @@ impl MetricsAccumulator {
         self.road.write(&mut values);
         self.space.write(&mut values);
         self.energy.write(&mut values);
+        self.air.write(&mut values);
         Metrics {
             values,
             comfort_band: iso2631::comfort_band(wk),
@@ -115,7 +132,7 @@ impl MetricsAccumulator {
 
 /// The metrics of a run: numbers by name (with their unit in the name, as in `summary.json`),
 /// in a fixed order, and the ISO 2631-1 Annex C comfort band of `body_acc_wk_rms_mps2`.
-#[derive(Debug, Clone, Default, PartialEq)]
+#[derive(Debug, Clone, Default)]
 pub struct Metrics {
     /// `(name, value)` in column order; bump-stop times as `stop_contact_s.<joint>`.
     pub values: Vec<(String, f64)>,
@@ -123,10 +140,30 @@ pub struct Metrics {
     pub comfort_band: String,
 }
 
+/// Equal names and values, an absent value (NaN) equal to an absent one.
+impl PartialEq for Metrics {
+    fn eq(&self, other: &Self) -> bool {
+        self.comfort_band == other.comfort_band
+            && self.values.len() == other.values.len()
+            && self
+                .values
+                .iter()
+                .zip(&other.values)
+                .all(|((n, a), (m, b))| n == m && (a == b || (a.is_nan() && b.is_nan())))
+    }
+}
+
 impl Metrics {
     /// The value of the metric `name`.
     pub fn get(&self, name: &str) -> Option<f64> {
         self.values.iter().find(|(n, _)| n == name).map(|(_, v)| *v)
+    }
+
+    /// Whether the metric `name` may be absent, a NaN written as `null` in JSON and as an empty
+    /// CSV cell: the valve and reservoir metrics without valve-fed muscles, the energy per km
+    /// at no speed.
+    pub fn may_be_absent(name: &str) -> bool {
+        compressed_air::ABSENT_WITHOUT_VALVES.contains(&name) || name == "energy_per_km_wh"
     }
 
     /// The column names, in order: the numbers, then `comfort_band`.
@@ -142,6 +179,7 @@ impl Metrics {
             sample_period_s: 1e-3,
             static_tyre_load_n: 1.0,
             stops: stops.to_vec(),
+            air: AirPricing::default(),
         };
         MetricsAccumulator::new(&setup)
             .map(|m| m.finish().names().iter().map(|s| s.to_string()).collect())
@@ -155,7 +193,7 @@ impl Metrics {
         let mut s = String::new();
         for n in names {
             s.push(',');
-            if let Some(v) = self.get(n) {
+            if let Some(v) = self.get(n).filter(|v| !v.is_nan()) {
                 s.push_str(&crate::number::number(v));
             }
         }
@@ -165,12 +203,18 @@ impl Metrics {
     }
 
     /// The cells of a CSV row in [`Metrics::names`] order: numbers as
-    /// [`crate::number::number`] writes them, then the comfort band.
+    /// [`crate::number::number`] writes them (empty where absent), then the comfort band.
     pub fn cells(&self) -> Vec<String> {
         let mut c: Vec<String> = self
             .values
             .iter()
-            .map(|(_, v)| crate::number::number(*v))
+            .map(|(_, v)| {
+                if v.is_nan() {
+                    String::new()
+                } else {
+                    crate::number::number(*v)
+                }
+            })
             .collect();
         c.push(self.comfort_band.clone());
         c

@@ -9,6 +9,7 @@ fn setup() -> MetricsSetup {
         sample_period_s: 1e-3,
         static_tyre_load_n: 5000.0,
         stops: vec!["theta1".into(), "theta2".into()],
+        air: Default::default(),
     }
 }
 

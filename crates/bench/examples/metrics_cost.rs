@@ -32,6 +32,7 @@ fn main() {
             sample_period_s: model.control.sample_period,
             static_tyre_load_n: out.equilibrium.preloads.tyre,
             stops: vec!["theta1".into(), "theta2".into(), "theta3".into()],
+            air: Default::default(),
         };
         // Repeated so that the time is well above the clock's resolution.
         let reps = 20;
@@ -48,6 +49,7 @@ fn main() {
                     damper_power_w: acc[i] * d[i],
                     muscle_power_w: z[i],
                     air_content_l: tyre[i] * 1e-4,
+                    ..Sample::default()
                 };
                 m.push(&s, [false, d[i] > 0.03, false]);
             }

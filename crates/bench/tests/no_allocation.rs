@@ -108,6 +108,7 @@ fn metrics_accumulate_without_allocating() {
         sample_period_s: 1e-3,
         static_tyre_load_n: 5000.0,
         stops: vec!["theta1".into(), "theta2".into(), "theta3".into()],
+        air: Default::default(),
     };
     let mut m = MetricsAccumulator::new(&setup).expect("metrics build");
     let before = allocations();

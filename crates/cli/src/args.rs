@@ -59,11 +59,11 @@ pub enum Command {
     Sensitivity(crate::sensitivity_cmd::SensitivityCmdArgs),
     /// One muscle alone: its force over pressures and contractions, or a pressure step through its valve (CSV on standard output).
     ///
-    /// Besides the model's `pam.*` keys, `--set` takes the keys of the valve-fed muscle here:
-    /// `pam.force_law` (`paper`, Eq. 9, or `catalogue`, the fit to Festo's DMSP-20 curves),
-    /// `pam.polytropic_index`, `pam.dead_volume` [m³], `pam.valve.sonic_conductance`
-    /// [m³/(s·Pa)], `pam.valve.critical_ratio`, `pam.valve.subsonic_index`,
-    /// `pam.valve.bandwidth_hz`, `pam.valve.dead_band`, `pam.valve.loop_kp`, `pam.valve.loop_ki`
-    /// and `pam.supply.pressure` [Pa]. The leg's runs do not take them yet.
+    /// The muscle is the model's: `pam.force_law` (`paper`, Eq. 9, or `catalogue`, the fit to
+    /// Festo's DMSP-20 curves), `pam.polytropic_index`, `pam.dead_volume` [m³],
+    /// `pam.valve.sonic_conductance` [m³/(s·Pa)], `pam.valve.critical_ratio`,
+    /// `pam.valve.subsonic_index`, `pam.valve.bandwidth_hz`, `pam.valve.dead_band`,
+    /// `pam.valve.loop_kp`, `pam.valve.loop_ki` and `pam.supply.pressure` [Pa], whatever
+    /// `pam.dynamics` says (`kangaroo model --resolved` lists them).
     Pam(crate::pam_cmd::PamArgs),
 }

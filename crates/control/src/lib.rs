@@ -94,6 +94,12 @@ pub struct Sensors {
     /// cell in series with the muscle reads, the force the muscle actually applies; 0 without
     /// muscles.
     pub muscle_tension: [f64; 3],
+    /// Each muscle's actual gauge pressure [Pa]: the commanded one with an ideal valve, the
+    /// lagged one, or the chamber's with valve-fed muscles; 0 without muscles.
+    pub pam_pressure: [f64; 3],
+    /// The supply's gauge pressure [Pa]: the reservoir's with valve-fed muscles, its set
+    /// pressure otherwise; 0 without muscles.
+    pub supply_pressure: f64,
     /// The plant's full state, for controllers that assume ideal measurement of it (`lqr`).
     pub state: PlantState,
 }

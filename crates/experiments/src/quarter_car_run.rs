@@ -73,6 +73,7 @@ pub fn quarter_car_run_from(
             .as_ref()
             .map_or(0.0, |t| t.stiffness * t.static_deflection),
         stops: Vec::new(),
+        air: Default::default(),
     };
     let mut metrics = MetricsAccumulator::new(&setup).map_err(|e| fail(0.0, e.to_string()))?;
     let sample = |y: &[f64], dy: &[f64], plant: &Plant<'_>| Sample {
@@ -83,6 +84,7 @@ pub fn quarter_car_run_from(
         damper_power_w: plant.ws.lines.iter().map(|l| l.damper * l.rate).sum(),
         muscle_power_w: 0.0,
         air_content_l: 0.0,
+        ..Sample::default()
     };
     let record = |t: f64, y: &[f64], dy: &[f64], plant: &Plant<'_>, tr: &mut Trace| {
         let road = plant.road;

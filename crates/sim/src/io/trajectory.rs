@@ -51,6 +51,7 @@ pub const COLUMNS: &[&str] = &[
     "foot_pam_contraction_pct",
     "calf_pam_contraction_pct",
     "thigh_pam_contraction_pct",
+    "supply_pressure_bar",
 ];
 
 /// Index of a column by name.

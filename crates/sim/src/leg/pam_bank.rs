@@ -9,12 +9,17 @@
 //! pressure and the current length and rate, so a muscle's own stiffness and friction act
 //! continuously.
 //!
+//! With valve-fed muscles (`pam.dynamics = "valve"`, [`ValveBank`]) the commanded pressure is
+//! instead the set-point of each muscle's pressure loop, and the actual pressure is a state of
+//! its chamber.
+//!
 //! In the `bias` realisation every muscle pulls with its bias tension `F_bias(l_s)` at the static
 //! length `l_s`. Fitting the muscles takes that tension off the spring preloads of their lines, so
 //! the Table 4 posture stays the static equilibrium.
 
 use crate::error::ModelError;
-use crate::model::pam_settings::{PAM_LINES, PamSettings};
+use crate::leg::valve_bank::ValveBank;
+use crate::model::pam_settings::{PAM_LINES, PamDynamics, PamSettings};
 use kangaroo_actuators::{Pam, PressureLag, Realisation};
 use kangaroo_mechanics::{System, Workspace};
 
@@ -26,8 +31,11 @@ pub const PAMS: usize = 3;
 pub struct PamBank {
     /// The muscles, by actuator index (0 foot, 1 calf, 2 thigh).
     pub pams: [Pam; PAMS],
-    /// Valve lag from commanded to actual pressure.
+    /// Valve lag from commanded to actual pressure (without [`PamBank::valves`]; with them,
+    /// the lag a linearisation keeps in their place).
     pub lag: PressureLag,
+    /// The valve-fed pneumatics, under `pam.dynamics = "valve"`.
+    pub valves: Option<ValveBank>,
     /// Index in `System::lines` of the line each muscle acts on.
     pub lines: [usize; PAMS],
     /// Line lengths at the static posture [m].
@@ -85,14 +93,31 @@ impl PamBank {
             static_force[i] = pams[i].force(lengths[i], 0.0, r.pressure);
             system.lines[lines[i]].preload -= static_force[i];
         }
+        let valves = match settings.dynamics {
+            PamDynamics::Valve => Some(
+                ValveBank::new(&pams, settings.pneumatics())
+                    .map_err(|e| settings.key_error(e, None))?,
+            ),
+            PamDynamics::Ideal | PamDynamics::Lag => None,
+        };
         Ok(Self {
             pams,
             lag: settings.lag(),
+            valves,
             lines,
             static_length: lengths,
             static_force,
             pressure_cmd,
         })
+    }
+
+    /// The same muscles with the first-order lag [`PamBank::lag`] in place of their valves:
+    /// what a linearisation takes.
+    pub fn without_valves(&self) -> Self {
+        Self {
+            valves: None,
+            ..self.clone()
+        }
     }
 
     /// The commands [min, max] each muscle can deliver at rest at its static length [N].

@@ -1,14 +1,19 @@
 //! The plant: a mechanical system driven by a road and by its actuators, as a first-order ODE
 //! with the energy-balance integrals appended to its state.
 //!
-//! State layout: `[q_u (n), q̇_u (n), E_dissipated, W_road, W_actuator, p (3, only with PAMs
-//! and a pressure lag τ > 0)]`.
+//! State layout: `[q_u (n), q̇_u (n), E_dissipated, W_road, W_actuator, pressure states]`, the
+//! pressure states being none (no muscles, or instant pressures), the three lagged pressures
+//! `p` (a lag τ > 0) or the [`AIR_STATES`] of valve-fed muscles ([`ValveBank`]).
 //!
 //! Without muscles the actuator tensions are the held commands (zero in passive mode). With
-//! muscles ([`PamBank`]) they are Eq. 9 at the current line length and rate and the actual
-//! pressure: the held commanded pressure (τ = 0) or the lag state `ṗ = (p_cmd − p)/τ`.
+//! muscles ([`PamBank`]) they are the force law at the current line length and rate and the
+//! actual pressure: the held commanded pressure (τ = 0), the lag state `ṗ = (p_cmd − p)/τ`, or
+//! the chamber pressure of a muscle whose pressure loop has the commanded pressure as its
+//! set-point. The chambers' rates depend on the line rates, so they are taken after the
+//! mechanics' evaluation.
 
 use crate::leg::pam_bank::{PAMS, PamBank};
+use crate::leg::valve_bank::{AIR_STATES, ValveBank, ValveReport};
 use crate::solver::integrator::OdeSystem;
 use kangaroo_mechanics::{External, LineActuators, MechError, System, Workspace};
 use kangaroo_road::Road;
@@ -30,6 +35,8 @@ pub struct Plant<'a> {
     pub pams: Option<PamBank>,
     /// Actual gauge pressures of the last evaluation [Pa] (0 without muscles).
     pub pressure: [f64; PAMS],
+    /// What the valves did at the last evaluation (valve-fed muscles only).
+    pub valve_report: Option<ValveReport>,
     dof: usize,
 }
 
@@ -43,6 +50,7 @@ impl<'a> Plant<'a> {
             commands: [0.0; 3],
             pams: None,
             pressure: [0.0; PAMS],
+            valve_report: None,
             dof: system.dof(),
         }
     }
@@ -65,6 +73,7 @@ impl<'a> Plant<'a> {
             commands: self.commands,
             pams: self.pams,
             pressure: self.pressure,
+            valve_report: self.valve_report,
         }
     }
 
@@ -78,6 +87,7 @@ impl<'a> Plant<'a> {
             commands: parts.commands,
             pams: parts.pams,
             pressure: parts.pressure,
+            valve_report: parts.valve_report,
             dof: system.dof(),
         }
     }
@@ -89,21 +99,21 @@ impl<'a> Plant<'a> {
 
     /// Index of the first pressure state, if the pressures are states.
     pub fn pressure_states(&self) -> Option<usize> {
-        self.pams
-            .as_ref()
-            .filter(|b| !b.lag.is_instant())
-            .map(|_| 2 * self.dof + ENERGY_STATES)
+        (self.pressure_state_count() > 0).then_some(2 * self.dof + ENERGY_STATES)
+    }
+
+    /// Number of pressure states: 0, [`PAMS`] lagged pressures or [`AIR_STATES`].
+    pub fn pressure_state_count(&self) -> usize {
+        match &self.pams {
+            Some(b) if b.valves.is_some() => AIR_STATES,
+            Some(b) if !b.lag.is_instant() => PAMS,
+            _ => 0,
+        }
     }
 
     /// State dimension.
     pub fn dim(&self) -> usize {
-        2 * self.dof
-            + ENERGY_STATES
-            + if self.pressure_states().is_some() {
-                PAMS
-            } else {
-                0
-            }
+        2 * self.dof + ENERGY_STATES + self.pressure_state_count()
     }
 
     /// The initial state: reference posture, at rest, no energy exchanged, the muscles at their
@@ -112,7 +122,10 @@ impl<'a> Plant<'a> {
         let mut y = self.system.reference_state();
         y.resize(self.dim(), 0.0);
         if let (Some(k), Some(b)) = (self.pressure_states(), &self.pams) {
-            y[k..k + PAMS].copy_from_slice(&b.pressure_cmd);
+            match &b.valves {
+                Some(v) => y[k..k + AIR_STATES].copy_from_slice(&v.initial(&b.pressure_cmd)),
+                None => y[k..k + PAMS].copy_from_slice(&b.pressure_cmd),
+            }
         }
         y
     }
@@ -126,30 +139,73 @@ impl<'a> Plant<'a> {
     pub(crate) fn mechanics_input(&self) -> [u64; 3] {
         match &self.pams {
             None => self.commands.map(f64::to_bits),
-            Some(b) if b.lag.is_instant() => b.pressure_cmd.map(f64::to_bits),
+            Some(b) if b.valves.is_none() && b.lag.is_instant() => b.pressure_cmd.map(f64::to_bits),
             Some(_) => [0; 3],
         }
     }
 
-    /// The pressure part of the right-hand side: the lag rates into `dy` (and the lagged
-    /// pressures as the muscles' actual ones), or the commanded pressures with instant valves.
+    /// The pressure part of the right-hand side before the mechanics' evaluation: the actual
+    /// pressures (commanded, lagged or the chambers'), and the lag rates into `dy`.
     pub(crate) fn pressures(&mut self, y: &[f64], dy: &mut [f64]) {
         if let Some(k) = self.pressure_states() {
-            let lagged = std::array::from_fn(|i| y[k + i]);
-            dy[k..k + PAMS].copy_from_slice(&self.lagged_pressures(&lagged));
+            let count = self.pressure_state_count();
+            self.state_pressures(&y[k..k + count], &mut dy[k..k + count]);
         } else if let Some(bank) = &self.pams {
             self.pressure = bank.pressure_cmd;
         }
     }
 
-    /// Takes the pressure states `p` as the muscles' actual pressures and returns their lag
-    /// derivatives `ṗ = (p_cmd − p)/τ` (zeros without muscles).
-    pub(crate) fn lagged_pressures(&mut self, p: &[f64; PAMS]) -> [f64; PAMS] {
+    /// Takes the pressure states `p` (lagged pressures or air states) as the muscles' actual
+    /// pressures and writes the lag derivatives `ṗ = (p_cmd − p)/τ` into `dp` (the air states'
+    /// rates come after the evaluation: [`Plant::air_rates`]).
+    pub(crate) fn state_pressures(&mut self, p: &[f64], dp: &mut [f64]) {
         let Some(bank) = &self.pams else {
-            return [0.0; PAMS];
+            return;
         };
-        self.pressure = *p;
-        std::array::from_fn(|i| bank.lag.derivative(p[i], bank.pressure_cmd[i]))
+        if bank.valves.is_some() {
+            self.pressure = ValveBank::gauges(p);
+            return;
+        }
+        self.pressure = std::array::from_fn(|i| p[i]);
+        for i in 0..PAMS {
+            dp[i] = bank.lag.derivative(p[i], bank.pressure_cmd[i]);
+        }
+    }
+
+    /// The rates of valve-fed muscles' air states after the evaluation in `ws` (nothing
+    /// without them).
+    pub(crate) fn air_rates(&mut self, y: &[f64], dy: &mut [f64]) {
+        let Some(k) = self.pressure_states() else {
+            return;
+        };
+        let Some(bank) = &self.pams else {
+            return;
+        };
+        let lengths = bank.lines.map(|l| self.ws.lines[l].length);
+        let rates = bank.lines.map(|l| self.ws.lines[l].rate);
+        self.air_rates_at(&y[k..], &lengths, &rates, &mut dy[k..]);
+    }
+
+    /// The rates of the air states `air` into `dair` with the muscles at `lengths` [m]
+    /// changing at `rates` [m/s] (nothing without valve-fed muscles).
+    pub(crate) fn air_rates_at(
+        &mut self,
+        air: &[f64],
+        lengths: &[f64; PAMS],
+        rates: &[f64; PAMS],
+        dair: &mut [f64],
+    ) {
+        if let Some(bank) = &self.pams
+            && let Some(valves) = &bank.valves
+        {
+            self.valve_report = Some(valves.rates(air, &bank.pressure_cmd, lengths, rates, dair));
+        }
+    }
+
+    /// Whether the pressure states are valve-fed muscles' air states (whose rates
+    /// [`Plant::air_rates`] takes after the evaluation).
+    pub(crate) fn has_valves(&self) -> bool {
+        self.pams.as_ref().is_some_and(|b| b.valves.is_some())
     }
 
     /// Tension of actuator `index` on a line of `length` [m] lengthening at `rate` [m/s]:
@@ -172,6 +228,7 @@ pub struct PlantParts {
     commands: [f64; 3],
     pams: Option<PamBank>,
     pressure: [f64; PAMS],
+    valve_report: Option<ValveReport>,
 }
 
 impl PlantParts {
@@ -230,6 +287,7 @@ impl OdeSystem for Plant<'_> {
         dy[2 * n] = p.dissipation;
         dy[2 * n + 1] = p.road;
         dy[2 * n + 2] = p.actuator;
+        self.air_rates(y, dy);
         Ok(())
     }
 }

@@ -115,12 +115,14 @@ const STEP: [f64; 6] = [1e-6, 1e-5, 1e-4, 1.0, 1e-6, 1e-5];
 impl LinearPlant {
     /// The leg of `model`, with its muscles (`muscles`, the plant every active mode commands)
     /// or without (the passive leg), linearised at rest with the muscles' friction left out.
+    /// Valve-fed muscles (`pam.dynamics = "valve"`) are linearised with the first-order lag of
+    /// `pam.pressure_time_constant` in place of their valves ([`PamBank::without_valves`]).
     pub fn of_model(model: &Model, muscles: bool) -> Result<Self, ModelError> {
         let mut model = model.clone();
         model.pam.muscle.friction = 0.0;
         let (mut leg, _) = build_leg(&model)?;
         let bank = if muscles {
-            Some(PamBank::fit(&model.pam, &mut leg.system)?)
+            Some(PamBank::fit(&model.pam, &mut leg.system)?.without_valves())
         } else {
             None
         };

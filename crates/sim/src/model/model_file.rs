@@ -160,15 +160,17 @@ fn read_model_text(name: &str, text: &str) -> Result<Value, ModelError> {
         message,
     };
     if name.ends_with(".json") || text.trim_start().starts_with('{') {
-        let mut v: Value = serde_json::from_str(text).map_err(|e| err(format!("JSON: {e}")))?;
-        // A whole `summary.json`: its `model` block is the model it ran.
-        if let Value::Table(t) = &mut v
-            && t.contains_key("provenance")
-            && let Some(model) = t.remove("model")
-        {
-            v = model;
-        }
-        Ok(v)
+        let json: serde_json::Value =
+            serde_json::from_str(text).map_err(|e| err(format!("JSON: {e}")))?;
+        // A whole `summary.json`: its `model` block is the model it ran (its metrics may hold
+        // `null`, which TOML has no value for).
+        let json = match json {
+            serde_json::Value::Object(mut t) if t.contains_key("provenance") => {
+                t.remove("model").unwrap_or(serde_json::Value::Object(t))
+            }
+            other => other,
+        };
+        serde_json::from_value(json).map_err(|e| err(format!("JSON: {e}")))
     } else {
         toml::from_str(text).map_err(|e| err(e.to_string()))
     }

@@ -4,7 +4,8 @@
 
 use crate::error::ModelError;
 use kangaroo_actuators::{
-    ActuatorError, MuscleParams, Pam, PamParams, PressureLag, RealisationMode,
+    ActuatorError, ForceLawKind, MuscleParams, Pam, PamParams, PneumaticParams, PressureLag,
+    RealisationMode, SupplyParams, ValveParams,
 };
 use serde::{Deserialize, Serialize};
 
@@ -20,6 +21,33 @@ pub enum RealisationKind {
     Bias,
     /// The command is the tension itself; negative commands give 0 bar.
     PullOnly,
+}
+
+/// How the muscles' pressures follow the pressures their commands are realised as
+/// (`pam.dynamics`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PamDynamics {
+    /// Instant: the pressure is the commanded one, as in the paper.
+    Ideal,
+    /// A first-order lag of `pam.pressure_time_constant` (the default); a time constant of 0
+    /// is `ideal`.
+    Lag,
+    /// Each muscle a chamber on its own 5/3 proportional valve, its pressure loop driving the
+    /// spool to the commanded pressure as a set-point, all fed from one reservoir
+    /// ([`kangaroo_actuators::PneumaticMuscle`], `pam.valve.*`, `pam.supply.*`).
+    Valve,
+}
+
+impl PamDynamics {
+    /// The level's name as a model file spells it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Ideal => "ideal",
+            Self::Lag => "lag",
+            Self::Valve => "valve",
+        }
+    }
 }
 
 /// What differs between the three muscles.
@@ -42,6 +70,19 @@ pub struct PamSettings {
     /// [`PressureLag`] estimate for a DMSP-20 on a proportional valve); 0 is the paper's ideal,
     /// instant pressure.
     pub pressure_time_constant: f64,
+    /// How the pressures follow their commands (default `lag`).
+    pub dynamics: PamDynamics,
+    /// The muscles' static force law (default `paper`, Eq. 9).
+    pub force_law: ForceLawKind,
+    /// Polytropic index n of the chamber air under `valve` [-].
+    pub polytropic_index: f64,
+    /// Dead volume of each muscle's fittings and tube under `valve` [m³].
+    pub dead_volume: f64,
+    /// Each muscle's valve under `valve` (`[pam.valve]`).
+    pub valve: ValveParams,
+    /// The reservoir and compressor (`[pam.supply]`): under `valve` the muscles draw from it;
+    /// under every level its pressure and efficiency price the air the muscles use.
+    pub supply: SupplyParams,
     /// DMSP-20 parameters shared by the three muscles (`[pam.muscle]`).
     pub muscle: MuscleParams,
     /// The foot (gastrocnemius) muscle.
@@ -57,10 +98,17 @@ impl Default for PamSettings {
         let line = |p: PamParams| PamLineParams {
             nominal_length: p.nominal_length,
         };
+        let air = PneumaticParams::default();
         Self {
             realisation: RealisationKind::Bias,
             bias_pressure: 3.0e5,
             pressure_time_constant: PressureLag::default().time_constant,
+            dynamics: PamDynamics::Lag,
+            force_law: ForceLawKind::Paper,
+            polytropic_index: air.polytropic_index,
+            dead_volume: air.dead_volume,
+            valve: air.valve,
+            supply: air.supply,
             muscle: MuscleParams::default(),
             foot: line(PamParams::foot()),
             calf: line(PamParams::calf()),
@@ -88,29 +136,59 @@ impl PamSettings {
         }
     }
 
-    /// The valve lag.
+    /// The valve lag: `pam.pressure_time_constant` under `lag`, instant under `ideal`. Under
+    /// `valve` it is the lag the linearisation of `lqr` and the frontier keeps in place of the
+    /// valve.
     pub fn lag(&self) -> PressureLag {
-        PressureLag {
-            time_constant: self.pressure_time_constant,
+        match self.dynamics {
+            PamDynamics::Ideal => PressureLag::instant(),
+            PamDynamics::Lag | PamDynamics::Valve => PressureLag {
+                time_constant: self.pressure_time_constant,
+            },
         }
     }
 
-    /// The three muscles, validated; errors name the model key.
+    /// The chambers, valves and supply of the valve-fed muscles.
+    pub fn pneumatics(&self) -> PneumaticParams {
+        PneumaticParams {
+            polytropic_index: self.polytropic_index,
+            dead_volume: self.dead_volume,
+            valve: self.valve,
+            supply: self.supply,
+        }
+    }
+
+    /// The three muscles with their force law, validated; errors name the model key.
     pub fn pams(&self) -> Result<[Pam; 3], ModelError> {
         let one = |i: usize| {
-            Pam::new(self.params(i), self.mode()).map_err(|e| self.key_error(e, Some(i)))
+            Pam::new(self.params(i), self.mode())
+                .map(|p| p.with_force_law(self.force_law))
+                .map_err(|e| self.key_error(e, Some(i)))
         };
         Ok([one(0)?, one(1)?, one(2)?])
     }
 
-    /// Checks every `[pam]` key.
+    /// Checks every `[pam]` key. The pneumatic keys are checked under every level (the supply
+    /// prices the air of each), the supply against the bias pressure only under `valve`, where
+    /// the muscles must reach it through their valves.
     pub fn validate(&self) -> Result<(), ModelError> {
         self.pams()?;
-        self.lag().validate().map_err(|e| self.key_error(e, None))
+        PressureLag {
+            time_constant: self.pressure_time_constant,
+        }
+        .validate()
+        .map_err(|e| self.key_error(e, None))?;
+        let bias = match (self.dynamics, self.mode()) {
+            (PamDynamics::Valve, RealisationMode::Bias { pressure }) => Some(pressure),
+            _ => None,
+        };
+        self.pneumatics()
+            .validate(bias)
+            .map_err(|e| self.key_error(e, None))
     }
 
     /// Maps an actuator error onto the model key it came from.
-    fn key_error(&self, e: ActuatorError, line: Option<usize>) -> ModelError {
+    pub(crate) fn key_error(&self, e: ActuatorError, line: Option<usize>) -> ModelError {
         let ActuatorError::OutOfRange {
             field,
             value,
@@ -122,6 +200,13 @@ impl PamSettings {
             ("nominal_length", Some(i)) => format!("pam.{}.nominal_length", PAM_LINES[i]),
             ("pressure", _) => "pam.bias_pressure".into(),
             ("time_constant", _) => "pam.pressure_time_constant".into(),
+            (f, None)
+                if ["polytropic_index", "dead_volume"].contains(&f)
+                    || f.starts_with("valve.")
+                    || f.starts_with("supply.") =>
+            {
+                format!("pam.{f}")
+            }
             (f, _) => format!("pam.muscle.{f}"),
         };
         ModelError::Invalid {

@@ -3,7 +3,7 @@
 //! which each run does its own sample's work.
 
 use crate::error::RunError;
-use crate::leg::pam_bank::PAMS;
+use crate::leg::valve_bank::AIR_STATES;
 use crate::run::run_state::{RunState, mechanics};
 use crate::solver::integrator::{Integrator, OdeSystem, SolverParams, Stats};
 use kangaroo_mechanics::{
@@ -55,10 +55,16 @@ impl<const N: usize> OdeSystem<Lanes<N>> for LanePlant<'_, '_, N> {
             }
             let plant = &mut run.plant;
             if let Some(k) = plant.pressure_states() {
-                let p = std::array::from_fn(|i| y[k + i].0[l]);
-                let d = plant.lagged_pressures(&p);
-                for i in 0..PAMS {
-                    dy[k + i].0[l] = d[i];
+                let count = plant.pressure_state_count();
+                let (mut p, mut d) = ([0.0; AIR_STATES], [0.0; AIR_STATES]);
+                for i in 0..count {
+                    p[i] = y[k + i].0[l];
+                }
+                plant.state_pressures(&p[..count], &mut d[..count]);
+                if !plant.has_valves() {
+                    for i in 0..count {
+                        dy[k + i].0[l] = d[i];
+                    }
                 }
             } else if let Some(bank) = &plant.pams {
                 plant.pressure = bank.pressure_cmd;
@@ -93,6 +99,26 @@ impl<const N: usize> OdeSystem<Lanes<N>> for LanePlant<'_, '_, N> {
         dy[2 * n] = p.dissipation;
         dy[2 * n + 1] = p.road;
         dy[2 * n + 2] = p.actuator;
+        // The valve-fed muscles' air, whose rates take the line rates of the evaluation.
+        for (l, run) in self.runs.iter_mut().enumerate() {
+            let plant = &mut run.plant;
+            if !self.alive[l] || !plant.has_valves() {
+                continue;
+            }
+            let Some((k, bank)) = plant.pressure_states().zip(plant.pams.as_ref()) else {
+                continue;
+            };
+            let lengths = bank.lines.map(|i| self.ws.lines[i].length.0[l]);
+            let rates = bank.lines.map(|i| self.ws.lines[i].rate.0[l]);
+            let (mut air, mut d) = ([0.0; AIR_STATES], [0.0; AIR_STATES]);
+            for i in 0..AIR_STATES {
+                air[i] = y[k + i].0[l];
+            }
+            plant.air_rates_at(&air, &lengths, &rates, &mut d);
+            for i in 0..AIR_STATES {
+                dy[k + i].0[l] = d[i];
+            }
+        }
         Ok(())
     }
 }
@@ -148,6 +174,7 @@ pub(crate) fn run_group<const N: usize>(
         ..integrator.stats
     };
     let pressure_states = plant.runs[0].plant.pressure_states();
+    let pressure_count = plant.runs[0].plant.pressure_state_count();
     for k in 0..samples {
         if !plant.alive.iter().any(|&a| a) {
             break;
@@ -172,7 +199,8 @@ pub(crate) fn run_group<const N: usize>(
             // The pressure rates of the new commands, as the lanes' evaluation writes them.
             if let Some(p) = pressure_states {
                 for l in (0..m).filter(|&l| plant.alive[l]) {
-                    for (v, &x) in dy[p..p + PAMS].iter_mut().zip(&plant.runs[l].dy[p..]) {
+                    let src = &plant.runs[l].dy[p..];
+                    for (v, &x) in dy[p..p + pressure_count].iter_mut().zip(src) {
                         v.0[l] = x;
                     }
                 }

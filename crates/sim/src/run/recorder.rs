@@ -8,7 +8,7 @@ use crate::model::model_file::Model;
 use crate::model::pam_settings::PAM_LINES;
 use crate::run::outcome::{ContactStats, Events, PamStats};
 use kangaroo_actuators::{BAR, Realisation, free_air};
-use kangaroo_analysis::{MetricsSetup, Sample};
+use kangaroo_analysis::{AirPricing, MetricsSetup, Sample, ValveSample};
 use kangaroo_control::{PlantState, Sensors};
 use kangaroo_mechanics::Leg;
 
@@ -29,6 +29,11 @@ pub(crate) struct Recorder {
     airborne: bool,
     /// Coordinates and pressures at the start, which the full state is measured from.
     start: StartState,
+    /// The supply's isothermal work per litre of free air [J/l] and its compressor's
+    /// efficiency, for the compressed-air metrics.
+    air_price: (f64, f64),
+    /// The supply's set pressure, gauge [Pa].
+    supply_set_pressure: f64,
 }
 
 impl Recorder {
@@ -55,6 +60,11 @@ impl Recorder {
             in_contact: vec![false; sys.stops.len()],
             airborne: false,
             start: StartState::of(plant),
+            air_price: (
+                model.pam.supply.isothermal_power(1e-3),
+                model.pam.supply.compressor_efficiency,
+            ),
+            supply_set_pressure: model.pam.supply.pressure,
         }
     }
 
@@ -113,14 +123,27 @@ impl Recorder {
                 }),
                 None => [0.0; 3],
             },
+            pam_pressure: plant.pressure,
+            supply_pressure: self.supply_gauge(plant),
             state,
         }
     }
 
     /// What the metrics need before the first sample: the static tyre load `static_tyre_n`
-    /// [N], the sample period `dt` [s] and the bump stops' names.
-    pub(crate) fn metrics_setup(&self, static_tyre_n: f64, dt: f64) -> MetricsSetup {
+    /// [N], the sample period `dt` [s], the bump stops' names and the price of air at the
+    /// speed `speed_kmh`.
+    pub(crate) fn metrics_setup(
+        &self,
+        static_tyre_n: f64,
+        dt: f64,
+        speed_kmh: f64,
+    ) -> MetricsSetup {
         MetricsSetup {
+            air: AirPricing {
+                ideal_j_per_l: self.air_price.0,
+                compressor_efficiency: self.air_price.1,
+                speed_kmh,
+            },
             sample_period_s: dt,
             static_tyre_load_n: static_tyre_n,
             stops: self
@@ -142,15 +165,20 @@ impl Recorder {
         let ws = &plant.ws;
         let wheel = self.leg.system.point(ws, &self.leg.wheel_centre).p[1] - self.wheel0;
         let damper: f64 = ws.lines.iter().map(|l| l.damper * l.rate).sum();
-        let air = plant.pams.as_ref().map_or(0.0, |bank| {
-            (0..PAMS)
-                .map(|i| {
-                    let l = ws.lines[self.pam_lines[i]].length;
-                    free_air(bank.pams[i].params(), l, plant.pressure[i])
-                })
-                .sum::<f64>()
-                * 1e3
-        });
+        // Free air in each muscle [m³], as litres below.
+        let content: [f64; PAMS] = match &plant.pams {
+            Some(bank) => std::array::from_fn(|i| {
+                let l = ws.lines[self.pam_lines[i]].length;
+                free_air(bank.pams[i].params(), l, plant.pressure[i])
+            }),
+            None => [0.0; PAMS],
+        };
+        let air = if plant.pams.is_some() {
+            content.iter().sum::<f64>() * 1e3
+        } else {
+            0.0
+        };
+        let muscle_air = content.map(|c| 1e3 * c);
         let sample = Sample {
             body_acc_mps2: a,
             body_z_m: z,
@@ -159,6 +187,13 @@ impl Recorder {
             damper_power_w: damper,
             muscle_power_w: ws.powers.actuator,
             air_content_l: air,
+            muscle_air_content_l: muscle_air,
+            valve: plant.valve_report.map(|r| ValveSample {
+                drawn_free_air_l: r.drawn_free_air_l,
+                supply_mass_flow_kgps: r.supply_mass_flow,
+                saturated: r.saturated,
+                supply_gauge_pa: r.supply_gauge,
+            }),
         };
         (sample, ws.stops.iter().map(|s| s.penetration > 0.0))
     }
@@ -207,6 +242,16 @@ impl Recorder {
             s.max_force_n = s
                 .max_force_n
                 .max(plant.ws.lines[self.pam_lines[i]].actuator);
+        }
+    }
+
+    /// The supply's gauge pressure [Pa]: the reservoir's with valve-fed muscles, the set
+    /// pressure that prices the air of ideal or lagged ones, 0 without muscles.
+    fn supply_gauge(&self, plant: &Plant<'_>) -> f64 {
+        match (&plant.pams, plant.valve_report) {
+            (None, _) => 0.0,
+            (Some(_), Some(r)) => r.supply_gauge,
+            (Some(_), None) => self.supply_set_pressure,
         }
     }
 
@@ -268,6 +313,7 @@ impl Recorder {
             100.0 * eps[0],
             100.0 * eps[1],
             100.0 * eps[2],
+            self.supply_gauge(plant) / BAR,
         ]
     }
 }

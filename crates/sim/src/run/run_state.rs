@@ -127,9 +127,11 @@ impl<'a> RunState<'a> {
         plant.rhs(t, &y, &mut dy).map_err(mechanics(t, 0))?;
         let rec = Recorder::new(leg, &plant, model);
         let events = rec.empty_events();
-        let mut metrics = MetricsAccumulator::new(
-            &rec.metrics_setup(equilibrium.preloads.tyre, ts),
-        )
+        let mut metrics = MetricsAccumulator::new(&rec.metrics_setup(
+            equilibrium.preloads.tyre,
+            ts,
+            scenario.speed_kmh,
+        ))
         .map_err(|e| ModelError::Invalid {
             key: "control.sample_period".into(),
             value: ts.to_string(),
@@ -210,6 +212,7 @@ impl<'a> RunState<'a> {
         let same = self.plant.mechanics_input() == input;
         if same {
             self.plant.pressures(&self.y, &mut self.dy);
+            self.plant.air_rates(&self.y, &mut self.dy);
         }
         Ok(same)
     }
@@ -268,7 +271,8 @@ impl<'a> RunState<'a> {
     /// alone or in lanes. A result that is not a finite number (a metric, or the minimum,
     /// maximum, mean or RMS of a recorded channel, which `summary.json` would hold as `null`)
     /// fails the run with [`RunError::NonFinite`], as the divergence guard fails a state that
-    /// is not.
+    /// is not; a metric that may be absent ([`kangaroo_analysis::Metrics::may_be_absent`]) may
+    /// be NaN.
     pub(crate) fn finish(self, stats: Stats) -> Result<RunOutput, RunError> {
         let mut events = self.events;
         let duration = self.ran as f64 * self.ts;
@@ -301,7 +305,13 @@ fn square_is_finite(x: f64) -> bool {
 /// finite number.
 fn require_finite(out: &RunOutput) -> Result<(), RunError> {
     let fail = |quantity: String, value: f64| Err(RunError::NonFinite { quantity, value });
-    if let Some((name, v)) = out.metrics.values.iter().find(|(_, v)| !v.is_finite()) {
+    let absent = |name: &str, v: f64| v.is_nan() && kangaroo_analysis::Metrics::may_be_absent(name);
+    if let Some((name, v)) = out
+        .metrics
+        .values
+        .iter()
+        .find(|(name, v)| !v.is_finite() && !absent(name, *v))
+    {
         return fail(format!("metric `{name}`"), *v);
     }
     for (name, s) in out.trajectory.stats() {
