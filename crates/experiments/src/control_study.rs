@@ -19,7 +19,7 @@ use kangaroo_study::{Batch, Evaluated, MUSCLE_SATURATED};
 pub const CONTROL_CASES: [(char, f64); 4] = [('C', 60.0), ('C', 90.0), ('D', 60.0), ('D', 90.0)];
 
 /// The metrics shown: (name, column heading). `stop_contact_s` is the sum over the stops.
-pub const CONTROL_METRICS: [(&str, &str); 8] = [
+pub const CONTROL_METRICS: [(&str, &str); 11] = [
     ("body_acc_wk_rms_mps2", "Wk a_w [m/s²]"),
     ("body_acc_vdv_mps175", "VDV [m/s^1.75]"),
     ("dynamic_tyre_load_rms_n", "dyn. tyre load RMS [N]"),
@@ -28,6 +28,9 @@ pub const CONTROL_METRICS: [(&str, &str); 8] = [
     ("air_free_lps", "air [l/s free]"),
     (MUSCLE_SATURATED, "muscles saturated [-]"),
     ("body_acc_rms_mps2", "body acc. RMS [m/s²]"),
+    ("compressor_power_w", "compressor [W]"),
+    ("valve_saturated_fraction", "valves saturated [-]"),
+    ("supply_pressure_min_pa", "supply min [Pa]"),
 ];
 
 /// Index in [`CONTROL_METRICS`] of the unweighted body-acceleration RMS (the frontier's axis).
@@ -59,13 +62,15 @@ pub const TUNED: [(Mode, &str, &str); 3] = [
 ];
 
 /// The tuned models of [`TUNED`] as the study of `model` runs them: each file's keys over the
-/// default model, integrated with `model`'s solver (so that every row of a case is run alike).
+/// default model, integrated with `model`'s solver and on its pneumatics (so that every row of
+/// a case is run alike).
 pub fn tuned_models(model: &Model) -> Result<Vec<(Mode, &'static str, Model)>, ExperimentError> {
     TUNED
         .iter()
         .map(|&(mode, file, text)| {
             let mut m = Model::resolve(Some((file, text)), &[])?;
             m.solver = model.solver;
+            m.pam = m.pam.with_pneumatics_of(&model.pam);
             Ok((mode, file, m))
         })
         .collect()
@@ -284,7 +289,7 @@ fn frontier_distances(
 const FRONTIER_POINTS: usize = 25;
 
 /// A metric of a run; `stop_contact_s` summed over the stops.
-fn metric(r: &Evaluated, name: &str) -> Option<f64> {
+pub(crate) fn metric(r: &Evaluated, name: &str) -> Option<f64> {
     let Evaluated::Ok { metrics, .. } = r else {
         return None;
     };
@@ -301,7 +306,8 @@ fn metric(r: &Evaluated, name: &str) -> Option<f64> {
     metrics.get(name)
 }
 
-fn mean(x: impl Iterator<Item = f64>) -> f64 {
+/// The mean of `x`, NaN if empty.
+pub(crate) fn mean(x: impl Iterator<Item = f64>) -> f64 {
     let (s, n) = x.fold((0.0, 0usize), |(s, n), v| (s + v, n + 1));
     if n == 0 { f64::NAN } else { s / n as f64 }
 }

@@ -22,9 +22,10 @@
 //! [`FrequencyResponse`]). From the runs come Tables 6 and 7 beside the paper's values
 //! ([`table6`], [`table7`]; the paper's own in [`paper_table7`]), the linearised leg on each
 //! road's spectrum ([`linear_predictions`]) and the paper's statements about its figures against
-//! ours ([`claims`]). Two studies run beside it: what control can do on this leg
-//! ([`control_study`]) and whether the paper's values can be reached within its unknowns
-//! ([`reachability`], each Table 7 cell's band and verdict by [`cells`]).
+//! ours ([`claims`]). Three studies run beside it: what control can do on this leg
+//! ([`control_study`]), what it does on valve-fed muscles and what each watt of compressor
+//! power buys ([`pneumatics_study`]), and whether the paper's values can be reached within its
+//! unknowns ([`reachability`], each Table 7 cell's band and verdict by [`cells`]).
 //!
 //! # Compare, response, frontier
 //!
@@ -58,6 +59,7 @@ mod job_pool;
 mod leg_run;
 mod linear_prediction;
 mod paper;
+mod pneumatics_study;
 mod quarter_car_run;
 mod reach_config;
 mod reach_unknowns;
@@ -93,6 +95,11 @@ pub use job_cache::CacheDir;
 pub use leg_run::{leg_run, reproduction_model};
 pub use linear_prediction::{LinearPrediction, linear_predictions};
 pub use paper::{PaperClaim, PaperTable7Row, paper_table7};
+pub use pneumatics_study::{
+    BudgetRow, LQR_FORCE_WEIGHT_SCALES, PID_GAIN_SCALES, PneumaticsStudy, WATT_BUDGETS, WATT_CASE,
+    WATT_METRICS, WATT_POWER, WattPoint, best_within, budget_delivery_lps, pneumatics_study,
+    valve_model,
+};
 pub use quarter_car_run::{Sampling, quarter_car_run};
 pub use reach_config::ReachConfig;
 pub use reach_unknowns::{Scope, Unknown, random_road_spec};

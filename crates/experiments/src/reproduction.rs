@@ -10,6 +10,7 @@ use crate::frequency_response::FrequencyResponse;
 use crate::job_cache::{CacheDir, JobCache};
 use crate::leg_run::reproduction_model;
 use crate::linear_prediction::{LinearPrediction, linear_predictions};
+use crate::pneumatics_study::{PneumaticsStudy, pneumatics_study};
 use crate::reach_config::ReachConfig;
 use crate::reachability::{Reachability, reachability};
 use crate::reproduction_jobs::{Jobs, Runs};
@@ -45,6 +46,9 @@ pub struct Reproduction {
     /// "What control can do on this leg": every mode on class C and D at 60 and 90 km/h
     /// (empty when `config.control_seeds` is 0).
     pub control: Vec<ControlRow>,
+    /// "What the valves and the air cost": the control study on valve-fed muscles and the
+    /// comfort per watt (`None` when `config.control_seeds` is 0).
+    pub pneumatics: Option<PneumaticsStudy>,
     /// "Can the paper's values be reached?": the sample of the paper's unknowns (`None` when
     /// `config.reach_points` is 0).
     pub reach: Option<Reachability>,
@@ -89,7 +93,7 @@ pub fn reproduce_cached(
     let runs = jobs.collate(done.results);
     let tables = tables(&model, config, &jobs, &runs)?;
     let mut timing = runs.timing;
-    let (control, reach) = studies(&model, config, &mut timing)?;
+    let (control, pneumatics, reach) = studies(&model, config, &mut timing)?;
     let jobs_run = jobs.len();
     let Jobs {
         cases, baseline, ..
@@ -106,6 +110,7 @@ pub fn reproduce_cached(
         linear: tables.linear,
         response: runs.response,
         control,
+        pneumatics,
         reach,
         wall_time_s: start.elapsed().as_secs_f64(),
         jobs: jobs_run,
@@ -142,13 +147,20 @@ fn tables(
     })
 }
 
-/// The control study and the reachability sample, each left out when configured so, their
-/// seconds added to `timing`.
+/// The studies a reproduction makes.
+type Studies = (
+    Vec<ControlRow>,
+    Option<PneumaticsStudy>,
+    Option<Reachability>,
+);
+
+/// The control study, the pneumatics study and the reachability sample, each left out when
+/// configured so, their seconds added to `timing`.
 fn studies(
     model: &Model,
     config: &ReproduceConfig,
     timing: &mut Vec<(String, f64)>,
-) -> Result<(Vec<ControlRow>, Option<Reachability>), ExperimentError> {
+) -> Result<Studies, ExperimentError> {
     // Not kept for --resume: the study's runs record nothing and take seconds.
     let control_start = Instant::now();
     let control = if config.control_seeds == 0 {
@@ -159,6 +171,16 @@ fn studies(
     timing.push((
         "control study".into(),
         control_start.elapsed().as_secs_f64(),
+    ));
+    let pneumatics_start = Instant::now();
+    let pneumatics = if config.control_seeds == 0 {
+        None
+    } else {
+        Some(pneumatics_study(model, &control_config(config))?)
+    };
+    timing.push((
+        "pneumatics study".into(),
+        pneumatics_start.elapsed().as_secs_f64(),
     ));
     // Not kept for --resume either: nothing is recorded, and the sample is redrawn the same.
     let reach_start = Instant::now();
@@ -171,7 +193,7 @@ fn studies(
         "reachability sample".into(),
         reach_start.elapsed().as_secs_f64(),
     ));
-    Ok((control, reach))
+    Ok((control, pneumatics, reach))
 }
 
 /// The control study's settings within a reproduction: the reproduction's first band reading.

@@ -23,9 +23,39 @@ pub fn findings(rep: &Reproduction, checks: &[ClaimCheck]) -> Vec<String> {
     }
     out.push(claims_line(checks));
     out.extend(best_modes(&rep.control));
+    out.extend(rep.pneumatics.as_ref().and_then(pneumatics_line));
     out.push(table6_line(rep));
     out.push(table7_line(rep));
     out
+}
+
+/// What the valve-fed muscles cost: the least compressor power at which a controller of the
+/// comfort-per-watt families rides better than passive.
+fn pneumatics_line(p: &kangaroo_experiments::PneumaticsStudy) -> Option<String> {
+    let passive = p.points.iter().find(|q| q.mode == Mode::Passive)?;
+    let (class, speed) = kangaroo_experiments::WATT_CASE;
+    let power = kangaroo_experiments::WATT_POWER;
+    let better = p
+        .points
+        .iter()
+        .filter(|q| matches!(q.mode, Mode::Lqr | Mode::Pid) && q.failed == 0)
+        .filter(|q| q.means[0] < passive.means[0])
+        .min_by(|a, b| a.means[power].total_cmp(&b.means[power]));
+    Some(match better {
+        Some(q) => format!(
+            "On valve-fed muscles (class {class} at {speed} km/h), riding better than passive \
+             costs at least {:.0} W of compressor power per corner (`{}`, Wk a_w {:.2}× \
+             passive); the model's own compressor gives {:.0} W.",
+            q.means[power],
+            q.mode.name(),
+            q.means[0] / passive.means[0],
+            p.supply_power_w
+        ),
+        None => format!(
+            "On valve-fed muscles (class {class} at {speed} km/h) no controller of the \
+             comfort-per-watt families rides better than passive."
+        ),
+    })
 }
 
 /// Which of the paper's statements about its figures hold.

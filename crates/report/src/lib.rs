@@ -57,6 +57,7 @@ mod frontier_output;
 mod metrics_table;
 mod output_dir;
 mod pareto_output;
+mod pneumatics_section;
 mod reachability_section;
 mod report_doc;
 mod report_tables;

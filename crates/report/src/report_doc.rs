@@ -286,6 +286,14 @@ pub fn document(rep: &Reproduction, figs: &Figures, checks: &[ClaimCheck]) -> Ve
     if !rep.control.is_empty() {
         let cfg = kangaroo_experiments::control_config(&rep.config);
         b.extend(crate::control_section::control_section(&rep.control, &cfg));
+        if let Some(p) = &rep.pneumatics {
+            b.extend(crate::pneumatics_section::section(
+                p,
+                &rep.control,
+                &cfg,
+                figure(figs, "comfort_per_watt"),
+            ));
+        }
     }
     if let (Some(reach), Ok(paper)) = (&rep.reach, kangaroo_experiments::paper_table7()) {
         let cells = kangaroo_experiments::cells(reach, &paper);

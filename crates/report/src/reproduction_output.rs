@@ -137,6 +137,16 @@ impl ReproductionOutput for Reproduction {
                 &crate::control_section::control_csv(&self.control),
             )?;
         }
+        if let Some(p) = &self.pneumatics {
+            out.put(
+                "valve_control.csv",
+                &crate::control_section::control_csv(&p.valve),
+            )?;
+            out.put(
+                "comfort_per_watt.csv",
+                &crate::pneumatics_section::watt_csv(p),
+            )?;
+        }
         if let Some(reach) = &self.reach {
             let cells = kangaroo_experiments::cells(reach, &kangaroo_experiments::paper_table7()?);
             out.put(
@@ -184,9 +194,20 @@ impl ReproductionOutput for Reproduction {
                 grid(2, (640, 440)),
             ),
         ];
+        let watt: Vec<Panel> = self
+            .pneumatics
+            .iter()
+            .map(crate::pneumatics_section::watt_panel)
+            .collect();
         let mut figs: Figures = Vec::new();
         let mut pngs = Vec::new();
-        for (stem, caption, panels, layout) in specs {
+        let watt_spec = (!watt.is_empty()).then_some((
+            "comfort_per_watt",
+            "Comfort per watt: Wk a_w over passive against the compressor power per corner, valve-fed muscles",
+            &watt[..],
+            grid(1, (900, 560)),
+        ));
+        for (stem, caption, panels, layout) in specs.into_iter().chain(watt_spec) {
             let text = svg(stem, panels, &layout)?;
             out.put(&format!("{stem}.svg"), &text)?;
             pngs.push(out.png(stem, panels, &layout)?);

@@ -179,7 +179,7 @@ fn reduced_reproduction_writes_every_file_and_is_thread_count_independent() {
         let text = std::fs::read_to_string(d1.join(format!("{j}.json"))).unwrap();
         serde_json::from_str::<serde_json::Value>(&text).unwrap_or_else(|e| panic!("{j}: {e}"));
     }
-    for s in ["fig12", "fig13", "baseline"] {
+    for s in ["fig12", "fig13", "baseline", "comfort_per_watt"] {
         let svg = std::fs::read_to_string(d1.join(format!("{s}.svg"))).unwrap();
         assert!(
             svg.contains("<svg") && svg.trim_end().ends_with("</svg>"),
@@ -189,7 +189,7 @@ fn reduced_reproduction_writes_every_file_and_is_thread_count_independent() {
         assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n", "{s}.png");
     }
     let html = std::fs::read_to_string(d1.join("report.html")).unwrap();
-    assert_eq!(html.matches("<svg").count(), 3, "three inlined figures");
+    assert_eq!(html.matches("<svg").count(), 4, "four inlined figures");
     assert!(
         !html.contains("<script") && !html.contains("<link"),
         "self-contained"
@@ -232,6 +232,31 @@ fn reduced_reproduction_writes_every_file_and_is_thread_count_independent() {
         md.contains("band=iso") && md.contains("10 × 10 s"),
         "both readings, records"
     );
+    // On valve-fed muscles every active mode draws air through its valves and the supply
+    // sags below its set pressure; the passive leg has no valves (empty cells).
+    let valve = std::fs::read_to_string(d1.join("valve_control.csv")).unwrap();
+    let mut lines = valve.lines();
+    let head: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = |n: &str| head.iter().position(|h| *h == n).unwrap();
+    let (mode, power, supply) = (
+        col("mode"),
+        col("compressor_power_w"),
+        col("supply_pressure_min_pa"),
+    );
+    for r in lines.map(|l| l.split(',').collect::<Vec<&str>>()) {
+        let p: f64 = r[power].parse().unwrap();
+        if r[mode] == "passive" {
+            assert_eq!((p, r[supply]), (0.0, "NaN"), "{r:?}");
+        } else {
+            assert!(p > 0.0, "{r:?}");
+            let s: f64 = r[supply].parse().unwrap();
+            assert!(s < 8e5 && s > 0.0, "{r:?}");
+        }
+    }
+    let (h, rows) = table(&d1, "comfort_per_watt.csv");
+    assert_eq!(rows, 2 + 8 + 7, "passive, bias, the lqr and pid families");
+    assert_eq!(h.last().map(String::as_str), Some("best_within_w"));
+    assert!(md.contains("Comfort per watt") && md.contains("budget [W]"));
 
     let (c1, c2) = (csvs(&d1), csvs(&d2));
     assert_eq!(c1.keys().collect::<Vec<_>>(), c2.keys().collect::<Vec<_>>());

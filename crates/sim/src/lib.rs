@@ -100,7 +100,7 @@ pub use model::comments::{key_comments, key_unit};
 pub use model::controller_settings::{AntiWindupKind, FuzzySettings, PidSettings};
 pub use model::lqr_settings::{AccWeighting, LqrSettings};
 pub use model::model_file::{ControlSettings, Model, nearest, set_notes};
-pub use model::pam_settings::{PamLineParams, PamSettings, RealisationKind};
+pub use model::pam_settings::{PamDynamics, PamLineParams, PamSettings, RealisationKind};
 pub use model::paper::PAPER_MODEL;
 pub use model::scenario::Scenario;
 pub use model::skyhook_settings::{SkyhookSettings, VelocitySource};

@@ -75,6 +75,32 @@ fn every_mode_in_lanes_is_its_scalar_run() {
     check(&cases);
 }
 
+/// Valve-fed muscles (`pam.dynamics = "valve"`) carry their chambers, spools, loops and
+/// reservoir in the lanes, each lane its scalar run bit for bit; an ideal pressure beside.
+#[test]
+fn valve_fed_and_ideal_muscles_in_lanes_are_their_scalar_runs() {
+    let mut valve = model(Variant::default());
+    valve.pam.dynamics = kangaroo_sim::PamDynamics::Valve;
+    let mut ideal = valve.clone();
+    ideal.pam.dynamics = kangaroo_sim::PamDynamics::Ideal;
+    let mut cases = Vec::new();
+    for seed in 1..=3 {
+        let road = format!("iso8608:class=D,seed={seed}");
+        for mode in [Mode::Lqr, Mode::Pid, Mode::Bias, Mode::Fuzzy] {
+            cases.push((valve.clone(), scenario(&road, 0.5), mode));
+        }
+    }
+    cases.push((ideal, scenario("iso8608:class=D,seed=1", 0.5), Mode::Pid));
+    let outputs = check(&cases);
+    let supply_min = outputs[0]
+        .as_ref()
+        .unwrap()
+        .metrics
+        .get("supply_pressure_min_pa")
+        .unwrap();
+    assert!(supply_min < valve.pam.supply.pressure, "{supply_min}");
+}
+
 #[test]
 fn variants_stop_contacts_and_failures_in_lanes_are_their_scalar_runs() {
     let free = Variant {

@@ -148,6 +148,21 @@ impl PamSettings {
         }
     }
 
+    /// `self` with the pneumatics of `other`: its dynamics, force law, chambers, valves and
+    /// supply (what a study on another level of pneumatics carries over to a model file
+    /// tuned on the default one).
+    pub fn with_pneumatics_of(self, other: &PamSettings) -> Self {
+        Self {
+            dynamics: other.dynamics,
+            force_law: other.force_law,
+            polytropic_index: other.polytropic_index,
+            dead_volume: other.dead_volume,
+            valve: other.valve,
+            supply: other.supply,
+            ..self
+        }
+    }
+
     /// The chambers, valves and supply of the valve-fed muscles.
     pub fn pneumatics(&self) -> PneumaticParams {
         PneumaticParams {
