@@ -77,7 +77,9 @@ pub use force_law_kind::ForceLawKind;
 pub use gas::{R_AIR, RHO_ANR, T0, free_air_density};
 pub use pam::{Contraction, ForceSample, Pam};
 pub use params::{BAR, MuscleParams, PamParams};
-pub use pneumatic_muscle::{AirFlows, AirRate, AirState, AirStep, PneumaticMuscle, ValveDrive};
+pub use pneumatic_muscle::{
+    AirFlows, AirRate, AirState, AirStep, PneumaticMuscle, PneumaticRates, ValveDrive,
+};
 pub use pneumatic_params::PneumaticParams;
 pub use pressure::PressureLag;
 pub use pressure_loop::PressureLoop;

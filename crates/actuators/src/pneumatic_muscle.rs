@@ -6,6 +6,20 @@ use crate::pressure_loop::PressureLoop;
 use crate::spool::{spool_openings, spool_rate};
 use crate::{ATMOSPHERE, ActuatorError, PamParams, PneumaticParams, volume, volume_rate};
 
+/// The fastest rates of one muscle's pneumatics [1/s] ([`PneumaticMuscle::rates`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PneumaticRates {
+    /// The spool's corner, 2π `bandwidth_hz`.
+    pub spool: f64,
+    /// The chamber's in the laminar branch of a fully open path (`sonic_conductance`,
+    /// `dead_volume`).
+    pub chamber: f64,
+    /// The pressure loop's through the chamber (`loop_kp`).
+    pub pressure_loop: f64,
+    /// The laminar slope `∂ṁ/∂p1` of a fully open path at the supply [kg/(s·Pa)].
+    pub supply_slope: f64,
+}
+
 /// The state of one muscle's air and valve.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AirState {
@@ -157,12 +171,29 @@ impl PneumaticMuscle {
     /// is stable for h · rate below about 2.8 (RK4 on the real axis; Hairer & Wanner, *Solving
     /// ODEs II*, IV.2).
     pub fn fastest_rate(&self, length: f64, supply: f64) -> f64 {
+        let r = self.rates(length, supply);
+        r.spool.max(r.chamber).max(r.pressure_loop)
+    }
+
+    /// The rates [`PneumaticMuscle::fastest_rate`] takes the largest of, each set by its own
+    /// keys, and the laminar slope `∂ṁ/∂p1` of a fully open path at the supply [kg/(s·Pa)] (what
+    /// the muscle's draw adds to the reservoir's rate, [`crate::SupplyParams::fastest_rate`]).
+    ///
+    /// The pressure loop's rate is its gain through the chamber: `kp` times the choked flow of a
+    /// fully open path per unit spool, `C ρ0 p_s`, times `n R T0 / V`.
+    pub fn rates(&self, length: f64, supply: f64) -> PneumaticRates {
         let path = self.pneumatics.valve.path(1.0);
         let delta = 0.5 * (1.0 - path.laminar_ratio);
         let k_lam = path.mass_flow(supply, supply * (1.0 - delta)) / (supply * delta);
         let n = self.pneumatics.polytropic_index;
-        let gas = n * crate::R_AIR * crate::T0 * k_lam / self.chamber_volume(length);
-        (2.0 * std::f64::consts::PI * self.pneumatics.valve.bandwidth_hz).max(gas)
+        let per_mass = n * crate::R_AIR * crate::T0 / self.chamber_volume(length);
+        let choked = path.mass_flow(supply, 0.0);
+        PneumaticRates {
+            spool: 2.0 * std::f64::consts::PI * self.pneumatics.valve.bandwidth_hz,
+            chamber: per_mass * k_lam,
+            pressure_loop: self.pneumatics.valve.loop_kp * choked * per_mass,
+            supply_slope: k_lam,
+        }
     }
 
     /// The pressure loop of the valve.

@@ -102,6 +102,15 @@ impl SupplyParams {
         R_AIR * T0 / self.volume * (self.compressor_mass_flow(p) - drawn)
     }
 
+    /// The reservoir's fastest rate [1/s] while valves whose supply paths have the laminar
+    /// slope `drawn_slope` [kg/(s·Pa)] in all draw from it: `R T0 / V` times that slope plus the
+    /// compressor's unloader slope (full delivery over [`UNLOADER_BAND`]), linearising
+    /// [`SupplyParams::reservoir_rate`].
+    pub fn fastest_rate(&self, drawn_slope: f64) -> f64 {
+        let full = self.delivery_lps / 1000.0 * free_air_density();
+        R_AIR * T0 / self.volume * (drawn_slope + full / UNLOADER_BAND)
+    }
+
     /// Ideal (isothermal) compressor power [W] to deliver `free_air_m3ps` [m³/s of free air] at
     /// this supply's pressure: `p_atm Q_free ln((p_s + p_atm)/p_atm)`, the isothermal work of
     /// compressing the free air from `p_atm` to the supply's absolute pressure.

@@ -211,9 +211,31 @@ fn print_summary(
             String::new()
         }
     );
+    if active {
+        println!(
+            "  compressed air: {:.3} l/s drawn (free air), compressor {:.0} W ({:.0} W ideal), {:.2} Wh/km{}",
+            m("air_drawn_lps"),
+            m("compressor_power_w"),
+            m("compressor_power_ideal_w"),
+            m("energy_per_km_wh"),
+            if m("supply_pressure_min_pa").is_finite() {
+                format!(
+                    "; valves saturated {:.1} % (foot {:.1}, calf {:.1}, thigh {:.1}), peak flow {:.4} kg/s, supply min {:.2} bar",
+                    100.0 * m("valve_saturated_fraction"),
+                    100.0 * m("foot_valve_saturated_fraction"),
+                    100.0 * m("calf_valve_saturated_fraction"),
+                    100.0 * m("thigh_valve_saturated_fraction"),
+                    m("peak_mass_flow_kgps"),
+                    m("supply_pressure_min_pa") / 1e5
+                )
+            } else {
+                String::new()
+            }
+        );
+    }
     for p in ev.pams.iter().filter(|_| active) {
         println!(
-            "  PAM {:<5} saturated {:.3} s ({:.1} %), max pressure {:.2} bar, max tension {:.0} N",
+            "  PAM {:<5} command saturated {:.3} s ({:.1} %), max pressure {:.2} bar, max tension {:.0} N",
             p.name,
             p.saturated_time_s,
             100.0 * p.saturated_fraction,

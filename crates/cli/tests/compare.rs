@@ -181,13 +181,13 @@ fn all_prints_every_metric_and_metric_chooses_the_blocks() {
         String::from_utf8_lossy(&o.stdout).into_owned()
     };
     let compact = run(&[]);
-    assert!(compact.contains("air_free_lps") && !compact.contains("body_z_max_m"));
+    assert!(compact.contains("air_drawn_lps") && !compact.contains("body_z_max_m"));
     let all = run(&["--all"]);
     assert!(
         all.contains("body_z_max_m") && all.contains("comfort:"),
         "{all}"
     );
     let chosen = run(&["--metric", "body_z_max_m,lift_offs"]);
-    assert!(chosen.contains("body_z_max_m") && !chosen.contains("air_free_lps"));
+    assert!(chosen.contains("body_z_max_m") && !chosen.contains("air_drawn_lps"));
     let _ = std::fs::remove_dir_all(&dir);
 }

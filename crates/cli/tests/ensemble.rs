@@ -81,8 +81,8 @@ fn shards_merge_into_the_unsharded_runs() {
             "{f} of the merged shards differs from the one-machine study's"
         );
     }
-    // Two modes, five metrics, no grid: ten boxes.
-    assert_eq!(boxes(&all), 10);
+    // Two modes, six metrics, no grid: twelve boxes.
+    assert_eq!(boxes(&all), 12);
     for d in [all, a, b, merged] {
         let _ = std::fs::remove_dir_all(d);
     }
@@ -121,8 +121,8 @@ fn the_distribution_plot_has_one_box_per_grid_point_mode_and_metric() {
         out.to_str().unwrap(),
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    // Two grid points × three modes × the five metrics of the compact set.
-    assert_eq!(boxes(&out), 30);
+    // Two grid points × three modes × the six metrics of the compact set.
+    assert_eq!(boxes(&out), 36);
     let svg = std::fs::read_to_string(out.join("distribution.svg")).unwrap();
     for label in [
         "tyre.mass=30",
@@ -197,7 +197,7 @@ fn the_console_table_holds_the_runs_statistics_and_paired_ratios() {
             "{metric}: {mean} vs {want}"
         );
     }
-    assert!(!console.contains("air_free_lps") && console.contains("paired by seed"));
+    assert!(!console.contains("air_drawn_lps") && console.contains("paired by seed"));
     for f in ["runs.csv", "distribution.csv", "timing.csv"] {
         let text = std::fs::read_to_string(out.join(f)).unwrap();
         assert_eq!(float_noise(&text), None, "{f}");

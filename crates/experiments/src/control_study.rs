@@ -25,12 +25,12 @@ pub const CONTROL_METRICS: [(&str, &str); 11] = [
     ("dynamic_tyre_load_rms_n", "dyn. tyre load RMS [N]"),
     ("suspension_deflection_rms_m", "deflection RMS [m]"),
     ("stop_contact_s", "time on stops [s]"),
-    ("air_free_lps", "air [l/s free]"),
+    ("air_drawn_lps", "air drawn [l/s free]"),
     (MUSCLE_SATURATED, "muscles saturated [-]"),
     ("body_acc_rms_mps2", "body acc. RMS [m/s²]"),
     ("compressor_power_w", "compressor [W]"),
     ("valve_saturated_fraction", "valves saturated [-]"),
-    ("supply_pressure_min_pa", "supply min [Pa]"),
+    ("supply_pressure_min_pa", "supply min [Pa, gauge]"),
 ];
 
 /// Index in [`CONTROL_METRICS`] of the unweighted body-acceleration RMS (the frontier's axis).

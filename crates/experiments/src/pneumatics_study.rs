@@ -17,7 +17,7 @@
 use crate::control_study::{ControlRow, ControlStudyConfig, control_study, mean, metric};
 use crate::error::ExperimentError;
 use kangaroo_road::RoadSpec;
-use kangaroo_sim::{Mode, Model, PamDynamics, RoadTables, Scenario};
+use kangaroo_sim::{Method, Mode, Model, PamDynamics, RoadTables, Scenario};
 use kangaroo_study::{Batch, Evaluated};
 
 /// The compressor-power budgets per corner [W].
@@ -89,10 +89,18 @@ pub struct PneumaticsStudy {
     pub supply_power_w: f64,
 }
 
-/// `model` with valve-fed muscles.
+/// `model` with valve-fed muscles, its fixed RK4 step shortened where the valves need it
+/// ([`kangaroo_sim::PamSettings::largest_rk4_step`]) to the longest that divides the
+/// controller's sample period (the reproduction's 1 ms becomes 0.5 ms on the default valves).
 pub fn valve_model(model: &Model) -> Model {
     let mut m = model.clone();
     m.pam.dynamics = PamDynamics::Valve;
+    if let (Method::Rk4, Some(largest)) = (m.solver.method, m.pam.largest_rk4_step())
+        && m.solver.step > largest
+    {
+        let period = m.control.sample_period;
+        m.solver.step = period / (period / largest).ceil();
+    }
     m
 }
 

@@ -251,7 +251,8 @@ fn verdict(case: &[&ControlRow], passive: &[f64], class: char, speed: f64) -> St
 }
 
 /// `control.csv`: `class,speed_kmh,mode,tuned_file,failed_runs` and the mean of each [`CONTROL_METRICS`]
-/// entry, named as in `summary.json` (`stop_contact_s` summed over the stops).
+/// entry, named as in `summary.json` (`stop_contact_s` summed over the stops); an empty cell
+/// where there is no value (the valve metrics without valves, a frontier distance out of range).
 pub fn control_csv(rows: &[ControlRow]) -> String {
     let mut s = String::from("class,speed_kmh,mode,tuned_file,failed_runs");
     for (name, _) in CONTROL_METRICS {
@@ -275,7 +276,10 @@ pub fn control_csv(rows: &[ControlRow]) -> String {
             &r.frontier_wk_run,
         ];
         for v in r.means.iter().chain(distances) {
-            s += &format!(",{}", kangaroo_sim::number(*v));
+            s += ",";
+            if !v.is_nan() {
+                s += &kangaroo_sim::number(*v);
+            }
         }
         s += "\n";
     }

@@ -106,9 +106,12 @@ fn best_modes(rows: &[ControlRow]) -> Vec<String> {
             .min_by(|a, b| a.means[0].total_cmp(&b.means[0]));
         let Some(best) = best else { continue };
         let ratio = |j: usize| best.means[j] / passive.means[j];
-        let air = CONTROL_METRICS
-            .iter()
-            .position(|(name, _)| *name == "air_free_lps");
+        let at = |metric: &str| {
+            CONTROL_METRICS
+                .iter()
+                .position(|(name, _)| *name == metric)
+                .map_or(f64::NAN, |j| best.means[j])
+        };
         let file = best
             .tuned
             .map(|f| format!(" on its tuned model file `{f}`"))
@@ -116,12 +119,13 @@ fn best_modes(rows: &[ControlRow]) -> Vec<String> {
         out.push(format!(
             "Class {class} at {speed} km/h: the lowest Wk a_w is `{}`'s{file}, {:.2}× passive's, \
              with {:.2}× passive's dynamic tyre load and {:.2}× its deflection RMS, for {} l/s of \
-             free air.",
+             free air drawn from the supply ({:.0} W of compressor power at its pressure).",
             best.mode.name(),
             ratio(0),
             ratio(2),
             ratio(3),
-            crate::report_tables::num(air.map_or(f64::NAN, |j| best.means[j]))
+            crate::report_tables::num(at("air_drawn_lps")),
+            at("compressor_power_w")
         ));
     }
     out

@@ -9,7 +9,7 @@ use kangaroo_sim::Mode;
 use std::fmt::Write as _;
 
 /// The metrics shown in the report's table (`metrics.csv` has them all): (name, header, scale).
-const HEADLINE: [(&str, &str, f64); 10] = [
+const HEADLINE: [(&str, &str, f64); 11] = [
     ("body_acc_wk_rms_mps2", "a_w Wk [m/s²]", 1.0),
     ("body_acc_mtvv_mps2", "MTVV [m/s²]", 1.0),
     ("body_acc_vdv_mps175", "VDV [m/s^1.75]", 1.0),
@@ -23,7 +23,8 @@ const HEADLINE: [(&str, &str, f64); 10] = [
     ("suspension_deflection_rms_m", "deflection RMS [mm]", 1e3),
     ("suspension_deflection_p2p_m", "deflection p-p [mm]", 1e3),
     ("damper_power_w", "dampers [W]", 1.0),
-    ("air_free_lps", "air [l/s free]", 1.0),
+    ("air_drawn_lps", "air drawn [l/s free]", 1.0),
+    ("compressor_power_w", "compressor [W]", 1.0),
 ];
 
 /// Every run of `rep` as (case, run, system, trace), the leg's modes then the quarter car.

@@ -38,6 +38,15 @@ fn point_label(p: &WattPoint) -> String {
     }
 }
 
+/// The held-out seeds of `n` runs per case, from the control study's first.
+fn seeds(n: u64) -> String {
+    let first = kangaroo_experiments::CONTROL_FIRST_SEED;
+    match n {
+        1 => format!("seed {first}"),
+        n => format!("seeds {first}–{}", first + n - 1),
+    }
+}
+
 /// `v` and its ratio to `reference`.
 fn with_ratio(v: f64, reference: f64) -> String {
     if reference > 0.0 && v.is_finite() {
@@ -48,9 +57,11 @@ fn with_ratio(v: f64, reference: f64) -> String {
 }
 
 /// The report section.
+/// `lag` are the rows of the study above, on the model's own pneumatics `lag_name`.
 pub fn section(
     study: &PneumaticsStudy,
     lag: &[ControlRow],
+    lag_name: &str,
     config: &ControlStudyConfig,
     figure: Option<Block>,
 ) -> Vec<Block> {
@@ -64,8 +75,8 @@ pub fn section(
              drawing from one reservoir at {:.1} bar fed by a compressor of {} l/s of free air \
              ({:.0} W of shaft power at full delivery). `lqr` and `lqr-observer` are designed on \
              the first-order lag in place of the valves. Same roads, seeds and durations ({} s, \
-             {} seeds from 5). In brackets the ratio to passive; `Wk on lag` is the mode's row \
-             above. Air is the free air drawn from the supply (a muscle's venting not netted \
+             {}). In brackets the ratio to passive; `Wk on {lag_name}` is the mode's row \
+             above, on the model's own pneumatics. Air is the free air drawn from the supply (a muscle's venting not netted \
              against another's filling), priced by the isothermal work to the supply pressure \
              over the compressor's efficiency; `valves saturated` is the largest fraction of \
              the run over the three muscles in which a pressure loop asked for more than its \
@@ -74,7 +85,7 @@ pub fn section(
             t::num(study.supply_delivery_lps),
             study.supply_power_w,
             config.duration_s,
-            config.seeds
+            seeds(config.seeds)
         )),
     ];
     let (wk, tyre, defl) = (
@@ -143,7 +154,7 @@ pub fn section(
             [
                 "mode",
                 "Wk a_w [m/s²]",
-                "Wk on lag [m/s²]",
+                &format!("Wk on {lag_name} [m/s²]"),
                 "dyn. tyre load RMS [N]",
                 "deflection RMS [m]",
                 "compressor [W]",
@@ -173,13 +184,15 @@ fn watt_blocks(
         Block::Heading(3, "Comfort per watt".into()),
         Block::Para(format!(
             "What each compressor-power budget per corner buys on class {class} at {speed} km/h \
-             ({} seeds from 5, {} s): `lqr` with its force weight scaled up (it asks the \
+             ({}, {} s): `lqr` with its force weight scaled up (it asks the \
              muscles for less) and `pid` with all its gains scaled down, on valve-fed muscles \
              whose compressor delivers {:.2} l/s (what the largest budget pays for at the \
              supply pressure, so that a point within a budget is fed by a compressor of that \
              budget), beside `passive` and `bias`. In brackets the ratio to passive. \
              `comfort_per_watt.csv` has every metric.",
-            config.seeds, config.duration_s, study.watt_delivery_lps
+            seeds(config.seeds),
+            config.duration_s,
+            study.watt_delivery_lps
         )),
     ];
     let rows = study

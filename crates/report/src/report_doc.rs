@@ -290,6 +290,7 @@ pub fn document(rep: &Reproduction, figs: &Figures, checks: &[ClaimCheck]) -> Ve
             b.extend(crate::pneumatics_section::section(
                 p,
                 &rep.control,
+                rep.model.pam.dynamics.name(),
                 &cfg,
                 figure(figs, "comfort_per_watt"),
             ));

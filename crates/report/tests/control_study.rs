@@ -30,7 +30,7 @@ fn every_mode_on_every_case_with_ratios_and_an_honest_verdict() {
     }
     let air = CONTROL_METRICS
         .iter()
-        .position(|m| m.0 == "air_free_lps")
+        .position(|m| m.0 == "air_drawn_lps")
         .unwrap();
     for r in &rows {
         assert_eq!(r.failed, 0, "{:?}", r.mode);

@@ -246,7 +246,7 @@ fn reduced_reproduction_writes_every_file_and_is_thread_count_independent() {
     for r in lines.map(|l| l.split(',').collect::<Vec<&str>>()) {
         let p: f64 = r[power].parse().unwrap();
         if r[mode] == "passive" {
-            assert_eq!((p, r[supply]), (0.0, "NaN"), "{r:?}");
+            assert_eq!((p, r[supply]), (0.0, ""), "{r:?}");
         } else {
             assert!(p > 0.0, "{r:?}");
             let s: f64 = r[supply].parse().unwrap();

@@ -81,6 +81,8 @@ fn every_mode_in_lanes_is_its_scalar_run() {
 fn valve_fed_and_ideal_muscles_in_lanes_are_their_scalar_runs() {
     let mut valve = model(Variant::default());
     valve.pam.dynamics = kangaroo_sim::PamDynamics::Valve;
+    // The valves' fastest rate, 3.0e3 1/s, needs a step under 0.91 ms.
+    valve.solver.step = 5e-4;
     let mut ideal = valve.clone();
     ideal.pam.dynamics = kangaroo_sim::PamDynamics::Ideal;
     let mut cases = Vec::new();

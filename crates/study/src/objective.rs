@@ -100,8 +100,13 @@ impl Constraint {
     }
 
     /// Relative violation of the constraint by `value` when its bound is `bound`: 0 when it
-    /// holds, else the excess over `|bound|` (over 1 when the bound is 0).
+    /// holds, else the excess over `|bound|` (over 1 when the bound is 0); infinite when either
+    /// is absent (NaN: a valve metric of a run without valves, or of its passive reference),
+    /// so a constraint on a metric the run does not have is never met.
     pub fn violation(&self, value: f64, bound: f64) -> f64 {
+        if value.is_nan() || bound.is_nan() {
+            return f64::INFINITY;
+        }
         let excess = match self.sense {
             Sense::AtMost => value - bound,
             Sense::AtLeast => bound - value,
@@ -174,6 +179,8 @@ mod tests {
         let c = Constraint::parse("body_acc_wk_rms_mps2>=0.8", &names()).unwrap();
         assert_eq!((c.sense, c.bound), (Sense::AtLeast, Bound::Absolute(0.8)));
         assert_eq!(c.violation(0.9, 0.8), 0.0);
+        assert_eq!(c.violation(f64::NAN, 0.8), f64::INFINITY);
+        assert_eq!(c.violation(0.9, f64::NAN), f64::INFINITY);
         assert!((c.violation(0.6, 0.8) - 0.25).abs() < 1e-12);
     }
 

@@ -13,13 +13,15 @@ use std::path::Path;
 
 /// The metrics a study's console table shows unless told otherwise: the ISO 2631-1
 /// `Wk`-weighted acceleration a_w and the vibration dose value, road holding (dynamic tyre
-/// load RMS), working space (suspension deflection RMS) and air use.
-pub const COMPACT_METRICS: [&str; 5] = [
+/// load RMS), working space (suspension deflection RMS), the air drawn from the supply and
+/// the compressor power it costs.
+pub const COMPACT_METRICS: [&str; 6] = [
     "body_acc_wk_rms_mps2",
     "body_acc_vdv_mps175",
     "dynamic_tyre_load_rms_n",
     "suspension_deflection_rms_m",
-    "air_free_lps",
+    "air_drawn_lps",
+    "compressor_power_w",
 ];
 
 /// The footer line that says what the ratio column is, `of` naming the groups (`system`,

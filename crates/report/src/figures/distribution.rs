@@ -40,7 +40,7 @@ const TWO_UP_PX: u32 = 640;
 const FILL: f64 = 0.3;
 
 /// Each compact metric's panel caption and y-axis label (its `runs.csv` column and unit).
-const LABELS: [(&str, &str, &str); 5] = [
+const LABELS: [(&str, &str, &str); 6] = [
     (
         "body_acc_wk_rms_mps2",
         "a_w: ISO 2631-1 Wk-weighted body acceleration RMS",
@@ -62,9 +62,14 @@ const LABELS: [(&str, &str, &str); 5] = [
         "suspension_deflection_rms_m [m]",
     ),
     (
-        "air_free_lps",
-        "air use: free air drawn by the muscles",
-        "air_free_lps [l/s]",
+        "air_drawn_lps",
+        "air use: free air drawn from the supply",
+        "air_drawn_lps [l/s]",
+    ),
+    (
+        "compressor_power_w",
+        "compressor power for that air",
+        "compressor_power_w [W]",
     ),
 ];
 

@@ -4,9 +4,13 @@
 
 use crate::error::ModelError;
 use kangaroo_actuators::{
-    ActuatorError, ForceLawKind, MuscleParams, Pam, PamParams, PneumaticParams, PressureLag,
-    RealisationMode, SupplyParams, ValveParams,
+    ATMOSPHERE, ActuatorError, ForceLawKind, MuscleParams, Pam, PamParams, PneumaticMuscle,
+    PneumaticParams, PressureLag, RealisationMode, SupplyParams, ValveParams,
 };
+
+/// Largest `step × rate` at which the classical RK4 is stable on a real eigenvalue −rate
+/// (2.785; Hairer & Wanner, *Solving ODEs II*, IV.2), rounded down.
+pub const RK4_STABLE: f64 = 2.78;
 use serde::{Deserialize, Serialize};
 
 /// Names of the three PAM lines, in actuator-index order.
@@ -163,6 +167,79 @@ impl PamSettings {
         }
     }
 
+    /// The fastest rate [1/s] of the valve-fed muscles' pneumatics under `valve` (`None` under
+    /// the other levels), with the key that sets it: each muscle's spool, chamber and pressure
+    /// loop at its smallest chamber (the braid at `min_contraction` plus the dead volume) on a
+    /// full supply ([`PneumaticMuscle::rates`]), and the reservoir's
+    /// ([`SupplyParams::fastest_rate`]).
+    pub fn fastest_rate(&self) -> Option<(f64, &'static str)> {
+        if self.dynamics != PamDynamics::Valve {
+            return None;
+        }
+        let pneumatics = self.pneumatics();
+        let supply = self.supply.pressure + ATMOSPHERE;
+        let mut fastest = (0.0, "pam.valve.bandwidth_hz");
+        let mut slope = 0.0;
+        for i in 0..PAM_LINES.len() {
+            let p = self.params(i);
+            let muscle = PneumaticMuscle::new(p, pneumatics).ok()?;
+            let shortest = p.nominal_length * (1.0 - p.muscle.min_contraction);
+            let r = muscle.rates(shortest, supply);
+            slope += r.supply_slope;
+            for (rate, key) in [
+                (r.spool, "pam.valve.bandwidth_hz"),
+                (r.chamber, "pam.valve.sonic_conductance"),
+                (r.pressure_loop, "pam.valve.loop_kp"),
+            ] {
+                if rate > fastest.0 {
+                    fastest = (rate, key);
+                }
+            }
+        }
+        let reservoir = self.supply.fastest_rate(slope);
+        if reservoir > fastest.0 {
+            fastest = (reservoir, "pam.supply.volume");
+        }
+        Some(fastest)
+    }
+
+    /// The largest fixed RK4 step [s] on which the valve-fed muscles are stable
+    /// ([`RK4_STABLE`] over [`PamSettings::fastest_rate`]; `None` when there are no valves).
+    pub fn largest_rk4_step(&self) -> Option<f64> {
+        self.fastest_rate().map(|(rate, _)| RK4_STABLE / rate)
+    }
+
+    /// Checks that a fixed RK4 step `step` [s] is stable on the valve-fed muscles; the error
+    /// names the key that sets the fastest rate, and the fixes.
+    pub fn check_rk4_step(&self, step: f64) -> Result<(), ModelError> {
+        let Some((rate, key)) = self.fastest_rate() else {
+            return Ok(());
+        };
+        if step * rate <= RK4_STABLE {
+            return Ok(());
+        }
+        let value = match key {
+            "pam.valve.bandwidth_hz" => self.valve.bandwidth_hz,
+            "pam.valve.sonic_conductance" => self.valve.sonic_conductance,
+            "pam.valve.loop_kp" => self.valve.loop_kp,
+            _ => self.supply.volume,
+        };
+        Err(ModelError::Invalid {
+            key: key.into(),
+            value: kangaroo_analysis::in_message(value),
+            allowed: format!(
+                "a value the solver can integrate: with it the valve-fed muscles' fastest rate is {rate:.4e} 1/s, and RK4 at solver.step = {step} s is stable only up to {:.4e} 1/s; give solver.step ≤ {:.3e} s, solver.method = \"dopri5\", or a {} {key}",
+                RK4_STABLE / step,
+                RK4_STABLE / rate,
+                if key == "pam.supply.volume" {
+                    "larger"
+                } else {
+                    "smaller"
+                }
+            ),
+        })
+    }
+
     /// The chambers, valves and supply of the valve-fed muscles.
     pub fn pneumatics(&self) -> PneumaticParams {
         PneumaticParams {
@@ -183,9 +260,9 @@ impl PamSettings {
         Ok([one(0)?, one(1)?, one(2)?])
     }
 
-    /// Checks every `[pam]` key. The pneumatic keys are checked under every level (the supply
-    /// prices the air of each), the supply against the bias pressure only under `valve`, where
-    /// the muscles must reach it through their valves.
+    /// Checks every `[pam]` key. The pneumatic keys are checked under every level: the supply
+    /// prices the air of each, and it must be above the bias pressure, which the muscles reach
+    /// through their valves.
     pub fn validate(&self) -> Result<(), ModelError> {
         self.pams()?;
         PressureLag {
@@ -193,9 +270,9 @@ impl PamSettings {
         }
         .validate()
         .map_err(|e| self.key_error(e, None))?;
-        let bias = match (self.dynamics, self.mode()) {
-            (PamDynamics::Valve, RealisationMode::Bias { pressure }) => Some(pressure),
-            _ => None,
+        let bias = match self.mode() {
+            RealisationMode::Bias { pressure } => Some(pressure),
+            RealisationMode::PullOnly => None,
         };
         self.pneumatics()
             .validate(bias)

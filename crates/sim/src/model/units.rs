@@ -41,6 +41,14 @@ const UNITS: &[(&str, &str, f64)] = &[
     ("rad", "angle", 180.0 / std::f64::consts::PI),
     ("km/h", "speed", 1.0),
     ("m/s", "speed", 3.6),
+    ("m3", "volume", 1.0),
+    ("m³", "volume", 1.0),
+    ("l", "volume", 1e-3),
+    ("cm3", "volume", 1e-6),
+    ("cm³", "volume", 1e-6),
+    ("l/s", "free-air flow", 1.0),
+    ("l/min", "free-air flow", 1.0 / 60.0),
+    ("m3/min", "free-air flow", 1e3 / 60.0),
 ];
 
 fn unit(name: &str) -> Option<(&'static str, f64)> {

@@ -48,7 +48,11 @@ impl Model {
         if let Some(e) = c.0.into_iter().next() {
             return Err(e);
         }
-        self.pam.validate()
+        self.pam.validate()?;
+        if self.solver.method == Method::Rk4 {
+            self.pam.check_rk4_step(self.solver.step)?;
+        }
+        Ok(())
     }
 }
 

@@ -107,6 +107,7 @@ impl Summary {
         }
         let mut warnings: Vec<String> = start.warning().into_iter().collect();
         warnings.extend(run_warnings(mode, scenario, out));
+        warnings.extend(supply_warning(model, out));
         Self {
             dynamic_forces,
             provenance,
@@ -131,6 +132,29 @@ impl Summary {
 /// Deepest bump-stop penetration the stop model is made for [deg]: at the default stop
 /// stiffness the paper's impulse drives θ3 1.2° past its limit (`docs/model.md`).
 pub const STOP_PENETRATION_RESOLVED_DEG: f64 = 2.0;
+
+/// Valve-fed muscles whose reservoir sagged below the muscles' highest pressure: the run rode
+/// on a starved supply, and its compressor power is that of the air drawn, which the
+/// compressor did not deliver.
+fn supply_warning(model: &Model, out: &RunOutput) -> Option<String> {
+    let m = &out.metrics;
+    let min = m.get("supply_pressure_min_pa").filter(|v| v.is_finite())?;
+    let max = model.pam.muscle.max_pressure;
+    if min >= max {
+        return None;
+    }
+    let supply = &model.pam.supply;
+    Some(format!(
+        "the supply fell to {:.2} bar (gauge), below the muscles' {:.0} bar: they drew {:.2} l/s of free air ({:.0} W of compressor power) from a compressor of {} l/s ({:.0} W), so the run rode on a starved supply; give pam.supply.delivery_lps at least {:.2} (or a larger pam.supply.volume for a short run)",
+        min / 1e5,
+        max / 1e5,
+        m.get("air_drawn_lps").unwrap_or(f64::NAN),
+        m.get("compressor_power_w").unwrap_or(f64::NAN),
+        supply.delivery_lps,
+        supply.compressor_power(1e-3 * supply.delivery_lps),
+        m.get("air_drawn_lps").unwrap_or(f64::NAN),
+    ))
+}
 
 /// What a reader of a finished run should not miss: muscles driven outside their stroke, stops
 /// hit harder than their model resolves, statistics over decimated rows. (Lift-off is modelled
