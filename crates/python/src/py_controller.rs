@@ -9,13 +9,20 @@ use pyo3::types::PyDict;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 
-/// The names of the measurements handed to `update`, as in `Sensors` (SI units).
-pub const MEASUREMENTS: [&str; 5] = [
+/// The names of the measurements handed to `update`, as in `Sensors` (SI units): the body's
+/// and wheel's motion, each muscle's actual gauge pressure (the commanded one under
+/// `pam.dynamics = "ideal"`, the lagged one under `lag`, the chamber's under `valve`) and the
+/// supply's gauge pressure (the reservoir's under `valve`, its set pressure otherwise).
+pub const MEASUREMENTS: [&str; 9] = [
     "body_acc_mps2",
     "body_vel_mps",
     "body_z_m",
     "suspension_deflection_m",
     "wheel_vel_mps",
+    "foot_pam_pressure_pa",
+    "calf_pam_pressure_pa",
+    "thigh_pam_pressure_pa",
+    "supply_pressure_pa",
 ];
 
 /// The Python object behind the [`Controller`] trait. The first error its `update` raises (or
@@ -66,6 +73,10 @@ impl PyController {
             s.body_z,
             s.suspension_deflection,
             s.wheel_vel,
+            s.pam_pressure[0],
+            s.pam_pressure[1],
+            s.pam_pressure[2],
+            s.supply_pressure,
         ];
         for (k, v) in MEASUREMENTS.iter().zip(values) {
             m.set_item(k, v)?;

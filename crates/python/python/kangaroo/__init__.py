@@ -123,6 +123,12 @@ class Result:
         and ``stop_contact_s`` per joint, energy and air use), accumulated at every
         controller sample whatever ``record_every``.
 
+        A metric the run does not have is ``None``, ``summary.json``'s ``null``: the valve
+        metrics (``peak_mass_flow_kgps``, ``valve_saturated_fraction`` and its per-muscle
+        ``foot_``/``calf_``/``thigh_valve_saturated_fraction``, ``supply_pressure_min_pa``)
+        unless ``pam.dynamics`` is ``"valve"``, and ``energy_per_km_wh`` at no speed. In the
+        arrays of :func:`evaluate` the same absence is NaN.
+
         Until the rename this name held the per-channel statistics, now
         :attr:`channel_stats`.
         """
@@ -185,9 +191,11 @@ def simulate(
     simulated time [s]. mode: a controller mode (one of ``MODES``), unless ``controller`` is
     given. seed: the seed of a random road. record_every: record every n-th controller sample.
     controller: an object with ``update(t, measurements) -> [f_foot, f_calf, f_thigh]`` [N],
-    called once per controller sample with a dict of ``MEASUREMENTS`` (SI units); the forces
-    are held until the next sample and realised by the muscles as in the built-in active
-    modes. allow_unstable: run a model without a stable static equilibrium.
+    called once per controller sample with a dict of ``MEASUREMENTS`` (SI units: the body's
+    and wheel's motion, each muscle's actual gauge pressure ``foot_pam_pressure_pa`` … and the
+    supply's ``supply_pressure_pa``); the forces are held until the next sample and realised by
+    the muscles as in the built-in active modes (under ``pam.dynamics = "valve"`` as the
+    set-points of the muscles' pressure loops). allow_unstable: run a model without a stable static equilibrium.
 
     The GIL is released while the run integrates (a Python controller takes it for each of
     its calls). Bad input raises :class:`ModelError`, a failed run :class:`RunError`, an
@@ -392,7 +400,9 @@ def ensemble(
 
 class Evaluation:
     """The runs of :func:`evaluate`. ``ev[name]`` is the run metric ``name`` as an array of
-    shape ``(models, seeds, modes)``, NaN where the run failed. The metrics are the study
+    shape ``(models, seeds, modes)``, NaN where the run failed or has no such metric (the
+    valve metrics unless ``pam.dynamics`` is ``"valve"``, which :attr:`Result.metrics` gives as
+    ``None``). The metrics are the study
     commands' ``runs.csv`` columns (``kangaroo ensemble``): those of ``summary.json``
     ``metrics``, each bump stop's contact time as ``stop_contact_s.<joint>``, and
     ``muscle_saturated_fraction`` (the time share the muscles' commands were clipped, over the
