@@ -2,7 +2,10 @@
 
 use crate::model_file::MODEL_FILE;
 use crate::token::instantiation_token;
-use crate::variables::{Causality, Kind, Variable, Variables, actuation_value, variables};
+use crate::variables::{
+    Causality, DYNAMICS_LEVELS, Kind, Variable, Variables, actuation_value, dynamics_value,
+    variables,
+};
 use kangaroo_sim::Actuation;
 use kangaroo_sim::{Model, ModelError};
 use std::fmt::Write;
@@ -128,6 +131,7 @@ fn start_attr(kind: Kind) -> String {
     match kind {
         Kind::Float64(Some(x)) => format!(" start=\"{}\"", num(x)),
         Kind::Actuation(a) => format!(" start=\"{}\"", actuation_value(a)),
+        Kind::Dynamics(level) => format!(" start=\"{}\"", dynamics_value(level).unwrap_or(0)),
         _ => String::new(),
     }
 }
@@ -139,18 +143,34 @@ fn header(version: &str, token_attr: &str, token: &str) -> String {
     )
 }
 
+/// The items of an enumeration type: `(name, value, description)` each.
+fn items(item: &str, list: impl Iterator<Item = (&'static str, i64, &'static str)>) -> String {
+    list.map(|(name, value, description)| {
+        format!(
+            "      <{item} name=\"{name}\" value=\"{value}\" description=\"{}\"/>\n",
+            esc(description)
+        )
+    })
+    .collect()
+}
+
 fn actuation_items(item: &str) -> String {
-    Actuation::ALL
-        .iter()
-        .map(|a| {
-            format!(
-                "      <{item} name=\"{}\" value=\"{}\" description=\"{}\"/>\n",
-                a.name(),
-                actuation_value(*a),
-                esc(a.description())
-            )
-        })
-        .collect()
+    items(
+        item,
+        Actuation::ALL
+            .iter()
+            .map(|a| (a.name(), actuation_value(*a), a.description())),
+    )
+}
+
+fn dynamics_items(item: &str) -> String {
+    items(
+        item,
+        DYNAMICS_LEVELS
+            .iter()
+            .zip(1..)
+            .map(|((name, description), value)| (*name, value, *description)),
+    )
 }
 
 fn experiment(model: &Model) -> String {
@@ -181,6 +201,8 @@ pub fn model_description(version: FmiVersion, model_text: &str) -> Result<String
             x += &unit_definitions(&vars);
             x += "  <TypeDefinitions>\n    <EnumerationType name=\"Actuation\">\n";
             x += &actuation_items("Item");
+            x += "    </EnumerationType>\n    <EnumerationType name=\"PamDynamics\">\n";
+            x += &dynamics_items("Item");
             x += "    </EnumerationType>\n  </TypeDefinitions>\n";
             x += &experiment(&model);
             x += "  <ModelVariables>\n";
@@ -189,6 +211,7 @@ pub fn model_description(version: FmiVersion, model_text: &str) -> Result<String
                     Kind::Float64(_) => ("Float64", unit_attr(v)),
                     Kind::Boolean => ("Boolean", String::new()),
                     Kind::Actuation(_) => ("Enumeration", " declaredType=\"Actuation\"".into()),
+                    Kind::Dynamics(_) => ("Enumeration", " declaredType=\"PamDynamics\"".into()),
                 };
                 let _ = writeln!(x, "    <{tag} {}{extra}{}/>", common(v), start_attr(v.kind));
             }
@@ -209,6 +232,8 @@ pub fn model_description(version: FmiVersion, model_text: &str) -> Result<String
             x += &unit_definitions(&vars);
             x += "  <TypeDefinitions>\n    <SimpleType name=\"Actuation\">\n     <Enumeration>\n";
             x += &actuation_items("Item");
+            x += "     </Enumeration>\n    </SimpleType>\n    <SimpleType name=\"PamDynamics\">\n     <Enumeration>\n";
+            x += &dynamics_items("Item");
             x += "     </Enumeration>\n    </SimpleType>\n  </TypeDefinitions>\n";
             x += &experiment(&model);
             x += "  <ModelVariables>\n";
@@ -223,6 +248,10 @@ pub fn model_description(version: FmiVersion, model_text: &str) -> Result<String
                     Kind::Boolean => "<Boolean/>".into(),
                     Kind::Actuation(_) => format!(
                         "<Enumeration declaredType=\"Actuation\"{}/>",
+                        start_attr(v.kind)
+                    ),
+                    Kind::Dynamics(_) => format!(
+                        "<Enumeration declaredType=\"PamDynamics\"{}/>",
                         start_attr(v.kind)
                     ),
                 };

@@ -232,7 +232,7 @@ macro_rules! unsupported {
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $name(c: *mut c_void, $(_: $arg),*) -> Status {
             call(c, stringify!($name), |_| Err(FmuError(
-                "not supported: this FMU is co-simulation only, with Real variables, Boolean stop-contact outputs and the Integer actuation".into()
+                "not supported: this FMU is co-simulation only, with Real variables, Boolean stop-contact outputs and the Integer enumerations actuation and pam.dynamics".into()
             )));
             ERROR
         }

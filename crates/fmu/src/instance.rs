@@ -5,7 +5,7 @@
 
 use crate::model_file::MODEL_FILE;
 use crate::token::instantiation_token;
-use crate::variables::{Variables, variables};
+use crate::variables::{DYNAMICS, Variables, variables};
 use kangaroo_actuators::BAR;
 use kangaroo_road::RoadSample;
 use kangaroo_sim::Model;
@@ -50,6 +50,10 @@ pub struct Instance {
     /// Current value of each model-key parameter.
     pub(crate) params: Vec<f64>,
     pub(crate) actuation: Actuation,
+    /// The `pam.dynamics` level the host set (the model file's until it sets one).
+    pub(crate) dynamics: &'static str,
+    /// The model file's `pam.dynamics` level.
+    pub(crate) file_dynamics: &'static str,
     pub(crate) road: [f64; 3],
     pub(crate) commands: [f64; 3],
     pub(crate) pressures_bar: [f64; 3],
@@ -82,11 +86,14 @@ impl Instance {
         let vars = variables(&model);
         let params = vars.parameters.iter().map(|(_, v)| *v).collect();
         let bias = model.pam.bias_pressure / BAR;
+        let dynamics = model.pam.dynamics.name();
         Ok(Self {
             text,
             vars,
             params,
             actuation: Actuation::PamForce,
+            dynamics,
+            file_dynamics: dynamics,
             road: [0.0; 3],
             commands: [0.0; 3],
             pressures_bar: [bias; 3],
@@ -102,6 +109,7 @@ impl Instance {
         let fresh = self.vars.parameters.iter().map(|(_, v)| *v).collect();
         self.params = fresh;
         self.actuation = Actuation::PamForce;
+        self.dynamics = self.file_dynamics;
         self.road = [0.0; 3];
         self.commands = [0.0; 3];
         self.pressures_bar = [self.bias_bar; 3];
@@ -168,7 +176,7 @@ impl Instance {
 
     /// The model with the parameters the host set.
     pub(crate) fn model(&self) -> Result<Model, FmuError> {
-        let sets: Vec<String> = self
+        let mut sets: Vec<String> = self
             .vars
             .parameters
             .iter()
@@ -176,6 +184,9 @@ impl Instance {
             .filter(|((_, default), value)| default.to_bits() != value.to_bits())
             .map(|((key, _), value)| format!("{key}={value:?}"))
             .collect();
+        if self.dynamics != self.file_dynamics {
+            sets.push(format!("{DYNAMICS}=\"{}\"", self.dynamics));
+        }
         Model::resolve(Some((MODEL_FILE, &self.text)), &sets).map_err(|e| FmuError(e.to_string()))
     }
 

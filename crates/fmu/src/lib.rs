@@ -25,9 +25,11 @@
 //! value reference, which stands for a [`Slot`]. Inputs are the road ([`ROAD_INPUTS`]) and the
 //! line commands ([`COMMAND_INPUTS`], or [`PRESSURE_INPUTS`]); outputs the channels of
 //! `trajectory.csv` from [`CHANNEL_VR`] on and the bump stops' contact flags from [`STOP_VR`];
-//! parameters the [`ACTUATION`] at [`ACTUATION_VR`] (its values by [`actuation_value`]) and
-//! the numeric model keys under [`PARAMETER_SECTIONS`] from [`PARAMETER_VR`] on
-//! ([`parameter_keys`]). Units come from a channel's name ([`channel_unit`]) or a key's
+//! parameters the [`ACTUATION`] at [`ACTUATION_VR`] (its values by [`actuation_value`]), the
+//! muscles' [`DYNAMICS`] at [`DYNAMICS_VR`] (the model key `pam.dynamics`, its levels
+//! [`DYNAMICS_LEVELS`] numbered by [`dynamics_value`]; under `valve` the pressure inputs are
+//! the set-points of the muscles' pressure loops) and the numeric model keys under
+//! [`PARAMETER_SECTIONS`] from [`PARAMETER_VR`] on ([`parameter_keys`]). Units come from a channel's name ([`channel_unit`]) or a key's
 //! comment, in ASCII ([`ascii_unit`]).
 //!
 //! # The model description
@@ -54,6 +56,7 @@ pub use model_file::MODEL_FILE;
 pub use token::instantiation_token;
 pub use units::{PARAMETER_SECTIONS, ascii_unit, channel_unit, parameter_keys};
 pub use variables::{
-    ACTUATION, ACTUATION_VR, CHANNEL_VR, COMMAND_INPUTS, Causality, Kind, PARAMETER_VR,
-    PRESSURE_INPUTS, ROAD_INPUTS, STOP_VR, Slot, Variable, Variables, actuation_value, variables,
+    ACTUATION, ACTUATION_VR, CHANNEL_VR, COMMAND_INPUTS, Causality, DYNAMICS, DYNAMICS_LEVELS,
+    DYNAMICS_VR, Kind, PARAMETER_VR, PRESSURE_INPUTS, ROAD_INPUTS, STOP_VR, Slot, Variable,
+    Variables, actuation_value, dynamics_value, variables,
 };

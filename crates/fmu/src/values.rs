@@ -3,7 +3,7 @@
 //! the model accepts.
 
 use crate::instance::{FmuError, Instance, State, err};
-use crate::variables::{Slot, actuation_value};
+use crate::variables::{DYNAMICS, DYNAMICS_LEVELS, Slot, actuation_value, dynamics_value};
 use kangaroo_road::RoadSample;
 use kangaroo_sim::Actuation;
 use kangaroo_sim::COLUMNS;
@@ -104,10 +104,12 @@ impl Instance {
         }
     }
 
-    /// The enumeration `vr` (the actuation, 1-based as in the model description).
+    /// The enumeration `vr` (the actuation or the muscles' dynamics, 1-based as in the model
+    /// description).
     pub fn get_enum(&self, vr: u32) -> Result<i64, FmuError> {
         match self.vars.slot(vr) {
             Some(Slot::Actuation) => Ok(actuation_value(self.actuation)),
+            Some(Slot::Dynamics) => Ok(dynamics_value(self.dynamics).unwrap_or(0)),
             _ => err(format!(
                 "{}: not an Enumeration variable",
                 self.vars.name(vr)
@@ -115,7 +117,7 @@ impl Instance {
         }
     }
 
-    /// Sets the enumeration `vr` (the actuation) to `value`.
+    /// Sets the enumeration `vr` (the actuation or the muscles' dynamics) to `value`.
     pub fn set_enum(&mut self, vr: u32, value: i64) -> Result<(), FmuError> {
         match self.vars.slot(vr) {
             Some(Slot::Actuation) => {
@@ -134,6 +136,27 @@ impl Instance {
                     ));
                 };
                 self.actuation = a;
+                self.sim = None;
+                Ok(())
+            }
+            Some(Slot::Dynamics) => {
+                self.settable_parameter(vr)?;
+                let Some(&(level, _)) = usize::try_from(value)
+                    .ok()
+                    .and_then(|v| v.checked_sub(1))
+                    .and_then(|i| DYNAMICS_LEVELS.get(i))
+                else {
+                    let names: Vec<String> = DYNAMICS_LEVELS
+                        .iter()
+                        .zip(1..)
+                        .map(|((n, _), v)| format!("{v} ({n})"))
+                        .collect();
+                    return err(format!(
+                        "{DYNAMICS} = {value}: must be one of {}",
+                        names.join(", ")
+                    ));
+                };
+                self.dynamics = level;
                 self.sim = None;
                 Ok(())
             }

@@ -4,8 +4,8 @@
 //!
 //! Value references: 0 `time`; 1–3 the road inputs; 4–6 the line-force commands; 7–9 the
 //! pressure commands; 100 + column index the channels of `trajectory.csv` (those that are not
-//! inputs); 200 + index the bump stops' contact flags; 300 the actuation; 1000 + index the
-//! numeric model keys, in key order.
+//! inputs); 200 + index the bump stops' contact flags; 300 the actuation; 301 the muscles'
+//! dynamics (`pam.dynamics`); 1000 + index the numeric model keys, in key order.
 
 use kangaroo_actuators::BAR;
 use kangaroo_sim::Actuation;
@@ -31,6 +31,24 @@ pub const PRESSURE_INPUTS: [&str; 3] = [
 ];
 /// The actuation parameter's name.
 pub const ACTUATION: &str = "actuation";
+/// The muscle-dynamics parameter's name: the model key it sets.
+pub const DYNAMICS: &str = "pam.dynamics";
+/// The levels of `pam.dynamics` in the order of their enumeration values (1-based), each with
+/// what it makes of the pressure inputs.
+pub const DYNAMICS_LEVELS: [(&str, &str); 3] = [
+    (
+        "ideal",
+        "each muscle's pressure is its commanded pressure at once (the paper)",
+    ),
+    (
+        "lag",
+        "each muscle's pressure follows its commanded pressure with the first-order lag pam.pressure_time_constant",
+    ),
+    (
+        "valve",
+        "each muscle a chamber on its 5/3 valve whose pressure loop has the commanded pressure as set-point, the three fed from one reservoir (pam.valve.*, pam.supply.*)",
+    ),
+];
 
 /// Value reference of the first channel output.
 pub const CHANNEL_VR: u32 = 100;
@@ -38,6 +56,8 @@ pub const CHANNEL_VR: u32 = 100;
 pub const STOP_VR: u32 = 200;
 /// Value reference of the actuation parameter.
 pub const ACTUATION_VR: u32 = 300;
+/// Value reference of the muscle-dynamics parameter.
+pub const DYNAMICS_VR: u32 = 301;
 /// Value reference of the first model-key parameter.
 pub const PARAMETER_VR: u32 = 1000;
 
@@ -49,6 +69,15 @@ pub fn variables(model: &Model) -> Variables {
 /// The enumeration value of an actuation in the model description (1-based).
 pub fn actuation_value(a: Actuation) -> i64 {
     Actuation::ALL.iter().position(|x| *x == a).unwrap_or(0) as i64 + 1
+}
+
+/// The enumeration value of the `pam.dynamics` level `name` (1-based), if it is one of
+/// [`DYNAMICS_LEVELS`].
+pub fn dynamics_value(name: &str) -> Option<i64> {
+    DYNAMICS_LEVELS
+        .iter()
+        .position(|(n, _)| *n == name)
+        .map(|i| i as i64 + 1)
 }
 
 /// What a value reference stands for.
@@ -68,6 +97,8 @@ pub enum Slot {
     StopContact(usize),
     /// The actuation.
     Actuation,
+    /// The muscles' dynamics.
+    Dynamics,
     /// Model-key parameter `i`.
     Parameter(usize),
 }
@@ -94,6 +125,8 @@ pub enum Kind {
     Boolean,
     /// The actuation enumeration, with its start.
     Actuation(Actuation),
+    /// The `pam.dynamics` enumeration, with its start (a level of [`DYNAMICS_LEVELS`]).
+    Dynamics(&'static str),
 }
 
 /// One variable of the model description.
@@ -195,7 +228,7 @@ fn inputs(model: &Model) -> Vec<Variable> {
             Kind::Float64(Some(bias_bar)),
             Some("bar"),
             format!(
-                "{} muscle commanded gauge pressure, held over the step (actuation pam_pressure)",
+                "{} muscle commanded gauge pressure (under pam.dynamics = valve the set-point of its pressure loop), held over the step (actuation pam_pressure)",
                 lines[i]
             ),
         ));
@@ -214,7 +247,7 @@ fn outputs(stops: &[String], list: &mut Vec<Variable>) {
                 Causality::Output,
                 Kind::Float64(None),
                 channel_unit(name),
-                format!("trajectory.csv channel {name}"),
+                output_description(name),
             ));
         }
     }
@@ -230,9 +263,22 @@ fn outputs(stops: &[String], list: &mut Vec<Variable>) {
     }
 }
 
-/// The parameters: the actuation, and the model keys `parameters` with their descriptions
-/// and units from the model's key comments.
-fn model_parameters(parameters: &[(String, f64)], list: &mut Vec<Variable>) {
+/// The description of the output channel `name`: what the pressures are, or the channel's name.
+fn output_description(name: &str) -> String {
+    if name == "supply_pressure_bar" {
+        return "supply gauge pressure: under pam.dynamics = valve the reservoir's (it sags when the muscles draw more air than the compressor delivers), pam.supply.pressure otherwise, 0 without muscles (actuation line_force)".into();
+    }
+    match name.strip_suffix("_pam_pressure_bar") {
+        Some(line) => format!(
+            "{line} muscle actual gauge pressure: the commanded one under pam.dynamics = ideal, the lagged one under lag, the chamber's under valve (trajectory.csv channel {name})"
+        ),
+        None => format!("trajectory.csv channel {name}"),
+    }
+}
+
+/// The parameters: the actuation, the muscles' dynamics (`model`'s as start), and the model
+/// keys `parameters` with their descriptions and units from the model's key comments.
+fn model_parameters(model: &Model, parameters: &[(String, f64)], list: &mut Vec<Variable>) {
     list.push(var(
         ACTUATION,
         ACTUATION_VR,
@@ -240,6 +286,14 @@ fn model_parameters(parameters: &[(String, f64)], list: &mut Vec<Variable>) {
         Kind::Actuation(Actuation::PamForce),
         None,
         "what the command inputs drive".into(),
+    ));
+    list.push(var(
+        DYNAMICS,
+        DYNAMICS_VR,
+        Causality::Parameter,
+        Kind::Dynamics(model.pam.dynamics.name()),
+        None,
+        "how the muscles' pressures follow their commanded pressures".into(),
     ));
     let comments = key_comments();
     for (i, (key, value)) in parameters.iter().enumerate() {
@@ -271,7 +325,7 @@ impl Variables {
         let mut list = inputs(model);
         outputs(&stops, &mut list);
         let parameters = parameter_keys(model);
-        model_parameters(&parameters, &mut list);
+        model_parameters(model, &parameters, &mut list);
         Self {
             list,
             parameters,
@@ -294,6 +348,7 @@ impl Variables {
                 Some(Slot::StopContact(i(STOP_VR)))
             }
             ACTUATION_VR => Some(Slot::Actuation),
+            DYNAMICS_VR => Some(Slot::Dynamics),
             PARAMETER_VR.. if vr < PARAMETER_VR + self.parameters.len() as u32 => {
                 Some(Slot::Parameter(i(PARAMETER_VR)))
             }
