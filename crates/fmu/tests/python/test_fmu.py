@@ -1,5 +1,6 @@
 """The exported FMU under FMPy: validation, the passive leg on a sine road against
-`kangaroo simulate`, and a PID written in Python around the FMU against `--mode pid`.
+`kangaroo simulate`, a PID written in Python around the FMU against `--mode pid`, and the
+valve-fed muscles (`pam.dynamics = valve`), whose pressure inputs are set-points.
 
 Run by scripts/test-all.sh after `cargo build -p kangaroo-cli -p kangaroo-fmu` (the CLI finds
 the shared library beside itself)."""
@@ -14,6 +15,7 @@ import pytest
 
 fmpy = pytest.importorskip("fmpy")
 from fmpy import extract, read_model_description, simulate_fmu  # noqa: E402
+from fmpy.fmi2 import FMU2Slave  # noqa: E402
 from fmpy.fmi3 import FMU3Slave  # noqa: E402
 from fmpy.validation import validate_fmu  # noqa: E402
 
@@ -24,6 +26,10 @@ STEP = 1e-3
 # The PID's output limits as numbers on both sides (the model's default takes them from the
 # muscles' range, which a Python controller would have to recompute).
 PID_SETS = ["--set", "pid.limits_from_pam=false"]
+VALVE_SETS = ["--set", "pam.dynamics=valve"]
+# The enumeration values of the `pam.dynamics` parameter and of `actuation = pam_pressure`.
+DYNAMICS = {"ideal": 1, "lag": 2, "valve": 3}
+PAM_PRESSURE = 3
 
 
 def cli() -> Path:
@@ -103,19 +109,21 @@ def test_passive_leg_on_a_sine_road_matches_kangaroo_simulate(work, fmi):
         assert rel < 1e-6, f"{name}: {rel:.3e}"
 
 
+@pytest.mark.parametrize("sets", [(), tuple(VALVE_SETS)], ids=["lag", "valve"])
 @pytest.mark.parametrize("actuation,mode", [(2, "zero-command"), (3, "bias")])
-def test_the_fmu_at_rest_is_the_baseline_of_the_same_name(work, actuation, mode):
+def test_the_fmu_at_rest_is_the_baseline_of_the_same_name(work, actuation, mode, sets):
     """pam_force with zero commands is `zero-command` (the realisation holds the bias tension
     against the muscles' friction); pam_pressure at the bias pressure, the start value of the
-    pressure commands, is `bias` (the pressure held)."""
-    ref = simulate(work, mode)
+    pressure commands, is `bias` (the pressure held); under valve too, the chambers and the
+    reservoir integrated by the FMU as by the run."""
+    ref = simulate(work, mode, *sets)
     names = ["road_z_m", "road_vz_mps", "road_acc_mps2"]
     signal = np.zeros(len(ref), dtype=[("time", float)] + [(n, float) for n in names])
     signal["time"] = ref["t_s"]
     for n in names:
         signal[n] = ref[n]
     r = simulate_fmu(
-        str(export(work, "3")),
+        str(export(work, "3", *sets)),
         start_values={"actuation": actuation},
         input=signal,
         stop_time=DURATION,
@@ -124,7 +132,7 @@ def test_the_fmu_at_rest_is_the_baseline_of_the_same_name(work, actuation, mode)
         output=["body_acc_mps2"],
     )
     rel = relative(r["body_acc_mps2"], ref["body_acc_mps2"])
-    print(f"actuation {actuation} against --mode {mode}: max relative difference {rel:.3e}")
+    print(f"actuation {actuation} against --mode {mode} {' '.join(sets)}: max relative difference {rel:.3e}")
     assert rel < 1e-3, f"{rel:.3e}"
 
 
@@ -222,3 +230,82 @@ def test_an_unbounded_step_is_refused_at_export(work):
     )
     assert p.returncode == 2 and "solver.step" in p.stderr, p.stderr
     assert not out.exists()
+
+
+@pytest.mark.parametrize("fmi", ["3", "2"])
+def test_the_valve_fmu_validates_and_outputs_the_chamber_and_supply_pressures(work, fmi):
+    fmu = str(export(work, fmi, *VALVE_SETS))
+    assert validate_fmu(fmu) == []
+    md = read_model_description(fmu)
+    var = {v.name: v for v in md.modelVariables}
+    outputs = {u.variable.name for u in md.outputs}  # the ModelStructure's outputs
+    for name in ["foot_pam_pressure_bar", "calf_pam_pressure_bar", "thigh_pam_pressure_bar", "supply_pressure_bar"]:
+        assert var[name].causality == "output" and name in outputs, name
+        assert var[name].unit == "bar", name
+    for line in ["foot", "calf", "thigh"]:
+        v = var[f"{line}_pam_pressure_command_bar"]
+        assert v.causality == "input" and "set-point" in v.description
+    dynamics = var["pam.dynamics"]
+    assert dynamics.causality == "parameter" and int(dynamics.start) == DYNAMICS["valve"]
+    assert {i.name: int(i.value) for i in dynamics.declaredType.items} == DYNAMICS
+
+
+def foot_set_point_step(fmu: Path, fmi: str, dynamics=None, steps=300, at=100):
+    """The foot, calf and supply pressure outputs [bar] at every communication point of a run
+    with actuation pam_pressure (and the parameter `pam.dynamics` set to `dynamics`), the foot's
+    set-point stepped from the bias 3 bar to 5 bar at step `at`."""
+    md = read_model_description(str(fmu))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    slave = FMU3Slave if fmi == "3" else FMU2Slave
+    f = slave(guid=md.guid, unzipDirectory=extract(str(fmu)),
+              modelIdentifier=md.coSimulation.modelIdentifier, instanceName="leg")
+    f.instantiate()
+    enums = [(vr["actuation"], PAM_PRESSURE)]
+    if dynamics is not None:
+        enums.append((vr["pam.dynamics"], DYNAMICS[dynamics]))
+    if fmi == "3":
+        f.setInt64([v for v, _ in enums], [x for _, x in enums])
+        f.enterInitializationMode()
+        get, set_ = f.getFloat64, f.setFloat64
+    else:
+        f.setInteger([v for v, _ in enums], [x for _, x in enums])
+        f.setupExperiment(startTime=0.0)
+        f.enterInitializationMode()
+        get, set_ = f.getReal, f.setReal
+    f.exitInitializationMode()
+    outs = [vr[n] for n in ["foot_pam_pressure_bar", "calf_pam_pressure_bar", "supply_pressure_bar"]]
+    rows = []
+    for k in range(steps + 1):
+        if k == at:
+            set_([vr["foot_pam_pressure_command_bar"]], [5.0])
+        rows.append(get(outs))
+        if k < steps:
+            f.doStep(k * STEP, STEP)
+    f.terminate()
+    f.freeInstance()
+    return np.array(rows)
+
+
+@pytest.mark.parametrize("fmi,route", [("3", "export"), ("2", "export"), ("3", "parameter"), ("2", "parameter")])
+def test_under_valve_a_set_point_step_moves_the_chamber_with_a_lag_and_the_supply_dips(work, fmi, route):
+    """`--set pam.dynamics=valve` at export, or the parameter `pam.dynamics` = valve: the step
+    of a pressure input is the set-point of the muscle's pressure loop, which fills the chamber
+    in milliseconds (with ideal pressures the output has it at the next point), the other
+    chambers held, the reservoir dipping and refilled by the compressor."""
+    at = 100
+    if route == "export":
+        valve = foot_set_point_step(export(work, fmi, *VALVE_SETS), fmi)
+    else:
+        valve = foot_set_point_step(export(work, fmi), fmi, dynamics="valve")
+    ideal = foot_set_point_step(export(work, fmi), fmi, dynamics="ideal")
+    foot, calf, supply = valve.T
+    print(f"FMI {fmi}.0, {route}: foot after 1, 2, 5, 10, 20 ms {foot[[at + 1, at + 2, at + 5, at + 10, at + 20]].round(4)} bar, "
+          f"supply down to {supply.min():.5f} bar, {supply[-1]:.5f} bar at the end")
+    np.testing.assert_allclose(valve[: at + 1], [[3.0, 3.0, 8.0]] * (at + 1), rtol=1e-12)
+    np.testing.assert_allclose(ideal[at + 1:, 0], 5.0, rtol=1e-12)
+    np.testing.assert_allclose(ideal[:, 2], 8.0, rtol=1e-12)
+    assert 3.0 < foot[at + 1] < 3.0 + 0.25 * 2.0, "not at once"
+    assert np.all(np.abs(foot[at + 20:] - 5.0) < 0.1), "the loop reaches its set-point and holds it"
+    assert np.all(np.abs(calf - 3.0) < 0.01), "the calf's loop holds its chamber"
+    assert 8.0 - 0.1 < supply.min() < 8.0 - 1e-3, "one step's air: a dip"
+    assert supply[-1] > supply.min(), "the compressor refills the reservoir"
