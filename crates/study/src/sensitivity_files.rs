@@ -231,6 +231,17 @@ pub fn run_sensitivity(
         Indices::Morris(v) => v.iter().any(|m| m.effects > 0 && m.mu_star.is_finite()),
         Indices::Sobol(s) => s.rows > 0 && s.params.iter().any(|p| p.s1.value.is_finite()),
     };
+    // Points that all ran, but a metric none of whose runs has a value: absent in these runs.
+    if failed == 0
+        && let Some((metric, _)) = indices.iter().find(|(_, i)| !computed(i))
+    {
+        return Err(StudyError::input(
+            "--metric",
+            metric,
+            "no point has a value of this metric: it is absent in these runs (the valve \
+             metrics need pam.dynamics = \"valve\", and a passive leg has no valves)",
+        ));
+    }
     if failed > 0 && !indices.iter().any(|(_, i)| computed(i)) {
         return Err(StudyError::NoIndex {
             failed: failed as u64,

@@ -357,6 +357,16 @@ pub fn tune(spec: &TuneSpec, threads: usize, progress: &dyn Progress) -> Result<
             .collect()
     })
     .map_err(|e| StudyError::input("--param", "", format!("the search failed: {e}")))?;
+    // A point that ran but has no value of the objective: a metric these runs do not have.
+    let ran = || evaluations.iter().filter(|e| e.objective.is_some());
+    if ran().next().is_some() && ran().all(|e| e.objective.is_some_and(f64::is_nan)) {
+        return Err(StudyError::input(
+            "--objective",
+            &spec.objective,
+            "no evaluated point has a value of this metric: it is absent in these runs (the \
+             valve metrics need pam.dynamics = \"valve\")",
+        ));
+    }
     let best = best_index(&evaluations).ok_or_else(|| {
         StudyError::input(
             "--max-evals",
