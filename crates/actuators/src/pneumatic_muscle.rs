@@ -4,7 +4,8 @@
 use crate::chamber::chamber_pressure_rate;
 use crate::pressure_loop::PressureLoop;
 use crate::spool::{spool_openings, spool_rate};
-use crate::{ATMOSPHERE, ActuatorError, PamParams, PneumaticParams, volume, volume_rate};
+use crate::volume::{braid_sin_cos, volume_rate_with, volume_with};
+use crate::{ATMOSPHERE, ActuatorError, PamParams, PneumaticParams};
 
 /// The state of one muscle's air and valve.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -93,8 +94,8 @@ pub struct AirStep {
 }
 
 /// One muscle on its valve: the chamber of [`crate::chamber_pressure_rate`] with the braid's
-/// volume ([`volume`]) plus the dead volume, the ISO 6358 paths of [`crate::Iso6358`], the spool
-/// of [`crate::spool_rate`] and the loop of [`PressureLoop`].
+/// volume ([`volume`](fn@crate::volume)) plus the dead volume, the ISO 6358 paths of
+/// [`crate::Iso6358`], the spool of [`crate::spool_rate`] and the loop of [`PressureLoop`].
 ///
 /// The supply's absolute pressure is an input, so that the muscles can share a reservoir whose
 /// state the caller carries ([`crate::SupplyParams::reservoir_rate`]); the exhaust is the
@@ -103,6 +104,8 @@ pub struct AirStep {
 pub struct PneumaticMuscle {
     params: PamParams,
     pneumatics: PneumaticParams,
+    /// `(sin θ0, cos θ0)` of the braid, which every chamber volume takes.
+    braid: (f64, f64),
 }
 
 impl PneumaticMuscle {
@@ -110,7 +113,11 @@ impl PneumaticMuscle {
     pub fn new(params: PamParams, pneumatics: PneumaticParams) -> Result<Self, ActuatorError> {
         params.validate()?;
         pneumatics.validate(None)?;
-        Ok(Self { params, pneumatics })
+        Ok(Self {
+            params,
+            pneumatics,
+            braid: braid_sin_cos(&params),
+        })
     }
 
     /// The muscle's parameters.
@@ -126,7 +133,8 @@ impl PneumaticMuscle {
     /// Chamber volume [m³] at `length` \[m\]: braid plus dead volume. The braid's volume is
     /// taken at the length clamped to the working stroke ([`PneumaticMuscle::working_length`]).
     pub fn chamber_volume(&self, length: f64) -> f64 {
-        volume(&self.params, self.working_length(length, 0.0).0) + self.pneumatics.dead_volume
+        volume_with(&self.params, self.braid, self.working_length(length, 0.0).0)
+            + self.pneumatics.dead_volume
     }
 
     /// `length` \[m\] and its `rate` [m/s] clamped to the muscle's working stroke
@@ -216,8 +224,8 @@ impl PneumaticMuscle {
         };
         let flows = self.flows(state.spool, state.pressure, supply);
         let (length, length_rate) = self.working_length(length, length_rate);
-        let v = volume(&self.params, length) + self.pneumatics.dead_volume;
-        let dv = volume_rate(&self.params, length, length_rate);
+        let v = volume_with(&self.params, self.braid, length) + self.pneumatics.dead_volume;
+        let dv = volume_rate_with(&self.params, self.braid, length, length_rate);
         AirStep {
             rate: AirRate {
                 pressure: chamber_pressure_rate(

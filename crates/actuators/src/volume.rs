@@ -16,7 +16,17 @@ pub const ATMOSPHERE: f64 = 101_325.0;
 /// Inner volume of the muscle `p` at length `length_m` [m], in m³ (the geometric contraction,
 /// not clamped).
 pub fn volume(p: &PamParams, length_m: f64) -> f64 {
-    let (s, c) = p.muscle.braid_angle_deg.to_radians().sin_cos();
+    volume_with(p, braid_sin_cos(p), length_m)
+}
+
+/// `(sin θ0, cos θ0)` of the muscle `p`'s braid angle, what [`volume`] and [`volume_rate`]
+/// take: computed once by a caller that evaluates them at every right-hand side.
+pub(crate) fn braid_sin_cos(p: &PamParams) -> (f64, f64) {
+    p.muscle.braid_angle_deg.to_radians().sin_cos()
+}
+
+/// [`volume`] with the braid's `(sin θ0, cos θ0)` given ([`braid_sin_cos`]).
+pub(crate) fn volume_with(p: &PamParams, (s, c): (f64, f64), length_m: f64) -> f64 {
     let stretch = length_m / p.nominal_length;
     std::f64::consts::PI
         * p.muscle.radius
@@ -30,7 +40,11 @@ pub fn volume(p: &PamParams, length_m: f64) -> f64 {
 /// `dV/dt` [m³/s] of the muscle `p` at length `length_m` [m] changing at `rate` [m/s]: the
 /// derivative of [`volume`], `dV/dl = π r0² (1 − 3 (l/l0)² cos² θ0) / sin² θ0`.
 pub fn volume_rate(p: &PamParams, length_m: f64, rate: f64) -> f64 {
-    let (s, c) = p.muscle.braid_angle_deg.to_radians().sin_cos();
+    volume_rate_with(p, braid_sin_cos(p), length_m, rate)
+}
+
+/// [`volume_rate`] with the braid's `(sin θ0, cos θ0)` given ([`braid_sin_cos`]).
+pub(crate) fn volume_rate_with(p: &PamParams, (s, c): (f64, f64), length_m: f64, rate: f64) -> f64 {
     let stretch = length_m / p.nominal_length;
     std::f64::consts::PI
         * p.muscle.radius
