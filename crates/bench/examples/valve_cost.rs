@@ -3,6 +3,9 @@
 //! one group of four in lanes, for each mode, the two dynamics alternating run by run within a
 //! round; with the right-hand sides of each run and whether each lane is its run alone.
 //!
+//! The ratio of the two dynamics is given round by round and of each one's fastest round, the
+//! one least disturbed by other load on the machine.
+//!
 //! The roads are tabulated once before the rounds (`RoadTables`), so the figures are the
 //! integration and each sample's work, what differs between the two dynamics; no trajectory is
 //! recorded, as in `kangaroo ensemble`.
@@ -155,13 +158,18 @@ fn main() {
                     .map(|(b, a)| b / a)
                     .collect()
             };
+            // The fastest round of each is the one least disturbed by other load.
+            let fastest = |v: &[f64]| v.iter().copied().fold(f64::INFINITY, f64::min);
+            let of_fastest = |k: usize| fastest(&cpu[1][k]) / fastest(&cpu[0][k]);
             println!(
-                "| {} | {} / {} | {} | {} | | | |",
+                "| {} | {} / {} | {} (fastest rounds {:.3}) | {} (fastest rounds {:.3}) | | | |",
                 mode.name(),
                 dynamics[1],
                 dynamics[0],
                 range(&ratio(0)),
-                range(&ratio(1))
+                of_fastest(0),
+                range(&ratio(1)),
+                of_fastest(1)
             );
         }
     }
