@@ -160,13 +160,7 @@ pub fn control_study(
             allow_unstable: false,
             roads: Some(&roads),
         };
-        let runs = batch
-            .evaluate(config.threads)
-            .map_err(|e| ExperimentError::Config {
-                field: "threads".into(),
-                value: e.threads.to_string(),
-                allowed: format!("a thread count the system can start ({})", e.why),
-            })?;
+        let runs = evaluate(&batch, config.threads)?;
         for (c, &(class, speed_kmh)) in CONTROL_CASES.iter().enumerate() {
             for (k, &mode) in modes.iter().enumerate() {
                 let of_case: Vec<&Evaluated> = (0..seeds)
@@ -287,6 +281,21 @@ fn frontier_distances(
 
 /// Points of each case's frontier.
 const FRONTIER_POINTS: usize = 25;
+
+/// The runs of `batch` on `threads` worker threads (0: one per core); a thread count the system
+/// cannot start is a configuration error.
+pub(crate) fn evaluate(
+    batch: &Batch<'_>,
+    threads: usize,
+) -> Result<Vec<Evaluated>, ExperimentError> {
+    batch
+        .evaluate(threads)
+        .map_err(|e| ExperimentError::Config {
+            field: "threads".into(),
+            value: e.threads.to_string(),
+            allowed: format!("a thread count the system can start ({})", e.why),
+        })
+}
 
 /// A metric of a run; `stop_contact_s` summed over the stops.
 pub(crate) fn metric(r: &Evaluated, name: &str) -> Option<f64> {

@@ -14,7 +14,7 @@
 //! budget is fed by a compressor of that budget. At each budget of [`WATT_BUDGETS`] the best
 //! point is the one of lowest Wk a_w whose `compressor_power_w` is within it.
 
-use crate::control_study::{ControlRow, ControlStudyConfig, control_study, mean, metric};
+use crate::control_study::{ControlRow, ControlStudyConfig, control_study, evaluate, mean, metric};
 use crate::error::ExperimentError;
 use kangaroo_road::RoadSpec;
 use kangaroo_sim::{Method, Mode, Model, PamDynamics, RoadTables, Scenario};
@@ -180,13 +180,7 @@ pub fn pneumatics_study(
             allow_unstable: false,
             roads: Some(&roads),
         };
-        let runs = batch
-            .evaluate(config.threads)
-            .map_err(|e| ExperimentError::Config {
-                field: "threads".into(),
-                value: e.threads.to_string(),
-                allowed: format!("a thread count the system can start ({})", e.why),
-            })?;
+        let runs = evaluate(&batch, config.threads)?;
         for (i, &scale) in scales.iter().enumerate() {
             for (k, &mode) in modes.iter().enumerate() {
                 let of: Vec<&Evaluated> = (0..scenarios.len())

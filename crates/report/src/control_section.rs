@@ -205,7 +205,7 @@ fn paper_claim(rows: &[ControlRow]) -> Vec<Block> {
 }
 
 /// A row's mode, and the tuned file it ran on.
-fn label(r: &ControlRow) -> String {
+pub(crate) fn label(r: &ControlRow) -> String {
     match r.tuned {
         Some(file) => format!("`{}`, tuned (`{file}`)", r.mode.name()),
         None => format!("`{}`", r.mode.name()),

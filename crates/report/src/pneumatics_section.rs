@@ -3,6 +3,7 @@
 //! its lagged-pressure row, and the comfort per watt, with its files `valve_control.csv`,
 //! `comfort_per_watt.csv` and its figure.
 
+use crate::control_section::label;
 use crate::document::Block;
 use crate::figures::panel::{Stroke, on_axis, scatter_axis};
 use crate::figures::{Panel, Series};
@@ -19,14 +20,6 @@ fn at(name: &str) -> usize {
         .iter()
         .position(|(n, _)| *n == name)
         .expect("a control metric")
-}
-
-/// A row's mode, and the tuned file it ran on.
-fn label(r: &ControlRow) -> String {
-    match r.tuned {
-        Some(file) => format!("`{}`, tuned (`{file}`)", r.mode.name()),
-        None => format!("`{}`", r.mode.name()),
-    }
 }
 
 /// A point's controller and the scale of its knob.
