@@ -49,8 +49,8 @@ fn with_ratio(v: f64, reference: f64) -> String {
     }
 }
 
-/// The report section.
-/// `lag` are the rows of the study above, on the model's own pneumatics `lag_name`.
+/// The report section: every controller on valve-fed muscles beside its row `lag` of the study
+/// above (on the model's own pneumatics, named `lag_name`), then the comfort per watt.
 pub fn section(
     study: &PneumaticsStudy,
     lag: &[ControlRow],
@@ -69,8 +69,8 @@ pub fn section(
              ({:.0} W of shaft power at full delivery). `lqr` and `lqr-observer` are designed on \
              the first-order lag in place of the valves. Same roads, seeds and durations ({} s, \
              {}). In brackets the ratio to passive; `Wk on {lag_name}` is the mode's row \
-             above, on the model's own pneumatics. Air is the free air drawn from the supply (a muscle's venting not netted \
-             against another's filling), priced by the isothermal work to the supply pressure \
+             above, on the model's own pneumatics. Air is the free air drawn from the supply \
+             (a muscle's venting not netted against another's filling), priced by the isothermal work to the supply pressure \
              over the compressor's efficiency; `valves saturated` is the largest fraction of \
              the run over the three muscles in which a pressure loop asked for more than its \
              valve can open.",
