@@ -10,7 +10,7 @@ pub type CataloguePoint = (f64, f64, f64);
 
 /// The points [`CatalogueFit::DMSP20`] is fitted to.
 ///
-/// The 4 and 6 bar points are the anchors of issue 27, read off Festo's DMSP-20
+/// The 4 and 6 bar points are read off Festo's DMSP-20
 /// force–contraction diagram (Fluidic Muscle DMSP datasheet, force against contraction at
 /// 0–6 bar): 1500 N at 6 bar and 0 % (the rated force), 1470, 1100, 785 and 300 N at 1, 5, 10
 /// and 20 %; 1080 N at 4 bar and 0 %, 450 N at 10 %. The last point says that a muscle without pressure at its

@@ -17,7 +17,8 @@ pub const UNLOADER_BAND: f64 = 0.1 * BAR;
 /// finite time through a subsonic valve; it is the maximum pressure of the common 8 bar class of
 /// workshop and vehicle compressors, and above the 7 bar (100 psig) at which compressor
 /// datasheets (CAGI) rate their specific power. A 10 l reservoir; 1 l/s of free air, what a 12 V
-/// vehicle compressor of about 250 W delivers (issue 27). The efficiency 0.58 is the isothermal
+/// vehicle compressor of about 250 W delivers (the order of that class; not one datasheet's
+/// figure). The efficiency 0.58 is the isothermal
 /// efficiency of a compressor of typical specific power: CAGI datasheets give 5 to 7 kW per
 /// m³/min of free air at 7 bar, and the isothermal work `p_atm ln(8.01/1.01)` is 3.5 kW per
 /// m³/min, so 3.5/6 = 0.58 (blue-cas.com, *specific energy consumption*, citing CAGI).
