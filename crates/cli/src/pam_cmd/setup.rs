@@ -68,17 +68,19 @@ pub fn ranges(pam: &Pam) -> ((f64, f64), (f64, f64)) {
     )
 }
 
+/// The setup of the default model with `sets`, for tests.
+#[cfg(test)]
+pub(crate) fn setup(sets: &[&str]) -> Setup {
+    Setup::resolve(&Global {
+        model: None,
+        sets: sets.iter().map(|s| s.to_string()).collect(),
+    })
+    .unwrap_or_else(|_| panic!("resolves"))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn setup(sets: &[&str]) -> Setup {
-        Setup::resolve(&Global {
-            model: None,
-            sets: sets.iter().map(|s| s.to_string()).collect(),
-        })
-        .unwrap_or_else(|_| panic!("resolves"))
-    }
 
     #[test]
     fn the_pneumatic_keys_are_model_keys_with_units() {

@@ -249,16 +249,8 @@ fn flow_check(setup: &Setup, a: &StepArgs, first: f64) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::global::Global;
     use crate::pam_cmd::flags::Muscle;
-
-    fn setup(sets: &[&str]) -> Setup {
-        Setup::resolve(&Global {
-            model: None,
-            sets: sets.iter().map(|s| s.to_string()).collect(),
-        })
-        .unwrap_or_else(|_| panic!("resolves"))
-    }
+    use crate::pam_cmd::setup::setup;
 
     fn args(setpoint: bool) -> StepArgs {
         StepArgs {
