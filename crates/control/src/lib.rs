@@ -26,6 +26,7 @@
 #![allow(rustdoc::broken_intra_doc_links)]
 
 mod bias;
+mod dare;
 mod defuzz;
 mod error;
 mod fis;
@@ -45,12 +46,14 @@ mod passive;
 mod pid;
 mod riccati;
 mod rule;
+mod sampled_lq;
 mod sensor;
 mod spec;
 mod surface;
 mod zero_command;
 
 pub use bias::Bias;
+pub use dare::{DARE_MAX_ITERATIONS, DARE_TOLERANCE, Dare, dare};
 pub use defuzz::Defuzz;
 pub use error::ControlError;
 pub use fis::{from_fis, to_fis};
@@ -70,6 +73,7 @@ pub use passive::Passive;
 pub use pid::{AntiWindup, Pid, PidGains};
 pub use riccati::{CARE_TOLERANCE, Care, Lq, care, kleinman};
 pub use rule::Rule;
+pub use sampled_lq::{PreviewGains, SampledLq};
 pub use sensor::{MAX_DELAY_SAMPLES, Sensed, SensorOptions, SplitMix64};
 pub use spec::{DEFAULT_RESOLUTION, MAX_RESOLUTION, MamdaniSpec};
 pub use surface::{MAX_SURFACE_POINTS, Surface};

@@ -53,16 +53,16 @@ pub struct Lq<'a> {
 }
 
 /// The plain form `(Ā, G, Q̄, R⁻¹, R⁻¹ Nᵀ)` of an [`Lq`] problem.
-struct Plain {
-    a: DMatrix<f64>,
-    g: DMatrix<f64>,
-    q: DMatrix<f64>,
+pub(crate) struct Plain {
+    pub(crate) a: DMatrix<f64>,
+    pub(crate) g: DMatrix<f64>,
+    pub(crate) q: DMatrix<f64>,
     rinv_bt: DMatrix<f64>,
     rinv_nt: DMatrix<f64>,
 }
 
 impl Lq<'_> {
-    fn plain(&self) -> Result<Plain, ControlError> {
+    pub(crate) fn plain(&self) -> Result<Plain, ControlError> {
         let n = self.a.nrows();
         let m = self.b.ncols();
         check_square("A", self.a, n)?;
