@@ -271,7 +271,10 @@ mod tests {
         .unwrap();
         for j in 0..n {
             let err = (full.k[(0, j)] - g.regulator.k[(0, j)]).abs();
-            assert!(err < 1e-8 * g.regulator.k[(0, j)].abs().max(1.0), "K[{j}]: {err:e}");
+            assert!(
+                err < 1e-8 * g.regulator.k[(0, j)].abs().max(1.0),
+                "K[{j}]: {err:e}"
+            );
         }
         for (i, ki) in g.preview.iter().enumerate() {
             let want = full.k[(0, n + i)];
@@ -288,7 +291,12 @@ mod tests {
         let g = plant(0.01).preview(400).unwrap();
         let costs: Vec<f64> = (0..=400).map(|n| g.cost_per_sample(n)).collect();
         assert!(costs.windows(2).all(|c| c[1] <= c[0]), "{costs:?}");
-        assert!(costs[400] < 0.9 * costs[0], "{} vs {}", costs[400], costs[0]);
+        assert!(
+            costs[400] < 0.9 * costs[0],
+            "{} vs {}",
+            costs[400],
+            costs[0]
+        );
         // The mass settles in about a second: beyond 2 s of preview nothing is left to gain.
         let late = costs[200] - costs[400];
         assert!(late < 1e-6 * (costs[0] - costs[400]), "{late:e}");

@@ -95,6 +95,7 @@ pub use linear::linearise::{BODY_ACC, DEFLECTION, LinearPlant, Linearisable, OUT
 pub use linear::lqr_design::{
     Gains, MEASURED, StateSpace, gains, kalman_gain, regulator, weighting_filter,
 };
+pub use linear::sampled_design::{SampledDesign, sampled_design};
 pub use linear::start_check::{RESIDUAL_TOLERANCE, StartCheck};
 pub use model::comments::{key_comments, key_unit};
 pub use model::controller_settings::{AntiWindupKind, FuzzySettings, PidSettings};
