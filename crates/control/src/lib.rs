@@ -44,6 +44,8 @@ mod paper_pid;
 mod paper_table;
 mod passive;
 mod pid;
+mod preview;
+mod preview_lqr;
 mod riccati;
 mod rule;
 mod sampled_lq;
@@ -71,6 +73,8 @@ pub use paper_pid::{PaperPid, PidParams};
 pub use paper_table::{Linguistic, TABLE2};
 pub use passive::Passive;
 pub use pid::{AntiWindup, Pid, PidGains};
+pub use preview::RoadPreview;
+pub use preview_lqr::PreviewLqr;
 pub use riccati::{CARE_TOLERANCE, Care, Lq, care, kleinman};
 pub use rule::Rule;
 pub use sampled_lq::{PreviewGains, SampledLq};
@@ -81,7 +85,7 @@ pub use zero_command::ZeroCommand;
 
 /// What a controller can measure at a sampling instant. All SI units.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct Sensors {
+pub struct Sensors<'a> {
     /// Time [s].
     pub t: f64,
     /// Body vertical acceleration [m/s²].
@@ -106,6 +110,8 @@ pub struct Sensors {
     pub supply_pressure: f64,
     /// The plant's full state, for controllers that assume ideal measurement of it (`lqr`).
     pub state: PlantState,
+    /// The road ahead of the tyre as a look-ahead sensor reports it; empty without one.
+    pub preview: RoadPreview<'a>,
 }
 
 /// Most states a [`PlantState`] holds: positions and rates of up to 8 coordinates and three
@@ -142,7 +148,7 @@ pub type Commands = [f64; 3];
 /// A sampled-data controller: called once per sample period; its output is held (ZOH).
 pub trait Controller: Send {
     /// Computes the three line-force commands from the sensors at one sampling instant.
-    fn update(&mut self, sensors: &Sensors) -> Commands;
+    fn update(&mut self, sensors: &Sensors<'_>) -> Commands;
 
     /// Reports the line forces actually delivered after the last command (e.g. after actuator
     /// saturation). Optional; the default ignores it. [`PaperPid`] uses it for back-calculation.

@@ -72,7 +72,8 @@ pub struct Sensed<C> {
     inner: C,
     options: SensorOptions,
     rng: SplitMix64,
-    ring: Vec<Sensors>,
+    /// Past measurements, their road preview left out (it has a delay of its own).
+    ring: Vec<Sensors<'static>>,
     head: usize,
     started: bool,
 }
@@ -122,27 +123,40 @@ impl<C: Controller> Sensed<C> {
     }
 
     /// The noisy, delayed measurement the controller receives for the true `s`.
-    fn measure(&mut self, s: &Sensors) -> Sensors {
+    fn measure<'a>(&mut self, s: &Sensors<'a>) -> Sensors<'a> {
         let o = self.options;
         let (n1, n2) = self.rng.normal_pair();
         let (n3, n4) = self.rng.normal_pair();
         let noisy = Sensors {
+            t: s.t,
             body_acc: s.body_acc + o.body_acc_std * n1,
             body_vel: s.body_vel + o.body_vel_std * n2,
             body_z: s.body_z + o.body_z_std * n3,
             suspension_deflection: s.suspension_deflection + o.deflection_std * n4,
-            ..*s
+            wheel_vel: s.wheel_vel,
+            muscle_tension: s.muscle_tension,
+            pam_pressure: s.pam_pressure,
+            supply_pressure: s.supply_pressure,
+            state: s.state,
+            preview: crate::RoadPreview::default(),
         };
         if self.ring.is_empty() {
-            return noisy;
+            return Sensors {
+                preview: s.preview,
+                ..noisy
+            };
         }
         if !self.started {
             self.ring.fill(noisy);
             self.started = true;
         }
-        let out = std::mem::replace(&mut self.ring[self.head], noisy);
+        let out: Sensors<'a> = std::mem::replace(&mut self.ring[self.head], noisy);
         self.head = (self.head + 1) % self.ring.len();
-        Sensors { t: s.t, ..out }
+        Sensors {
+            t: s.t,
+            preview: s.preview,
+            ..out
+        }
     }
 }
 

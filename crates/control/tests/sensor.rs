@@ -11,7 +11,7 @@ impl Controller for Echo {
     }
 }
 
-fn truth(k: usize) -> Sensors {
+fn truth(k: usize) -> Sensors<'static> {
     Sensors {
         t: k as f64 * 1e-3,
         body_acc: k as f64,

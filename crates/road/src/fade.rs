@@ -20,6 +20,9 @@ impl<R: Road> FadeIn<R> {
 }
 
 impl<R: Road> Road for FadeIn<R> {
+    fn data_spacing(&self) -> Option<f64> {
+        self.road.data_spacing()
+    }
     fn sample(&self, t: f64) -> RoadSample {
         let r = self.road.sample(t);
         if t >= self.time || t.is_nan() {

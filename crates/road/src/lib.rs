@@ -111,10 +111,20 @@ pub struct RoadSample {
 pub trait Road: Send + Sync {
     /// The road under the tyre at time `t` [s].
     fn sample(&self, t: f64) -> RoadSample;
+
+    /// The mean distance between the points of the data the road is made from [m] (a
+    /// measured profile's), `None` for a road defined everywhere: what a sensor of the road
+    /// ahead cannot resolve more finely.
+    fn data_spacing(&self) -> Option<f64> {
+        None
+    }
 }
 
 impl<R: Road + ?Sized> Road for Box<R> {
     fn sample(&self, t: f64) -> RoadSample {
         (**self).sample(t)
+    }
+    fn data_spacing(&self) -> Option<f64> {
+        (**self).data_spacing()
     }
 }

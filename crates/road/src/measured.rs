@@ -274,6 +274,9 @@ pub struct MeasuredRoad {
 }
 
 impl Road for MeasuredRoad {
+    fn data_spacing(&self) -> Option<f64> {
+        Some(self.profile.length() / (self.profile.len() - 1).max(1) as f64)
+    }
     fn sample(&self, t: f64) -> RoadSample {
         let v = self.speed;
         let length = self.profile.length();

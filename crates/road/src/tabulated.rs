@@ -86,6 +86,9 @@ fn quintic(a: RoadSample, b: RoadSample, h: f64) -> [f64; 6] {
 }
 
 impl<R: Road> Road for Tabulated<R> {
+    fn data_spacing(&self) -> Option<f64> {
+        self.road.data_spacing()
+    }
     fn sample(&self, t: f64) -> RoadSample {
         if !(t >= 0.0 && t < self.end) {
             return self.road.sample(t);

@@ -45,14 +45,30 @@ pub fn build_road(model: &Model, scenario: &Scenario) -> Result<Box<dyn Road>, M
         spec: scenario.road.to_string(),
         message: e.to_string(),
     };
+    // A look-ahead sensor reads the road beyond the tyre, to its reach after the run's end.
+    let ahead = model.preview.lookahead_time(scenario.speed_mps());
     let road = scenario
         .road
         .build_tabulated(
             scenario.speed_mps(),
-            scenario.duration,
+            scenario.duration + ahead,
             road_table_step(&model.solver, model.control.sample_period),
         )
-        .map_err(error)?;
+        .map_err(|e| match e {
+            kangaroo_road::RoadError::ProfileEnds {
+                length_m, driven_m, ..
+            } if ahead > 0.0 && driven_m - scenario.speed_mps() * ahead <= length_m => {
+                ModelError::Invalid {
+                    key: "preview.distance_m".into(),
+                    value: model.preview.distance_m.to_string(),
+                    allowed: format!(
+                        "a look-ahead that stays on the measured profile: the run ends {:.3} m                          before its end at {length_m} m; shorten the look-ahead or --duration,                          or say what lies beyond with `extend=hold` or `extend=repeat`",
+                        length_m - (driven_m - scenario.speed_mps() * ahead)
+                    ),
+                }
+            }
+            e => error(e),
+        })?;
     for i in 0..=ROAD_PROBES {
         let t = scenario.duration * i as f64 / ROAD_PROBES as f64;
         kangaroo_road::RoadError::check_finite(t, &road.sample(t)).map_err(error)?;

@@ -11,6 +11,7 @@ use crate::model::controller_settings::{FuzzySettings, PidSettings};
 use crate::model::lqr_settings::LqrSettings;
 use crate::model::pam_settings::PamSettings;
 use crate::model::paper::PAPER_MODEL;
+use crate::model::preview_settings::{PreviewLqrSettings, PreviewSettings};
 use crate::model::skyhook_settings::SkyhookSettings;
 use crate::solver::integrator::SolverParams;
 use kangaroo_mechanics::{LegParams, PreloadMethod, Variant};
@@ -60,6 +61,10 @@ pub struct Model {
     pub skyhook: SkyhookSettings,
     /// The `lqr` and `lqr-observer` modes.
     pub lqr: LqrSettings,
+    /// The road ahead as a look-ahead sensor reports it to the controller.
+    pub preview: PreviewSettings,
+    /// The `preview-lqr` mode.
+    pub preview_lqr: PreviewLqrSettings,
 }
 
 impl Default for Model {
@@ -75,6 +80,8 @@ impl Default for Model {
             pid: PidSettings::default(),
             skyhook: SkyhookSettings::default(),
             lqr: LqrSettings::default(),
+            preview: PreviewSettings::default(),
+            preview_lqr: PreviewLqrSettings::default(),
         }
     }
 }

@@ -45,6 +45,7 @@ impl Model {
         check_pid(&mut c, self);
         check_skyhook(&mut c, self);
         check_lqr(&mut c, self);
+        check_preview(&mut c, self);
         if let Some(e) = c.0.into_iter().next() {
             return Err(e);
         }
@@ -286,6 +287,39 @@ fn check_skyhook(c: &mut Check, model: &Model) {
         "a blend in [0, 1] (1 skyhook, 0 groundhook) [-]",
     );
     c.positive("skyhook.cutoff_hz", k.cutoff_hz, "Hz");
+}
+
+/// The `[preview]` and `[preview_lqr]` keys.
+fn check_preview(c: &mut Check, model: &Model) {
+    let p = &model.preview;
+    c.rule(
+        p.distance_m >= 0.0 && p.distance_m <= 50.0,
+        "preview.distance_m",
+        p.distance_m,
+        "a look-ahead distance in [0, 50] [m] (0 = no preview)",
+    );
+    c.non_negative(
+        "preview.spacing_m",
+        p.spacing_m,
+        "m (0 = the travel in one sample)",
+    );
+    c.non_negative("preview.height_noise_m", p.height_noise_m, "m");
+    c.non_negative("preview.delay_s", p.delay_s, "s");
+    let w = &model.preview_lqr;
+    for (key, v) in [
+        ("preview_lqr.acc_weight", w.acc_weight),
+        ("preview_lqr.tyre_load_weight", w.tyre_load_weight),
+        ("preview_lqr.deflection_weight", w.deflection_weight),
+    ] {
+        c.non_negative(key, v, "see [lqr]");
+    }
+    c.positive("preview_lqr.force_weight", w.force_weight, "1/N²");
+    c.rule(
+        w.acc_weight + w.tyre_load_weight + w.deflection_weight > 0.0,
+        "preview_lqr.acc_weight",
+        w.acc_weight,
+        "a weight > 0 on at least one of body acceleration, tyre load and deflection",
+    );
 }
 
 /// The `[lqr]` keys: each weight and intensity, and a cost on at least one output.

@@ -169,7 +169,7 @@ fn bad(e: ControlError) -> ModelError {
 /// `mode`'s linearised plant and linear law on the leg of `model`; `None` for a mode without a
 /// linear form (`fuzzy`).
 pub fn mode_law(model: &Model, mode: Mode) -> Result<Option<(LinearPlant, LinearLaw)>, ModelError> {
-    if mode == Mode::Fuzzy {
+    if matches!(mode, Mode::Fuzzy | Mode::PreviewLqr) {
         return Ok(None);
     }
     let plant = LinearPlant::of_model(model, mode != Mode::Passive)?;
@@ -189,7 +189,9 @@ pub fn mode_law(model: &Model, mode: Mode) -> Result<Option<(LinearPlant, Linear
         ))
     };
     let law = match mode {
-        Mode::Passive | Mode::Bias | Mode::ZeroCommand | Mode::Fuzzy => LinearLaw::none(nx),
+        Mode::Passive | Mode::Bias | Mode::ZeroCommand | Mode::Fuzzy | Mode::PreviewLqr => {
+            LinearLaw::none(nx)
+        }
         Mode::Skyhook => sky(1.0)?,
         Mode::Groundhook => sky(0.0)?,
         Mode::Hybrid => sky(model.skyhook.blend)?,

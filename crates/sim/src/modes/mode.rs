@@ -40,6 +40,9 @@ pub enum Mode {
     /// The linear-quadratic regulator on a Kalman observer of the body accelerometer and the
     /// deflection sensor (`[lqr]`).
     LqrObserver,
+    /// The optimal linear preview regulator: full state and the road ahead (`[preview]`,
+    /// `[preview_lqr]`).
+    PreviewLqr,
 }
 
 /// Builds a mode's controller with ideal sensors from the model.
@@ -112,6 +115,16 @@ const REGISTRY: &[(Mode, &str, &str, Build)] = &[
             ))
         },
     ),
+    (
+        Mode::PreviewLqr,
+        "preview-lqr",
+        "discrete LQR with the road ahead fed forward (full state, [preview] sensor)",
+        |m| {
+            Ok(Box::new(
+                crate::linear::preview_design::preview_lqr_controller(m)?,
+            ))
+        },
+    ),
 ];
 
 impl Mode {
@@ -119,7 +132,7 @@ impl Mode {
     pub const ALL: [Mode; 3] = [Mode::Passive, Mode::Fuzzy, Mode::Pid];
 
     /// Every mode the project has, the paper's first.
-    pub const EVERY: [Mode; 10] = [
+    pub const EVERY: [Mode; 11] = [
         Mode::Passive,
         Mode::Fuzzy,
         Mode::Pid,
@@ -130,6 +143,7 @@ impl Mode {
         Mode::Hybrid,
         Mode::Lqr,
         Mode::LqrObserver,
+        Mode::PreviewLqr,
     ];
 
     fn entry(self) -> &'static (Mode, &'static str, &'static str, Build) {

@@ -11,5 +11,6 @@ mod guard;
 mod lane_group;
 pub(crate) mod lanes;
 pub(crate) mod outcome;
+mod preview_sensor;
 mod recorder;
 pub(crate) mod run_state;

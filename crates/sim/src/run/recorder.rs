@@ -100,7 +100,7 @@ impl Recorder {
     }
 
     /// What the controller measures at this instant.
-    pub(crate) fn sensors(&self, plant: &Plant<'_>, t: f64) -> Sensors {
+    pub(crate) fn sensors(&self, plant: &Plant<'_>, t: f64) -> Sensors<'static> {
         let [z, v, a] = self.body(plant);
         let sys = &self.leg.system;
         let w = sys.point(&plant.ws, &self.leg.wheel_centre);
@@ -126,6 +126,7 @@ impl Recorder {
             pam_pressure: plant.pressure,
             supply_pressure: self.supply_gauge(plant),
             state,
+            preview: Default::default(),
         }
     }
 

@@ -12,6 +12,7 @@ use crate::model::model_file::Model;
 use crate::model::scenario::Scenario;
 use crate::run::guard::Guard;
 use crate::run::outcome::{Events, RunOutput};
+use crate::run::preview_sensor::PreviewSensor;
 use crate::run::recorder::Recorder;
 use crate::solver::integrator::{Integrator, OdeSystem, SolverParams, Stats};
 use kangaroo_analysis::{MetricsAccumulator, Sample};
@@ -71,6 +72,7 @@ pub(crate) struct RunState<'a> {
     stop: &'a mut dyn FnMut() -> bool,
     done: &'a mut dyn FnMut(f64, &Sample) -> bool,
     rec: Recorder,
+    preview: Option<PreviewSensor>,
     events: Events,
     metrics: MetricsAccumulator,
     traj: Trajectory,
@@ -126,6 +128,13 @@ impl<'a> RunState<'a> {
         let t = 0.0;
         plant.rhs(t, &y, &mut dy).map_err(mechanics(t, 0))?;
         let rec = Recorder::new(leg, &plant, model);
+        let preview = PreviewSensor::new(
+            &model.preview,
+            road,
+            scenario.speed_mps(),
+            ts,
+            model.control.sensors.seed,
+        )?;
         let events = rec.empty_events();
         let mut metrics = MetricsAccumulator::new(&rec.metrics_setup(
             equilibrium.preloads.tyre,
@@ -153,6 +162,7 @@ impl<'a> RunState<'a> {
             stop,
             done,
             rec,
+            preview,
             events,
             metrics,
             traj,
@@ -175,7 +185,10 @@ impl<'a> RunState<'a> {
             });
         }
         let plant = &mut self.plant;
-        let sensors = self.rec.sensors(plant, self.t);
+        let mut sensors = self.rec.sensors(plant, self.t);
+        if let Some(p) = &mut self.preview {
+            sensors.preview = p.read(plant.road, self.t);
+        }
         plant.commands = self.controller.update(&sensors);
         // A command out of scale fails the run here, whether or not its row is recorded,
         // as its channel's statistics would at the end (`require_finite`).
