@@ -8,8 +8,8 @@ use crate::global::Global;
 use crate::global::resolve;
 use anyhow::anyhow;
 use clap::Args;
-use kangaroo_experiments::{frontier, road_noise};
-use kangaroo_report::FrontierOutput;
+use kangaroo_experiments::{FrontierPreview, frontier_with_preview, preview_sweep, road_noise};
+use kangaroo_report::{FrontierOutput, PreviewSweepOutput};
 use kangaroo_road::RoadSpec;
 use kangaroo_sim::AccWeighting;
 use std::path::PathBuf;
@@ -35,6 +35,16 @@ pub struct FrontierArgs {
     /// beside the frontier as measured points.
     #[arg(long, value_name = "FILE")]
     pub measured: Option<PathBuf>,
+    /// The frontier of regulators that see this far ahead [m]: each the optimal preview
+    /// regulator of its weights sampled at `control.sample_period` (`preview-lqr`), every
+    /// RMS value, the passive leg's too, of the sampled loop.
+    #[arg(long, value_name = "METRES", value_parser = metres)]
+    pub preview_distance: Option<f64>,
+    /// Instead of the frontier, what each look-ahead buys: the least Wk acceleration with the
+    /// tyre load at most 1.1x and the deflection at most 1x the passive leg's, for each
+    /// distance of the list [m] (`preview_sweep.csv`, `.json`, `.svg`, `.png`).
+    #[arg(long, value_name = "LIST", value_delimiter = ',', value_parser = metres, conflicts_with_all = ["preview_distance", "measured"])]
+    pub preview_sweep: Option<Vec<f64>>,
     /// Output directory (created if missing).
     #[arg(long, default_value = "frontier")]
     pub out: PathBuf,
@@ -49,6 +59,14 @@ pub enum Weighted {
     Flat,
     /// The ISO 2631-1 `Wk`-weighted body acceleration.
     Wk,
+}
+
+/// A look-ahead distance in [0, 50] m.
+fn metres(s: &str) -> Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() && (0.0..=50.0).contains(&v) => Ok(v),
+        _ => Err(format!("`{s}`: expected a distance in [0, 50] [m]")),
+    }
 }
 
 /// Checks that the compare run of `--measured` (its `compare.json` beside the CSV, where
@@ -116,12 +134,37 @@ pub fn run(g: &Global, a: &FrontierArgs) -> Result<(), Failure> {
     };
     // The output directory is made once every flag has been read, so bad input leaves none.
     crate::out_path::out_dir("--out", &a.out)?;
-    let mut f = frontier(&model, &noise, a.points, weighting, a.threads.count)?;
+    if let Some(distances) = &a.preview_sweep {
+        let sweep = preview_sweep(&model, &noise, a.speed / 3.6, distances, a.threads.count)?;
+        let files = sweep.write(&a.out)?;
+        println!(
+            "What look-ahead buys on `{road}` at {} km/h (linear leg, preview LQR sampled every {} s, force weight {:.3e} 1/N²)\n",
+            a.speed, sweep.sample_period_s, sweep.force_weight
+        );
+        print!("{}", sweep.text_table());
+        println!("\nwrote {} files to {}", files.len(), a.out.display());
+        return Ok(());
+    }
+    let preview = a.preview_distance.map(|d| FrontierPreview {
+        distance_m: d,
+        speed_mps: a.speed / 3.6,
+    });
+    let mut f = frontier_with_preview(
+        &model,
+        &noise,
+        a.points,
+        weighting,
+        a.threads.count,
+        preview,
+    )?;
     if let Some((name, text)) = measured {
         let pts = f.measured(&name, &text)?;
         f.points.extend(pts);
     }
     let files = f.write(&a.out)?;
+    if let Some(d) = a.preview_distance {
+        println!("Regulators that see {d} m ahead (preview LQR, sampled loops):");
+    }
     println!(
         "LQR frontier of {} on `{}` at {} km/h: white road velocity of intensity {:.3e} m²/s through a low-pass at {:.1} Hz; force weight {:.3e} 1/N², deflection RMS at most the passive leg's\n",
         f.acc_column(),

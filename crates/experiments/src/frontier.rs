@@ -12,6 +12,12 @@
 //! distance to it is its body-acceleration RMS over the frontier's at the same tyre-load RMS
 //! (interpolated in log ρ), minus one.
 //!
+//! With a look-ahead ([`FrontierPreview`], `kangaroo frontier --preview-distance D`) each
+//! regulator is the optimal preview regulator of the same weights sampled at the controller's
+//! period (`preview-lqr`, [`kangaroo_sim::SampledLq::preview`]), and every RMS value, the
+//! passive leg's included, is the sampled loop's ([`kangaroo_sim::sampled_rms`]): the
+//! frontier of what a linear controller that sees `D` ahead can attain.
+//!
 //! With [`AccWeighting::Wk`] the same holds for the ISO 2631-1 `Wk`-weighted acceleration, the
 //! comfort measure `a_w`: the regulators minimise `E[a_w² + ρ F_t² + q s² + r Σu²]` on the leg
 //! augmented with the analog `Wk` filter ([`kangaroo_sim::gains`]), and every
@@ -26,6 +32,7 @@ use kangaroo_sim::{AccWeighting, LqrSettings};
 use kangaroo_sim::{BODY_ACC, DEFLECTION, LinearPlant, OUTPUTS, TYRE_LOAD};
 use kangaroo_sim::{ClosedLoop, RoadNoise};
 use kangaroo_sim::{Mode, Model};
+use kangaroo_sim::{SampledRoad, sampled_design, sampled_rms};
 use kangaroo_sim::{gains, weighting_filter};
 use kangaroo_sim::{lqr_law, mode_law, with_weighting};
 use serde::Serialize;
@@ -86,6 +93,56 @@ pub struct Frontier {
     pub curve: Vec<FrontierPoint>,
     /// Each mode's linear point (modes without a linear form left out).
     pub points: Vec<SystemPoint>,
+    /// The look-ahead of the frontier's regulators [m], if any.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub preview_distance_m: Option<f64>,
+}
+
+/// A look-ahead of the frontier's regulators.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct FrontierPreview {
+    /// How far ahead the regulator sees [m] (0: the sampled regulator without preview).
+    pub distance_m: f64,
+    /// Vehicle speed [m/s], which turns the distance into samples.
+    pub speed_mps: f64,
+}
+
+impl FrontierPreview {
+    /// Road velocities the regulator sampled every `ts` [s] knows ahead.
+    pub fn samples(&self, ts: f64) -> usize {
+        (self.distance_m / (self.speed_mps * ts) + 1e-9).floor() as usize
+    }
+}
+
+/// The regulator of weights `s` with look-ahead `p`, sampled every `ts`, closed around
+/// `plant`: its RMS values on `road` as [`rms`] orders them.
+pub(crate) fn preview_lqr_rms(
+    plant: &LinearPlant,
+    s: &LqrSettings,
+    road: &RoadNoise,
+    p: FrontierPreview,
+    ts: f64,
+) -> Result<[f64; 6], ExperimentError> {
+    let d = sampled_design(plant, s, ts).map_err(lin)?;
+    let g = d.lq.preview(p.samples(ts)).map_err(lin)?;
+    sampled_rms(&d, &g.regulator.k, &g.preview, &SampledRoad::of(road, ts)).map_err(lin)
+}
+
+/// The passive leg's RMS values as [`preview_lqr_rms`] evaluates a loop.
+pub(crate) fn sampled_passive_rms(
+    model: &Model,
+    weighting: AccWeighting,
+    road: &RoadNoise,
+) -> Result<[f64; 6], ExperimentError> {
+    let ts = model.control.sample_period;
+    let plant = LinearPlant::of_model(model, false)?;
+    let s = LqrSettings {
+        acc_weighting: weighting,
+        ..model.lqr
+    };
+    let d = sampled_design(&plant, &s, ts).map_err(lin)?;
+    let k = nalgebra::DMatrix::zeros(3, d.lq.nx());
+    sampled_rms(&d, &k, &[], &SampledRoad::of(road, ts)).map_err(lin)
 }
 
 /// Tyre-load weights of the sweep [1/N²]: from nearly pure comfort to mostly road holding.
@@ -132,7 +189,7 @@ fn rms(cl: &ClosedLoop, road: &RoadNoise, w: AccWeighting) -> Result<[f64; 6], E
     Ok([acc, r[TYRE_LOAD], r[DEFLECTION], r[u], r[u + 1], r[u + 2]])
 }
 
-fn lin(e: kangaroo_control::ControlError) -> ExperimentError {
+pub(crate) fn lin(e: kangaroo_control::ControlError) -> ExperimentError {
     ExperimentError::Input {
         flag: "lqr".into(),
         value: String::new(),
@@ -174,7 +231,7 @@ pub const DEFLECTION_WEIGHT_TOLERANCE: f64 = 1e-10;
 /// evaluated one that meets the limit, within [`DEFLECTION_WEIGHT_TOLERANCE`] of the root.
 /// Should the limit be met at the bottom of the range, that is the weight; should it be
 /// missed at the top, the top is (and its regulator misses the limit).
-fn least_weight(
+pub(crate) fn least_weight(
     at: impl Fn(f64) -> Result<[f64; 6], ExperimentError>,
     limit: f64,
 ) -> Result<(f64, [f64; 6]), ExperimentError> {
@@ -259,14 +316,30 @@ pub fn frontier(
     weighting: AccWeighting,
     threads: usize,
 ) -> Result<Frontier, ExperimentError> {
+    frontier_with_preview(model, road, points, weighting, threads, None)
+}
+
+/// [`frontier`] of regulators that see `preview` ahead (module doc).
+pub fn frontier_with_preview(
+    model: &Model,
+    road: &RoadNoise,
+    points: usize,
+    weighting: AccWeighting,
+    threads: usize,
+    preview: Option<FrontierPreview>,
+) -> Result<Frontier, ExperimentError> {
     let plant = LinearPlant::of_model(model, true)?;
     let (passive_plant, none) = mode_law(model, Mode::Passive)?.expect("passive is linear");
-    let passive = rms(
-        &ClosedLoop::new(&passive_plant, &none).map_err(lin)?,
-        road,
-        weighting,
-    )?;
+    let passive = match preview {
+        None => rms(
+            &ClosedLoop::new(&passive_plant, &none).map_err(lin)?,
+            road,
+            weighting,
+        )?,
+        Some(_) => sampled_passive_rms(model, weighting, road)?,
+    };
     let limit = passive[2];
+    let ts = model.control.sample_period;
     let [lo, hi] = TYRE_WEIGHT_RANGE.map(f64::log10);
     let design = |i: usize| -> Result<FrontierPoint, ExperimentError> {
         let rho = 10f64.powf(lo + (hi - lo) * i as f64 / (points.max(2) - 1) as f64);
@@ -279,7 +352,10 @@ pub fn frontier(
                 deflection_weight: q,
                 ..model.lqr
             };
-            lqr_rms(&plant, &s, road)
+            match preview {
+                None => lqr_rms(&plant, &s, road),
+                Some(p) => preview_lqr_rms(&plant, &s, road, p, ts),
+            }
         };
         let (q, r) = least_weight(at, limit)?;
         Ok(FrontierPoint {
@@ -306,6 +382,7 @@ pub fn frontier(
         acc_weighting: weighting,
         curve,
         points: Vec::new(),
+        preview_distance_m: preview.map(|p| p.distance_m),
     };
     for mode in Mode::EVERY {
         if let Some((source, r)) = linear_point(model, mode, road, weighting)? {

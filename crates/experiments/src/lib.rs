@@ -60,6 +60,7 @@ mod leg_run;
 mod linear_prediction;
 mod paper;
 mod pneumatics_study;
+mod preview_sweep;
 mod quarter_car_run;
 mod reach_config;
 mod reach_unknowns;
@@ -90,7 +91,10 @@ pub use control_study::{
 pub use error::ExperimentError;
 pub use exact::{LinearResponse, Transmissibility};
 pub use frequency_response::FrequencyResponse;
-pub use frontier::{Frontier, FrontierPoint, SystemPoint, frontier, road_noise};
+pub use frontier::{
+    Frontier, FrontierPoint, FrontierPreview, SystemPoint, frontier, frontier_with_preview,
+    road_noise,
+};
 pub use job_cache::CacheDir;
 pub use leg_run::{leg_run, reproduction_model};
 pub use linear_prediction::{LinearPrediction, linear_predictions};
@@ -100,6 +104,7 @@ pub use pneumatics_study::{
     WATT_METRICS, WATT_POWER, WattPoint, best_within, budget_delivery_lps, pneumatics_study,
     valve_model,
 };
+pub use preview_sweep::{PreviewSweep, PreviewSweepRow, TYRE_LOAD_BOUND, preview_sweep};
 pub use quarter_car_run::{Sampling, quarter_car_run};
 pub use reach_config::ReachConfig;
 pub use reach_unknowns::{Scope, Unknown, random_road_spec};

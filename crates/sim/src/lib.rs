@@ -99,6 +99,7 @@ pub use linear::preview_design::{
     preview_design, preview_gains, preview_lqr_controller, sampled_feedback,
 };
 pub use linear::sampled_design::{SampledDesign, sampled_design};
+pub use linear::sampled_loop::{MAX_RESPONSE_SAMPLES, SampledRoad, sampled_rms};
 pub use linear::start_check::{RESIDUAL_TOLERANCE, StartCheck};
 pub use model::comments::{key_comments, key_unit};
 pub use model::controller_settings::{AntiWindupKind, FuzzySettings, PidSettings};

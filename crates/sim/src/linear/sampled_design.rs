@@ -28,6 +28,11 @@ pub struct SampledDesign {
     /// The continuous plant `[ξ; x_w]` with inputs `[u; w]` and the outputs of
     /// [`crate::linear::linearise::OUTPUTS`] (the filter's states not in them).
     pub continuous: StateSpace,
+    /// The unweighted outputs of the cost, `[a or a_w, F_t, s] = C_z [ξ; x_w] + D_z [u; w]`:
+    /// `C_z`.
+    pub cost_c: DMatrix<f64>,
+    /// `D_z`.
+    pub cost_d: DMatrix<f64>,
 }
 
 /// The leg `plant` with the weights of `s` sampled every `ts` [s].
@@ -88,6 +93,7 @@ pub fn sampled_design(
     for i in 0..nu {
         m[(n + i, n + i)] += s.force_weight;
     }
+    let (cost_c, cost_d) = (z_c, z_d);
     let lq = SampledLq::from_continuous(
         &aug.a,
         &aug.b.columns(0, nu).into_owned(),
@@ -100,6 +106,8 @@ pub fn sampled_design(
         nx,
         filter,
         continuous: aug,
+        cost_c,
+        cost_d,
     })
 }
 
