@@ -7,7 +7,9 @@
 //! equation ([`crate::care`]); this type only applies it. It reads [`Sensors::state`], the ideal
 //! measurement of every state.
 
-use crate::{Commands, ControlError, Controller, MAX_PLANT_STATE, Sensors, WeightingFeedback};
+use crate::{
+    Commands, ControlError, Controller, MAX_PLANT_STATE, PlantState, Sensors, WeightingFeedback,
+};
 
 /// A full-state gain and the road shift it is applied with, and, for a cost on a weighted
 /// output, the weighting filter's states with their gain ([`WeightingFeedback`]).
@@ -99,6 +101,16 @@ impl StateFeedback {
         self.nx
     }
 
+    /// `ξ = x − T z_r` of the measured `state` and its road height.
+    pub fn relative(&self, state: &PlantState) -> [f64; MAX_PLANT_STATE] {
+        let mut xi = [0.0; MAX_PLANT_STATE];
+        let n = self.nx.min(state.len);
+        for ((xi, x), t) in xi.iter_mut().zip(&state.x).zip(&self.shift).take(n) {
+            *xi = x - t * state.road_z;
+        }
+        xi
+    }
+
     /// `−K ξ` for the state `xi` (at least `nx` entries).
     pub fn commands(&self, xi: &[f64]) -> Commands {
         self.gain
@@ -131,13 +143,8 @@ impl Lqr {
 
 impl Controller for Lqr {
     fn update(&mut self, s: &Sensors) -> Commands {
-        let f = &mut self.feedback;
-        let mut xi = [0.0; MAX_PLANT_STATE];
-        let n = f.nx.min(s.state.len);
-        for ((xi, x), t) in xi.iter_mut().zip(&s.state.x).zip(&f.shift).take(n) {
-            *xi = x - t * s.state.road_z;
-        }
-        f.sample(&xi, s.body_acc)
+        let xi = self.feedback.relative(&s.state);
+        self.feedback.sample(&xi, s.body_acc)
     }
 
     fn reset(&mut self) {
@@ -152,7 +159,6 @@ impl Controller for Lqr {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::PlantState;
 
     #[test]
     fn the_command_is_minus_the_gain_times_the_state_relative_to_the_road() {

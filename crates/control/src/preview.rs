@@ -33,7 +33,7 @@ impl RoadPreview<'_> {
     /// outside the grid.
     pub fn height_at(&self, distance: f64) -> Option<f64> {
         let n = self.heights.len();
-        if n == 0 || !(self.spacing > 0.0) {
+        if n == 0 || self.spacing.is_nan() || self.spacing <= 0.0 {
             return None;
         }
         let x = (distance - self.start) / self.spacing;

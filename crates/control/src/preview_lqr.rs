@@ -16,7 +16,7 @@
 //! plus its two ends: noise on a height is weighted by how fast the gains change along the
 //! chain, not by `1/T`.
 
-use crate::{Commands, ControlError, Controller, MAX_PLANT_STATE, Sensors, StateFeedback};
+use crate::{Commands, ControlError, Controller, Sensors, StateFeedback};
 
 /// The preview regulator.
 #[derive(Debug, Clone, PartialEq)]
@@ -64,16 +64,10 @@ impl PreviewLqr {
 
 impl Controller for PreviewLqr {
     fn update(&mut self, s: &Sensors<'_>) -> Commands {
-        let f = &mut self.feedback;
-        let mut xi = [0.0; MAX_PLANT_STATE];
-        let shift = f.shift();
-        let n = shift.len().min(s.state.len);
-        for ((xi, x), t) in xi.iter_mut().zip(&s.state.x).zip(shift).take(n) {
-            *xi = x - t * s.state.road_z;
-        }
-        let mut u = f.sample(&xi, s.body_acc);
+        let xi = self.feedback.relative(&s.state);
+        let mut u = self.feedback.sample(&xi, s.body_acc);
         let step = s.preview.speed * self.sample_period;
-        if s.preview.is_empty() || !(step > 0.0) {
+        if s.preview.is_empty() || step.is_nan() || step <= 0.0 {
             return u;
         }
         let mut z = s.state.road_z;

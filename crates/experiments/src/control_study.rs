@@ -290,11 +290,7 @@ pub(crate) fn evaluate(
 ) -> Result<Vec<Evaluated>, ExperimentError> {
     batch
         .evaluate(threads)
-        .map_err(|e| ExperimentError::Config {
-            field: "threads".into(),
-            value: e.threads.to_string(),
-            allowed: format!("a thread count the system can start ({})", e.why),
-        })
+        .map_err(|e| ExperimentError::threads(e.threads, e.why))
 }
 
 /// A metric of a run; `stop_contact_s` summed over the stops.

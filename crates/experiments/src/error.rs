@@ -87,6 +87,15 @@ pub enum ExperimentError {
 }
 
 impl ExperimentError {
+    /// A thread count `value` the system cannot start, for the reason `why`.
+    pub(crate) fn threads(value: impl ToString, why: impl std::fmt::Display) -> Self {
+        ExperimentError::Config {
+            field: "threads".into(),
+            value: value.to_string(),
+            allowed: format!("a thread count the system can start ({why})"),
+        }
+    }
+
     /// `true` for errors caused by the user's input (exit code 2 on the command line): a
     /// configuration or flag out of range, a model or road that cannot be built as given;
     /// `false` for a run, a build or a file that failed (exit code 1), and for the project's

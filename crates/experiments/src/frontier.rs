@@ -368,11 +368,7 @@ pub fn frontier_with_preview(
         })
     };
     let curve = kangaroo_study::run_collect(points.max(2), None, threads, design)
-        .map_err(|e| ExperimentError::Config {
-            field: "threads".into(),
-            value: threads.to_string(),
-            allowed: format!("a thread count the system can start ({})", e.why),
-        })?
+        .map_err(|e| ExperimentError::threads(threads, e.why))?
         .into_iter()
         .collect::<Result<Vec<_>, _>>()?;
     let mut f = Frontier {

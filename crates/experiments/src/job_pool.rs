@@ -61,11 +61,7 @@ pub fn run_all<T: Send>(
             }
         },
     )
-    .map_err(|e| ExperimentError::Config {
-        field: "threads".into(),
-        value: format!("{threads:?}"),
-        allowed: format!("a thread count the system can start ({})", e.why),
-    })?;
+    .map_err(|e| ExperimentError::threads(format!("{threads:?}"), e.why))?;
     bar.finish_and_clear();
     if let Some(l) = &lines {
         l.finish();

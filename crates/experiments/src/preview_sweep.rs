@@ -112,11 +112,9 @@ pub fn preview_sweep(
         let (mut lo, mut hi) = (lo, hi);
         let mut best = (lo, at_rho(10f64.powf(lo))?);
         if best.1.1[1] > tyre_bound {
-            let top = at_rho(10f64.powf(hi))?;
-            if top.1[1] > tyre_bound {
-                best = (hi, top);
-            } else {
-                best = (hi, top);
+            // The top of the range if even it misses the bound (the row then shows by how much).
+            best = (hi, at_rho(10f64.powf(hi))?);
+            if best.1.1[1] <= tyre_bound {
                 for _ in 0..TYRE_WEIGHT_BISECTIONS {
                     let mid = 0.5 * (lo + hi);
                     let r = at_rho(10f64.powf(mid))?;
@@ -143,11 +141,7 @@ pub fn preview_sweep(
         })
     };
     let rows = kangaroo_study::run_collect(distances.len(), None, threads, job)
-        .map_err(|e| ExperimentError::Config {
-            field: "threads".into(),
-            value: threads.to_string(),
-            allowed: format!("a thread count the system can start ({})", e.why),
-        })?
+        .map_err(|e| ExperimentError::threads(threads, e.why))?
         .into_iter()
         .collect::<Result<Vec<_>, _>>()?;
     Ok(PreviewSweep {

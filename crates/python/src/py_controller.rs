@@ -13,6 +13,10 @@ use std::sync::atomic::{AtomicBool, Ordering};
 /// and wheel's motion, each muscle's actual gauge pressure (the commanded one under
 /// `pam.dynamics = "ideal"`, the lagged one under `lag`, the chamber's under `valve`) and the
 /// supply's gauge pressure (the reservoir's under `valve`, its set pressure otherwise).
+///
+/// With a look-ahead sensor (`[preview]`, `preview.distance_m` > 0) three more:
+/// `preview_heights_m` (a list of the road heights ahead of the tyre), `preview_start_m` (how
+/// far ahead the first one is: 0, or −v·delay for a delayed reading) and `preview_spacing_m`.
 pub const MEASUREMENTS: [&str; 9] = [
     "body_acc_mps2",
     "body_vel_mps",
@@ -80,6 +84,11 @@ impl PyController {
         ];
         for (k, v) in MEASUREMENTS.iter().zip(values) {
             m.set_item(k, v)?;
+        }
+        if !s.preview.is_empty() {
+            m.set_item("preview_heights_m", s.preview.heights.to_vec())?;
+            m.set_item("preview_start_m", s.preview.start)?;
+            m.set_item("preview_spacing_m", s.preview.spacing)?;
         }
         let out = self.object.bind(py).call_method1("update", (s.t, m))?;
         let f: Vec<f64> = out.extract().map_err(|_| {

@@ -37,7 +37,7 @@ impl PreviewSensor {
         if !settings.is_on() {
             return Ok(None);
         }
-        if !(speed > 0.0) {
+        if speed.is_nan() || speed <= 0.0 {
             return Err(ModelError::Invalid {
                 key: "preview.distance_m".into(),
                 value: settings.distance_m.to_string(),
