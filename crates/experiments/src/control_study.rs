@@ -3,7 +3,8 @@
 //! beside `passive` (no muscles), `bias` (the muscles fitted and held at their bias pressure:
 //! the hardware without a controller) and `zero-command` (every command zero, realised as the
 //! active modes' are: the plant a control law acts on, at rest), on ISO 8608 class C and D
-//! roads at 60 and 90 km/h, each metric the mean over a few road seeds.
+//! roads at 60 and 90 km/h, each metric the mean over a few road seeds; and `preview-lqr` with
+//! the road seen [`PREVIEW_DISTANCES`] ahead (the mode's own row has no look-ahead).
 //!
 //! The runs go through the study layer's evaluator ([`kangaroo_study::Batch`]) on the
 //! one job pool; nothing is recorded (the metrics accumulate inside each run).
@@ -76,6 +77,12 @@ pub fn tuned_models(model: &Model) -> Result<Vec<(Mode, &'static str, Model)>, E
         .collect()
 }
 
+/// The look-ahead distances of the study's preview rows [m].
+pub const PREVIEW_DISTANCES: [f64; 3] = [0.5, 1.0, 2.0];
+
+/// The modes run with a look-ahead.
+pub const PREVIEW_MODES: [Mode; 1] = [Mode::PreviewLqr];
+
 /// The first road seed of the study: the tuned settings (the embedded ones of `skyhook`,
 /// `hybrid` and `lqr`, the files of [`TUNED`]) were tuned on seeds 1–4, so the study runs on held-out roads.
 pub const CONTROL_FIRST_SEED: u64 = 5;
@@ -104,6 +111,8 @@ pub struct ControlRow {
     pub mode: Mode,
     /// The tuned model file the mode ran on ([`TUNED`]), or `None` for the study's model.
     pub tuned: Option<&'static str>,
+    /// How far ahead the controller saw the road [m] (`preview.distance_m`; 0: not at all).
+    pub preview_m: f64,
     /// Mean of each [`CONTROL_METRICS`] entry over the completed runs (NaN if none).
     pub means: Vec<f64>,
     /// Runs that did not complete.
@@ -119,6 +128,13 @@ pub struct ControlRow {
     pub frontier_wk_linear: f64,
     /// [`ControlRow::frontier_run`] against the frontier of the `Wk`-weighted acceleration.
     pub frontier_wk_run: f64,
+}
+
+impl ControlRow {
+    /// `true` for a mode on the study's own model: not on a tuned file, no look-ahead.
+    pub fn is_base(&self) -> bool {
+        self.tuned.is_none() && self.preview_m == 0.0
+    }
 }
 
 /// Runs every mode of [`Mode::EVERY`] on every case of [`CONTROL_CASES`].
@@ -147,11 +163,20 @@ pub fn control_study(
     let tuned = tuned_models(model)?;
     // The tuned models run the same roads as the modes: each road tabulated once.
     let roads = RoadTables::default();
-    for (m, modes, file) in std::iter::once((model.clone(), Mode::EVERY.to_vec(), None)).chain(
-        tuned
-            .iter()
-            .map(|(mode, file, m)| (m.clone(), vec![*mode], Some(*file))),
-    ) {
+    let with_preview = PREVIEW_DISTANCES.map(|d| {
+        let mut m = model.clone();
+        m.preview.distance_m = d;
+        (m, PREVIEW_MODES.to_vec(), None)
+    });
+    for (m, modes, file) in std::iter::once((model.clone(), Mode::EVERY.to_vec(), None))
+        .chain(
+            tuned
+                .iter()
+                .map(|(mode, file, m)| (m.clone(), vec![*mode], Some(*file))),
+        )
+        .chain(with_preview)
+    {
+        let preview_m = m.preview.distance_m;
         let models = [m];
         let batch = Batch {
             models: &models,
@@ -175,6 +200,7 @@ pub fn control_study(
                     speed_kmh,
                     mode,
                     tuned: file,
+                    preview_m,
                     means,
                     failed: of_case
                         .iter()
@@ -198,7 +224,7 @@ pub fn control_study(
             frontier_distances(model, &tuned, config, case, &mut rows)?;
         }
     }
-    // Each case's rows together, the tuned ones after the study's.
+    // Each case's rows together, the tuned and preview ones after the study's.
     rows.sort_by_key(|r| {
         CONTROL_CASES
             .iter()
@@ -261,12 +287,12 @@ fn frontier_distances(
     let case = |r: &ControlRow| r.class == class && r.speed_kmh == speed_kmh;
     let passive = rows
         .iter()
-        .find(|r| case(r) && r.mode == Mode::Passive && r.tuned.is_none())
+        .find(|r| case(r) && r.mode == Mode::Passive && r.is_base())
         .map(|r| (r.means[acc], r.means[TYRE_LOAD_RMS]));
     for r in rows.iter_mut().filter(|r| case(r)) {
         let on_linear = linear
             .iter()
-            .find(|(m, file, _)| *m == r.mode && *file == r.tuned)
+            .find(|(m, file, _)| *m == r.mode && *file == r.tuned && r.preview_m == 0.0)
             .map_or(f64::NAN, |l| l.2);
         let on_runs = passive.map_or(f64::NAN, |pm| {
             f.above_vs_passive(r.means[acc], r.means[TYRE_LOAD_RMS], pm)

@@ -86,7 +86,8 @@ pub use compare::{CompareConfig, Comparison, compare};
 pub use config::ReproduceConfig;
 pub use control_study::{
     BODY_ACC_RMS, CONTROL_CASES, CONTROL_FIRST_SEED, CONTROL_METRICS, ControlRow,
-    ControlStudyConfig, TUNED, WK_RMS, control_study, tuned_models,
+    ControlStudyConfig, PREVIEW_DISTANCES, PREVIEW_MODES, TUNED, WK_RMS, control_study,
+    tuned_models,
 };
 pub use error::ExperimentError;
 pub use exact::{LinearResponse, Transmissibility};

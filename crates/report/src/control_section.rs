@@ -55,7 +55,7 @@ pub fn control_section(rows: &[ControlRow], config: &ControlStudyConfig) -> Vec<
             .collect();
         let find = |m: Mode| {
             case.iter()
-                .find(|r| r.mode == m && r.tuned.is_none())
+                .find(|r| r.mode == m && r.is_base())
                 .map(|r| &r.means)
         };
         let (Some(passive), Some(bias)) = (find(Mode::Passive), find(Mode::Bias)) else {
@@ -146,9 +146,7 @@ fn paper_claim(rows: &[ControlRow]) -> Vec<Block> {
     };
     let ours = |class: char, speed: f64, mode: Mode, metric: usize| {
         rows.iter()
-            .find(|r| {
-                r.class == class && r.speed_kmh == speed && r.mode == mode && r.tuned.is_none()
-            })
+            .find(|r| r.class == class && r.speed_kmh == speed && r.mode == mode && r.is_base())
             .map(|r| r.means[metric])
     };
     let ratio = |v: Option<f64>, p: Option<f64>| match (v, p) {
@@ -204,11 +202,12 @@ fn paper_claim(rows: &[ControlRow]) -> Vec<Block> {
     ]
 }
 
-/// A row's mode, and the tuned file it ran on.
+/// A row's mode, and the tuned file it ran on or how far ahead it saw the road.
 pub(crate) fn label(r: &ControlRow) -> String {
-    match r.tuned {
-        Some(file) => format!("`{}`, tuned (`{file}`)", r.mode.name()),
-        None => format!("`{}`", r.mode.name()),
+    match (r.tuned, r.preview_m) {
+        (Some(file), _) => format!("`{}`, tuned (`{file}`)", r.mode.name()),
+        (None, d) if d > 0.0 => format!("`{}`, {d} m ahead", r.mode.name()),
+        (None, _) => format!("`{}`", r.mode.name()),
     }
 }
 
@@ -250,11 +249,11 @@ fn verdict(case: &[&ControlRow], passive: &[f64], class: char, speed: f64) -> St
     s + "."
 }
 
-/// `control.csv`: `class,speed_kmh,mode,tuned_file,failed_runs` and the mean of each [`CONTROL_METRICS`]
+/// `control.csv`: `class,speed_kmh,mode,tuned_file,preview_m,failed_runs` and the mean of each [`CONTROL_METRICS`]
 /// entry, named as in `summary.json` (`stop_contact_s` summed over the stops); an empty cell
 /// where there is no value (the valve metrics without valves, a frontier distance out of range).
 pub fn control_csv(rows: &[ControlRow]) -> String {
-    let mut s = String::from("class,speed_kmh,mode,tuned_file,failed_runs");
+    let mut s = String::from("class,speed_kmh,mode,tuned_file,preview_m,failed_runs");
     for (name, _) in CONTROL_METRICS {
         s += ",";
         s += name;
@@ -262,11 +261,12 @@ pub fn control_csv(rows: &[ControlRow]) -> String {
     s += ",above_frontier_linear,above_frontier_runs,above_wk_frontier_linear,above_wk_frontier_runs\n";
     for r in rows {
         s += &format!(
-            "{},{},{},{},{}",
+            "{},{},{},{},{},{}",
             r.class,
             r.speed_kmh,
             r.mode.name(),
             r.tuned.unwrap_or(""),
+            r.preview_m,
             r.failed
         );
         let distances = [

@@ -94,10 +94,7 @@ fn best_modes(rows: &[ControlRow]) -> Vec<String> {
             .iter()
             .filter(|r| r.class == class && r.speed_kmh == speed)
             .collect();
-        let Some(passive) = case
-            .iter()
-            .find(|r| r.mode == Mode::Passive && r.tuned.is_none())
-        else {
+        let Some(passive) = case.iter().find(|r| r.mode == Mode::Passive && r.is_base()) else {
             continue;
         };
         let best = case

@@ -97,10 +97,7 @@ pub fn section(
             .iter()
             .filter(|r| r.class == class && r.speed_kmh == speed)
             .collect();
-        let Some(passive) = case
-            .iter()
-            .find(|r| r.mode == Mode::Passive && r.tuned.is_none())
-        else {
+        let Some(passive) = case.iter().find(|r| r.mode == Mode::Passive && r.is_base()) else {
             continue;
         };
         let lag_passive = lag
@@ -117,6 +114,7 @@ pub fn section(
                             && l.speed_kmh == speed
                             && l.mode == r.mode
                             && l.tuned == r.tuned
+                            && l.preview_m == r.preview_m
                     })
                     .map_or(f64::NAN, |l| l.means[wk]);
                 let mut name = label(r);

@@ -2,7 +2,8 @@
 //! goal computed from the same rows.
 
 use kangaroo_experiments::{
-    CONTROL_CASES, CONTROL_METRICS, ControlStudyConfig, TUNED, control_study, tuned_models,
+    CONTROL_CASES, CONTROL_METRICS, ControlStudyConfig, PREVIEW_DISTANCES, PREVIEW_MODES, TUNED,
+    control_study, tuned_models,
 };
 use kangaroo_report::{Block, control_csv as csv, control_section};
 use kangaroo_sim::{Mode, Model};
@@ -16,17 +17,27 @@ fn every_mode_on_every_case_with_ratios_and_an_honest_verdict() {
         threads: 2,
     };
     let rows = control_study(&Model::default(), &config).unwrap();
-    assert_eq!(
-        rows.len(),
-        CONTROL_CASES.len() * (Mode::EVERY.len() + TUNED.len())
-    );
-    // Each case's rows together, the tuned ones last.
-    for case in rows.chunks(Mode::EVERY.len() + TUNED.len()) {
+    let previewed = PREVIEW_DISTANCES.len() * PREVIEW_MODES.len();
+    let per_case = Mode::EVERY.len() + TUNED.len() + previewed;
+    assert_eq!(rows.len(), CONTROL_CASES.len() * per_case);
+    // Each case's rows together, the tuned ones and then the previewed ones last.
+    for case in rows.chunks(per_case) {
         assert!(
             case.iter()
                 .all(|r| (r.class, r.speed_kmh) == (case[0].class, case[0].speed_kmh))
         );
-        assert!(case[Mode::EVERY.len()..].iter().all(|r| r.tuned.is_some()));
+        let tuned = &case[Mode::EVERY.len()..Mode::EVERY.len() + TUNED.len()];
+        assert!(tuned.iter().all(|r| r.tuned.is_some()));
+        let ahead: Vec<f64> = case[per_case - previewed..]
+            .iter()
+            .map(|r| r.preview_m)
+            .collect();
+        assert_eq!(ahead, PREVIEW_DISTANCES.to_vec());
+        assert!(
+            case[..per_case - previewed]
+                .iter()
+                .all(|r| r.preview_m == 0.0)
+        );
     }
     let air = CONTROL_METRICS
         .iter()
@@ -45,9 +56,7 @@ fn every_mode_on_every_case_with_ratios_and_an_honest_verdict() {
     // Faster is rougher on the same class.
     let wk = |class, speed, mode| {
         rows.iter()
-            .find(|r| {
-                r.class == class && r.speed_kmh == speed && r.mode == mode && r.tuned.is_none()
-            })
+            .find(|r| r.class == class && r.speed_kmh == speed && r.mode == mode && r.is_base())
             .unwrap()
             .means[0]
     };
@@ -79,9 +88,10 @@ fn every_mode_on_every_case_with_ratios_and_an_honest_verdict() {
         .min_by(|a, b| a.means[0].total_cmp(&b.means[0]))
         .unwrap();
     let pct = 100.0 * (best.means[0] / wk('C', 60.0, Mode::Passive) - 1.0);
-    let name = match best.tuned {
-        Some(file) => format!("`{}`, tuned (`{file}`)", best.mode.name()),
-        None => format!("`{}`", best.mode.name()),
+    let name = match (best.tuned, best.preview_m) {
+        (Some(file), _) => format!("`{}`, tuned (`{file}`)", best.mode.name()),
+        (None, d) if d > 0.0 => format!("`{}`, {d} m ahead", best.mode.name()),
+        (None, _) => format!("`{}`", best.mode.name()),
     };
     let expect = format!("lowest Wk a_w {name}, {pct:+.0} %");
     assert!(
@@ -113,7 +123,11 @@ fn every_mode_on_every_case_with_ratios_and_an_honest_verdict() {
 
     let text = csv(&rows);
     assert_eq!(text.lines().count(), rows.len() + 1);
-    assert!(text.starts_with("class,speed_kmh,mode,tuned_file,failed_runs,body_acc_wk_rms_mps2"));
+    assert!(
+        text.starts_with(
+            "class,speed_kmh,mode,tuned_file,preview_m,failed_runs,body_acc_wk_rms_mps2"
+        )
+    );
 }
 
 /// A tuned row runs the tuned file's settings, integrated as the study's model is: the
