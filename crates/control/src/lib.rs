@@ -7,6 +7,8 @@
 //! - [`PaperPid`]: one discrete PID per line, section 4.3 (Eqs. 14, 15, Table 3);
 //! - [`Lqr`], [`LqrObserver`]: the linear-quadratic regulator on the full state or on a Kalman
 //!   observer, with its Riccati and Lyapunov solvers ([`care`], [`lyapunov`]);
+//! - [`SampledLq`], [`Mpc`]: the sampled LQ problem with preview gains, and constrained linear
+//!   MPC over it (hard input bounds, soft output bounds, clarabel's interior-point QP);
 //! - [`Sensed`]: wraps any controller with seeded sensor noise and a measurement delay.
 //!
 //! The simulator owns the loop: it calls [`Controller::update`] once per sample period and holds
@@ -38,6 +40,7 @@ mod lqr_weighting;
 mod lyapunov;
 mod mamdani;
 mod membership;
+mod mpc;
 mod operators;
 mod paper_fuzzy;
 mod paper_pid;
@@ -65,6 +68,7 @@ pub use lqr_weighting::{MAX_WEIGHTING_STATE, WeightingFeedback};
 pub use lyapunov::{KRONECKER_DIM, MAX_LYAPUNOV_DIM, eigenvalues, is_stable, lyapunov};
 pub use mamdani::Mamdani;
 pub use membership::{MATLAB_SHAPES, MembershipFn, Term, Variable};
+pub use mpc::{MAX_MPC_HORIZON, Mpc, MpcProblem, MpcStats, SoftBound};
 pub use operators::{AggMethod, AndMethod, Connective, ImpMethod, OrMethod};
 pub use paper_fuzzy::{PaperFuzzy, PaperFuzzyParams, paper_fis, paper_input_sigma, paper_spec};
 pub use paper_pid::{PaperPid, PidParams};
