@@ -68,7 +68,7 @@ pub use lqr_weighting::{MAX_WEIGHTING_STATE, WeightingFeedback};
 pub use lyapunov::{KRONECKER_DIM, MAX_LYAPUNOV_DIM, eigenvalues, is_stable, lyapunov};
 pub use mamdani::Mamdani;
 pub use membership::{MATLAB_SHAPES, MembershipFn, Term, Variable};
-pub use mpc::{MAX_MPC_HORIZON, Mpc, MpcProblem, MpcStats, SoftBound};
+pub use mpc::{MAX_MPC_HORIZON, MPC_TOLERANCE, Mpc, MpcProblem, MpcStats, SoftBound};
 pub use operators::{AggMethod, AndMethod, Connective, ImpMethod, OrMethod};
 pub use paper_fuzzy::{PaperFuzzy, PaperFuzzyParams, paper_fis, paper_input_sigma, paper_spec};
 pub use paper_pid::{PaperPid, PidParams};

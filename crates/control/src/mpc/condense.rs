@@ -11,7 +11,7 @@
 //! `F` are constant, a sample's linear term is `F θ`.
 //!
 //! **Constraints** (`A z ≤ b`, clarabel's nonnegative cone on `b − A z`): the input box; for
-//! each soft bound and step `k = 1 … N`, `y_k − s ≤ upper`, `−y_k − s ≤ −lower`, `s ≥ 0`, with
+//! each soft bound and step `k = 1 … N` (or every `soft_every`-th and `N`), `y_k − s ≤ upper`, `−y_k − s ≤ −lower`, `s ≥ 0`, with
 //! `y_k = g_k U + h_k θ` (at `k = N` the move is the terminal regulator's `u_N = −K x_N`, `K`
 //! from `X`, and the disturbance is 0, none being known). `b = b₀ + B_θ θ`.
 //!
@@ -27,7 +27,7 @@ use clarabel::algebra::CscMatrix;
 use nalgebra::{DMatrix, DVector};
 
 /// The QP `min ½ zᵀ P z + qᵀ z`, `A z ≤ b`, `q = q₀ + Q_θ θ`, `b = b₀ + B_θ θ`, over
-/// `z = [ũ (nu · N); s̃ (soft bounds · N)]`.
+/// `z = [ũ (nu · N); s̃ (soft bounds · steps checked)]`.
 pub(super) struct Condensed {
     pub p: CscMatrix<f64>,
     pub q0: Vec<f64>,
@@ -82,7 +82,7 @@ pub(super) fn condense(pr: &MpcProblem) -> Result<Condensed, ControlError> {
         None
     };
     for k in 0..=nh {
-        if k > 0 {
+        if k > 0 && (k % pr.soft_every == 0 || k == nh) {
             for s in &soft {
                 let c = DVector::from_column_slice(&s.c);
                 let d = DVector::from_column_slice(&s.d);
@@ -141,7 +141,7 @@ pub(super) fn condense(pr: &MpcProblem) -> Result<Condensed, ControlError> {
     } else {
         1.0
     };
-    let nz = nuv + ns * nh;
+    let nz = nuv + y_rows.len();
     let sigma_s: Vec<f64> = soft.iter().map(|s| bound_scale(s.lower, s.upper)).collect();
     // P: the upper triangle, column by column.
     let (mut colptr, mut rowval, mut nzval) = (vec![0], Vec::new(), Vec::new());
@@ -160,7 +160,7 @@ pub(super) fn condense(pr: &MpcProblem) -> Result<Condensed, ControlError> {
     }
     let p = CscMatrix::new(nz, nz, colptr, rowval, nzval);
     let mut q0 = vec![0.0; nz];
-    for k in 0..nh {
+    for k in 0..y_rows.len() / ns.max(1) {
         for (b, s) in soft.iter().enumerate() {
             q0[nuv + k * ns + b] = cost * s.linear_penalty * sigma_s[b];
         }
@@ -189,7 +189,7 @@ pub(super) fn condense(pr: &MpcProblem) -> Result<Condensed, ControlError> {
     }
     let b_theta_from = row;
     let mut theta_rows: Vec<DVector<f64>> = Vec::new();
-    for k in 0..nh {
+    for k in 0..y_rows.len() / ns.max(1) {
         for (b, s) in soft.iter().enumerate() {
             let (g, hr) = &y_rows[k * ns + b];
             let col = nuv + k * ns + b;

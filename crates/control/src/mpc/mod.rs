@@ -17,7 +17,7 @@
 //! - The QP is solved by clarabel's interior-point method (Goulart and Chen, *Clarabel: an
 //!   interior-point solver for conic programs with quadratic objectives*, 2024), the data
 //!   updated in place between samples (`update_q`, `update_b`), the iteration count its only
-//!   limit.
+//!   limit, without iterative refinement ([`MpcProblem::tolerance`] sets its accuracy).
 //! - A sample whose QP is not solved (iteration limit, numerical trouble) applies the last
 //!   solved plan shifted by the samples since it was made, zero beyond its end, clipped to
 //!   the input bounds, and counts in [`MpcStats`]. A solve never panics.
@@ -27,7 +27,7 @@ mod problem;
 #[cfg(test)]
 mod tests;
 
-pub use problem::{MAX_MPC_HORIZON, MpcProblem, SoftBound};
+pub use problem::{MAX_MPC_HORIZON, MPC_TOLERANCE, MpcProblem, SoftBound};
 
 use crate::ControlError;
 use clarabel::solver::{
@@ -92,13 +92,7 @@ impl Mpc {
     pub fn new(p: MpcProblem) -> Result<Self, ControlError> {
         p.validate()?;
         let qp = condense(&p)?;
-        let settings = DefaultSettingsBuilder::default()
-            .max_iter(p.max_iterations)
-            .verbose(false)
-            .presolve_enable(false)
-            .input_sparse_dropzeros(false)
-            .build()
-            .map_err(|e| solver_error(e.to_string()))?;
+        let settings = settings(p.max_iterations, p.tolerance)?;
         let rows = qp.b0.len();
         let solver = DefaultSolver::new(
             &qp.p,
@@ -234,6 +228,27 @@ impl Mpc {
     pub fn last_plan(&self) -> &[f64] {
         &self.plan
     }
+}
+
+/// clarabel's settings: the data updatable in place (no presolve, no zeros dropped), the
+/// iteration count the only limit, and no iterative refinement of the KKT solves (a third of
+/// a solve's time on the leg, and not needed at the tolerances of a control move once the QP
+/// is scaled, `condense.rs`).
+fn settings(
+    max_iterations: u32,
+    tolerance: f64,
+) -> Result<clarabel::solver::DefaultSettings<f64>, ControlError> {
+    DefaultSettingsBuilder::default()
+        .max_iter(max_iterations)
+        .verbose(false)
+        .presolve_enable(false)
+        .input_sparse_dropzeros(false)
+        .iterative_refinement_enable(false)
+        .tol_gap_abs(tolerance)
+        .tol_gap_rel(tolerance)
+        .tol_feas(tolerance)
+        .build()
+        .map_err(|e| solver_error(e.to_string()))
 }
 
 fn solver_error(e: String) -> ControlError {

@@ -9,6 +9,9 @@ use nalgebra::DMatrix;
 /// moves, `(nu · N)²` entries.
 pub const MAX_MPC_HORIZON: usize = 1000;
 
+/// A QP tolerance for [`MpcProblem::tolerance`] that meets the tests' 1e-6 on the moves.
+pub const MPC_TOLERANCE: f64 = 1e-6;
+
 /// One soft output constraint, `lower ≤ y ≤ upper` with `y = c·x + d·u + f w`, that may be
 /// violated at the price `linear_penalty · s + quadratic_penalty · s²` for a violation `s ≥ 0`
 /// (in the units of `y`) at each step (Kerrigan and Maciejowski, *Soft constraints and exact
@@ -50,8 +53,17 @@ pub struct MpcProblem {
     /// Hard bounds `[lower, upper]` per input, `lower ≤ 0 ≤ upper` (the rest command is
     /// always feasible); ±∞ for none.
     pub input_bounds: Vec<[f64; 2]>,
-    /// Soft output bounds, applied at steps `1 ..= N` (the states after each move).
+    /// Soft output bounds, applied at steps `1 ..= N` (the states after each move), or at
+    /// every `soft_every`-th of them and at `N`.
     pub soft: Vec<SoftBound>,
+    /// Check the soft bounds at steps `soft_every, 2 soft_every, …` and `N` only (1: at every
+    /// step; Maciejowski 2002 §3.2's coincidence points): fewer rows, a cheaper QP, the bound
+    /// unchecked in between.
+    pub soft_every: usize,
+    /// The QP's relative tolerance on the duality gap and the residuals (clarabel's
+    /// `tol_gap_abs`, `tol_gap_rel`, `tol_feas`, 0 < · < 1; its default is 1e-8, a move
+    /// within ~1e-6 of its bound range needs no more than [`MPC_TOLERANCE`]).
+    pub tolerance: f64,
     /// Iteration limit of the QP solver per sample (≥ 1); never a time limit, so that results
     /// do not depend on the machine.
     pub max_iterations: u32,
@@ -68,6 +80,22 @@ impl MpcProblem {
                 self.horizon,
                 format!("1 ..= {MAX_MPC_HORIZON} samples"),
                 "give the number of moves to plan, at least 1",
+            ));
+        }
+        if self.soft_every == 0 {
+            return Err(ControlError::invalid(
+                "MpcProblem.soft_every",
+                0,
+                "at least 1",
+                "give 1 to check the soft bounds at every step",
+            ));
+        }
+        if !(self.tolerance > 0.0 && self.tolerance < 1.0) {
+            return Err(ControlError::invalid(
+                "MpcProblem.tolerance",
+                self.tolerance,
+                "0 < tolerance < 1",
+                "give e.g. MPC_TOLERANCE",
             ));
         }
         if self.max_iterations == 0 {

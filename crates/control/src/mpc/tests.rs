@@ -109,6 +109,8 @@ fn problem(plant: SampledLq, horizon: usize) -> MpcProblem {
         horizon,
         input_bounds: vec![OPEN; nu],
         soft: Vec::new(),
+        soft_every: 1,
+        tolerance: MPC_TOLERANCE,
         max_iterations: 100,
     }
 }
@@ -283,6 +285,20 @@ fn a_soft_deflection_bound_is_met_with_a_large_penalty_and_ignored_with_none() {
     hard.solve(&x0, &w);
     let held = peak(hard.last_plan());
     assert!(held <= limit * (1.0 + 1e-4), "{held} vs {limit}");
+    // Checked at every third step and the last only: held there, and cheaper.
+    let mut sparse = Mpc::new(MpcProblem {
+        soft: vec![bound(1e4, 1e6)],
+        soft_every: 3,
+        ..p.clone()
+    })
+    .unwrap();
+    sparse.solve(&x0, &w);
+    let xs = simulate(&plant, &x0, sparse.last_plan(), &w);
+    for (k, x) in xs.iter().enumerate().skip(1) {
+        if k % 3 == 0 || k == horizon {
+            assert!(x[0].abs() <= limit * (1.0 + 1e-4), "step {k}: {}", x[0]);
+        }
+    }
     let mut ignored = Mpc::new(MpcProblem {
         soft: vec![bound(0.0, 0.0)],
         ..p
@@ -316,14 +332,9 @@ fn the_iteration_limit_falls_back_to_the_shifted_last_plan() {
     mpc.solve(&x0, &w);
     let plan = mpc.last_plan().to_vec();
     assert_eq!(plan.len(), horizon);
-    let one = DefaultSettingsBuilder::default()
-        .max_iter(1)
-        .verbose(false)
-        .presolve_enable(false)
-        .input_sparse_dropzeros(false)
-        .build()
+    mpc.solver
+        .update_settings(settings(1, MPC_TOLERANCE).unwrap())
         .unwrap();
-    mpc.solver.update_settings(one).unwrap();
     let moves: Vec<f64> = (0..4).map(|_| mpc.solve(&[0.1, 0.0], &w)[0]).collect();
     let clip = |v: f64| v.clamp(-limit, limit);
     assert_eq!(moves, vec![clip(plan[1]), clip(plan[2]), 0.0, 0.0]);
@@ -360,6 +371,8 @@ fn each_bad_input_names_its_field() {
     assert!(Mpc::new(good()).is_ok());
     let cases: Vec<(&str, Spoil)> = vec![
         ("MpcProblem.horizon = 0", Box::new(|p| p.horizon = 0)),
+        ("MpcProblem.soft_every = 0", Box::new(|p| p.soft_every = 0)),
+        ("MpcProblem.tolerance = 0", Box::new(|p| p.tolerance = 0.0)),
         (
             "MpcProblem.max_iterations = 0",
             Box::new(|p| p.max_iterations = 0),
