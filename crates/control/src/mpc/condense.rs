@@ -15,6 +15,11 @@
 //! `y_k = g_k U + h_k θ` (at `k = N` the move is the terminal regulator's `u_N = −K x_N`, `K`
 //! from `X`, and the disturbance is 0, none being known). `b = b₀ + B_θ θ`.
 //!
+//! **Move blocking** (Cagienard et al., *Move blocking strategies in
+//! receding horizon control*, J. Process Control 17, 2007): with the moves held over blocks of
+//! steps, `U = B V`, the QP is over `V` with `Bᵀ H B`, `Bᵀ F` and the soft rows `g B`; fewer
+//! variables, a much cheaper factorisation.
+//!
 //! **Scaling.** The leg's forces are ~10³ N and its weights ~10⁻⁹: each move is taken in units
 //! of its bound range (`u = σ_u ũ`), each violation in units of its bound's size
 //! (`s = σ_s s̃`, the bound's rows divided by `σ_s`), and the cost divided by the largest
@@ -27,7 +32,7 @@ use clarabel::algebra::CscMatrix;
 use nalgebra::{DMatrix, DVector};
 
 /// The QP `min ½ zᵀ P z + qᵀ z`, `A z ≤ b`, `q = q₀ + Q_θ θ`, `b = b₀ + B_θ θ`, over
-/// `z = [ũ (nu · N); s̃ (soft bounds · steps checked)]`.
+/// `z = [ṽ (nu · blocks); s̃ (soft bounds · steps checked)]`.
 pub(super) struct Condensed {
     pub p: CscMatrix<f64>,
     pub q0: Vec<f64>,
@@ -40,6 +45,10 @@ pub(super) struct Condensed {
     pub b_theta_from: usize,
     /// `σ_u` per input.
     pub scale: Vec<f64>,
+    /// Number of move variables, nu · blocks.
+    pub nv: usize,
+    /// The block of each step.
+    pub step_block: Vec<usize>,
 }
 
 /// The size a bound's interval gives its variable: half its width if finite, else the
@@ -126,6 +135,27 @@ pub(super) fn condense(pr: &MpcProblem) -> Result<Condensed, ControlError> {
     let xs = (&xs + pr.terminal.transpose() * &s_k) * 0.5;
     h += s_k.tr_mul(&xs) * 2.0;
     f += xs.tr_mul(&t_k) * 2.0;
+    // Move blocking: u_j = v_{block(j)}, U = B V, H ← Bᵀ H B, F ← Bᵀ F, g ← Bᵀ g.
+    let blocks = if pr.move_blocks.is_empty() {
+        vec![1; nh]
+    } else {
+        pr.move_blocks.clone()
+    };
+    let mut step_block = Vec::with_capacity(nh);
+    for (b, &len) in blocks.iter().enumerate() {
+        step_block.extend(std::iter::repeat_n(b, len));
+    }
+    let nv = m * blocks.len();
+    let bm = DMatrix::from_fn(nuv, nv, |i, j| {
+        f64::from(u8::from(i % m == j % m && step_block[i / m] == j / m))
+    });
+    let h = bm.tr_mul(&h) * &bm;
+    let f = bm.tr_mul(&f);
+    let y_rows: Vec<_> = y_rows
+        .into_iter()
+        .map(|(g, hr)| (bm.tr_mul(&g), hr))
+        .collect();
+    let nuv = nv;
     // Scaling.
     let scale: Vec<f64> = pr
         .input_bounds
@@ -237,6 +267,8 @@ pub(super) fn condense(pr: &MpcProblem) -> Result<Condensed, ControlError> {
         b_theta,
         b_theta_from,
         scale,
+        nv,
+        step_block,
     })
 }
 

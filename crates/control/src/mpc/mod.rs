@@ -12,6 +12,8 @@
 //!   the plan's first move is the preview regulator's, `−K x₀ − Σ K_i w_i`
 //!   ([`SampledLq::preview`](crate::SampledLq::preview)); Rawlings, Mayne and Diehl, *Model
 //!   Predictive Control*, 2nd ed., 2017, §2.5.
+//! - The moves may be held over blocks of steps ([`MpcProblem::move_blocks`]), fewer
+//!   variables for a cheaper QP.
 //! - Output bounds are soft, with exact (linear) and quadratic penalties on their violation
 //!   (Kerrigan and Maciejowski, UKACC Control 2000), so that every QP is feasible.
 //! - The QP is solved by clarabel's interior-point method (Goulart and Chen, *Clarabel: an
@@ -157,7 +159,7 @@ impl Mpc {
         self.theta.fill(0.0);
         self.theta.rows_mut(0, nx).copy_from_slice(x0);
         self.theta.rows_mut(nx, w.len()).copy_from_slice(w);
-        let nuv = self.nu * self.horizon;
+        let nuv = self.qp.nv;
         let qu = &self.qp.q_theta * &self.theta;
         self.q[..nuv].copy_from_slice(qu.as_slice());
         let from = self.qp.b_theta_from;
@@ -189,14 +191,11 @@ impl Mpc {
             }
             return false;
         }
-        let scale = &self.qp.scale;
+        let (scale, nu) = (&self.qp.scale, self.nu);
         self.plan.clear();
-        self.plan.extend(
-            x[..nuv]
-                .iter()
-                .enumerate()
-                .map(|(j, v)| v * scale[j % self.nu]),
-        );
+        for &b in &self.qp.step_block {
+            self.plan.extend((0..nu).map(|i| x[b * nu + i] * scale[i]));
+        }
         true
     }
 

@@ -53,6 +53,11 @@ pub struct MpcProblem {
     /// Hard bounds `[lower, upper]` per input, `lower ≤ 0 ≤ upper` (the rest command is
     /// always feasible); ±∞ for none.
     pub input_bounds: Vec<[f64; 2]>,
+    /// Lengths of the blocks of steps over which one move is held, summing to `horizon`
+    /// (e.g. `[1, 1, 1, 1, 2, 2, 4, 4, 4]` for N = 20: 9 moves planned instead of 20); empty:
+    /// a move per step. Blocking makes the QP much smaller; with blocks the unconstrained
+    /// first move is no longer the preview regulator's.
+    pub move_blocks: Vec<usize>,
     /// Soft output bounds, applied at steps `1 ..= N` (the states after each move), or at
     /// every `soft_every`-th of them and at `N`.
     pub soft: Vec<SoftBound>,
@@ -80,6 +85,17 @@ impl MpcProblem {
                 self.horizon,
                 format!("1 ..= {MAX_MPC_HORIZON} samples"),
                 "give the number of moves to plan, at least 1",
+            ));
+        }
+        let blocked: usize = self.move_blocks.iter().sum();
+        if !self.move_blocks.is_empty()
+            && (blocked != self.horizon || self.move_blocks.contains(&0))
+        {
+            return Err(ControlError::invalid(
+                "MpcProblem.move_blocks",
+                format!("{:?}", self.move_blocks),
+                format!("block lengths ≥ 1 summing to the horizon {}", self.horizon),
+                "make the blocks add up to the horizon, or leave them empty",
             ));
         }
         if self.soft_every == 0 {

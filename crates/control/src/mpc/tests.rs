@@ -108,6 +108,7 @@ fn problem(plant: SampledLq, horizon: usize) -> MpcProblem {
         terminal,
         horizon,
         input_bounds: vec![OPEN; nu],
+        move_blocks: Vec::new(),
         soft: Vec::new(),
         soft_every: 1,
         tolerance: MPC_TOLERANCE,
@@ -201,6 +202,52 @@ fn a_tight_input_bound_clips_the_one_step_plan_to_the_scalar_minimum() {
         "{u} vs {}",
         0.5 * free
     );
+}
+
+/// One move held over the whole horizon: the plan is that move at every step, the minimum of
+/// the scalar quadratic `J(v)` of the simulated cost; with blocks `[1, 2, 3]` the plan is held
+/// within each block and costs no less than the unblocked plan.
+#[test]
+fn a_blocked_plan_holds_its_moves_and_minimises_the_cost_over_them() {
+    let plant = mass(0.01);
+    let x0 = [0.02, -0.5];
+    let w = [0.4, 0.1, -0.2];
+    let horizon = 6;
+    let mut p = problem(plant, horizon);
+    let free = Mpc::new(p.clone()).unwrap().solve(&x0, &w);
+    let j = |v: f64| plan_cost(&p, &x0, &[v; 6], &w);
+    let (j0, j1, jm) = (j(0.0), j(1.0), j(-1.0));
+    let (a, b) = (0.5 * (j1 + jm) - j0, 0.5 * (j1 - jm));
+    let want = -b / (2.0 * a);
+    p.move_blocks = vec![horizon];
+    let mut one = Mpc::new(p.clone()).unwrap();
+    let got = one.solve(&x0, &w)[0];
+    assert!((got - want).abs() < 1e-6 * want.abs(), "{got} vs {want}");
+    assert!(one.last_plan().iter().all(|&u| u == got));
+    assert!(
+        (got - free[0]).abs() > 1e-3 * want.abs(),
+        "blocking changed nothing"
+    );
+    p.move_blocks = vec![1, 2, 3];
+    let mut three = Mpc::new(p.clone()).unwrap();
+    three.solve(&x0, &w);
+    let plan = three.last_plan().to_vec();
+    assert_eq!(plan.len(), horizon);
+    assert!(
+        plan[1] == plan[2] && plan[3] == plan[4] && plan[4] == plan[5],
+        "{plan:?}"
+    );
+    let mut full = Mpc::new(MpcProblem {
+        move_blocks: Vec::new(),
+        ..p.clone()
+    })
+    .unwrap();
+    full.solve(&x0, &w);
+    let (jb, jf) = (
+        plan_cost(&p, &x0, &plan, &w),
+        plan_cost(&p, &x0, full.last_plan(), &w),
+    );
+    assert!(jb >= jf * (1.0 - 1e-9), "{jb} < {jf}");
 }
 
 /// Eight moves under a bound that some of them reach: the plan is within the bounds and
@@ -372,6 +419,14 @@ fn each_bad_input_names_its_field() {
     let cases: Vec<(&str, Spoil)> = vec![
         ("MpcProblem.horizon = 0", Box::new(|p| p.horizon = 0)),
         ("MpcProblem.soft_every = 0", Box::new(|p| p.soft_every = 0)),
+        (
+            "MpcProblem.move_blocks = [2, 2]",
+            Box::new(|p| p.move_blocks = vec![2, 2]),
+        ),
+        (
+            "MpcProblem.move_blocks = [0, 5]",
+            Box::new(|p| p.move_blocks = vec![0, 5]),
+        ),
         ("MpcProblem.tolerance = 0", Box::new(|p| p.tolerance = 0.0)),
         (
             "MpcProblem.max_iterations = 0",
