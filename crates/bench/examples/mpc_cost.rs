@@ -6,7 +6,8 @@
 //! load ≥ −static (the wheel keeps contact) and the suspension deflection within ±0.05 m, each
 //! priced at 10² times the LQ cost's own weight on that output per sample (quadratic), and
 //! linearly at that price times the bound's size; checked at every step, at every fourth
-//! (`soft_every = 4`) and not at all. The QP tolerance is `MPC_TOLERANCE`.
+//! (`soft_every = 4`) and not at all; a move per step, and moves held over blocks of 1, 1, 1,
+//! 1, 2, 2, 4, 4, 8, … steps (`move_blocks`). The QP tolerance is `MPC_TOLERANCE`.
 //!
 //! Per horizon: the median and 99th percentile of the wall time of `Mpc::solve`, CPU time per
 //! sample (thread CPU over the loop), mean interior-point iterations, failures, samples with a
@@ -21,6 +22,22 @@ use kangaroo_sim::{
 };
 use nalgebra::DVector;
 use std::time::Instant;
+
+/// Blocks of 1, 1, 1, 1, 2, 2, 4, 4, 8, 8, … steps, the last cut to end at `n`.
+fn doubling_blocks(n: usize) -> Vec<usize> {
+    let (mut blocks, mut len, mut sum) = (Vec::new(), 1, 0);
+    while sum < n {
+        for _ in 0..if len == 1 { 4 } else { 2 } {
+            let l = len.min(n - sum);
+            if l > 0 {
+                blocks.push(l);
+                sum += l;
+            }
+        }
+        len *= 2;
+    }
+    blocks
+}
 
 fn percentile(sorted: &[f64], p: f64) -> f64 {
     sorted[((sorted.len() - 1) as f64 * p).round() as usize]
@@ -102,20 +119,28 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         })
     };
     println!(
-        "\n| N | preview | soft bounds at | median [µs] | p99 [µs] | CPU per sample [µs] | mean iterations | failures | almost solved | on an input bound | cost per sample |"
+        "\n| N | preview | moves | soft bounds at | median [µs] | p99 [µs] | CPU per sample [µs] | mean iterations | failures | almost solved | on an input bound | cost per sample |"
     );
-    println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
-    // Soft bounds at every step, at every fourth, none (0).
-    let runs = [10, 20, 40]
-        .into_iter()
-        .flat_map(|n| [(n, 1), (n, 4), (n, 0)]);
-    for (horizon, soft_every) in runs {
+    println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
+    // A move per step and blocked moves; soft bounds at every step, at every fourth, none (0).
+    let runs = [10, 20, 40].into_iter().flat_map(|n| {
+        [false, true]
+            .into_iter()
+            .flat_map(move |b| [(n, b, 1), (n, b, 4), (n, b, 0)])
+    });
+    for (horizon, blocked, soft_every) in runs {
+        let move_blocks = if blocked {
+            doubling_blocks(horizon)
+        } else {
+            Vec::new()
+        };
         let preview = horizon.min(20);
         let mut mpc = Mpc::new(MpcProblem {
             plant: lq.clone(),
             terminal: terminal.clone(),
             horizon,
             input_bounds: bounds.to_vec(),
+            move_blocks: move_blocks.clone(),
             soft: if soft_every == 0 {
                 Vec::new()
             } else {
@@ -145,7 +170,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         times.sort_by(f64::total_cmp);
         let s = mpc.stats();
         println!(
-            "| {horizon} | {preview} | {} | {:.0} | {:.0} | {cpu_us:.0} | {:.1} | {} | {} | {:.1} % | {:.4e} |",
+            "| {horizon} | {preview} | {} | {} | {:.0} | {:.0} | {cpu_us:.0} | {:.1} | {} | {} | {:.1} % | {:.4e} |",
+            if blocked {
+                format!("{} blocks {move_blocks:?}", move_blocks.len())
+            } else {
+                format!("{horizon}")
+            },
             match soft_every {
                 0 => "none".to_string(),
                 1 => "every step".to_string(),
