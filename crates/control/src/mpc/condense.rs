@@ -11,13 +11,14 @@
 //! `F` are constant, a sample's linear term is `F θ`.
 //!
 //! **Constraints** (`A z ≤ b`, clarabel's nonnegative cone on `b − A z`): the input box; for
-//! each soft bound and step `k = 1 … N` (or every `soft_every`-th and `N`), `y_k − s ≤ upper`, `−y_k − s ≤ −lower`, `s ≥ 0`, with
-//! `y_k = g_k U + h_k θ` (at `k = N` the move is the terminal regulator's `u_N = −K x_N`, `K`
-//! from `X`, and the disturbance is 0, none being known). `b = b₀ + B_θ θ`.
+//! each soft bound and step `k = 1 … N` (or every `soft_every`-th and `N`), `y_k − s ≤ upper`,
+//! `−y_k − s ≤ −lower`, `s ≥ 0`, with `y_k = g_k U + h_k θ` (at `k = N` the move is the
+//! terminal regulator's `u_N = −K x_N`, `K` from `X`, and the disturbance is 0, none being
+//! known). `b = b₀ + B_θ θ`.
 //!
-//! **Move blocking** (Cagienard et al., *Move blocking strategies in
+//! **Move blocking** (Cagienard, Grieder, Kerrigan and Morari, *Move blocking strategies in
 //! receding horizon control*, J. Process Control 17, 2007): with the moves held over blocks of
-//! steps, `U = B V`, the QP is over `V` with `Bᵀ H B`, `Bᵀ F` and the soft rows `g B`; fewer
+//! steps, `U = B V`, the QP is over `V` with `Bᵀ H B`, `Bᵀ F` and the soft rows `g B`: fewer
 //! variables, a much cheaper factorisation.
 //!
 //! **Scaling.** The leg's forces are ~10³ N and its weights ~10⁻⁹: each move is taken in units
@@ -36,7 +37,7 @@ use nalgebra::{DMatrix, DVector};
 pub(super) struct Condensed {
     pub p: CscMatrix<f64>,
     pub q0: Vec<f64>,
-    /// `nu · N` × `nθ`: the rows of `q` for the moves (the violations' are constant).
+    /// `nu · blocks` × `nθ`: the rows of `q` for the moves (the violations' are constant).
     pub q_theta: DMatrix<f64>,
     pub a: CscMatrix<f64>,
     pub b0: Vec<f64>,
