@@ -29,6 +29,7 @@ pub(crate) mod compressed_air;
 mod energy;
 pub(crate) mod error;
 pub(crate) mod iso2631;
+pub(crate) mod plan_fallback;
 mod road_holding;
 pub(crate) mod weighting;
 mod working_space;
@@ -71,6 +72,9 @@ pub struct Sample {
     pub muscle_air_content_l: [f64; 3],
     /// What valve-fed muscles measure (`None` with an ideal or lagged pressure).
     pub valve: Option<ValveSample>,
+    /// Whether the controller's command at this sample was its fallback plan (`None`: it
+    /// solves nothing, or no controller sample ended here).
+    pub fell_back: Option<bool>,
 }
 
 /// All accumulators of one run.
@@ -82,6 +86,7 @@ pub struct MetricsAccumulator {
     space: working_space::WorkingSpace,
     energy: energy::Energy,
     air: CompressedAir,
+    fallback: plan_fallback::PlanFallback,
     first: bool,
 }
 
@@ -96,6 +101,7 @@ impl MetricsAccumulator {
             space: working_space::WorkingSpace::new(&setup.stops, dt),
             energy: energy::Energy::new(dt),
             air: CompressedAir::new(setup.air, dt),
+            fallback: plan_fallback::PlanFallback::default(),
             first: true,
         })
     }
@@ -111,6 +117,7 @@ impl MetricsAccumulator {
         self.energy
             .push(s.damper_power_w, s.muscle_power_w, s.air_content_l);
         self.air.push(s.muscle_air_content_l, s.valve.as_ref());
+        self.fallback.push(s.fell_back);
         self.first = false;
     }
 
@@ -123,6 +130,7 @@ impl MetricsAccumulator {
         self.space.write(&mut values);
         self.energy.write(&mut values);
         self.air.write(&mut values);
+        self.fallback.write(&mut values);
         Metrics {
             values,
             comfort_band: iso2631::comfort_band(wk),
@@ -161,9 +169,11 @@ impl Metrics {
 
     /// Whether the metric `name` may be absent, a NaN written as `null` in JSON and as an empty
     /// CSV cell: the valve and reservoir metrics without valve-fed muscles, the energy per km
-    /// at no speed.
+    /// at no speed, the QP fallback fraction of a controller that solves nothing.
     pub fn may_be_absent(name: &str) -> bool {
-        compressed_air::ABSENT_WITHOUT_VALVES.contains(&name) || name == "energy_per_km_wh"
+        compressed_air::ABSENT_WITHOUT_VALVES.contains(&name)
+            || name == "energy_per_km_wh"
+            || name == plan_fallback::QP_FALLBACK_FRACTION
     }
 
     /// The column names, in order: the numbers, then `comfort_band`.

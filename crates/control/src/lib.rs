@@ -47,6 +47,7 @@ mod paper_pid;
 mod paper_table;
 mod passive;
 mod pid;
+mod predictive;
 mod preview;
 mod preview_lqr;
 mod riccati;
@@ -77,6 +78,7 @@ pub use paper_pid::{PaperPid, PidParams};
 pub use paper_table::{Linguistic, TABLE2};
 pub use passive::Passive;
 pub use pid::{AntiWindup, Pid, PidGains};
+pub use predictive::Predictive;
 pub use preview::RoadPreview;
 pub use preview_lqr::PreviewLqr;
 pub use riccati::{CARE_TOLERANCE, Care, Lq, care, kleinman};
@@ -178,6 +180,13 @@ pub trait Controller: Send {
     fn holds_pressure(&self) -> bool {
         false
     }
+
+    /// For a controller that solves an optimisation at each sample ([`Predictive`]): whether
+    /// the last update's commands came from its fallback (the solve failed or reached its
+    /// iteration limit); `None` for one that solves nothing (the default).
+    fn fell_back(&self) -> Option<bool> {
+        None
+    }
 }
 
 impl<C: Controller + ?Sized> Controller for Box<C> {
@@ -198,5 +207,8 @@ impl<C: Controller + ?Sized> Controller for Box<C> {
     }
     fn holds_pressure(&self) -> bool {
         (**self).holds_pressure()
+    }
+    fn fell_back(&self) -> Option<bool> {
+        (**self).fell_back()
     }
 }

@@ -84,6 +84,15 @@ impl StateFeedback {
         u
     }
 
+    /// Advances the weighting filter (if any) by one sample of the measured body acceleration
+    /// `acc` [m/s²] and returns its states (none without one).
+    pub fn advance_weighting(&mut self, acc: f64) -> &[f64] {
+        match &mut self.weighting {
+            Some(w) => w.advance(acc),
+            None => &[],
+        }
+    }
+
     /// The weighting filter back to rest.
     pub fn reset(&mut self) {
         if let Some(w) = &mut self.weighting {

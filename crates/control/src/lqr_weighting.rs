@@ -84,6 +84,15 @@ impl WeightingFeedback {
     /// Advances the filter to this sample, whose measured body acceleration is `acc` [m/s²],
     /// and returns `−K_w x_w`.
     pub fn commands(&mut self, acc: f64) -> Commands {
+        self.advance(acc);
+        let n = self.n;
+        self.gain
+            .map(|row| -(0..n).map(|j| row[j] * self.x[j]).sum::<f64>())
+    }
+
+    /// Advances the filter to this sample, whose measured body acceleration is `acc` [m/s²],
+    /// and returns its states `x_w`.
+    pub fn advance(&mut self, acc: f64) -> &[f64] {
         let n = self.n;
         let input = 0.5 * (self.last_acc + acc);
         let mut next = [0.0; MAX_WEIGHTING_STATE];
@@ -92,8 +101,7 @@ impl WeightingFeedback {
         }
         self.x = next;
         self.last_acc = acc;
-        self.gain
-            .map(|row| -(0..n).map(|j| row[j] * self.x[j]).sum::<f64>())
+        &self.x[..n]
     }
 
     /// Back to rest (the leg at its static balance, no acceleration).

@@ -29,6 +29,25 @@ impl RoadPreview<'_> {
         }
     }
 
+    /// The mean road velocities over the next samples of `period` [s] as the tyre meets them,
+    /// `(z((i+1) v T) − z(i v T)) / T`, from the height `under` the tyre on, into `out`, as
+    /// many as the reading reaches (at most `out.len()`); returns how many.
+    pub fn velocities(&self, under: f64, period: f64, out: &mut [f64]) -> usize {
+        let step = self.speed * period;
+        if self.is_empty() || step.is_nan() || step <= 0.0 {
+            return 0;
+        }
+        let mut z = under;
+        for (i, w) in out.iter_mut().enumerate() {
+            let Some(next) = self.height_at((i + 1) as f64 * step) else {
+                return i;
+            };
+            *w = (next - z) / period;
+            z = next;
+        }
+        out.len()
+    }
+
     /// The height `distance` ahead of the tyre [m], linear between the grid's points; `None`
     /// outside the grid.
     pub fn height_at(&self, distance: f64) -> Option<f64> {

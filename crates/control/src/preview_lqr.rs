@@ -24,6 +24,8 @@ pub struct PreviewLqr {
     feedback: StateFeedback,
     /// `K_i` on the road velocity `i` samples ahead [N per m/s].
     gains: Vec<Commands>,
+    /// The road velocities ahead of the last sample (a workspace, one per gain).
+    velocities: Vec<f64>,
     sample_period: f64,
 }
 
@@ -45,6 +47,7 @@ impl PreviewLqr {
             ));
         }
         Ok(Self {
+            velocities: vec![0.0; gains.len()],
             feedback,
             gains,
             sample_period,
@@ -66,20 +69,13 @@ impl Controller for PreviewLqr {
     fn update(&mut self, s: &Sensors<'_>) -> Commands {
         let xi = self.feedback.relative(&s.state);
         let mut u = self.feedback.sample(&xi, s.body_acc);
-        let step = s.preview.speed * self.sample_period;
-        if s.preview.is_empty() || step.is_nan() || step <= 0.0 {
-            return u;
-        }
-        let mut z = s.state.road_z;
-        for (i, k) in self.gains.iter().enumerate() {
-            let Some(next) = s.preview.height_at((i + 1) as f64 * step) else {
-                break;
-            };
-            let w = (next - z) / self.sample_period;
+        let known = s
+            .preview
+            .velocities(s.state.road_z, self.sample_period, &mut self.velocities);
+        for (k, w) in self.gains.iter().zip(&self.velocities[..known]) {
             for (u, k) in u.iter_mut().zip(k) {
                 *u -= k * w;
             }
-            z = next;
         }
         u
     }

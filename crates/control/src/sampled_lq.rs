@@ -61,6 +61,10 @@ pub struct PreviewGains {
     pub blind_cost: f64,
     /// What each previewed sample takes off it, `K_iᵀ S K_i` (≥ 0).
     pub reductions: Vec<f64>,
+    /// `p_0 … p_{N−1}` (n each): the cost-to-go's terms in the known disturbances,
+    /// `V(x, w) = xᵀ X x + 2 xᵀ Σ p_j w_j + …` (`w_j` the value `j` samples ahead), what a
+    /// finite plan's terminal cost needs of the look-ahead beyond its horizon.
+    pub cost_to_go: Vec<DVector<f64>>,
 }
 
 impl PreviewGains {
@@ -197,15 +201,20 @@ impl SampledLq {
             push(chol.solve(&(self.gamma.transpose() * x * &self.gamma_w + &n_uw)));
         }
         let mut p = &q_xw - k.transpose() * &n_uw + &ac_t * x * &self.gamma_w;
-        for _ in 1..samples {
-            push(chol.solve(&(self.gamma.transpose() * &p)));
-            p = &ac_t * &p;
+        let mut cost_to_go = Vec::with_capacity(samples);
+        for i in 0..samples {
+            if i > 0 {
+                push(chol.solve(&(self.gamma.transpose() * &p)));
+                p = &ac_t * &p;
+            }
+            cost_to_go.push(DVector::from_column_slice(p.as_slice()));
         }
         Ok(PreviewGains {
             regulator,
             preview,
             blind_cost,
             reductions,
+            cost_to_go,
         })
     }
 }

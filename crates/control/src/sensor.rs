@@ -187,4 +187,7 @@ impl<C: Controller> Controller for Sensed<C> {
     fn holds_pressure(&self) -> bool {
         self.inner.holds_pressure()
     }
+    fn fell_back(&self) -> Option<bool> {
+        self.inner.fell_back()
+    }
 }

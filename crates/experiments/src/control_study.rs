@@ -3,8 +3,9 @@
 //! beside `passive` (no muscles), `bias` (the muscles fitted and held at their bias pressure:
 //! the hardware without a controller) and `zero-command` (every command zero, realised as the
 //! active modes' are: the plant a control law acts on, at rest), on ISO 8608 class C and D
-//! roads at 60 and 90 km/h, each metric the mean over a few road seeds; and `preview-lqr` with
-//! the road seen [`PREVIEW_DISTANCES`] ahead (the mode's own row has no look-ahead).
+//! roads at 60 and 90 km/h, each metric the mean over a few road seeds; and `preview-lqr` and
+//! `mpc` ([`PREVIEW_MODES`]) with the road seen [`PREVIEW_DISTANCES`] ahead (each mode's own
+//! row has no look-ahead).
 //!
 //! The runs go through the study layer's evaluator ([`kangaroo_study::Batch`]) on the
 //! one job pool; nothing is recorded (the metrics accumulate inside each run).
@@ -81,7 +82,7 @@ pub fn tuned_models(model: &Model) -> Result<Vec<(Mode, &'static str, Model)>, E
 pub const PREVIEW_DISTANCES: [f64; 3] = [0.5, 1.0, 2.0];
 
 /// The modes run with a look-ahead.
-pub const PREVIEW_MODES: [Mode; 1] = [Mode::PreviewLqr];
+pub const PREVIEW_MODES: [Mode; 2] = [Mode::PreviewLqr, Mode::Mpc];
 
 /// The first road seed of the study: the tuned settings (the embedded ones of `skyhook`,
 /// `hybrid` and `lqr`, the files of [`TUNED`]) were tuned on seeds 1–4, so the study runs on held-out roads.

@@ -32,7 +32,11 @@ fn every_mode_on_every_case_with_ratios_and_an_honest_verdict() {
             .iter()
             .map(|r| r.preview_m)
             .collect();
-        assert_eq!(ahead, PREVIEW_DISTANCES.to_vec());
+        let want: Vec<f64> = PREVIEW_DISTANCES
+            .iter()
+            .flat_map(|&d| PREVIEW_MODES.map(|_| d))
+            .collect();
+        assert_eq!(ahead, want);
         assert!(
             case[..per_case - previewed]
                 .iter()

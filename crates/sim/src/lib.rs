@@ -95,6 +95,7 @@ pub use linear::linearise::{BODY_ACC, DEFLECTION, LinearPlant, Linearisable, OUT
 pub use linear::lqr_design::{
     Gains, MEASURED, StateSpace, gains, kalman_gain, regulator, weighting_filter,
 };
+pub use linear::mpc_design::{mpc_controller, mpc_problem};
 pub use linear::preview_design::{
     preview_design, preview_gains, preview_lqr_controller, sampled_feedback,
 };
@@ -105,9 +106,10 @@ pub use model::comments::{key_comments, key_unit};
 pub use model::controller_settings::{AntiWindupKind, FuzzySettings, PidSettings};
 pub use model::lqr_settings::{AccWeighting, LqrSettings};
 pub use model::model_file::{ControlSettings, Model, nearest, set_notes};
+pub use model::mpc_settings::MpcSettings;
 pub use model::pam_settings::{PamDynamics, PamLineParams, PamSettings, RealisationKind};
 pub use model::paper::PAPER_MODEL;
-pub use model::preview_settings::{MAX_PREVIEW_SAMPLES, PreviewLqrSettings, PreviewSettings};
+pub use model::preview_settings::{LqWeights, MAX_PREVIEW_SAMPLES, PreviewSettings};
 pub use model::scenario::Scenario;
 pub use model::skyhook_settings::{SkyhookSettings, VelocitySource};
 pub use model::units::{convert, has_unit};

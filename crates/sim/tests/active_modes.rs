@@ -45,8 +45,11 @@ fn every_mode_rests_at_the_table4_posture_on_a_flat_road() {
             assert!(w < 1e-6, "{}: {name} drifts to {w} m", mode.name());
         }
         assert!(worst(&out, "body_acc_mps2") < 1e-6, "{}", mode.name());
+        // An interior-point QP stops within its tolerance of the optimum, here no move.
+        let still = if mode == Mode::Mpc { 1e-3 } else { 1e-6 };
         for line in LINES {
-            assert!(worst(&out, &format!("{line}_pam_command_n")) < 1e-6);
+            let w = worst(&out, &format!("{line}_pam_command_n"));
+            assert!(w < still, "{}: {line} commands {w} N", mode.name());
         }
     }
 }

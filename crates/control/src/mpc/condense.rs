@@ -2,13 +2,15 @@
 //! bounds' violations the only variables (Maciejowski, *Predictive Control with Constraints*,
 //! 2002, §3.1–3.2).
 //!
-//! **Prediction.** With `θ = [x₀; w₀ … w_{N−1}]`, `x_k = Φᵏ x₀ + Σ_{j<k} Φ^{k−1−j} (Γ u_j +
+//! **Prediction.** With `θ = [x₀; w₀ … w_{N−1}; r]`, `x_k = Φᵏ x₀ + Σ_{j<k} Φ^{k−1−j} (Γ u_j +
 //! Γ_w w_j)`, so each stage vector is affine in the moves `U = [u₀ … u_{N−1}]`:
 //! `[x_k; u_k; w_k] = L_k U + J_k θ`, and `x_N = S_N U + T_N θ`.
 //!
 //! **Cost.** `Σ_{k<N} [x_k; u_k; w_k]ᵀ M_d [·] + x_Nᵀ X x_N = ½ Uᵀ H U + Uᵀ F θ + const` with
 //! `H = 2 (Σ L_kᵀ M_d L_k + S_Nᵀ X S_N)` and `F = 2 (Σ L_kᵀ M_d J_k + S_Nᵀ X T_N)`: `H` and
-//! `F` are constant, a sample's linear term is `F θ`.
+//! `F` are constant, a sample's linear term is `F θ`. The terminal cost's term in the
+//! disturbances known beyond the horizon, `2 x_Nᵀ r` (`r = Σ_j p_j w_{N+j}`, the cost-to-go of
+//! the preview regulator, [`crate::PreviewGains::cost_to_go`]), adds `2 S_Nᵀ` on `r` to `F`.
 //!
 //! **Constraints** (`A z ≤ b`, clarabel's nonnegative cone on `b − A z`): the input box; for
 //! each soft bound and step `k = 1 … N` (or every `soft_every`-th and `N`), `y_k − s ≤ upper`,
@@ -69,7 +71,8 @@ fn bound_scale(lo: f64, hi: f64) -> f64 {
 pub(super) fn condense(pr: &MpcProblem) -> Result<Condensed, ControlError> {
     let pl = &pr.plant;
     let (n, m, nh) = (pl.nx(), pl.nu(), pr.horizon);
-    let (nuv, nt) = (m * nh, n + nh);
+    // θ = [x₀; w₀ … w_{N−1}; r].
+    let (nuv, nt) = (m * nh, n + nh + n);
     let l = n + m + 1;
     let weight = (&pl.weight + pl.weight.transpose()) * 0.5;
     // Prediction: x_k = S_k U + T_k θ, k = 0 … N.
@@ -136,6 +139,9 @@ pub(super) fn condense(pr: &MpcProblem) -> Result<Condensed, ControlError> {
     let xs = (&xs + pr.terminal.transpose() * &s_k) * 0.5;
     h += s_k.tr_mul(&xs) * 2.0;
     f += xs.tr_mul(&t_k) * 2.0;
+    // 2 x_Nᵀ r = 2 Uᵀ S_Nᵀ r + terms without U.
+    f.view_mut((0, n + nh), (nuv, n))
+        .copy_from(&(s_k.transpose() * 2.0));
     // Move blocking: u_j = v_{block(j)}, U = B V, H ← Bᵀ H B, F ← Bᵀ F, g ← Bᵀ g.
     let blocks = if pr.move_blocks.is_empty() {
         vec![1; nh]

@@ -111,7 +111,7 @@ impl Mpc {
             nu,
             horizon: p.horizon,
             bounds: p.input_bounds,
-            theta: DVector::zeros(nx + p.horizon),
+            theta: DVector::zeros(nx + p.horizon + nx),
             q: qp.q0.clone(),
             b: qp.b0.clone(),
             qp,
@@ -142,9 +142,19 @@ impl Mpc {
     /// bounds. A QP not solved, or an `x0` of the wrong length or anything non-finite in `x0`
     /// or `w`, gives the fallback (module doc) instead.
     pub fn solve(&mut self, x0: &[f64], w: &[f64]) -> Vec<f64> {
+        self.solve_with(x0, w, &[])
+    }
+
+    /// [`Mpc::solve`] with the terminal cost's term in the disturbances known beyond the
+    /// horizon, `2 x_Nᵀ r` with `r = Σ_j p_j w_{N+j}` ([`crate::PreviewGains::cost_to_go`]):
+    /// with it, and no bound active, the first move is the preview regulator's however far
+    /// the look-ahead reaches past the horizon. `r` has `nx` entries, or none for no term.
+    pub fn solve_with(&mut self, x0: &[f64], w: &[f64], r: &[f64]) -> Vec<f64> {
         let known = w.len().min(self.horizon);
-        let good = x0.len() == self.nx && x0.iter().chain(&w[..known]).all(|v| v.is_finite());
-        if good && self.solve_qp(x0, &w[..known]) {
+        let good = x0.len() == self.nx
+            && (r.is_empty() || r.len() == self.nx)
+            && x0.iter().chain(&w[..known]).chain(r).all(|v| v.is_finite());
+        if good && self.solve_qp(x0, &w[..known], r) {
             self.age = 0;
             return self.clipped(0);
         }
@@ -154,11 +164,15 @@ impl Mpc {
     }
 
     /// Sets up and solves one QP; `true` with a plan made.
-    fn solve_qp(&mut self, x0: &[f64], w: &[f64]) -> bool {
+    fn solve_qp(&mut self, x0: &[f64], w: &[f64], r: &[f64]) -> bool {
         let nx = self.nx;
         self.theta.fill(0.0);
         self.theta.rows_mut(0, nx).copy_from_slice(x0);
         self.theta.rows_mut(nx, w.len()).copy_from_slice(w);
+        self.theta
+            .rows_mut(nx + self.horizon, r.len())
+            .copy_from_slice(r);
+        self.stats.solves += 1;
         let nuv = self.qp.nv;
         let qu = &self.qp.q_theta * &self.theta;
         self.q[..nuv].copy_from_slice(qu.as_slice());
@@ -167,7 +181,6 @@ impl Mpc {
         for (i, v) in bt.iter().enumerate() {
             self.b[from + i] = self.qp.b0[from + i] + v;
         }
-        self.stats.solves += 1;
         if self.solver.update_q(&self.q).is_err() || self.solver.update_b(&self.b).is_err() {
             self.stats.failures += 1;
             return false;

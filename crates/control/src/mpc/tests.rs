@@ -180,6 +180,29 @@ fn the_unconstrained_first_move_is_the_preview_regulators() {
     assert_close(&got, &preview_law(&plant, &x0, &w[..8]), 1e-6);
 }
 
+/// With the terminal cost's term in the look-ahead beyond the horizon (`solve_with` and the
+/// cost-to-go of the preview regulator), the first move is the preview regulator's with the
+/// whole look-ahead, however short the horizon.
+#[test]
+fn the_look_ahead_beyond_the_horizon_enters_through_the_terminal_cost() {
+    let w: Vec<f64> = (0..15).map(|i| 0.3 * ((i as f64) * 1.7).sin()).collect();
+    let plant = mass(0.01);
+    let g = plant.preview(w.len()).unwrap();
+    let x0 = [0.01, -0.2];
+    for horizon in [1, 4, 10] {
+        let mut mpc = Mpc::new(problem(plant.clone(), horizon)).unwrap();
+        let mut r = DVector::zeros(2);
+        for (j, wj) in w.iter().enumerate().skip(horizon) {
+            r += &g.cost_to_go[j - horizon] * *wj;
+        }
+        let got = mpc.solve_with(&x0, &w, r.as_slice());
+        assert_close(&got, &preview_law(&plant, &x0, &w), 1e-6);
+        // Without the term the plan sees only the horizon's part of the look-ahead.
+        let short = mpc.solve(&x0, &w);
+        assert_close(&short, &preview_law(&plant, &x0, &w[..horizon]), 1e-6);
+    }
+}
+
 /// One move, one input: the plan minimises the scalar quadratic `J(u)` of the stage and
 /// terminal cost, clipped to the bound, here the upper one.
 #[test]

@@ -14,7 +14,7 @@ const FONT: &[u8] = include_bytes!("../../assets/DejaVuSans.ttf");
 
 /// Line colours, one per system in the order of [`SYSTEM_COLOURS`] (passive, fuzzy, PID and
 /// the baseline first, as the paper's figures have them), then grey for reference curves.
-const PALETTE: [RGBColor; 13] = [
+const PALETTE: [RGBColor; 14] = [
     RGBColor(0, 0, 0),
     RGBColor(214, 39, 40),
     RGBColor(31, 119, 180),
@@ -27,12 +27,13 @@ const PALETTE: [RGBColor; 13] = [
     RGBColor(23, 190, 207),
     RGBColor(0, 90, 80),
     RGBColor(120, 0, 60),
+    RGBColor(60, 60, 160),
     RGBColor(127, 127, 127),
 ];
 
 /// Every system's colour (an index into the palette), the same in every figure: `compare`,
 /// `frontier`, `response` and the paper's figures.
-const SYSTEM_COLOURS: [&str; 12] = [
+const SYSTEM_COLOURS: [&str; 13] = [
     "passive",
     "fuzzy",
     "pid",
@@ -45,6 +46,7 @@ const SYSTEM_COLOURS: [&str; 12] = [
     "lqr-observer",
     "zero-command",
     "preview-lqr",
+    "mpc",
 ];
 
 /// The colour of a reference curve that is no system (the LQR frontier).

@@ -9,9 +9,10 @@
 use crate::error::ModelError;
 use crate::model::controller_settings::{FuzzySettings, PidSettings};
 use crate::model::lqr_settings::LqrSettings;
+use crate::model::mpc_settings::MpcSettings;
 use crate::model::pam_settings::PamSettings;
 use crate::model::paper::PAPER_MODEL;
-use crate::model::preview_settings::{PreviewLqrSettings, PreviewSettings};
+use crate::model::preview_settings::{LqWeights, PreviewSettings};
 use crate::model::skyhook_settings::SkyhookSettings;
 use crate::solver::integrator::SolverParams;
 use kangaroo_mechanics::{LegParams, PreloadMethod, Variant};
@@ -64,7 +65,9 @@ pub struct Model {
     /// The road ahead as a look-ahead sensor reports it to the controller.
     pub preview: PreviewSettings,
     /// The `preview-lqr` mode.
-    pub preview_lqr: PreviewLqrSettings,
+    pub preview_lqr: LqWeights,
+    /// The `mpc` mode.
+    pub mpc: MpcSettings,
 }
 
 impl Default for Model {
@@ -81,7 +84,8 @@ impl Default for Model {
             skyhook: SkyhookSettings::default(),
             lqr: LqrSettings::default(),
             preview: PreviewSettings::default(),
-            preview_lqr: PreviewLqrSettings::default(),
+            preview_lqr: LqWeights::default(),
+            mpc: MpcSettings::default(),
         }
     }
 }

@@ -1,5 +1,6 @@
 //! The `[preview]` section of the model file, the road ahead as a look-ahead sensor reports it
-//! to the controller, and the `[preview_lqr]` weights of the `preview-lqr` mode.
+//! to the controller, and the cost weights of the sampled designs (`[preview_lqr]`,
+//! `[mpc.weights]`).
 
 use crate::model::lqr_settings::{AccWeighting, LqrSettings};
 use serde::{Deserialize, Serialize};
@@ -82,10 +83,11 @@ impl PreviewSettings {
     }
 }
 
-/// The `[preview_lqr]` section: the cost weights of `preview-lqr`, in `[lqr]`'s units.
+/// The cost weights of a sampled design (`[preview_lqr]`, `[mpc.weights]`), in `[lqr]`'s
+/// units: `acc_weight a² + tyre_load_weight F_t² + deflection_weight s² + force_weight Σ u²`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct PreviewLqrSettings {
+pub struct LqWeights {
     /// Weight on the body acceleration squared [s⁴/m²], ≥ 0.
     pub acc_weight: f64,
     /// The acceleration weighted: `"flat"` or `"wk"` (ISO 2631-1).
@@ -98,7 +100,7 @@ pub struct PreviewLqrSettings {
     pub force_weight: f64,
 }
 
-impl Default for PreviewLqrSettings {
+impl Default for LqWeights {
     fn default() -> Self {
         let l = LqrSettings::default();
         Self {
@@ -111,7 +113,7 @@ impl Default for PreviewLqrSettings {
     }
 }
 
-impl PreviewLqrSettings {
+impl LqWeights {
     /// These weights as `[lqr]`'s, the observer's keys from `base`.
     pub fn lqr(&self, base: &LqrSettings) -> LqrSettings {
         LqrSettings {
@@ -122,5 +124,37 @@ impl PreviewLqrSettings {
             force_weight: self.force_weight,
             ..*base
         }
+    }
+}
+
+impl LqWeights {
+    /// The keys with their values under `section`, and a check of each: every weight ≥ 0,
+    /// the force weight > 0, and some output weighted.
+    pub(crate) fn problems(&self, section: &str) -> Vec<(String, f64, &'static str)> {
+        let mut out = Vec::new();
+        for (key, v) in [
+            ("acc_weight", self.acc_weight),
+            ("tyre_load_weight", self.tyre_load_weight),
+            ("deflection_weight", self.deflection_weight),
+        ] {
+            if !(v >= 0.0 && v.is_finite()) {
+                out.push((format!("{section}.{key}"), v, "zero or more (see [lqr])"));
+            }
+        }
+        if !(self.force_weight > 0.0 && self.force_weight.is_finite()) {
+            out.push((
+                format!("{section}.force_weight"),
+                self.force_weight,
+                "a positive number [1/N²]",
+            ));
+        }
+        if self.acc_weight + self.tyre_load_weight + self.deflection_weight <= 0.0 {
+            out.push((
+                format!("{section}.acc_weight"),
+                self.acc_weight,
+                "a weight > 0 on at least one of body acceleration, tyre load and deflection",
+            ));
+        }
+        out
     }
 }

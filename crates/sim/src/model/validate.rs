@@ -4,7 +4,7 @@
 use crate::error::ModelError;
 use crate::model::model_file::Model;
 use crate::solver::integrator::Method;
-use kangaroo_control::MAX_RESOLUTION;
+use kangaroo_control::{MAX_MPC_HORIZON, MAX_RESOLUTION};
 
 /// Longest rod a leg may have [m] (the paper's are 0.21–0.42 m).
 pub const MAX_ROD_LENGTH: f64 = 5.0;
@@ -305,20 +305,61 @@ fn check_preview(c: &mut Check, model: &Model) {
     );
     c.non_negative("preview.height_noise_m", p.height_noise_m, "m");
     c.non_negative("preview.delay_s", p.delay_s, "s");
-    let w = &model.preview_lqr;
-    for (key, v) in [
-        ("preview_lqr.acc_weight", w.acc_weight),
-        ("preview_lqr.tyre_load_weight", w.tyre_load_weight),
-        ("preview_lqr.deflection_weight", w.deflection_weight),
-    ] {
-        c.non_negative(key, v, "see [lqr]");
+    let problems = model
+        .preview_lqr
+        .problems("preview_lqr")
+        .into_iter()
+        .chain(model.mpc.weights.problems("mpc.weights"));
+    for (key, v, allowed) in problems {
+        c.rule(false, &key, v, allowed);
     }
-    c.positive("preview_lqr.force_weight", w.force_weight, "1/N²");
+    let m = &model.mpc;
     c.rule(
-        w.acc_weight + w.tyre_load_weight + w.deflection_weight > 0.0,
-        "preview_lqr.acc_weight",
-        w.acc_weight,
-        "a weight > 0 on at least one of body acceleration, tyre load and deflection",
+        (1..=MAX_MPC_HORIZON).contains(&m.horizon),
+        "mpc.horizon",
+        m.horizon as f64,
+        &format!("a horizon of 1 to {MAX_MPC_HORIZON} samples"),
+    );
+    let blocks: usize = m.move_blocks.iter().sum();
+    c.rule(
+        m.move_blocks.is_empty() || (blocks == m.horizon && m.move_blocks.iter().all(|&b| b > 0)),
+        "mpc.move_blocks",
+        blocks as f64,
+        &format!(
+            "blocks of at least one sample each summing to mpc.horizon = {} (their sum is given), or [] for a move per sample",
+            m.horizon
+        ),
+    );
+    c.rule(
+        m.soft_every >= 1,
+        "mpc.soft_every",
+        m.soft_every as f64,
+        "1 or more (check the soft bounds at every k-th step)",
+    );
+    c.rule(
+        m.deflection_min_m < 0.0,
+        "mpc.deflection_min_m",
+        m.deflection_min_m,
+        "a negative lower end: the rest posture inside the travel [m]",
+    );
+    c.rule(
+        m.deflection_max_m > 0.0,
+        "mpc.deflection_max_m",
+        m.deflection_max_m,
+        "a positive upper end: the rest posture inside the travel [m]",
+    );
+    c.non_negative("mpc.penalty", m.penalty, "-");
+    c.rule(
+        m.tolerance > 0.0 && m.tolerance < 1.0,
+        "mpc.tolerance",
+        m.tolerance,
+        "a relative tolerance in (0, 1)",
+    );
+    c.rule(
+        m.max_iterations >= 1,
+        "mpc.max_iterations",
+        m.max_iterations as f64,
+        "1 or more QP iterations per sample",
     );
 }
 

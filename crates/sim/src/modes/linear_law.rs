@@ -167,9 +167,10 @@ fn bad(e: ControlError) -> ModelError {
 }
 
 /// `mode`'s linearised plant and linear law on the leg of `model`; `None` for a mode without a
-/// linear form (`fuzzy`).
+/// linear form (`fuzzy`; `preview-lqr` and `mpc`, whose road ahead is no state of the
+/// continuous loop and, for `mpc`, whose constraints are not linear).
 pub fn mode_law(model: &Model, mode: Mode) -> Result<Option<(LinearPlant, LinearLaw)>, ModelError> {
-    if matches!(mode, Mode::Fuzzy | Mode::PreviewLqr) {
+    if matches!(mode, Mode::Fuzzy | Mode::PreviewLqr | Mode::Mpc) {
         return Ok(None);
     }
     let plant = LinearPlant::of_model(model, mode != Mode::Passive)?;
@@ -189,9 +190,12 @@ pub fn mode_law(model: &Model, mode: Mode) -> Result<Option<(LinearPlant, Linear
         ))
     };
     let law = match mode {
-        Mode::Passive | Mode::Bias | Mode::ZeroCommand | Mode::Fuzzy | Mode::PreviewLqr => {
-            LinearLaw::none(nx)
-        }
+        Mode::Passive
+        | Mode::Bias
+        | Mode::ZeroCommand
+        | Mode::Fuzzy
+        | Mode::PreviewLqr
+        | Mode::Mpc => LinearLaw::none(nx),
         Mode::Skyhook => sky(1.0)?,
         Mode::Groundhook => sky(0.0)?,
         Mode::Hybrid => sky(model.skyhook.blend)?,

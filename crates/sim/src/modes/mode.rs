@@ -43,6 +43,9 @@ pub enum Mode {
     /// The optimal linear preview regulator: full state and the road ahead (`[preview]`,
     /// `[preview_lqr]`).
     PreviewLqr,
+    /// Constrained model predictive control: full state, the road ahead, the muscles' ranges
+    /// (`[mpc]`).
+    Mpc,
 }
 
 /// Builds a mode's controller with ideal sensors from the model.
@@ -125,6 +128,12 @@ const REGISTRY: &[(Mode, &str, &str, Build)] = &[
             ))
         },
     ),
+    (
+        Mode::Mpc,
+        "mpc",
+        "constrained MPC: muscle ranges hard, stop travel and lift-off soft, the road ahead ([mpc])",
+        |m| Ok(Box::new(crate::linear::mpc_design::mpc_controller(m)?)),
+    ),
 ];
 
 impl Mode {
@@ -132,7 +141,7 @@ impl Mode {
     pub const ALL: [Mode; 3] = [Mode::Passive, Mode::Fuzzy, Mode::Pid];
 
     /// Every mode the project has, the paper's first.
-    pub const EVERY: [Mode; 11] = [
+    pub const EVERY: [Mode; 12] = [
         Mode::Passive,
         Mode::Fuzzy,
         Mode::Pid,
@@ -144,6 +153,7 @@ impl Mode {
         Mode::Lqr,
         Mode::LqrObserver,
         Mode::PreviewLqr,
+        Mode::Mpc,
     ];
 
     fn entry(self) -> &'static (Mode, &'static str, &'static str, Build) {

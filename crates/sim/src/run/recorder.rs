@@ -195,6 +195,7 @@ impl Recorder {
                 saturated: r.saturated,
                 supply_gauge_pa: r.supply_gauge,
             }),
+            fell_back: None,
         };
         (sample, ws.stops.iter().map(|s| s.penetration > 0.0))
     }

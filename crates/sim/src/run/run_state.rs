@@ -73,6 +73,8 @@ pub(crate) struct RunState<'a> {
     done: &'a mut dyn FnMut(f64, &Sample) -> bool,
     rec: Recorder,
     preview: Option<PreviewSensor>,
+    /// Whether the last controller update's commands were its fallback plan.
+    fell_back: Option<bool>,
     events: Events,
     metrics: MetricsAccumulator,
     traj: Trajectory,
@@ -163,6 +165,7 @@ impl<'a> RunState<'a> {
             done,
             rec,
             preview,
+            fell_back: None,
             events,
             metrics,
             traj,
@@ -190,6 +193,7 @@ impl<'a> RunState<'a> {
             sensors.preview = p.read(plant.road, self.t);
         }
         plant.commands = self.controller.update(&sensors);
+        self.fell_back = self.controller.fell_back();
         // A command out of scale fails the run here, whether or not its row is recorded,
         // as its channel's statistics would at the end (`require_finite`).
         if let Some((line, &c)) = crate::model::pam_settings::PAM_LINES
@@ -268,7 +272,8 @@ impl<'a> RunState<'a> {
     pub(crate) fn end_sample(&mut self, k: u64) -> bool {
         let plant = &self.plant;
         self.rec.events(plant, self.ts, &mut self.events);
-        let (sample, touching) = self.rec.metric_sample(plant);
+        let (mut sample, touching) = self.rec.metric_sample(plant);
+        sample.fell_back = self.fell_back;
         self.metrics.push(&sample, touching);
         if ((k + 1) as usize).is_multiple_of(self.record_every) {
             self.traj.push(&self.rec.row(plant, self.t, &self.y));
