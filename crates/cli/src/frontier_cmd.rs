@@ -43,7 +43,7 @@ pub struct FrontierArgs {
     /// Instead of the frontier, what each look-ahead buys: the least Wk acceleration with the
     /// tyre load at most 1.1x and the deflection at most 1x the passive leg's, for each
     /// distance of the list [m] (`preview_sweep.csv`, `.json`, `.svg`, `.png`).
-    #[arg(long, value_name = "LIST", value_delimiter = ',', value_parser = metres, conflicts_with_all = ["preview_distance", "measured"])]
+    #[arg(long, value_name = "LIST", value_delimiter = ',', value_parser = metres, conflicts_with_all = ["preview_distance", "measured", "acc_weighting"])]
     pub preview_sweep: Option<Vec<f64>>,
     /// Output directory (created if missing).
     #[arg(long, default_value = "frontier")]

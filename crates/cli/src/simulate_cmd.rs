@@ -211,6 +211,24 @@ fn print_summary(
             String::new()
         }
     );
+    let p = &summary.model.preview;
+    if p.is_on() {
+        let ts = summary.model.control.sample_period;
+        println!(
+            "  road preview: {} m ahead, heights every {:.4} m, {} s old, noise {} m: {} road velocities ahead per sample",
+            p.distance_m,
+            p.spacing(scenario.speed_mps(), ts),
+            p.delay_s,
+            p.height_noise_m,
+            p.velocity_samples(scenario.speed_mps(), ts)
+        );
+    }
+    if m("qp_fallback_fraction").is_finite() {
+        println!(
+            "  QP: {:.2} % of samples fell back to the last plan (failed or at mpc.max_iterations)",
+            100.0 * m("qp_fallback_fraction")
+        );
+    }
     if active {
         println!(
             "  compressed air: {:.3} l/s drawn (free air), compressor {:.0} W ({:.0} W ideal), {:.2} Wh/km{}",

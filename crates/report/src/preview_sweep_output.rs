@@ -62,7 +62,7 @@ impl PreviewSweepOutput for PreviewSweep {
             "vs_passive",
             "tyre_rms_n",
             "defl_rms_m",
-            "rho",
+            "tyre_weight",
             "vs_no_preview"
         );
         let first = self.rows.first().map(|r| r.body_acc_wk_rms_mps2);

@@ -37,6 +37,7 @@ fn without_a_bound_reached_mpc_is_the_preview_regulator() {
     m.preview.distance_m = 0.3;
     m.mpc.move_blocks.clear();
     m.mpc.penalty = 0.0;
+    m.mpc.weights = m.preview_lqr;
     // A 1.5 mm bump: every command well inside the muscles' ranges.
     let s = scenario("bump:height=0.0015", 30.0, 1.5);
     let mpc = run_mode(&m, &s, Mode::Mpc).unwrap();

@@ -39,8 +39,18 @@ const RMS: [&str; 3] = [
 #[test]
 fn without_a_look_ahead_preview_lqr_is_lqr_sampled() {
     let s = scenario("iso8608:class=C,band=paper,seed=3", 6.0);
-    let lqr = run_mode(&model(0.0), &s, Mode::Lqr).unwrap();
-    let sampled = run_mode(&model(0.0), &s, Mode::PreviewLqr).unwrap();
+    let mut m = model(0.0);
+    // `lqr`'s weights (the embedded `[preview_lqr]` ones are tuned for a look-ahead).
+    let l = m.lqr;
+    m.preview_lqr = kangaroo_sim::LqWeights {
+        acc_weight: l.acc_weight,
+        acc_weighting: l.acc_weighting,
+        tyre_load_weight: l.tyre_load_weight,
+        deflection_weight: l.deflection_weight,
+        force_weight: l.force_weight,
+    };
+    let lqr = run_mode(&m, &s, Mode::Lqr).unwrap();
+    let sampled = run_mode(&m, &s, Mode::PreviewLqr).unwrap();
     for name in RMS {
         let (a, b) = (get(&lqr, name), get(&sampled, name));
         assert!(

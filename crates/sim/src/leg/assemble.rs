@@ -55,15 +55,21 @@ pub fn build_road(model: &Model, scenario: &Scenario) -> Result<Box<dyn Road>, M
             road_table_step(&model.solver, model.control.sample_period),
         )
         .map_err(|e| match e {
-            kangaroo_road::RoadError::ProfileEnds {
-                length_m, driven_m, ..
-            } if ahead > 0.0 && driven_m - scenario.speed_mps() * ahead <= length_m => {
+            kangaroo_road::RoadError::ProfileEnds { length_m, .. } if ahead > 0.0 => {
+                let v = scenario.speed_mps();
+                let reach = v * ahead;
                 ModelError::Invalid {
                     key: "preview.distance_m".into(),
                     value: model.preview.distance_m.to_string(),
                     allowed: format!(
-                        "a look-ahead that stays on the measured profile: the run ends {:.3} m                          before its end at {length_m} m; shorten the look-ahead or --duration,                          or say what lies beyond with `extend=hold` or `extend=repeat`",
-                        length_m - (driven_m - scenario.speed_mps() * ahead)
+                        "a look-ahead that stays on the measured profile: it covers {length_m} m, \
+                         the run drives {:.3} m and the sensor reads {reach:.3} m beyond the \
+                         tyre, so {:.3} m are missing; give --duration at most {:.4} s, a \
+                         shorter look-ahead, or say what lies beyond the end with \
+                         `extend=hold` or `extend=repeat`",
+                        v * scenario.duration,
+                        v * scenario.duration + reach - length_m,
+                        ((length_m - reach) / v).max(0.0),
                     ),
                 }
             }

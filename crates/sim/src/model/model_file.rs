@@ -84,7 +84,13 @@ impl Default for Model {
             skyhook: SkyhookSettings::default(),
             lqr: LqrSettings::default(),
             preview: PreviewSettings::default(),
-            preview_lqr: LqWeights::default(),
+            // Tuned at 1 m of look-ahead (models/paper.toml has the command).
+            preview_lqr: LqWeights {
+                tyre_load_weight: 3.92e-7,
+                deflection_weight: 254.0,
+                force_weight: 1.55e-9,
+                ..LqWeights::default()
+            },
             mpc: MpcSettings::default(),
         }
     }

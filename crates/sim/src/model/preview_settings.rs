@@ -100,6 +100,7 @@ pub struct LqWeights {
     pub force_weight: f64,
 }
 
+/// `[lqr]`'s weights (the embedded `[preview_lqr]` ones are tuned apart, `Model::default`).
 impl Default for LqWeights {
     fn default() -> Self {
         let l = LqrSettings::default();

@@ -108,6 +108,7 @@ impl Summary {
         let mut warnings: Vec<String> = start.warning().into_iter().collect();
         warnings.extend(run_warnings(mode, scenario, out));
         warnings.extend(supply_warning(model, out));
+        warnings.extend(preview_warning(model, mode, scenario));
         Self {
             dynamic_forces,
             provenance,
@@ -154,6 +155,31 @@ fn supply_warning(model: &Model, out: &RunOutput) -> Option<String> {
         supply.compressor_power(1e-3 * supply.delivery_lps),
         m.get("air_drawn_lps").unwrap_or(f64::NAN),
     ))
+}
+
+/// A mode that looks ahead (`preview-lqr`, `mpc`) that saw nothing ahead: no look-ahead set,
+/// or a reading so old that the tyre had passed all of it.
+fn preview_warning(model: &Model, mode: &str, scenario: &Scenario) -> Option<String> {
+    if mode != "preview-lqr" && mode != "mpc" {
+        return None;
+    }
+    let p = &model.preview;
+    let v = scenario.speed_mps();
+    if !p.is_on() {
+        return Some(format!(
+            "{mode} ran without a look-ahead (preview.distance_m = 0): it saw no road ahead; set preview.distance_m to the sensor's reach"
+        ));
+    }
+    if p.velocity_samples(v, model.control.sample_period) == 0 {
+        return Some(format!(
+            "{mode} saw nothing ahead: at {:.2} m/s the tyre covers preview.distance_m = {} m in {:.4} s, within the reading's age preview.delay_s = {} s; shorten the delay or see further",
+            v,
+            p.distance_m,
+            p.distance_m / v,
+            p.delay_s
+        ));
+    }
+    None
 }
 
 /// What a reader of a finished run should not miss: muscles driven outside their stroke, stops
