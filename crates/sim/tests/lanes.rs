@@ -75,6 +75,22 @@ fn every_mode_in_lanes_is_its_scalar_run() {
     check(&cases);
 }
 
+/// The modes that look ahead read the road ahead of their own lane's tyre, each lane its
+/// scalar run bit for bit.
+#[test]
+fn look_ahead_modes_in_lanes_are_their_scalar_runs() {
+    let mut m = model(Variant::default());
+    m.preview.distance_m = 0.5;
+    let mut cases = Vec::new();
+    for seed in 1..=3 {
+        let road = format!("iso8608:class=D,seed={seed}");
+        for mode in [Mode::PreviewLqr, Mode::Mpc] {
+            cases.push((m.clone(), scenario(&road, 0.3), mode));
+        }
+    }
+    check(&cases);
+}
+
 /// Valve-fed muscles (`pam.dynamics = "valve"`) carry their chambers, spools, loops and
 /// reservoir in the lanes, each lane its scalar run bit for bit; an ideal pressure beside.
 #[test]
