@@ -112,6 +112,25 @@ impl FrontierPreview {
     pub fn samples(&self, ts: f64) -> usize {
         (self.distance_m / (self.speed_mps * ts) + 1e-9).floor() as usize
     }
+
+    /// [`FrontierPreview::samples`], refused past [`kangaroo_sim::MAX_PREVIEW_SAMPLES`] (what
+    /// a run's sensor holds) with an error naming `flag`.
+    pub fn checked_samples(&self, ts: f64, flag: &str) -> Result<usize, ExperimentError> {
+        let n = self.samples(ts);
+        if n > kangaroo_sim::MAX_PREVIEW_SAMPLES {
+            return Err(ExperimentError::Input {
+                flag: flag.into(),
+                value: self.distance_m.to_string(),
+                allowed: format!(
+                    "a look-ahead of at most {} samples of {ts} s: at {:.3} m/s at most {:.3} m (a higher --speed sees further in as many samples)",
+                    kangaroo_sim::MAX_PREVIEW_SAMPLES,
+                    self.speed_mps,
+                    kangaroo_sim::MAX_PREVIEW_SAMPLES as f64 * self.speed_mps * ts
+                ),
+            });
+        }
+        Ok(n)
+    }
 }
 
 /// The regulator of weights `s` with look-ahead `p`, sampled every `ts`, closed around
@@ -340,6 +359,9 @@ pub fn frontier_with_preview(
     };
     let limit = passive[2];
     let ts = model.control.sample_period;
+    if let Some(p) = preview {
+        p.checked_samples(ts, "--preview-distance")?;
+    }
     let [lo, hi] = TYRE_WEIGHT_RANGE.map(f64::log10);
     let design = |i: usize| -> Result<FrontierPoint, ExperimentError> {
         let rho = 10f64.powf(lo + (hi - lo) * i as f64 / (points.max(2) - 1) as f64);

@@ -85,6 +85,13 @@ pub fn preview_sweep(
         });
     }
     let ts = model.control.sample_period;
+    for &distance_m in distances {
+        FrontierPreview {
+            distance_m,
+            speed_mps,
+        }
+        .checked_samples(ts, "--preview-sweep")?;
+    }
     let plant = LinearPlant::of_model(model, true)?;
     let p = sampled_passive_rms(model, AccWeighting::Wk, road)?;
     let (tyre_bound, defl_bound) = (TYRE_LOAD_BOUND * p[1], p[2]);

@@ -63,9 +63,14 @@ impl PreviewSweepOutput for PreviewSweep {
             "tyre_rms_n",
             "defl_rms_m",
             "tyre_weight",
-            "vs_no_preview"
+            "vs_0_m"
         );
-        let first = self.rows.first().map(|r| r.body_acc_wk_rms_mps2);
+        // Against the row without a look-ahead, if the sweep has one.
+        let first = self
+            .rows
+            .iter()
+            .find(|r| r.distance_m == 0.0)
+            .map(|r| r.body_acc_wk_rms_mps2);
         for r in &self.rows {
             let _ = writeln!(
                 s,

@@ -60,7 +60,7 @@ fn look_ahead_buys_comfort_within_the_bounds() {
     assert_eq!(s.rows[1].samples, 60);
     let csv = s.csv();
     assert_eq!(csv.lines().count(), 4, "{csv}");
-    assert!(s.text_table().contains("vs_no_preview"));
+    assert!(s.text_table().contains("vs_0_m"));
 }
 
 #[test]

@@ -102,10 +102,30 @@ fn bad_mpc_keys_name_themselves() {
         ("mpc.penalty=-1", "mpc.penalty"),
         ("mpc.max_iterations=0", "mpc.max_iterations"),
         ("mpc.weights.force_weight=0", "mpc.weights.force_weight"),
+        ("mpc.horizon=201", "mpc.horizon"),
+        (
+            "mpc.move_blocks=[9223372036854775807,9223372036854775807,22]",
+            "mpc.move_blocks",
+        ),
+        ("mpc.penalty=1e18", "mpc.penalty"),
+        ("mpc.deflection_max_m=1e9", "mpc.deflection_max_m"),
     ] {
         let e = Model::resolve(None, &[set.to_string()])
             .unwrap_err()
             .to_string();
         assert!(e.contains(key), "{set}: {e}");
     }
+}
+
+#[test]
+fn weights_the_riccati_equation_cannot_take_name_the_weights() {
+    let mut m = model();
+    m.mpc.weights.acc_weight = 1e30;
+    let e = run_mode(&m, &scenario("flat", 60.0, 0.1), Mode::Mpc)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("mpc.weights") && e.contains("acc_weight 1e30"),
+        "{e}"
+    );
 }

@@ -87,9 +87,12 @@ impl MpcProblem {
                 "give the number of moves to plan, at least 1",
             ));
         }
-        let blocked: usize = self.move_blocks.iter().sum();
+        let blocked = self
+            .move_blocks
+            .iter()
+            .try_fold(0usize, |a, &b| a.checked_add(b));
         if !self.move_blocks.is_empty()
-            && (blocked != self.horizon || self.move_blocks.contains(&0))
+            && (blocked != Some(self.horizon) || self.move_blocks.contains(&0))
         {
             return Err(ControlError::invalid(
                 "MpcProblem.move_blocks",

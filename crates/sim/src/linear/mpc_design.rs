@@ -22,6 +22,17 @@ use crate::model::preview_settings::MAX_PREVIEW_SAMPLES;
 use kangaroo_control::{ControlError, Mpc, MpcProblem, Predictive, SoftBound};
 use nalgebra::DMatrix;
 
+/// A design that cannot be made of the `[mpc.weights]`.
+fn bad_weights(e: ControlError, model: &Model) -> ModelError {
+    ModelError::Invalid {
+        key: "mpc.weights".into(),
+        value: model.mpc.weights.to_string(),
+        allowed: format!(
+            "weights the Riccati equation can be solved with ({e}); keep them within a few decades of [lqr]'s"
+        ),
+    }
+}
+
 fn bad(e: ControlError, model: &Model) -> ModelError {
     ModelError::Invalid {
         key: "mpc".into(),
@@ -39,8 +50,8 @@ pub fn mpc_problem(model: &Model) -> Result<(LinearPlant, SampledDesign, MpcProb
     let ts = model.control.sample_period;
     let plant = LinearPlant::of_model(model, true)?;
     let weights = s.weights.lqr(&model.lqr);
-    let d = sampled_design(&plant, &weights, ts).map_err(|e| bad(e, model))?;
-    let terminal = d.lq.regulator().map_err(|e| bad(e, model))?.x;
+    let d = sampled_design(&plant, &weights, ts).map_err(|e| bad_weights(e, model))?;
+    let terminal = d.lq.regulator().map_err(|e| bad_weights(e, model))?.x;
     let (nx, nu) = (d.lq.nx(), d.lq.nu());
     let (mut leg, equilibrium) = build_leg(model)?;
     let static_load = equilibrium.preloads.tyre;

@@ -15,8 +15,10 @@ use nalgebra::DMatrix;
 fn bad(e: ControlError, model: &Model) -> ModelError {
     ModelError::Invalid {
         key: "preview_lqr".into(),
-        value: format!("{:?}", model.preview_lqr),
-        allowed: e.to_string(),
+        value: model.preview_lqr.to_string(),
+        allowed: format!(
+            "weights the Riccati equation can be solved with ({e}); keep them within a few decades of [lqr]'s"
+        ),
     }
 }
 

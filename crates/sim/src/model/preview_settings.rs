@@ -128,6 +128,16 @@ impl LqWeights {
     }
 }
 
+impl std::fmt::Display for LqWeights {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "acc_weight {:e}, tyre_load_weight {:e}, deflection_weight {:e}, force_weight {:e}",
+            self.acc_weight, self.tyre_load_weight, self.deflection_weight, self.force_weight
+        )
+    }
+}
+
 impl LqWeights {
     /// The keys with their values under `section`, and a check of each: every weight ≥ 0,
     /// the force weight > 0, and some output weighted.

@@ -4,13 +4,16 @@
 use crate::error::ModelError;
 use crate::model::model_file::Model;
 use crate::solver::integrator::Method;
-use kangaroo_control::{MAX_MPC_HORIZON, MAX_RESOLUTION};
+use kangaroo_control::MAX_RESOLUTION;
 
 /// Longest rod a leg may have [m] (the paper's are 0.21–0.42 m).
 pub const MAX_ROD_LENGTH: f64 = 5.0;
 
 /// Heaviest body a model may have [kg] (the paper's quarter vehicle is 450 kg).
 pub const MAX_MASS: f64 = 1.0e4;
+
+/// Longest `mpc.horizon` a model may have [samples].
+pub const MAX_MPC_SAMPLES: usize = 200;
 
 /// Stiffest tyre a model may have [N/m] (a car tyre is ≈ 2e5).
 pub const MAX_TYRE_STIFFNESS: f64 = 1.0e8;
@@ -315,21 +318,27 @@ fn check_preview(c: &mut Check, model: &Model) {
     }
     let m = &model.mpc;
     c.rule(
-        (1..=MAX_MPC_HORIZON).contains(&m.horizon),
+        (1..=MAX_MPC_SAMPLES).contains(&m.horizon),
         "mpc.horizon",
         m.horizon as f64,
-        &format!("a horizon of 1 to {MAX_MPC_HORIZON} samples"),
-    );
-    let blocks: usize = m.move_blocks.iter().sum();
-    c.rule(
-        m.move_blocks.is_empty() || (blocks == m.horizon && m.move_blocks.iter().all(|&b| b > 0)),
-        "mpc.move_blocks",
-        blocks as f64,
         &format!(
-            "blocks of at least one sample each summing to mpc.horizon = {} (their sum is given), or [] for a move per sample",
-            m.horizon
+            "a horizon of 1 to {MAX_MPC_SAMPLES} samples (one dense QP per sample: 200 moves take ~0.1 s each)"
         ),
     );
+    let blocks = m
+        .move_blocks
+        .iter()
+        .try_fold(0usize, |a, &b| a.checked_add(b));
+    if !m.move_blocks.is_empty() && (blocks != Some(m.horizon) || m.move_blocks.contains(&0)) {
+        c.0.push(ModelError::Invalid {
+            key: "mpc.move_blocks".into(),
+            value: format!("{:?}", m.move_blocks),
+            allowed: format!(
+                "blocks of at least one sample each summing to mpc.horizon = {}, or [] for a move per sample (e.g. --set 'mpc.move_blocks=[]')",
+                m.horizon
+            ),
+        });
+    }
     c.rule(
         m.soft_every >= 1,
         "mpc.soft_every",
@@ -348,7 +357,23 @@ fn check_preview(c: &mut Check, model: &Model) {
         m.deflection_max_m,
         "a positive upper end: the rest posture inside the travel [m]",
     );
-    c.non_negative("mpc.penalty", m.penalty, "-");
+    c.rule(
+        (0.0..=1e6).contains(&m.penalty),
+        "mpc.penalty",
+        m.penalty,
+        "a price in [0, 1e6] times the cost's weight (beyond, the QP is too badly scaled to solve) [-]",
+    );
+    for (key, v) in [
+        ("mpc.deflection_min_m", m.deflection_min_m),
+        ("mpc.deflection_max_m", m.deflection_max_m),
+    ] {
+        c.rule(
+            v.abs() <= 1.0,
+            key,
+            v,
+            "a travel within ±1 m (a wider bound is no bound; the QP cannot scale it) [m]",
+        );
+    }
     c.rule(
         m.tolerance > 0.0 && m.tolerance < 1.0,
         "mpc.tolerance",

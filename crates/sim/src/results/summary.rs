@@ -109,6 +109,7 @@ impl Summary {
         warnings.extend(run_warnings(mode, scenario, out));
         warnings.extend(supply_warning(model, out));
         warnings.extend(preview_warning(model, mode, scenario));
+        warnings.extend(fallback_warning(out));
         Self {
             dynamic_forces,
             provenance,
@@ -157,6 +158,19 @@ fn supply_warning(model: &Model, out: &RunOutput) -> Option<String> {
     ))
 }
 
+/// An optimising controller (`mpc`) whose QPs failed on more than 1 % of its samples: their
+/// commands were the last plan's, shifted, and with every QP failing the run is `zero-command`.
+fn fallback_warning(out: &RunOutput) -> Option<String> {
+    let f = out
+        .metrics
+        .get(kangaroo_analysis::QP_FALLBACK_FRACTION)
+        .filter(|f| *f > 0.01)?;
+    Some(format!(
+        "{:.1} % of the controller's QPs failed or reached mpc.max_iterations, and their samples fell back to the last plan, shifted (qp_fallback_fraction): the run is not the MPC it names; raise mpc.max_iterations, or bring mpc.penalty and the soft bounds back towards their defaults",
+        100.0 * f
+    ))
+}
+
 /// A mode that looks ahead (`preview-lqr`, `mpc`) that saw nothing ahead: no look-ahead set,
 /// or a reading so old that the tyre had passed all of it.
 fn preview_warning(model: &Model, mode: &str, scenario: &Scenario) -> Option<String> {
@@ -170,7 +184,14 @@ fn preview_warning(model: &Model, mode: &str, scenario: &Scenario) -> Option<Str
             "{mode} ran without a look-ahead (preview.distance_m = 0): it saw no road ahead; set preview.distance_m to the sensor's reach"
         ));
     }
-    if p.velocity_samples(v, model.control.sample_period) == 0 {
+    let ts = model.control.sample_period;
+    if p.samples(v, ts) < 2 {
+        return Some(format!(
+            "{mode} saw nothing ahead: preview.spacing_m = {} m is wider than preview.distance_m = {} m, so a reading holds only the height under the tyre; give a spacing of at most the distance (0: one sample's travel)",
+            p.spacing_m, p.distance_m
+        ));
+    }
+    if p.velocity_samples(v, ts) == 0 {
         return Some(format!(
             "{mode} saw nothing ahead: at {:.2} m/s the tyre covers preview.distance_m = {} m in {:.4} s, within the reading's age preview.delay_s = {} s; shorten the delay or see further",
             v,

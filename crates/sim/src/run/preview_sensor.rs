@@ -61,6 +61,18 @@ impl PreviewSensor {
             });
         }
         let n = settings.samples(speed, ts);
+        if n > MAX_PREVIEW_SAMPLES && settings.spacing_m == 0.0 {
+            return Err(ModelError::Invalid {
+                key: "preview.distance_m".into(),
+                value: settings.distance_m.to_string(),
+                allowed: format!(
+                    "at most {MAX_PREVIEW_SAMPLES} heights: at {speed} m/s one sample's travel, the \
+                     default spacing, is {spacing:.3e} m, so at most {:.4} m ahead; see less far, \
+                     or give preview.spacing_m",
+                    spacing * (MAX_PREVIEW_SAMPLES - 1) as f64
+                ),
+            });
+        }
         if n > MAX_PREVIEW_SAMPLES {
             return Err(ModelError::Invalid {
                 key: "preview.spacing_m".into(),
