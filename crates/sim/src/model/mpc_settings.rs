@@ -41,7 +41,13 @@ impl Default for MpcSettings {
             penalty: 100.0,
             max_iterations: 50,
             tolerance: kangaroo_control::MPC_TOLERANCE,
-            weights: LqWeights::default(),
+            // Tuned at 1 m of look-ahead (models/paper.toml has the command).
+            weights: LqWeights {
+                tyre_load_weight: 3.67e-7,
+                deflection_weight: 580.0,
+                force_weight: 3.22e-9,
+                ..LqWeights::default()
+            },
         }
     }
 }
