@@ -21,7 +21,7 @@ use kangaroo_study::{Batch, Evaluated, MUSCLE_SATURATED};
 pub const CONTROL_CASES: [(char, f64); 4] = [('C', 60.0), ('C', 90.0), ('D', 60.0), ('D', 90.0)];
 
 /// The metrics shown: (name, column heading). `stop_contact_s` is the sum over the stops.
-pub const CONTROL_METRICS: [(&str, &str); 11] = [
+pub const CONTROL_METRICS: [(&str, &str); 12] = [
     ("body_acc_wk_rms_mps2", "Wk a_w [m/s²]"),
     ("body_acc_vdv_mps175", "VDV [m/s^1.75]"),
     ("dynamic_tyre_load_rms_n", "dyn. tyre load RMS [N]"),
@@ -33,6 +33,7 @@ pub const CONTROL_METRICS: [(&str, &str); 11] = [
     ("compressor_power_w", "compressor [W]"),
     ("valve_saturated_fraction", "valves saturated [-]"),
     ("supply_pressure_min_pa", "supply min [Pa, gauge]"),
+    ("qp_fallback_fraction", "QP fallbacks [-]"),
 ];
 
 /// Index in [`CONTROL_METRICS`] of the unweighted body-acceleration RMS (the frontier's axis).
