@@ -90,6 +90,17 @@ fn the_cost_falls_with_the_preview_and_levels_off() {
         100.0 * (at(0.0) - at(2.0)) / gain
     );
     assert!(r95 > 0.5 && r95 < 8.0 && r99 < 16.0, "{r95} {r99}");
+    // docs/model.md quotes these numbers as the code computes them.
+    let part = |m: f64| 100.0 * (at(0.0) - at(m)) / gain;
+    let quote = format!(
+        "{:.0} % of what preview can gain comes with 0.5 m, {:.0} % with 1 m, {:.0} % with 2 m, 95 % by {r95:.1} m and 99 % by {r99:.1} m",
+        part(0.5),
+        part(1.0),
+        part(2.0)
+    );
+    let doc = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/model.md"))
+        .unwrap();
+    assert!(doc.contains(&quote), "docs/model.md should quote `{quote}`");
 }
 
 #[test]

@@ -139,5 +139,15 @@ mod tests {
         };
         let (coarse, fine) = (err(1e-3), err(1e-4));
         assert!(fine < 0.03 && fine < 0.15 * coarse, "{coarse:e} {fine:e}");
+        // docs/model.md quotes the two as the code computes them.
+        let quote = format!(
+            "its gain is {:.0} % from the continuous `lqr`'s at 1 ms ({:.0} % at 0.1 ms",
+            100.0 * coarse,
+            100.0 * fine
+        );
+        let doc =
+            std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/model.md"))
+                .unwrap();
+        assert!(doc.contains(&quote), "docs/model.md should quote `{quote}`");
     }
 }
