@@ -4,7 +4,7 @@
 # FMPy (crates/fmu/tests/python).
 #
 # Needs the Rust toolchain and Python >= 3.9 with pip and venv; the Python packages come from
-# PyPI (maturin, pytest, numpy, pandas, dask[distributed], matplotlib, fmpy). The environment is kept
+# PyPI (maturin, pytest, numpy, pandas, dask[distributed], matplotlib, fmpy, gymnasium). The environment is kept
 # in target/test-venv (KANGAROO_VENV to put it elsewhere) and reused on the next run. The
 # extension is built in the dev profile into the workspace's target directory, so that it
 # shares the dependencies `cargo test` has just built.
@@ -46,7 +46,7 @@ if [[ ! -x "$venv/bin/python" ]]; then
     "$python" -m venv "$venv"
 fi
 "$venv/bin/python" -m pip install --quiet --disable-pip-version-check \
-    "maturin>=1.9,<2" pytest numpy pandas "dask[distributed]" matplotlib "fmpy>=0.3.20"
+    "maturin>=1.9,<2" pytest numpy pandas "dask[distributed]" matplotlib "fmpy>=0.3.20" "gymnasium>=1.0"
 # --no-build-isolation: build with the maturin just installed instead of fetching it again
 # (its build hook runs `maturin` from PATH).
 export PATH="$venv/bin:$PATH"

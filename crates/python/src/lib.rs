@@ -1,12 +1,13 @@
 //! The Python extension module `kangaroo._kangaroo`, wrapped by the pure-Python package
 //! `kangaroo` (python/kangaroo): the model, one run, many models' runs in lanes, a road
-//! profile, comparisons, frequency responses, the reproduction and ensembles, with every
+//! profile, the leg stepped by a learning agent, comparisons, frequency responses, the reproduction and ensembles, with every
 //! result as numpy arrays or the dicts the command line writes as JSON.
 #![warn(missing_docs)]
 
 mod args;
 mod compare;
 mod ensemble;
+mod episode;
 mod errors;
 mod evaluate;
 mod interrupt;
@@ -25,6 +26,8 @@ use pyo3::prelude::*;
 fn _kangaroo(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
     m.add_class::<model::Model>()?;
+    m.add_class::<episode::Episode>()?;
+    m.add_function(wrap_pyfunction!(episode::lqr_gain, m)?)?;
     m.add("ModelError", py.get_type::<errors::ModelError>())?;
     m.add("RunError", py.get_type::<errors::RunError>())?;
     m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
@@ -39,6 +42,7 @@ fn _kangaroo(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(args::check_count, m)?)?;
     m.add("CHANNELS", kangaroo_sim::COLUMNS.to_vec())?;
     m.add("MEASUREMENTS", py_controller::MEASUREMENTS.to_vec())?;
+    m.add("OBSERVATIONS", kangaroo_sim::OBSERVATIONS.to_vec())?;
     m.add(
         "MODES",
         kangaroo_sim::Mode::EVERY

@@ -1,5 +1,5 @@
 """The examples in examples/python run: compare_modes.py saves its figure, skyhook.py is the
-built-in skyhook mode again."""
+built-in skyhook mode again, gym_policies.py ranks its three policies."""
 
 import runpy
 
@@ -34,3 +34,13 @@ def test_the_python_skyhook_is_the_built_in_mode_to_the_last_bit(root, velocity,
         np.testing.assert_array_equal(ours[name], built_in[name], err_msg=name)
     assert ours.metrics == built_in.metrics
     assert "largest difference over every channel: 0" in capsys.readouterr().out
+
+
+def test_the_gym_example_ranks_the_lqr_policy_first(root, capsys):
+    pytest.importorskip("gymnasium")
+    example = runpy.run_path(str(root / "examples" / "python" / "gym_policies.py"))
+    returns = example["main"](1, 1.0)
+    assert set(returns) == {"random", "zero (bias)", "linear (lqr gain)"}
+    assert all(r < 0 for r in returns.values())
+    assert returns["linear (lqr gain)"] > max(returns["random"], returns["zero (bias)"])
+    assert "µs CPU per step" in capsys.readouterr().out

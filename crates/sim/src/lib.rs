@@ -43,7 +43,9 @@
 //! evaluated as one vector, each bit for bit the run made alone; [`RoadTables`] keeps road
 //! tables from one batch to the next. [`CoSim`] is the leg stepped by a host between its
 //! communication points, the FMU's plant, its commands driving what [`Actuation`] says; it is
-//! cloned, or saved as a [`CoSimState`] and loaded back, to go on from a saved point.
+//! cloned, or saved as a [`CoSimState`] and loaded back, to go on from a saved point. An
+//! [`Episode`] is the leg a learning agent steps one controller sample at a time on a seeded
+//! road, with an action in `[−1, 1]³` and a reward ([`EpisodeSettings`], [`OBSERVATIONS`]).
 //!
 //! # Controller modes and the linearised leg
 //!
@@ -95,7 +97,7 @@ pub use leg::plant::{Plant, PlantParts};
 pub use linear::closed_loop::{ClosedLoop, LinearLaw, RoadNoise};
 pub use linear::linearise::{BODY_ACC, DEFLECTION, LinearPlant, Linearisable, OUTPUTS, TYRE_LOAD};
 pub use linear::lqr_design::{
-    Gains, MEASURED, StateSpace, gains, kalman_gain, regulator, weighting_filter,
+    Gains, LqrGain, MEASURED, StateSpace, gains, kalman_gain, lqr_gain, regulator, weighting_filter,
 };
 pub use linear::mpc_design::{mpc_controller, mpc_problem};
 pub use linear::preview_design::{
@@ -126,6 +128,7 @@ pub use results::summary::{SolverReport, Summary};
 pub use run::actuation::Actuation;
 pub use run::cosim::{CoSim, CoSimState};
 pub use run::driver::{RunStart, run, run_mode, run_on_road, run_on_road_from, run_with_stop};
+pub use run::episode::{Episode, EpisodeSettings, OBSERVATIONS, StepOutcome};
 pub use run::lanes::{LANES, LaneRun, RoadTables, run_lanes, run_lanes_with};
 pub use run::outcome::{ContactStats, Events, PamStats, RunOutput};
 pub use run::run_state::STOP_CHECK_SAMPLES;

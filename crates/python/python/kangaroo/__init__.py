@@ -30,6 +30,9 @@ same numbers as the same run there.
   ``kangaroo reproduce``.
 - :func:`ensemble` / :func:`merge`: a study or one shard of it, as ``kangaroo ensemble``;
   ``kangaroo.dask.ensemble(client, ...)`` spreads the shards over a Dask cluster.
+- ``kangaroo.gym.LegEnv`` (``gymnasium.make("kangaroo/Leg-v0")``, needs ``gymnasium``): the leg
+  driven by an agent through its three muscles, one controller sample per step, on a seeded
+  ISO 8608 road, with a ride-comfort, road-holding and travel reward.
 
 Errors are :class:`ModelError` (a ``ValueError``; attributes ``key``, ``value``, ``allowed``,
 ``suggestion``) and :class:`RunError` (a ``RuntimeError``; attribute ``t``). Arguments are

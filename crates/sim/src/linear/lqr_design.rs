@@ -322,6 +322,39 @@ pub fn lqr_controller(model: &Model) -> Result<Lqr, ModelError> {
     Lqr::new(f, ts).map_err(|e| bad(e, model))
 }
 
+/// The `lqr` mode's regulator as matrices on the plant's state ([`kangaroo_control::PlantState`]),
+/// for a controller written elsewhere: the commands are `u = −K (x − T z_r)` [N].
+#[derive(Debug, Clone)]
+pub struct LqrGain {
+    /// `K` (3 × nx) [N per state unit].
+    pub k: DMatrix<f64>,
+    /// `T` (nx) [state unit per m of road].
+    pub road_shift: Vec<f64>,
+    /// The states' names, in order (`z_body`, `z_body_rate`, `foot_pressure_bar`, ...).
+    pub states: Vec<String>,
+}
+
+/// The `lqr` mode's gain of `model`, for a cost on the acceleration itself: with
+/// `lqr.acc_weighting = "wk"` the regulator also feeds back the states of a weighting filter it
+/// runs on its accelerometer, which a gain on the plant's state alone does not hold, so that is
+/// refused.
+pub fn lqr_gain(model: &Model) -> Result<LqrGain, ModelError> {
+    if model.lqr.acc_weighting.weighting().is_some() {
+        return Err(ModelError::Invalid {
+            key: "lqr.acc_weighting".into(),
+            value: "wk".into(),
+            allowed: "\"flat\": a gain on the plant's state alone (with \"wk\" the regulator also feeds back its weighting filter's states)".into(),
+        });
+    }
+    let plant = LinearPlant::of_model(model, true)?;
+    let g = gains(&plant, &model.lqr).map_err(|e| bad(e, model))?;
+    Ok(LqrGain {
+        k: g.k,
+        road_shift: plant.road_shift.iter().copied().collect(),
+        states: plant.states.clone(),
+    })
+}
+
 /// The plant the `lqr-observer` mode observes: the leg's mechanics with the line tensions as
 /// inputs, its states the first of the leg with muscles (checked by name).
 pub fn observed_plant(model: &Model, full: &LinearPlant) -> Result<LinearPlant, ModelError> {

@@ -10,6 +10,9 @@
 //! cannot tell a co-simulation unit the road's future; with the exact derivatives as inputs the
 //! displacement error over a step of `h` is then of order `|z⁗| h⁴`, the velocity's `|z⁗| h³`.
 //!
+//! A co-simulation built on a road of its own ([`CoSim::on_road`]) samples that road exactly
+//! within each step instead, as a run does: the stepped leg of a learning environment.
+//!
 //! A co-simulation is cloned whole, or saved as data ([`CoSimState`], what evolves between
 //! communication points) and loaded into one built from the same model, actuation and start
 //! time: either way it goes on bit for bit as the original would (an FMU's state).
@@ -28,8 +31,10 @@ use crate::run::actuation::Actuation;
 use crate::run::guard::Guard;
 use crate::run::recorder::Recorder;
 use crate::solver::integrator::{Integrator, OdeSystem};
+use kangaroo_control::Sensors;
 use kangaroo_road::{Road, RoadSample};
 pub use state::CoSimState;
+use std::sync::Arc;
 
 /// The road over one step: the Taylor polynomial of the inputs set at `t0` and the estimated
 /// jerk.
@@ -59,6 +64,10 @@ pub struct CoSim {
     rec: Recorder,
     parts: Option<PlantParts>,
     road: RoadInput,
+    /// The road of [`CoSim::on_road`], sampled exactly in place of `road`'s polynomial.
+    given: Option<Arc<dyn Road>>,
+    /// The tyre load at the static balance [N].
+    static_tyre: f64,
     integrator: Integrator,
     guard: Guard,
     y: Vec<f64>,
@@ -77,8 +86,38 @@ pub struct CoSim {
 impl CoSim {
     /// The leg of `model` at its static equilibrium at time `t0` [s], on a road at rest.
     pub fn new(model: &Model, actuation: Actuation, t0: f64) -> Result<Self, ModelError> {
+        Self::build(model, actuation, t0, None)
+    }
+
+    /// The leg of `model` at its static equilibrium at time 0 on `road`, which it then follows
+    /// exactly, as [`run`] does; [`CoSim::set_road`] is not for it. The outputs at time 0 are
+    /// those of a run on `road`.
+    ///
+    /// [`run`]: crate::run::driver::run
+    pub fn on_road(
+        model: &Model,
+        actuation: Actuation,
+        road: Arc<dyn Road>,
+    ) -> Result<Self, ModelError> {
+        Self::build(model, actuation, 0.0, Some(road))
+    }
+
+    /// This co-simulation, at its time and state, on `road` from now on (a leg at rest put on
+    /// another road: the environment's reset); its outputs are evaluated again there.
+    pub fn with_road(mut self, road: Arc<dyn Road>) -> Result<Self, RunError> {
+        self.given = Some(road);
+        self.refresh()?;
+        Ok(self)
+    }
+
+    fn build(
+        model: &Model,
+        actuation: Actuation,
+        t0: f64,
+        given: Option<Arc<dyn Road>>,
+    ) -> Result<Self, ModelError> {
         model.validate()?;
-        let (mut leg, _) = build_leg(model)?;
+        let (mut leg, equilibrium) = build_leg(model)?;
         let bank = if actuation.fits_pams() {
             Some(PamBank::fit(&model.pam, &mut leg.system)?)
         } else {
@@ -91,9 +130,13 @@ impl CoSim {
         };
         let (rec, parts, y) = {
             let sys = &leg.system;
+            let on: &dyn Road = match &given {
+                Some(r) => r.as_ref(),
+                None => &road,
+            };
             let mut plant = match bank {
-                Some(bank) => Plant::with_pams(sys, &road, bank),
-                None => Plant::new(sys, &road),
+                Some(bank) => Plant::with_pams(sys, on, bank),
+                None => Plant::new(sys, on),
             };
             let y = plant.initial_state();
             let mut dy = vec![0.0; y.len()];
@@ -112,6 +155,8 @@ impl CoSim {
             rec,
             parts: Some(parts),
             road,
+            given,
+            static_tyre: equilibrium.preloads.tyre,
             integrator: Integrator::new(model.solver, dim),
             dy: vec![0.0; dim],
             y,
@@ -177,6 +222,35 @@ impl CoSim {
         ws.stops.iter().map(|s| s.penetration > 0.0)
     }
 
+    /// What a controller's sensors read at the current time, as a run hands them to its
+    /// controller at a sampling instant (the plant's state for `lqr` among them).
+    pub fn sensors(&mut self) -> Result<Sensors<'static>, RunError> {
+        if self.stale {
+            self.refresh()?;
+        }
+        let parts = self.parts.take().expect("parts are put back");
+        let road: &dyn Road = match &self.given {
+            Some(r) => r.as_ref(),
+            None => &self.road,
+        };
+        let plant = Plant::from_parts(&self.rec.leg.system, road, parts);
+        let sensors = self.rec.sensors(&plant, self.t);
+        self.parts = Some(plant.into_parts());
+        Ok(sensors)
+    }
+
+    /// The tyre load at the static balance [N].
+    pub fn static_tyre_load(&self) -> f64 {
+        self.static_tyre
+    }
+
+    /// The commands [min, max] each muscle can deliver at rest at its static length [N]
+    /// ([`PamBank::command_range`]); none without muscles.
+    pub fn command_range(&self) -> Option<[[f64; 2]; PAMS]> {
+        let parts = self.parts.as_ref().expect("parts are put back");
+        parts.pams.as_ref().map(PamBank::command_range)
+    }
+
     /// Advances from the current time by `h` [s], landing exactly on `time() + h`, with the
     /// commands held and the road extrapolated from its inputs.
     pub fn step(&mut self, h: f64) -> Result<(), RunError> {
@@ -200,7 +274,11 @@ impl CoSim {
         };
         self.last_acc = Some((t, az));
         let parts = self.parts.take().expect("parts are put back");
-        let mut plant = Plant::from_parts(&self.rec.leg.system, &self.road, parts);
+        let road: &dyn Road = match &self.given {
+            Some(r) => r.as_ref(),
+            None => &self.road,
+        };
+        let mut plant = Plant::from_parts(&self.rec.leg.system, road, parts);
         let result = advance(
             &mut plant,
             &mut self.integrator,
@@ -226,7 +304,11 @@ impl CoSim {
     /// Evaluates the plant at the current time and state and records its outputs.
     fn refresh(&mut self) -> Result<(), RunError> {
         let parts = self.parts.take().expect("parts are put back");
-        let mut plant = Plant::from_parts(&self.rec.leg.system, &self.road, parts);
+        let road: &dyn Road = match &self.given {
+            Some(r) => r.as_ref(),
+            None => &self.road,
+        };
+        let mut plant = Plant::from_parts(&self.rec.leg.system, road, parts);
         let t = self.t;
         let r = plant.rhs(t, &self.y, &mut self.dy);
         if r.is_ok() {
