@@ -6,13 +6,9 @@
 //! `cargo run --release -p kangaroo-bench --example lanes_cost [evaluations]`
 
 use kangaroo_bench::LegFixture;
+use kangaroo_bench::cpu_or_wall as cpu;
 use kangaroo_mechanics::{External, F64x4, Faults, Real, System, Variant};
 use std::hint::black_box;
-
-/// Thread CPU time [s] (wall time where the platform has none).
-fn cpu(start: std::time::Instant) -> f64 {
-    kangaroo_bench::thread_cpu_time().unwrap_or_else(|| start.elapsed().as_secs_f64())
-}
 
 fn main() {
     let wall = std::time::Instant::now();

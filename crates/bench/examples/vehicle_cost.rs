@@ -4,13 +4,9 @@
 //!
 //! `cargo run --release -p kangaroo-bench --example vehicle_cost [repetitions]`
 
+use kangaroo_bench::cpu_or_wall as cpu;
 use kangaroo_road::RoadSpec;
 use kangaroo_sim::{Mode, Model, Scenario, Seat, run_mode, run_vehicle};
-
-/// Thread CPU time [s] (wall time where the platform has none).
-fn cpu(start: std::time::Instant) -> f64 {
-    kangaroo_bench::thread_cpu_time().unwrap_or_else(|| start.elapsed().as_secs_f64())
-}
 
 fn main() {
     let wall = std::time::Instant::now();

@@ -169,3 +169,9 @@ pub fn thread_cpu_time() -> Option<f64> {
     let ns: f64 = text.split_whitespace().next()?.parse().ok()?;
     Some(ns * 1e-9)
 }
+
+/// This thread's CPU time [s] ([`thread_cpu_time`]), or the wall time since `start` where the
+/// platform has none: what the cost examples quote.
+pub fn cpu_or_wall(start: std::time::Instant) -> f64 {
+    thread_cpu_time().unwrap_or_else(|| start.elapsed().as_secs_f64())
+}

@@ -289,18 +289,14 @@ fn vehicle_modes(model: &kangaroo_sim::Model, a: &ModesArgs) -> Result<(), Failu
                 "  to hold {c}: a stiffness of at least {k:.0} {unit} there, or a guide (wheel=vertical,metatarsal=fixed)"
             );
         }
-        let r = &v.ride;
         if v.stable {
-            println!(
-                "  ride: front {:.3} Hz, rear {:.3} Hz (rear/front {:.3}); bounce {:.3} Hz, pitch {:.3} Hz (pitch/bounce {:.3}); dynamic index {:.3}",
-                r.front_hz,
-                r.rear_hz,
-                r.rear_over_front,
-                r.bounce_hz,
-                r.pitch_hz,
-                r.pitch_over_bounce,
-                r.dynamic_index
-            );
+            let figures: Vec<String> = v
+                .ride
+                .olley()
+                .iter()
+                .map(|(label, x)| format!("{label} {x:.3}"))
+                .collect();
+            println!("  ride: {}", figures.join(", "));
         }
         println!();
     }

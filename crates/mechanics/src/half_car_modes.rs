@@ -69,6 +69,23 @@ pub struct RideFigures {
     pub dynamic_index: f64,
 }
 
+impl RideFigures {
+    /// Olley's figures as `(label, value)`, in the order the reports show them: the ride
+    /// frequencies [Hz], their ratio, the bounce and pitch frequencies [Hz], theirs, and the
+    /// dynamic index.
+    pub fn olley(&self) -> [(&'static str, f64); 7] {
+        [
+            ("front ride [Hz]", self.front_hz),
+            ("rear ride [Hz]", self.rear_hz),
+            ("rear/front", self.rear_over_front),
+            ("bounce [Hz]", self.bounce_hz),
+            ("pitch [Hz]", self.pitch_hz),
+            ("pitch/bounce", self.pitch_over_bounce),
+            ("dynamic index", self.dynamic_index),
+        ]
+    }
+}
+
 /// Each mode of `modes` (of `car`) named by [`ModeKind`].
 ///
 /// Where two oscillating modes are body modes, the one whose node lies further from the CG is

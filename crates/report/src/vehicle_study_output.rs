@@ -99,7 +99,13 @@ impl VehicleStudyOutput for VehicleStudy {
                 modes.join("; ")
             );
         }
-        s.push_str("\n## Ride figures (Olley)\n\n| half car | front ride [Hz] | rear ride [Hz] | rear/front | bounce [Hz] | pitch [Hz] | pitch/bounce | dynamic index |\n| --- | --- | --- | --- | --- | --- | --- | --- |\n");
+        let labels = self.model.ride.olley().map(|(label, _)| label);
+        let _ = writeln!(
+            s,
+            "\n## Ride figures (Olley)\n\n| half car | {} |\n| --- |{}",
+            labels.join(" | "),
+            " --- |".repeat(labels.len())
+        );
         for (name, r) in [
             (
                 format!("the model's ({})", self.model.label),
@@ -107,17 +113,8 @@ impl VehicleStudyOutput for VehicleStudy {
             ),
             ("conventional (matched)".to_string(), self.conventional_ride),
         ] {
-            let _ = writeln!(
-                s,
-                "| {name} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} |",
-                r.front_hz,
-                r.rear_hz,
-                r.rear_over_front,
-                r.bounce_hz,
-                r.pitch_hz,
-                r.pitch_over_bounce,
-                r.dynamic_index
-            );
+            let values: Vec<String> = r.olley().iter().map(|(_, x)| format!("{x:.3}")).collect();
+            let _ = writeln!(s, "| {name} | {} |", values.join(" | "));
         }
         let [(kf, cf), (kr, cr)] = self.conventional_struts;
         let _ = writeln!(
