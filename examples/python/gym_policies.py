@@ -3,13 +3,15 @@ one, doing nothing (the bias tensions: the passive leg with its muscles at rest 
 the linear state feedback of the `lqr` mode's gain. Prints each one's mean return over a few
 seeded episodes, and the cost of an environment step.
 
-    pip install 'kangaroo[gym]'
+    pip install "./crates/python[gym]"   # from the repository's root
     python examples/python/gym_policies.py [episodes] [duration_s]
 
 The linear policy is `u = −K (x − T z_r)` [N] (`kangaroo.gym.lqr_gain`, the regulator of the
 `[lqr]` section for a cost on the unweighted acceleration), on the plant's full state
 (`env.unwrapped.plant_state()`: an ideal state measurement, as the `lqr` mode assumes), turned
-into an action by the muscles' command ranges at rest (`env.unwrapped.command_range`). A
+into an action by the muscles' command ranges at rest (`env.unwrapped.command_range`). Most
+of its commands lie beyond those ranges and are clipped there, where the built-in `lqr` mode
+saturates at the range of the posture of the moment, so the two do not ride quite alike. A
 starting point for a learned policy: its return is the one to beat.
 """
 

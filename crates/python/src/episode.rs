@@ -3,11 +3,13 @@
 //! seeding. Observations and the plant's state come back as numpy arrays.
 
 use crate::args;
-use crate::errors::{bad_arg, from_model, from_run};
+use crate::errors::{bad_arg, from_model, from_run, model_error};
 use crate::model::Model;
-use kangaroo_sim::{EpisodeSettings, Method, OBSERVATIONS};
+use kangaroo_sim::{EpisodeSettings, Method, ModelError, OBSERVATIONS};
 use numpy::{PyArray1, PyArray2, PyReadonlyArray1};
+use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
+use pyo3::types::{PyBytes, PyDict, PySet, PyString};
 
 /// The leg stepped one controller sample at a time on a seeded ISO 8608 road; use
 /// `kangaroo.gym.LegEnv`.
@@ -21,6 +23,17 @@ pub struct Episode {
 /// The three numbers of an action: a float64 numpy array, or any sequence of three numbers.
 fn action(py: Python<'_>, a: &Bound<'_, PyAny>) -> PyResult<[f64; 3]> {
     let bad = |got: String| bad_arg(py, "action", got, "three numbers in [−1, 1]");
+    if a.is_none()
+        || a.is_instance_of::<PyString>()
+        || a.is_instance_of::<PyBytes>()
+        || a.is_instance_of::<PyDict>()
+        || a.is_instance_of::<PySet>()
+    {
+        return Err(PyTypeError::new_err(format!(
+            "action: expected three numbers in [−1, 1] (a numpy array or a sequence), got {}",
+            a.get_type().name()?
+        )));
+    }
     if let Ok(arr) = a.extract::<PyReadonlyArray1<'_, f64>>() {
         let a = arr.as_array();
         return match a.as_slice() {
@@ -60,9 +73,26 @@ impl Episode {
         solver_step: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
         let mut m = (*Model::snapshot(model).inner).clone();
-        if let Some(h) = solver_step {
+        let step = match solver_step {
+            Some(h) => Some(args::number("solver_step", h)?),
+            None => None,
+        };
+        if let Some(h) = step {
             m.solver.method = Method::Rk4;
-            m.solver.step = args::number("solver_step", h)?;
+            m.solver.step = h;
+        }
+        // Each reset draws the road's seed; one in the spec would be silently replaced.
+        let keys = road.split_once(':').map_or("", |(_, keys)| keys);
+        if keys
+            .split(',')
+            .any(|kv| kv.split('=').next().map(str::trim) == Some("seed"))
+        {
+            return Err(bad_arg(
+                py,
+                "road",
+                road,
+                "a road without seed=: each reset draws the road's seed (reset(seed=…) makes it reproducible, reset(options={\"road_seed\": n}) replays one)",
+            ));
         }
         let settings = EpisodeSettings {
             road: kangaroo_road::RoadSpec::parse(road)
@@ -74,7 +104,25 @@ impl Episode {
             stop_margin: args::number("stop_margin", stop_margin)?,
             termination_penalty: args::number("termination_penalty", termination_penalty)?,
         };
-        let inner = kangaroo_sim::Episode::new(&m, settings).map_err(|e| from_model(py, &e))?;
+        let inner = kangaroo_sim::Episode::new(&m, settings).map_err(|e| match (&e, step) {
+            // solver.step comes from solver_step: the message names the argument.
+            (ModelError::Invalid { key, allowed, .. }, Some(h))
+                if key.starts_with("solver") || allowed.contains("solver.step") =>
+            {
+                let allowed = format!(
+                    "{allowed}; solver_step sets solver.step, with solver.method = \"rk4\" (give a smaller solver_step, or solver_step=None to keep the model's own solver)"
+                );
+                model_error(
+                    py,
+                    format!("{e}\n(solver_step = {h} s sets solver.step with solver.method = \"rk4\": give a smaller solver_step, or solver_step=None to keep the model's own solver)"),
+                    Some("solver_step"),
+                    Some(&h.to_string()),
+                    Some(&allowed),
+                    None,
+                )
+            }
+            _ => from_model(py, &e),
+        })?;
         Ok(Self {
             inner,
             last: [0.0; OBSERVATIONS.len()],
@@ -94,18 +142,43 @@ impl Episode {
     }
 
     /// Holds `action` over one controller sample; returns `(observation, reward, terminated,
-    /// truncated, why)`, `why` the reason of a termination or None. After a termination the
-    /// observation is the last state's.
+    /// truncated, why, terms)`, `why` the reason of a termination or None, `terms` the
+    /// reward's unweighted terms. After a step that failed the observation is the last
+    /// state's.
     #[allow(clippy::type_complexity)]
     fn step<'py>(
         &mut self,
         py: Python<'py>,
         action: &Bound<'py, PyAny>,
-    ) -> PyResult<(Bound<'py, PyArray1<f64>>, f64, bool, bool, Option<String>)> {
+    ) -> PyResult<(
+        Bound<'py, PyArray1<f64>>,
+        f64,
+        bool,
+        bool,
+        Option<String>,
+        [f64; 3],
+    )> {
         let a = self::action(py, action)?;
         let out = self.inner.step(a).map_err(|e| from_model(py, &e))?;
-        if out.terminated.is_none() {
-            self.last = self.inner.observation().map_err(|e| from_run(py, &e))?;
+        match self.inner.observation() {
+            Ok(obs) if obs.iter().all(|x| x.is_finite()) => self.last = obs,
+            // A step that failed leaves no state to observe: the last one stands.
+            Ok(_) | Err(_) if out.terminated.is_some() => {}
+            Ok(obs) => {
+                let bad = obs
+                    .iter()
+                    .copied()
+                    .find(|x| !x.is_finite())
+                    .unwrap_or(f64::NAN);
+                return Err(from_run(
+                    py,
+                    &kangaroo_sim::RunError::NonFinite {
+                        quantity: format!("the observation at t = {} s", self.inner.time()),
+                        value: bad,
+                    },
+                ));
+            }
+            Err(e) => return Err(from_run(py, &e)),
         }
         Ok((
             PyArray1::from_slice(py, &self.last),
@@ -113,6 +186,7 @@ impl Episode {
             out.terminated.is_some(),
             out.truncated,
             out.terminated,
+            out.terms,
         ))
     }
 

@@ -25,6 +25,9 @@ use pyo3::prelude::*;
 #[pymodule]
 fn _kangaroo(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
+    // numpy's C API is fetched on the first array made, which runs Python code: fetched here,
+    // a Ctrl-C that arrives during a later call cannot fall into it (numpy panics on failure).
+    let _ = numpy::PyArray1::<f64>::zeros(py, 0, false);
     m.add_class::<model::Model>()?;
     m.add_class::<episode::Episode>()?;
     m.add_function(wrap_pyfunction!(episode::lqr_gain, m)?)?;

@@ -42,7 +42,15 @@ def test_a_seeded_reset_is_reproducible_and_seeds_differ():
     assert np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1])
     assert not np.array_equal(a[0], c[0])
     assert len(a[0]) == env.steps == 200
-    assert a[2] == {} and b[2] == {}
+    assert set(a[2]) == {"reward_terms"}
+    # The road of a seed is replayed by its road seed.
+    road_seed = env.reset(seed=5)[1]["road_seed"]
+    env.reset(seed=123)
+    assert env.reset(options={"road_seed": road_seed})[1]["road_seed"] == road_seed
+    replayed = [env.step(np.zeros(3, dtype=np.float32))[1] for _ in range(env.steps)]
+    assert np.array_equal(replayed, a[0])
+    with pytest.raises(ValueError, match="road_seed"):
+        env.reset(options={"seed": 1})
 
 
 def test_an_episode_is_a_run_of_the_same_commands():
@@ -68,7 +76,7 @@ def test_an_episode_is_a_run_of_the_same_commands():
             return list(env.commands(action(t)))
 
     model = kangaroo.Model().set("solver.step", 1e-3)
-    r = kangaroo.simulate(model, road="iso8608:class=C", speed_kmh=60, duration=duration,
+    r = kangaroo.simulate(model, road="iso8608:class=C,fade=0.5", speed_kmh=60, duration=duration,
                           seed=info["road_seed"], controller=Same())
     for i, name in enumerate(["body_acc_mps2", "body_vel_mps", "body_z_m", "suspension_deflection_m"]):
         ref = r[name]
@@ -100,19 +108,27 @@ def test_the_lqr_gain_as_a_linear_policy_beats_doing_nothing():
         return np.where(u >= 0, u / hi, -u / lo).astype(np.float32)
 
     passive = play(env, 1, zero)[0].sum()
-    linear = play(env, 1, lqr)[0].sum()
+    rewards, _, info = play(env, 1, lqr)
+    linear = rewards.sum()
+    # The terms, weighted by the defaults (1, 1), are the reward.
+    assert np.isclose(-sum(info["reward_terms"]), rewards[-1], rtol=1e-12)
     assert linear > passive, (linear, passive)
     with pytest.raises(kangaroo.ModelError, match="acc_weighting"):
         kangaroo.gym.lqr_gain(kangaroo.Model())
 
 
 def test_past_a_stop_terminates_with_the_reason_and_the_penalty():
-    env = kangaroo.gym.LegEnv(road="iso8608:class=H", duration=1.0, stop_margin=0.0,
+    env = kangaroo.gym.LegEnv(road="iso8608:class=H,fade=0.05", duration=1.0, stop_margin=0.0,
                               termination_penalty=3.0)
-    rewards, _, info = play(env, 2, lambda env, obs: np.array([-1, 1, -1], dtype=np.float32))
+    rewards, observations, info = play(env, 2, lambda env, obs: np.array([-1, 1, -1], dtype=np.float32))
     assert "past the bump stop" in info["termination"]
     assert len(rewards) < env.steps
-    assert rewards[-1] == -3.0 * (env.steps - len(rewards) + 1)
+    # Every step left costs the worst step so far (at least the penalty).
+    worst = max(3.0, -rewards[:-1].min(), sum(info["reward_terms"]))
+    assert rewards[-1] == -worst * (env.steps - len(rewards) + 1)
+    # The observation is the state past the stop, not the one before it.
+    assert not np.array_equal(observations[-1], observations[-2])
+    assert np.all(np.isfinite(observations[-1]))
     with pytest.raises(kangaroo.ModelError, match="reset"):
         env.step(np.zeros(3, dtype=np.float32))
 
@@ -126,6 +142,10 @@ def test_past_a_stop_terminates_with_the_reason_and_the_penalty():
         (dict(duration=0.0), "duration"),
         (dict(speed_kmh=-5.0), "speed_kmh"),
         (dict(solver_step=-1e-3), "solver"),
+        (dict(duration=5000.0), "duration"),
+        (dict(road="iso8608:class=C,seed=3"), "road"),
+        (dict(termination_penalty=1e305), "termination_penalty"),
+        (dict(model=kangaroo.Model().set("pam.dynamics", "valve")), "solver_step"),
     ],
 )
 def test_bad_arguments_name_the_argument(kwargs, key):
@@ -141,7 +161,21 @@ def test_bad_actions_are_errors():
         env.step(np.zeros(2))
     with pytest.raises(kangaroo.ModelError, match="NaN"):
         env.step([float("nan"), 0, 0])
-    with pytest.raises(kangaroo.ModelError, match="action"):
-        env.step("up")
-    with pytest.raises(ValueError, match="render_mode"):
-        kangaroo.gym.LegEnv(render_mode="human")
+    for bad in ("up", b"\x7f\x00\x00", None, {"a": 1}):
+        with pytest.raises(TypeError, match="action"):
+            env.step(bad)
+    with pytest.raises(TypeError, match="road"):
+        kangaroo.gym.LegEnv(road=5)
+    with pytest.raises(TypeError, match="model"):
+        kangaroo.gym.LegEnv(model="paper")
+    with pytest.warns(UserWarning, match="renders nothing"):
+        kangaroo.gym.LegEnv(render_mode="rgb_array")
+
+
+def test_valve_fed_muscles_run_at_a_finer_step():
+    env = kangaroo.gym.LegEnv(model=kangaroo.Model().set("pam.dynamics", "valve"),
+                              solver_step=5e-4, duration=0.2)
+    rewards, observations, _ = play(env, 1, lambda env, obs: np.array([0.5, -0.5, 0.5], dtype=np.float32))
+    assert len(rewards) == env.steps
+    supply = observations[:, kangaroo.gym.OBSERVATIONS.index("supply_pressure_pa")]
+    assert supply[-1] < supply[0], "the reservoir sags as the muscles draw air"

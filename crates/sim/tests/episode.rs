@@ -17,7 +17,7 @@ fn model() -> Model {
 
 fn settings() -> EpisodeSettings {
     EpisodeSettings {
-        road: RoadSpec::parse("iso8608:class=D").unwrap(),
+        road: RoadSpec::parse("iso8608:class=D,fade=0.1").unwrap(),
         duration_s: DURATION,
         ..EpisodeSettings::default()
     }
@@ -118,7 +118,8 @@ fn the_reward_adds_up_to_the_run_metrics() {
             + s.deflection_weight * (defl[k] / travel).powi(2));
         let r = rewards[k - 1];
         assert!(
-            (r - expected).abs() <= 1e-12 * expected.abs().max(1e-6),
+            // The states agree to the loop closure's tolerance (the test above).
+            (r - expected).abs() <= 1e-9 * expected.abs().max(1e-6),
             "step {k}: reward {r} against {expected}"
         );
     }
@@ -192,23 +193,31 @@ fn misuse_is_an_error_naming_what_to_do() {
 fn a_deflection_past_a_stop_terminates_with_the_penalty_of_the_steps_left() {
     let s = EpisodeSettings {
         stop_margin: 0.0,
-        road: RoadSpec::parse("iso8608:class=H").unwrap(),
+        road: RoadSpec::parse("iso8608:class=H,fade=0.05").unwrap(),
+        termination_penalty: 3.0,
         ..settings()
     };
     let mut ep = Episode::new(&model(), s.clone()).unwrap();
     ep.reset(3).unwrap();
-    let mut last = None;
+    let (mut last, mut worst) = (None, 0.0_f64);
     for _ in 0..ep.steps() {
         let o = ep.step([-1.0, 1.0, -1.0]).unwrap();
         if o.terminated.is_some() {
             last = Some((ep.step_count(), o));
             break;
         }
+        worst = worst.max(-o.reward);
     }
     let (k, o) = last.expect("a rough road and full commands reach a stop");
     let why = o.terminated.unwrap();
     assert!(why.contains("past the bump stop"), "{why}");
+    // Every step left costs the worst step's cost so far, at least the penalty.
     let left = (ep.steps() - k + 1) as f64;
-    assert_eq!(o.reward, -s.termination_penalty * left);
+    let worst = worst.max(o.terms[0] + o.terms[1] + o.terms[2]);
+    assert_eq!(o.reward, -left * worst.max(s.termination_penalty));
+    assert!(
+        worst > s.termination_penalty,
+        "a rough road's worst step {worst}"
+    );
     assert!(ep.step([0.0; 3]).is_err());
 }

@@ -1,7 +1,10 @@
 """A Gymnasium environment of the leg: ``kangaroo.gym.LegEnv`` (``pip install kangaroo[gym]``).
 
 The agent drives the three muscles of the paper's leg, one controller sample (1 ms) per step,
-over a seeded ISO 8608 random road:
+over a seeded ISO 8608 random road. The muscles are the model's: by default the paper's force
+law behind a 30 ms first-order pressure lag (``pam.dynamics = "lag"``), so a full action takes
+about 0.1 s to build its pressure; ``"ideal"`` and ``"valve"`` (5/3 valves, a reservoir) are a
+``Model.set`` away.
 
 - **observation** (``OBSERVATIONS``): what a Python controller's ``measurements`` hold, in the
   order of :data:`kangaroo.MEASUREMENTS` (body acceleration, velocity and displacement,
@@ -16,20 +19,28 @@ over a seeded ISO 8608 random road:
 - **reward** per step: ``−(a_w² + tyre_weight·(ΔF_tyre/F_static)² +
   deflection_weight·(deflection/travel)²)``, ``a_w`` the ISO 2631-1 ``Wk``-weighted body
   acceleration [m/s²], ``travel`` the travel to the bump stop on the deflection's side
-  (``mpc.deflection_min_m`` / ``deflection_max_m`` of the model).
-- **episode**: ``duration`` seconds of road, truncated at its end; terminated when the run's
-  guard stops it (divergence, a state that is not a number) or when the deflection goes past
-  a bump stop by more than ``stop_margin`` of the travel, with a reward of
-  ``−termination_penalty`` per step left (``info["termination"]`` says why).
+  (``mpc.deflection_min_m`` / ``deflection_max_m`` of the model). ``info["reward_terms"]`` holds
+  the three terms unweighted. Its scale follows the road's: about −1 per step on class C at
+  60 km/h, a hundredth of that on class A, tens of times it on class E.
+- **episode**: ``duration`` seconds of road, truncated at its end by the environment itself
+  (no ``TimeLimit`` needed); terminated when the run's guard stops it (divergence, a state
+  that is not a number) or when the deflection goes past a bump stop by more than
+  ``stop_margin`` of the travel (``info["termination"]`` says why). The terminating step's
+  reward charges every step left as much as the episode's worst step so far, and at least
+  ``termination_penalty``, so that crashing into a stop never pays.
   ``reset(seed=…)`` draws the road's seed from the environment's generator, so a seeded reset
   is reproducible; ``info["road_seed"]`` is the seed of the road, as ``kangaroo simulate
-  --seed`` takes it.
-- **solver**: RK4 at ``solver_step`` (1 ms, one step per sample); ``None`` keeps the model's
-  own solver (the paper's model: RK4 at 0.1 ms).
+  --seed`` takes it, and ``reset(options={"road_seed": n})`` replays that road.
+- **road**: by default ``iso8608:class=C,fade=0.5``: faded in over its first 0.5 s, so that the
+  leg, which starts at rest on a level road, is not hit by a step of the random road's height
+  at t = 0 (``fade=0`` keeps the step).
+- **solver**: RK4 at ``solver_step`` (1 ms, one step per sample; RK4 takes the fewest equal
+  steps of at most ``solver_step`` that fill a sample); ``None`` keeps the model's own solver
+  (the paper's model: RK4 at 0.1 ms). Valve-fed muscles need ``solver_step=5e-4`` or less.
 
 ``env.unwrapped.plant_state()`` gives the plant's full state as the ``lqr`` mode reads it, and
 :func:`lqr_gain` that mode's gain on it, for a linear policy ``u = −K (x − T z_r)``
-(``examples/gym_policies.py``).
+(``examples/python/gym_policies.py`` in the repository).
 
 >>> import gymnasium, kangaroo.gym
 >>> env = gymnasium.make("kangaroo/Leg-v0", duration=0.1)
@@ -40,6 +51,7 @@ over a seeded ISO 8608 random road:
 
 from __future__ import annotations
 
+import warnings
 from typing import Any, Dict, Optional, Tuple
 
 import numpy as np
@@ -69,14 +81,29 @@ def lqr_gain(model: Optional[Model] = None) -> Tuple[np.ndarray, np.ndarray, lis
 
 
 class LegEnv(gymnasium.Env):
-    """The leg driven by its three muscles over a seeded ISO 8608 road (see the module)."""
+    """The leg driven by its three muscles over a seeded ISO 8608 road (the module says how).
+
+    Arguments:
+
+    - ``model``: a :class:`kangaroo.Model` (default: the paper's model);
+    - ``road``: an ISO 8608 road spec without ``seed=`` (default ``iso8608:class=C,fade=0.5``);
+    - ``speed_kmh``: vehicle speed [km/h] (60);
+    - ``duration``: episode length [s] (10; at most 1000);
+    - ``tyre_weight``, ``deflection_weight``: the reward's weights (1, 1; in [0, 1e6]);
+    - ``solver_step``: RK4 step [s] (1e-3), or None for the model's own solver;
+    - ``stop_margin``: how far past a bump stop an episode goes on, a fraction of the travel
+      to it (0.5);
+    - ``termination_penalty``: the least cost of each step left when an episode is
+      terminated (10);
+    - ``render_mode``: accepted for the API's sake; the environment renders nothing.
+    """
 
     metadata = {"render_modes": []}
 
     def __init__(
         self,
         model: Optional[Model] = None,
-        road: str = "iso8608:class=C",
+        road: str = "iso8608:class=C,fade=0.5",
         speed_kmh: float = 60.0,
         duration: float = 10.0,
         tyre_weight: float = 1.0,
@@ -87,7 +114,14 @@ class LegEnv(gymnasium.Env):
         render_mode: Optional[str] = None,
     ):
         if render_mode is not None:
-            raise ValueError(f"render_mode={render_mode!r}: LegEnv renders nothing (None)")
+            warnings.warn(
+                f"render_mode={render_mode!r}: LegEnv renders nothing; render() returns None",
+                stacklevel=2,
+            )
+        if model is not None and not isinstance(model, Model):
+            raise TypeError(f"model: expected a kangaroo.Model, got {type(model).__name__}")
+        if not isinstance(road, str):
+            raise TypeError(f"road: expected a road spec (a str), got {type(road).__name__}")
         self._core = _kangaroo.Episode(
             Model() if model is None else model,
             road,
@@ -128,14 +162,32 @@ class LegEnv(gymnasium.Env):
     def reset(
         self, *, seed: Optional[int] = None, options: Optional[Dict[str, Any]] = None
     ) -> Tuple[np.ndarray, Dict[str, Any]]:
+        """Starts an episode on a new road (``options={"road_seed": n}``: on the road of seed
+        ``n``, as ``info["road_seed"]`` gave it); the leg at rest. Returns the first
+        observation and ``info`` with ``road_seed``."""
         super().reset(seed=seed)
-        road_seed = int(self.np_random.integers(0, 2**63))
+        options = {} if options is None else dict(options)
+        road_seed = options.pop("road_seed", None)
+        if options:
+            raise ValueError(f"options: unknown {sorted(options)}; LegEnv takes road_seed")
+        if road_seed is None:
+            road_seed = int(self.np_random.integers(0, 2**63))
         obs = self._core.reset(road_seed)
         return obs, {"road_seed": road_seed}
 
     def step(self, action) -> Tuple[np.ndarray, float, bool, bool, Dict[str, Any]]:
-        obs, reward, terminated, truncated, why = self._core.step(action)
-        return obs, reward, terminated, truncated, ({} if why is None else {"termination": why})
+        """Holds ``action`` over one controller sample. ``info["reward_terms"]``: the
+        reward's terms unweighted, ``(a_w², (ΔF_tyre/F_static)², (deflection/travel)²)``;
+        ``info["termination"]``: why a terminated episode ended."""
+        obs, reward, terminated, truncated, why, terms = self._core.step(action)
+        info = {"reward_terms": terms}
+        if why is not None:
+            info["termination"] = why
+        return obs, reward, terminated, truncated, info
+
+    def render(self) -> None:
+        """Nothing: the environment has no view (``kangaroo animate`` draws a run)."""
+        return None
 
 
 gymnasium.register(id="kangaroo/Leg-v0", entry_point="kangaroo.gym:LegEnv")

@@ -20,8 +20,11 @@
 //!   of samples times the square of the run's `Wk` RMS.
 //! - **End:** truncated after `duration` of road; terminated when the run's guard stops it
 //!   (divergence, a state that is not a number, the mechanics failing) or when the deflection
-//!   leaves the stops' range by more than `stop_margin` of it. The terminating step's reward is
-//!   `−termination_penalty` per step left, so that ending early never pays.
+//!   leaves the stops' range by more than `stop_margin` of it. The terminating step's reward
+//!   charges every step left as much as the episode's worst step so far, and at least
+//!   `termination_penalty`: ending early costs more than driving on at that worst.
+//! - **Road:** the default fades in over its first 0.5 s (`fade=0.5`): the leg starts at
+//!   rest on a level road, not on a step of the random road's height at t = 0.
 //!
 //! [`PamBank::command_range`]: crate::leg::pam_bank::PamBank::command_range
 
@@ -55,6 +58,16 @@ pub const OBSERVATIONS: [&str; 12] = [
     "thigh_pam_tension_n",
 ];
 
+/// The default road of an episode: ISO 8608 class C, faded in over 0.5 s.
+pub const DEFAULT_ROAD: &str = "iso8608:class=C,fade=0.5";
+
+/// Longest episode [s]: its road is tabulated whole at each reset (about 90 MB per 1000 s of
+/// the default road).
+pub const MAX_EPISODE_S: f64 = 1000.0;
+
+/// Largest weight or penalty [-]: beyond it a reward overflows before it informs.
+pub const MAX_REWARD_WEIGHT: f64 = 1.0e6;
+
 /// What an episode is: its road, speed and length, and the reward's weights.
 #[derive(Debug, Clone, PartialEq)]
 pub struct EpisodeSettings {
@@ -71,14 +84,15 @@ pub struct EpisodeSettings {
     /// How far the deflection may go past a bump stop before the episode is terminated, a
     /// fraction of the travel to that stop [-].
     pub stop_margin: f64,
-    /// Reward of the terminating step, per step left, negated [-].
+    /// The least cost charged per step left by a terminating step (its reward is minus the
+    /// steps left times the larger of this and the episode's worst step so far) [-].
     pub termination_penalty: f64,
 }
 
 impl Default for EpisodeSettings {
     fn default() -> Self {
         Self {
-            road: RoadSpec::parse("iso8608:class=C").expect("a valid spec"),
+            road: RoadSpec::parse(DEFAULT_ROAD).expect("a valid spec"),
             speed_kmh: 60.0,
             duration_s: 10.0,
             tyre_weight: 1.0,
@@ -111,15 +125,22 @@ impl EpisodeSettings {
             ("deflection_weight", self.deflection_weight),
             ("termination_penalty", self.termination_penalty),
         ] {
-            if !(v.is_finite() && v >= 0.0) {
-                return bad(key, v, "a finite weight ≥ 0");
+            if !(v.is_finite() && (0.0..=MAX_REWARD_WEIGHT).contains(&v)) {
+                return bad(key, v, "a weight in [0, 1e6]");
             }
         }
-        if !(self.stop_margin.is_finite() && self.stop_margin >= 0.0) {
+        if !(self.stop_margin.is_finite() && (0.0..=100.0).contains(&self.stop_margin)) {
             return bad(
                 "stop_margin",
                 self.stop_margin,
-                "a finite fraction of the travel ≥ 0 (0: terminate at the stops)",
+                "a fraction of the travel in [0, 100] (0: terminate at the stops)",
+            );
+        }
+        if !(self.duration_s.is_finite() && self.duration_s <= MAX_EPISODE_S) {
+            return bad(
+                "duration",
+                self.duration_s,
+                "an episode of at most 1000 s (its road is tabulated whole at each reset)",
             );
         }
         Ok(())
@@ -136,6 +157,9 @@ pub struct StepOutcome {
     pub terminated: Option<String>,
     /// The episode reached its duration.
     pub truncated: bool,
+    /// The reward's terms, unweighted: `a_w²` [m²/s⁴], `(ΔF_t / F_t,static)²` and
+    /// `(s / s_stop)²` (NaN where the step failed).
+    pub terms: [f64; 3],
 }
 
 /// The leg stepped by an agent; see the module's documentation.
@@ -161,6 +185,8 @@ pub struct Episode {
     over: bool,
     /// Run an episode started yet.
     started: bool,
+    /// The largest cost (−reward) of a step in this episode.
+    worst: f64,
 }
 
 /// Indices in the outputs' row of what the reward takes.
@@ -192,7 +218,8 @@ impl Episode {
             road: settings.road.clone(),
             speed_kmh: settings.speed_kmh,
             duration: settings.duration_s,
-            record_every: 1,
+            // An episode records nothing; its length is bounded by MAX_EPISODE_S.
+            record_every: Scenario::RECORD_START_ONLY,
         }
         .validate(ts)?;
         crate::solver::work::check_run(&model.solver, ts, settings.duration_s, "duration")?;
@@ -221,6 +248,7 @@ impl Episode {
             k: 0,
             over: true,
             started: false,
+            worst: 0.0,
         })
     }
 
@@ -242,6 +270,7 @@ impl Episode {
         self.k = 0;
         self.over = false;
         self.started = true;
+        self.worst = 0.0;
         Ok(())
     }
 
@@ -313,28 +342,28 @@ impl Episode {
     pub fn step(&mut self, action: [f64; PAMS]) -> Result<StepOutcome, ModelError> {
         if self.over {
             return Err(ModelError::Invalid {
-                key: "step".into(),
+                key: "step()".into(),
                 value: if self.started {
-                    "after the episode ended".into()
+                    "a call after the episode ended".into()
                 } else {
-                    "before the first reset".into()
+                    "a call before the first reset()".into()
                 },
-                allowed: "steps of a running episode: call reset() first".into(),
+                allowed: "a step of a running episode: call reset() to start one".into(),
             });
         }
         let commands = self.commands(action)?;
         self.leg.set_commands(commands);
         self.k += 1;
         let left = (self.steps - self.k) as f64 + 1.0;
-        let penalty = -self.settings.termination_penalty * left;
         let outputs = match self.leg.step(self.ts).and_then(|()| self.leg.outputs()) {
             Ok(row) => *row,
             Err(e) => {
                 self.over = true;
                 return Ok(StepOutcome {
-                    reward: penalty,
+                    reward: -left * self.worst.max(self.settings.termination_penalty),
                     terminated: Some(e.to_string()),
                     truncated: false,
+                    terms: [f64::NAN; 3],
                 });
             }
         };
@@ -348,27 +377,32 @@ impl Episode {
             self.travel[1]
         };
         let travel = s / stop;
-        let reward = -(a_w * a_w
-            + self.settings.tyre_weight * tyre * tyre
-            + self.settings.deflection_weight * travel * travel);
+        let terms = [a_w * a_w, tyre * tyre, travel * travel];
+        let cost = terms[0]
+            + self.settings.tyre_weight * terms[1]
+            + self.settings.deflection_weight * terms[2];
+        self.worst = self.worst.max(cost);
         if travel.abs() > 1.0 + self.settings.stop_margin {
             self.over = true;
             return Ok(StepOutcome {
-                reward: penalty,
+                reward: -left * self.worst.max(self.settings.termination_penalty),
                 terminated: Some(format!(
-                    "the suspension deflection {s:.4} m at t = {:.3} s is past the bump stop at {stop} m by more than stop_margin = {} of the travel",
+                    "the suspension deflection {} m at t = {:.3} s is past the bump stop at {stop} m by more than stop_margin = {} of the travel",
+                    kangaroo_analysis::number(s),
                     self.leg.time(),
                     self.settings.stop_margin
                 )),
                 truncated: false,
+                terms,
             });
         }
         let truncated = self.k >= self.steps;
         self.over = truncated;
         Ok(StepOutcome {
-            reward,
+            reward: -cost,
             terminated: None,
             truncated,
+            terms,
         })
     }
 }

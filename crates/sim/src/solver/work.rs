@@ -4,7 +4,7 @@
 //! A fixed-step run's work is known before it starts: its controller samples times the RK4
 //! steps of each sample times four right-hand sides ([`planned_rhs`]). An adaptive run's is
 //! not, so the integrator counts its right-hand sides and stops the run at the same limit
-//! ([`MAX_RHS_PER_RUN`]); `solver.min_step` has a floor
+//! ([`MAX_RHS_PER_RUN`]), and a largest step that alone would pass it is refused up front; `solver.min_step` has a floor
 //! ([`MIN_ADAPTIVE_STEP`](crate::solver::work_limits::MIN_ADAPTIVE_STEP)) so that it
 //! cannot stall in steps below the resolution of time itself.
 
@@ -46,7 +46,27 @@ pub fn check_run(
                 duration * MAX_RHS_PER_RUN as f64 / rhs
             ),
         }),
-        _ => Ok(()),
+        Some(_) => Ok(()),
+        // An adaptive run takes at least `duration / max_step` steps of six right-hand sides
+        // (Dormand–Prince, first stage reused), whatever its tolerances.
+        None => {
+            let least = (duration / solver.max_step).ceil() * 6.0;
+            if least > MAX_RHS_PER_RUN as f64 {
+                return Err(ModelError::TooMuchWork {
+                    product: format!(
+                        "{duration_name} {duration} s / solver.max_step {} s × 6 stages = at least {least:.3e} right-hand sides",
+                        solver.max_step
+                    ),
+                    limit: format!("{MAX_RHS_PER_RUN:.0e} per run"),
+                    fix: format!(
+                        "a solver.max_step of at least {:.1e} s for this duration, or a {duration_name} of at most {:.3e} s at this largest step",
+                        solver.max_step * least / MAX_RHS_PER_RUN as f64,
+                        duration * MAX_RHS_PER_RUN as f64 / least
+                    ),
+                });
+            }
+            Ok(())
+        }
     }
 }
 
@@ -69,6 +89,15 @@ mod tests {
         assert!(
             check_run(&s, 1e-3, 1e5, "--duration").is_ok(),
             "checked as it runs"
+        );
+        // Its largest step bounds its least work.
+        s.max_step = 1e-9;
+        let e = check_run(&s, 1e-3, 10.0, "--duration")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("solver.max_step") && e.contains("6.000e10"),
+            "{e}"
         );
     }
 }
