@@ -30,6 +30,9 @@
 //! integrals appended, advanced by an [`Integrator`] ([`Method`]: `rk4` or `dopri5`) within
 //! bounds on a run's work ([`planned_rhs`], [`MAX_RHS_PER_RUN`]). [`StartCheck`] says whether a
 //! run starts from a stable static equilibrium.
+//! [`LegFigure`] places the leg at a recorded instant ([`RecordedPose`]) as a [`Posture`] for
+//! drawing: its rods, joints, line ends and body by the model's kinematics, and each
+//! [`StopContact`].
 //!
 //! # Runs
 //!
@@ -92,6 +95,7 @@ pub use leg::assemble::{
 };
 pub use leg::pam_bank::PamBank;
 pub use leg::plant::{Plant, PlantParts};
+pub use leg::posture::{LegFigure, POSTURE_TOLERANCE, Posture, RecordedPose, StopContact};
 pub use linear::closed_loop::{ClosedLoop, LinearLaw, RoadNoise};
 pub use linear::linearise::{BODY_ACC, DEFLECTION, LinearPlant, Linearisable, OUTPUTS, TYRE_LOAD};
 pub use linear::lqr_design::{

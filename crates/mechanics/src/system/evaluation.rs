@@ -18,6 +18,24 @@ impl System {
         faults.into_result()
     }
 
+    /// Sets every coordinate, the dependent ones included, to `q` (in [`System::coords`]
+    /// order; rates zero) and leaves the frames of that posture in `ws`, without solving the
+    /// loop closures: a posture read back from recorded coordinates. Returns the largest
+    /// loop-closure residual there [m], zero without loops.
+    pub fn place(&self, ws: &mut Workspace, q: &[f64]) -> f64 {
+        let n = self.coords.len();
+        ws.q[..n].copy_from_slice(&q[..n]);
+        ws.qd[..n].fill(0.0);
+        crate::kinematics::bodies(&self.bodies, &ws.q[..n], &ws.qd[..n], &mut ws.frames);
+        self.loops
+            .iter()
+            .map(|lp| {
+                let (a, b) = (self.point(ws, &lp.a).p, self.point(ws, &lp.b).p);
+                (a[0] - b[0]).hypot(a[1] - b[1])
+            })
+            .fold(0.0, f64::max)
+    }
+
     /// Evaluates the equations of motion at `(qu, qdu)`: writes the independent accelerations
     /// into `qddu` and leaves every force, state and power in `ws`. Allocation-free.
     pub fn evaluate(
