@@ -51,6 +51,9 @@ pub enum Command {
     Response(crate::response_cmd::ResponseArgs),
     /// Plot a `simulate` output directory (DIR/plot.svg, DIR/plot.png).
     Plot(crate::plot_cmd::PlotArgs),
+    /// Animate a `simulate` output directory: the leg to scale on its road, lines coloured by
+    /// force and pressure, stops flashing, a cursor on body acceleration (DIR/animation.svg).
+    Animate(crate::animate_cmd::AnimateArgs),
     /// Find the values of model keys (gains, stiffnesses, …) that minimise a metric over
     /// training roads under constraints, checked on held-out roads (DIR/tune.json, tuned.toml).
     Tune(crate::tune_cmd::TuneCmdArgs),

@@ -1,6 +1,7 @@
 //! The `kangaroo` command line: parses flags, resolves the model, and hands off to the
 //! library crates. Exit codes: 0 success, 2 bad input, 1 a run that failed.
 
+mod animate_cmd;
 mod args;
 mod compare_cmd;
 mod ensemble_cmd;
@@ -95,7 +96,10 @@ fn run(mut cli: args::Cli) -> Result<(), Failure> {
     }
     let reads_no_model = matches!(
         cli.command,
-        args::Command::Fis(_) | args::Command::Road(_) | args::Command::Plot(_)
+        args::Command::Fis(_)
+            | args::Command::Road(_)
+            | args::Command::Plot(_)
+            | args::Command::Animate(_)
     );
     // A model file with a [vehicle] section (or a --set of a vehicle key) is refused here
     // too, before a batch command starts runs that would each refuse it.
@@ -125,6 +129,9 @@ fn run(mut cli: args::Cli) -> Result<(), Failure> {
         args::Command::Plot(a) => {
             without_model(&cli.global, "plot").and_then(|()| plot_cmd::run(a))
         }
+        args::Command::Animate(a) => {
+            without_model(&cli.global, "animate").and_then(|()| animate_cmd::run(a))
+        }
         args::Command::Fmu(a) => fmu_cmd::run(&cli.global, a),
         args::Command::Tune(a) => tune_cmd::run(&cli.global, a),
         args::Command::Sensitivity(a) => sensitivity_cmd::run(&cli.global, a),
@@ -133,7 +140,7 @@ fn run(mut cli: args::Cli) -> Result<(), Failure> {
     }
 }
 
-/// Refuses `--model` and `--set` on a subcommand that reads no model (`road`, `plot`, `fis`),
+/// Refuses `--model` and `--set` on a subcommand that reads no model (`road`, `plot`, `animate`, `fis`),
 /// rather than ignoring them.
 fn without_model(g: &global::Global, command: &str) -> Result<(), Failure> {
     let given = match (&g.model, g.sets.first(), g.vehicle) {

@@ -38,7 +38,8 @@
 //! [`ResponseOutput`] (`kangaroo response`: a CSV per system, log–log plots), [`FrontierOutput`]
 //! (`kangaroo frontier`: the curve, the points and their plot), [`ParetoFront`] (`kangaroo tune
 //! --pareto`), the plot of one `simulate` run with its stop contacts and lift-off shaded
-//! ([`write_run_plot`]), the box plot of an ensemble's distributions ([`write_distribution`])
+//! ([`write_run_plot`]), its animation ([`write_animation`]: the leg to scale on its road as
+//! SMIL-animated SVG, [`AnimatedRun`] and [`Frames`] what it shows), the box plot of an ensemble's distributions ([`write_distribution`])
 //! and the sensitivity charts ([`write_sensitivity`]).
 //!
 //! # Figures
@@ -48,6 +49,8 @@
 //! colour per system or mode, the same in every figure. Every file is written atomically.
 #![warn(missing_docs)]
 
+mod animation;
+mod animation_frames;
 mod compare_output;
 mod control_section;
 mod document;
@@ -67,6 +70,10 @@ mod response_output;
 mod run_plot;
 mod vehicle_study_output;
 
+pub use animation::{Animation, WHEEL_RADIUS_M, animation, write_animation, write_svg};
+pub use animation_frames::{
+    ANIMATED_CHANNELS, AnimatedRun, AnimationOptions, Frames, MAX_FRAMES, checked_channels,
+};
 pub use compare_output::CompareOutput;
 pub use control_section::{control_csv, control_section};
 pub use document::{Block, html, markdown};
