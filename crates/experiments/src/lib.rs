@@ -22,7 +22,8 @@
 //! [`FrequencyResponse`]). From the runs come Tables 6 and 7 beside the paper's values
 //! ([`table6`], [`table7`]; the paper's own in [`paper_table7`]), the linearised leg on each
 //! road's spectrum ([`linear_predictions`]) and the paper's statements about its figures against
-//! ours ([`claims`]). Three studies run beside it: what control can do on this leg
+//! ours ([`claims`]), and the pothole run its report animates, recorded whole
+//! ([`animated_case`]). Three studies run beside it: what control can do on this leg
 //! ([`control_study`]), what it does on valve-fed muscles and what each watt of compressor
 //! power buys ([`pneumatics_study`]), and whether the paper's values can be reached within its
 //! unknowns ([`reachability`], each Table 7 cell's band and verdict by [`cells`]).
@@ -44,6 +45,7 @@
 //! [`ExperimentError::is_input`] whether the input is to blame.
 #![warn(missing_docs)]
 
+mod animated_case;
 mod baseline;
 mod cases;
 mod claims;
@@ -80,6 +82,7 @@ mod table7;
 mod trace;
 mod vehicle_study;
 
+pub use animated_case::{ANIMATED_MODE, ANIMATED_RUN, AnimatedCase, animated_case};
 pub use baseline::{Baseline, ModeMatch, quarter_car_system, tune, tune_to_leg};
 pub use cases::{Case, cases};
 pub use claims::{ClaimCheck, claims};

@@ -1,6 +1,7 @@
 //! A whole reproduction: every case of section 5 on the leg in its three modes and on the
 //! baseline quarter car, the swept and exact frequency responses, and the tables built from them.
 
+use crate::animated_case::{AnimatedCase, animated_case};
 use crate::baseline::Baseline;
 use crate::cases::Case;
 use crate::config::ReproduceConfig;
@@ -35,6 +36,8 @@ pub struct Reproduction {
     pub baseline_runs: Vec<Vec<Trace>>,
     /// The tuned baseline quarter car.
     pub baseline: Baseline,
+    /// The pothole run the report animates, recorded whole (`None` without one).
+    pub animated: Option<AnimatedCase>,
     /// Table 6, ours beside the paper's.
     pub table6: Vec<Table6Out>,
     /// Table 7 rows: the leg's (case × mode), then the baseline's (case, passive).
@@ -94,6 +97,7 @@ pub fn reproduce_cached(
     let tables = tables(&model, config, &jobs, &runs)?;
     let mut timing = runs.timing;
     let (control, pneumatics, reach) = studies(&model, config, &mut timing)?;
+    let animated = animated_case(&model, &jobs.cases)?;
     let jobs_run = jobs.len();
     let Jobs {
         cases, baseline, ..
@@ -105,6 +109,7 @@ pub fn reproduce_cached(
         leg: runs.leg,
         baseline_runs: runs.baseline_runs,
         baseline,
+        animated,
         table6: tables.table6,
         table7: tables.table7,
         linear: tables.linear,

@@ -200,6 +200,9 @@ fn range(ch: &crate::run_plot::Channels, names: &[String], rows: &[usize]) -> (f
     r
 }
 
+/// A point of a posture.
+type Pick = fn(&Posture) -> [f64; 2];
+
 /// The SVG being written, and the clock of all its animations.
 struct Svg {
     out: String,
@@ -216,7 +219,7 @@ impl Svg {
             "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" viewBox=\"0 0 {w} {h}\" font-family=\"DejaVu Sans, Arial, sans-serif\" font-size=\"12\">\n\
              <title>kangaroo leg: {title}</title>\n\
              <rect width=\"{w}\" height=\"{h}\" fill=\"#ffffff\"/>\n\
-             <defs><clipPath id=\"scene\"><rect x=\"{sx}\" y=\"{sy}\" width=\"{sw}\" height=\"{sh}\"/></clipPath>{grad}</defs>\n\
+             <defs><clipPath id=\"leg-scene\"><rect x=\"{sx}\" y=\"{sy}\" width=\"{sw}\" height=\"{sh}\"/></clipPath>{grad}</defs>\n\
              <text x=\"12\" y=\"22\" font-size=\"15\">Kangaroo leg, {title}</text>\n",
             w = SIZE[0],
             h = SIZE[1],
@@ -305,7 +308,7 @@ impl Svg {
         };
         let _ = writeln!(
             self.out,
-            "<g clip-path=\"url(#scene)\"><g><animateTransform attributeName=\"transform\" type=\"translate\" dur=\"{}\" repeatCount=\"indefinite\" values=\"{values}\"/>\n\
+            "<g clip-path=\"url(#leg-scene)\"><g><animateTransform attributeName=\"transform\" type=\"translate\" dur=\"{}\" repeatCount=\"indefinite\" values=\"{values}\"/>\n\
              <polygon points=\"{ground}\" fill=\"#e3d5b8\"/>\n<polyline points=\"{}\" fill=\"none\" stroke=\"#7a5a2e\" stroke-width=\"2\"/></g>",
             self.dur,
             line.join(" ")
@@ -396,12 +399,9 @@ impl Svg {
             );
         }
         // Joints: o, a, c, d.
-        let joints: [&dyn Fn(&Posture) -> [f64; 2]; 4] =
-            [&|p| p.wheel, &|p| p.ankle, &|p| p.rods[1][1], &|p| {
-                p.rods[2][1]
-            }];
+        let joints: [Pick; 4] = [|p| p.wheel, |p| p.ankle, |p| p.rods[1][1], |p| p.rods[2][1]];
         for j in joints {
-            let (cx, cy) = xy(j);
+            let (cx, cy) = xy(&j);
             self.element(
                 "circle",
                 "r=\"4.5\" fill=\"#fff\" stroke=\"#111\" stroke-width=\"2\"",
@@ -461,7 +461,7 @@ impl Svg {
         let bar = |out: &mut String, y: f64, lo: String, hi: String| {
             let _ = writeln!(
                 out,
-                "<rect x=\"{x}\" y=\"{y}\" width=\"200\" height=\"10\" fill=\"url(#ramp)\"/><text x=\"{x}\" y=\"{}\" font-size=\"10\">{lo}</text><text x=\"{}\" y=\"{}\" font-size=\"10\" text-anchor=\"end\">{hi}</text>",
+                "<rect x=\"{x}\" y=\"{y}\" width=\"200\" height=\"10\" fill=\"url(#leg-ramp)\"/><text x=\"{x}\" y=\"{}\" font-size=\"10\">{lo}</text><text x=\"{}\" y=\"{}\" font-size=\"10\" text-anchor=\"end\">{hi}</text>",
                 y + 22.0,
                 x + 200.0,
                 y + 22.0
@@ -641,7 +641,7 @@ fn gradient() -> String {
             )
         })
         .collect();
-    format!("<linearGradient id=\"ramp\">{stops}</linearGradient>")
+    format!("<linearGradient id=\"leg-ramp\">{stops}</linearGradient>")
 }
 
 /// Text for XML.

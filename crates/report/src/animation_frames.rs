@@ -318,8 +318,9 @@ impl Frames {
         let mut stop_names = Vec::new();
         for (f, &row) in rows.iter().enumerate() {
             let next = rows.get(f + 1).copied();
-            for i in row..next.unwrap_or(row + 1) {
-                let at = format!("trajectory.csv row {} (t = {} s)", i + 2, t[i]);
+            let end = next.unwrap_or(row + 1);
+            for (i, ti) in t.iter().enumerate().take(end).skip(row) {
+                let at = format!("trajectory.csv row {} (t = {ti} s)", i + 2);
                 let p = figure.posture(&pose(i), &at)?;
                 if contact.is_empty() {
                     contact = vec![vec![false; rows.len() - 1]; p.stops.len()];

@@ -18,6 +18,8 @@ pub enum Block {
     Figure(String, String, String),
     /// The findings: a boxed list right after the title, before the table of contents.
     Findings(Vec<String>),
+    /// An animation: file stem under the output directory, caption, and the SVG text (no PNG).
+    Animation(String, String, String),
 }
 
 fn escape(s: &str) -> String {
@@ -122,6 +124,9 @@ pub fn markdown(blocks: &[Block]) -> String {
                     "![{caption}]({stem}.svg)\n\n*{caption}* ([PNG]({stem}.png))\n"
                 );
             }
+            Block::Animation(stem, caption, _) => {
+                let _ = writeln!(s, "![{caption}]({stem}.svg)\n\n*{caption}*\n");
+            }
             Block::Findings(items) => {
                 s.push_str("> **Findings**\n>\n");
                 for i in items {
@@ -187,7 +192,7 @@ pub fn html(title: &str, blocks: &[Block]) -> String {
                 }
                 s.push_str("</table>\n");
             }
-            Block::Figure(_, caption, svg) => {
+            Block::Figure(_, caption, svg) | Block::Animation(_, caption, svg) => {
                 let body = svg.find("<svg").map_or(svg.as_str(), |i| &svg[i..]);
                 let _ = writeln!(
                     s,

@@ -14,6 +14,13 @@ fn figure(figs: &Figures, stem: &str) -> Option<Block> {
         .map(|f| Block::Figure(f.0.clone(), f.1.clone(), f.2.clone()))
 }
 
+/// The animation among `figs` (stem `animation`), if the reproduction made one.
+fn animation(figs: &Figures) -> Option<Block> {
+    figs.iter()
+        .find(|f| f.0 == "animation")
+        .map(|f| Block::Animation(f.0.clone(), f.1.clone(), f.2.clone()))
+}
+
 fn para(s: impl Into<String>) -> Block {
     Block::Para(s.into())
 }
@@ -275,6 +282,11 @@ pub fn document(rep: &Reproduction, figs: &Figures, checks: &[ClaimCheck]) -> Ve
     b.push(crate::metrics_table::table(rep));
     b.push(Block::Heading(2, "Fig. 12: time histories".into()));
     b.extend(figure(figs, "fig12"));
+    if let Some(a) = animation(figs) {
+        b.push(Block::Heading(2, "The leg in the pothole, animated".into()));
+        b.push(para("The leg to scale on the recorded road, moved by the model's kinematics from the recorded coordinates (`kangaroo animate` draws any `simulate` run so). Solid lines: each spring and damper, coloured by its tension; dashed beside them: the muscles, coloured by their pressure; a red ring: a bump stop in contact; the cursor on the body acceleration runs with the leg."));
+        b.push(a);
+    }
     b.push(Block::Heading(2, "Fig. 13: frequency response".into()));
     b.extend(figure(figs, "fig13"));
     b.push(Block::Heading(

@@ -1,8 +1,10 @@
 //! Writing a reproduction: CSV and JSON for every table and curve, SVG and PNG figures, and the
-//! Markdown and HTML reports. Computed CSV numbers are rounded to 12 significant digits and
+//! Markdown and HTML reports, with the animation of the pothole run. Computed CSV numbers are rounded to 12 significant digits and
 //! written shortest ([`kangaroo_analysis::number`]), so the files are byte-identical for
 //! identical results.
 
+use crate::animation::animation;
+use crate::animation_frames::{AnimatedRun, AnimationOptions};
 use crate::document::{html, markdown};
 use crate::figures::Panel;
 use crate::figures::draw::{Axes, Layout, svg};
@@ -111,6 +113,15 @@ fn claims_csv(checks: &[kangaroo_experiments::ClaimCheck]) -> String {
     s
 }
 
+/// How the report's animation is made: 30 frames per simulated second, four times slower.
+const REPORT_ANIMATION: AnimationOptions = AnimationOptions {
+    fps: 30.0,
+    from: None,
+    to: None,
+    speedup: 0.25,
+    max_frames: crate::animation_frames::MAX_FRAMES,
+};
+
 /// The outputs of a [`Reproduction`]: every file of `kangaroo reproduce`, the report among them.
 pub trait ReproductionOutput {
     /// Writes every output file into `dir` (created if missing); returns the paths written.
@@ -212,6 +223,27 @@ impl ReproductionOutput for Reproduction {
             out.put(&format!("{stem}.svg"), &text)?;
             pngs.push(out.png(stem, panels, &layout)?);
             figs.push((stem.into(), caption.into(), text));
+        }
+        if let Some(a) = &self.animated {
+            let title = format!(
+                "{} mode, the {} of the {} case at {} km/h",
+                a.mode.name(),
+                a.run,
+                a.case,
+                a.speed_kmh
+            );
+            let run = AnimatedRun::of_trajectory(&self.model, a.speed_kmh, &a.trajectory, &title)?;
+            let shown = animation(&run, &REPORT_ANIMATION)?;
+            out.put("animation.svg", &shown.svg)?;
+            let caption = format!(
+                "The leg in the {} of the {} case ({} mode, {} km/h), played {} times slower (animation.svg)",
+                a.run,
+                a.case,
+                a.mode.name(),
+                a.speed_kmh,
+                1.0 / REPORT_ANIMATION.speedup
+            );
+            figs.push(("animation".into(), caption, shown.svg));
         }
         let doc = document(self, &figs, &checks);
         out.put("report.md", &markdown(&doc))?;

@@ -189,7 +189,16 @@ fn reduced_reproduction_writes_every_file_and_is_thread_count_independent() {
         assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n", "{s}.png");
     }
     let html = std::fs::read_to_string(d1.join("report.html")).unwrap();
-    assert_eq!(html.matches("<svg").count(), 4, "four inlined figures");
+    assert_eq!(
+        html.matches("<svg").count(),
+        5,
+        "four inlined figures and the animation"
+    );
+    // The pothole run, animated, beside the report and in it.
+    let anim = std::fs::read_to_string(d1.join("animation.svg")).unwrap();
+    assert!(anim.starts_with("<svg") && anim.contains("<animate ") && !anim.contains("<script"));
+    assert!(anim.contains("fuzzy mode, the pothole of the impulse case"));
+    assert!(html.contains("The leg in the pothole, animated"));
     assert!(
         !html.contains("<script") && !html.contains("<link"),
         "self-contained"
@@ -197,6 +206,10 @@ fn reduced_reproduction_writes_every_file_and_is_thread_count_independent() {
     let md = std::fs::read_to_string(d1.join("report.md")).unwrap();
     assert!(md.contains("Table 7") && md.contains("paper"));
     assert!(md.contains("QUICK reproduction"), "a quick report says so");
+    assert!(
+        md.contains("](animation.svg)"),
+        "the report shows the animation"
+    );
     // The findings come before the contents, and name the mode that control.csv has lowest.
     let findings = md.find("> **Findings**").expect("a findings box");
     assert!(findings < md.find("Contents:").unwrap());
