@@ -1,7 +1,7 @@
-//! Writing a reproduction: CSV and JSON for every table and curve, SVG and PNG figures, and the
-//! Markdown and HTML reports, with the animation of the pothole run. Computed CSV numbers are rounded to 12 significant digits and
-//! written shortest ([`kangaroo_analysis::number`]), so the files are byte-identical for
-//! identical results.
+//! Writing a reproduction: CSV and JSON for every table and curve, SVG and PNG figures, the
+//! animation of the pothole run, and the Markdown and HTML reports. Computed CSV numbers are
+//! rounded to 12 significant digits and written shortest ([`kangaroo_analysis::number`]), so the
+//! files are byte-identical for identical results.
 
 use crate::animation::animation;
 use crate::animation_frames::{AnimatedRun, AnimationOptions};
