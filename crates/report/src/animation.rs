@@ -601,9 +601,12 @@ fn offset(ends: [[f64; 2]; 2], view: &View, by: f64) -> [[f64; 2]; 2] {
     ]
 }
 
+/// Most points [`simplify`] leaves out in a row, which bounds its work on a long straight road.
+const MAX_SKIPPED: usize = 256;
+
 /// The points of a polyline needed to draw it within `tol` pixels: a point is left out while
 /// every point left out since the last one kept lies within `tol` of the chord from that one to
-/// the next (the ends are always kept).
+/// the next, and fewer than [`MAX_SKIPPED`] are (the ends are always kept).
 fn simplify(pts: &[[f64; 2]], tol: f64) -> Vec<[f64; 2]> {
     if pts.len() < 3 {
         return pts.to_vec();
@@ -621,7 +624,7 @@ fn simplify(pts: &[[f64; 2]], tol: f64) -> Vec<[f64; 2]> {
                 ((p[0] - a[0]) * dy - (p[1] - a[1]) * dx).abs() / len
             }
         };
-        if pts[kept + 1..=i].iter().any(|&p| off(p) > tol) {
+        if i - kept >= MAX_SKIPPED || pts[kept + 1..=i].iter().any(|&p| off(p) > tol) {
             out.push(pts[i]);
             kept = i;
         }
