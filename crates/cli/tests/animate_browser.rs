@@ -7,7 +7,8 @@
 //! by Chromium's virtual time (`--virtual-time-budget`), which the SMIL clock follows from the
 //! page's load: played four times slower, 0.4 s, 2.4 s and 3.6 s of the clock are about
 //! 0.1 s (at rest before the pothole), 0.6 s (in it, a stop in contact) and 0.9 s (the
-//! rebound) of the run.
+//! rebound) of the run. `KANGAROO_KEEP_SCREENSHOTS=DIR` copies the three screenshots to `DIR`
+//! for a look.
 
 mod common;
 use common::{kangaroo, scratch, stderr};
