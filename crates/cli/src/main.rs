@@ -87,11 +87,14 @@ fn run(mut cli: args::Cli) -> Result<(), Failure> {
         .map_err(|e| Failure::Input(anyhow::anyhow!(e)))?;
     let runs_a_vehicle = matches!(
         cli.command,
-        args::Command::Model(_) | args::Command::Modes(_) | args::Command::VehicleStudy(_)
+        args::Command::Model(_)
+            | args::Command::Modes(_)
+            | args::Command::VehicleStudy(_)
+            | args::Command::Simulate(_)
     );
     if cli.global.vehicle.is_some() && !runs_a_vehicle {
         return Err(Failure::Input(anyhow::anyhow!(
-            "--vehicle half-car: this command runs one leg; the half car runs in `kangaroo modes`, `kangaroo vehicle-study` and `kangaroo model`, so leave out --vehicle here"
+            "--vehicle half-car: this command runs one leg; the half car runs in `kangaroo simulate` (passive), `modes`, `vehicle-study` and `model`, so leave out --vehicle here"
         )));
     }
     let reads_no_model = matches!(
@@ -109,7 +112,7 @@ fn run(mut cli: args::Cli) -> Result<(), Failure> {
         && m.vehicle.is_some()
     {
         return Err(Failure::Input(anyhow::anyhow!(
-            "the model has a [vehicle] section (or a --set of a vehicle key): this command runs one leg; the half car runs in `kangaroo modes`, `kangaroo vehicle-study` and `kangaroo model`, so leave out [vehicle] here"
+            "the model has a [vehicle] section (or a --set of a vehicle key): this command runs one leg; the half car runs in `kangaroo simulate` (passive), `modes`, `vehicle-study` and `model`, so leave out [vehicle] here"
         )));
     }
     match &cli.command {

@@ -1,4 +1,5 @@
-//! `kangaroo simulate`: one run, written to `DIR/trajectory.csv` and `DIR/summary.json`.
+//! `kangaroo simulate`: one run, written to `DIR/trajectory.csv` and `DIR/summary.json`; of the
+//! quarter leg in any mode, or of a half car, passive.
 
 use crate::failure::Failure;
 use crate::global::{Global, resolve};
@@ -41,6 +42,12 @@ pub struct SimulateArgs {
     /// Also write DIR/plot.svg and DIR/plot.png (as `kangaroo plot DIR`).
     #[arg(long)]
     pub plot: bool,
+    /// A half car's seat forward of the CG [m] (default 0.25).
+    #[arg(long, allow_negative_numbers = true)]
+    pub seat_x: Option<f64>,
+    /// A half car's seat above the CG [m] (default 0.3).
+    #[arg(long, allow_negative_numbers = true)]
+    pub seat_z: Option<f64>,
 }
 
 /// The long help of `--mode`: every mode of the registry with what it is.
@@ -66,6 +73,14 @@ pub fn run(g: &Global, a: &SimulateArgs) -> Result<(), Failure> {
         record_every: a.record_every,
     };
     scenario.validate(model.control.sample_period)?;
+    if model.vehicle.is_some() {
+        return simulate_vehicle(g, a, &model, &scenario);
+    }
+    if a.seat_x.is_some() || a.seat_z.is_some() {
+        return Err(Failure::Input(anyhow!(
+            "--seat-x/--seat-z: a seat is a half car's (--vehicle half-car); the quarter leg has none, so leave them out"
+        )));
+    }
     let mode = Mode::parse(&a.mode)?;
     let start = StartCheck::of(&model)?;
     start.require(a.allow_unstable)?;
@@ -117,6 +132,88 @@ pub fn run(g: &Global, a: &SimulateArgs) -> Result<(), Failure> {
         kangaroo_report::write_run_plot(&a.out, &channels)?;
     }
     print_summary(a, &scenario, &summary, &out, wall, controller.is_active());
+    Ok(())
+}
+
+/// `kangaroo simulate` of a half car: passive, `DIR/trajectory.csv` in the columns of
+/// [`kangaroo_sim::VEHICLE_COLUMNS`] and `DIR/summary.json` ([`kangaroo_sim::VehicleSummary`]).
+fn simulate_vehicle(
+    g: &Global,
+    a: &SimulateArgs,
+    model: &kangaroo_sim::Model,
+    scenario: &Scenario,
+) -> Result<(), Failure> {
+    if Mode::parse(&a.mode)? != Mode::Passive {
+        return Err(Failure::Input(anyhow!(
+            "--mode {}: the half car runs passive (its legs carry no muscles yet); give --mode passive or leave it out",
+            a.mode
+        )));
+    }
+    if a.plot || a.allow_unstable {
+        return Err(Failure::Input(anyhow!(
+            "{}: not for a half car (its plot and its start check are the quarter leg's), so leave it out",
+            if a.plot { "--plot" } else { "--allow-unstable" }
+        )));
+    }
+    let default = kangaroo_sim::Seat::default();
+    let seat = kangaroo_sim::Seat {
+        x_m: a.seat_x.unwrap_or(default.x_m),
+        z_m: a.seat_z.unwrap_or(default.z_m),
+    };
+    let wheelbase = model.vehicle.map_or(0.0, |v| v.wheelbase_m);
+    for (flag, v) in [("--seat-x", seat.x_m), ("--seat-z", seat.z_m)] {
+        if !(v.is_finite() && v.abs() <= wheelbase) {
+            return Err(Failure::Input(anyhow!(
+                "{flag} {v}: give a seat on the body, within ±vehicle.wheelbase_m = {wheelbase} m of the CG"
+            )));
+        }
+    }
+    kangaroo_sim::build_vehicle(model)?;
+    crate::out_path::out_dir("--out", &a.out)?;
+    let _lock = kangaroo_sim::DirLock::acquire(&a.out)
+        .map_err(|e| Failure::Input(anyhow!("--out: {e}")))?;
+    let clock = Instant::now();
+    let run = kangaroo_sim::run_vehicle(model, scenario, seat)?;
+    let wall = clock.elapsed().as_secs_f64();
+    let mut provenance = crate::provenance::provenance(model);
+    if let Some(file) = &g.model {
+        provenance = provenance.with_input(&file.display().to_string());
+    }
+    if let Some(file) = scenario.road.input_file() {
+        provenance = provenance.with_input(file);
+    }
+    let summary = kangaroo_sim::VehicleSummary::new(model, scenario, seat, &run, provenance, wall);
+    let csv = a.out.join("trajectory.csv");
+    write_atomic(&csv, |w| kangaroo_sim::write_vehicle_csv(&run.rows, w))
+        .with_context(|| format!("writing {}", csv.display()))
+        .map_err(Failure::Run)?;
+    let json = a.out.join("summary.json");
+    write_atomic(&json, |w| {
+        serde_json::to_writer_pretty(&mut *w, &summary)?;
+        writeln!(w)
+    })
+    .with_context(|| format!("writing {}", json.display()))
+    .map_err(Failure::Run)?;
+    println!(
+        "half car, passive, on `{}` at {} km/h for {} s ({wall:.2} s): wrote {} rows to {}",
+        a.road,
+        a.speed,
+        a.duration,
+        run.rows.len(),
+        a.out.display()
+    );
+    for name in [
+        "body_acc_wk_rms_mps2",
+        "seat_acc_wk_rms_mps2",
+        "pitch_acc_we_rms_radps2",
+        "seat_vibration_total_mps2",
+        "front_dynamic_tyre_load_rms_n",
+        "rear_dynamic_tyre_load_rms_n",
+    ] {
+        if let Some(v) = run.metric(name) {
+            println!("  {name:<32} {}", kangaroo_sim::number(v));
+        }
+    }
     Ok(())
 }
 

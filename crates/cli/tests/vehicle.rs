@@ -1,5 +1,6 @@
 //! The half car from the command line: `--vehicle half-car modes` (the verdict per corner
-//! variant), `vehicle-study` (its files), and the commands that run one leg refusing a vehicle.
+//! variant), `simulate` (its trajectory and summary, the library's run), `vehicle-study` (its
+//! files), and the commands that run one leg refusing a vehicle.
 
 mod common;
 use common::{kangaroo, scratch, stderr};
@@ -35,6 +36,67 @@ fn modes_of_the_half_car_give_the_verdict_of_every_corner_variant() {
         "{text}"
     );
     assert!(text.contains("pitch/bounce"), "{text}");
+}
+
+#[test]
+fn simulate_of_the_half_car_writes_the_run_of_the_library() {
+    let dir = scratch("half-car-run");
+    let out = kangaroo(&[
+        "--vehicle",
+        "half-car",
+        "simulate",
+        "--road",
+        "iso8608:class=C,band=paper",
+        "--seed",
+        "3",
+        "--speed",
+        "60",
+        "--duration",
+        "0.5",
+        "--seat-x",
+        "-0.4",
+        "--record-every",
+        "5",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let csv = std::fs::read_to_string(dir.join("trajectory.csv")).unwrap();
+    let mut lines = csv.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        kangaroo_sim::VEHICLE_COLUMNS.join(",")
+    );
+    assert_eq!(lines.count(), 101, "every fifth of 501 samples");
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["mode"], "passive");
+    assert_eq!(summary["seat"]["x_m"], -0.4);
+    // The library's run of the same model, road and seat.
+    let model = kangaroo_sim::Model::resolve_vehicle(None, &[], true).unwrap();
+    let scenario = kangaroo_sim::Scenario {
+        road: kangaroo_road::RoadSpec::parse("iso8608:class=C,band=paper,seed=3").unwrap(),
+        speed_kmh: 60.0,
+        duration: 0.5,
+        record_every: 5,
+    };
+    let seat = kangaroo_sim::Seat {
+        x_m: -0.4,
+        z_m: 0.3,
+    };
+    let run = kangaroo_sim::run_vehicle(&model, &scenario, seat).unwrap();
+    for (name, v) in &run.metrics {
+        assert_eq!(summary["metrics"][name].as_f64(), Some(*v), "{name}");
+    }
+    // A half car's output is not the quarter leg's: animate says so.
+    let animate = kangaroo(&["animate", dir.to_str().unwrap()]);
+    assert_eq!(animate.status.code(), Some(2));
+    assert!(
+        stderr(&animate).contains("half car"),
+        "{}",
+        stderr(&animate)
+    );
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
@@ -136,8 +198,21 @@ fn bad_vehicle_input_is_refused_with_the_key_and_exit_code_2() {
             "vehicle.pitch_inertia",
         ),
         (
-            vec!["--vehicle", "half-car", "simulate", "--duration", "0.1"],
-            "vehicle",
+            vec!["--vehicle", "half-car", "simulate", "--mode", "pid"],
+            "--mode pid",
+        ),
+        (
+            vec!["--vehicle", "half-car", "simulate", "--seat-x", "9"],
+            "--seat-x",
+        ),
+        (
+            vec!["--vehicle", "half-car", "simulate", "--plot"],
+            "--plot",
+        ),
+        (vec!["simulate", "--seat-z", "0.3"], "--seat-x/--seat-z"),
+        (
+            vec!["--vehicle", "half-car", "response", "--points", "3"],
+            "--vehicle",
         ),
         (
             vec!["--vehicle", "half-car", "road", "--road", "bump"],

@@ -1,0 +1,125 @@
+//! What `kangaroo simulate` writes of a half-car run: `trajectory.csv`, one row per recorded
+//! instant in the columns of [`VEHICLE_COLUMNS`], and `summary.json` ([`VehicleSummary`]).
+
+use crate::model::model_file::Model;
+use crate::model::scenario::Scenario;
+use crate::results::provenance::Provenance;
+use crate::results::summary::SolverReport;
+use crate::vehicle::run::{Seat, VehicleRow, VehicleRun};
+use kangaroo_mechanics::HalfCarPreloads;
+use serde::Serialize;
+use std::io::Write;
+
+/// The columns of a half-car run's `trajectory.csv`, SI units (the pitch in degrees, nose up):
+/// the road under each tyre, the body's heave and pitch at the CG, the vertical acceleration
+/// there, the seat's fore-aft and vertical accelerations, the pitch acceleration, and per axle
+/// the tyre force and the suspension deflection (body minus wheel, at the axle).
+pub const VEHICLE_COLUMNS: [&str; 13] = [
+    "t_s",
+    "front_road_z_m",
+    "rear_road_z_m",
+    "body_z_m",
+    "pitch_deg",
+    "body_acc_mps2",
+    "seat_acc_x_mps2",
+    "seat_acc_z_mps2",
+    "pitch_acc_radps2",
+    "front_tyre_force_n",
+    "rear_tyre_force_n",
+    "front_deflection_m",
+    "rear_deflection_m",
+];
+
+impl VehicleRow {
+    /// The row in the order of [`VEHICLE_COLUMNS`].
+    pub fn values(&self) -> [f64; VEHICLE_COLUMNS.len()] {
+        let s = &self.sample;
+        [
+            self.t,
+            self.road_z_m[0],
+            self.road_z_m[1],
+            self.body_z_m,
+            self.pitch_rad.to_degrees(),
+            s.cg_acc_mps2,
+            s.seat_acc_mps2[0],
+            s.seat_acc_mps2[1],
+            s.pitch_acc_radps2,
+            s.tyre_force_n[0],
+            s.tyre_force_n[1],
+            s.deflection_m[0],
+            s.deflection_m[1],
+        ]
+    }
+}
+
+/// Writes `rows` as CSV: a header of [`VEHICLE_COLUMNS`], then a line per row, the numbers
+/// as the quarter leg's `trajectory.csv` writes them.
+pub fn write_vehicle_csv(rows: &[VehicleRow], mut w: impl Write) -> std::io::Result<()> {
+    writeln!(w, "{}", VEHICLE_COLUMNS.join(","))?;
+    let mut line = String::new();
+    for row in rows {
+        line.clear();
+        for (i, v) in row.values().iter().enumerate() {
+            if i > 0 {
+                line.push(',');
+            }
+            line.push_str(&crate::io::output::number(*v));
+        }
+        line.push('\n');
+        w.write_all(line.as_bytes())?;
+    }
+    Ok(())
+}
+
+/// `summary.json` of a half-car run.
+#[derive(Debug, Clone, Serialize)]
+pub struct VehicleSummary {
+    /// Where this output came from.
+    pub provenance: Provenance,
+    /// The controller mode (`passive`: the half car runs without muscles).
+    pub mode: String,
+    /// The scenario.
+    pub scenario: Scenario,
+    /// The resolved model, its `[vehicle]` section among it.
+    pub model: Model,
+    /// The seat the seat metrics are of.
+    pub seat: Seat,
+    /// The static balance: both legs' preloads and both tyre forces.
+    pub equilibrium: HalfCarPreloads,
+    /// The half vehicle's metrics ([`kangaroo_analysis::VehicleAccumulator`]), by name; one a
+    /// run does not have is `null`.
+    pub metrics: serde_json::Map<String, serde_json::Value>,
+    /// Solver work.
+    pub solver: SolverReport,
+}
+
+impl VehicleSummary {
+    /// The summary of `run`, made of `model` on `scenario` with the seat `seat`.
+    pub fn new(
+        model: &Model,
+        scenario: &Scenario,
+        seat: Seat,
+        run: &VehicleRun,
+        provenance: Provenance,
+        wall_time_s: f64,
+    ) -> Self {
+        Self {
+            provenance,
+            mode: "passive".into(),
+            scenario: scenario.clone(),
+            model: model.clone(),
+            seat,
+            equilibrium: run.preloads.clone(),
+            metrics: run
+                .metrics
+                .iter()
+                .map(|(k, v)| (k.clone(), serde_json::Value::from(*v)))
+                .collect(),
+            solver: SolverReport {
+                method: format!("{:?}", model.solver.method).to_lowercase(),
+                stats: run.stats,
+                wall_time_s,
+            },
+        }
+    }
+}
