@@ -39,6 +39,14 @@ pub fn evaluate<'py>(
     if models.is_empty() {
         return Err(bad_arg(py, "models", "[]", "at least one kangaroo.Model"));
     }
+    if let Some(i) = models.iter().position(|m| m.inner.vehicle.is_some()) {
+        return Err(bad_arg(
+            py,
+            "models",
+            format!("a half car at index {i}"),
+            "quarter legs: evaluate runs one leg per model; a half car runs in simulate",
+        ));
+    }
     if modes.is_empty() {
         return Err(bad_arg(py, "modes", "[]", "at least one mode name"));
     }

@@ -22,6 +22,8 @@ pub struct Model {
     pub(crate) sets: Vec<String>,
     /// The resolved model, shared by the runs that took a snapshot of it.
     pub(crate) inner: Arc<kangaroo_sim::Model>,
+    /// Over the embedded half car ([`Model::half_car`]).
+    pub(crate) half_car: bool,
 }
 
 impl Model {
@@ -35,16 +37,19 @@ impl Model {
         py: Python<'_>,
         file: Option<(String, String)>,
         sets: Vec<String>,
+        half_car: bool,
     ) -> PyResult<Self> {
-        let inner = kangaroo_sim::Model::resolve(
+        let inner = kangaroo_sim::Model::resolve_vehicle(
             file.as_ref().map(|(n, t)| (n.as_str(), t.as_str())),
             &sets,
+            half_car,
         )
         .map_err(|e| from_model(py, &e))?;
         Ok(Self {
             file,
             sets,
             inner: Arc::new(inner),
+            half_car,
         })
     }
 }
@@ -54,7 +59,20 @@ impl Model {
     /// The paper's model (the embedded `models/paper.toml`).
     #[new]
     fn new(py: Python<'_>) -> PyResult<Self> {
-        Self::resolve(py, None, Vec::new())
+        Self::resolve(py, None, Vec::new(), false)
+    }
+
+    /// The embedded half car (`models/half-car.toml`, as `--vehicle half-car`): two of the
+    /// paper's legs under a body that heaves and pitches; `simulate` runs it passive.
+    #[staticmethod]
+    fn half_car(py: Python<'_>) -> PyResult<Self> {
+        Self::resolve(py, None, Vec::new(), true)
+    }
+
+    /// Whether the model is a vehicle (a `[vehicle]` section: the half car).
+    #[getter]
+    fn is_vehicle(&self) -> bool {
+        self.inner.vehicle.is_some()
     }
 
     /// A model file (TOML, or JSON as `kangaroo model --format json` and `summary.json`
@@ -66,7 +84,12 @@ impl Model {
         let text = kangaroo_sim::read_text(&path).map_err(|e| {
             std::io::Error::new(e.kind(), format!("reading {}: {e}", path.display()))
         })?;
-        Self::resolve(py, Some((path.display().to_string(), text)), Vec::new())
+        Self::resolve(
+            py,
+            Some((path.display().to_string(), text)),
+            Vec::new(),
+            false,
+        )
     }
 
     /// The same as `Model.from_file(path)`, kept under its older name (it reads JSON model
@@ -96,7 +119,7 @@ impl Model {
             )?;
         }
         sets.push(set);
-        let next = Self::resolve(py, slf.file.clone(), sets)?;
+        let next = Self::resolve(py, slf.file.clone(), sets, slf.half_car)?;
         *slf = next;
         Ok(slf)
     }
@@ -185,12 +208,14 @@ impl Model {
 
     /// A model from the file and overrides that made it (what pickling keeps).
     #[staticmethod]
+    #[pyo3(signature = (file, sets, half_car = false))]
     fn _from_parts(
         py: Python<'_>,
         file: Option<(String, String)>,
         sets: Vec<String>,
+        half_car: bool,
     ) -> PyResult<Self> {
-        Self::resolve(py, file, sets)
+        Self::resolve(py, file, sets, half_car)
     }
 
     /// Pickling (a model sent to Dask workers or to `multiprocessing`): the model file's
@@ -198,19 +223,21 @@ impl Model {
     fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
         let py = slf.py();
         let me = slf.borrow();
-        let args = (me.file.clone(), me.sets.clone())
+        let args = (me.file.clone(), me.sets.clone(), me.half_car)
             .into_pyobject(py)?
             .into_any();
         Ok((slf.get_type().getattr("_from_parts")?, args))
     }
 
     fn __repr__(&self) -> String {
-        match (&self.file, self.sets.is_empty()) {
-            (None, true) => "kangaroo.Model()  # the paper's model".into(),
-            (file, _) => format!(
-                "kangaroo.Model(file={:?}, sets={:?})",
+        match (&self.file, self.sets.is_empty(), self.half_car) {
+            (None, true, false) => "kangaroo.Model()  # the paper's model".into(),
+            (None, true, true) => "kangaroo.Model.half_car()  # the embedded half car".into(),
+            (file, _, half_car) => format!(
+                "kangaroo.Model(file={:?}, sets={:?}{})",
                 file.as_ref().map(|f| f.0.as_str()),
-                self.sets
+                self.sets,
+                if half_car { ", half_car=True" } else { "" }
             ),
         }
     }

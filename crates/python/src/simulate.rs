@@ -44,7 +44,7 @@ pub fn road_spec(
 /// arguments. Returns `(channels, summary)`: a dict of numpy arrays by `trajectory.csv`
 /// column name, and the `summary.json` content as a dict.
 #[pyfunction]
-#[pyo3(signature = (model, road, speed_kmh, duration, mode, seed, record_every, controller, allow_unstable))]
+#[pyo3(signature = (model, road, speed_kmh, duration, mode, seed, record_every, controller, allow_unstable, seat = None))]
 #[allow(clippy::too_many_arguments)]
 pub fn simulate<'py>(
     py: Python<'py>,
@@ -57,6 +57,7 @@ pub fn simulate<'py>(
     record_every: &Bound<'py, PyAny>,
     controller: Option<&Bound<'py, PyAny>>,
     allow_unstable: &Bound<'py, PyAny>,
+    seat: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<(Bound<'py, PyDict>, Bound<'py, PyAny>)> {
     let model_py = Model::snapshot(model);
     let model = &*model_py.inner;
@@ -75,6 +76,31 @@ pub fn simulate<'py>(
     scenario
         .validate(model.control.sample_period)
         .map_err(|e| from_model(py, &e))?;
+    if model.vehicle.is_some() {
+        if controller.is_some() || mode != "passive" || allow_unstable {
+            return Err(bad_arg(
+                py,
+                if controller.is_some() {
+                    "controller"
+                } else if allow_unstable {
+                    "allow_unstable"
+                } else {
+                    "mode"
+                },
+                "given for a half car",
+                "a passive run: the half car's legs carry no muscles yet (leave out controller, mode and allow_unstable)",
+            ));
+        }
+        return simulate_vehicle(py, &model_py, &scenario, seat);
+    }
+    if seat.is_some() {
+        return Err(bad_arg(
+            py,
+            "seat",
+            "given for the quarter leg",
+            "a half car's seat (Model.half_car()); the quarter leg has none, so leave it out",
+        ));
+    }
     let start = StartCheck::of(model).map_err(|e| from_model(py, &e))?;
     start
         .require(allow_unstable)
@@ -115,6 +141,64 @@ pub fn simulate<'py>(
         channels.set_item(*name, PyArray1::from_vec(py, v))?;
     }
     let json = summary.to_json().map_err(crate::errors::runtime)?;
+    Ok((channels, crate::json::to_py(py, &json)?))
+}
+
+/// A passive run of a half car, as `kangaroo --vehicle half-car simulate` makes it: the
+/// channels of `VEHICLE_COLUMNS` and the `VehicleSummary`; `seat` is `(x, z)` [m] from the CG
+/// (default 0.25 forward, 0.3 up).
+fn simulate_vehicle<'py>(
+    py: Python<'py>,
+    model_py: &Model,
+    scenario: &Scenario,
+    seat: Option<&Bound<'py, PyAny>>,
+) -> PyResult<(Bound<'py, PyDict>, Bound<'py, PyAny>)> {
+    let model = &*model_py.inner;
+    let default = kangaroo_sim::Seat::default();
+    let seat = match seat {
+        None => default,
+        Some(s) => {
+            let xz = args::each("seat", s, args::number)?;
+            let wheelbase = model.vehicle.map_or(0.0, |v| v.wheelbase_m);
+            match xz.as_slice() {
+                &[x, z] if [x, z].iter().all(|v| v.is_finite() && v.abs() <= wheelbase) => {
+                    kangaroo_sim::Seat { x_m: x, z_m: z }
+                }
+                _ => {
+                    return Err(bad_arg(
+                        py,
+                        "seat",
+                        format!("{xz:?}"),
+                        &format!(
+                            "(x, z): the seat forward of and above the CG [m], each within ±vehicle.wheelbase_m = {wheelbase} m"
+                        ),
+                    ));
+                }
+            }
+        }
+    };
+    kangaroo_sim::build_vehicle(model).map_err(|e| from_model(py, &e))?;
+    let (run, wall) = py
+        .detach(|| {
+            let clock = Instant::now();
+            kangaroo_sim::run_vehicle(model, scenario, seat)
+                .map(|run| (run, clock.elapsed().as_secs_f64()))
+        })
+        .map_err(|e| from_run(py, &e))?;
+    let mut provenance = kangaroo_sim::Provenance::new(model, None);
+    if let Some((name, _)) = &model_py.file {
+        provenance = provenance.with_input(name);
+    }
+    if let Some(file) = scenario.road.input_file() {
+        provenance = provenance.with_input(file);
+    }
+    let summary = kangaroo_sim::VehicleSummary::new(model, scenario, seat, &run, provenance, wall);
+    let channels = PyDict::new(py);
+    for (j, name) in kangaroo_sim::VEHICLE_COLUMNS.iter().enumerate() {
+        let v: Vec<f64> = run.rows.iter().map(|r| r.values()[j]).collect();
+        channels.set_item(*name, PyArray1::from_vec(py, v))?;
+    }
+    let json = serde_json::to_value(&summary).map_err(crate::errors::runtime)?;
     Ok((channels, crate::json::to_py(py, &json)?))
 }
 

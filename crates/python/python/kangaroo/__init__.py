@@ -9,7 +9,8 @@ same numbers as the same run there.
 >>> r["body_acc_mps2"].shape
 (1001,)
 
-- :class:`Model`: the paper's model, ``Model.from_file(path)`` (a TOML or JSON model file;
+- :class:`Model`: the paper's model, ``Model.half_car()`` the embedded half car,
+  ``Model.from_file(path)`` (a TOML or JSON model file;
   ``Model.from_toml`` is an alias of it), ``model.set(key, value)``
   (the keys, validation and did-you-mean of ``--set``), ``model.resolved()``, ``model.modes()``,
   ``model.allocation()`` (how a body force is shared between the three lines).
@@ -186,6 +187,7 @@ def simulate(
     record_every: int = 1,
     controller: Any = None,
     allow_unstable: bool = False,
+    seat: Optional[Sequence[float]] = None,
 ) -> Result:
     """Runs one simulation, as ``kangaroo simulate`` does, and returns a :class:`Result`.
 
@@ -200,6 +202,14 @@ def simulate(
     the muscles as in the built-in active modes (under ``pam.dynamics = "valve"`` as the
     set-points of the muscles' pressure loops). allow_unstable: run a model without a stable static equilibrium.
 
+    A half car (``Model.half_car()``, or a model with a ``[vehicle]`` section) runs passive,
+    as ``kangaroo --vehicle half-car simulate``: its channels are those of that command's
+    ``trajectory.csv`` (``front_road_z_m`` … ``rear_deflection_m``), its metrics the half
+    vehicle's (``seat_acc_wk_rms_mps2``, ``pitch_acc_we_rms_radps2``, …); ``seat`` is the seat's
+    ``(x, z)`` [m] forward of and above the CG (default ``(0.25, 0.3)``). A mode other than
+    ``"passive"``, a controller or ``allow_unstable`` is refused for it, and Ctrl-C is
+    honoured when the run ends.
+
     The GIL is released while the run integrates (a Python controller takes it for each of
     its calls). Bad input raises :class:`ModelError`, a failed run :class:`RunError`, an
     exception raised by ``controller.update`` is re-raised as it was.
@@ -207,7 +217,7 @@ def simulate(
     if model is None:
         model = Model()
     channels, summary = _kangaroo.simulate(
-        model, road, speed_kmh, duration, mode, seed, record_every, controller, allow_unstable,
+        model, road, speed_kmh, duration, mode, seed, record_every, controller, allow_unstable, seat,
     )
     return Result(channels, summary)
 

@@ -86,6 +86,8 @@ pub struct VehicleSummary {
     pub seat: Seat,
     /// The static balance: both legs' preloads and both tyre forces.
     pub equilibrium: HalfCarPreloads,
+    /// Min, max, mean and RMS of every recorded channel, by channel name (in trajectory order).
+    pub channels: serde_json::Map<String, serde_json::Value>,
     /// The half vehicle's metrics ([`kangaroo_analysis::VehicleAccumulator`]), by name; one a
     /// run does not have is `null`.
     pub metrics: serde_json::Map<String, serde_json::Value>,
@@ -110,6 +112,15 @@ impl VehicleSummary {
             model: model.clone(),
             seat,
             equilibrium: run.preloads.clone(),
+            channels: VEHICLE_COLUMNS
+                .iter()
+                .enumerate()
+                .filter_map(|(j, name)| {
+                    let x: Vec<f64> = run.rows.iter().map(|r| r.values()[j]).collect();
+                    let stats = kangaroo_analysis::ChannelStats::of(&x)?;
+                    Some((name.to_string(), serde_json::to_value(stats).ok()?))
+                })
+                .collect(),
             metrics: run
                 .metrics
                 .iter()

@@ -1,0 +1,65 @@
+"""The half car from Python: Model.half_car(), and simulate of it, the run of
+`kangaroo --vehicle half-car simulate`."""
+
+import csv
+import json
+import pickle
+
+import numpy as np
+import pytest
+
+import kangaroo
+from conftest import run_cli
+
+
+def test_the_half_car_model_stays_a_half_car():
+    m = kangaroo.Model.half_car()
+    assert m.is_vehicle and not kangaroo.Model().is_vehicle
+    assert "half_car" in repr(m)
+    m.set("vehicle.body_mass", 950.0)
+    assert m.is_vehicle
+    back = pickle.loads(pickle.dumps(m))
+    assert back == m and back.is_vehicle
+    # A quarter model that names a vehicle key becomes one too.
+    assert kangaroo.Model().set("vehicle.body_mass", 950.0).is_vehicle
+
+
+def test_simulate_of_a_half_car_is_the_command_line_run(cli, tmp_path):
+    args = dict(road="iso8608:class=C,band=paper", seed=3, speed_kmh=60, duration=0.5)
+    r = kangaroo.simulate(kangaroo.Model.half_car(), record_every=5, seat=(-0.4, 0.3), **args)
+    run_cli(cli, "--vehicle", "half-car", "simulate", "--road", args["road"], "--seed", "3",
+            "--speed", "60", "--duration", "0.5", "--record-every", "5", "--seat-x", "-0.4",
+            "--out", str(tmp_path))
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert r.metrics == summary["metrics"]
+    assert r.summary["seat"] == {"x_m": -0.4, "z_m": 0.3}
+    with open(tmp_path / "trajectory.csv") as f:
+        rows = list(csv.reader(f))
+    assert r.channels == rows[0]
+    assert len(r) == len(rows) - 1 == 101
+    for j, name in enumerate(rows[0]):
+        column = np.array([float(row[j]) for row in rows[1:]])
+        np.testing.assert_allclose(r[name], column, rtol=1e-11, atol=1e-15, err_msg=name)
+    assert r.channel_stats["pitch_deg"]["rms"] > 0
+
+
+@pytest.mark.parametrize(
+    "kwargs, key",
+    [
+        (dict(mode="pid"), "mode"),
+        (dict(allow_unstable=True), "allow_unstable"),
+        (dict(seat=(9.0, 0.3)), "seat"),
+        (dict(seat=(0.1,)), "seat"),
+    ],
+)
+def test_what_a_half_car_does_not_take_is_refused(kwargs, key):
+    with pytest.raises(kangaroo.ModelError) as e:
+        kangaroo.simulate(kangaroo.Model.half_car(), duration=0.1, **kwargs)
+    assert e.value.key == key, str(e.value)
+
+
+def test_a_seat_is_refused_for_the_quarter_leg():
+    with pytest.raises(kangaroo.ModelError, match="seat"):
+        kangaroo.simulate(kangaroo.Model(), duration=0.1, seat=(0.2, 0.3))
+    with pytest.raises(kangaroo.ModelError, match="half car at index 0"):
+        kangaroo.evaluate([kangaroo.Model.half_car()], road="iso8608:class=C", seeds=[1], modes="passive")
