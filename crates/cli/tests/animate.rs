@@ -127,6 +127,36 @@ fn bad_input_is_an_input_error_naming_the_file_and_the_fix() {
     assert_eq!(code, 2, "{e}");
     assert!(e.contains("summary.json"), "{e}");
     restore();
+    // The trajectory of another run beside this summary: a run of a longer femur on a flat
+    // road, which its geometry alone would let through.
+    let other = scratch("other");
+    let o = kangaroo(&[
+        "--set",
+        "leg.femur.length=0.3",
+        "simulate",
+        "--road",
+        "flat",
+        "--duration",
+        "0.5",
+        "--out",
+        other.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    std::fs::copy(other.join("trajectory.csv"), dir.join("trajectory.csv")).unwrap();
+    let (code, e) = animate(&dir, &[]);
+    assert_eq!(code, 2, "{e}");
+    assert!(e.contains("different runs"), "{e}");
+    std::fs::remove_dir_all(&other).ok();
+    restore();
+    // DIR a file, and an animation.svg that is not a file.
+    let (code, e) = animate(&dir.join("summary.json"), &[]);
+    assert_eq!(code, 2, "{e}");
+    assert!(e.contains("not a directory"), "{e}");
+    std::fs::create_dir(dir.join("animation.svg")).unwrap();
+    let (code, e) = animate(&dir, &[]);
+    assert_eq!(code, 2, "{e}");
+    assert!(e.contains("not a regular file"), "{e}");
+    std::fs::remove_dir(dir.join("animation.svg")).unwrap();
     // A trajectory of another model than its summary's.
     let mut v: serde_json::Value = serde_json::from_str(&summary).unwrap();
     v["model"]["leg"]["femur"]["angle_deg"] = serde_json::json!(150.0);
@@ -144,7 +174,21 @@ fn bad_input_is_an_input_error_naming_the_file_and_the_fix() {
         (&["--speedup", "1000"][..], "--speedup"),
         (&["--from", "9"][..], "--from"),
         (&["--from", "0.3", "--to", "0.2"][..], "--to"),
-        (&["--max-frames", "3"][..], "--max-frames"),
+        (&["--max-frames", "1"][..], "--max-frames"),
+        (
+            &[
+                "--from",
+                "0.1",
+                "--to",
+                "0.104",
+                "--fps",
+                "1000",
+                "--speedup",
+                "100",
+            ][..],
+            "--speedup",
+        ),
+        (&["--from", "-1"][..], "--from"),
     ] {
         let (code, e) = animate(&dir, flags);
         assert_eq!(code, 2, "{flags:?}: {e}");

@@ -3,12 +3,15 @@
 //!
 //! The browser is `chromium` (or `chromium-browser`, `google-chrome`) on the `PATH`, or the one
 //! `KANGAROO_CHROMIUM` names. Without one the test says why and passes, unless
-//! `KANGAROO_REQUIRE_BROWSER=1`, which makes a missing browser a failure. The instants are set
-//! by Chromium's virtual time (`--virtual-time-budget`), which the SMIL clock follows from the
-//! page's load: played four times slower, 0.4 s, 2.4 s and 3.6 s of the clock are about
-//! 0.1 s (at rest before the pothole), 0.6 s (in it, a stop in contact) and 0.9 s (the
-//! rebound) of the run. `KANGAROO_KEEP_SCREENSHOTS=DIR` copies the three screenshots to `DIR`
-//! for a look.
+//! `KANGAROO_REQUIRE_BROWSER=1`, which makes a missing browser a failure.
+//!
+//! Where the clock stands when a headless browser takes its screenshot is not repeatable (its
+//! virtual time runs on from the page's load by an amount that varies), so each screenshot is
+//! of a copy of the SVG whose every animation is slowed a thousandfold and begun that far into
+//! its clock, `begin="-1000 t"`: the browser shows the SMIL animation itself at `t`, give or
+//! take a thousandth of the time it takes. The instants are 0.1 s (at rest before the
+//! pothole), 0.6 s (in it, a stop in contact) and 0.9 s (the rebound) of the run.
+//! `KANGAROO_KEEP_SCREENSHOTS=DIR` copies the three screenshots to `DIR` for a look.
 
 mod common;
 use common::{kangaroo, scratch, stderr};
@@ -29,7 +32,10 @@ fn browser() -> Option<PathBuf> {
 
 /// A screenshot of `page` after `budget_ms` of virtual time, and the browser's log.
 fn screenshot(chromium: &Path, page: &Path, budget_ms: u32, dir: &Path) -> (PathBuf, String) {
-    let png = dir.join(format!("shot-{budget_ms}.png"));
+    let png = dir.join(format!(
+        "shot-{}.png",
+        page.file_stem().unwrap().to_string_lossy()
+    ));
     let o = Command::new(chromium)
         .args([
             "--headless",
@@ -49,6 +55,22 @@ fn screenshot(chromium: &Path, page: &Path, budget_ms: u32, dir: &Path) -> (Path
     let log = String::from_utf8_lossy(&o.stderr).into_owned();
     assert!(o.status.success() && png.is_file(), "{log}");
     (png, log)
+}
+
+/// A copy of `svg` whose animations, slowed a thousandfold, stand at `t` [s of their clock].
+fn frozen_at(svg: &str, t: f64) -> String {
+    let mut out = String::with_capacity(svg.len());
+    let mut rest = svg;
+    while let Some(i) = rest.find("dur=\"") {
+        let (head, tail) = rest.split_at(i + 5);
+        let end = tail.find('"').expect("a closed attribute");
+        let dur: f64 = tail[..end].trim_end_matches('s').parse().expect("seconds");
+        out.push_str(head);
+        out.push_str(&format!("{}s\" begin=\"-{}s", dur * 1000.0, t * 1000.0));
+        rest = &tail[end..];
+    }
+    out.push_str(rest);
+    out
 }
 
 /// The RGB pixels of a PNG and its width.
@@ -110,10 +132,15 @@ fn three_instants_show_three_postures_and_no_console_error() {
     assert!(o.status.success(), "{}", stderr(&o));
     let o = kangaroo(&["animate", dir.to_str().unwrap(), "--speedup", "0.25"]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let page = dir.join("animation.svg");
-    let shots: Vec<(PathBuf, String)> = [400, 2400, 3600]
+    let svg = std::fs::read_to_string(dir.join("animation.svg")).unwrap();
+    // Played four times slower: the clock's 0.4, 2.4 and 3.6 s are 0.1, 0.6 and 0.9 s of the run.
+    let shots: Vec<(PathBuf, String)> = [0.4, 2.4, 3.6]
         .iter()
-        .map(|&ms| screenshot(&chromium, &page, ms, &dir))
+        .map(|&t| {
+            let page = dir.join(format!("at-{t}.svg"));
+            std::fs::write(&page, frozen_at(&svg, t)).unwrap();
+            screenshot(&chromium, &page, 50, &dir)
+        })
         .collect();
     for (png, log) in &shots {
         assert!(console_lines(log).is_empty(), "{}: {log}", png.display());

@@ -25,10 +25,13 @@ use std::path::{Path, PathBuf};
 /// contact (`docs/model.md`).
 pub const WHEEL_RADIUS_M: f64 = 0.12;
 
+/// Shortest playback of an animation [s]: one shorter would flash by unseen.
+const MIN_PLAYBACK_S: f64 = 0.1;
+
 /// The picture's size [px].
 const SIZE: [f64; 2] = [960.0, 540.0];
 /// The leg's scene: left, top, right, bottom [px].
-const SCENE: [f64; 4] = [0.0, 36.0, 640.0, 540.0];
+const SCENE: [f64; 4] = [0.0, 46.0, 640.0, 540.0];
 /// The acceleration plot's axes [px].
 const PLOT: [f64; 4] = [700.0, 350.0, 940.0, 490.0];
 /// The colour scale (viridis at five stops: dark blue low, yellow high).
@@ -86,13 +89,25 @@ pub fn animation(run: &AnimatedRun, opts: &AnimationOptions) -> Result<Animation
     let (first, last) = (frames.rows[0], frames.rows[frames.rows.len() - 1]);
     let span_s = t[last] - t[first];
     let playback_s = span_s / opts.speedup;
+    if playback_s < MIN_PLAYBACK_S {
+        return Err(ExperimentError::Input {
+            flag: "--speedup".into(),
+            value: opts.speedup.to_string(),
+            allowed: format!(
+                "a playback of at least {MIN_PLAYBACK_S} s: {} s of the run at this speed-up would play in {} s; lower --speedup or widen --from/--to",
+                kangaroo_analysis::number(span_s),
+                kangaroo_analysis::number(playback_s)
+            ),
+        });
+    }
     let view = View::fit(&frames.postures, &ch["road_z_m"][first..=last], delta0);
     let mut svg = Svg {
         out: String::new(),
-        dur: format!("{}s", num(playback_s, 4)),
+        // Full precision: a short playback rounded would be `0s`, which does not animate.
+        dur: format!("{playback_s}s"),
     };
     let frame_ts: Vec<f64> = frames.rows.iter().map(|&r| t[r]).collect();
-    svg.open(&run.title);
+    svg.open(&run.title, &run.subtitle);
     svg.road(run, &view, &frames, delta0);
     svg.leg(ch, &view, &frames);
     svg.legend(run, ch, &frames, opts);
@@ -189,15 +204,33 @@ fn colour(v: f64, lo: f64, hi: f64) -> String {
     format!("#{:02x}{:02x}{:02x}", c[0], c[1], c[2])
 }
 
-/// The range of a set of channels over the frame rows.
-fn range(ch: &crate::run_plot::Channels, names: &[String], rows: &[usize]) -> (f64, f64) {
-    let mut r = (f64::INFINITY, f64::NEG_INFINITY);
-    for n in names {
-        for &i in rows {
-            r = (r.0.min(ch[n][i]), r.1.max(ch[n][i]));
-        }
+/// The largest of a set of channels over every recorded row of the run (not only the frames
+/// shown), so that one run's animations share their colour scale whatever their span.
+fn largest(ch: &crate::run_plot::Channels, names: &[String]) -> f64 {
+    names
+        .iter()
+        .flat_map(|n| ch[n].iter())
+        .fold(0.0, |m: f64, &v| m.max(v))
+}
+
+/// The largest change of a set of force channels from their first row (the rest), over every
+/// recorded row of the run, and at least 1 N (a leg at rest has a scale, its rounding no
+/// colour).
+fn largest_change(ch: &crate::run_plot::Channels, names: &[String]) -> f64 {
+    names
+        .iter()
+        .flat_map(|n| ch[n].iter().map(move |v| (v - ch[n][0]).abs()))
+        .fold(1.0, f64::max)
+}
+
+/// `s` cut to `n` characters, an ellipsis marking the cut.
+fn clip(s: &str, n: usize) -> String {
+    if s.chars().count() <= n {
+        return s.to_string();
     }
-    r
+    let mut out: String = s.chars().take(n - 1).collect();
+    out.push('…');
+    out
 }
 
 /// A point of a posture.
@@ -213,17 +246,20 @@ struct Svg {
 const LINES: [&str; 3] = ["foot", "calf", "thigh"];
 
 impl Svg {
-    fn open(&mut self, title: &str) {
+    fn open(&mut self, title: &str, subtitle: &str) {
         let _ = write!(
             self.out,
             "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" viewBox=\"0 0 {w} {h}\" font-family=\"DejaVu Sans, Arial, sans-serif\" font-size=\"12\">\n\
              <title>kangaroo leg: {title}</title>\n\
              <rect width=\"{w}\" height=\"{h}\" fill=\"#ffffff\"/>\n\
              <defs><clipPath id=\"leg-scene\"><rect x=\"{sx}\" y=\"{sy}\" width=\"{sw}\" height=\"{sh}\"/></clipPath>{grad}</defs>\n\
-             <text x=\"12\" y=\"22\" font-size=\"15\">Kangaroo leg, {title}</text>\n",
+             <text x=\"12\" y=\"22\" font-size=\"15\">Kangaroo leg, {shown}</text>\n\
+             <text x=\"12\" y=\"38\" font-size=\"11\" fill=\"#555\">{sub}</text>\n",
             w = SIZE[0],
             h = SIZE[1],
             title = escape(title),
+            shown = escape(&clip(title, 75)),
+            sub = escape(&clip(subtitle, 130)),
             sx = SCENE[0],
             sy = SCENE[1],
             sw = SCENE[2] - SCENE[0],
@@ -370,16 +406,17 @@ impl Svg {
         let names = |suffix: &str| -> Vec<String> {
             LINES.iter().map(|l| format!("{l}{suffix}")).collect()
         };
-        let (flo, fhi) = range(ch, &names("_force_n"), &frames.rows);
-        let (_, phi) = range(ch, &names("_pam_pressure_bar"), &frames.rows);
+        let df = largest_change(ch, &names("_force_n"));
+        let phi = largest(ch, &names("_pam_pressure_bar"));
         for (k, line) in LINES.iter().enumerate().take(ps[0].lines.len()) {
-            let colours = |name: String, lo: f64, hi: f64| -> Vec<String> {
+            let colours = |name: String, rest: f64, lo: f64, hi: f64| -> Vec<String> {
                 frames.rows[..intervals]
                     .iter()
-                    .map(|&i| colour(ch[&name][i], lo, hi))
+                    .map(|&i| colour(ch[&name][i] - rest, lo, hi))
                     .collect()
             };
-            let spring = colours(format!("{line}_force_n"), flo, fhi);
+            let force = format!("{line}_force_n");
+            let spring = colours(force.clone(), ch[&force][0], -df, df);
             segment(
                 self,
                 "stroke-width=\"3.5\" stroke-linecap=\"round\"",
@@ -387,7 +424,7 @@ impl Svg {
                 vec![("stroke", spring, true)],
             );
             let muscle = if phi > 0.0 {
-                colours(format!("{line}_pam_pressure_bar"), 0.0, phi)
+                colours(format!("{line}_pam_pressure_bar"), 0.0, 0.0, phi)
             } else {
                 vec!["#9a9a9a".to_string()]
             };
@@ -449,14 +486,18 @@ impl Svg {
         let names = |suffix: &str| -> Vec<String> {
             LINES.iter().map(|l| format!("{l}{suffix}")).collect()
         };
-        let (flo, fhi) = range(ch, &names("_force_n"), &frames.rows);
-        let (_, phi) = range(ch, &names("_pam_pressure_bar"), &frames.rows);
+        let df = largest_change(ch, &names("_force_n"));
+        let phi = largest(ch, &names("_pam_pressure_bar"));
         let x = PLOT[0] - 40.0;
         let mut y = 60.0;
         let text = |out: &mut String, y: f64, s: &str| {
             let _ = writeln!(out, "<text x=\"{x}\" y=\"{y}\">{}</text>", escape(s));
         };
-        text(&mut self.out, y, "spring + damper tension [N] (solid)");
+        text(
+            &mut self.out,
+            y,
+            "springs (solid): tension change from rest [N]",
+        );
         y += 8.0;
         let bar = |out: &mut String, y: f64, lo: String, hi: String| {
             let _ = writeln!(
@@ -467,10 +508,15 @@ impl Svg {
                 y + 22.0
             );
         };
-        bar(&mut self.out, y, num(flo, 0), num(fhi, 0));
+        bar(
+            &mut self.out,
+            y,
+            format!("−{} (slacker)", num(df, 0)),
+            format!("+{} (tighter)", num(df, 0)),
+        );
         y += 46.0;
         if phi > 0.0 {
-            text(&mut self.out, y, "muscle pressure [bar] (dashed)");
+            text(&mut self.out, y, "muscles (dashed): gauge pressure [bar]");
             y += 8.0;
             bar(&mut self.out, y, "0".into(), num(phi, 2));
             y += 46.0;
@@ -523,9 +569,12 @@ impl Svg {
     /// The body acceleration over the shown span, with the time cursor.
     fn acc_plot(&mut self, acc: &[f64], frame_ts: &[f64]) {
         let [x0, y0, x1, y1] = PLOT;
-        let (lo, hi) = acc
+        let (least, most) = acc
             .iter()
-            .fold((0.0f64, 0.0f64), |r, &a| (r.0.min(a), r.1.max(a)));
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |r, &a| {
+                (r.0.min(a), r.1.max(a))
+            });
+        let (lo, hi) = (least.min(0.0), most.max(0.0));
         let pad = 0.05 * (hi - lo).max(1e-9);
         let (lo, hi) = (lo - pad, hi + pad);
         let y = |a: f64| y1 - (a - lo) / (hi - lo) * (y1 - y0);
@@ -560,18 +609,18 @@ impl Svg {
              <rect x=\"{x0}\" y=\"{y0}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#888\"/>\n\
              <line x1=\"{x0}\" y1=\"{z}\" x2=\"{x1}\" y2=\"{z}\" stroke=\"#ccc\"/>\n\
              <polyline points=\"{}\" fill=\"none\" stroke=\"#1f4e9c\" stroke-width=\"1.2\"/>\n\
-             <text x=\"{}\" y=\"{}\" font-size=\"10\" text-anchor=\"end\">{}</text><text x=\"{}\" y=\"{}\" font-size=\"10\" text-anchor=\"end\">{}</text>\n\
+             <text x=\"{}\" y=\"{}\" font-size=\"10\" text-anchor=\"end\">max {}</text><text x=\"{}\" y=\"{}\" font-size=\"10\" text-anchor=\"end\">min {}</text>\n\
              <text x=\"{x0}\" y=\"{}\" font-size=\"10\">{} s</text><text x=\"{x1}\" y=\"{}\" font-size=\"10\" text-anchor=\"end\">{} s</text><text x=\"{}\" y=\"{}\" font-size=\"10\" text-anchor=\"middle\">time</text>",
             y0 - 8.0,
             x1 - x0,
             y1 - y0,
             pts.join(" "),
             x0 - 4.0,
-            y0 + 9.0,
-            num(hi, 2),
+            y(most) + 4.0,
+            num(most, 2),
             x0 - 4.0,
-            y1,
-            num(lo, 2),
+            y(least) + 4.0,
+            num(least, 2),
             y1 + 14.0,
             num(t0, 3),
             y1 + 14.0,
@@ -649,7 +698,17 @@ fn gradient() -> String {
 
 /// Text for XML.
 fn escape(s: &str) -> String {
-    s.replace('&', "&amp;")
+    // XML 1.0 forbids the control characters but tab, newline and carriage return.
+    s.chars()
+        .map(|c| {
+            if c.is_control() && !matches!(c, '\t' | '\n' | '\r') {
+                '\u{fffd}'
+            } else {
+                c
+            }
+        })
+        .collect::<String>()
+        .replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")
         .replace('"', "&quot;")

@@ -42,6 +42,18 @@ pub struct AnimatedRun {
     pub channels: Channels,
     /// A title: what ran.
     pub title: String,
+    /// A second line: the leg and its muscles, and any warning of the run's summary.
+    pub subtitle: String,
+}
+
+/// The leg's variant and the muscles' dynamics of `model`, with `warnings` (a summary's).
+fn subtitle(model: &Model, warnings: &[String]) -> String {
+    let mut parts = vec![
+        format!("leg {}", model.variant.label()),
+        format!("muscles: {}", model.pam.dynamics.name()),
+    ];
+    parts.extend(warnings.iter().map(|w| format!("warning: {w}")));
+    parts.join("; ")
 }
 
 impl AnimatedRun {
@@ -62,6 +74,7 @@ impl AnimatedRun {
             speed_mps: speed_kmh / 3.6,
             channels: checked_channels(channels, Path::new("the recorded run"))?,
             title: title.into(),
+            subtitle: subtitle(model, &[]),
         })
     }
 
@@ -76,9 +89,25 @@ impl AnimatedRun {
         if !dir.is_dir() {
             return Err(input(
                 dir,
-                "a directory written by `kangaroo simulate --out DIR` (this one does not exist)"
-                    .into(),
+                format!(
+                    "a directory written by `kangaroo simulate --out DIR` ({})",
+                    if dir.exists() {
+                        "this is not a directory"
+                    } else {
+                        "this one does not exist"
+                    }
+                ),
             ));
+        }
+        for name in ["summary.json", "trajectory.csv"] {
+            let f = dir.join(name);
+            // A FIFO or a device would block or never end; only a file is read.
+            if f.exists() && !f.is_file() {
+                return Err(input(
+                    &f,
+                    format!("a regular file, the {name} of a `kangaroo simulate` run"),
+                ));
+            }
         }
         let file = dir.join("summary.json");
         let text = kangaroo_sim::read_text(&file).map_err(|e| {
@@ -112,10 +141,22 @@ impl AnimatedRun {
                 "a run of one leg: this summary.json is of a half car (a [vehicle] section), which `kangaroo animate` does not draw".into(),
             ));
         }
-        let speed_kmh = json["scenario"]["speed_kmh"]
-            .as_f64()
-            .filter(|v| v.is_finite() && *v > 0.0)
-            .ok_or_else(|| of_simulate("scenario.speed_kmh (a positive speed)"))?;
+        let speed_kmh = json["scenario"]["speed_kmh"].as_f64().ok_or_else(|| {
+            input(
+                &file,
+                "a summary.json with `scenario.speed_kmh`, a number, as `kangaroo simulate` writes it"
+                    .into(),
+            )
+        })?;
+        if !(0.1..=400.0).contains(&speed_kmh) {
+            return Err(input(
+                &file,
+                format!(
+                    "`scenario.speed_kmh` in [0.1, 400] km/h, as `kangaroo simulate --speed` takes it; this one is {}",
+                    kangaroo_analysis::number(speed_kmh)
+                ),
+            ));
+        }
         let model = Model::resolve(Some(("summary.json", &text)), &[]).map_err(|e| {
             input(
                 &file,
@@ -123,15 +164,65 @@ impl AnimatedRun {
             )
         })?;
         let channels = read_trajectory(&dir.join("trajectory.csv"))?;
+        same_run(&channels, &json, &dir.join("trajectory.csv"))?;
         let road = road_name(&json);
         let mode = json["mode"].as_str().unwrap_or("?");
+        let warnings: Vec<String> = json["warnings"]
+            .as_array()
+            .map(|w| {
+                w.iter()
+                    .filter_map(|v| v.as_str().map(String::from))
+                    .collect()
+            })
+            .unwrap_or_default();
         Ok(Self {
+            subtitle: subtitle(&model, &warnings),
             model,
             speed_mps: speed_kmh / 3.6,
             title: format!("{mode} mode, {road} at {speed_kmh} km/h"),
             channels: checked_channels(channels, &dir.join("trajectory.csv"))?,
         })
     }
+}
+
+/// Whether `channels` are the rows `summary` was made of: each animated channel's least and
+/// largest value as its `channels` statistics give them (to the CSV's rounding), so that a
+/// trajectory of another run or model, or one edited, is not drawn under this one's model.
+fn same_run(
+    channels: &Channels,
+    summary: &serde_json::Value,
+    file: &Path,
+) -> Result<(), ExperimentError> {
+    for name in ANIMATED_CHANNELS {
+        let Some(c) = channels.get(name) else {
+            continue;
+        };
+        let stats = &summary["channels"][name];
+        // Time has no statistics in a summary.
+        if stats.is_null() {
+            continue;
+        }
+        let (lo, hi) = c.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |r, &v| {
+            (r.0.min(v), r.1.max(v))
+        });
+        let close = |a: f64, b: Option<f64>| {
+            b.is_some_and(|b| (a - b).abs() <= 1e-9 * a.abs().max(b.abs()).max(1e-9))
+        };
+        if !(close(lo, stats["min"].as_f64()) && close(hi, stats["max"].as_f64())) {
+            return Err(ExperimentError::Input {
+                flag: "DIR".into(),
+                value: file.display().to_string(),
+                allowed: format!(
+                    "the trajectory of the run its summary.json describes: `{name}` spans [{}, {}] here and [{}, {}] in summary.json, so the two files are of different runs (or one was edited); simulate the run again",
+                    kangaroo_analysis::number(lo),
+                    kangaroo_analysis::number(hi),
+                    stats["min"],
+                    stats["max"]
+                ),
+            });
+        }
+    }
+    Ok(())
 }
 
 /// The road of a summary as its command line gave it (`--road SPEC`), else its kind.
@@ -205,7 +296,8 @@ pub struct AnimationOptions {
     pub to: Option<f64>,
     /// Playback speed: simulated seconds per second shown.
     pub speedup: f64,
-    /// Most frames one animation may have.
+    /// Most frames one animation may have: a span with more at `fps` is shown at the
+    /// highest rate that fits.
     pub max_frames: usize,
 }
 
@@ -264,11 +356,11 @@ impl Frames {
                 "a playback speed in [0.01, 100] (1: real time, 0.25: four times slower)".into(),
             ));
         }
-        if !(1..=MAX_FRAMES).contains(&opts.max_frames) {
+        if !(2..=MAX_FRAMES).contains(&opts.max_frames) {
             return Err(flag(
                 "--max-frames",
                 opts.max_frames as f64,
-                format!("a whole number in [1, {MAX_FRAMES}]"),
+                format!("a whole number in [2, {MAX_FRAMES}]"),
             ));
         }
         let from = opts.from.unwrap_or(first);
@@ -281,32 +373,33 @@ impl Frames {
             return Err(flag("--to", to, span));
         }
         let dt = t[1] - t[0];
-        let step = ((1.0 / opts.fps) / dt).round().max(1.0) as usize;
         let start = ((from - first) / dt).round() as usize;
         let end = (((to - first) / dt).round() as usize).min(t.len() - 1);
-        if end < start + step {
-            return Err(flag(
-                "--to",
-                to,
-                format!(
-                    "an instant at least one frame ({:.4} s) after --from {from} s",
-                    step as f64 * dt
+        // The frame rate asked for, lowered until the span fits in max_frames.
+        let step = (((1.0 / opts.fps) / dt).round().clamp(1.0, t.len() as f64) as usize)
+            .max((end.saturating_sub(start)).div_ceil(opts.max_frames - 1));
+        if end < start.saturating_add(step) {
+            let (name, value, allowed) = match opts.to {
+                Some(_) => (
+                    "--to",
+                    to,
+                    format!(
+                        "an instant at least one frame ({} s) after --from {from} s",
+                        kangaroo_analysis::number(step as f64 * dt)
+                    ),
                 ),
-            ));
+                None => (
+                    "--from",
+                    from,
+                    format!(
+                        "an instant at least one frame ({} s) before the run's end at {last} s",
+                        kangaroo_analysis::number(step as f64 * dt)
+                    ),
+                ),
+            };
+            return Err(flag(name, value, allowed));
         }
         let rows: Vec<usize> = (start..=end).step_by(step).collect();
-        if rows.len() > opts.max_frames {
-            return Err(flag(
-                "--max-frames",
-                opts.max_frames as f64,
-                format!(
-                    "at least the {} frames of {:.3} s at --fps {}; lower --fps, narrow --from/--to, or raise --max-frames (at most {MAX_FRAMES})",
-                    rows.len(),
-                    t[end] - t[start],
-                    opts.fps
-                ),
-            ));
-        }
         let mut figure = LegFigure::new(&run.model)?;
         let pose = |i: usize| RecordedPose {
             wheel_z_m: ch["wheel_z_m"][i],

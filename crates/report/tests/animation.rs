@@ -167,14 +167,7 @@ fn options_out_of_range_name_their_flag() {
         ),
         (
             AnimationOptions {
-                max_frames: 10,
-                ..Default::default()
-            },
-            "--max-frames",
-        ),
-        (
-            AnimationOptions {
-                max_frames: 0,
+                max_frames: 1,
                 ..Default::default()
             },
             "--max-frames",
@@ -197,4 +190,18 @@ fn options_out_of_range_name_their_flag() {
     .unwrap();
     assert_eq!(a.frames, 41);
     assert!((a.playback_s - 0.8).abs() < 1e-9);
+    // Too many frames at the rate asked for: the highest rate that fits.
+    let capped = animation(
+        &run,
+        &AnimationOptions {
+            max_frames: 10,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    assert!(
+        capped.frames <= 10 && capped.frames >= 8,
+        "{}",
+        capped.frames
+    );
 }
