@@ -17,17 +17,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 /// With a look-ahead sensor (`[preview]`, `preview.distance_m` > 0) three more:
 /// `preview_heights_m` (a list of the road heights ahead of the tyre), `preview_start_m` (how
 /// far ahead the first one is: 0, or −v·delay for a delayed reading) and `preview_spacing_m`.
-pub const MEASUREMENTS: [&str; 9] = [
-    "body_acc_mps2",
-    "body_vel_mps",
-    "body_z_m",
-    "suspension_deflection_m",
-    "wheel_vel_mps",
-    "foot_pam_pressure_pa",
-    "calf_pam_pressure_pa",
-    "thigh_pam_pressure_pa",
-    "supply_pressure_pa",
-];
+pub const MEASUREMENTS: [&str; 9] = kangaroo_sim::MEASUREMENTS;
 
 /// The Python object behind the [`Controller`] trait. The first error its `update` raises (or
 /// a return value that is not three finite numbers) is kept, the commands fall to zero, and

@@ -111,20 +111,30 @@ impl Trajectory {
     /// [`SIGNIFICANT_DIGITS`](kangaroo_analysis::SIGNIFICANT_DIGITS) and written in Rust's
     /// shortest round-trip form, so the file is identical on every machine and a time reads
     /// `0.009`.
-    pub fn write_csv(&self, mut w: impl Write) -> std::io::Result<()> {
-        writeln!(w, "{}", COLUMNS.join(","))?;
-        let mut line = String::new();
-        for row in self.data.chunks_exact(COLUMNS.len()) {
-            line.clear();
-            for (i, v) in row.iter().enumerate() {
-                if i > 0 {
-                    line.push(',');
-                }
-                line.push_str(&crate::io::output::number(*v));
-            }
-            line.push('\n');
-            w.write_all(line.as_bytes())?;
-        }
-        Ok(())
+    pub fn write_csv(&self, w: impl Write) -> std::io::Result<()> {
+        write_csv_rows(w, COLUMNS, self.data.chunks_exact(COLUMNS.len()))
     }
+}
+
+/// Writes a CSV table: a header of `columns`, then a line per row of `rows`, each number as
+/// [`crate::io::output::number`] writes it (the form of every `trajectory.csv`).
+pub(crate) fn write_csv_rows<'a>(
+    mut w: impl Write,
+    columns: &[&str],
+    rows: impl Iterator<Item = &'a [f64]>,
+) -> std::io::Result<()> {
+    writeln!(w, "{}", columns.join(","))?;
+    let mut line = String::new();
+    for row in rows {
+        line.clear();
+        for (i, v) in row.iter().enumerate() {
+            if i > 0 {
+                line.push(',');
+            }
+            line.push_str(&crate::io::output::number(*v));
+        }
+        line.push('\n');
+        w.write_all(line.as_bytes())?;
+    }
+    Ok(())
 }

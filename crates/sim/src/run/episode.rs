@@ -41,9 +41,10 @@ use kangaroo_control::PlantState;
 use kangaroo_road::RoadSpec;
 use std::sync::Arc;
 
-/// The observation's entries, in order: what a controller's sensors read (as
-/// `kangaroo.MEASUREMENTS` names them), then the muscles' tensions.
-pub const OBSERVATIONS: [&str; 12] = [
+/// What a controller's sensors read, by name, in the order of `Sensors` (SI units): the body's
+/// and wheel's motion, each muscle's actual gauge pressure and the supply's
+/// (`kangaroo.MEASUREMENTS`, the keys a Python controller's `update` gets).
+pub const MEASUREMENTS: [&str; 9] = [
     "body_acc_mps2",
     "body_vel_mps",
     "body_z_m",
@@ -53,10 +54,28 @@ pub const OBSERVATIONS: [&str; 12] = [
     "calf_pam_pressure_pa",
     "thigh_pam_pressure_pa",
     "supply_pressure_pa",
-    "foot_pam_tension_n",
-    "calf_pam_tension_n",
-    "thigh_pam_tension_n",
 ];
+
+/// The observation's entries, in order: [`MEASUREMENTS`], then the muscles' tensions minus
+/// their tensions at rest.
+pub const OBSERVATIONS: [&str; 12] = {
+    let tensions = [
+        "foot_pam_tension_n",
+        "calf_pam_tension_n",
+        "thigh_pam_tension_n",
+    ];
+    let mut out = [""; 12];
+    let mut i = 0;
+    while i < 12 {
+        out[i] = if i < 9 {
+            MEASUREMENTS[i]
+        } else {
+            tensions[i - 9]
+        };
+        i += 1;
+    }
+    out
+};
 
 /// The default road of an episode: ISO 8608 class C, faded in over 0.5 s.
 pub const DEFAULT_ROAD: &str = "iso8608:class=C,fade=0.5";

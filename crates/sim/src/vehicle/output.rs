@@ -54,21 +54,9 @@ impl VehicleRow {
 
 /// Writes `rows` as CSV: a header of [`VEHICLE_COLUMNS`], then a line per row, the numbers
 /// as the quarter leg's `trajectory.csv` writes them.
-pub fn write_vehicle_csv(rows: &[VehicleRow], mut w: impl Write) -> std::io::Result<()> {
-    writeln!(w, "{}", VEHICLE_COLUMNS.join(","))?;
-    let mut line = String::new();
-    for row in rows {
-        line.clear();
-        for (i, v) in row.values().iter().enumerate() {
-            if i > 0 {
-                line.push(',');
-            }
-            line.push_str(&crate::io::output::number(*v));
-        }
-        line.push('\n');
-        w.write_all(line.as_bytes())?;
-    }
-    Ok(())
+pub fn write_vehicle_csv(rows: &[VehicleRow], w: impl Write) -> std::io::Result<()> {
+    let values: Vec<[f64; VEHICLE_COLUMNS.len()]> = rows.iter().map(VehicleRow::values).collect();
+    crate::io::trajectory::write_csv_rows(w, &VEHICLE_COLUMNS, values.iter().map(|r| &r[..]))
 }
 
 /// `summary.json` of a half-car run.
