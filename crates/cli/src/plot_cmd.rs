@@ -15,6 +15,12 @@ pub struct PlotArgs {
 /// Runs `kangaroo plot`.
 pub fn run(a: &PlotArgs) -> Result<(), Failure> {
     let channels = read_trajectory(&a.dir.join("trajectory.csv"))?;
+    if channels.contains_key("front_tyre_force_n") {
+        return Err(Failure::Input(anyhow::anyhow!(
+            "DIR {}: a half car's run (its trajectory.csv has the columns of kangaroo_sim::VEHICLE_COLUMNS); `kangaroo plot` draws the quarter leg's channels, so plot a quarter leg's run",
+            a.dir.display()
+        )));
+    }
     let files = write_run_plot(&a.dir, &channels)?;
     for f in files {
         println!("wrote {}", f.display());

@@ -29,7 +29,8 @@ pub struct SimulateArgs {
     /// Controller mode (any case); `--help` lists every mode.
     #[arg(long, default_value = "passive", long_help = mode_help())]
     pub mode: String,
-    /// Record every n-th controller sample (the summary's statistics use the recorded rows).
+    /// Record every n-th controller sample (the summary's channel statistics use the recorded
+    /// rows, its metrics every sample).
     #[arg(long, default_value_t = 1, allow_negative_numbers = true)]
     pub record_every: usize,
     /// Run even when the start is not a stable equilibrium (the run is then marked so in
@@ -149,10 +150,9 @@ fn simulate_vehicle(
             a.mode
         )));
     }
-    if a.plot || a.allow_unstable {
+    if a.plot {
         return Err(Failure::Input(anyhow!(
-            "{}: not for a half car (its plot and its start check are the quarter leg's), so leave it out",
-            if a.plot { "--plot" } else { "--allow-unstable" }
+            "--plot: not for a half car (its plot is the quarter leg's), so leave it out"
         )));
     }
     let default = kangaroo_sim::Seat::default();
@@ -168,7 +168,14 @@ fn simulate_vehicle(
             )));
         }
     }
-    kangaroo_sim::build_vehicle(model)?;
+    let unstable = kangaroo_sim::build_vehicle(model)?.unstable()?;
+    if let Some(why) = &unstable
+        && !a.allow_unstable
+    {
+        return Err(Failure::Input(anyhow!(
+            "{why}; give --allow-unstable to run it anyway"
+        )));
+    }
     crate::out_path::out_dir("--out", &a.out)?;
     let _lock = kangaroo_sim::DirLock::acquire(&a.out)
         .map_err(|e| Failure::Input(anyhow!("--out: {e}")))?;
@@ -182,7 +189,8 @@ fn simulate_vehicle(
     if let Some(file) = scenario.road.input_file() {
         provenance = provenance.with_input(file);
     }
-    let summary = kangaroo_sim::VehicleSummary::new(model, scenario, seat, &run, provenance, wall);
+    let summary =
+        kangaroo_sim::VehicleSummary::new(model, scenario, seat, &run, provenance, wall, unstable);
     let csv = a.out.join("trajectory.csv");
     write_atomic(&csv, |w| kangaroo_sim::write_vehicle_csv(&run.rows, w))
         .with_context(|| format!("writing {}", csv.display()))
@@ -202,6 +210,9 @@ fn simulate_vehicle(
         run.rows.len(),
         a.out.display()
     );
+    for w in &summary.warnings {
+        println!("  warning: {w}");
+    }
     for name in [
         "body_acc_wk_rms_mps2",
         "seat_acc_wk_rms_mps2",

@@ -88,13 +88,48 @@ fn simulate_of_the_half_car_writes_the_run_of_the_library() {
     for (name, v) in &run.metrics {
         assert_eq!(summary["metrics"][name].as_f64(), Some(*v), "{name}");
     }
-    // A half car's output is not the quarter leg's: animate says so.
-    let animate = kangaroo(&["animate", dir.to_str().unwrap()]);
-    assert_eq!(animate.status.code(), Some(2));
+    // A half car's output is not the quarter leg's: animate and plot say so.
+    for cmd in ["animate", "plot"] {
+        let o = kangaroo(&[cmd, dir.to_str().unwrap()]);
+        assert_eq!(o.status.code(), Some(2), "{cmd}");
+        assert!(stderr(&o).contains("half car"), "{cmd}: {}", stderr(&o));
+    }
+    // The random road does not start level: the summary says so.
+    let warnings = summary["warnings"].as_array().unwrap();
     assert!(
-        stderr(&animate).contains("half car"),
+        warnings
+            .iter()
+            .any(|w| w.as_str().unwrap().contains("front tyre starts")),
+        "{warnings:?}"
+    );
+    // A half car that folds is refused, and run with --allow-unstable says why in its summary.
+    let folding = [
+        "--vehicle",
+        "half-car",
+        "--set",
+        "vehicle.front.wheel=free_x",
+        "simulate",
+        "--duration",
+        "0.1",
+        "--out",
+        dir.to_str().unwrap(),
+    ];
+    let o = kangaroo(&folding);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("--allow-unstable"), "{}", stderr(&o));
+    let mut allowed = folding.to_vec();
+    allowed.push("--allow-unstable");
+    let o = kangaroo(&allowed);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
+    assert!(
+        summary["warnings"][0]
+            .as_str()
+            .unwrap()
+            .contains("not stable"),
         "{}",
-        stderr(&animate)
+        summary["warnings"]
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
@@ -223,7 +258,14 @@ fn bad_vehicle_input_is_refused_with_the_key_and_exit_code_2() {
             "--muscles",
         ),
     ] {
+        // A study refused after it took its output directory leaves it in a scratch place.
+        let scratch_out = scratch("refused");
+        let mut args = args;
+        if args.contains(&"vehicle-study") {
+            args.extend(["--out", scratch_out.to_str().unwrap()]);
+        }
         let out = kangaroo(&args);
+        let _ = std::fs::remove_dir_all(&scratch_out);
         assert_eq!(out.status.code(), Some(2), "{args:?}: {}", stderr(&out));
         assert!(stderr(&out).contains(names), "{args:?}: {}", stderr(&out));
     }

@@ -33,6 +33,29 @@ impl Model {
         model.borrow().clone()
     }
 
+    /// An error naming `method` when the model is a half car, whose `method` is the command
+    /// line's for now.
+    fn quarter_leg(&self, py: Python<'_>, method: &str) -> PyResult<()> {
+        if self.inner.vehicle.is_none() {
+            return Ok(());
+        }
+        Err(crate::errors::model_error(
+            py,
+            format!(
+                "Model.{method}() is the quarter leg's; a half car's is `kangaroo --vehicle half-car {}` on the command line",
+                if method == "modes" {
+                    "modes"
+                } else {
+                    "model --resolved"
+                }
+            ),
+            Some("vehicle"),
+            Some("a half car"),
+            Some("a quarter leg (a model without [vehicle])"),
+            None,
+        ))
+    }
+
     fn resolve(
         py: Python<'_>,
         file: Option<(String, String)>,
@@ -133,6 +156,7 @@ impl Model {
     /// The resolved model as a dict, with the solved static balance under `equilibrium`
     /// (what `kangaroo model --resolved --format json` prints).
     fn resolved<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        self.quarter_leg(py, "resolved")?;
         let (_, eq) = kangaroo_sim::build_leg(&self.inner).map_err(|e| from_model(py, &e))?;
         let mut value = serde_json::to_value(&*self.inner).map_err(crate::errors::runtime)?;
         value["equilibrium"] = serde_json::to_value(&eq).map_err(crate::errors::runtime)?;
@@ -150,6 +174,7 @@ impl Model {
     /// coordinates, largest entry ±1), `eigenvalues` (complex, of the state matrix), the
     /// reduced `mass`, `stiffness` and `damping` matrices, and `stable`.
     fn modes<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        self.quarter_leg(py, "modes")?;
         let (leg, _) = kangaroo_sim::build_leg(&self.inner).map_err(|e| from_model(py, &e))?;
         let m = kangaroo_mechanics::modes(&leg.system)
             .map_err(|e| from_model(py, &kangaroo_sim::ModelError::Mechanics(e)))?;

@@ -77,21 +77,20 @@ pub fn simulate<'py>(
         .validate(model.control.sample_period)
         .map_err(|e| from_model(py, &e))?;
     if model.vehicle.is_some() {
-        if controller.is_some() || mode != "passive" || allow_unstable {
+        let passive = Mode::parse(mode).is_ok_and(|m| m == Mode::Passive);
+        if controller.is_some() || !passive {
             return Err(bad_arg(
                 py,
                 if controller.is_some() {
                     "controller"
-                } else if allow_unstable {
-                    "allow_unstable"
                 } else {
                     "mode"
                 },
                 "given for a half car",
-                "a passive run: the half car's legs carry no muscles yet (leave out controller, mode and allow_unstable)",
+                "a passive run: the half car's legs carry no muscles yet (leave out controller and mode)",
             ));
         }
-        return simulate_vehicle(py, &model_py, &scenario, seat);
+        return simulate_vehicle(py, &model_py, &scenario, seat, allow_unstable);
     }
     if seat.is_some() {
         return Err(bad_arg(
@@ -152,6 +151,7 @@ fn simulate_vehicle<'py>(
     model_py: &Model,
     scenario: &Scenario,
     seat: Option<&Bound<'py, PyAny>>,
+    allow_unstable: bool,
 ) -> PyResult<(Bound<'py, PyDict>, Bound<'py, PyAny>)> {
     let model = &*model_py.inner;
     let default = kangaroo_sim::Seat::default();
@@ -177,7 +177,21 @@ fn simulate_vehicle<'py>(
             }
         }
     };
-    kangaroo_sim::build_vehicle(model).map_err(|e| from_model(py, &e))?;
+    let unstable = kangaroo_sim::build_vehicle(model)
+        .and_then(|b| b.unstable())
+        .map_err(|e| from_model(py, &e))?;
+    if let Some(why) = &unstable
+        && !allow_unstable
+    {
+        return Err(crate::errors::model_error(
+            py,
+            format!("{why}; give allow_unstable=True to run it anyway"),
+            Some("allow_unstable"),
+            None,
+            Some("a stable start, or allow_unstable=True"),
+            None,
+        ));
+    }
     let (run, wall) = py
         .detach(|| {
             let clock = Instant::now();
@@ -192,7 +206,8 @@ fn simulate_vehicle<'py>(
     if let Some(file) = scenario.road.input_file() {
         provenance = provenance.with_input(file);
     }
-    let summary = kangaroo_sim::VehicleSummary::new(model, scenario, seat, &run, provenance, wall);
+    let summary =
+        kangaroo_sim::VehicleSummary::new(model, scenario, seat, &run, provenance, wall, unstable);
     let channels = PyDict::new(py);
     for (j, name) in kangaroo_sim::VEHICLE_COLUMNS.iter().enumerate() {
         let v: Vec<f64> = run.rows.iter().map(|r| r.values()[j]).collect();

@@ -47,7 +47,7 @@ def test_simulate_of_a_half_car_is_the_command_line_run(cli, tmp_path):
     "kwargs, key",
     [
         (dict(mode="pid"), "mode"),
-        (dict(allow_unstable=True), "allow_unstable"),
+        (dict(controller=object()), "controller"),
         (dict(seat=(9.0, 0.3)), "seat"),
         (dict(seat=(0.1,)), "seat"),
     ],
@@ -63,3 +63,25 @@ def test_a_seat_is_refused_for_the_quarter_leg():
         kangaroo.simulate(kangaroo.Model(), duration=0.1, seat=(0.2, 0.3))
     with pytest.raises(kangaroo.ModelError, match="half car at index 0"):
         kangaroo.evaluate([kangaroo.Model.half_car()], road="iso8608:class=C", seeds=[1], modes="passive")
+
+
+def test_a_folding_half_car_is_refused_unless_allowed_and_then_warned_of():
+    folding = kangaroo.Model.half_car().set("vehicle.front.wheel", "free_x")
+    with pytest.raises(kangaroo.ModelError) as e:
+        kangaroo.simulate(folding, duration=0.1)
+    assert e.value.key == "allow_unstable" and "not stable" in str(e.value)
+    r = kangaroo.simulate(folding, duration=0.1, allow_unstable=True)
+    assert any("not stable" in w for w in r.summary["warnings"])
+    # The mode's case does not matter, and a numpy seat is a seat.
+    r = kangaroo.simulate(kangaroo.Model.half_car(), duration=0.1, mode="PASSIVE",
+                          seat=np.array([0.1, 0.2]))
+    assert r.summary["seat"] == {"x_m": 0.1, "z_m": 0.2} and r.summary["warnings"] == []
+
+
+def test_what_is_the_quarter_legs_refuses_a_half_car_by_name(tmp_path):
+    m = kangaroo.Model.half_car()
+    for method in (m.modes, m.resolved):
+        with pytest.raises(kangaroo.ModelError, match="kangaroo --vehicle half-car"):
+            method()
+    with pytest.raises(kangaroo.ModelError, match="half car"):
+        kangaroo.ensemble(tmp_path / "ens", model=m, count=1, duration=0.5, modes="passive")

@@ -26,6 +26,18 @@ pub struct VehicleBuild {
     pub balance: Balance,
 }
 
+impl VehicleBuild {
+    /// Why the half car does not stand at its static balance, or `None` when it does: every
+    /// mode of its linearisation there decays (`kangaroo_mechanics::modes`), else the legs
+    /// fold under the body (as `kangaroo --vehicle half-car modes` shows).
+    pub fn unstable(&self) -> Result<Option<String>, ModelError> {
+        let m = kangaroo_mechanics::modes(&self.car.system).map_err(ModelError::Mechanics)?;
+        Ok((!m.stable).then(|| {
+            "the half car's static balance is not stable: its legs fold under the body in this variant (`kangaroo --vehicle half-car modes` says what would hold them)".to_string()
+        }))
+    }
+}
+
 /// Builds the half car of `model` at its static balance: both legs' preloads and tyre forces
 /// solved for the body at rest level. A model without `[vehicle]` is an error naming the key;
 /// a vehicle whose legs cannot carry the body (no balance, a tyre that would not press on the

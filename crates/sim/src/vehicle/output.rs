@@ -59,11 +59,17 @@ pub fn write_vehicle_csv(rows: &[VehicleRow], w: impl Write) -> std::io::Result<
     crate::io::trajectory::write_csv_rows(w, &VEHICLE_COLUMNS, values.iter().map(|r| &r[..]))
 }
 
+/// A road height under a tyre at the start beyond which the summary warns [m].
+pub const START_HEIGHT_M: f64 = 1e-3;
+
 /// `summary.json` of a half-car run.
 #[derive(Debug, Clone, Serialize)]
 pub struct VehicleSummary {
     /// Where this output came from.
     pub provenance: Provenance,
+    /// What a reader should not miss: a start that is not stable, a road that does not start
+    /// level under both tyres; empty when there is nothing.
+    pub warnings: Vec<String>,
     /// The controller mode (`passive`: the half car runs without muscles).
     pub mode: String,
     /// The scenario.
@@ -84,7 +90,8 @@ pub struct VehicleSummary {
 }
 
 impl VehicleSummary {
-    /// The summary of `run`, made of `model` on `scenario` with the seat `seat`.
+    /// The summary of `run`, made of `model` on `scenario` with the seat `seat`; `unstable`
+    /// is why its start was not stable, if it was run so.
     pub fn new(
         model: &Model,
         scenario: &Scenario,
@@ -92,8 +99,23 @@ impl VehicleSummary {
         run: &VehicleRun,
         provenance: Provenance,
         wall_time_s: f64,
+        unstable: Option<String>,
     ) -> Self {
+        let mut warnings: Vec<String> = unstable.into_iter().collect();
+        if let Some(first) = run.rows.first() {
+            // The vehicle starts at rest on level ground: a road height under a tyre at t = 0
+            // is a step it meets at once.
+            for (axle, z) in ["front", "rear"].iter().zip(first.road_z_m) {
+                if z.abs() > START_HEIGHT_M {
+                    warnings.push(format!(
+                        "the road under the {axle} tyre starts at {} m, not level: the car starts at rest and meets it as a step at t = 0 (the front tyre starts a wheelbase ahead of the rear, on the road of t = wheelbase/speed; a fade-in, `fade=…`, or an event that starts later avoids it)",
+                        crate::io::output::number(z)
+                    ));
+                }
+            }
+        }
         Self {
+            warnings,
             provenance,
             mode: "passive".into(),
             scenario: scenario.clone(),
