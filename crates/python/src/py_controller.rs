@@ -61,18 +61,7 @@ impl PyController {
 
     fn call(&self, py: Python<'_>, s: &Sensors) -> PyResult<Commands> {
         let m = PyDict::new(py);
-        let values = [
-            s.body_acc,
-            s.body_vel,
-            s.body_z,
-            s.suspension_deflection,
-            s.wheel_vel,
-            s.pam_pressure[0],
-            s.pam_pressure[1],
-            s.pam_pressure[2],
-            s.supply_pressure,
-        ];
-        for (k, v) in MEASUREMENTS.iter().zip(values) {
+        for (k, v) in MEASUREMENTS.iter().zip(kangaroo_sim::measurements(s)) {
             m.set_item(k, v)?;
         }
         if !s.preview.is_empty() {

@@ -134,7 +134,9 @@ pub use results::summary::{SolverReport, Summary};
 pub use run::actuation::Actuation;
 pub use run::cosim::{CoSim, CoSimState};
 pub use run::driver::{RunStart, run, run_mode, run_on_road, run_on_road_from, run_with_stop};
-pub use run::episode::{Episode, EpisodeSettings, MEASUREMENTS, OBSERVATIONS, StepOutcome};
+pub use run::episode::{
+    Episode, EpisodeSettings, MEASUREMENTS, OBSERVATIONS, StepOutcome, measurements,
+};
 pub use run::lanes::{LANES, LaneRun, RoadTables, run_lanes, run_lanes_with};
 pub use run::outcome::{ContactStats, Events, PamStats, RunOutput};
 pub use run::run_state::STOP_CHECK_SAMPLES;

@@ -58,6 +58,15 @@ impl Road for RoadInput {
     }
 }
 
+/// The road a co-simulation's plant runs on: its own ([`CoSim::on_road`]), else the
+/// polynomial of the host's inputs.
+fn road_of<'a>(given: &'a Option<Arc<dyn Road>>, inputs: &'a RoadInput) -> &'a dyn Road {
+    match given {
+        Some(r) => r.as_ref(),
+        None => inputs,
+    }
+}
+
 /// The leg between communication points.
 #[derive(Clone)]
 pub struct CoSim {
@@ -130,10 +139,7 @@ impl CoSim {
         };
         let (rec, parts, y) = {
             let sys = &leg.system;
-            let on: &dyn Road = match &given {
-                Some(r) => r.as_ref(),
-                None => &road,
-            };
+            let on = road_of(&given, &road);
             let mut plant = match bank {
                 Some(bank) => Plant::with_pams(sys, on, bank),
                 None => Plant::new(sys, on),
@@ -229,10 +235,7 @@ impl CoSim {
             self.refresh()?;
         }
         let parts = self.parts.take().expect("parts are put back");
-        let road: &dyn Road = match &self.given {
-            Some(r) => r.as_ref(),
-            None => &self.road,
-        };
+        let road = road_of(&self.given, &self.road);
         let plant = Plant::from_parts(&self.rec.leg.system, road, parts);
         let sensors = self.rec.sensors(&plant, self.t);
         self.parts = Some(plant.into_parts());
@@ -274,10 +277,7 @@ impl CoSim {
         };
         self.last_acc = Some((t, az));
         let parts = self.parts.take().expect("parts are put back");
-        let road: &dyn Road = match &self.given {
-            Some(r) => r.as_ref(),
-            None => &self.road,
-        };
+        let road = road_of(&self.given, &self.road);
         let mut plant = Plant::from_parts(&self.rec.leg.system, road, parts);
         let result = advance(
             &mut plant,
@@ -304,10 +304,7 @@ impl CoSim {
     /// Evaluates the plant at the current time and state and records its outputs.
     fn refresh(&mut self) -> Result<(), RunError> {
         let parts = self.parts.take().expect("parts are put back");
-        let road: &dyn Road = match &self.given {
-            Some(r) => r.as_ref(),
-            None => &self.road,
-        };
+        let road = road_of(&self.given, &self.road);
         let mut plant = Plant::from_parts(&self.rec.leg.system, road, parts);
         let t = self.t;
         let r = plant.rhs(t, &self.y, &mut self.dy);

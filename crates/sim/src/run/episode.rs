@@ -37,7 +37,7 @@ use crate::model::scenario::Scenario;
 use crate::run::actuation::Actuation;
 use crate::run::cosim::CoSim;
 use kangaroo_analysis::{Weighting, WeightingFilter};
-use kangaroo_control::PlantState;
+use kangaroo_control::{PlantState, Sensors};
 use kangaroo_road::RoadSpec;
 use std::sync::Arc;
 
@@ -55,6 +55,21 @@ pub const MEASUREMENTS: [&str; 9] = [
     "thigh_pam_pressure_pa",
     "supply_pressure_pa",
 ];
+
+/// The values of [`MEASUREMENTS`] in `s`, in their order.
+pub fn measurements(s: &Sensors<'_>) -> [f64; MEASUREMENTS.len()] {
+    [
+        s.body_acc,
+        s.body_vel,
+        s.body_z,
+        s.suspension_deflection,
+        s.wheel_vel,
+        s.pam_pressure[0],
+        s.pam_pressure[1],
+        s.pam_pressure[2],
+        s.supply_pressure,
+    ]
+}
 
 /// The observation's entries, in order: [`MEASUREMENTS`], then the muscles' tensions minus
 /// their tensions at rest.
@@ -296,20 +311,10 @@ impl Episode {
     /// The observation now, in the order of [`OBSERVATIONS`].
     pub fn observation(&mut self) -> Result<[f64; OBSERVATIONS.len()], RunError> {
         let s = self.leg.sensors()?;
-        Ok([
-            s.body_acc,
-            s.body_vel,
-            s.body_z,
-            s.suspension_deflection,
-            s.wheel_vel,
-            s.pam_pressure[0],
-            s.pam_pressure[1],
-            s.pam_pressure[2],
-            s.supply_pressure,
-            s.muscle_tension[0],
-            s.muscle_tension[1],
-            s.muscle_tension[2],
-        ])
+        let (m, t) = (measurements(&s), s.muscle_tension);
+        Ok(std::array::from_fn(|i| {
+            if i < m.len() { m[i] } else { t[i - m.len()] }
+        }))
     }
 
     /// The plant's state as a full-state controller reads it (`lqr`, [`PlantState`]).
