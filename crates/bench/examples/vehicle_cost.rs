@@ -31,7 +31,13 @@ fn main() {
         best_q = best_q.min(cpu(wall) - t);
         rhs_q = out.stats.rhs_evaluations;
         let t = cpu(wall);
-        let run = run_vehicle(&half, &scenario, Seat::default()).expect("the half car runs");
+        let run = run_vehicle(
+            &half,
+            &scenario,
+            Seat::default(),
+            kangaroo_sim::VehicleMode::Passive,
+        )
+        .expect("the half car runs");
         best_h = best_h.min(cpu(wall) - t);
         rhs_h = run.stats.rhs_evaluations;
     }

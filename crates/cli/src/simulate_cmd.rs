@@ -136,7 +136,7 @@ pub fn run(g: &Global, a: &SimulateArgs) -> Result<(), Failure> {
     Ok(())
 }
 
-/// `kangaroo simulate` of a half car: passive, `DIR/trajectory.csv` in the columns of
+/// `kangaroo simulate` of a half car, passive or under its regulator: `DIR/trajectory.csv` in the columns of
 /// [`kangaroo_sim::VEHICLE_COLUMNS`] and `DIR/summary.json` ([`kangaroo_sim::VehicleSummary`]).
 fn simulate_vehicle(
     g: &Global,
@@ -144,12 +144,7 @@ fn simulate_vehicle(
     model: &kangaroo_sim::Model,
     scenario: &Scenario,
 ) -> Result<(), Failure> {
-    if Mode::parse(&a.mode)? != Mode::Passive {
-        return Err(Failure::Input(anyhow!(
-            "--mode {}: the half car runs passive (its legs carry no muscles yet); give --mode passive or leave it out",
-            a.mode
-        )));
-    }
+    let mode = kangaroo_sim::VehicleMode::of(Mode::parse(&a.mode)?)?;
     if a.plot {
         return Err(Failure::Input(anyhow!(
             "--plot: not for a half car (its plot is the quarter leg's), so leave it out"
@@ -180,7 +175,7 @@ fn simulate_vehicle(
     let _lock = kangaroo_sim::DirLock::acquire(&a.out)
         .map_err(|e| Failure::Input(anyhow!("--out: {e}")))?;
     let clock = Instant::now();
-    let run = kangaroo_sim::run_vehicle(model, scenario, seat)?;
+    let run = kangaroo_sim::run_vehicle(model, scenario, seat, mode)?;
     let wall = clock.elapsed().as_secs_f64();
     let mut provenance = crate::provenance::provenance(model);
     if let Some(file) = &g.model {
@@ -203,7 +198,8 @@ fn simulate_vehicle(
     .with_context(|| format!("writing {}", json.display()))
     .map_err(Failure::Run)?;
     println!(
-        "half car, passive, on `{}` at {} km/h for {} s ({wall:.2} s): wrote {} rows to {}",
+        "half car, {}, on `{}` at {} km/h for {} s ({wall:.2} s): wrote {} rows to {}",
+        mode.name(),
         a.road,
         a.speed,
         a.duration,

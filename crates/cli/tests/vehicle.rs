@@ -84,7 +84,9 @@ fn simulate_of_the_half_car_writes_the_run_of_the_library() {
         x_m: -0.4,
         z_m: 0.3,
     };
-    let run = kangaroo_sim::run_vehicle(&model, &scenario, seat).unwrap();
+    let run =
+        kangaroo_sim::run_vehicle(&model, &scenario, seat, kangaroo_sim::VehicleMode::Passive)
+            .unwrap();
     for (name, v) in &run.metrics {
         assert_eq!(summary["metrics"][name].as_f64(), Some(*v), "{name}");
     }

@@ -91,7 +91,10 @@ pub fn dare(lq: &Lq<'_>) -> Result<Dare, ControlError> {
         r / (p.q.norm() + x.norm()).max(f64::MIN_POSITIVE)
     };
     let closed = lq.a - lq.b * &k;
-    let stable = eigenvalues(&closed).is_some_and(|ev| ev.iter().all(|z| z.norm() < 1.0));
+    let stable = match eigenvalues(&closed) {
+        Some(ev) => ev.iter().all(|z| z.norm() < 1.0),
+        None => powers_vanish(&closed),
+    };
     if residual < DARE_TOLERANCE && x.iter().all(|v| v.is_finite()) && stable {
         Ok(Dare {
             x,
@@ -102,6 +105,37 @@ pub fn dare(lq: &Lq<'_>) -> Result<Dare, ControlError> {
     } else {
         Err(no_solution(residual))
     }
+}
+
+/// Whether the powers of `a` go to zero (its spectral radius is below 1), by repeated squaring
+/// of `a` kept at unit norm: where the Schur iteration does not converge, as on a closed loop
+/// with exactly repeated eigenvalues (the lags of redundant actuators that no feedback moves).
+/// `a^(2^k)` falls below `1e-12` in norm within 64 squarings for a spectral radius up to
+/// `1 − 1e-15`, and grows past `1e12` for one above 1.
+fn powers_vanish(a: &DMatrix<f64>) -> bool {
+    let mut p = a.clone();
+    // log ‖a^(2^k)‖ = scale + log ‖p‖.
+    let mut scale = 0.0_f64;
+    for _ in 0..64 {
+        let norm = p.norm();
+        if !norm.is_finite() {
+            return false;
+        }
+        if norm == 0.0 {
+            return true;
+        }
+        scale += norm.ln();
+        p /= norm;
+        if scale < -12.0 * std::f64::consts::LN_10 {
+            return true;
+        }
+        if scale > 12.0 * std::f64::consts::LN_10 {
+            return false;
+        }
+        p = &p * &p;
+        scale *= 2.0;
+    }
+    false
 }
 
 fn no_solution(residual: f64) -> ControlError {
@@ -116,6 +150,25 @@ fn no_solution(residual: f64) -> ControlError {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The squaring test tells stable from unstable on what it is for: a Jordan block (a
+    /// repeated eigenvalue) and a slowly decaying or growing rotation.
+    #[test]
+    fn powers_vanish_below_a_spectral_radius_of_one_only() {
+        let jordan =
+            |l: f64| DMatrix::from_row_slice(3, 3, &[l, 1.0, 0.0, 0.0, l, 1.0, 0.0, 0.0, l]);
+        assert!(powers_vanish(&jordan(0.99)));
+        assert!(powers_vanish(&jordan(-0.5)));
+        assert!(!powers_vanish(&jordan(1.0)));
+        assert!(!powers_vanish(&jordan(1.001)));
+        let rotation = |r: f64| {
+            let (s, c) = 0.3f64.sin_cos();
+            DMatrix::from_row_slice(2, 2, &[r * c, -r * s, r * s, r * c])
+        };
+        assert!(powers_vanish(&rotation(0.9999)));
+        assert!(!powers_vanish(&rotation(1.0001)));
+        assert!(powers_vanish(&DMatrix::zeros(2, 2)));
+    }
 
     /// The scalar equation `x = a² x − (a b x)² / (r + b² x) + q` solved by hand: with
     /// `a = 2, b = 1, q = 1, r = 1` it is `x² − 4x − 1 = 0`, `x = 2 + √5`.

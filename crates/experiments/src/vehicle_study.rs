@@ -435,9 +435,14 @@ pub fn vehicle_study(
                 source,
             };
             let metrics = if system < 2 {
-                run_vehicle(&half_models[system], &scenario(seed), config.seat)
-                    .map_err(failed)?
-                    .metrics
+                run_vehicle(
+                    &half_models[system],
+                    &scenario(seed),
+                    config.seat,
+                    kangaroo_sim::VehicleMode::Passive,
+                )
+                .map_err(failed)?
+                .metrics
             } else {
                 let out = run_mode(&quarter, &scenario(seed), Mode::Passive).map_err(failed)?;
                 QUARTER_METRICS

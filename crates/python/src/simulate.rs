@@ -195,7 +195,7 @@ fn simulate_vehicle<'py>(
     let (run, wall) = py
         .detach(|| {
             let clock = Instant::now();
-            kangaroo_sim::run_vehicle(model, scenario, seat)
+            kangaroo_sim::run_vehicle(model, scenario, seat, kangaroo_sim::VehicleMode::Passive)
                 .map(|run| (run, clock.elapsed().as_secs_f64()))
         })
         .map_err(|e| from_run(py, &e))?;

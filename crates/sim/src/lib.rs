@@ -49,7 +49,8 @@
 //! cloned, or saved as a [`CoSimState`] and loaded back, to go on from a saved point. An
 //! [`Episode`] is the leg a learning agent steps one controller sample at a time on a seeded
 //! road, with an action in `[−1, 1]³` and a reward ([`EpisodeSettings`], [`OBSERVATIONS`]).
-//! [`run_vehicle`] runs the half car passive; [`write_vehicle_csv`] ([`VEHICLE_COLUMNS`]) and
+//! [`run_vehicle`] runs the half car passive or under its centralised regulator, with or
+//! without wheelbase preview ([`VehicleMode`], [`VehicleRegulator`] on [`VehicleLinear`]); [`write_vehicle_csv`] ([`VEHICLE_COLUMNS`]) and
 //! [`VehicleSummary`] are what `kangaroo simulate` writes of it.
 //!
 //! # Controller modes and the linearised leg
@@ -147,7 +148,10 @@ pub use solver::work::planned_rhs;
 pub use solver::work_limits::MAX_RHS_PER_RUN;
 pub use vehicle::assemble::{VehicleBuild, build_vehicle, build_vehicle_road, wheelbase_lead};
 pub use vehicle::output::{VEHICLE_COLUMNS, VehicleSummary, write_vehicle_csv};
-pub use vehicle::plant::VehiclePlant;
+pub use vehicle::plant::{MAX_VEHICLE_ACTUATORS, VehiclePlant};
+pub use vehicle::regulator::{
+    MAX_PREVIEW_S, PITCH_FACTOR_M_PER_RAD, VehicleLinear, VehicleMode, VehicleRegulator,
+};
 pub use vehicle::run::{
     MAX_VEHICLE_DISPLACEMENT_M, Seat, VehicleRow, VehicleRun, VehicleSampleRow, run_vehicle,
 };

@@ -86,7 +86,13 @@ fn a_run_on_a_random_road_gives_the_vehicles_metrics() {
         duration: 3.0,
         record_every: 10,
     };
-    let run = run_vehicle(&model, &scenario, Seat::default()).unwrap();
+    let run = run_vehicle(
+        &model,
+        &scenario,
+        Seat::default(),
+        kangaroo_sim::VehicleMode::Passive,
+    )
+    .unwrap();
     for (k, v) in &run.metrics {
         eprintln!("{k:>34} {v:.5}");
     }
@@ -109,4 +115,138 @@ fn a_run_on_a_random_road_gives_the_vehicles_metrics() {
     };
     let (a, b) = (at(0.5), at(0.5 + lead));
     assert!((a.road_z_m[0] - b.road_z_m[1]).abs() < 2e-3, "{a:?} {b:?}");
+}
+
+fn scenario(road: &str, duration: f64) -> Scenario {
+    Scenario {
+        road: RoadSpec::parse(road).unwrap(),
+        speed_kmh: 60.0,
+        duration,
+        record_every: 10,
+    }
+}
+
+#[test]
+fn the_linearised_half_car_rises_with_its_road_and_the_preview_lowers_its_cost() {
+    use kangaroo_sim::{VehicleLinear, VehicleMode, VehiclePlant, VehicleRegulator};
+    // Two struts, their wheels' mass at the wheel centres, and the CG at the wheel centres'
+    // height: a pitched body then shifts no weight between the axles, and the road's static
+    // solution is the rigid shift alone.
+    let struts = half_car(&[
+        "vehicle.cg_height_m=0",
+        "vehicle.front.kind=conventional",
+        "vehicle.rear.kind=conventional",
+    ])
+    .unwrap();
+    let build = build_vehicle(&struts).unwrap();
+    let road = RoadSpec::parse("flat").unwrap().build(60.0 / 3.6).unwrap();
+    let lead = 2.6 / (60.0 / 3.6);
+    let mut plant = VehiclePlant::new(&build.car, road.as_ref(), lead).with_actuators(0.03);
+    let lin = VehicleLinear::of(&mut plant, Seat::default()).unwrap();
+    // A road height is a rigid shift: the body at the CG rises by (b z_f + a z_r)/L and pitches
+    // by (z_f − z_r)/L; the legs keep their posture and the forces stay.
+    let (a, b, l) = (1.17, 1.43, 2.6);
+    let names: Vec<&str> = build
+        .car
+        .system
+        .independent()
+        .iter()
+        .map(|&k| build.car.system.coords[k].name.as_str())
+        .collect();
+    for (j, name) in names.iter().enumerate() {
+        let want = match *name {
+            "z_body" => [b / l, a / l],
+            "pitch" => [1.0 / l, -1.0 / l],
+            _ => [0.0, 0.0],
+        };
+        for w in 0..2 {
+            assert!(
+                (lin.t[(j, w)] - want[w]).abs() < 1e-6,
+                "{name} {w}: {}",
+                lin.t
+            );
+        }
+    }
+    assert!(lin.t.rows(names.len(), lin.nx() - names.len()).amax() < 1e-6);
+    // The regulator of the paper's legs.
+    let model = half_car(&[]).unwrap();
+    let build = build_vehicle(&model).unwrap();
+    let mut plant = VehiclePlant::new(&build.car, road.as_ref(), lead).with_actuators(0.03);
+    let lqr = VehicleRegulator::design(
+        &model,
+        &build,
+        &mut plant,
+        VehicleMode::Lqr,
+        Seat::default(),
+    )
+    .unwrap();
+    let pre = VehicleRegulator::design(
+        &model,
+        &build,
+        &mut plant,
+        VehicleMode::PreviewLqr,
+        Seat::default(),
+    )
+    .unwrap();
+    assert_eq!(lqr.preview_samples(), 0);
+    assert_eq!(pre.preview_samples(), (lead / 1e-3).floor() as usize);
+    assert!(
+        (&lqr.k - &pre.k).amax() < 1e-9 * lqr.k.amax(),
+        "the preview leaves the feedback as it is"
+    );
+    assert!(
+        pre.previewed_cost < 0.9 * pre.blind_cost,
+        "{} {}",
+        pre.previewed_cost,
+        pre.blind_cost
+    );
+    // A kangaroo corner's muscles are limited to their range at rest.
+    assert!(
+        pre.range
+            .iter()
+            .all(|r| r[0] < 0.0 && r[1] > 0.0 && r[1].is_finite())
+    );
+}
+
+#[test]
+fn the_regulated_half_car_rests_on_a_flat_road_and_the_preview_helps_the_rear() {
+    use kangaroo_sim::VehicleMode;
+    let model = half_car(&["solver.step=0.001"]).unwrap();
+    let flat = run_vehicle(
+        &model,
+        &scenario("flat", 2.0),
+        Seat::default(),
+        VehicleMode::Lqr,
+    )
+    .unwrap();
+    assert!(
+        flat.rows
+            .iter()
+            .all(|r| r.body_z_m.abs() < 1e-9 && r.pitch_rad.abs() < 1e-9),
+        "the regulated half car drifts at rest"
+    );
+    assert!(flat.metric("actuator_force_peak_n").unwrap() < 1e-6);
+    let road = "iso8608:class=C,fade=0.5,seed=3";
+    let run = |mode| run_vehicle(&model, &scenario(road, 4.0), Seat::default(), mode).unwrap();
+    let (passive, lqr, pre) = (
+        run(VehicleMode::Passive),
+        run(VehicleMode::Lqr),
+        run(VehicleMode::PreviewLqr),
+    );
+    let m = |r: &kangaroo_sim::VehicleRun, k: &str| r.metric(k).unwrap();
+    assert_eq!(passive.metric("actuator_force_rms_n"), None);
+    assert!(m(&lqr, "seat_acc_wk_rms_mps2") < 0.9 * m(&passive, "seat_acc_wk_rms_mps2"));
+    assert!(
+        m(&pre, "rear_dynamic_tyre_load_rms_n") < 0.9 * m(&lqr, "rear_dynamic_tyre_load_rms_n"),
+        "the preview does not help the rear tyre"
+    );
+    assert!(m(&pre, "pitch_acc_we_rms_radps2") < m(&lqr, "pitch_acc_we_rms_radps2"));
+    assert!(
+        m(&pre, "actuator_force_peak_n") <= 823.7,
+        "a muscle beyond its range"
+    );
+    let e = VehicleMode::of(kangaroo_sim::Mode::Fuzzy)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("--mode") && e.contains("preview-lqr"), "{e}");
 }

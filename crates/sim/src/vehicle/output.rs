@@ -117,7 +117,7 @@ impl VehicleSummary {
         Self {
             warnings,
             provenance,
-            mode: "passive".into(),
+            mode: run.mode.name().into(),
             scenario: scenario.clone(),
             model: model.clone(),
             seat,

@@ -1,11 +1,21 @@
-//! The half car on its road as a first-order ODE, `y = [q_u, q̇_u]`: the rear tyre on the road
-//! of `t`, the front on the road of `t + lead` (a wheelbase ahead), no actuator force.
+//! The half car on its road as a first-order ODE, `y = [q_u, q̇_u, f]`: the rear tyre on the
+//! road of `t`, the front on the road of `t + lead` (a wheelbase ahead), and, with actuators
+//! ([`VehiclePlant::with_actuators`]), each actuated line's force `f`.
+//!
+//! An actuator pulls on its line in parallel with the line's spring and damper. Its force
+//! follows the held command through the first-order lag `ḟ = (u − f)/τ` (τ the muscles'
+//! `pam.pressure_time_constant`, the lag of the valve and the muscle volume), or is the
+//! command itself when τ = 0 (no force states then). A passive plant has no actuator states
+//! and no actuator force.
 
 use crate::solver::integrator::OdeSystem;
 use kangaroo_mechanics::{External, HalfCar, MAX_TYRES, MechError, Workspace};
 use kangaroo_road::Road;
 
-/// A passive half car on a road.
+/// The most actuated lines a half car has: three muscles at each of two kangaroo corners.
+pub const MAX_VEHICLE_ACTUATORS: usize = 6;
+
+/// A half car on a road.
 pub struct VehiclePlant<'a> {
     /// The half car.
     pub car: &'a HalfCar,
@@ -15,19 +25,35 @@ pub struct VehiclePlant<'a> {
     pub road: &'a dyn Road,
     /// How far ahead in time the front wheel drives [s].
     pub lead_s: f64,
+    /// The force commands held since the last sample, by actuator index [N].
+    pub commands: [f64; MAX_VEHICLE_ACTUATORS],
+    /// Actuated lines (0: passive).
+    actuators: usize,
+    /// The actuators' lag τ [s] (0: the force is the command).
+    lag_s: f64,
     dof: usize,
 }
 
 impl<'a> VehiclePlant<'a> {
-    /// The plant of `car` on `road`, the front wheel `lead_s` ahead.
+    /// The passive plant of `car` on `road`, the front wheel `lead_s` ahead.
     pub fn new(car: &'a HalfCar, road: &'a dyn Road, lead_s: f64) -> Self {
         Self {
             car,
             ws: car.system.workspace(),
             road,
             lead_s,
+            commands: [0.0; MAX_VEHICLE_ACTUATORS],
+            actuators: 0,
+            lag_s: 0.0,
             dof: car.system.dof(),
         }
+    }
+
+    /// The plant with a force actuator on every actuated line of `car`, lagged by `lag_s`.
+    pub fn with_actuators(mut self, lag_s: f64) -> Self {
+        self.actuators = vehicle_actuators(self.car);
+        self.lag_s = lag_s;
+        self
     }
 
     /// Degrees of freedom.
@@ -35,10 +61,25 @@ impl<'a> VehiclePlant<'a> {
         self.dof
     }
 
-    /// The state at rest in the reference posture.
+    /// Actuated lines (0: passive).
+    pub fn actuators(&self) -> usize {
+        self.actuators
+    }
+
+    /// Number of actuator force states: one per actuator when lagged, else none.
+    pub fn force_states(&self) -> usize {
+        if self.lag_s > 0.0 { self.actuators } else { 0 }
+    }
+
+    /// State dimension.
+    pub fn dim(&self) -> usize {
+        2 * self.dof + self.force_states()
+    }
+
+    /// The state at rest in the reference posture, every actuator force 0.
     pub fn initial_state(&self) -> Vec<f64> {
         let mut y = self.car.system.reference_state();
-        y.resize(2 * self.dof, 0.0);
+        y.resize(self.dim(), 0.0);
         y
     }
 
@@ -47,22 +88,66 @@ impl<'a> VehiclePlant<'a> {
         let (f, r) = (self.road.sample(t + self.lead_s), self.road.sample(t));
         ([f.z, r.z], [f.vz, r.vz])
     }
+
+    /// Each actuator's force at state `y` [N]: its lag state, or the held command.
+    pub fn forces(&self, y: &[f64]) -> [f64; MAX_VEHICLE_ACTUATORS] {
+        let mut f = [0.0; MAX_VEHICLE_ACTUATORS];
+        if self.force_states() > 0 {
+            let k = 2 * self.dof;
+            f[..self.actuators].copy_from_slice(&y[k..k + self.actuators]);
+        } else {
+            f[..self.actuators].copy_from_slice(&self.commands[..self.actuators]);
+        }
+        f
+    }
+}
+
+/// The number of actuated lines of `car`.
+pub fn vehicle_actuators(car: &HalfCar) -> usize {
+    car.system
+        .lines
+        .iter()
+        .filter(|l| l.actuator.is_some())
+        .count()
+}
+
+impl VehiclePlant<'_> {
+    /// The right-hand side at state `y` with the road `road_z`, `road_vz` under
+    /// `[front, rear]`; the workspace then holds that instant's forces and accelerations.
+    pub fn rhs_with(
+        &mut self,
+        road_z: [f64; MAX_TYRES],
+        road_vz: [f64; MAX_TYRES],
+        y: &[f64],
+        dy: &mut [f64],
+    ) -> Result<(), MechError> {
+        let n = self.dof;
+        let forces = self.forces(y);
+        let ext = External {
+            road_z,
+            road_vz,
+            actuator: &forces,
+        };
+        let (q, rest) = y.split_at(n);
+        let qd = &rest[..n];
+        dy[..n].copy_from_slice(qd);
+        let m = self.force_states();
+        if m > 0 {
+            let tau = self.lag_s;
+            for i in 0..m {
+                dy[2 * n + i] = (self.commands[i] - y[2 * n + i]) / tau;
+            }
+        }
+        let acc = &mut dy[n..2 * n];
+        self.car.system.evaluate(&mut self.ws, q, qd, &ext, acc)
+    }
 }
 
 impl OdeSystem for VehiclePlant<'_> {
     type Error = MechError;
 
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), MechError> {
-        let n = self.dof;
         let (road_z, road_vz) = self.roads(t);
-        let ext = External {
-            road_z,
-            road_vz,
-            actuator: &[0.0; 0],
-        };
-        let (q, qd) = y.split_at(n);
-        dy[..n].copy_from_slice(qd);
-        let (_, acc) = dy.split_at_mut(n);
-        self.car.system.evaluate(&mut self.ws, q, qd, &ext, acc)
+        self.rhs_with(road_z, road_vz, y, dy)
     }
 }

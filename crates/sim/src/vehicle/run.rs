@@ -6,7 +6,8 @@ use crate::model::model_file::Model;
 use crate::model::scenario::Scenario;
 use crate::solver::integrator::{Integrator, Stats, StepError};
 use crate::vehicle::assemble::{build_vehicle, build_vehicle_road, wheelbase_lead};
-use crate::vehicle::plant::VehiclePlant;
+use crate::vehicle::plant::{MAX_VEHICLE_ACTUATORS, VehiclePlant};
+use crate::vehicle::regulator::{VehicleMode, VehicleRegulator};
 use kangaroo_analysis::{VehicleAccumulator, VehicleSample};
 use kangaroo_mechanics::{HalfCarPreloads, Joint, PointRef};
 use serde::Serialize;
@@ -67,6 +68,9 @@ pub struct VehicleSampleRow {
 /// What a half-car run gives.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct VehicleRun {
+    /// The controller mode.
+    #[serde(skip)]
+    pub mode: VehicleMode,
     /// The metrics, in [`VehicleAccumulator::finish`]'s order.
     pub metrics: Vec<(String, f64)>,
     /// The static balance's preloads and tyre forces.
@@ -88,9 +92,16 @@ impl VehicleRun {
     }
 }
 
-/// Runs the passive half car of `model` over `scenario`, the rear wheel at the road's start
-/// and the front a wheelbase ahead.
-pub fn run_vehicle(model: &Model, scenario: &Scenario, seat: Seat) -> Result<VehicleRun, RunError> {
+/// Runs the half car of `model` over `scenario` in `mode`, the rear wheel at the road's start
+/// and the front a wheelbase ahead. An active mode's metrics end with the actuators' force
+/// (RMS and peak), the share of samples with a command clipped to its range, and the mean
+/// mechanical power `Σ |f l̇|` the actuators exchange with the legs.
+pub fn run_vehicle(
+    model: &Model,
+    scenario: &Scenario,
+    seat: Seat,
+    mode: VehicleMode,
+) -> Result<VehicleRun, RunError> {
     scenario.validate(model.control.sample_period)?;
     if let Some(rhs) = crate::solver::work::planned_rhs(
         &model.solver,
@@ -113,6 +124,16 @@ pub fn run_vehicle(model: &Model, scenario: &Scenario, seat: Seat) -> Result<Veh
     let lead = wheelbase_lead(&build.params, scenario);
     let car = &build.car;
     let mut plant = VehiclePlant::new(car, road.as_ref(), lead);
+    if mode != VehicleMode::Passive {
+        plant = plant.with_actuators(model.pam.lag().time_constant);
+    }
+    let regulator = match mode {
+        VehicleMode::Passive => None,
+        m => Some(VehicleRegulator::design(
+            model, &build, &mut plant, m, seat,
+        )?),
+    };
+    let mut actuation = regulator.as_ref().map(|r| Actuation::new(car, r));
     let n = plant.dof();
     let mut y = plant.initial_state();
     let mut dy = vec![0.0; y.len()];
@@ -127,36 +148,19 @@ pub fn run_vehicle(model: &Model, scenario: &Scenario, seat: Seat) -> Result<Veh
             allowed: e.to_string(),
         }
     })?;
-    let seat_point = car.body_point(seat.x_m, seat.z_m);
-    let slides: Vec<usize> = car
-        .corners
-        .iter()
-        .map(|c| match car.system.bodies[c.wheel].joint {
-            Joint::Prismatic { coord, .. } => coord,
-            _ => unreachable!("a wheel carrier slides on the body"),
-        })
-        .collect();
-    let stops: Vec<std::ops::Range<usize>> = car
-        .corners
-        .iter()
-        .enumerate()
-        .map(|(i, c)| {
-            let end = car
-                .corners
-                .get(i + 1)
-                .map_or(car.system.stops.len(), |d| d.first_stop);
-            c.first_stop..end
-        })
-        .collect();
+    let probes = Probes::of(car, seat);
     let mech = |t: f64, sample: u64, source| RunError::Mechanics { t, sample, source };
     let mut rows = Vec::new();
     let mut k: u64 = 0;
     loop {
         let t = k as f64 * period;
         plant.rhs_at(t, &y, &mut dy).map_err(|e| mech(t, k, e))?;
-        let s = sample(&plant, &seat_point, &slides, &stops);
+        let s = sample(&plant, &probes);
         check_state(car, &y, n, t, k)?;
         metrics.push(&s);
+        if let (Some(reg), Some(act)) = (&regulator, &mut actuation) {
+            act.sample(&mut plant, reg, &y, t);
+        }
         if k.is_multiple_of(scenario.record_every.max(1) as u64) {
             let (road_z, _) = plant.roads(t);
             rows.push(VehicleRow {
@@ -184,8 +188,13 @@ pub fn run_vehicle(model: &Model, scenario: &Scenario, seat: Seat) -> Result<Veh
             })?;
         k += 1;
     }
+    let mut metrics = metrics.finish();
+    if let Some(act) = &actuation {
+        metrics.extend(act.finish(samples + 1));
+    }
     Ok(VehicleRun {
-        metrics: metrics.finish(),
+        mode,
+        metrics,
         preloads: build.preloads,
         rows,
         stats: int.stats,
@@ -205,13 +214,131 @@ impl VehiclePlant<'_> {
     }
 }
 
+/// An active run's controller at its samples, and what its actuators did.
+struct Actuation {
+    /// The line of each actuator.
+    lines: [usize; MAX_VEHICLE_ACTUATORS],
+    /// Actuators.
+    m: usize,
+    /// The reference coordinates.
+    reference: Vec<f64>,
+    /// The state's deviation from rest.
+    x: Vec<f64>,
+    /// Road heights under the rear wheel at the next samples, and their velocities.
+    heights: Vec<f64>,
+    ahead: Vec<f64>,
+    force_sq: f64,
+    force_peak: f64,
+    power: f64,
+    clipped: u64,
+}
+
+impl Actuation {
+    fn new(car: &kangaroo_mechanics::HalfCar, reg: &VehicleRegulator) -> Self {
+        let mut lines = [0; MAX_VEHICLE_ACTUATORS];
+        for (k, l) in car.system.lines.iter().enumerate() {
+            if let Some(a) = l.actuator {
+                lines[a] = k;
+            }
+        }
+        let n = reg.preview_samples();
+        Self {
+            lines,
+            m: reg.k.nrows(),
+            reference: car.system.reference_state(),
+            x: vec![0.0; reg.k.ncols()],
+            heights: vec![0.0; n + 1],
+            ahead: vec![0.0; n],
+            force_sq: 0.0,
+            force_peak: 0.0,
+            power: 0.0,
+            clipped: 0,
+        }
+    }
+
+    /// At the sample at `t`, the plant evaluated at `y`: accounts for the actuators' forces and
+    /// sets the next commands.
+    fn sample(&mut self, plant: &mut VehiclePlant<'_>, reg: &VehicleRegulator, y: &[f64], t: f64) {
+        let m = self.m;
+        let f = plant.forces(y);
+        let mut power = 0.0;
+        for i in 0..m {
+            self.force_sq += f[i] * f[i];
+            self.force_peak = self.force_peak.max(f[i].abs());
+            power += (f[i] * plant.ws.lines[self.lines[i]].rate).abs();
+        }
+        self.power += power;
+        let n = self.reference.len();
+        for (j, v) in self.x.iter_mut().enumerate() {
+            *v = if j < n {
+                y[j] - self.reference[j]
+            } else {
+                y[j]
+            };
+        }
+        // The rear wheel's road over the next samples: what the front wheel has passed.
+        let period = reg.period;
+        for (j, h) in self.heights.iter_mut().enumerate() {
+            *h = plant.road.sample(t + j as f64 * period).z;
+        }
+        for (i, w) in self.ahead.iter_mut().enumerate() {
+            *w = (self.heights[i + 1] - self.heights[i]) / period;
+        }
+        let (road_z, _) = plant.roads(t);
+        if reg.commands(&self.x, road_z, &self.ahead, &mut plant.commands) {
+            self.clipped += 1;
+        }
+    }
+
+    /// The actuators' metrics over `samples` samples.
+    fn finish(&self, samples: u64) -> Vec<(String, f64)> {
+        let s = samples.max(1) as f64;
+        let m = self.m.max(1) as f64;
+        vec![
+            (
+                "actuator_force_rms_n".into(),
+                (self.force_sq / (s * m)).sqrt(),
+            ),
+            ("actuator_force_peak_n".into(), self.force_peak),
+            ("actuator_clipped_fraction".into(), self.clipped as f64 / s),
+            ("actuator_power_mean_w".into(), self.power / s),
+        ]
+    }
+}
+
+/// Where a run reads the half car: the seat, each wheel carrier's slide coordinate and each
+/// corner's bump stops.
+pub(crate) struct Probes {
+    seat: PointRef,
+    slides: [usize; 2],
+    stops: [std::ops::Range<usize>; 2],
+}
+
+impl Probes {
+    /// The probes of `car` with the seat `seat`.
+    pub(crate) fn of(car: &kangaroo_mechanics::HalfCar, seat: Seat) -> Self {
+        let slides = car.corners.map(|c| match car.system.bodies[c.wheel].joint {
+            Joint::Prismatic { coord, .. } => coord,
+            _ => unreachable!("a wheel carrier slides on the body"),
+        });
+        let stop_end = |i: usize| {
+            car.corners
+                .get(i + 1)
+                .map_or(car.system.stops.len(), |d| d.first_stop)
+        };
+        Self {
+            seat: car.body_point(seat.x_m, seat.z_m),
+            slides,
+            stops: [
+                car.corners[0].first_stop..stop_end(0),
+                car.corners[1].first_stop..stop_end(1),
+            ],
+        }
+    }
+}
+
 /// The metrics' sample of the plant's last evaluation.
-fn sample(
-    plant: &VehiclePlant<'_>,
-    seat: &PointRef,
-    slides: &[usize],
-    stops: &[std::ops::Range<usize>],
-) -> VehicleSample {
+pub(crate) fn sample(plant: &VehiclePlant<'_>, probes: &Probes) -> VehicleSample {
     let (s, ws, car) = (&plant.car.system, &plant.ws, plant.car);
     let acc = |p: &PointRef| {
         let kin = s.point(ws, p);
@@ -230,11 +357,11 @@ fn sample(
         |r: &std::ops::Range<usize>| ws.stops[r.clone()].iter().any(|st| st.penetration > 0.0);
     VehicleSample {
         cg_acc_mps2: acc(&car.centroid)[1],
-        seat_acc_mps2: acc(seat),
+        seat_acc_mps2: acc(&probes.seat),
         pitch_acc_radps2: ws.qdd[pitch_coord],
         tyre_force_n: [ws.tyres[0].force, ws.tyres[1].force],
-        deflection_m: [ws.q[slides[0]], ws.q[slides[1]]],
-        stop_contact: [contact(&stops[0]), contact(&stops[1])],
+        deflection_m: [ws.q[probes.slides[0]], ws.q[probes.slides[1]]],
+        stop_contact: [contact(&probes.stops[0]), contact(&probes.stops[1])],
     }
 }
 
