@@ -159,12 +159,8 @@ fn the_linearised_half_car_rises_with_its_road_and_the_preview_lowers_its_cost()
             "pitch" => [1.0 / l, -1.0 / l],
             _ => [0.0, 0.0],
         };
-        for w in 0..2 {
-            assert!(
-                (lin.t[(j, w)] - want[w]).abs() < 1e-6,
-                "{name} {w}: {}",
-                lin.t
-            );
+        for (w, want) in want.iter().enumerate() {
+            assert!((lin.t[(j, w)] - want).abs() < 1e-6, "{name} {w}: {}", lin.t);
         }
     }
     assert!(lin.t.rows(names.len(), lin.nx() - names.len()).amax() < 1e-6);
