@@ -90,6 +90,43 @@ fn simulate_of_the_half_car_writes_the_run_of_the_library() {
     for (name, v) in &run.metrics {
         assert_eq!(summary["metrics"][name].as_f64(), Some(*v), "{name}");
     }
+    // Under the regulator with the wheelbase preview: the library's run of that mode.
+    let o = kangaroo(&[
+        "--vehicle",
+        "half-car",
+        "simulate",
+        "--mode",
+        "preview-lqr",
+        "--road",
+        "iso8608:class=C,band=paper",
+        "--seed",
+        "3",
+        "--speed",
+        "60",
+        "--duration",
+        "0.5",
+        "--record-every",
+        "5",
+        "--seat-x",
+        "-0.4",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let active: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(active["mode"], "preview-lqr");
+    let run = kangaroo_sim::run_vehicle(
+        &model,
+        &scenario,
+        seat,
+        kangaroo_sim::VehicleMode::PreviewLqr,
+    )
+    .unwrap();
+    assert!(run.metric("actuator_force_rms_n").unwrap() > 0.0);
+    for (name, v) in &run.metrics {
+        assert_eq!(active["metrics"][name].as_f64(), Some(*v), "{name}");
+    }
     // A half car's output is not the quarter leg's: animate and plot say so.
     for cmd in ["animate", "plot"] {
         let o = kangaroo(&[cmd, dir.to_str().unwrap()]);
@@ -236,7 +273,7 @@ fn bad_vehicle_input_is_refused_with_the_key_and_exit_code_2() {
         ),
         (
             vec!["--vehicle", "half-car", "simulate", "--mode", "pid"],
-            "--mode pid",
+            "`--mode` = pid",
         ),
         (
             vec!["--vehicle", "half-car", "simulate", "--seat-x", "9"],

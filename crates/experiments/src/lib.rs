@@ -127,7 +127,7 @@ pub use table6::{Table6Out, table6, table6_options};
 pub use table7::{BASELINE, LEG, Table7Row, table7};
 pub use trace::{JOINTS, Trace, joint_changes};
 pub use vehicle_study::{
-    CORNER_VARIANTS, ModeRow, QUARTER_METRICS, SystemResult, VariantVerdict, VehicleStudy,
-    VehicleStudyConfig, corners_label, matched_conventional, variant_label, vehicle_study, verdict,
-    with_corner_variant,
+    CORNER_VARIANTS, ModeRow, PreviewCost, QUARTER_METRICS, SYSTEMS, System as VehicleSystem,
+    SystemResult, VariantVerdict, VehicleStudy, VehicleStudyConfig, corners_label,
+    matched_conventional, variant_label, vehicle_study, verdict, with_corner_variant,
 };

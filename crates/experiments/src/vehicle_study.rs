@@ -12,7 +12,11 @@
 //!   the damping ratio of the kangaroo half car's bounce mode, `c = 2 ζ √(k m_end)`;
 //! - passive runs of both on every seed of the road, the rear wheel a wheelbase behind the
 //!   front, and the quarter leg alone on the same roads (its body acceleration beside the
-//!   half cars' at the CG); the runs share the batch pool ([`crate::job_pool::run_all`]).
+//!   half cars' at the CG);
+//! - both half cars under the centralised regulator (`lqr`) and with the wheelbase preview
+//!   (`preview-lqr`) on the same roads, and what the preview takes off the rear road's cost in
+//!   linear theory ([`PreviewCost`]); every run shares the batch pool
+//!   ([`crate::job_pool::run_all`]).
 
 use crate::error::ExperimentError;
 use crate::job_pool::run_all;
@@ -21,7 +25,9 @@ use kangaroo_mechanics::{
     mode_kinds, modes, ride_figures,
 };
 use kangaroo_road::RoadSpec;
-use kangaroo_sim::{CornerKind, Mode, Model, Scenario, Seat, run_mode, run_vehicle};
+use kangaroo_sim::{
+    CornerKind, Mode, Model, Scenario, Seat, VehicleMode, run_mode, run_vehicle, vehicle_regulator,
+};
 use kangaroo_study::Cancel;
 use serde::Serialize;
 
@@ -79,6 +85,8 @@ pub struct ModeRow {
 pub struct SystemResult {
     /// The system's name.
     pub name: String,
+    /// Its controller mode (`passive`, `lqr`, `preview-lqr`).
+    pub mode: String,
     /// Metric name, mean and standard deviation over the seeds.
     pub metrics: Vec<(String, f64, f64)>,
 }
@@ -102,13 +110,70 @@ pub struct VehicleStudy {
     pub conventional_struts: [(f64, f64); 2],
     /// The conventional half car's ride figures.
     pub conventional_ride: RideFigures,
-    /// The systems run: the kangaroo half car, the conventional one, the quarter leg.
+    /// The systems run ([`SYSTEMS`]): the kangaroo half car, the conventional one and the
+    /// quarter leg, passive, then both half cars under `lqr` and `preview-lqr`.
     pub systems: Vec<SystemResult>,
+    /// What the wheelbase preview takes off each half car's regulated cost of the rear road,
+    /// in linear theory.
+    pub preview_cost: Vec<PreviewCost>,
     /// Seeds run.
     pub seeds: Vec<u64>,
     /// Wall time [s].
     pub wall_time_s: f64,
 }
+
+/// The expected cost per sample of the rear road (white velocity of unit variance) under a
+/// half car's regulator, without and with the wheelbase preview
+/// ([`kangaroo_sim::VehicleRegulator`]).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PreviewCost {
+    /// The half car.
+    pub system: String,
+    /// Samples previewed.
+    pub samples: usize,
+    /// Without preview.
+    pub blind: f64,
+    /// With it.
+    pub previewed: f64,
+}
+
+/// What a system of the study is.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum System {
+    /// The model's half car (0) or the conventional one (1), in a mode.
+    Half(usize, VehicleMode),
+    /// The quarter leg alone, passive.
+    Quarter,
+}
+
+/// The systems the study runs, by name.
+pub const SYSTEMS: [(&str, System); 7] = [
+    (
+        "the model's half car",
+        System::Half(0, VehicleMode::Passive),
+    ),
+    (
+        "conventional half car",
+        System::Half(1, VehicleMode::Passive),
+    ),
+    ("quarter leg", System::Quarter),
+    (
+        "the model's half car, lqr",
+        System::Half(0, VehicleMode::Lqr),
+    ),
+    (
+        "the model's half car, preview-lqr",
+        System::Half(0, VehicleMode::PreviewLqr),
+    ),
+    (
+        "conventional half car, lqr",
+        System::Half(1, VehicleMode::Lqr),
+    ),
+    (
+        "conventional half car, preview-lqr",
+        System::Half(1, VehicleMode::PreviewLqr),
+    ),
+];
 
 /// The four readings of a kangaroo corner, each at both axles.
 pub const CORNER_VARIANTS: [(WheelGuide, Metatarsal); 4] = [
@@ -414,41 +479,37 @@ pub fn vehicle_study(
             record_every: Scenario::RECORD_START_ONLY,
         }
     };
-    let jobs = 3 * seeds.len();
+    let n = seeds.len();
+    let jobs = SYSTEMS.len() * n;
     let results = run_all(
         jobs,
-        |i| if i / seeds.len() < 2 { 2.0 } else { 1.0 },
+        |i| match SYSTEMS[i / n].1 {
+            System::Quarter => 1.0,
+            System::Half(_, VehicleMode::Passive) => 2.0,
+            System::Half(..) => 2.5,
+        },
         |_| 1,
         |i| {
-            let (system, seed) = (i / seeds.len(), seeds[i % seeds.len()]);
+            let ((name, system), seed) = (SYSTEMS[i / n], seeds[i % n]);
             let t = std::time::Instant::now();
-            let case = format!(
-                "{} on seed {seed}",
-                [
-                    "the model's half car",
-                    "conventional half car",
-                    "quarter leg"
-                ][system]
-            );
+            let case = format!("{name} on seed {seed}");
             let failed = |source| ExperimentError::Run {
                 case: case.clone(),
                 source,
             };
-            let metrics = if system < 2 {
-                run_vehicle(
-                    &half_models[system],
-                    &scenario(seed),
-                    config.seat,
-                    kangaroo_sim::VehicleMode::Passive,
-                )
-                .map_err(failed)?
-                .metrics
-            } else {
-                let out = run_mode(&quarter, &scenario(seed), Mode::Passive).map_err(failed)?;
-                QUARTER_METRICS
-                    .iter()
-                    .filter_map(|k| out.metrics.get(k).map(|v| (k.to_string(), v)))
-                    .collect()
+            let metrics = match system {
+                System::Half(k, mode) => {
+                    run_vehicle(&half_models[k], &scenario(seed), config.seat, mode)
+                        .map_err(failed)?
+                        .metrics
+                }
+                System::Quarter => {
+                    let out = run_mode(&quarter, &scenario(seed), Mode::Passive).map_err(failed)?;
+                    QUARTER_METRICS
+                        .iter()
+                        .filter_map(|k| out.metrics.get(k).map(|v| (k.to_string(), v)))
+                        .collect()
+                }
             };
             Ok((metrics, t.elapsed().as_secs_f64()))
         },
@@ -456,17 +517,12 @@ pub fn vehicle_study(
         config.progress,
         &config.cancel,
     )?;
-    let names = [
-        "the model's half car",
-        "conventional half car",
-        "quarter leg",
-    ];
-    let systems = (0..3)
-        .map(|s| {
-            let runs: Vec<&Vec<(String, f64)>> = results[s * seeds.len()..(s + 1) * seeds.len()]
-                .iter()
-                .map(|(m, _)| m)
-                .collect();
+    let systems = SYSTEMS
+        .iter()
+        .enumerate()
+        .map(|(s, (name, system))| {
+            let runs: Vec<&Vec<(String, f64)>> =
+                results[s * n..(s + 1) * n].iter().map(|(m, _)| m).collect();
             let metrics = runs[0]
                 .iter()
                 .enumerate()
@@ -479,11 +535,30 @@ pub fn vehicle_study(
                 })
                 .collect();
             SystemResult {
-                name: names[s].into(),
+                name: (*name).into(),
+                mode: match system {
+                    System::Half(_, m) => m.name(),
+                    System::Quarter => VehicleMode::Passive.name(),
+                }
+                .into(),
                 metrics,
             }
         })
         .collect();
+    let speed = config.speed_kmh / 3.6;
+    let preview_cost = [("the model's half car", 0), ("conventional half car", 1)]
+        .iter()
+        .map(|&(name, k)| {
+            let r =
+                vehicle_regulator(&half_models[k], speed, config.seat, VehicleMode::PreviewLqr)?;
+            Ok(PreviewCost {
+                system: name.into(),
+                samples: r.preview_samples(),
+                blind: r.blind_cost,
+                previewed: r.previewed_cost,
+            })
+        })
+        .collect::<Result<Vec<_>, kangaroo_sim::ModelError>>()?;
     Ok(VehicleStudy {
         model: own,
         road: config.road.to_string(),
@@ -494,6 +569,7 @@ pub fn vehicle_study(
         conventional_struts: struts,
         conventional_ride: conv_verdict.ride,
         systems,
+        preview_cost,
         seeds,
         wall_time_s: start.elapsed().as_secs_f64(),
     })

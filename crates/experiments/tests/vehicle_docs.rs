@@ -140,4 +140,68 @@ fn the_passive_comparison_is_the_studys() {
             mean(2, "body_acc_wk_rms_mps2")
         ),
     );
+    // Under control, the same study: the kangaroo and the conventional half car under `lqr`
+    // and `preview-lqr`.
+    let by = |name: &str, metric: &str| {
+        study
+            .systems
+            .iter()
+            .find(|x| x.name == name)
+            .unwrap()
+            .metrics
+            .iter()
+            .find(|(n, _, _)| n == metric)
+            .unwrap()
+            .1
+    };
+    let k = "the model's half car";
+    assert_quoted(
+        &flat,
+        &format!(
+            "seat `a_v` falls from {:.3} (passive) to {:.3} under `lqr` and {:.3} with the preview",
+            by(k, "seat_vibration_total_mps2"),
+            by(&format!("{k}, lqr"), "seat_vibration_total_mps2"),
+            by(&format!("{k}, preview-lqr"), "seat_vibration_total_mps2"),
+        ),
+    );
+    let change = |system: &str, metric: &str| {
+        100.0
+            * (by(&format!("{system}, preview-lqr"), metric)
+                / by(&format!("{system}, lqr"), metric)
+                - 1.0)
+    };
+    for system in [k, "conventional half car"] {
+        assert_quoted(
+            &flat,
+            &format!(
+                "rear dynamic tyre load by {:.1} % ({:.0} → {:.0} N) and pitch `We` by {:.1} %, for {:.1} % more actuator power",
+                -change(system, "rear_dynamic_tyre_load_rms_n"),
+                by(&format!("{system}, lqr"), "rear_dynamic_tyre_load_rms_n"),
+                by(
+                    &format!("{system}, preview-lqr"),
+                    "rear_dynamic_tyre_load_rms_n"
+                ),
+                -change(system, "pitch_acc_we_rms_radps2"),
+                change(system, "actuator_power_mean_w"),
+            ),
+        );
+    }
+    assert_quoted(
+        &flat,
+        &format!(
+            "clipped in {:.0} % of the samples under `lqr` and {:.0} % under `preview-lqr`",
+            100.0 * by(&format!("{k}, lqr"), "actuator_clipped_fraction"),
+            100.0 * by(&format!("{k}, preview-lqr"), "actuator_clipped_fraction"),
+        ),
+    );
+    let c = &study.preview_cost;
+    assert_quoted(
+        &flat,
+        &format!(
+            "to {:.3} (kangaroo) and {:.3} (conventional) of its blind value, over {} samples",
+            c[0].previewed / c[0].blind,
+            c[1].previewed / c[1].blind,
+            c[0].samples
+        ),
+    );
 }

@@ -77,20 +77,23 @@ pub fn simulate<'py>(
         .validate(model.control.sample_period)
         .map_err(|e| from_model(py, &e))?;
     if model.vehicle.is_some() {
-        let passive = Mode::parse(mode).is_ok_and(|m| m == Mode::Passive);
-        if controller.is_some() || !passive {
+        if controller.is_some() {
             return Err(bad_arg(
                 py,
-                if controller.is_some() {
-                    "controller"
-                } else {
-                    "mode"
-                },
+                "controller",
                 "given for a half car",
-                "a passive run: the half car's legs carry no muscles yet (leave out controller and mode)",
+                "a built-in mode of the half car (passive, lqr or preview-lqr); a Python controller drives one leg",
             ));
         }
-        return simulate_vehicle(py, &model_py, &scenario, seat, allow_unstable);
+        let vehicle_mode = Mode::parse(mode)
+            .and_then(kangaroo_sim::VehicleMode::of)
+            .map_err(|e| match e {
+                kangaroo_sim::ModelError::Invalid { allowed, .. } => {
+                    bad_arg(py, "mode", mode, &allowed)
+                }
+                e => from_model(py, &e),
+            })?;
+        return simulate_vehicle(py, &model_py, &scenario, seat, vehicle_mode, allow_unstable);
     }
     if seat.is_some() {
         return Err(bad_arg(
@@ -143,7 +146,7 @@ pub fn simulate<'py>(
     Ok((channels, crate::json::to_py(py, &json)?))
 }
 
-/// A passive run of a half car, as `kangaroo --vehicle half-car simulate` makes it: the
+/// A run of a half car in `mode`, as `kangaroo --vehicle half-car simulate` makes it: the
 /// channels of `VEHICLE_COLUMNS` and the `VehicleSummary`; `seat` is `(x, z)` [m] from the CG
 /// (default 0.25 forward, 0.3 up).
 fn simulate_vehicle<'py>(
@@ -151,6 +154,7 @@ fn simulate_vehicle<'py>(
     model_py: &Model,
     scenario: &Scenario,
     seat: Option<&Bound<'py, PyAny>>,
+    mode: kangaroo_sim::VehicleMode,
     allow_unstable: bool,
 ) -> PyResult<(Bound<'py, PyDict>, Bound<'py, PyAny>)> {
     let model = &*model_py.inner;
@@ -195,7 +199,7 @@ fn simulate_vehicle<'py>(
     let (run, wall) = py
         .detach(|| {
             let clock = Instant::now();
-            kangaroo_sim::run_vehicle(model, scenario, seat, kangaroo_sim::VehicleMode::Passive)
+            kangaroo_sim::run_vehicle(model, scenario, seat, mode)
                 .map(|run| (run, clock.elapsed().as_secs_f64()))
         })
         .map_err(|e| from_run(py, &e))?;

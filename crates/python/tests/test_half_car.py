@@ -47,6 +47,7 @@ def test_simulate_of_a_half_car_is_the_command_line_run(cli, tmp_path):
     "kwargs, key",
     [
         (dict(mode="pid"), "mode"),
+        (dict(mode="nonsense"), "mode"),
         (dict(controller=object()), "controller"),
         (dict(seat=(9.0, 0.3)), "seat"),
         (dict(seat=(0.1,)), "seat"),
@@ -85,3 +86,16 @@ def test_what_is_the_quarter_legs_refuses_a_half_car_by_name(tmp_path):
             method()
     with pytest.raises(kangaroo.ModelError, match="half car"):
         kangaroo.ensemble(tmp_path / "ens", model=m, count=1, duration=0.5, modes="passive")
+
+
+def test_a_half_car_runs_under_its_regulator_with_the_wheelbase_preview():
+    m = kangaroo.Model.half_car().set("solver.step", 0.001)
+    road = "iso8608:class=C,fade=0.5"
+    runs = {mode: kangaroo.simulate(m, road=road, seed=2, speed_kmh=60, duration=3, mode=mode)
+            for mode in ("passive", "lqr", "preview-lqr")}
+    assert runs["preview-lqr"].summary["mode"] == "preview-lqr"
+    metric = lambda mode, k: runs[mode].metrics[k]
+    assert "actuator_force_rms_n" not in runs["passive"].metrics
+    assert metric("lqr", "actuator_force_rms_n") > 0
+    assert metric("lqr", "seat_acc_wk_rms_mps2") < metric("passive", "seat_acc_wk_rms_mps2")
+    assert metric("preview-lqr", "rear_dynamic_tyre_load_rms_n") < metric("lqr", "rear_dynamic_tyre_load_rms_n")

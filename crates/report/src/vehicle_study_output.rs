@@ -4,7 +4,7 @@
 
 use crate::output_dir::OutputDir;
 use kangaroo_analysis::number;
-use kangaroo_experiments::{ExperimentError, VehicleStudy};
+use kangaroo_experiments::{ExperimentError, SystemResult, VehicleStudy};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -38,6 +38,53 @@ const TABLE: [(&str, &str); 9] = [
     ("front_deflection_rms_m", "front deflection RMS [m]"),
     ("rear_deflection_rms_m", "rear deflection RMS [m]"),
 ];
+
+/// The actuators' columns of the control table.
+const ACTUATOR: [(&str, &str); 4] = [
+    ("actuator_force_rms_n", "actuator force RMS [N]"),
+    ("actuator_force_peak_n", "peak [N]"),
+    ("actuator_clipped_fraction", "samples clipped"),
+    ("actuator_power_mean_w", "mean Σ|f l̇| [W]"),
+];
+
+/// What the preview table compares.
+const BUYS: [(&str, &str); 6] = [
+    ("rear_dynamic_tyre_load_rms_n", "rear tyre load"),
+    ("rear_deflection_rms_m", "rear deflection"),
+    ("front_dynamic_tyre_load_rms_n", "front tyre load"),
+    ("pitch_acc_we_rms_radps2", "pitch We"),
+    ("seat_vibration_total_mps2", "seat a_v"),
+    ("actuator_power_mean_w", "actuator power"),
+];
+
+/// A Markdown table of `systems` in `columns` (metric, label): mean ± sd, `—` where a system
+/// has no such metric.
+fn table(s: &mut String, systems: &[&SystemResult], columns: &[(&str, &str)]) {
+    s.push_str("| system |");
+    for (_, label) in columns {
+        let _ = write!(s, " {label} |");
+    }
+    s.push_str("\n| --- |");
+    s.push_str(&" --- |".repeat(columns.len()));
+    s.push('\n');
+    for sys in systems {
+        let _ = write!(s, "| {} |", sys.name);
+        for (key, _) in columns {
+            // The quarter leg's body is at its CG; its tyre load is its one tyre's.
+            let key = match (sys.name.as_str(), *key) {
+                ("quarter leg", "front_dynamic_tyre_load_rms_n") => "dynamic_tyre_load_rms_n",
+                (_, k) => k,
+            };
+            match sys.metrics.iter().find(|(n, _, _)| n == key) {
+                Some((_, mean, sd)) => {
+                    let _ = write!(s, " {} ± {} |", sig(*mean), sig(*sd));
+                }
+                None => s.push_str(" — |"),
+            }
+        }
+        s.push('\n');
+    }
+}
 
 impl VehicleStudyOutput for VehicleStudy {
     fn csv(&self) -> String {
@@ -126,29 +173,57 @@ impl VehicleStudyOutput for VehicleStudy {
             "## Passive ride, mean ± sd over {} seeds\n",
             self.seeds.len()
         );
-        s.push_str("| system |");
-        for (_, label) in TABLE {
+        let passive: Vec<&SystemResult> = self
+            .systems
+            .iter()
+            .filter(|x| x.mode == "passive")
+            .collect();
+        table(&mut s, &passive, &TABLE);
+        let _ = writeln!(
+            s,
+            "\n## Under control: the centralised regulator (`lqr`) and wheelbase preview (`preview-lqr`), mean ± sd over {} seeds\n",
+            self.seeds.len()
+        );
+        let half: Vec<&SystemResult> = self
+            .systems
+            .iter()
+            .filter(|x| x.name != "quarter leg")
+            .collect();
+        let columns: Vec<(&str, &str)> = TABLE.iter().chain(&ACTUATOR).copied().collect();
+        table(&mut s, &half, &columns);
+        s.push_str("\n## What the wheelbase preview buys the rear\n\n");
+        s.push_str("The change from `lqr` to `preview-lqr` (the same feedback, and the rear wheel's road from the front's), in the runs' means, and the rear road's share of the regulator's expected cost per sample in linear theory.\n\n");
+        s.push_str("| half car |");
+        for (_, label) in BUYS {
             let _ = write!(s, " {label} |");
         }
-        s.push_str("\n| --- |");
-        s.push_str(&" --- |".repeat(TABLE.len()));
+        s.push_str(" rear road's cost, previewed/blind (samples) |\n| --- |");
+        s.push_str(&" --- |".repeat(BUYS.len() + 1));
         s.push('\n');
-        for sys in &self.systems {
-            let _ = write!(s, "| {} |", sys.name);
-            for (key, _) in TABLE {
-                // The quarter leg's body is at its CG; its tyre load is its one tyre's.
-                let key = match (sys.name.as_str(), key) {
-                    ("quarter leg", "front_dynamic_tyre_load_rms_n") => "dynamic_tyre_load_rms_n",
-                    (_, k) => k,
-                };
-                match sys.metrics.iter().find(|(n, _, _)| n == key) {
-                    Some((_, mean, sd)) => {
-                        let _ = write!(s, " {} ± {} |", sig(*mean), sig(*sd));
+        for cost in &self.preview_cost {
+            let find = |mode: &str, key: &str| {
+                let name = format!("{}, {mode}", cost.system);
+                self.systems
+                    .iter()
+                    .find(|x| x.name == name)
+                    .and_then(|x| x.metrics.iter().find(|(n, _, _)| n == key))
+                    .map(|(_, mean, _)| *mean)
+            };
+            let _ = write!(s, "| {} |", cost.system);
+            for (key, _) in BUYS {
+                match (find("lqr", key), find("preview-lqr", key)) {
+                    (Some(a), Some(b)) if a != 0.0 => {
+                        let _ = write!(s, " {:+.1} % |", 100.0 * (b / a - 1.0));
                     }
-                    None => s.push_str(" — |"),
+                    _ => s.push_str(" — |"),
                 }
             }
-            s.push('\n');
+            let _ = writeln!(
+                s,
+                " {:.3} ({}) |",
+                cost.previewed / cost.blind,
+                cost.samples
+            );
         }
         s
     }

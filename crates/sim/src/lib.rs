@@ -151,6 +151,7 @@ pub use vehicle::output::{VEHICLE_COLUMNS, VehicleSummary, write_vehicle_csv};
 pub use vehicle::plant::{MAX_VEHICLE_ACTUATORS, VehiclePlant};
 pub use vehicle::regulator::{
     MAX_PREVIEW_S, PITCH_FACTOR_M_PER_RAD, VehicleLinear, VehicleMode, VehicleRegulator,
+    vehicle_regulator,
 };
 pub use vehicle::run::{
     MAX_VEHICLE_DISPLACEMENT_M, Seat, VehicleRow, VehicleRun, VehicleSampleRow, run_vehicle,

@@ -202,13 +202,15 @@ def simulate(
     the muscles as in the built-in active modes (under ``pam.dynamics = "valve"`` as the
     set-points of the muscles' pressure loops). allow_unstable: run a model without a stable static equilibrium.
 
-    A half car (``Model.half_car()``, or a model with a ``[vehicle]`` section) runs passive,
-    as ``kangaroo --vehicle half-car simulate``: its channels are those of that command's
+    A half car (``Model.half_car()``, or a model with a ``[vehicle]`` section) runs as
+    ``kangaroo --vehicle half-car simulate`` does, in ``mode`` ``"passive"``, ``"lqr"`` (the
+    centralised regulator on the whole half-car state) or ``"preview-lqr"`` (that regulator with
+    the rear wheel's road previewed from the front's): its channels are those of that command's
     ``trajectory.csv`` (``front_road_z_m`` … ``rear_deflection_m``), its metrics the half
-    vehicle's (``seat_acc_wk_rms_mps2``, ``pitch_acc_we_rms_radps2``, …); ``seat`` is the seat's
-    ``(x, z)`` [m] forward of and above the CG (default ``(0.25, 0.3)``). A mode other than
-    ``"passive"``, a controller or ``allow_unstable`` is refused for it, and Ctrl-C is
-    honoured when the run ends.
+    vehicle's (``seat_acc_wk_rms_mps2``, ``pitch_acc_we_rms_radps2``, …, and under control the
+    actuators' ``actuator_force_rms_n`` …); ``seat`` is the seat's ``(x, z)`` [m] forward of and
+    above the CG (default ``(0.25, 0.3)``). Another mode or a controller is refused for it, and
+    Ctrl-C is honoured when the run ends.
 
     The GIL is released while the run integrates (a Python controller takes it for each of
     its calls). Bad input raises :class:`ModelError`, a failed run :class:`RunError`, an

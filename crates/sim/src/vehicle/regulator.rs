@@ -355,6 +355,22 @@ impl VehicleRegulator {
     }
 }
 
+/// The regulator of `mode` for the half car of `model` at `speed_mps` with the seat `seat`:
+/// what a run of it uses, built alone (to read its gains and its linear costs).
+pub fn vehicle_regulator(
+    model: &Model,
+    speed_mps: f64,
+    seat: Seat,
+    mode: VehicleMode,
+) -> Result<VehicleRegulator, ModelError> {
+    let build = crate::vehicle::assemble::build_vehicle(model)?;
+    let road = kangaroo_road::Flat;
+    let lead = build.params.wheelbase / speed_mps;
+    let mut plant =
+        VehiclePlant::new(&build.car, &road, lead).with_actuators(model.pam.lag().time_constant);
+    VehicleRegulator::design(model, &build, &mut plant, mode, seat)
+}
+
 fn design_error(mode: VehicleMode, e: kangaroo_control::ControlError) -> ModelError {
     ModelError::Invalid {
         key: "lqr".into(),
