@@ -58,7 +58,7 @@ pub fn road_with_seed(spec: &str, seed: Option<u64>) -> Result<kangaroo_road::Ro
 }
 
 /// How each frequency is simulated.
-#[derive(Debug, Clone, Copy, ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum SweepArg {
     /// From the linearised periodic steady state until the RMS has converged.
     Steady,

@@ -5,6 +5,7 @@
 use crate::failure::Failure;
 use crate::global::Global;
 use crate::global::resolve;
+use anyhow::{Context, anyhow};
 use clap::{Args, ValueEnum};
 use kangaroo_experiments::{
     ExperimentError, Frequencies, ResponseConfig, ResponseRequest, response,
@@ -70,6 +71,10 @@ pub struct ResponseArgs {
     /// period (as `reproduce` does).
     #[arg(long)]
     pub model_solver: bool,
+    /// Vehicle speed [km/h] of a half car's response (`--vehicle half-car`): the rear wheel
+    /// meets the road the front met wheelbase/speed earlier (default 60).
+    #[arg(long, value_parser = crate::flags::speed_kmh)]
+    pub speed: Option<f64>,
     /// Output directory (created if missing).
     #[arg(long, default_value = "response")]
     pub out: PathBuf,
@@ -112,7 +117,16 @@ fn config(a: &ResponseArgs, model: &Model) -> Result<(Model, ResponseConfig), Ex
 
 /// Runs `kangaroo response`.
 pub fn run(g: &Global, a: &ResponseArgs) -> Result<(), Failure> {
-    let (model, config) = config(a, &resolve(g)?)?;
+    let model = resolve(g)?;
+    if model.vehicle.is_some() {
+        return vehicle(a, &model);
+    }
+    if let Some(v) = a.speed {
+        return Err(Failure::Input(anyhow!(
+            "--speed {v}: the leg's response is to a sine in time and does not depend on speed; give --speed for a half car (--vehicle half-car) or leave it out"
+        )));
+    }
+    let (model, config) = config(a, &model)?;
     crate::out_path::out_dir("--out", &a.out)?;
     let r = response(&model, &config)?;
     let axes = Axes {
@@ -156,5 +170,94 @@ pub fn run(g: &Global, a: &ResponseArgs) -> Result<(), Failure> {
         }
     }
     println!("wrote {} files to {}", files.len(), a.out.display());
+    Ok(())
+}
+
+/// The half car's response: `DIR/vehicle_response.csv` ([`kangaroo_sim::VEHICLE_RESPONSE_COLUMNS`])
+/// and `DIR/vehicle_response.json`, exact for the linearised passive half car; the flags of the
+/// sweep (`--systems`, `--amplitude`, `--sweep`, …) are the leg's and are refused.
+fn vehicle(a: &ResponseArgs, model: &Model) -> Result<(), Failure> {
+    let defaults = <ResponseArgs as clap::FromArgMatches>::from_arg_matches(
+        &<ResponseArgs as clap::Args>::augment_args(clap::Command::new("response"))
+            .get_matches_from(["response"]),
+    )
+    .map_err(|e| Failure::Input(anyhow!("{e}")))?;
+    for (flag, given) in [
+        ("--systems", a.systems != defaults.systems),
+        ("--amplitude", a.amplitude != defaults.amplitude),
+        ("--sweep", a.sweep != defaults.sweep),
+        ("--model-solver", a.model_solver),
+    ] {
+        if given {
+            return Err(Failure::Input(anyhow!(
+                "{flag}: a half car's response is its linearisation's, exact and passive, with no sweep to set; leave {flag} out"
+            )));
+        }
+    }
+    let freqs = match &a.freqs {
+        Some(list) => list
+            .split(',')
+            .map(|x| {
+                x.trim()
+                    .parse::<f64>()
+                    .ok()
+                    .filter(|f| f.is_finite() && *f > 0.0 && *f <= 1e4)
+                    .ok_or_else(|| {
+                        Failure::Input(anyhow!(
+                            "--freqs {list}: comma-separated frequencies in (0, 1e4] Hz (`{}` is not one)",
+                            x.trim()
+                        ))
+                    })
+            })
+            .collect::<Result<Vec<f64>, Failure>>()?,
+        None => kangaroo_experiments::log_spaced(a.f_min, a.f_max, a.points)?,
+    };
+    let speed_kmh = a.speed.unwrap_or(60.0);
+    let seat = kangaroo_sim::Seat::default();
+    let rows = kangaroo_sim::vehicle_response(model, speed_kmh / 3.6, seat, &freqs)?;
+    crate::out_path::out_dir("--out", &a.out)?;
+    let _lock = kangaroo_sim::DirLock::acquire(&a.out)
+        .map_err(|e| Failure::Input(anyhow!("--out: {e}")))?;
+    let csv = a.out.join("vehicle_response.csv");
+    kangaroo_sim::write_atomic(&csv, |w| kangaroo_sim::write_vehicle_response_csv(&rows, w))
+        .with_context(|| format!("writing {}", csv.display()))
+        .map_err(Failure::Run)?;
+    let wheelbase = model.vehicle.map_or(0.0, |v| v.wheelbase_m);
+    let lead = wheelbase / (speed_kmh / 3.6);
+    let peak = |col: usize| {
+        rows.iter()
+            .max_by(|x, y| x.0[col].total_cmp(&y.0[col]))
+            .map_or((f64::NAN, f64::NAN), |r| (r.0[0], r.0[col]))
+    };
+    let json = serde_json::json!({
+        "provenance": crate::provenance::provenance(model),
+        "speed_kmh": speed_kmh,
+        "wheelbase_lead_s": lead,
+        "seat": seat,
+        "columns": kangaroo_sim::VEHICLE_RESPONSE_COLUMNS,
+        "rows": rows,
+        "heave_peak": {"f_hz": peak(1).0, "m_per_m": peak(1).1},
+        "pitch_peak": {"f_hz": peak(2).0, "rad_per_m": peak(2).1},
+        "first_heave_null_hz": 1.0 / (2.0 * lead),
+        "first_pitch_null_hz": 1.0 / lead,
+    });
+    let path = a.out.join("vehicle_response.json");
+    kangaroo_sim::write_atomic(&path, |w| {
+        serde_json::to_writer_pretty(&mut *w, &json)?;
+        writeln!(w)
+    })
+    .with_context(|| format!("writing {}", path.display()))
+    .map_err(Failure::Run)?;
+    println!(
+        "half car, passive, at {speed_kmh} km/h (the rear {lead:.4} s behind the front), {} frequencies: heave peaks at {:.3} m/m at {:.3} Hz, pitch at {:.4} rad/m at {:.3} Hz; the wheelbase filters heave out at {:.3} Hz and pitch at {:.3} Hz (and their odd and whole multiples); wrote 2 files to {}",
+        rows.len(),
+        peak(1).1,
+        peak(1).0,
+        peak(2).1,
+        peak(2).0,
+        1.0 / (2.0 * lead),
+        1.0 / lead,
+        a.out.display()
+    );
     Ok(())
 }

@@ -285,9 +285,14 @@ fn bad_vehicle_input_is_refused_with_the_key_and_exit_code_2() {
         ),
         (vec!["simulate", "--seat-z", "0.3"], "--seat-x/--seat-z"),
         (
-            vec!["--vehicle", "half-car", "response", "--points", "3"],
-            "--vehicle",
+            vec!["--vehicle", "half-car", "response", "--amplitude", "0.02"],
+            "--amplitude",
         ),
+        (
+            vec!["--vehicle", "half-car", "response", "--freqs", "2,-1"],
+            "--freqs",
+        ),
+        (vec!["response", "--speed", "30"], "--speed"),
         (
             vec!["--vehicle", "half-car", "road", "--road", "bump"],
             "--vehicle",
@@ -308,4 +313,46 @@ fn bad_vehicle_input_is_refused_with_the_key_and_exit_code_2() {
         assert_eq!(out.status.code(), Some(2), "{args:?}: {}", stderr(&out));
         assert!(stderr(&out).contains(names), "{args:?}: {}", stderr(&out));
     }
+}
+
+#[test]
+fn response_of_the_half_car_is_the_librarys_transmissibility() {
+    let dir = scratch("half-car-response");
+    let out = kangaroo(&[
+        "--vehicle",
+        "half-car",
+        "response",
+        "--freqs",
+        "0.5,1,3.205",
+        "--speed",
+        "60",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let csv = std::fs::read_to_string(dir.join("vehicle_response.csv")).unwrap();
+    let mut lines = csv.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        kangaroo_sim::VEHICLE_RESPONSE_COLUMNS.join(",")
+    );
+    let model = kangaroo_sim::Model::resolve_vehicle(None, &[], true).unwrap();
+    let rows = kangaroo_sim::vehicle_response(
+        &model,
+        60.0 / 3.6,
+        kangaroo_sim::Seat::default(),
+        &[0.5, 1.0, 3.205],
+    )
+    .unwrap();
+    for (line, row) in lines.zip(&rows) {
+        let v: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
+        for (a, b) in v.iter().zip(row.0) {
+            assert!((a - b).abs() <= 1e-10 * b.abs(), "{line}");
+        }
+    }
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("vehicle_response.json")).unwrap())
+            .unwrap();
+    assert!((json["first_heave_null_hz"].as_f64().unwrap() - 60.0 / 3.6 / 5.2).abs() < 1e-12);
+    let _ = std::fs::remove_dir_all(&dir);
 }

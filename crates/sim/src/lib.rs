@@ -50,7 +50,9 @@
 //! [`Episode`] is the leg a learning agent steps one controller sample at a time on a seeded
 //! road, with an action in `[−1, 1]³` and a reward ([`EpisodeSettings`], [`OBSERVATIONS`]).
 //! [`run_vehicle`] runs the half car passive or under its centralised regulator, with or
-//! without wheelbase preview ([`VehicleMode`], [`VehicleRegulator`] on [`VehicleLinear`]); [`write_vehicle_csv`] ([`VEHICLE_COLUMNS`]) and
+//! without wheelbase preview ([`VehicleMode`], [`VehicleRegulator`] on [`VehicleLinear`]);
+//! [`vehicle_response`] is its bounce and pitch transmissibility
+//! ([`VEHICLE_RESPONSE_COLUMNS`]); [`write_vehicle_csv`] ([`VEHICLE_COLUMNS`]) and
 //! [`VehicleSummary`] are what `kangaroo simulate` writes of it.
 //!
 //! # Controller modes and the linearised leg
@@ -152,6 +154,9 @@ pub use vehicle::plant::{MAX_VEHICLE_ACTUATORS, VehiclePlant};
 pub use vehicle::regulator::{
     MAX_PREVIEW_S, PITCH_FACTOR_M_PER_RAD, VehicleLinear, VehicleMode, VehicleRegulator,
     vehicle_regulator,
+};
+pub use vehicle::response::{
+    VEHICLE_RESPONSE_COLUMNS, VehicleResponseRow, vehicle_response, write_vehicle_response_csv,
 };
 pub use vehicle::run::{
     MAX_VEHICLE_DISPLACEMENT_M, Seat, VehicleRow, VehicleRun, VehicleSampleRow, run_vehicle,

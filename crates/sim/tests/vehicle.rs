@@ -246,3 +246,61 @@ fn the_regulated_half_car_rests_on_a_flat_road_and_the_preview_helps_the_rear() 
         .to_string();
     assert!(e.contains("--mode") && e.contains("preview-lqr"), "{e}");
 }
+
+#[test]
+fn the_wheelbase_filters_the_bounce_and_the_pitch_of_a_half_car_whose_ends_decouple() {
+    // Two equal struts under a body with its CG mid-wheelbase and a dynamic index of 1: each
+    // end is a quarter car of half the body, so the heave is |cos(ωτ/2)| times an end's
+    // response and the pitch |sin(ωτ/2)| times it over the half wheelbase.
+    let (l, mass) = (2.6, 900.0);
+    let model = half_car(&[
+        "vehicle.front.kind=conventional",
+        "vehicle.rear.kind=conventional",
+        "vehicle.cg_to_front_m=1.3",
+        "vehicle.cg_height_m=0",
+        &format!("vehicle.pitch_inertia={}", mass * 1.3 * 1.3),
+    ])
+    .unwrap();
+    let v = 60.0 / 3.6;
+    let tau = l / v;
+    let null_heave = 1.0 / (2.0 * tau);
+    let null_pitch = 1.0 / tau;
+    let freqs = [0.01, null_heave, null_pitch, 1.3, 7.0];
+    let rows = kangaroo_sim::vehicle_response(&model, v, Seat::default(), &freqs).unwrap();
+    let col = |i: usize, name: &str| {
+        rows[i].0[kangaroo_sim::VEHICLE_RESPONSE_COLUMNS
+            .iter()
+            .position(|c| *c == name)
+            .unwrap()]
+    };
+    // At rest the body follows the road.
+    assert!(
+        (col(0, "heave_m_per_m") - 1.0).abs() < 1e-3,
+        "{}",
+        col(0, "heave_m_per_m")
+    );
+    assert!(
+        col(1, "heave_m_per_m") < 1e-9,
+        "heave at its null: {}",
+        col(1, "heave_m_per_m")
+    );
+    assert!(
+        col(2, "pitch_rad_per_m") < 1e-9,
+        "pitch at its null: {}",
+        col(2, "pitch_rad_per_m")
+    );
+    for i in [3, 4] {
+        let w = std::f64::consts::TAU * freqs[i];
+        // Each end's own response, the same at both ends: the front road alone moves the body
+        // by half of it at the CG.
+        let end = 2.0 * col(i, "heave_front_road_m_per_m");
+        assert!((col(i, "heave_rear_road_m_per_m") * 2.0 - end).abs() < 1e-9 * end);
+        let heave = end * (w * tau / 2.0).cos().abs();
+        let pitch = end * (w * tau / 2.0).sin().abs() / (l / 2.0);
+        assert!((col(i, "heave_m_per_m") - heave).abs() < 1e-9 * end, "{i}");
+        assert!(
+            (col(i, "pitch_rad_per_m") - pitch).abs() < 1e-9 * end,
+            "{i}"
+        );
+    }
+}
