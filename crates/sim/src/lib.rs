@@ -151,6 +151,7 @@ pub use solver::work_limits::MAX_RHS_PER_RUN;
 pub use vehicle::assemble::{VehicleBuild, build_vehicle, build_vehicle_road, wheelbase_lead};
 pub use vehicle::output::{VEHICLE_COLUMNS, VehicleSummary, write_vehicle_csv};
 pub use vehicle::plant::{MAX_VEHICLE_ACTUATORS, VehiclePlant};
+pub use vehicle::probe::Seat;
 pub use vehicle::regulator::{
     MAX_PREVIEW_S, PITCH_FACTOR_M_PER_RAD, VehicleLinear, VehicleMode, VehicleRegulator,
     vehicle_regulator,
@@ -159,5 +160,5 @@ pub use vehicle::response::{
     VEHICLE_RESPONSE_COLUMNS, VehicleResponseRow, vehicle_response, write_vehicle_response_csv,
 };
 pub use vehicle::run::{
-    MAX_VEHICLE_DISPLACEMENT_M, Seat, VehicleRow, VehicleRun, VehicleSampleRow, run_vehicle,
+    MAX_VEHICLE_DISPLACEMENT_M, VehicleRow, VehicleRun, VehicleSampleRow, run_vehicle,
 };

@@ -36,7 +36,7 @@ use crate::model::model_file::Model;
 use crate::modes::mode::Mode;
 use crate::vehicle::assemble::VehicleBuild;
 use crate::vehicle::plant::{MAX_VEHICLE_ACTUATORS, VehiclePlant};
-use crate::vehicle::run::{Probes, Seat, sample};
+use crate::vehicle::probe::{Probes, Seat, sample};
 use kangaroo_control::SampledLq;
 use kangaroo_mechanics::Corner;
 use nalgebra::{DMatrix, DVector};

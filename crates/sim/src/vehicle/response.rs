@@ -16,8 +16,8 @@ use crate::linear::linearise::Complex64;
 use crate::model::model_file::Model;
 use crate::vehicle::assemble::build_vehicle;
 use crate::vehicle::plant::VehiclePlant;
+use crate::vehicle::probe::Seat;
 use crate::vehicle::regulator::VehicleLinear;
-use crate::vehicle::run::Seat;
 use nalgebra::DMatrix;
 use serde::Serialize;
 
