@@ -80,8 +80,13 @@ fn reduced_reproduction_writes_every_file_and_is_thread_count_independent() {
         ..tiny()
     };
     let (d1, d2) = (out_dir("t1"), out_dir("t2"));
-    let files = reproduce(&model, &one).unwrap().write(&d1).unwrap();
-    reproduce(&model, &two).unwrap().write(&d2).unwrap();
+    // Side by side, so that the one-thread run leaves the second core to the other.
+    let files = std::thread::scope(|scope| {
+        let other = scope.spawn(|| reproduce(&model, &two).unwrap().write(&d2).unwrap());
+        let files = reproduce(&model, &one).unwrap().write(&d1).unwrap();
+        other.join().unwrap();
+        files
+    });
 
     for f in &files {
         assert!(f.exists(), "{} missing", f.display());
