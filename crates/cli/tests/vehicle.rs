@@ -272,8 +272,8 @@ fn bad_vehicle_input_is_refused_with_the_key_and_exit_code_2() {
             "vehicle.pitch_inertia",
         ),
         (
-            vec!["--vehicle", "half-car", "simulate", "--mode", "pid"],
-            "`--mode` = pid",
+            vec!["--vehicle", "half-car", "simulate", "--mode", "mpc"],
+            "`--mode` = mpc",
         ),
         (
             vec!["--vehicle", "half-car", "simulate", "--seat-x", "9"],

@@ -14,7 +14,8 @@
 //!   front, and the quarter leg alone on the same roads (its body acceleration beside the
 //!   half cars' at the CG);
 //! - both half cars under the centralised regulator (`lqr`) and with the wheelbase preview
-//!   (`preview-lqr`) on the same roads, and what the preview takes off the rear road's cost in
+//!   (`preview-lqr`), and the kangaroo half car under the paper's fuzzy and PID controllers at
+//!   each corner, on the same roads, and what the preview takes off the rear road's cost in
 //!   linear theory ([`PreviewCost`]); every run shares the batch pool
 //!   ([`crate::job_pool::run_all`]).
 
@@ -111,7 +112,8 @@ pub struct VehicleStudy {
     /// The conventional half car's ride figures.
     pub conventional_ride: RideFigures,
     /// The systems run ([`SYSTEMS`]): the kangaroo half car, the conventional one and the
-    /// quarter leg, passive, then both half cars under `lqr` and `preview-lqr`.
+    /// quarter leg, passive, then both half cars under `lqr` and `preview-lqr`, and the kangaroo
+    /// half car under the paper's fuzzy and PID controllers at each corner.
     pub systems: Vec<SystemResult>,
     /// What the wheelbase preview takes off each half car's regulated cost of the rear road,
     /// in linear theory.
@@ -147,7 +149,7 @@ pub enum System {
 }
 
 /// The systems the study runs, by name.
-pub const SYSTEMS: [(&str, System); 7] = [
+pub const SYSTEMS: [(&str, System); 9] = [
     (
         "the model's half car",
         System::Half(0, VehicleMode::Passive),
@@ -164,6 +166,14 @@ pub const SYSTEMS: [(&str, System); 7] = [
     (
         "the model's half car, preview-lqr",
         System::Half(0, VehicleMode::PreviewLqr),
+    ),
+    (
+        "the model's half car, fuzzy",
+        System::Half(0, VehicleMode::Corners(Mode::Fuzzy)),
+    ),
+    (
+        "the model's half car, pid",
+        System::Half(0, VehicleMode::Corners(Mode::Pid)),
     ),
     (
         "conventional half car, lqr",

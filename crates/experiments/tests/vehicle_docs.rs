@@ -204,4 +204,17 @@ fn the_passive_comparison_is_the_studys() {
             c[0].samples
         ),
     );
+    assert_quoted(
+        &flat,
+        &format!(
+            "seat `a_v` to {:.3} (fuzzy) and {:.3} (PID) and its pitch `We` to {:.3} and {:.3} rad/s² against {:.3} passive, its muscles clipped in {:.0} % and {:.0} % of the samples",
+            by(&format!("{k}, fuzzy"), "seat_vibration_total_mps2"),
+            by(&format!("{k}, pid"), "seat_vibration_total_mps2"),
+            by(&format!("{k}, fuzzy"), "pitch_acc_we_rms_radps2"),
+            by(&format!("{k}, pid"), "pitch_acc_we_rms_radps2"),
+            by(k, "pitch_acc_we_rms_radps2"),
+            100.0 * by(&format!("{k}, fuzzy"), "actuator_clipped_fraction"),
+            100.0 * by(&format!("{k}, pid"), "actuator_clipped_fraction"),
+        ),
+    );
 }

@@ -46,7 +46,7 @@ def test_simulate_of_a_half_car_is_the_command_line_run(cli, tmp_path):
 @pytest.mark.parametrize(
     "kwargs, key",
     [
-        (dict(mode="pid"), "mode"),
+        (dict(mode="mpc"), "mode"),
         (dict(mode="nonsense"), "mode"),
         (dict(controller=object()), "controller"),
         (dict(seat=(9.0, 0.3)), "seat"),

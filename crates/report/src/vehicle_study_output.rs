@@ -181,7 +181,7 @@ impl VehicleStudyOutput for VehicleStudy {
         table(&mut s, &passive, &TABLE);
         let _ = writeln!(
             s,
-            "\n## Under control: the centralised regulator (`lqr`) and wheelbase preview (`preview-lqr`), mean ± sd over {} seeds\n",
+            "\n## Under control: the centralised regulator (`lqr`), wheelbase preview (`preview-lqr`) and the paper's controllers at each corner (`fuzzy`, `pid`), mean ± sd over {} seeds\n",
             self.seeds.len()
         );
         let half: Vec<&SystemResult> = self

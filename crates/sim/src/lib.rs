@@ -153,8 +153,8 @@ pub use vehicle::output::{VEHICLE_COLUMNS, VehicleSummary, write_vehicle_csv};
 pub use vehicle::plant::{MAX_VEHICLE_ACTUATORS, VehiclePlant};
 pub use vehicle::probe::Seat;
 pub use vehicle::regulator::{
-    MAX_PREVIEW_S, PITCH_FACTOR_M_PER_RAD, VehicleLinear, VehicleMode, VehicleRegulator,
-    vehicle_regulator,
+    CORNER_MODES, MAX_PREVIEW_S, PITCH_FACTOR_M_PER_RAD, VehicleLinear, VehicleMode,
+    VehicleRegulator, command_ranges, vehicle_regulator,
 };
 pub use vehicle::response::{
     VEHICLE_RESPONSE_COLUMNS, VehicleResponseRow, vehicle_response, write_vehicle_response_csv,

@@ -241,7 +241,7 @@ fn the_regulated_half_car_rests_on_a_flat_road_and_the_preview_helps_the_rear() 
         m(&pre, "actuator_force_peak_n") <= 823.7,
         "a muscle beyond its range"
     );
-    let e = VehicleMode::of(kangaroo_sim::Mode::Fuzzy)
+    let e = VehicleMode::of(kangaroo_sim::Mode::Mpc)
         .unwrap_err()
         .to_string();
     assert!(e.contains("--mode") && e.contains("preview-lqr"), "{e}");
@@ -303,4 +303,49 @@ fn the_wheelbase_filters_the_bounce_and_the_pitch_of_a_half_car_whose_ends_decou
             "{i}"
         );
     }
+}
+
+#[test]
+fn the_papers_controllers_run_at_each_corner_and_rest_on_a_flat_road() {
+    use kangaroo_sim::{Mode, VehicleMode};
+    let model = half_car(&["solver.step=0.001"]).unwrap();
+    for mode in kangaroo_sim::CORNER_MODES {
+        let flat = run_vehicle(
+            &model,
+            &scenario("flat", 1.0),
+            Seat::default(),
+            VehicleMode::Corners(mode),
+        )
+        .unwrap();
+        assert!(
+            flat.rows
+                .iter()
+                .all(|r| r.body_z_m.abs() < 1e-7 && r.pitch_rad.abs() < 1e-7),
+            "{} drifts at rest",
+            mode.name()
+        );
+    }
+    let road = "iso8608:class=C,fade=0.5,seed=3";
+    let run = |mode| run_vehicle(&model, &scenario(road, 4.0), Seat::default(), mode).unwrap();
+    let passive = run(VehicleMode::Passive);
+    let pid = run(VehicleMode::Corners(Mode::Pid));
+    let m = |r: &kangaroo_sim::VehicleRun, k: &str| r.metric(k).unwrap();
+    assert!(m(&pid, "actuator_force_rms_n") > 10.0);
+    assert!(m(&pid, "seat_acc_wk_rms_mps2") < 0.9 * m(&passive, "seat_acc_wk_rms_mps2"));
+    // A quarter mode commands a leg's muscles: a strut corner is refused, naming its key.
+    let struts = half_car(&["vehicle.rear.kind=conventional"]).unwrap();
+    let e = run_vehicle(
+        &struts,
+        &scenario("flat", 0.1),
+        Seat::default(),
+        VehicleMode::Corners(Mode::Fuzzy),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("vehicle.rear.kind"), "{e}");
+    assert_eq!(
+        VehicleMode::of(Mode::Skyhook).unwrap(),
+        VehicleMode::Corners(Mode::Skyhook)
+    );
+    assert!(VehicleMode::of(Mode::Mpc).is_err());
 }

@@ -204,8 +204,9 @@ def simulate(
 
     A half car (``Model.half_car()``, or a model with a ``[vehicle]`` section) runs as
     ``kangaroo --vehicle half-car simulate`` does, in ``mode`` ``"passive"``, ``"lqr"`` (the
-    centralised regulator on the whole half-car state) or ``"preview-lqr"`` (that regulator with
-    the rear wheel's road previewed from the front's): its channels are those of that command's
+    centralised regulator on the whole half-car state), ``"preview-lqr"`` (that regulator with
+    the rear wheel's road previewed from the front's), or ``"fuzzy"``, ``"pid"``,
+    ``"skyhook"``, ``"groundhook"``, ``"hybrid"`` at each kangaroo corner: its channels are those of that command's
     ``trajectory.csv`` (``front_road_z_m`` … ``rear_deflection_m``), its metrics the half
     vehicle's (``seat_acc_wk_rms_mps2``, ``pitch_acc_we_rms_radps2``, …, and under control the
     actuators' ``actuator_force_rms_n`` …); ``seat`` is the seat's ``(x, z)`` [m] forward of and

@@ -63,7 +63,19 @@ pub enum VehicleMode {
     Lqr,
     /// The centralised regulator with the rear wheel's road previewed from the front's.
     PreviewLqr,
+    /// A quarter mode at each kangaroo corner, decentralised
+    /// ([`crate::vehicle::corner_control`]).
+    Corners(Mode),
 }
+
+/// The quarter modes a half car runs at each corner.
+pub const CORNER_MODES: [Mode; 5] = [
+    Mode::Fuzzy,
+    Mode::Pid,
+    Mode::Skyhook,
+    Mode::Groundhook,
+    Mode::Hybrid,
+];
 
 impl VehicleMode {
     /// The half car's reading of a quarter [`Mode`]; any other is an error naming `--mode`.
@@ -72,10 +84,14 @@ impl VehicleMode {
             Mode::Passive => Ok(Self::Passive),
             Mode::Lqr => Ok(Self::Lqr),
             Mode::PreviewLqr => Ok(Self::PreviewLqr),
+            m if CORNER_MODES.contains(&m) => Ok(Self::Corners(m)),
             m => Err(ModelError::Invalid {
                 key: "--mode".into(),
                 value: m.name().into(),
-                allowed: "a mode a half car runs: passive, lqr (the centralised regulator on the whole half-car state) or preview-lqr (that regulator with the rear wheel's road previewed from the front's); the quarter leg's other modes are not built for the half car".into(),
+                allowed: format!(
+                    "a mode a half car runs: passive, lqr (the centralised regulator on the whole half-car state), preview-lqr (that regulator with the rear wheel's road previewed from the front's), or at each kangaroo corner one of {}; the leg's other modes are not built for the half car",
+                    CORNER_MODES.map(|m| m.name()).join(", ")
+                ),
             }),
         }
     }
@@ -86,6 +102,7 @@ impl VehicleMode {
             Self::Passive => "passive",
             Self::Lqr => "lqr",
             Self::PreviewLqr => "preview-lqr",
+            Self::Corners(m) => m.name(),
         }
     }
 }
@@ -286,22 +303,7 @@ impl VehicleRegulator {
             _ => 0,
         };
         let gains = lq.preview(samples).map_err(|e| design_error(mode, e))?;
-        let mut range = [[f64::NEG_INFINITY, f64::INFINITY]; MAX_VEHICLE_ACTUATORS];
-        for (corner, index) in [&build.params.front, &build.params.rear]
-            .into_iter()
-            .zip(&build.car.corners)
-        {
-            if let Corner::Kangaroo(k) = corner {
-                let mut leg_model = model.clone();
-                leg_model.vehicle = None;
-                leg_model.leg = k.leg;
-                let r = crate::modes::mode::pam_command_range(&leg_model)?;
-                let first = build.car.system.lines[index.first_line]
-                    .actuator
-                    .unwrap_or(0);
-                range[first..first + 3].copy_from_slice(&r);
-            }
-        }
+        let range = command_ranges(model, build)?;
         // Back to newtons: u = S_u ũ = −S_u K̃ S⁻¹ x, and S_u K̃_i on each previewed velocity.
         let k = &su * &gains.regulator.k * &sx_inv;
         let preview = gains.preview.iter().map(|g| &su * g).collect();
@@ -353,6 +355,31 @@ impl VehicleRegulator {
         }
         clipped
     }
+}
+
+/// Each actuator's command range [min, max] [N]: a kangaroo corner's muscles' at rest
+/// ([`crate::pam_command_range`] of the model with that corner's leg), unlimited on a strut.
+pub fn command_ranges(
+    model: &Model,
+    build: &VehicleBuild,
+) -> Result<[[f64; 2]; MAX_VEHICLE_ACTUATORS], ModelError> {
+    let mut range = [[f64::NEG_INFINITY, f64::INFINITY]; MAX_VEHICLE_ACTUATORS];
+    for (corner, index) in [&build.params.front, &build.params.rear]
+        .into_iter()
+        .zip(&build.car.corners)
+    {
+        if let Corner::Kangaroo(k) = corner {
+            let mut leg_model = model.clone();
+            leg_model.vehicle = None;
+            leg_model.leg = k.leg;
+            let r = crate::modes::mode::pam_command_range(&leg_model)?;
+            let first = build.car.system.lines[index.first_line]
+                .actuator
+                .unwrap_or(0);
+            range[first..first + 3].copy_from_slice(&r);
+        }
+    }
+    Ok(range)
 }
 
 /// The regulator of `mode` for the half car of `model` at `speed_mps` with the seat `seat`:

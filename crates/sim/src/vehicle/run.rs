@@ -6,9 +6,10 @@ use crate::model::model_file::Model;
 use crate::model::scenario::Scenario;
 use crate::solver::integrator::{Integrator, Stats, StepError};
 use crate::vehicle::assemble::{build_vehicle, build_vehicle_road, wheelbase_lead};
+use crate::vehicle::corner_control::CornerControllers;
 use crate::vehicle::plant::{MAX_VEHICLE_ACTUATORS, VehiclePlant};
 use crate::vehicle::probe::{Probes, Seat, sample};
-use crate::vehicle::regulator::{VehicleMode, VehicleRegulator};
+use crate::vehicle::regulator::{VehicleMode, VehicleRegulator, command_ranges};
 use kangaroo_analysis::VehicleAccumulator;
 use kangaroo_mechanics::HalfCarPreloads;
 use serde::Serialize;
@@ -109,13 +110,17 @@ pub fn run_vehicle(
     if mode != VehicleMode::Passive {
         plant = plant.with_actuators(model.pam.lag().time_constant);
     }
-    let regulator = match mode {
+    let control = match mode {
         VehicleMode::Passive => None,
-        m => Some(VehicleRegulator::design(
+        VehicleMode::Corners(m) => Some(VehicleControl::Corners(
+            CornerControllers::new(model, &build, m)?,
+            command_ranges(model, &build)?,
+        )),
+        m => Some(VehicleControl::Regulator(VehicleRegulator::design(
             model, &build, &mut plant, m, seat,
-        )?),
+        )?)),
     };
-    let mut actuation = regulator.as_ref().map(|r| Actuation::new(car, r));
+    let mut actuation = control.map(|c| Actuation::new(car, c, plant.actuators()));
     let n = plant.dof();
     let mut y = plant.initial_state();
     let mut dy = vec![0.0; y.len()];
@@ -140,8 +145,8 @@ pub fn run_vehicle(
         let s = sample(&plant, &probes);
         check_state(car, &y, n, t, k)?;
         metrics.push(&s);
-        if let (Some(reg), Some(act)) = (&regulator, &mut actuation) {
-            act.sample(&mut plant, reg, &y, t);
+        if let Some(act) = &mut actuation {
+            act.sample(&mut plant, &y, t);
         }
         if k.is_multiple_of(scenario.record_every.max(1) as u64) {
             let (road_z, _) = plant.roads(t);
@@ -196,8 +201,17 @@ impl VehiclePlant<'_> {
     }
 }
 
+/// What commands a half car's actuators.
+enum VehicleControl {
+    /// The centralised regulator.
+    Regulator(VehicleRegulator),
+    /// A quarter mode at each corner, with the actuators' ranges.
+    Corners(CornerControllers, [[f64; 2]; MAX_VEHICLE_ACTUATORS]),
+}
+
 /// An active run's controller at its samples, and what its actuators did.
 struct Actuation {
+    control: VehicleControl,
     /// The line of each actuator.
     lines: [usize; MAX_VEHICLE_ACTUATORS],
     /// Actuators.
@@ -216,19 +230,23 @@ struct Actuation {
 }
 
 impl Actuation {
-    fn new(car: &kangaroo_mechanics::HalfCar, reg: &VehicleRegulator) -> Self {
+    fn new(car: &kangaroo_mechanics::HalfCar, control: VehicleControl, m: usize) -> Self {
         let mut lines = [0; MAX_VEHICLE_ACTUATORS];
         for (k, l) in car.system.lines.iter().enumerate() {
             if let Some(a) = l.actuator {
                 lines[a] = k;
             }
         }
-        let n = reg.preview_samples();
+        let (n, nx) = match &control {
+            VehicleControl::Regulator(r) => (r.preview_samples(), r.k.ncols()),
+            VehicleControl::Corners(..) => (0, 0),
+        };
         Self {
+            control,
             lines,
-            m: reg.k.nrows(),
+            m,
             reference: car.system.reference_state(),
-            x: vec![0.0; reg.k.ncols()],
+            x: vec![0.0; nx],
             heights: vec![0.0; n + 1],
             ahead: vec![0.0; n],
             force_sq: 0.0,
@@ -240,7 +258,7 @@ impl Actuation {
 
     /// At the sample at `t`, the plant evaluated at `y`: accounts for the actuators' forces and
     /// sets the next commands.
-    fn sample(&mut self, plant: &mut VehiclePlant<'_>, reg: &VehicleRegulator, y: &[f64], t: f64) {
+    fn sample(&mut self, plant: &mut VehiclePlant<'_>, y: &[f64], t: f64) {
         let m = self.m;
         let f = plant.forces(y);
         let mut power = 0.0;
@@ -250,24 +268,32 @@ impl Actuation {
             power += (f[i] * plant.ws.lines[self.lines[i]].rate).abs();
         }
         self.power += power;
-        let n = self.reference.len();
-        for (j, v) in self.x.iter_mut().enumerate() {
-            *v = if j < n {
-                y[j] - self.reference[j]
-            } else {
-                y[j]
-            };
-        }
-        // The rear wheel's road over the next samples: what the front wheel has passed.
-        let period = reg.period;
-        for (j, h) in self.heights.iter_mut().enumerate() {
-            *h = plant.road.sample(t + j as f64 * period).z;
-        }
-        for (i, w) in self.ahead.iter_mut().enumerate() {
-            *w = (self.heights[i + 1] - self.heights[i]) / period;
-        }
-        let (road_z, _) = plant.roads(t);
-        if reg.commands(&self.x, road_z, &self.ahead, &mut plant.commands) {
+        let clipped = match &mut self.control {
+            VehicleControl::Regulator(reg) => {
+                let n = self.reference.len();
+                for (j, v) in self.x.iter_mut().enumerate() {
+                    *v = if j < n {
+                        y[j] - self.reference[j]
+                    } else {
+                        y[j]
+                    };
+                }
+                // The rear wheel's road over the next samples: what the front wheel has passed.
+                let period = reg.period;
+                for (j, h) in self.heights.iter_mut().enumerate() {
+                    *h = plant.road.sample(t + j as f64 * period).z;
+                }
+                for (i, w) in self.ahead.iter_mut().enumerate() {
+                    *w = (self.heights[i + 1] - self.heights[i]) / period;
+                }
+                let (road_z, _) = plant.roads(t);
+                reg.commands(&self.x, road_z, &self.ahead, &mut plant.commands)
+            }
+            VehicleControl::Corners(c, range) => {
+                c.commands(plant.car, &plant.ws, t, &f, range, &mut plant.commands)
+            }
+        };
+        if clipped {
             self.clipped += 1;
         }
     }
