@@ -349,3 +349,45 @@ fn the_papers_controllers_run_at_each_corner_and_rest_on_a_flat_road() {
     );
     assert!(VehicleMode::of(Mode::Mpc).is_err());
 }
+
+#[test]
+fn a_key_the_half_car_ignores_is_refused_naming_what_to_set() {
+    for (set, key, instead) in [
+        ("leg.body.mass=500", "leg.body.mass", "vehicle.body_mass"),
+        (
+            "leg.body.inertia=1",
+            "leg.body.inertia",
+            "vehicle.pitch_inertia",
+        ),
+        (
+            "variant.metatarsal=revolute",
+            "variant.metatarsal",
+            "vehicle.front.metatarsal",
+        ),
+        (
+            "vehicle.rear.damping=900",
+            "vehicle.rear.damping",
+            "vehicle.rear.kind",
+        ),
+    ] {
+        let e = half_car(&[set]).unwrap_err().to_string();
+        assert!(e.contains(key) && e.contains(instead), "{set}: {e}");
+    }
+    let e = half_car(&[
+        "vehicle.rear.kind=conventional",
+        "vehicle.rear.wheel=free_x",
+    ])
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("vehicle.rear.wheel") && e.contains("kangaroo"),
+        "{e}"
+    );
+    // What a half car reads is taken; the quarter leg is unchanged.
+    half_car(&["vehicle.rear.kind=conventional", "vehicle.rear.damping=900"]).unwrap();
+    half_car(&["leg.body.length=0.3", "vehicle.front.wheel=free_x"]).unwrap();
+    Model::resolve(None, &["leg.body.mass=500".into()]).unwrap();
+    // A resolved half car reads back.
+    let m = half_car(&[]).unwrap();
+    Model::resolve(Some(("car.toml", &m.to_toml())), &[]).unwrap();
+}

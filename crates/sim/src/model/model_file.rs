@@ -158,6 +158,9 @@ impl Model {
             }
             merge(&mut merged, &default, patch, "")?;
         }
+        if merged.get("vehicle").is_some() {
+            refuse_ignored_keys(&merged, &default)?;
+        }
         let model = Model::deserialize(merged).map_err(|e| choice_error(&e.to_string()))?;
         model.validate()?;
         Ok(model)
@@ -167,6 +170,82 @@ impl Model {
     pub fn to_toml(&self) -> String {
         toml::to_string(self).unwrap_or_default()
     }
+}
+
+/// The value at the dotted `path` of `v`.
+fn at<'a>(v: &'a Value, path: &str) -> Option<&'a Value> {
+    path.split('.').try_fold(v, |v, part| v.get(part))
+}
+
+/// A half car reads keys that have no effect on it (the quarter leg's body and variant, a
+/// corner's keys of the other kind); one changed from its default in `merged` is an error that
+/// names it and the key to set instead, rather than a run that silently ignores it.
+fn refuse_ignored_keys(merged: &Value, default: &Value) -> Result<(), ModelError> {
+    let changed = |path: &str| {
+        at(merged, path)
+            .filter(|v| Some(*v) != at(default, path))
+            .map(|v| v.to_string())
+    };
+    let refuse = |key: &str, value: String, instead: &str| ModelError::Invalid {
+        key: key.into(),
+        value,
+        allowed: format!("its default only: a half car ignores this key ({instead})"),
+    };
+    for (key, instead) in [
+        ("leg.body.mass", "the body's mass is vehicle.body_mass"),
+        (
+            "leg.body.inertia",
+            "the body's pitch inertia is vehicle.pitch_inertia",
+        ),
+        (
+            "variant.body",
+            "the half car's body heaves and pitches on its legs",
+        ),
+        (
+            "variant.wheel",
+            "set vehicle.front.wheel and vehicle.rear.wheel",
+        ),
+        (
+            "variant.metatarsal",
+            "set vehicle.front.metatarsal and vehicle.rear.metatarsal",
+        ),
+    ] {
+        if let Some(v) = changed(key) {
+            return Err(refuse(key, v, instead));
+        }
+    }
+    for axle in ["front", "rear"] {
+        let kangaroo = at(merged, &format!("vehicle.{axle}.kind"))
+            .and_then(Value::as_str)
+            .is_none_or(|k| k == "kangaroo");
+        let (other, keys): (&str, &[&str]) = if kangaroo {
+            (
+                "conventional",
+                &[
+                    "unsprung_mass",
+                    "stiffness",
+                    "damping",
+                    "tyre_stiffness",
+                    "tyre_damping",
+                ],
+            )
+        } else {
+            ("kangaroo", &["wheel", "metatarsal"])
+        };
+        for k in keys {
+            let key = format!("vehicle.{axle}.{k}");
+            if let Some(v) = changed(&key) {
+                return Err(refuse(
+                    &key,
+                    v,
+                    &format!(
+                        "it is a {other} corner's key; set vehicle.{axle}.kind = \"{other}\" to use it"
+                    ),
+                ));
+            }
+        }
+    }
+    Ok(())
 }
 
 /// The deserializer's message, reworded where a key takes one of a few names: serde says
