@@ -17,7 +17,7 @@ pub struct Global {
     #[arg(long = "set", global = true, value_name = "KEY=VALUE")]
     pub sets: Vec<String>,
     /// The vehicle the legs are corners of: `half-car` is the embedded half vehicle (two legs
-    /// under a pitching body; `kangaroo modes` and `kangaroo model` take it, `kangaroo
+    /// under a pitching body; `simulate`, `response`, `modes` and `model` take it, `kangaroo
     /// vehicle-study` runs it whether given or not). Without it, the quarter leg, unless the
     /// model file has a [vehicle] section or a --set names a vehicle key.
     #[arg(long, global = true, value_enum, value_name = "VEHICLE")]

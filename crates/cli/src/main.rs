@@ -95,7 +95,7 @@ fn run(mut cli: args::Cli) -> Result<(), Failure> {
     );
     if cli.global.vehicle.is_some() && !runs_a_vehicle {
         return Err(Failure::Input(anyhow::anyhow!(
-            "--vehicle half-car: this command runs one leg; the half car runs in `kangaroo simulate` (passive, lqr, preview-lqr), `response`, `modes`, `vehicle-study` and `model`, so leave out --vehicle here"
+            "--vehicle half-car: this command runs one leg; the half car runs in `kangaroo simulate` (passive, lqr, preview-lqr, or fuzzy, pid, skyhook, groundhook, hybrid at each corner), `response`, `modes`, `vehicle-study` and `model`, so leave out --vehicle here"
         )));
     }
     let reads_no_model = matches!(
@@ -113,7 +113,7 @@ fn run(mut cli: args::Cli) -> Result<(), Failure> {
         && m.vehicle.is_some()
     {
         return Err(Failure::Input(anyhow::anyhow!(
-            "the model has a [vehicle] section (or a --set of a vehicle key): this command runs one leg; the half car runs in `kangaroo simulate` (passive, lqr, preview-lqr), `response`, `modes`, `vehicle-study` and `model`, so leave out [vehicle] here"
+            "the model has a [vehicle] section (or a --set of a vehicle key): this command runs one leg; the half car runs in `kangaroo simulate` (passive, lqr, preview-lqr, or fuzzy, pid, skyhook, groundhook, hybrid at each corner), `response`, `modes`, `vehicle-study` and `model`, so leave out [vehicle] here"
         )));
     }
     match &cli.command {

@@ -257,7 +257,7 @@ fn vehicle_modes(model: &kangaroo_sim::Model, a: &ModesArgs) -> Result<(), Failu
         params.cg_height
     );
     println!(
-        "f: damped frequency |λ|/2π, f0: undamped frequency (NaN: the mode folds, K φ = ω² M φ with ω² < 0), zeta: damping ratio (−1: a real root that grows); kind: what moves furthest\n"
+        "f: natural frequency |λ|/2π of the damped mode, f0: frequency with the damping left out (NaN: the mode folds, K φ = ω² M φ with ω² < 0), zeta: damping ratio (−1: a real root that grows); kind: what moves furthest\n"
     );
     for v in &verdicts {
         println!(

@@ -75,6 +75,12 @@ pub struct ResponseArgs {
     /// meets the road the front met wheelbase/speed earlier (default 60).
     #[arg(long, value_parser = crate::flags::speed_kmh)]
     pub speed: Option<f64>,
+    /// A half car's seat forward of the CG [m] (its `seat_acc_z_mps2_per_m`; default 0.25).
+    #[arg(long, allow_negative_numbers = true)]
+    pub seat_x: Option<f64>,
+    /// A half car's seat above the CG [m] (default 0.3).
+    #[arg(long, allow_negative_numbers = true)]
+    pub seat_z: Option<f64>,
     /// Output directory (created if missing).
     #[arg(long, default_value = "response")]
     pub out: PathBuf,
@@ -124,6 +130,11 @@ pub fn run(g: &Global, a: &ResponseArgs) -> Result<(), Failure> {
     if let Some(v) = a.speed {
         return Err(Failure::Input(anyhow!(
             "--speed {v}: the leg's response is to a sine in time and does not depend on speed; give --speed for a half car (--vehicle half-car) or leave it out"
+        )));
+    }
+    if a.seat_x.is_some() || a.seat_z.is_some() {
+        return Err(Failure::Input(anyhow!(
+            "--seat-x/--seat-z: a half car's seat (--vehicle half-car); the leg has no seat, so leave them out"
         )));
     }
     let (model, config) = config(a, &model)?;
@@ -187,10 +198,14 @@ fn vehicle(a: &ResponseArgs, model: &Model) -> Result<(), Failure> {
         ("--amplitude", a.amplitude != defaults.amplitude),
         ("--sweep", a.sweep != defaults.sweep),
         ("--model-solver", a.model_solver),
+        (
+            "--frequency-axis",
+            a.frequency_axis != defaults.frequency_axis,
+        ),
     ] {
         if given {
             return Err(Failure::Input(anyhow!(
-                "{flag}: a half car's response is its linearisation's, exact and passive, with no sweep to set; leave {flag} out"
+                "{flag}: a half car's response is its linearisation's, exact and passive, with no sweep to set and no plot drawn; leave {flag} out"
             )));
         }
     }
@@ -213,7 +228,19 @@ fn vehicle(a: &ResponseArgs, model: &Model) -> Result<(), Failure> {
         None => kangaroo_experiments::log_spaced(a.f_min, a.f_max, a.points)?,
     };
     let speed_kmh = a.speed.unwrap_or(60.0);
-    let seat = kangaroo_sim::Seat::default();
+    let default = kangaroo_sim::Seat::default();
+    let seat = kangaroo_sim::Seat {
+        x_m: a.seat_x.unwrap_or(default.x_m),
+        z_m: a.seat_z.unwrap_or(default.z_m),
+    };
+    let wheelbase = model.vehicle.map_or(0.0, |v| v.wheelbase_m);
+    for (flag, v) in [("--seat-x", seat.x_m), ("--seat-z", seat.z_m)] {
+        if !(v.is_finite() && v.abs() <= wheelbase) {
+            return Err(Failure::Input(anyhow!(
+                "{flag} {v}: give a seat on the body, within ±vehicle.wheelbase_m = {wheelbase} m of the CG"
+            )));
+        }
+    }
     let rows = kangaroo_sim::vehicle_response(model, speed_kmh / 3.6, seat, &freqs)?;
     crate::out_path::out_dir("--out", &a.out)?;
     let _lock = kangaroo_sim::DirLock::acquire(&a.out)
@@ -222,7 +249,6 @@ fn vehicle(a: &ResponseArgs, model: &Model) -> Result<(), Failure> {
     kangaroo_sim::write_atomic(&csv, |w| kangaroo_sim::write_vehicle_response_csv(&rows, w))
         .with_context(|| format!("writing {}", csv.display()))
         .map_err(Failure::Run)?;
-    let wheelbase = model.vehicle.map_or(0.0, |v| v.wheelbase_m);
     let lead = wheelbase / (speed_kmh / 3.6);
     let peak = |col: usize| {
         rows.iter()

@@ -54,8 +54,9 @@ pub struct SimulateArgs {
 /// The long help of `--mode`: every mode of the registry with what it is.
 fn mode_help() -> String {
     format!(
-        "Controller mode (any case), one of:\n{}",
-        kangaroo_sim::Mode::help_list()
+        "Controller mode (any case), one of:\n{}\nA half car (--vehicle half-car) runs passive, lqr (one regulator on the whole half-car state), preview-lqr (that regulator with the rear wheel's road previewed from the front's), or {} at each kangaroo corner.",
+        kangaroo_sim::Mode::help_list(),
+        kangaroo_sim::CORNER_MODES.map(|m| m.name()).join(", ")
     )
 }
 

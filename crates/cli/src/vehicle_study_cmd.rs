@@ -18,7 +18,7 @@ use std::path::PathBuf;
 pub struct VehicleStudyArgs {
     /// Road (any kind), a random one's seed replaced by each of --seeds; a road that is not
     /// random runs once.
-    #[arg(long, default_value = "iso8608:class=C,band=paper")]
+    #[arg(long, default_value = "iso8608:class=C,band=paper,fade=0.5")]
     pub road: String,
     /// Vehicle speed [km/h].
     #[arg(long, default_value_t = 60.0, value_parser = crate::flags::speed_kmh)]

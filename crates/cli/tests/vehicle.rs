@@ -133,14 +133,39 @@ fn simulate_of_the_half_car_writes_the_run_of_the_library() {
         assert_eq!(o.status.code(), Some(2), "{cmd}");
         assert!(stderr(&o).contains("half car"), "{cmd}: {}", stderr(&o));
     }
-    // The random road does not start level: the summary says so.
-    let warnings = summary["warnings"].as_array().unwrap();
-    assert!(
-        warnings
+    // Both tyres start on the road's start: level here, so no warning; a random road that
+    // starts off level under both is warned of.
+    let first: Vec<f64> = csv
+        .lines()
+        .nth(1)
+        .unwrap()
+        .split(',')
+        .map(|x| x.parse().unwrap())
+        .collect();
+    assert_eq!(first[1], first[2], "both tyres start on the road's start");
+    let warned = |summary: &serde_json::Value| {
+        summary["warnings"]
+            .as_array()
+            .unwrap()
             .iter()
-            .any(|w| w.as_str().unwrap().contains("front tyre starts")),
-        "{warnings:?}"
-    );
+            .any(|w| w.as_str().unwrap().contains("the road starts at"))
+    };
+    assert_eq!(warned(&summary), first[1].abs() > 1e-3);
+    let o = kangaroo(&[
+        "--vehicle",
+        "half-car",
+        "simulate",
+        "--road",
+        "iso8608:class=D,seed=1",
+        "--duration",
+        "0.1",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let off: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
+    assert!(warned(&off), "{}", off["warnings"]);
     // A half car that folds is refused, and run with --allow-unstable says why in its summary.
     let folding = [
         "--vehicle",

@@ -71,7 +71,7 @@ pub struct VariantVerdict {
 /// One mode of a half car.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ModeRow {
-    /// Damped frequency [Hz].
+    /// Natural frequency of the damped mode, |λ|/2π [Hz].
     pub frequency_hz: f64,
     /// Undamped frequency [Hz] (NaN: the mode folds).
     pub undamped_hz: f64,

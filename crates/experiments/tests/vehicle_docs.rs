@@ -95,7 +95,7 @@ fn the_passive_comparison_is_the_studys() {
     let doc = docs();
     let model = Model::resolve_vehicle(None, &[], true).unwrap();
     let config = VehicleStudyConfig {
-        road: RoadSpec::parse("iso8608:class=C,band=paper").unwrap(),
+        road: RoadSpec::parse("iso8608:class=C,band=paper,fade=0.5").unwrap(),
         speed_kmh: 60.0,
         duration_s: 10.0,
         seeds: (1..=5).collect(),

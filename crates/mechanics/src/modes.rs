@@ -13,7 +13,7 @@ use nalgebra::{DMatrix, Dyn, SymmetricEigen};
 /// One mode.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Mode {
-    /// Damped natural frequency |λ|/2π [Hz] (the undamped one for a real, overdamped pair).
+    /// Natural frequency |λ|/2π of the damped mode [Hz] (for a real, overdamped pair, the undamped one).
     pub frequency_hz: f64,
     /// Damping ratio −Re λ/|λ| (negative: a growing oscillation).
     pub damping_ratio: f64,

@@ -119,16 +119,11 @@ pub fn wheelbase_lead(params: &HalfCarParams, scenario: &Scenario) -> f64 {
     params.wheelbase / scenario.speed_mps()
 }
 
-/// The road a half-car run drives: `scenario.road` tabulated over the run and the wheelbase
-/// beyond it, the rear wheel at the road's start at t = 0 and the front a wheelbase ahead
-/// (under the road of `t + lead`). A measured profile too short for the front wheel is an error
-/// naming the wheelbase.
-pub fn build_vehicle_road(
-    model: &Model,
-    params: &HalfCarParams,
-    scenario: &Scenario,
-) -> Result<Box<dyn Road>, ModelError> {
-    let lead = wheelbase_lead(params, scenario);
+/// The road a half-car run drives: `scenario.road` tabulated over the run, the front wheel at
+/// the road's start at t = 0 and the rear a wheelbase behind it (on the road of `t − lead`, on
+/// the road's start before that). A measured profile shorter than the run is an error naming
+/// the duration.
+pub fn build_vehicle_road(model: &Model, scenario: &Scenario) -> Result<Box<dyn Road>, ModelError> {
     let error = |e: kangaroo_road::RoadError| ModelError::Road {
         spec: scenario.road.to_string(),
         message: e.to_string(),
@@ -137,24 +132,12 @@ pub fn build_vehicle_road(
         .road
         .build_tabulated(
             scenario.speed_mps(),
-            scenario.duration + lead,
+            scenario.duration,
             road_table_step(&model.solver, model.control.sample_period),
         )
-        .map_err(|e| match e {
-            kangaroo_road::RoadError::ProfileEnds { length_m, .. } => ModelError::Road {
-                spec: scenario.road.to_string(),
-                message: format!(
-                    "the profile covers {length_m} m, and the front wheel drives {:.3} m: the run's {:.3} m and the wheelbase's {} m; give --duration at most {:.4} s, or `extend=hold` or `extend=repeat`",
-                    scenario.speed_mps() * scenario.duration + params.wheelbase,
-                    scenario.speed_mps() * scenario.duration,
-                    params.wheelbase,
-                    ((length_m - params.wheelbase) / scenario.speed_mps()).max(0.0)
-                ),
-            },
-            e => error(e),
-        })?;
+        .map_err(error)?;
     for i in 0..=ROAD_PROBES {
-        let t = (scenario.duration + lead) * i as f64 / ROAD_PROBES as f64;
+        let t = scenario.duration * i as f64 / ROAD_PROBES as f64;
         kangaroo_road::RoadError::check_finite(t, &road.sample(t)).map_err(error)?;
     }
     Ok(road)

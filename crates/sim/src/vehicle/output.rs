@@ -104,15 +104,14 @@ impl VehicleSummary {
     ) -> Self {
         let mut warnings: Vec<String> = unstable.into_iter().collect();
         if let Some(first) = run.rows.first() {
-            // The vehicle starts at rest on level ground: a road height under a tyre at t = 0
-            // is a step it meets at once.
-            for (axle, z) in ["front", "rear"].iter().zip(first.road_z_m) {
-                if z.abs() > START_HEIGHT_M {
-                    warnings.push(format!(
-                        "the road under the {axle} tyre starts at {} m, not level: the car starts at rest and meets it as a step at t = 0 (the front tyre starts a wheelbase ahead of the rear, on the road of t = wheelbase/speed; a fade-in, `fade=…`, or an event that starts later avoids it)",
-                        crate::io::output::number(z)
-                    ));
-                }
+            // The vehicle starts at rest on level ground, both tyres on the road's start: a
+            // road that does not start at 0 is a step it meets at once.
+            let z = first.road_z_m[0];
+            if z.abs() > START_HEIGHT_M {
+                warnings.push(format!(
+                    "the road starts at {} m, not level: the car starts at rest and meets it as a step at t = 0 under both tyres (a fade-in, `fade=…`, or an event that starts later avoids it)",
+                    crate::io::output::number(z)
+                ));
             }
         }
         Self {

@@ -1,5 +1,6 @@
-//! The half car on its road as a first-order ODE, `y = [q_u, q̇_u, f]`: the rear tyre on the
-//! road of `t`, the front on the road of `t + lead` (a wheelbase ahead), and, with actuators
+//! The half car on its road as a first-order ODE, `y = [q_u, q̇_u, f]`: the front tyre on the
+//! road of `t`, the rear on the road of `t − lead` (a wheelbase behind; on the road's start
+//! until it gets there, so that both tyres start on the same height), and, with actuators
 //! ([`VehiclePlant::with_actuators`]), each actuated line's force `f`.
 //!
 //! An actuator pulls on its line in parallel with the line's spring and damper. Its force
@@ -35,7 +36,7 @@ pub struct VehiclePlant<'a> {
 }
 
 impl<'a> VehiclePlant<'a> {
-    /// The passive plant of `car` on `road`, the front wheel `lead_s` ahead.
+    /// The passive plant of `car` on `road`, the rear wheel `lead_s` behind the front.
     pub fn new(car: &'a HalfCar, road: &'a dyn Road, lead_s: f64) -> Self {
         Self {
             car,
@@ -85,8 +86,21 @@ impl<'a> VehiclePlant<'a> {
 
     /// The road under `[front, rear]` at `t`: heights [m] and velocities [m/s].
     pub fn roads(&self, t: f64) -> ([f64; MAX_TYRES], [f64; MAX_TYRES]) {
-        let (f, r) = (self.road.sample(t + self.lead_s), self.road.sample(t));
-        ([f.z, r.z], [f.vz, r.vz])
+        let f = self.road.sample(t);
+        let (rz, rvz) = self.rear_road(t);
+        ([f.z, rz], [f.vz, rvz])
+    }
+
+    /// The road under the rear tyre at `t`: what the front met `lead_s` earlier, and the road's
+    /// start, still, before the rear gets there.
+    pub fn rear_road(&self, t: f64) -> (f64, f64) {
+        let s = t - self.lead_s;
+        if s < 0.0 {
+            (self.road.sample(0.0).z, 0.0)
+        } else {
+            let r = self.road.sample(s);
+            (r.z, r.vz)
+        }
     }
 
     /// Each actuator's force at state `y` [N]: its lag state, or the held command.

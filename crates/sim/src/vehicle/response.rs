@@ -49,6 +49,20 @@ pub fn vehicle_response(
     seat: Seat,
     freqs: &[f64],
 ) -> Result<Vec<VehicleResponseRow>, ModelError> {
+    crate::model::scenario::Scenario {
+        road: kangaroo_road::RoadSpec::default(),
+        speed_kmh: speed_mps * 3.6,
+        duration: 1.0,
+        record_every: 1,
+    }
+    .validate(model.control.sample_period.min(0.5))?;
+    if let Some(bad) = freqs.iter().find(|f| !(f.is_finite() && **f > 0.0)) {
+        return Err(ModelError::Invalid {
+            key: "--freqs".into(),
+            value: bad.to_string(),
+            allowed: "frequencies > 0 [Hz]".into(),
+        });
+    }
     let build = build_vehicle(model)?;
     let road = kangaroo_road::Flat;
     let tau = build.params.wheelbase / speed_mps;

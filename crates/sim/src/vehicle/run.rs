@@ -75,8 +75,8 @@ impl VehicleRun {
     }
 }
 
-/// Runs the half car of `model` over `scenario` in `mode`, the rear wheel at the road's start
-/// and the front a wheelbase ahead. An active mode's metrics end with the actuators' force
+/// Runs the half car of `model` over `scenario` in `mode`, the front wheel at the road's start
+/// and the rear a wheelbase behind. An active mode's metrics end with the actuators' force
 /// (RMS and peak), the share of samples with a command clipped to its range, and the mean
 /// mechanical power `Σ |f l̇|` the actuators exchange with the legs.
 pub fn run_vehicle(
@@ -103,7 +103,7 @@ pub fn run_vehicle(
         .into());
     }
     let build = build_vehicle(model)?;
-    let road = build_vehicle_road(model, &build.params, scenario)?;
+    let road = build_vehicle_road(model, scenario)?;
     let lead = wheelbase_lead(&build.params, scenario);
     let car = &build.car;
     let mut plant = VehiclePlant::new(car, road.as_ref(), lead);
@@ -281,7 +281,7 @@ impl Actuation {
                 // The rear wheel's road over the next samples: what the front wheel has passed.
                 let period = reg.period;
                 for (j, h) in self.heights.iter_mut().enumerate() {
-                    *h = plant.road.sample(t + j as f64 * period).z;
+                    *h = plant.rear_road(t + j as f64 * period).0;
                 }
                 for (i, w) in self.ahead.iter_mut().enumerate() {
                     *w = (self.heights[i + 1] - self.heights[i]) / period;
