@@ -94,13 +94,24 @@ pub fn run(g: &Global, a: &VehicleStudyArgs) -> Result<(), Failure> {
     // One writer at a time in the output directory.
     let _lock = kangaroo_sim::DirLock::acquire(&a.out)
         .map_err(|e| Failure::Input(anyhow!("--out {}: {e}", a.out.display())))?;
-    let study = vehicle_study(&model, &config)?;
+    let mut study = vehicle_study(&model, &config)?;
+    let mut provenance = crate::provenance::provenance(&model);
+    if let Some(file) = &g.model {
+        provenance = provenance.with_input(&file.display().to_string());
+    }
+    if let Some(file) = config.road.input_file() {
+        provenance = provenance.with_input(file);
+    }
+    study.provenance = Some(provenance);
     let files = study.write(&a.out)?;
     println!(
         "half-car study on `{}` at {} km/h, {} s per run, seeds {} ({:.2} s):\n",
         a.road, a.speed, a.duration, a.seeds, study.wall_time_s
     );
     print!("{}", study.text());
+    for w in &study.warnings {
+        println!("\nwarning: {w}");
+    }
     println!("\nwrote {} files to {}", files.len(), a.out.display());
     Ok(())
 }

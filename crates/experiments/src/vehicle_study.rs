@@ -95,6 +95,10 @@ pub struct SystemResult {
 /// The study's results.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct VehicleStudy {
+    /// Where the results came from (set by the caller that knows the command line).
+    pub provenance: Option<kangaroo_sim::Provenance>,
+    /// What a reader should not miss: a road that does not start level under the car.
+    pub warnings: Vec<String>,
     /// The model's own half car, its corners as the model gives them.
     pub model: VariantVerdict,
     /// The road as given, its seed replaced by each of `seeds`.
@@ -569,7 +573,22 @@ pub fn vehicle_study(
             })
         })
         .collect::<Result<Vec<_>, kangaroo_sim::ModelError>>()?;
+    let mut warnings = Vec::new();
+    let mut first = config.road.clone();
+    first.set_seed(seeds[0]);
+    if let Ok(road) = first.build(config.speed_kmh / 3.6) {
+        let z = road.sample(0.0).z;
+        if z.abs() > kangaroo_sim::START_HEIGHT_M {
+            warnings.push(format!(
+                "the road of seed {} starts at {} m, not level: every car starts at rest and meets it as a step at t = 0 (a fade-in, `fade=…`, avoids it)",
+                seeds[0],
+                kangaroo_sim::number(z)
+            ));
+        }
+    }
     Ok(VehicleStudy {
+        provenance: None,
+        warnings,
         model: own,
         road: config.road.to_string(),
         speed_kmh: config.speed_kmh,

@@ -238,7 +238,15 @@ impl VehicleStudyOutput for VehicleStudy {
             "# Half-car study\n\n`{}` at {} km/h, {} s per run, seeds {:?}; the seat {} m ahead of the CG and {} m above it.\n\n",
             self.road, self.speed_kmh, self.duration_s, self.seeds, self.seat.x_m, self.seat.z_m
         );
-        out.put("vehicle_study.md", &format!("{head}{}", self.text()))?;
+        let warnings: String = self
+            .warnings
+            .iter()
+            .map(|w| format!("**Warning:** {w}\n\n"))
+            .collect();
+        out.put(
+            "vehicle_study.md",
+            &format!("{head}{warnings}{}", self.text()),
+        )?;
         Ok(out.written)
     }
 }
