@@ -225,8 +225,22 @@ fn vehicle(a: &ResponseArgs, model: &Model) -> Result<(), Failure> {
                     })
             })
             .collect::<Result<Vec<f64>, Failure>>()?,
-        None => kangaroo_experiments::log_spaced(a.f_min, a.f_max, a.points)?,
+        None => {
+            let f = kangaroo_experiments::log_spaced(a.f_min, a.f_max, a.points)?;
+            if a.f_max > 1e4 {
+                return Err(Failure::Input(anyhow!(
+                    "--f-max {}: a half car's response is computed up to 1e4 Hz; give at most that",
+                    a.f_max
+                )));
+            }
+            f
+        }
     };
+    if let Some(why) = kangaroo_sim::build_vehicle(model)?.unstable()? {
+        return Err(Failure::Input(anyhow!(
+            "{why}: the response of a half car that does not stand is not a transmissibility"
+        )));
+    }
     let speed_kmh = a.speed.unwrap_or(60.0);
     let default = kangaroo_sim::Seat::default();
     let seat = kangaroo_sim::Seat {

@@ -223,6 +223,24 @@ fn the_vehicle_study_writes_its_tables() {
         );
     }
     assert!(csv.contains("the model's half car,seat_vibration_total_mps2,"));
+    assert!(csv.contains("the model's half car, pid,actuator_force_rms_n,"));
+    // A strut at one axle: the quarter modes at each corner are left out, the rest run.
+    let struts = scratch("study-strut");
+    let out = kangaroo(&[
+        "--set",
+        "vehicle.rear.kind=conventional",
+        "vehicle-study",
+        "--seeds",
+        "1",
+        "--duration",
+        "0.5",
+        "--out",
+        struts.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let csv = std::fs::read_to_string(struts.join("vehicle_study.csv")).unwrap();
+    assert!(csv.contains("the model's half car, preview-lqr,") && !csv.contains(", pid,"));
+    let _ = std::fs::remove_dir_all(&struts);
     for f in [
         "vehicle_modes.csv",
         "vehicle_study.json",
@@ -318,6 +336,20 @@ fn bad_vehicle_input_is_refused_with_the_key_and_exit_code_2() {
             "--freqs",
         ),
         (vec!["response", "--speed", "30"], "--speed"),
+        (
+            vec![
+                "--vehicle",
+                "half-car",
+                "--set",
+                "vehicle.front.wheel=free_x",
+                "response",
+            ],
+            "not stable",
+        ),
+        (
+            vec!["--vehicle", "half-car", "response", "--f-max", "1e9"],
+            "--f-max",
+        ),
         (
             vec!["--vehicle", "half-car", "road", "--road", "bump"],
             "--vehicle",

@@ -117,7 +117,8 @@ pub struct VehicleStudy {
     pub conventional_ride: RideFigures,
     /// The systems run ([`SYSTEMS`]): the kangaroo half car, the conventional one and the
     /// quarter leg, passive, then both half cars under `lqr` and `preview-lqr`, and the kangaroo
-    /// half car under the paper's fuzzy and PID controllers at each corner.
+    /// half car under the paper's fuzzy and PID controllers at each corner (when both its
+    /// corners are kangaroo legs).
     pub systems: Vec<SystemResult>,
     /// What the wheelbase preview takes off each half car's regulated cost of the rear road,
     /// in linear theory.
@@ -494,17 +495,28 @@ pub fn vehicle_study(
         }
     };
     let n = seeds.len();
-    let jobs = SYSTEMS.len() * n;
+    // The quarter modes at each corner command kangaroo legs: left out for a half car with a
+    // strut corner.
+    let both_kangaroo = matches!(
+        (&params.front, &params.rear),
+        (Corner::Kangaroo(_), Corner::Kangaroo(_))
+    );
+    let runs: Vec<(&str, System)> = SYSTEMS
+        .iter()
+        .copied()
+        .filter(|(_, s)| both_kangaroo || !matches!(s, System::Half(_, VehicleMode::Corners(_))))
+        .collect();
+    let jobs = runs.len() * n;
     let results = run_all(
         jobs,
-        |i| match SYSTEMS[i / n].1 {
+        |i| match runs[i / n].1 {
             System::Quarter => 1.0,
             System::Half(_, VehicleMode::Passive) => 2.0,
             System::Half(..) => 2.5,
         },
         |_| 1,
         |i| {
-            let ((name, system), seed) = (SYSTEMS[i / n], seeds[i % n]);
+            let ((name, system), seed) = (runs[i / n], seeds[i % n]);
             let t = std::time::Instant::now();
             let case = format!("{name} on seed {seed}");
             let failed = |source| ExperimentError::Run {
@@ -531,7 +543,7 @@ pub fn vehicle_study(
         config.progress,
         &config.cancel,
     )?;
-    let systems = SYSTEMS
+    let systems = runs
         .iter()
         .enumerate()
         .map(|(s, (name, system))| {

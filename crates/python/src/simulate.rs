@@ -82,7 +82,7 @@ pub fn simulate<'py>(
                 py,
                 "controller",
                 "given for a half car",
-                "a built-in mode of the half car (passive, lqr or preview-lqr); a Python controller drives one leg",
+                "a built-in mode of the half car (passive, lqr, preview-lqr, or fuzzy, pid, skyhook, groundhook, hybrid at each corner); a Python controller drives one leg",
             ));
         }
         let vehicle_mode = Mode::parse(mode)

@@ -160,5 +160,6 @@ pub use vehicle::response::{
     VEHICLE_RESPONSE_COLUMNS, VehicleResponseRow, vehicle_response, write_vehicle_response_csv,
 };
 pub use vehicle::run::{
-    MAX_VEHICLE_DISPLACEMENT_M, VehicleRow, VehicleRun, VehicleSampleRow, run_vehicle,
+    MAX_VEHICLE_DISPLACEMENT_M, MAX_VEHICLE_PITCH_RAD, MIN_LAG_STEPS, VehicleRow, VehicleRun,
+    VehicleSampleRow, run_vehicle,
 };

@@ -369,6 +369,13 @@ fn a_key_the_half_car_ignores_is_refused_naming_what_to_set() {
             "vehicle.rear.damping",
             "vehicle.rear.kind",
         ),
+        (
+            "preview_lqr.force_weight=1e-3",
+            "preview_lqr.force_weight",
+            "[lqr]",
+        ),
+        ("preview.delay_s=0.1", "preview.delay_s", "front wheel"),
+        ("lqr.acc_weighting=flat", "lqr.acc_weighting", "flat"),
     ] {
         let e = half_car(&[set]).unwrap_err().to_string();
         assert!(e.contains(key) && e.contains(instead), "{set}: {e}");
@@ -390,4 +397,44 @@ fn a_key_the_half_car_ignores_is_refused_naming_what_to_set() {
     // A resolved half car reads back.
     let m = half_car(&[]).unwrap();
     Model::resolve(Some(("car.toml", &m.to_toml())), &[]).unwrap();
+}
+
+#[test]
+fn a_half_car_that_runs_away_or_a_lag_too_short_to_integrate_is_an_error() {
+    use kangaroo_sim::{RunError, VehicleMode};
+    // Class H at 60 km/h throws the kangaroo half car off its legs: the run says where.
+    let model = half_car(&["solver.step=0.001"]).unwrap();
+    let e = run_vehicle(
+        &model,
+        &scenario("iso8608:class=H,fade=0.5,seed=1", 3.0),
+        Seat::default(),
+        VehicleMode::Passive,
+    )
+    .unwrap_err();
+    assert!(
+        matches!(&e, RunError::Diverged { coord, .. } if coord == "pitch" || coord == "z_body"),
+        "{e}"
+    );
+    let fast = half_car(&["pam.pressure_time_constant=1e-5"]).unwrap();
+    for mode in [
+        VehicleMode::Lqr,
+        VehicleMode::Corners(kangaroo_sim::Mode::Pid),
+    ] {
+        let e = run_vehicle(&fast, &scenario("flat", 0.1), Seat::default(), mode)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("pam.pressure_time_constant") && e.contains("0.0003"),
+            "{e}"
+        );
+    }
+    // An instant actuator is one: no lag states.
+    let instant = half_car(&["pam.pressure_time_constant=0", "solver.step=0.001"]).unwrap();
+    run_vehicle(
+        &instant,
+        &scenario("iso8608:class=C,fade=0.5,seed=1", 1.0),
+        Seat::default(),
+        VehicleMode::PreviewLqr,
+    )
+    .unwrap();
 }

@@ -181,11 +181,21 @@ fn at<'a>(v: &'a Value, path: &str) -> Option<&'a Value> {
 /// corner's keys of the other kind); one changed from its default in `merged` is an error that
 /// names it and the key to set instead, rather than a run that silently ignores it.
 fn refuse_ignored_keys(merged: &Value, default: &Value) -> Result<(), ModelError> {
-    let changed = |path: &str| {
-        at(merged, path)
-            .filter(|v| Some(*v) != at(default, path))
-            .map(|v| v.to_string())
-    };
+    // The first key at or under `path` whose value differs from the default, and its value.
+    fn first_change(m: &Value, d: Option<&Value>, path: &str) -> Option<(String, String)> {
+        if Some(m) == d {
+            return None;
+        }
+        match (m, d) {
+            (Value::Table(t), Some(Value::Table(dt))) => t
+                .iter()
+                .find_map(|(k, v)| first_change(v, dt.get(k), &format!("{path}.{k}"))),
+            _ => Some((path.to_string(), m.to_string())),
+        }
+    }
+    let changed_key =
+        |path: &str| at(merged, path).and_then(|m| first_change(m, at(default, path), path));
+    let changed = |path: &str| changed_key(path).map(|(_, v)| v);
     let refuse = |key: &str, value: String, instead: &str| ModelError::Invalid {
         key: key.into(),
         value,
@@ -209,9 +219,34 @@ fn refuse_ignored_keys(merged: &Value, default: &Value) -> Result<(), ModelError
             "variant.metatarsal",
             "set vehicle.front.metatarsal and vehicle.rear.metatarsal",
         ),
+        (
+            "lqr.acc_weighting",
+            "the half car's regulators weight the seat's acceleration flat",
+        ),
+        (
+            "lqr.road_noise",
+            "the half car's regulators measure the full state",
+        ),
+        (
+            "lqr.acc_noise_std",
+            "the half car's regulators measure the full state",
+        ),
+        (
+            "lqr.deflection_noise_std",
+            "the half car's regulators measure the full state",
+        ),
+        (
+            "preview",
+            "the half car's preview is the front wheel's road, a wheelbase ahead of the rear",
+        ),
+        (
+            "preview_lqr",
+            "the half car's preview-lqr takes [lqr]'s acc_weight, tyre_load_weight, deflection_weight and force_weight",
+        ),
+        ("mpc", "a half car runs no MPC"),
     ] {
-        if let Some(v) = changed(key) {
-            return Err(refuse(key, v, instead));
+        if let Some((key, v)) = changed_key(key) {
+            return Err(refuse(&key, v, instead));
         }
     }
     for axle in ["front", "rear"] {

@@ -9,7 +9,7 @@ pub(crate) mod actuation;
 pub(crate) mod cosim;
 pub(crate) mod driver;
 pub(crate) mod episode;
-mod guard;
+pub(crate) mod guard;
 mod lane_group;
 pub(crate) mod lanes;
 pub(crate) mod outcome;

@@ -296,13 +296,13 @@ impl VehicleRegulator {
         let e_rear = &sx_inv * lin.e.columns(1, 1);
         let weight = &all * weight * &all;
         let lq = SampledLq::from_continuous(&a, &b, &e_rear, &weight, period)
-            .map_err(|e| design_error(mode, e))?;
+            .map_err(|e| design_error(model, e))?;
         let lead = plant.lead_s;
         let samples = match mode {
             VehicleMode::PreviewLqr => ((lead.min(MAX_PREVIEW_S) / period) + 1e-9).floor() as usize,
             _ => 0,
         };
-        let gains = lq.preview(samples).map_err(|e| design_error(mode, e))?;
+        let gains = lq.preview(samples).map_err(|e| design_error(model, e))?;
         let range = command_ranges(model, build)?;
         // Back to newtons: u = S_u ũ = −S_u K̃ S⁻¹ x, and S_u K̃_i on each previewed velocity.
         let k = &su * &gains.regulator.k * &sx_inv;
@@ -398,10 +398,12 @@ pub fn vehicle_regulator(
     VehicleRegulator::design(model, &build, &mut plant, mode, seat)
 }
 
-fn design_error(mode: VehicleMode, e: kangaroo_control::ControlError) -> ModelError {
+fn design_error(model: &Model, e: kangaroo_control::ControlError) -> ModelError {
     ModelError::Invalid {
-        key: "lqr".into(),
-        value: format!("the half car's {} design", mode.name()),
-        allowed: format!("weights the regulator can be designed for: {e}"),
+        key: "lqr.force_weight".into(),
+        value: model.lqr.force_weight.to_string(),
+        allowed: format!(
+            "weights the regulator can be designed for: lqr.force_weight within a few decades of the default 2.07e-9 beside lqr.acc_weight, lqr.tyre_load_weight and lqr.deflection_weight (the design failed: {e})"
+        ),
     }
 }

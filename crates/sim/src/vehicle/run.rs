@@ -18,6 +18,10 @@ use serde::Serialize;
 /// diverged [m].
 pub const MAX_VEHICLE_DISPLACEMENT_M: f64 = 0.5;
 
+/// Largest body pitch a run may reach before it is stopped as diverged [rad] (about 29°; a
+/// car's body pitches a few degrees).
+pub const MAX_VEHICLE_PITCH_RAD: f64 = 0.5;
+
 /// One recorded instant of a half-car run.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct VehicleRow {
@@ -108,7 +112,9 @@ pub fn run_vehicle(
     let car = &build.car;
     let mut plant = VehiclePlant::new(car, road.as_ref(), lead);
     if mode != VehicleMode::Passive {
-        plant = plant.with_actuators(model.pam.lag().time_constant);
+        let tau = model.pam.lag().time_constant;
+        check_lag(model, tau)?;
+        plant = plant.with_actuators(tau);
     }
     let control = match mode {
         VehicleMode::Passive => None,
@@ -207,6 +213,32 @@ enum VehicleControl {
     Regulator(VehicleRegulator),
     /// A quarter mode at each corner, with the actuators' ranges.
     Corners(CornerControllers, [[f64; 2]; MAX_VEHICLE_ACTUATORS]),
+}
+
+/// The shortest actuator lag a run integrates, in fixed steps: RK4 is stable on a lag of
+/// `τ` for steps up to 2.78 τ, so a lag of three steps or more is resolved.
+pub const MIN_LAG_STEPS: f64 = 3.0;
+
+/// An actuator lag the run can integrate and its regulator sample: 0 (instant) or at least
+/// [`MIN_LAG_STEPS`] fixed steps.
+fn check_lag(model: &Model, tau: f64) -> Result<(), RunError> {
+    let step = match model.solver.method {
+        crate::solver::integrator::Method::Rk4 => model.solver.step,
+        crate::solver::integrator::Method::Dopri5 => model.solver.min_step.max(1e-9),
+    };
+    let least = MIN_LAG_STEPS * step;
+    if tau > 0.0 && tau < least * (1.0 - 1e-9) {
+        return Err(crate::error::ModelError::Invalid {
+            key: "pam.pressure_time_constant".into(),
+            value: tau.to_string(),
+            allowed: format!(
+                "0 (instant actuators) or at least {} s on a half car under control: {MIN_LAG_STEPS} steps of solver.step = {step} s, so that the fixed-step integrator resolves the actuators' lag",
+                crate::io::output::number(least)
+            ),
+        }
+        .into());
+    }
+    Ok(())
 }
 
 /// An active run's controller at its samples, and what its actuators did.
@@ -314,8 +346,11 @@ impl Actuation {
     }
 }
 
-/// A state that is not finite, or a body or wheel that has moved further than a suspension
-/// can, stops the run.
+/// A state that is not finite, a wheel carrier that has slid further on the body than a
+/// suspension can, a body that has risen or fallen further than the quarter leg's may
+/// ([`crate::run::guard::MAX_DISPLACEMENT`]) or pitched past [`MAX_VEHICLE_PITCH_RAD`], a
+/// leg's rod turned more than half a turn, or a rate past [`crate::run::guard::MAX_RATE`],
+/// stops the run.
 fn check_state(
     car: &kangaroo_mechanics::HalfCar,
     y: &[f64],
@@ -323,8 +358,9 @@ fn check_state(
     t: f64,
     sample: u64,
 ) -> Result<(), RunError> {
+    use crate::run::guard::{MAX_DISPLACEMENT, MAX_RATE, MAX_ROTATION};
     let indep = car.system.independent();
-    for (i, &v) in y.iter().enumerate() {
+    for (i, &v) in y.iter().enumerate().take(2 * n) {
         let (k, rate) = (indep[i % n], i >= n);
         let c = &car.system.coords[k];
         let name = if rate {
@@ -332,12 +368,15 @@ fn check_state(
         } else {
             c.name.clone()
         };
-        // A suspension's travel (a wheel carrier's slide on the body) is bounded; the body's
-        // heave follows the road, however rough.
-        let far = !rate
-            && c.kind == kangaroo_mechanics::CoordKind::Length
-            && c.name != "z_body"
-            && (v - c.reference).abs() > MAX_VEHICLE_DISPLACEMENT_M;
+        let (limit, unit) = match (c.name.as_str(), c.kind) {
+            _ if rate => (MAX_RATE, "per second"),
+            ("z_body", _) => (MAX_DISPLACEMENT, "m"),
+            ("pitch", _) => (MAX_VEHICLE_PITCH_RAD, "rad"),
+            (_, kangaroo_mechanics::CoordKind::Length) => (MAX_VEHICLE_DISPLACEMENT_M, "m"),
+            (_, kangaroo_mechanics::CoordKind::Angle) => (MAX_ROTATION, "rad"),
+        };
+        let from = if rate { 0.0 } else { c.reference };
+        let far = (v - from).abs() > limit;
         if !v.is_finite() || far {
             return Err(RunError::Diverged {
                 t,
@@ -345,7 +384,9 @@ fn check_state(
                 coord: name,
                 value: v,
                 why: if far {
-                    format!("moved more than {MAX_VEHICLE_DISPLACEMENT_M} m from rest")
+                    format!(
+                        "moved more than {limit} {unit} from rest: the half car has left its equilibrium (a road too rough for its legs, or a controller that drives it away)"
+                    )
                 } else {
                     "is not finite".into()
                 },
