@@ -68,3 +68,64 @@ pub fn response<'py>(
     }
     crate::json::to_py(py, &r.json())
 }
+
+/// The half car's bounce and pitch transmissibility; see `kangaroo.vehicle_response`. Returns
+/// a dict of arrays keyed by `kangaroo_sim::VEHICLE_RESPONSE_COLUMNS`.
+#[pyfunction]
+#[pyo3(signature = (model, speed_kmh, freqs, seat))]
+pub fn vehicle_response<'py>(
+    py: Python<'py>,
+    model: &Bound<'py, Model>,
+    speed_kmh: &Bound<'py, PyAny>,
+    freqs: &Bound<'py, PyAny>,
+    seat: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
+    use numpy::PyArray1;
+    let m = &*model.borrow().inner;
+    if m.vehicle.is_none() {
+        return Err(bad_arg(
+            py,
+            "model",
+            "the quarter leg",
+            "a half car (kangaroo.Model.half_car(), or a model with a [vehicle] section); the leg's response is kangaroo.response",
+        ));
+    }
+    let speed = args::number("speed_kmh", speed_kmh)?;
+    let freqs = args::each("freqs", freqs, args::number)?;
+    let xz = args::each("seat", seat, args::number)?;
+    let wheelbase = m.vehicle.map_or(0.0, |v| v.wheelbase_m);
+    let seat = match xz.as_slice() {
+        &[x, z] if [x, z].iter().all(|v| v.is_finite() && v.abs() <= wheelbase) => {
+            kangaroo_sim::Seat { x_m: x, z_m: z }
+        }
+        _ => {
+            return Err(bad_arg(
+                py,
+                "seat",
+                format!("{xz:?}"),
+                &format!(
+                    "(x, z): the seat forward of and above the CG [m], each within ±vehicle.wheelbase_m = {wheelbase} m"
+                ),
+            ));
+        }
+    };
+    if let Some(why) = kangaroo_sim::build_vehicle(m)
+        .and_then(|b| b.unstable())
+        .map_err(|e| crate::errors::from_model(py, &e))?
+    {
+        return Err(bad_arg(
+            py,
+            "model",
+            "a half car that folds",
+            &format!("a half car that stands: {why}"),
+        ));
+    }
+    let rows = kangaroo_sim::vehicle_response(m, speed / 3.6, seat, &freqs)
+        .map_err(|e| crate::errors::from_model(py, &e))?;
+    let out = pyo3::types::PyDict::new(py);
+    for (j, name) in kangaroo_sim::VEHICLE_RESPONSE_COLUMNS.iter().enumerate() {
+        let v: Vec<f64> = rows.iter().map(|r| r.0[j]).collect();
+        out.set_item(*name, PyArray1::from_vec(py, v))?;
+    }
+    Ok(out)
+}

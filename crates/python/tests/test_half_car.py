@@ -99,3 +99,28 @@ def test_a_half_car_runs_under_its_regulator_with_the_wheelbase_preview():
     assert metric("lqr", "actuator_force_rms_n") > 0
     assert metric("lqr", "seat_acc_wk_rms_mps2") < metric("passive", "seat_acc_wk_rms_mps2")
     assert metric("preview-lqr", "rear_dynamic_tyre_load_rms_n") < metric("lqr", "rear_dynamic_tyre_load_rms_n")
+
+
+def test_vehicle_response_is_the_command_lines(cli, tmp_path):
+    r = kangaroo.vehicle_response(speed_kmh=60, freqs=[0.5, 1.0, 3.205], seat=(0.1, 0.3))
+    run_cli(cli, "--vehicle", "half-car", "response", "--speed", "60", "--freqs", "0.5,1,3.205",
+            "--seat-x", "0.1", "--out", str(tmp_path))
+    with open(tmp_path / "vehicle_response.csv") as f:
+        rows = list(csv.reader(f))
+    assert list(r) == rows[0]
+    for j, name in enumerate(rows[0]):
+        column = np.array([float(row[j]) for row in rows[1:]])
+        np.testing.assert_allclose(r[name], column, rtol=1e-10, err_msg=name)
+    # The log-spaced grid, and its ends.
+    g = kangaroo.vehicle_response(f_min=0.5, f_max=5, points=3)
+    np.testing.assert_allclose(g["f_hz"], [0.5, 5 ** 0.5 * 0.5 ** 0.5, 5])
+    for kwargs, key in [
+        (dict(model=kangaroo.Model()), "model"),
+        (dict(model=kangaroo.Model.half_car().set("vehicle.front.wheel", "free_x")), "model"),
+        (dict(seat=(9.0, 0.0)), "seat"),
+        (dict(speed_kmh=0), "speed_kmh"),
+        (dict(freqs=[1.0, -2.0]), "freqs"),
+    ]:
+        with pytest.raises(kangaroo.ModelError) as e:
+            kangaroo.vehicle_response(**kwargs)
+        assert e.value.key == key, str(e.value)
