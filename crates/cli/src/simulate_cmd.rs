@@ -188,7 +188,7 @@ fn simulate_vehicle(
     let summary =
         kangaroo_sim::VehicleSummary::new(model, scenario, seat, &run, provenance, wall, unstable);
     let csv = a.out.join("trajectory.csv");
-    write_atomic(&csv, |w| kangaroo_sim::write_vehicle_csv(&run.rows, w))
+    write_atomic(&csv, |w| kangaroo_sim::write_vehicle_csv(&run, w))
         .with_context(|| format!("writing {}", csv.display()))
         .map_err(Failure::Run)?;
     let json = a.out.join("summary.json");

@@ -116,6 +116,14 @@ fn simulate_of_the_half_car_writes_the_run_of_the_library() {
     let active: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
     assert_eq!(active["mode"], "preview-lqr");
+    // Under control the actuators' forces follow the vehicle's channels.
+    let header = std::fs::read_to_string(dir.join("trajectory.csv")).unwrap();
+    let header = header.lines().next().unwrap().to_string();
+    assert!(
+        header.starts_with(&kangaroo_sim::VEHICLE_COLUMNS.join(","))
+            && header.ends_with(",rear_foot_force_n,rear_calf_force_n,rear_thigh_force_n"),
+        "{header}"
+    );
     let run = kangaroo_sim::run_vehicle(
         &model,
         &scenario,

@@ -213,8 +213,8 @@ fn simulate_vehicle<'py>(
     let summary =
         kangaroo_sim::VehicleSummary::new(model, scenario, seat, &run, provenance, wall, unstable);
     let channels = PyDict::new(py);
-    for (j, name) in kangaroo_sim::VEHICLE_COLUMNS.iter().enumerate() {
-        let v: Vec<f64> = run.rows.iter().map(|r| r.values()[j]).collect();
+    for (j, name) in run.channels().iter().enumerate() {
+        let v: Vec<f64> = (0..run.rows.len()).map(|i| run.row_values(i)[j]).collect();
         channels.set_item(*name, PyArray1::from_vec(py, v))?;
     }
     let json = serde_json::to_value(&summary).map_err(crate::errors::runtime)?;

@@ -94,6 +94,9 @@ def test_a_half_car_runs_under_its_regulator_with_the_wheelbase_preview():
     runs = {mode: kangaroo.simulate(m, road=road, seed=2, speed_kmh=60, duration=3, mode=mode)
             for mode in ("passive", "lqr", "preview-lqr")}
     assert runs["preview-lqr"].summary["mode"] == "preview-lqr"
+    assert runs["lqr"].channels[-3:] == ["rear_foot_force_n", "rear_calf_force_n", "rear_thigh_force_n"]
+    assert "front_foot_force_n" not in runs["passive"].channels
+    assert np.abs(runs["lqr"]["front_thigh_force_n"]).max() > 0
     metric = lambda mode, k: runs[mode].metrics[k]
     assert "actuator_force_rms_n" not in runs["passive"].metrics
     assert metric("lqr", "actuator_force_rms_n") > 0

@@ -11,7 +11,8 @@ use kangaroo_mechanics::HalfCarPreloads;
 use serde::Serialize;
 use std::io::Write;
 
-/// The columns of a half-car run's `trajectory.csv`, SI units (the pitch in degrees, nose up):
+/// The columns of every half-car run's `trajectory.csv` (an active one's actuator forces
+/// follow, [`VehicleRun::channels`]), SI units (the pitch in degrees, nose up):
 /// the road under each tyre, the body's heave and pitch at the CG, the vertical acceleration
 /// there, the seat's fore-aft and vertical accelerations, the pitch acceleration, and per axle
 /// the tyre force and the suspension deflection (body minus wheel, at the axle).
@@ -53,11 +54,31 @@ impl VehicleRow {
     }
 }
 
-/// Writes `rows` as CSV: a header of [`VEHICLE_COLUMNS`], then a line per row, the numbers
-/// as the quarter leg's `trajectory.csv` writes them.
-pub fn write_vehicle_csv(rows: &[VehicleRow], w: impl Write) -> std::io::Result<()> {
-    let values: Vec<[f64; VEHICLE_COLUMNS.len()]> = rows.iter().map(VehicleRow::values).collect();
-    crate::io::trajectory::write_csv_rows(w, &VEHICLE_COLUMNS, values.iter().map(|r| &r[..]))
+impl VehicleRun {
+    /// The channels of the run's `trajectory.csv`: [`VEHICLE_COLUMNS`], then under control
+    /// each actuator's force ([`VehicleRun::actuator_channels`]).
+    pub fn channels(&self) -> Vec<&str> {
+        VEHICLE_COLUMNS
+            .iter()
+            .copied()
+            .chain(self.actuator_channels.iter().map(String::as_str))
+            .collect()
+    }
+
+    /// Row `i` in the order of [`VehicleRun::channels`].
+    pub fn row_values(&self, i: usize) -> Vec<f64> {
+        let r = &self.rows[i];
+        let mut v = r.values().to_vec();
+        v.extend_from_slice(&r.actuator_force_n[..self.actuator_channels.len()]);
+        v
+    }
+}
+
+/// Writes the rows of `run` as CSV: a header of [`VehicleRun::channels`], then a line per row,
+/// the numbers as the quarter leg's `trajectory.csv` writes them.
+pub fn write_vehicle_csv(run: &VehicleRun, w: impl Write) -> std::io::Result<()> {
+    let values: Vec<Vec<f64>> = (0..run.rows.len()).map(|i| run.row_values(i)).collect();
+    crate::io::trajectory::write_csv_rows(w, &run.channels(), values.iter().map(|r| &r[..]))
 }
 
 /// A road height under a tyre at the start beyond which the summary warns [m].
@@ -122,11 +143,12 @@ impl VehicleSummary {
             model: model.clone(),
             seat,
             equilibrium: run.preloads.clone(),
-            channels: VEHICLE_COLUMNS
+            channels: run
+                .channels()
                 .iter()
                 .enumerate()
                 .filter_map(|(j, name)| {
-                    let x: Vec<f64> = run.rows.iter().map(|r| r.values()[j]).collect();
+                    let x: Vec<f64> = (0..run.rows.len()).map(|i| run.row_values(i)[j]).collect();
                     let stats = kangaroo_analysis::ChannelStats::of(&x)?;
                     Some((name.to_string(), serde_json::to_value(stats).ok()?))
                 })

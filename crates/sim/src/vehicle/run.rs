@@ -35,6 +35,8 @@ pub struct VehicleRow {
     pub pitch_rad: f64,
     /// The metrics' sample at this instant.
     pub sample: VehicleSampleRow,
+    /// Each actuator's force, by actuator index (0 passive) [N].
+    pub actuator_force_n: [f64; MAX_VEHICLE_ACTUATORS],
 }
 
 /// [`VehicleSample`] as recorded.
@@ -64,6 +66,9 @@ pub struct VehicleRun {
     pub preloads: HalfCarPreloads,
     /// The recorded rows (every `scenario.record_every`-th sample).
     pub rows: Vec<VehicleRow>,
+    /// The channels of the actuators' forces, by actuator index (`front_foot_force_n`, …,
+    /// `rear_strut_force_n`); empty when passive.
+    pub actuator_channels: Vec<String>,
     /// The integrator's counts.
     #[serde(skip)]
     pub stats: Stats,
@@ -168,6 +173,7 @@ pub fn run_vehicle(
                     tyre_force_n: s.tyre_force_n,
                     deflection_m: s.deflection_m,
                 },
+                actuator_force_n: plant.forces(&y),
             });
         }
         if k == samples {
@@ -185,8 +191,17 @@ pub fn run_vehicle(
     if let Some(act) = &actuation {
         metrics.extend(act.finish(samples + 1));
     }
+    let mut actuator_channels = vec![String::new(); plant.actuators()];
+    for l in &car.system.lines {
+        if let Some(a) = l.actuator.filter(|a| *a < actuator_channels.len()) {
+            // Line names are `{line}_{axle}`: the channel is `{axle}_{line}_force_n`.
+            let (line, axle) = l.name.rsplit_once('_').unwrap_or((&l.name, ""));
+            actuator_channels[a] = format!("{axle}_{line}_force_n");
+        }
+    }
     Ok(VehicleRun {
         mode,
+        actuator_channels,
         metrics,
         preloads: build.preloads,
         rows,
