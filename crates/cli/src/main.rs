@@ -94,8 +94,14 @@ fn run(mut cli: args::Cli) -> Result<(), Failure> {
             | args::Command::Response(_)
     );
     if cli.global.vehicle.is_some() && !runs_a_vehicle {
+        let instead = match cli.command {
+            args::Command::Compare(_) => {
+                " (the half car's comparison, kangaroo and conventional half cars and the quarter leg on the same roads, is `kangaroo vehicle-study`)"
+            }
+            _ => "",
+        };
         return Err(Failure::Input(anyhow::anyhow!(
-            "--vehicle half-car: this command runs one leg; the half car runs in `kangaroo simulate` (passive, lqr, preview-lqr, or fuzzy, pid, skyhook, groundhook, hybrid at each corner), `response`, `modes`, `vehicle-study` and `model`, so leave out --vehicle here"
+            "--vehicle half-car: this command runs one leg; the half car runs in `kangaroo simulate` (passive, lqr, preview-lqr, or fuzzy, pid, skyhook, groundhook, hybrid at each corner), `response`, `modes`, `vehicle-study` and `model`, so leave out --vehicle here{instead}"
         )));
     }
     let reads_no_model = matches!(
