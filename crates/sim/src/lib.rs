@@ -49,8 +49,9 @@
 //! cloned, or saved as a [`CoSimState`] and loaded back, to go on from a saved point. An
 //! [`Episode`] is the leg a learning agent steps one controller sample at a time on a seeded
 //! road, with an action in `[−1, 1]³` and a reward ([`EpisodeSettings`], [`OBSERVATIONS`]).
-//! [`run_vehicle`] runs the half car passive or under its centralised regulator, with or
-//! without wheelbase preview ([`VehicleMode`], [`VehicleRegulator`] on [`VehicleLinear`]);
+//! [`run_vehicle`] runs the half car passive, under its centralised regulator with or without
+//! wheelbase preview ([`VehicleMode`], [`VehicleRegulator`] on [`VehicleLinear`]), or under a
+//! leg's mode at each corner ([`CORNER_MODES`]);
 //! [`vehicle_response`] is its bounce and pitch transmissibility
 //! ([`VEHICLE_RESPONSE_COLUMNS`]); [`write_vehicle_csv`] ([`VEHICLE_COLUMNS`]) and
 //! [`VehicleSummary`] are what `kangaroo simulate` writes of it.

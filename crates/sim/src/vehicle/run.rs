@@ -131,7 +131,7 @@ pub fn run_vehicle(
             model, &build, &mut plant, m, seat,
         )?)),
     };
-    let mut actuation = control.map(|c| Actuation::new(car, c, plant.actuators()));
+    let mut actuation = control.map(|c| Actuators::new(car, c, plant.actuators()));
     let n = plant.dof();
     let mut y = plant.initial_state();
     let mut dy = vec![0.0; y.len()];
@@ -234,13 +234,14 @@ enum VehicleControl {
 /// `τ` for steps up to 2.78 τ, so a lag of three steps or more is resolved.
 pub const MIN_LAG_STEPS: f64 = 3.0;
 
-/// An actuator lag the run can integrate and its regulator sample: 0 (instant) or at least
+/// An actuator lag the run can integrate: 0 (instant) or, with `rk4`, at least
 /// [`MIN_LAG_STEPS`] fixed steps.
 fn check_lag(model: &Model, tau: f64) -> Result<(), RunError> {
-    let step = match model.solver.method {
-        crate::solver::integrator::Method::Rk4 => model.solver.step,
-        crate::solver::integrator::Method::Dopri5 => model.solver.min_step.max(1e-9),
-    };
+    // An adaptive step shortens itself on a stiff lag (down to solver.min_step, then says so).
+    if model.solver.method != crate::solver::integrator::Method::Rk4 {
+        return Ok(());
+    }
+    let step = model.solver.step;
     let least = MIN_LAG_STEPS * step;
     if tau > 0.0 && tau < least * (1.0 - 1e-9) {
         return Err(crate::error::ModelError::Invalid {
@@ -257,7 +258,7 @@ fn check_lag(model: &Model, tau: f64) -> Result<(), RunError> {
 }
 
 /// An active run's controller at its samples, and what its actuators did.
-struct Actuation {
+struct Actuators {
     control: VehicleControl,
     /// The line of each actuator.
     lines: [usize; MAX_VEHICLE_ACTUATORS],
@@ -276,7 +277,7 @@ struct Actuation {
     clipped: u64,
 }
 
-impl Actuation {
+impl Actuators {
     fn new(car: &kangaroo_mechanics::HalfCar, control: VehicleControl, m: usize) -> Self {
         let mut lines = [0; MAX_VEHICLE_ACTUATORS];
         for (k, l) in car.system.lines.iter().enumerate() {
