@@ -72,12 +72,16 @@ pub fn response<'py>(
 /// The half car's bounce and pitch transmissibility; see `kangaroo.vehicle_response`. Returns
 /// a dict of arrays keyed by `kangaroo_sim::VEHICLE_RESPONSE_COLUMNS`.
 #[pyfunction]
-#[pyo3(signature = (model, speed_kmh, freqs, seat))]
+#[pyo3(signature = (model, speed_kmh, f_min, f_max, points, freqs, seat))]
+#[allow(clippy::too_many_arguments)]
 pub fn vehicle_response<'py>(
     py: Python<'py>,
     model: &Bound<'py, Model>,
     speed_kmh: &Bound<'py, PyAny>,
-    freqs: &Bound<'py, PyAny>,
+    f_min: Option<&Bound<'py, PyAny>>,
+    f_max: Option<&Bound<'py, PyAny>>,
+    points: Option<&Bound<'py, PyAny>>,
+    freqs: Option<&Bound<'py, PyAny>>,
     seat: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
     use numpy::PyArray1;
@@ -91,7 +95,47 @@ pub fn vehicle_response<'py>(
         ));
     }
     let speed = args::number("speed_kmh", speed_kmh)?;
-    let freqs = args::each("freqs", freqs, args::number)?;
+    let grid = [("f_min", f_min), ("f_max", f_max), ("points", points)];
+    let freqs = match args::optional(freqs, |f| args::each("freqs", f, args::number))? {
+        Some(f) => {
+            if let Some((name, _)) = grid.iter().find(|(_, v)| v.is_some_and(|v| !v.is_none())) {
+                return Err(bad_arg(
+                    py,
+                    name,
+                    "given with freqs",
+                    "either freqs or the grid of f_min, f_max and points",
+                ));
+            }
+            f
+        }
+        None => {
+            let number = |name: &str, v: Option<&Bound<'py, PyAny>>, default: f64| {
+                args::optional(v, |v| args::number(name, v)).map(|v| v.unwrap_or(default))
+            };
+            let (lo, hi) = (number("f_min", f_min, 0.1)?, number("f_max", f_max, 25.0)?);
+            if hi > 1e4 {
+                return Err(bad_arg(py, "f_max", hi, "at most 1e4 [Hz]"));
+            }
+            let n: usize = args::optional(points, |v| {
+                args::integer("points", v, "1 to 10000 points")
+            })?
+            .unwrap_or(60);
+            kangaroo_experiments::log_spaced(lo, hi, n).map_err(|e| {
+                bad_arg(
+                    py,
+                    "points",
+                    format!("f_min {lo}, f_max {hi}, points {n}"),
+                    &e.to_string(),
+                )
+            })?
+        }
+    };
+    if freqs.is_empty() {
+        return Err(bad_arg(py, "freqs", "[]", "at least one frequency [Hz]"));
+    }
+    if let Some(bad) = freqs.iter().find(|f| !(f.is_finite() && **f > 0.0 && **f <= 1e4)) {
+        return Err(bad_arg(py, "freqs", bad, "frequencies in (0, 1e4] [Hz]"));
+    }
     let xz = args::each("seat", seat, args::number)?;
     let wheelbase = m.vehicle.map_or(0.0, |v| v.wheelbase_m);
     let seat = match xz.as_slice() {

@@ -115,7 +115,7 @@ def test_vehicle_response_is_the_command_lines(cli, tmp_path):
         column = np.array([float(row[j]) for row in rows[1:]])
         np.testing.assert_allclose(r[name], column, rtol=1e-10, err_msg=name)
     # The log-spaced grid, and its ends.
-    g = kangaroo.vehicle_response(f_min=0.5, f_max=5, points=3)
+    g = kangaroo.vehicle_response(f_min=0.5, f_max=5, points=np.int64(3))
     np.testing.assert_allclose(g["f_hz"], [0.5, 5 ** 0.5 * 0.5 ** 0.5, 5])
     for kwargs, key in [
         (dict(model=kangaroo.Model()), "model"),
@@ -123,7 +123,17 @@ def test_vehicle_response_is_the_command_lines(cli, tmp_path):
         (dict(seat=(9.0, 0.0)), "seat"),
         (dict(speed_kmh=0), "speed_kmh"),
         (dict(freqs=[1.0, -2.0]), "freqs"),
+        (dict(freqs=[]), "freqs"),
+        (dict(freqs=[1e5]), "freqs"),
+        (dict(freqs=[1.0], f_min=0.5), "f_min"),
+        (dict(points=0), "points"),
+        (dict(points=10**12), "points"),
+        (dict(f_max=1e9), "f_max"),
     ]:
         with pytest.raises(kangaroo.ModelError) as e:
             kangaroo.vehicle_response(**kwargs)
         assert e.value.key == key, str(e.value)
+    # A wrong type names its argument.
+    for kwargs, name in [(dict(freqs=2.0), "freqs"), (dict(seat=None), "seat")]:
+        with pytest.raises(TypeError, match=name):
+            kangaroo.vehicle_response(**kwargs)

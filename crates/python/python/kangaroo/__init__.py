@@ -356,32 +356,26 @@ def response(
 def vehicle_response(
     model: Optional[Model] = None,
     speed_kmh: float = 60.0,
-    f_min: float = 0.1,
-    f_max: float = 25.0,
-    points: int = 60,
+    f_min: Optional[float] = None,
+    f_max: Optional[float] = None,
+    points: Optional[int] = None,
     freqs: Optional[Sequence[float]] = None,
     seat: Sequence[float] = (0.25, 0.3),
-) -> Dict[str, "numpy.ndarray"]:
+) -> Dict[str, "np.ndarray"]:
     """The half car's bounce and pitch transmissibility, as ``kangaroo --vehicle half-car
     response``: exact for the linearised passive half car, per metre of one road under both
     wheels at ``speed_kmh`` (the rear meets the road the front met wheelbase/speed earlier).
 
-    model: a half car (default ``Model.half_car()``). The frequencies are ``points``
-    log-spaced from ``f_min`` to ``f_max`` [Hz], or ``freqs``. seat: ``(x, z)`` [m] forward of
-    and above the CG. Returns a dict of arrays: ``f_hz``, ``heave_m_per_m``,
-    ``pitch_rad_per_m``, ``seat_acc_z_mps2_per_m``, ``front_``/``rear_tyre_load_n_per_m`` and
-    heave and pitch to the front or the rear wheel's road alone. A half car that folds is
-    refused.
+    model: a half car (default ``Model.half_car()``). The frequencies are ``points`` (default
+    60) log-spaced from ``f_min`` (0.1) to ``f_max`` (25) [Hz], or ``freqs``, in (0, 1e4] Hz.
+    seat: ``(x, z)`` [m] forward of and above the CG. Returns a dict of arrays: ``f_hz``,
+    ``heave_m_per_m``, ``pitch_rad_per_m``, ``seat_acc_z_mps2_per_m``,
+    ``front_``/``rear_tyre_load_n_per_m`` and heave and pitch to the front or the rear wheel's
+    road alone. A half car that folds is refused.
     """
     if model is None:
         model = Model.half_car()
-    if freqs is None:
-        if not (0 < f_min <= f_max and isinstance(points, int) and points >= 1):
-            raise ModelError(
-                f"`f_min`/`f_max`/`points` = {f_min}/{f_max}/{points} is not allowed: expected 0 < f_min <= f_max [Hz] and 1 or more points"
-            )
-        freqs = list(np.geomspace(f_min, f_max, points)) if points > 1 else [f_min]
-    return _kangaroo.vehicle_response(model, speed_kmh, list(freqs), list(seat))
+    return _kangaroo.vehicle_response(model, speed_kmh, f_min, f_max, points, freqs, seat)
 
 
 def reproduce(

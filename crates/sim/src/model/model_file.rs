@@ -244,10 +244,41 @@ fn refuse_ignored_keys(merged: &Value, default: &Value) -> Result<(), ModelError
             "the half car's preview-lqr takes [lqr]'s acc_weight, tyre_load_weight, deflection_weight and force_weight",
         ),
         ("mpc", "a half car runs no MPC"),
+        (
+            "pam.polytropic_index",
+            "the half car's actuators are forces lagged by pam.pressure_time_constant within the muscles' range at rest; the valve-fed pneumatics and the muscles' friction are the leg's",
+        ),
+        (
+            "pam.dead_volume",
+            "the half car's actuators are forces lagged by pam.pressure_time_constant within the muscles' range at rest; the valve-fed pneumatics and the muscles' friction are the leg's",
+        ),
+        (
+            "pam.valve",
+            "the half car's actuators are forces lagged by pam.pressure_time_constant within the muscles' range at rest; the valve-fed pneumatics and the muscles' friction are the leg's",
+        ),
+        (
+            "pam.supply",
+            "the half car's actuators are forces lagged by pam.pressure_time_constant within the muscles' range at rest; the valve-fed pneumatics and the muscles' friction are the leg's",
+        ),
+        (
+            "pam.muscle.friction",
+            "the half car's actuators are forces lagged by pam.pressure_time_constant within the muscles' range at rest; the valve-fed pneumatics and the muscles' friction are the leg's",
+        ),
+        (
+            "pam.muscle.friction_velocity",
+            "the half car's actuators are forces lagged by pam.pressure_time_constant within the muscles' range at rest; the valve-fed pneumatics and the muscles' friction are the leg's",
+        ),
     ] {
         if let Some((key, v)) = changed_key(key) {
             return Err(refuse(&key, v, instead));
         }
+    }
+    if at(merged, "pam.dynamics").and_then(Value::as_str) == Some("valve") {
+        return Err(refuse(
+            "pam.dynamics",
+            "\"valve\"".into(),
+            "give \"lag\" or \"ideal\": the half car's actuators are forces lagged by pam.pressure_time_constant within the muscles' range at rest; the valve-fed pneumatics and the muscles' friction are the leg's",
+        ));
     }
     for axle in ["front", "rear"] {
         let kangaroo = at(merged, &format!("vehicle.{axle}.kind"))

@@ -16,6 +16,9 @@ pub const MAX_WHEELBASE_M: f64 = 20.0;
 /// Lowest CG below the wheel centres [m]: about a wheel's radius, where the road is.
 pub const MAX_CG_BELOW_WHEELS_M: f64 = 0.3;
 
+/// Most damping of a conventional corner's strut or tyre [N·s/m].
+pub const MAX_CORNER_DAMPING: f64 = 1.0e6;
+
 /// The dynamic indices `I/(m a b)` a half car may have (cars are near 1).
 pub const DYNAMIC_INDEX_RANGE: (f64, f64) = (0.1, 10.0);
 
@@ -184,6 +187,32 @@ impl VehicleSettings {
             for (key, v) in [("damping", c.damping), ("tyre_damping", c.tyre_damping)] {
                 if !(v.is_finite() && v >= 0.0) {
                     return bad(&format!("{axle}.{key}"), v, "zero or more [N·s/m]".into());
+                }
+            }
+            for (key, v, most, unit) in [
+                (
+                    "stiffness",
+                    c.stiffness,
+                    crate::model::validate::MAX_TYRE_STIFFNESS,
+                    "N/m",
+                ),
+                (
+                    "tyre_stiffness",
+                    c.tyre_stiffness,
+                    crate::model::validate::MAX_TYRE_STIFFNESS,
+                    "N/m",
+                ),
+                ("damping", c.damping, MAX_CORNER_DAMPING, "N·s/m"),
+                ("tyre_damping", c.tyre_damping, MAX_CORNER_DAMPING, "N·s/m"),
+            ] {
+                if v > most {
+                    return bad(
+                        &format!("{axle}.{key}"),
+                        v,
+                        format!(
+                            "at most {most:e} [{unit}] (a stiffer or more damped corner is rigid, and its mode is beyond any integrator step)"
+                        ),
+                    );
                 }
             }
             if c.kind == CornerKind::Conventional && c.unsprung_mass > MAX_BODY_MASS {

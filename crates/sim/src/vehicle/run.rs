@@ -234,13 +234,9 @@ enum VehicleControl {
 /// `τ` for steps up to 2.78 τ, so a lag of three steps or more is resolved.
 pub const MIN_LAG_STEPS: f64 = 3.0;
 
-/// An actuator lag the run can integrate: 0 (instant) or, with `rk4`, at least
-/// [`MIN_LAG_STEPS`] fixed steps.
+/// An actuator lag the run can integrate and its regulator can be designed for: 0 (instant)
+/// or at least [`MIN_LAG_STEPS`] of `solver.step` (`rk4`'s step, `dopri5`'s first).
 fn check_lag(model: &Model, tau: f64) -> Result<(), RunError> {
-    // An adaptive step shortens itself on a stiff lag (down to solver.min_step, then says so).
-    if model.solver.method != crate::solver::integrator::Method::Rk4 {
-        return Ok(());
-    }
     let step = model.solver.step;
     let least = MIN_LAG_STEPS * step;
     if tau > 0.0 && tau < least * (1.0 - 1e-9) {
@@ -248,7 +244,7 @@ fn check_lag(model: &Model, tau: f64) -> Result<(), RunError> {
             key: "pam.pressure_time_constant".into(),
             value: tau.to_string(),
             allowed: format!(
-                "0 (instant actuators) or at least {} s on a half car under control: {MIN_LAG_STEPS} steps of solver.step = {step} s, so that the fixed-step integrator resolves the actuators' lag",
+                "0 (instant actuators) or at least {} s on a half car under control: {MIN_LAG_STEPS} steps of solver.step = {step} s, so that the integrator resolves the actuators' lag",
                 crate::io::output::number(least)
             ),
         }
