@@ -116,10 +116,9 @@ pub fn vehicle_response<'py>(
             if hi > 1e4 {
                 return Err(bad_arg(py, "f_max", hi, "at most 1e4 [Hz]"));
             }
-            let n: usize = args::optional(points, |v| {
-                args::integer("points", v, "1 to 10000 points")
-            })?
-            .unwrap_or(60);
+            let n: usize =
+                args::optional(points, |v| args::integer("points", v, "1 to 10000 points"))?
+                    .unwrap_or(60);
             kangaroo_experiments::log_spaced(lo, hi, n).map_err(|e| {
                 bad_arg(
                     py,
@@ -133,7 +132,10 @@ pub fn vehicle_response<'py>(
     if freqs.is_empty() {
         return Err(bad_arg(py, "freqs", "[]", "at least one frequency [Hz]"));
     }
-    if let Some(bad) = freqs.iter().find(|f| !(f.is_finite() && **f > 0.0 && **f <= 1e4)) {
+    if let Some(bad) = freqs
+        .iter()
+        .find(|f| !(f.is_finite() && **f > 0.0 && **f <= 1e4))
+    {
         return Err(bad_arg(py, "freqs", bad, "frequencies in (0, 1e4] [Hz]"));
     }
     let xz = args::each("seat", seat, args::number)?;
