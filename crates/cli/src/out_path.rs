@@ -4,8 +4,19 @@
 //! found before a long run rather than after it.
 
 use crate::failure::Failure;
-use anyhow::anyhow;
+use anyhow::{Context, anyhow};
 use std::path::Path;
+
+/// Writes `value` as pretty JSON and a newline to `path`, whole or not at all
+/// ([`kangaroo_sim::write_atomic`]); a failure is the run's, naming the file.
+pub fn write_json(path: &Path, value: &impl serde::Serialize) -> Result<(), Failure> {
+    kangaroo_sim::write_atomic(path, |w| {
+        serde_json::to_writer_pretty(&mut *w, value)?;
+        writeln!(w)
+    })
+    .with_context(|| format!("writing {}", path.display()))
+    .map_err(Failure::Run)
+}
 
 /// Creates the output directory `dir` (and its parents) if missing.
 pub fn out_dir(flag: &str, dir: &Path) -> Result<(), Failure> {

@@ -243,18 +243,12 @@ fn vehicle(a: &ResponseArgs, model: &Model) -> Result<(), Failure> {
     }
     let speed_kmh = a.speed.unwrap_or(60.0);
     let default = kangaroo_sim::Seat::default();
-    let seat = kangaroo_sim::Seat {
-        x_m: a.seat_x.unwrap_or(default.x_m),
-        z_m: a.seat_z.unwrap_or(default.z_m),
-    };
+    let seat = kangaroo_sim::Seat::on(
+        model,
+        a.seat_x.unwrap_or(default.x_m),
+        a.seat_z.unwrap_or(default.z_m),
+    )?;
     let wheelbase = model.vehicle.map_or(0.0, |v| v.wheelbase_m);
-    for (flag, v) in [("--seat-x", seat.x_m), ("--seat-z", seat.z_m)] {
-        if !(v.is_finite() && v.abs() <= wheelbase) {
-            return Err(Failure::Input(anyhow!(
-                "{flag} {v}: give a seat on the body, within ±vehicle.wheelbase_m = {wheelbase} m of the CG"
-            )));
-        }
-    }
     let rows = kangaroo_sim::vehicle_response(model, speed_kmh / 3.6, seat, &freqs)?;
     crate::out_path::out_dir("--out", &a.out)?;
     let _lock = kangaroo_sim::DirLock::acquire(&a.out)
@@ -281,13 +275,7 @@ fn vehicle(a: &ResponseArgs, model: &Model) -> Result<(), Failure> {
         "first_heave_null_hz": 1.0 / (2.0 * lead),
         "first_pitch_null_hz": 1.0 / lead,
     });
-    let path = a.out.join("vehicle_response.json");
-    kangaroo_sim::write_atomic(&path, |w| {
-        serde_json::to_writer_pretty(&mut *w, &json)?;
-        writeln!(w)
-    })
-    .with_context(|| format!("writing {}", path.display()))
-    .map_err(Failure::Run)?;
+    crate::out_path::write_json(&a.out.join("vehicle_response.json"), &json)?;
     println!(
         "half car, passive, at {speed_kmh} km/h (the rear {lead:.4} s behind the front), {} frequencies: heave peaks at {:.3} m/m at {:.3} Hz, pitch at {:.4} rad/m at {:.3} Hz; the wheelbase filters heave out at {:.3} Hz and pitch at {:.3} Hz (and their odd and whole multiples); wrote 2 files to {}",
         rows.len(),

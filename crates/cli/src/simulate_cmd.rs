@@ -120,12 +120,7 @@ pub fn run(g: &Global, a: &SimulateArgs) -> Result<(), Failure> {
     .with_context(|| format!("writing {}", a.out.join("trajectory.csv").display()))
     .map_err(Failure::Run)?;
     let json = summary.to_json().map_err(|e| Failure::Run(e.into()))?;
-    write_atomic(&a.out.join("summary.json"), |w| {
-        serde_json::to_writer_pretty(&mut *w, &json)?;
-        writeln!(w)
-    })
-    .with_context(|| format!("writing {}", a.out.join("summary.json").display()))
-    .map_err(Failure::Run)?;
+    crate::out_path::write_json(&a.out.join("summary.json"), &json)?;
     if a.plot {
         let channels = kangaroo_sim::COLUMNS
             .iter()
@@ -152,18 +147,11 @@ fn simulate_vehicle(
         )));
     }
     let default = kangaroo_sim::Seat::default();
-    let seat = kangaroo_sim::Seat {
-        x_m: a.seat_x.unwrap_or(default.x_m),
-        z_m: a.seat_z.unwrap_or(default.z_m),
-    };
-    let wheelbase = model.vehicle.map_or(0.0, |v| v.wheelbase_m);
-    for (flag, v) in [("--seat-x", seat.x_m), ("--seat-z", seat.z_m)] {
-        if !(v.is_finite() && v.abs() <= wheelbase) {
-            return Err(Failure::Input(anyhow!(
-                "{flag} {v}: give a seat on the body, within ±vehicle.wheelbase_m = {wheelbase} m of the CG"
-            )));
-        }
-    }
+    let seat = kangaroo_sim::Seat::on(
+        model,
+        a.seat_x.unwrap_or(default.x_m),
+        a.seat_z.unwrap_or(default.z_m),
+    )?;
     let unstable = kangaroo_sim::build_vehicle(model)?.unstable()?;
     if let Some(why) = &unstable
         && !a.allow_unstable
@@ -191,13 +179,7 @@ fn simulate_vehicle(
     write_atomic(&csv, |w| kangaroo_sim::write_vehicle_csv(&run, w))
         .with_context(|| format!("writing {}", csv.display()))
         .map_err(Failure::Run)?;
-    let json = a.out.join("summary.json");
-    write_atomic(&json, |w| {
-        serde_json::to_writer_pretty(&mut *w, &summary)?;
-        writeln!(w)
-    })
-    .with_context(|| format!("writing {}", json.display()))
-    .map_err(Failure::Run)?;
+    crate::out_path::write_json(&a.out.join("summary.json"), &summary)?;
     println!(
         "half car, {}, on `{}` at {} km/h for {} s ({wall:.2} s): wrote {} rows to {}",
         mode.name(),

@@ -69,23 +69,13 @@ pub fn run(g: &Global, a: &VehicleStudyArgs) -> Result<(), Failure> {
             kangaroo_sim::MAX_RHS_PER_RUN
         )));
     }
-    let wheelbase = model.vehicle.map_or(0.0, |v| v.wheelbase_m);
-    for (flag, v) in [("--seat-x", a.seat_x), ("--seat-z", a.seat_z)] {
-        if !(v.is_finite() && v.abs() <= wheelbase) {
-            return Err(Failure::Input(anyhow!(
-                "{flag} {v}: give a seat on the body, within ±vehicle.wheelbase_m = {wheelbase} m of the CG"
-            )));
-        }
-    }
+    let seat = Seat::on(&model, a.seat_x, a.seat_z)?;
     let config = VehicleStudyConfig {
         road,
         speed_kmh: a.speed,
         duration_s: a.duration,
         seeds,
-        seat: Seat {
-            x_m: a.seat_x,
-            z_m: a.seat_z,
-        },
+        seat,
         threads: Some(a.threads.count),
         progress: true,
         cancel: Default::default(),

@@ -138,23 +138,7 @@ pub fn vehicle_response<'py>(
     {
         return Err(bad_arg(py, "freqs", bad, "frequencies in (0, 1e4] [Hz]"));
     }
-    let xz = args::each("seat", seat, args::number)?;
-    let wheelbase = m.vehicle.map_or(0.0, |v| v.wheelbase_m);
-    let seat = match xz.as_slice() {
-        &[x, z] if [x, z].iter().all(|v| v.is_finite() && v.abs() <= wheelbase) => {
-            kangaroo_sim::Seat { x_m: x, z_m: z }
-        }
-        _ => {
-            return Err(bad_arg(
-                py,
-                "seat",
-                format!("{xz:?}"),
-                &format!(
-                    "(x, z): the seat forward of and above the CG [m], each within ±vehicle.wheelbase_m = {wheelbase} m"
-                ),
-            ));
-        }
-    };
+    let seat = crate::simulate::seat_of(py, m, Some(seat))?;
     if let Some(why) = kangaroo_sim::build_vehicle(m)
         .and_then(|b| b.unstable())
         .map_err(|e| crate::errors::from_model(py, &e))?

@@ -146,6 +146,34 @@ pub fn simulate<'py>(
     Ok((channels, crate::json::to_py(py, &json)?))
 }
 
+/// The seat `(x, z)` [m] forward of and above the CG of `model`'s half car (default 0.25
+/// forward, 0.3 up), on its body.
+pub(crate) fn seat_of(
+    py: Python<'_>,
+    model: &kangaroo_sim::Model,
+    seat: Option<&Bound<'_, PyAny>>,
+) -> PyResult<kangaroo_sim::Seat> {
+    let Some(s) = seat.filter(|s| !s.is_none()) else {
+        return Ok(kangaroo_sim::Seat::default());
+    };
+    let xz = args::each("seat", s, args::number)?;
+    let allowed = |why: &str| format!("(x, z): the seat forward of and above the CG [m], {why}");
+    match xz.as_slice() {
+        &[x, z] => kangaroo_sim::Seat::on(model, x, z).map_err(|e| match e {
+            kangaroo_sim::ModelError::Invalid { allowed: a, .. } => {
+                bad_arg(py, "seat", format!("{xz:?}"), &allowed(&a))
+            }
+            e => from_model(py, &e),
+        }),
+        _ => Err(bad_arg(
+            py,
+            "seat",
+            format!("{xz:?}"),
+            &allowed("two numbers"),
+        )),
+    }
+}
+
 /// A run of a half car in `mode`, as `kangaroo --vehicle half-car simulate` makes it: the
 /// channels of `VEHICLE_COLUMNS` and the `VehicleSummary`; `seat` is `(x, z)` [m] from the CG
 /// (default 0.25 forward, 0.3 up).
@@ -158,29 +186,7 @@ fn simulate_vehicle<'py>(
     allow_unstable: bool,
 ) -> PyResult<(Bound<'py, PyDict>, Bound<'py, PyAny>)> {
     let model = &*model_py.inner;
-    let default = kangaroo_sim::Seat::default();
-    let seat = match seat {
-        None => default,
-        Some(s) => {
-            let xz = args::each("seat", s, args::number)?;
-            let wheelbase = model.vehicle.map_or(0.0, |v| v.wheelbase_m);
-            match xz.as_slice() {
-                &[x, z] if [x, z].iter().all(|v| v.is_finite() && v.abs() <= wheelbase) => {
-                    kangaroo_sim::Seat { x_m: x, z_m: z }
-                }
-                _ => {
-                    return Err(bad_arg(
-                        py,
-                        "seat",
-                        format!("{xz:?}"),
-                        &format!(
-                            "(x, z): the seat forward of and above the CG [m], each within ±vehicle.wheelbase_m = {wheelbase} m"
-                        ),
-                    ));
-                }
-            }
-        }
-    };
+    let seat = seat_of(py, model, seat)?;
     let unstable = kangaroo_sim::build_vehicle(model)
         .and_then(|b| b.unstable())
         .map_err(|e| from_model(py, &e))?;

@@ -134,6 +134,6 @@ def test_vehicle_response_is_the_command_lines(cli, tmp_path):
             kangaroo.vehicle_response(**kwargs)
         assert e.value.key == key, str(e.value)
     # A wrong type names its argument.
-    for kwargs, name in [(dict(freqs=2.0), "freqs"), (dict(seat=None), "seat")]:
+    for kwargs, name in [(dict(freqs=2.0), "freqs"), (dict(seat=1.0), "seat")]:
         with pytest.raises(TypeError, match=name):
             kangaroo.vehicle_response(**kwargs)

@@ -16,6 +16,30 @@ pub struct Seat {
     pub z_m: f64,
 }
 
+impl Seat {
+    /// The seat `x` forward of the CG and `z` above it [m] on the body of `model`'s half car:
+    /// each within ± its wheelbase of the CG, else an error naming `--seat-x` or `--seat-z`.
+    pub fn on(
+        model: &crate::model::model_file::Model,
+        x: f64,
+        z: f64,
+    ) -> Result<Self, crate::error::ModelError> {
+        let wheelbase = model.vehicle.map_or(0.0, |v| v.wheelbase_m);
+        for (key, v) in [("--seat-x", x), ("--seat-z", z)] {
+            if !(v.is_finite() && v.abs() <= wheelbase) {
+                return Err(crate::error::ModelError::Invalid {
+                    key: key.into(),
+                    value: v.to_string(),
+                    allowed: format!(
+                        "a seat on the body, within ±vehicle.wheelbase_m = {wheelbase} m of the CG [m]"
+                    ),
+                });
+            }
+        }
+        Ok(Self { x_m: x, z_m: z })
+    }
+}
+
 impl Default for Seat {
     /// A front seat: 0.25 m ahead of the CG and 0.3 m above it (`docs/model.md`).
     fn default() -> Self {
