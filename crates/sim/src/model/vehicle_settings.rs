@@ -16,6 +16,9 @@ pub const MAX_WHEELBASE_M: f64 = 20.0;
 /// Lowest CG below the wheel centres [m]: about a wheel's radius, where the road is.
 pub const MAX_CG_BELOW_WHEELS_M: f64 = 0.3;
 
+/// Most stiffness of a conventional corner's strut or tyre [N/m]: the leg's tyre's bound.
+pub const MAX_CORNER_STIFFNESS: f64 = 1.0e8;
+
 /// Most damping of a conventional corner's strut or tyre [N·s/m].
 pub const MAX_CORNER_DAMPING: f64 = 1.0e6;
 
@@ -190,16 +193,11 @@ impl VehicleSettings {
                 }
             }
             for (key, v, most, unit) in [
-                (
-                    "stiffness",
-                    c.stiffness,
-                    crate::model::validate::MAX_TYRE_STIFFNESS,
-                    "N/m",
-                ),
+                ("stiffness", c.stiffness, MAX_CORNER_STIFFNESS, "N/m"),
                 (
                     "tyre_stiffness",
                     c.tyre_stiffness,
-                    crate::model::validate::MAX_TYRE_STIFFNESS,
+                    MAX_CORNER_STIFFNESS,
                     "N/m",
                 ),
                 ("damping", c.damping, MAX_CORNER_DAMPING, "N·s/m"),
