@@ -174,6 +174,34 @@ fn simulate_of_the_half_car_writes_the_run_of_the_library() {
     let off: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
     assert!(warned(&off), "{}", off["warnings"]);
+    // A bump deep enough to drive the legs far into their stops is warned of, stop by stop.
+    let o = kangaroo(&[
+        "--vehicle",
+        "half-car",
+        "simulate",
+        "--road",
+        "bump:height=0.3",
+        "--speed",
+        "60",
+        "--duration",
+        "1.5",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let deep: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
+    let stops: Vec<&str> = deep["warnings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(|w| w.as_str())
+        .filter(|w| w.starts_with("bump stop theta"))
+        .collect();
+    assert!(
+        stops.iter().any(|w| w.contains("_front")) && stops.iter().any(|w| w.contains("_rear")),
+        "{stops:?}"
+    );
     // A half car that folds is refused, and run with --allow-unstable says why in its summary.
     let folding = [
         "--vehicle",

@@ -135,6 +135,14 @@ impl VehicleSummary {
                 ));
             }
         }
+        let resolved = crate::results::summary::STOP_PENETRATION_RESOLVED_DEG;
+        for (name, deg) in &run.stop_penetration_deg {
+            if *deg > resolved {
+                warnings.push(format!(
+                    "bump stop {name} was penetrated {deg:.2}°, more than the {resolved}° its stiff linear model is made for: motion on the stops is only qualitative"
+                ));
+            }
+        }
         Self {
             warnings,
             provenance,

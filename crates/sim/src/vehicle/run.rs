@@ -69,6 +69,8 @@ pub struct VehicleRun {
     /// The channels of the actuators' forces, by actuator index (`front_foot_force_n`, …,
     /// `rear_strut_force_n`); empty when passive.
     pub actuator_channels: Vec<String>,
+    /// Each bump stop's deepest penetration over the run [deg], by name (`theta1_front`, …).
+    pub stop_penetration_deg: Vec<(String, f64)>,
     /// The integrator's counts.
     #[serde(skip)]
     pub stats: Stats,
@@ -147,6 +149,7 @@ pub fn run_vehicle(
         }
     })?;
     let probes = Probes::of(car, seat);
+    let mut stop_depth = vec![0.0_f64; car.system.stops.len()];
     let mech = |t: f64, sample: u64, source| RunError::Mechanics { t, sample, source };
     let mut rows = Vec::new();
     let mut k: u64 = 0;
@@ -156,6 +159,9 @@ pub fn run_vehicle(
         let s = sample(&plant, &probes);
         check_state(car, &y, n, t, k)?;
         metrics.push(&s);
+        for (deepest, st) in stop_depth.iter_mut().zip(&plant.ws.stops) {
+            *deepest = deepest.max(st.penetration);
+        }
         if let Some(act) = &mut actuation {
             act.sample(&mut plant, &y, t);
         }
@@ -202,6 +208,13 @@ pub fn run_vehicle(
     Ok(VehicleRun {
         mode,
         actuator_channels,
+        stop_penetration_deg: car
+            .system
+            .stops
+            .iter()
+            .zip(&stop_depth)
+            .map(|(st, d)| (st.name.clone(), d.to_degrees()))
+            .collect(),
         metrics,
         preloads: build.preloads,
         rows,
