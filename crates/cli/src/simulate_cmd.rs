@@ -146,12 +146,7 @@ fn simulate_vehicle(
             "--plot: not for a half car (its plot is the quarter leg's), so leave it out"
         )));
     }
-    let default = kangaroo_sim::Seat::default();
-    let seat = kangaroo_sim::Seat::on(
-        model,
-        a.seat_x.unwrap_or(default.x_m),
-        a.seat_z.unwrap_or(default.z_m),
-    )?;
+    let seat = kangaroo_sim::Seat::on(model, a.seat_x, a.seat_z)?;
     let unstable = kangaroo_sim::build_vehicle(model)?.unstable()?;
     if let Some(why) = &unstable
         && !a.allow_unstable

@@ -69,7 +69,7 @@ pub fn run(g: &Global, a: &VehicleStudyArgs) -> Result<(), Failure> {
             kangaroo_sim::MAX_RHS_PER_RUN
         )));
     }
-    let seat = Seat::on(&model, a.seat_x, a.seat_z)?;
+    let seat = Seat::on(&model, Some(a.seat_x), Some(a.seat_z))?;
     let config = VehicleStudyConfig {
         road,
         speed_kmh: a.speed,

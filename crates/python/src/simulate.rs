@@ -159,7 +159,7 @@ pub(crate) fn seat_of(
     let xz = args::each("seat", s, args::number)?;
     let allowed = |why: &str| format!("(x, z): the seat forward of and above the CG [m], {why}");
     match xz.as_slice() {
-        &[x, z] => kangaroo_sim::Seat::on(model, x, z).map_err(|e| match e {
+        &[x, z] => kangaroo_sim::Seat::on(model, Some(x), Some(z)).map_err(|e| match e {
             kangaroo_sim::ModelError::Invalid { allowed: a, .. } => {
                 bad_arg(py, "seat", format!("{xz:?}"), &allowed(&a))
             }

@@ -135,6 +135,7 @@ impl VehicleSummary {
                 ));
             }
         }
+        let rows: Vec<Vec<f64>> = (0..run.rows.len()).map(|i| run.row_values(i)).collect();
         let resolved = crate::results::summary::STOP_PENETRATION_RESOLVED_DEG;
         for (name, deg) in &run.stop_penetration_deg {
             if *deg > resolved {
@@ -156,7 +157,7 @@ impl VehicleSummary {
                 .iter()
                 .enumerate()
                 .filter_map(|(j, name)| {
-                    let x: Vec<f64> = (0..run.rows.len()).map(|i| run.row_values(i)[j]).collect();
+                    let x: Vec<f64> = rows.iter().map(|r| r[j]).collect();
                     let stats = kangaroo_analysis::ChannelStats::of(&x)?;
                     Some((name.to_string(), serde_json::to_value(stats).ok()?))
                 })

@@ -17,13 +17,16 @@ pub struct Seat {
 }
 
 impl Seat {
-    /// The seat `x` forward of the CG and `z` above it [m] on the body of `model`'s half car:
+    /// The seat `x` forward of the CG and `z` above it [m] (the default's where not given) on the
+    /// body of `model`'s half car:
     /// each within ± its wheelbase of the CG, else an error naming `--seat-x` or `--seat-z`.
     pub fn on(
         model: &crate::model::model_file::Model,
-        x: f64,
-        z: f64,
+        x: Option<f64>,
+        z: Option<f64>,
     ) -> Result<Self, crate::error::ModelError> {
+        let default = Self::default();
+        let (x, z) = (x.unwrap_or(default.x_m), z.unwrap_or(default.z_m));
         let wheelbase = model.vehicle.map_or(0.0, |v| v.wheelbase_m);
         for (key, v) in [("--seat-x", x), ("--seat-z", z)] {
             if !(v.is_finite() && v.abs() <= wheelbase) {
