@@ -116,14 +116,6 @@ fn cache_entries(dir: &Path) -> usize {
 fn killed_reproduce_leaves_complete_files_and_resumes_to_the_same_results() {
     let (cut, whole) = (scratch("reproduce-cut"), scratch("reproduce-whole"));
     const BASE: [&str; 3] = ["reproduce", "--quick", "--quiet"];
-    // The uninterrupted run beside the interrupted one, each on one thread: the two cores
-    // share the test's work, and the comparison is across thread counts too.
-    let whole_run = Command::new(env!("CARGO_BIN_EXE_kangaroo"))
-        .args(command(&BASE, &whole, &["--threads", "1"]))
-        .stdout(Stdio::null())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("binary starts");
     let args = command(&BASE, &cut, &["--threads", "1"]);
     kill_when(spawn(&args), "the first finished simulation", || {
         cache_entries(&cut) >= 1
@@ -134,13 +126,13 @@ fn killed_reproduce_leaves_complete_files_and_resumes_to_the_same_results() {
     );
     assert_complete(&cut);
 
-    let o = kangaroo(&command(&BASE, &cut, &["--threads", "2", "--resume"]));
+    let o = kangaroo(&command(&BASE, &cut, &["--threads", "1", "--resume"]));
     let stdout = String::from_utf8_lossy(&o.stdout);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(stdout.contains("kept from the interrupted run"), "{stdout}");
     assert_complete(&cut);
 
-    let o = whole_run.wait_with_output().expect("binary runs");
+    let o = kangaroo(&command(&BASE, &whole, &["--threads", "2"]));
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let (a, b) = (visible(&cut), visible(&whole));
     assert_eq!(a.keys().collect::<Vec<_>>(), b.keys().collect::<Vec<_>>());
