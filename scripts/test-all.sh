@@ -27,6 +27,25 @@ for arg in "$@"; do
     esac
 done
 
+python=${PYTHON:-python3}
+venv=${KANGAROO_VENV:-$root/target/test-venv}
+# The Python packages are fetched and installed while the Rust tests build and run: the
+# download is network-bound and the two cores are cargo's.
+if [[ $python_tests == 1 ]]; then
+    mkdir -p "$root/target"
+    pip_log="$root/target/test-venv-install.log"
+    (
+        if [[ ! -x "$venv/bin/python" ]]; then
+            "$python" -m venv "$venv"
+        fi
+        "$venv/bin/python" -m pip install --quiet --disable-pip-version-check \
+            "maturin>=1.9,<2" pytest numpy pandas "dask[distributed]" matplotlib "fmpy>=0.3.20" "gymnasium>=1.0"
+    ) >"$pip_log" 2>&1 &
+    pip_pid=$!
+    # An interrupted or failed run does not leave the installation running behind it.
+    trap 'kill "$pip_pid" 2>/dev/null || true' EXIT
+fi
+
 if [[ $rust == 1 ]]; then
     cargo test --workspace --locked
 fi
@@ -40,13 +59,12 @@ if [[ $python_tests == 0 ]]; then
     exit 0
 fi
 
-python=${PYTHON:-python3}
-venv=${KANGAROO_VENV:-$root/target/test-venv}
-if [[ ! -x "$venv/bin/python" ]]; then
-    "$python" -m venv "$venv"
+if ! wait "$pip_pid"; then
+    cat "$pip_log" >&2
+    echo "test-all: installing the Python packages into $venv failed (log above)" >&2
+    exit 1
 fi
-"$venv/bin/python" -m pip install --quiet --disable-pip-version-check \
-    "maturin>=1.9,<2" pytest numpy pandas "dask[distributed]" matplotlib "fmpy>=0.3.20" "gymnasium>=1.0"
+trap - EXIT
 # --no-build-isolation: build with the maturin just installed instead of fetching it again
 # (its build hook runs `maturin` from PATH).
 export PATH="$venv/bin:$PATH"
