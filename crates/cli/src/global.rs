@@ -17,8 +17,9 @@ pub struct Global {
     #[arg(long = "set", global = true, value_name = "KEY=VALUE")]
     pub sets: Vec<String>,
     /// The vehicle the legs are corners of: `half-car` is the embedded half vehicle (two legs
-    /// under a pitching body; `simulate`, `response`, `modes` and `model` take it, `kangaroo
-    /// vehicle-study` runs it whether given or not). Without it, the quarter leg, unless the
+    /// under a pitching body; `simulate`, `response`, `modes`, `ensemble`, `tune`,
+    /// `sensitivity` and `model` take it, `kangaroo vehicle-study` runs it whether given or
+    /// not). Without it, the quarter leg, unless the
     /// model file has a [vehicle] section or a --set names a vehicle key.
     #[arg(long, global = true, value_enum, value_name = "VEHICLE")]
     pub vehicle: Option<Vehicle>,
@@ -85,12 +86,25 @@ impl Global {
     }
 }
 
-/// The model file named by `--model`, as `(name, text)`, if any.
+/// The model file named by `--model`, as `(name, text)`, if any; with `--vehicle half-car`,
+/// the file as the half car ([`kangaroo_sim::half_car_file`]: an empty `[vehicle]` section
+/// added), so that the batch commands, which resolve each of their models from the file and
+/// the overrides, each resolve the half car.
 pub fn model_file(g: &Global) -> Result<Option<(String, String)>, Failure> {
-    let Some(p) = &g.model else { return Ok(None) };
-    let text = kangaroo_sim::read_text(p)
-        .with_context(|| format!("reading model file {}", p.display()))?;
-    Ok(Some((p.display().to_string(), text)))
+    let file = match &g.model {
+        None => None,
+        Some(p) => {
+            let text = kangaroo_sim::read_text(p)
+                .with_context(|| format!("reading model file {}", p.display()))?;
+            Some((p.display().to_string(), text))
+        }
+    };
+    Ok(match g.vehicle {
+        None => file,
+        Some(Vehicle::HalfCar) => Some(kangaroo_sim::half_car_file(
+            file.as_ref().map(|(n, t)| (n.as_str(), t.as_str())),
+        )),
+    })
 }
 
 /// Resolves the model from the global options.

@@ -304,8 +304,26 @@ fn bad_vehicle_input_is_refused_with_the_key_and_exit_code_2() {
             "folds",
         ),
         (
-            vec!["--vehicle", "half-car", "ensemble", "--count", "1"],
-            "--vehicle",
+            vec![
+                "--vehicle",
+                "half-car",
+                "ensemble",
+                "--count",
+                "1",
+                "--modes",
+                "passive,mpc",
+            ],
+            "--modes",
+        ),
+        (
+            vec![
+                "--set",
+                "vehicle.front.metatarsal=revolute",
+                "ensemble",
+                "--count",
+                "1",
+            ],
+            "fold",
         ),
         (
             vec![
@@ -315,9 +333,21 @@ fn bad_vehicle_input_is_refused_with_the_key_and_exit_code_2() {
                 "--param",
                 "leg.foot.damping=1000..3000",
                 "--metric",
-                "body_acc_rms_mps2",
+                "suspension_deflection_rms_m",
             ],
-            "[vehicle]",
+            "seat_vibration_total_mps2",
+        ),
+        (
+            vec![
+                "--vehicle",
+                "half-car",
+                "tune",
+                "--mode",
+                "mpc",
+                "--param",
+                "leg.foot.damping=1000..3000",
+            ],
+            "--mode",
         ),
         (vec!["vehicle-study", "--duration", "1e5"], "--duration"),
         (
@@ -447,5 +477,142 @@ fn response_of_the_half_car_is_the_librarys_transmissibility() {
         serde_json::from_str(&std::fs::read_to_string(dir.join("vehicle_response.json")).unwrap())
             .unwrap();
     assert!((json["first_heave_null_hz"].as_f64().unwrap() - 60.0 / 3.6 / 5.2).abs() < 1e-12);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// `ensemble`, `tune` and `sensitivity` run the half car: each ensemble row holds the
+/// library's run of that seed and mode at the default seat (to the CSV's 12 digits), a grid
+/// over a vehicle key moves the vehicle's metrics, and the tuned model reads back as a half
+/// car.
+#[test]
+fn the_batch_commands_run_the_half_car() {
+    let dir = scratch("half-car-batch");
+    let ens = dir.join("ensemble");
+    let o = kangaroo(&[
+        "--vehicle",
+        "half-car",
+        "ensemble",
+        "--count",
+        "2",
+        "--modes",
+        "passive,lqr,pid",
+        "--duration",
+        "0.5",
+        "--grid",
+        "vehicle.cg_to_front_m=1.1,1.4",
+        "--quiet",
+        "--out",
+        ens.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        stdout.contains("seat_vibration_total_mps2") && stdout.contains("actuator_power_mean_w"),
+        "{stdout}"
+    );
+    let csv = std::fs::read_to_string(ens.join("runs.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows.len(), 12, "2 grid points × 2 seeds × 3 modes");
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    for row in &rows {
+        assert_eq!(row[col("status")], "ok", "{row:?}");
+        let (seed, mode, cg) = (row[1], row[2], row[col("vehicle.cg_to_front_m")]);
+        let model = kangaroo_sim::Model::resolve_vehicle(
+            None,
+            &[format!("vehicle.cg_to_front_m={cg}")],
+            true,
+        )
+        .unwrap();
+        let scenario = kangaroo_sim::Scenario {
+            road: kangaroo_road::RoadSpec::parse(&format!("iso8608:class=D,seed={seed}")).unwrap(),
+            speed_kmh: 60.0,
+            duration: 0.5,
+            record_every: kangaroo_sim::Scenario::RECORD_START_ONLY,
+        };
+        let mode = kangaroo_sim::VehicleMode::of(kangaroo_sim::Mode::parse(mode).unwrap()).unwrap();
+        let seat = kangaroo_sim::Seat::on(&model, None, None).unwrap();
+        let run = kangaroo_sim::run_vehicle(&model, &scenario, seat, mode).unwrap();
+        for name in ["seat_vibration_total_mps2", "rear_dynamic_tyre_load_rms_n"] {
+            let cell: f64 = row[col(name)].parse().unwrap();
+            let v = run.metric(name).unwrap();
+            assert!(
+                (cell - v).abs() <= 1e-11 * v.abs(),
+                "{row:?} {name}: {cell} vs {v}"
+            );
+        }
+        let power = row[col("actuator_power_mean_w")];
+        assert_eq!(
+            power.is_empty(),
+            mode == kangaroo_sim::VehicleMode::Passive,
+            "{row:?}"
+        );
+    }
+    // The CG's position moves the pitch.
+    let pitch = |cg: &str| -> f64 {
+        rows.iter()
+            .filter(|r| r[col("vehicle.cg_to_front_m")] == cg && r[2] == "passive")
+            .map(|r| r[col("pitch_acc_we_rms_radps2")].parse::<f64>().unwrap())
+            .sum()
+    };
+    assert!((pitch("1.1") - pitch("1.4")).abs() > 1e-3 * pitch("1.1"));
+
+    let tune = dir.join("tune");
+    let o = kangaroo(&[
+        "--vehicle",
+        "half-car",
+        "tune",
+        "--mode",
+        "lqr",
+        "--param",
+        "lqr.force_weight=1e-10..1e-8:log",
+        "--objective",
+        "seat_vibration_total_mps2",
+        "--constraint",
+        "rear_dynamic_tyre_load_rms_n<=1.1*passive",
+        "--train-seeds",
+        "1",
+        "--validate-seeds",
+        "2",
+        "--max-evals",
+        "3",
+        "--duration",
+        "0.5",
+        "--quiet",
+        "--out",
+        tune.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(stdout.contains("front_dynamic_tyre_load_rms_n"), "{stdout}");
+    let tuned = std::fs::read_to_string(tune.join("tuned.toml")).unwrap();
+    let model = kangaroo_sim::Model::resolve(Some(("tuned.toml", &tuned)), &[]).unwrap();
+    assert!(model.vehicle.is_some(), "the tuned model is a half car");
+
+    let sens = dir.join("sensitivity");
+    let o = kangaroo(&[
+        "--vehicle",
+        "half-car",
+        "sensitivity",
+        "--param",
+        "vehicle.pitch_inertia=1200..2000",
+        "--param",
+        "leg.thigh.damping=1500..3500",
+        "--metric",
+        "pitch_acc_we_rms_radps2",
+        "--samples",
+        "2",
+        "--seeds",
+        "1",
+        "--duration",
+        "0.5",
+        "--quiet",
+        "--out",
+        sens.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let indices = std::fs::read_to_string(sens.join("indices.csv")).unwrap();
+    assert!(indices.contains("vehicle.pitch_inertia"), "{indices}");
     let _ = std::fs::remove_dir_all(&dir);
 }

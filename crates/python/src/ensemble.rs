@@ -2,7 +2,7 @@
 //! directory exactly as `kangaroo ensemble` writes it, and the merge of shard directories.
 
 use crate::args;
-use crate::errors::{bad_arg, from_study};
+use crate::errors::from_study;
 use crate::interrupt::cancellable;
 use crate::model::Model;
 use kangaroo_study::{
@@ -60,15 +60,14 @@ pub fn ensemble<'py>(
         shard,
     };
     let model = Model::snapshot(model);
-    if model.inner.vehicle.is_some() {
-        return Err(bad_arg(
-            py,
-            "model",
-            "a half car",
-            "a quarter leg: an ensemble runs one leg per run; a half car runs in simulate",
+    let mut file = model.file.clone();
+    if model.half_car {
+        // Each grid point is resolved anew from the file and the overrides: as the half car.
+        file = Some(kangaroo_sim::half_car_file(
+            file.as_ref().map(|(n, t)| (n.as_str(), t.as_str())),
         ));
     }
-    let file = model.file.as_ref().map(|(n, t)| (n.as_str(), t.as_str()));
+    let file = file.as_ref().map(|(n, t)| (n.as_str(), t.as_str()));
     let plan = Plan::new(&plan_args, file, &model.sets).map_err(|e| from_study(py, &e))?;
     plan.require_stable_starts(allow_unstable)
         .map_err(|e| from_study(py, &e))?;

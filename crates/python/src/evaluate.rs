@@ -39,14 +39,6 @@ pub fn evaluate<'py>(
     if models.is_empty() {
         return Err(bad_arg(py, "models", "[]", "at least one kangaroo.Model"));
     }
-    if let Some(i) = models.iter().position(|m| m.inner.vehicle.is_some()) {
-        return Err(bad_arg(
-            py,
-            "models",
-            format!("a half car at index {i}"),
-            "quarter legs: evaluate runs one leg per model; a half car runs in simulate",
-        ));
-    }
     if modes.is_empty() {
         return Err(bad_arg(py, "modes", "[]", "at least one mode name"));
     }
@@ -113,10 +105,22 @@ pub fn evaluate<'py>(
         .into_iter()
         .map(|m| std::sync::Arc::unwrap_or_clone(m.inner))
         .collect();
-    for m in &inner {
+    for (i, m) in inner.iter().enumerate() {
         scenarios[0]
             .validate(m.control.sample_period)
             .map_err(|e| from_model(py, &e))?;
+        if m.vehicle.is_some() {
+            for &mode in &modes {
+                kangaroo_sim::VehicleMode::of(mode).map_err(|e| {
+                    bad_arg(
+                        py,
+                        "modes",
+                        mode.name(),
+                        &format!("for the half car at index {i}: {e}"),
+                    )
+                })?;
+            }
+        }
     }
     let start = std::time::Instant::now();
     let cancel = Cancel::new();
@@ -136,11 +140,7 @@ pub fn evaluate<'py>(
     let shape = (inner.len(), scenarios.len(), modes.len());
     // The metric names of the first model's runs (known before any run, so there even when
     // every run failed), then any other run's.
-    let stops = kangaroo_sim::stop_names(&inner[0]);
-    let mut names: Vec<String> = kangaroo_study::RunMetrics::column_names(&stops)
-        .into_iter()
-        .filter(|n| !kangaroo_study::is_text_metric(n))
-        .collect();
+    let mut names = kangaroo_study::model_metric_names(&inner[0]);
     for r in &runs {
         if let Evaluated::Ok { metrics, .. } = r {
             for (n, _) in &metrics.values {

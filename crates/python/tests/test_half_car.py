@@ -1,5 +1,5 @@
 """The half car from Python: Model.half_car(), and simulate of it, the run of
-`kangaroo --vehicle half-car simulate`."""
+`kangaroo --vehicle half-car simulate`; evaluate and ensemble of it."""
 
 import csv
 import json
@@ -62,8 +62,6 @@ def test_what_a_half_car_does_not_take_is_refused(kwargs, key):
 def test_a_seat_is_refused_for_the_quarter_leg():
     with pytest.raises(kangaroo.ModelError, match="seat"):
         kangaroo.simulate(kangaroo.Model(), duration=0.1, seat=(0.2, 0.3))
-    with pytest.raises(kangaroo.ModelError, match="half car at index 0"):
-        kangaroo.evaluate([kangaroo.Model.half_car()], road="iso8608:class=C", seeds=[1], modes="passive")
 
 
 def test_a_folding_half_car_is_refused_unless_allowed_and_then_warned_of():
@@ -84,8 +82,6 @@ def test_what_is_the_quarter_legs_refuses_a_half_car_by_name(tmp_path):
     for method in (m.modes, m.resolved):
         with pytest.raises(kangaroo.ModelError, match="kangaroo --vehicle half-car"):
             method()
-    with pytest.raises(kangaroo.ModelError, match="half car"):
-        kangaroo.ensemble(tmp_path / "ens", model=m, count=1, duration=0.5, modes="passive")
 
 
 def test_a_half_car_runs_under_its_regulator_with_the_wheelbase_preview():
@@ -137,3 +133,35 @@ def test_vehicle_response_is_the_command_lines(cli, tmp_path):
     for kwargs, name in [(dict(freqs=2.0), "freqs"), (dict(seat=1.0), "seat")]:
         with pytest.raises(TypeError, match=name):
             kangaroo.vehicle_response(**kwargs)
+
+
+def test_evaluate_of_a_half_car_is_simulate_of_it():
+    m = kangaroo.Model.half_car().set("solver.step", 0.001)
+    road = "iso8608:class=C"
+    ev = kangaroo.evaluate([m], road=road, seeds=[1, 2], speed_kmh=60, duration=1,
+                           modes="passive,lqr,pid")
+    assert not ev.failed
+    for j, seed in enumerate((1, 2)):
+        for k, mode in enumerate(("passive", "lqr", "pid")):
+            run = kangaroo.simulate(m, road=road, seed=seed, speed_kmh=60, duration=1, mode=mode)
+            for name in ("seat_vibration_total_mps2", "pitch_acc_we_rms_radps2",
+                         "rear_dynamic_tyre_load_rms_n"):
+                assert ev[name][0, j, k] == run.metrics[name], (seed, mode, name)
+            if mode == "passive":
+                assert np.isnan(ev["actuator_power_mean_w"][0, j, k])
+            else:
+                assert ev["actuator_power_mean_w"][0, j, k] == run.metrics["actuator_power_mean_w"]
+    with pytest.raises(kangaroo.ModelError, match="mode a half car runs"):
+        kangaroo.evaluate([m], road=road, seeds=[1], duration=0.1, modes="mpc")
+
+
+def test_python_ensemble_of_a_half_car_is_the_cli_study(cli, tmp_path):
+    flags = ["--count", "2", "--modes", "passive,lqr", "--duration", "0.5", "--speed", "60"]
+    run_cli(cli, "--vehicle", "half-car", "ensemble", *flags, "--quiet", "--out", str(tmp_path / "cli"))
+    done = kangaroo.ensemble(tmp_path / "py", model=kangaroo.Model.half_car(), count=2,
+                             modes="passive,lqr", duration=0.5, speed_kmh=60, threads=2)
+    assert done["runs"] == 4 and done["failed"] == 0
+    rows = (tmp_path / "py" / "runs.csv").read_text()
+    assert rows == (tmp_path / "cli" / "runs.csv").read_text()
+    header = rows.splitlines()[0].split(",")
+    assert "seat_vibration_total_mps2" in header and "suspension_deflection_rms_m" not in header

@@ -119,7 +119,7 @@ pub use linear::start_check::{RESIDUAL_TOLERANCE, StartCheck};
 pub use model::comments::{key_comments, key_unit};
 pub use model::controller_settings::{AntiWindupKind, FuzzySettings, PidSettings};
 pub use model::lqr_settings::{AccWeighting, LqrSettings};
-pub use model::model_file::{ControlSettings, Model, nearest, set_notes};
+pub use model::model_file::{ControlSettings, Model, half_car_file, nearest, set_notes};
 pub use model::mpc_settings::MpcSettings;
 pub use model::pam_settings::{PamDynamics, PamLineParams, PamSettings, RealisationKind};
 pub use model::paper::PAPER_MODEL;
@@ -161,6 +161,7 @@ pub use vehicle::response::{
     VEHICLE_RESPONSE_COLUMNS, VehicleResponseRow, vehicle_response, write_vehicle_response_csv,
 };
 pub use vehicle::run::{
-    MAX_VEHICLE_DISPLACEMENT_M, MAX_VEHICLE_PITCH_RAD, MIN_LAG_STEPS, VehicleRow, VehicleRun,
-    VehicleSampleRow, run_vehicle,
+    ACTUATOR_CLIPPED, MAX_VEHICLE_DISPLACEMENT_M, MAX_VEHICLE_PITCH_RAD, MIN_LAG_STEPS,
+    VEHICLE_ACTUATOR_METRICS, VehicleRow, VehicleRun, VehicleSampleRow, run_vehicle,
+    vehicle_metric_names,
 };

@@ -4,9 +4,10 @@
 //! recorded: the metrics accumulate inside each run.
 
 use crate::batch::{self, BlockRun, Cancel, PoolError, RunFailure};
+use crate::measure::{Measured, measure_block};
 use crate::metrics::RunMetrics;
 use kangaroo_sim::{LANES, RoadTables};
-use kangaroo_sim::{Mode, Model, RunOutput, Scenario, StartCheck};
+use kangaroo_sim::{Mode, Model, Scenario};
 use std::ops::ControlFlow;
 
 /// The cross product of models, scenarios and modes to run.
@@ -18,7 +19,8 @@ pub struct Batch<'a> {
     pub scenarios: &'a [Scenario],
     /// The modes every model runs each scenario in.
     pub modes: &'a [Mode],
-    /// Run models whose start is not an exact, stable equilibrium ([`StartCheck`]); when
+    /// Run models whose start is not an exact, stable equilibrium
+    /// ([`crate::require_stable_start`]); when
     /// `false` their runs are [`Evaluated::Failed`] without being simulated.
     pub allow_unstable: bool,
     /// Road tables kept between batches (e.g. a tuning's training roads, which every point
@@ -126,7 +128,7 @@ impl Batch<'_> {
                         });
                     }
                 }
-                for (k, r) in at.into_iter().zip(batch::run_block(&runs, self.roads)) {
+                for (k, r) in at.into_iter().zip(measure_block(&runs, self.roads)) {
                     out[k] = Some(evaluated(r));
                 }
                 out.into_iter()
@@ -168,10 +170,9 @@ impl Batch<'_> {
 
 /// Why `model`'s start is refused, if it is.
 fn start_problem(model: &Model) -> Option<String> {
-    match StartCheck::of(model) {
-        Err(e) => Some(e.to_string()),
-        Ok(c) => c.warning(),
-    }
+    crate::start::require_stable_start(model, false)
+        .err()
+        .map(|e| e.to_string())
 }
 
 /// The metric every evaluated run has beside its run metrics: the fraction of controller
@@ -179,20 +180,17 @@ fn start_problem(model: &Model) -> Option<String> {
 /// the passive leg).
 pub const MUSCLE_SATURATED: &str = "muscle_saturated_fraction";
 
-/// One run's output to its metrics and [`MUSCLE_SATURATED`].
-fn evaluated(run: Result<RunOutput, RunFailure>) -> Evaluated {
+/// One run's metrics, with [`MUSCLE_SATURATED`].
+fn evaluated(run: Result<Measured, RunFailure>) -> Evaluated {
     match run {
         Ok(out) => {
             let mut metrics = out.metrics;
-            let pams = &out.events.pams;
-            let saturated = pams.iter().map(|p| p.saturated_fraction).sum::<f64>();
-            metrics.values.push((
-                MUSCLE_SATURATED.into(),
-                saturated / pams.len().max(1) as f64,
-            ));
+            metrics
+                .values
+                .push((MUSCLE_SATURATED.into(), out.saturated_fraction));
             Evaluated::Ok {
                 metrics,
-                rhs_evaluations: out.stats.rhs_evaluations,
+                rhs_evaluations: out.rhs_evaluations,
             }
         }
         Err(e) => Evaluated::Failed(e.to_string()),
@@ -226,7 +224,8 @@ mod tests {
         match mode.controller(model) {
             Err(e) => Evaluated::Failed(e.to_string()),
             Ok(mut c) => {
-                evaluated(kangaroo_sim::run(model, scenario, c.as_mut()).map_err(RunFailure::Run))
+                let run = kangaroo_sim::run(model, scenario, c.as_mut());
+                evaluated(run.map(crate::measure::measured).map_err(RunFailure::Run))
             }
         }
     }

@@ -63,6 +63,7 @@ mod batch;
 mod distribution;
 mod error;
 mod evaluate;
+mod measure;
 mod merge;
 mod metrics;
 mod morris;
@@ -80,6 +81,7 @@ mod sensitivity_files;
 mod sensitivity_space;
 mod shard;
 mod sobol;
+mod start;
 mod study_size;
 mod summary;
 mod table;
@@ -96,11 +98,12 @@ pub use distribution::{
 };
 pub use error::{StudyError, check_failures};
 pub use evaluate::{Batch, Evaluated, MUSCLE_SATURATED};
+pub use measure::{Measured, VEHICLE_COMFORT_METRIC, measure_block};
 pub use merge::{Merged, merge};
-pub use metrics::{RunMetrics, is_text_metric, metric_columns};
+pub use metrics::{RunMetrics, is_text_metric, metric_columns, model_metric_columns};
 pub use morris::{MorrisDesign, MorrisIndex};
 pub use nelder_mead::SearchOptions;
-pub use objective::{Bound, Constraint, Sense, metric_name, metric_names};
+pub use objective::{Bound, Constraint, Sense, metric_name, metric_names, model_metric_names};
 pub use param_space::{Axis, Param, ParamSpace};
 pub use pareto::{FrontPoint, pareto, parse_sweep};
 pub use plan::{GridAxis, GridPoint, Plan, PlanArgs, RunSpec};
@@ -116,14 +119,16 @@ pub use shard::Shard;
 pub use sobol::{
     SOBOL_MAX_BASE_SAMPLES, SobolDesign, SobolEstimate, SobolIndex, SobolIndices, sobol_sequence,
 };
+pub use start::require_stable_start;
 pub use study_size::{MAX_RHS, MAX_RUNS};
 pub use summary::{
-    COMPACT_METRICS, GroupValues, MetricBlock, SummaryRow, blocks_of_runs, paired_ratio,
-    ratio_note, run_metrics, select_metrics, short_number, summary_text, values_of_runs,
+    COMPACT_METRICS, GroupValues, MetricBlock, SummaryRow, VEHICLE_COMPACT_METRICS, blocks_of_runs,
+    paired_ratio, ratio_note, run_metrics, select_metrics, short_number, summary_text,
+    values_of_runs,
 };
 pub use table::{PLAN_JSON, RUNS_CSV, RunGroup, RunsFile, TIMING_CSV};
 pub use tune::{
-    Evaluation, FAILED_COST, SHOWN_METRICS, TuneRow, TuneSpec, Tuned, start_outside, start_point,
-    tune,
+    Evaluation, FAILED_COST, SHOWN_METRICS, TuneRow, TuneSpec, Tuned, VEHICLE_SHOWN_METRICS,
+    shown_metrics, start_outside, start_point, tune,
 };
 pub use tune_args::{TuneArgs, TunePlan};

@@ -120,6 +120,14 @@ impl Constraint {
     }
 }
 
+/// The numeric run metrics of `model`'s runs, the leg's or a half car's, in column order.
+pub fn model_metric_names(model: &kangaroo_sim::Model) -> Vec<String> {
+    crate::metrics::model_metric_columns(model)
+        .into_iter()
+        .filter(|n| n != COMFORT_BAND)
+        .collect()
+}
+
 /// The numeric run metrics of a leg with the bump stops `stops`, in column order.
 pub fn metric_names(stops: &[String]) -> Vec<String> {
     Metrics::column_names(stops)

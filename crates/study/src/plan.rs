@@ -104,7 +104,7 @@ pub struct Plan {
 
 impl Plan {
     /// Checks that every grid point starts from an exact and stable equilibrium
-    /// ([`kangaroo_sim::StartCheck`]); `allow_unstable` lets such points run anyway. The error
+    /// ([`crate::require_stable_start`]); `allow_unstable` lets such points run anyway. The error
     /// names the grid point at fault.
     pub fn require_stable_starts(&self, allow_unstable: bool) -> Result<(), StudyError> {
         for point in &self.points {
@@ -117,12 +117,12 @@ impl Plan {
                     .collect();
                 at.join(",")
             };
-            kangaroo_sim::StartCheck::of(&point.model)
-                .and_then(|c| c.require(allow_unstable))
-                .map_err(|e| match self.grid.is_empty() {
+            crate::start::require_stable_start(&point.model, allow_unstable).map_err(
+                |e| match self.grid.is_empty() {
                     true => StudyError::input("--model", "the base model (with any --set)", e),
                     false => StudyError::input("--grid", at(), e),
-                })?;
+                },
+            )?;
         }
         Ok(())
     }
@@ -162,6 +162,12 @@ impl Plan {
             ));
         }
         let modes = parse_modes(&args.modes)?;
+        if base.vehicle.is_some() {
+            for &m in &modes {
+                kangaroo_sim::VehicleMode::of(m)
+                    .map_err(|e| StudyError::input("--modes", &args.modes, e))?;
+            }
+        }
         let grid = parse_grid(&args.grid)?;
         let grid_len = grid
             .iter()
@@ -356,9 +362,14 @@ fn grid_points(
             };
             let model = Model::resolve(model_file, &[sets, std::slice::from_ref(&set)].concat())
                 .map_err(refused)?;
-            // The static balance is solved before any run, so that a value the leg cannot
-            // carry (e.g. a tyre too soft for the load) is refused here, not as failed runs.
-            kangaroo_sim::build_leg(&model).map_err(refused)?;
+            // The static balance is solved before any run, so that a value the leg (or the
+            // half car's legs) cannot carry (e.g. a tyre too soft for the load) is refused
+            // here, not as failed runs.
+            match model.vehicle {
+                Some(_) => kangaroo_sim::build_vehicle(&model).map(|_| ()),
+                None => kangaroo_sim::build_leg(&model).map(|_| ()),
+            }
+            .map_err(refused)?;
         }
     }
     let mut combos: Vec<Vec<usize>> = vec![Vec::new()];

@@ -8,6 +8,7 @@
 use crate::batch::{self, BlockRun, RunFailure};
 use crate::distribution;
 use crate::error::StudyError;
+use crate::measure::measure_block;
 use crate::metrics::RunMetrics;
 use crate::plan::{Plan, RunSpec};
 use crate::progress::Progress;
@@ -107,10 +108,12 @@ fn run(
     // Runs start in order and their outcomes come back in order, each row written and
     // flushed as soon as it and every run before it are done: a finished run reaches the disk
     // within about one run's time, and the reorder buffer holds about one outcome per worker.
-    // A job is a block of LANES consecutive roads in every mode, run in lanes.
+    // A job is a block of LANES consecutive roads in every mode, run in lanes; a half car,
+    // which runs no lanes, one road in every mode, so that short studies use every thread.
     let spec_of = |k: usize| plan.shard_run(kept.rows + k as u64);
     let remaining = (plan.shard_runs() - kept.rows) as usize;
-    let block = LANES * plan.modes.len();
+    let half_car = plan.points.iter().any(|p| p.model.vehicle.is_some());
+    let block = if half_car { 1 } else { LANES } * plan.modes.len();
     let runs_of = |j: usize| j * block..((j + 1) * block).min(remaining);
     let mut written: Result<(), StudyError> = Ok(());
     // The first failure in run order; one among the kept rows is known only by its status.
@@ -195,8 +198,8 @@ fn run(
     Ok(done)
 }
 
-/// Runs `specs` in lanes ([`batch::run_block`]): their controllers, the simulations, the
-/// metrics; the trajectories are dropped here. Each run's wall time is its share of the block's.
+/// Runs `specs` ([`measure_block`]: the leg's in lanes): their controllers, the simulations,
+/// the metrics; the trajectories are dropped there. Each run's wall time is its share of the block's.
 fn execute(plan: &Plan, specs: &[RunSpec]) -> Vec<Outcome> {
     let start = Instant::now();
     let scenarios: Vec<_> = specs.iter().map(|s| plan.scenario(s.seed)).collect();
@@ -209,18 +212,13 @@ fn execute(plan: &Plan, specs: &[RunSpec]) -> Vec<Outcome> {
             mode: s.mode,
         })
         .collect();
-    let results = batch::run_block(&runs, None);
+    let results = measure_block(&runs, None);
     let wall = start.elapsed().as_secs_f64() / specs.len().max(1) as f64;
     results
         .into_iter()
         .map(|r| {
             let (status, metrics, rhs, failure) = match r {
-                Ok(out) => (
-                    Status::Ok,
-                    Some(out.metrics),
-                    out.stats.rhs_evaluations,
-                    None,
-                ),
+                Ok(out) => (Status::Ok, Some(out.metrics), out.rhs_evaluations, None),
                 Err(e @ RunFailure::Controller(_)) => (Status::Controller, None, 0, Some(e)),
                 Err(e @ RunFailure::Run(_)) => (Status::Failed, None, 0, Some(e)),
             };

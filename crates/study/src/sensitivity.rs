@@ -112,9 +112,13 @@ impl SensitivityPlan {
     ) -> Result<Self, StudyError> {
         let file = model_file.as_ref().map(|(n, t)| (n.as_str(), t.as_str()));
         let base = Model::resolve(file, sets).map_err(StudyError::Model)?;
-        Mode::parse(&args.mode).map_err(|e| StudyError::input("--mode", &args.mode, e))?;
+        let mode =
+            Mode::parse(&args.mode).map_err(|e| StudyError::input("--mode", &args.mode, e))?;
+        if base.vehicle.is_some() {
+            kangaroo_sim::VehicleMode::of(mode)?;
+        }
         let space = parse_space(&args.params, file, sets, &args.road)?;
-        let known = kangaroo_analysis::Metrics::column_names(&kangaroo_sim::stop_names(&base));
+        let known = crate::metrics::model_metric_columns(&base);
         if args.metrics.is_empty() {
             return Err(StudyError::input(
                 "--metric",

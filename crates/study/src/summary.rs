@@ -24,6 +24,18 @@ pub const COMPACT_METRICS: [&str; 6] = [
     "compressor_power_w",
 ];
 
+/// The half car's compact set: the seat's vibration total value and its vertical Wk, the
+/// pitch acceleration with We, both tyres' dynamic load, and the actuators' mean power (none
+/// when passive).
+pub const VEHICLE_COMPACT_METRICS: [&str; 6] = [
+    crate::measure::VEHICLE_COMFORT_METRIC,
+    "seat_acc_wk_rms_mps2",
+    "pitch_acc_we_rms_radps2",
+    "front_dynamic_tyre_load_rms_n",
+    "rear_dynamic_tyre_load_rms_n",
+    "actuator_power_mean_w",
+];
+
 /// The footer line that says what the ratio column is, `of` naming the groups (`system`,
 /// `mode`).
 pub fn ratio_note(of: &str) -> String {
@@ -35,14 +47,23 @@ pub fn ratio_note(of: &str) -> String {
 }
 
 /// The metrics to show: `given` (each checked against `known`, the numeric metric names, with
-/// a suggestion for a misspelt one, as `flag`), or [`COMPACT_METRICS`] when `given` is empty.
+/// a suggestion for a misspelt one, as `flag`), or when `given` is empty the compact set of the
+/// system `known` is of: [`VEHICLE_COMPACT_METRICS`] for a half car's runs (which have
+/// [`crate::VEHICLE_COMFORT_METRIC`]), [`COMPACT_METRICS`] for the leg's.
 pub fn select_metrics(
     flag: &str,
     given: &[String],
     known: &[String],
 ) -> Result<Vec<String>, StudyError> {
     if given.is_empty() {
-        return Ok(COMPACT_METRICS.iter().map(|m| m.to_string()).collect());
+        let half_car = known
+            .iter()
+            .any(|k| k == crate::measure::VEHICLE_COMFORT_METRIC);
+        let compact: &[&str] = match half_car {
+            true => &VEHICLE_COMPACT_METRICS,
+            false => &COMPACT_METRICS,
+        };
+        return Ok(compact.iter().map(|m| m.to_string()).collect());
     }
     given
         .iter()

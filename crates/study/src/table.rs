@@ -63,20 +63,26 @@ pub fn runs_header(plan: &Plan) -> String {
     cols.join(",")
 }
 
-/// One `runs.csv` row (no newline). A failed run has empty metric cells.
+/// One `runs.csv` row (no newline), its metrics in `plan`'s columns. A failed run has empty
+/// metric cells.
 pub fn runs_row(plan: &Plan, spec: &RunSpec, status: Status, m: Option<&RunMetrics>) -> String {
     let mut s = format!("{},{},{}", spec.index, spec.seed, spec.mode.name());
     for v in &plan.points[spec.point].values {
         let _ = write!(s, ",{v}");
     }
     let _ = write!(s, ",{}", status.name());
+    let columns = metric_columns(plan);
     match m {
+        // Each in its column, empty where the run has no such metric (a passive half car's
+        // actuators).
         Some(m) => {
-            for v in m.cells() {
-                let _ = write!(s, ",{v}");
-            }
+            let numbers: Vec<String> = columns
+                .into_iter()
+                .filter(|c| !crate::metrics::is_text_metric(c))
+                .collect();
+            s.push_str(&m.csv_cells(&numbers));
         }
-        None => s.push_str(&",".repeat(metric_columns(plan).len())),
+        None => s.push_str(&",".repeat(columns.len())),
     }
     s
 }

@@ -22,12 +22,29 @@ use serde::Serialize;
 /// Cost of a point whose runs do not all complete.
 pub const FAILED_COST: f64 = 1e6;
 
-/// Metrics every table shows, beside the objective's and the constraints'.
+/// Metrics every table of the leg's tuning shows, beside the objective's and the
+/// constraints'.
 pub const SHOWN_METRICS: [&str; 3] = [
     "body_acc_wk_rms_mps2",
     "dynamic_tyre_load_rms_n",
     "suspension_deflection_rms_m",
 ];
+
+/// Metrics every table of a half car's tuning shows: the seat's vibration total value and the
+/// two tyres' dynamic loads.
+pub const VEHICLE_SHOWN_METRICS: [&str; 3] = [
+    crate::measure::VEHICLE_COMFORT_METRIC,
+    "front_dynamic_tyre_load_rms_n",
+    "rear_dynamic_tyre_load_rms_n",
+];
+
+/// The metrics every table of a tuning of `model` shows.
+pub fn shown_metrics(model: &Model) -> [&'static str; 3] {
+    match model.vehicle {
+        Some(_) => VEHICLE_SHOWN_METRICS,
+        None => SHOWN_METRICS,
+    }
+}
 
 /// What to tune.
 #[derive(Debug, Clone)]
@@ -40,6 +57,8 @@ pub struct TuneSpec<'a> {
     pub sets: Vec<String>,
     /// The mode tuned.
     pub mode: Mode,
+    /// The metrics every table shows ([`shown_metrics`]).
+    pub shown: [&'static str; 3],
     /// The metric minimised (mean over the training seeds).
     pub objective: String,
     /// The constraints (on means over the same seeds).
@@ -112,7 +131,7 @@ pub struct TuneRow {
     pub system: String,
     /// Its mode.
     pub mode: String,
-    /// Means of [`SHOWN_METRICS`], the objective's and the constraints' metrics (`None`: a run failed).
+    /// Means of [`TuneSpec::shown`], the objective's and the constraints' metrics (`None`: a run failed).
     pub metrics: Vec<(String, Option<f64>)>,
     /// Every constraint holds against the passive leg on these seeds.
     pub feasible: bool,
@@ -261,9 +280,9 @@ fn means(
         .collect())
 }
 
-/// The metrics a tuning reads: [`SHOWN_METRICS`], then the objective's and constraints' if others.
+/// The metrics a tuning reads: [`TuneSpec::shown`], then the objective's and constraints' if others.
 fn read_names(spec: &TuneSpec) -> Vec<String> {
-    let mut names: Vec<String> = SHOWN_METRICS.iter().map(|s| s.to_string()).collect();
+    let mut names: Vec<String> = spec.shown.iter().map(|s| s.to_string()).collect();
     for n in std::iter::once(&spec.objective).chain(spec.constraints.iter().map(|c| &c.metric)) {
         if !names.contains(n) {
             names.push(n.clone());

@@ -5,7 +5,7 @@
 
 use crate::error::StudyError;
 use crate::nelder_mead::SearchOptions;
-use crate::objective::{Constraint, metric_name, metric_names};
+use crate::objective::{Constraint, metric_name, model_metric_names};
 use crate::param_space::ParamSpace;
 use crate::pareto::parse_sweep;
 use crate::seeds::parse_seeds;
@@ -67,6 +67,9 @@ impl<'a> TunePlan<'a> {
     ) -> Result<Self, StudyError> {
         let model = Model::resolve(model_file, sets)?;
         let mode = Mode::parse(&args.mode)?;
+        if model.vehicle.is_some() {
+            kangaroo_sim::VehicleMode::of(mode)?;
+        }
         let space = ParamSpace::parse(&args.params, model_file, sets)?;
         for (key, x) in start_outside(&space, &model) {
             note(format!(
@@ -74,7 +77,7 @@ impl<'a> TunePlan<'a> {
                  starts from the range's nearest end"
             ));
         }
-        let names = metric_names(&kangaroo_sim::stop_names(&model));
+        let names = model_metric_names(&model);
         let objective = metric_name("--objective", &args.objective, &names)?;
         let constraints = args
             .constraints
@@ -155,6 +158,7 @@ impl<'a> TunePlan<'a> {
             model_file,
             sets: sets.to_vec(),
             mode,
+            shown: crate::tune::shown_metrics(&model),
             objective,
             constraints,
             train: scenarios(&train)?,

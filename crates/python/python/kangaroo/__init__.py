@@ -429,6 +429,10 @@ def ensemble(
     is released during the study; Ctrl-C starts no further run and raises
     ``KeyboardInterrupt`` once the runs in flight are done, leaving the complete rows for
     ``resume=True``.
+
+    A half car (``Model.half_car()``, or a model with a ``[vehicle]`` section) runs as
+    ``kangaroo --vehicle half-car ensemble`` does: each run as :func:`simulate` runs it at the
+    default seat, in ``modes`` a half car takes, with the vehicle's metrics.
     """
     if model is None:
         model = Model()
@@ -539,8 +543,10 @@ def evaluate(
     warned about. A model whose start is not an exact, stable equilibrium has its runs in
     ``failed`` unless ``allow_unstable``. Returns an :class:`Evaluation`; e.g.
     ``np.nanmean(ev["body_acc_wk_rms_mps2"], axis=1)`` is each model's mean over the seeds in
-    each mode. The GIL is released; Ctrl-C starts no further block of runs and raises
-    ``KeyboardInterrupt`` once the runs in flight are done."""
+    each mode. A half car (``Model.half_car()``) runs as :func:`simulate` runs it, with the
+    vehicle's metrics (``seat_vibration_total_mps2``, …). The GIL is released; Ctrl-C starts
+    no further block of runs and raises ``KeyboardInterrupt`` once the runs in flight are
+    done."""
     if isinstance(models, Model):
         raise TypeError("models is one kangaroo.Model: give a list of them, e.g. [model]")
     models = list(models)

@@ -1,6 +1,7 @@
 //! The box plot of `kangaroo ensemble`'s distributions, `DIR/distribution.svg` and
 //! `DIR/distribution.png`: one panel per metric of the console table's compact set
-//! ([`kangaroo_study::COMPACT_METRICS`]: a_w, VDV, dynamic tyre load, suspension deflection, air use), in each
+//! ([`kangaroo_study::COMPACT_METRICS`]: a_w, VDV, dynamic tyre load, suspension deflection, air
+//! use; a half car's [`kangaroo_study::VEHICLE_COMPACT_METRICS`]), in each
 //! one box per mode (per grid point and mode with a design grid, the modes of a grid point side
 //! by side under its values), coloured by mode from the shared palette. Whiskers at the 5th
 //! and 95th percentiles, the box from the first to the third quartile, a line at the median
@@ -12,8 +13,8 @@
 use super::draw::{LEGEND_PX, Layout, colour, font, system_colour, tick_on};
 use kangaroo_experiments::ExperimentError;
 use kangaroo_study::{
-    BoxStats, COMPACT_METRICS as COMPACT, DISTRIBUTION_PNG as PLOT_PNG,
-    DISTRIBUTION_SVG as PLOT_SVG, GroupValues, RUNS_CSV as RUNS, values_of_runs,
+    BoxStats, DISTRIBUTION_PNG as PLOT_PNG, DISTRIBUTION_SVG as PLOT_SVG, GroupValues,
+    RUNS_CSV as RUNS, run_metrics, select_metrics, values_of_runs,
 };
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -40,7 +41,7 @@ const TWO_UP_PX: u32 = 640;
 const FILL: f64 = 0.3;
 
 /// Each compact metric's panel caption and y-axis label (its `runs.csv` column and unit).
-const LABELS: [(&str, &str, &str); 6] = [
+const LABELS: [(&str, &str, &str); 12] = [
     (
         "body_acc_wk_rms_mps2",
         "a_w: ISO 2631-1 Wk-weighted body acceleration RMS",
@@ -70,6 +71,36 @@ const LABELS: [(&str, &str, &str); 6] = [
         "compressor_power_w",
         "compressor power for that air",
         "compressor_power_w [W]",
+    ),
+    (
+        "seat_vibration_total_mps2",
+        "a_v: ISO 2631-1 vibration total value at the seat",
+        "seat_vibration_total_mps2 [m/s²]",
+    ),
+    (
+        "seat_acc_wk_rms_mps2",
+        "seat a_w: Wk-weighted vertical acceleration RMS",
+        "seat_acc_wk_rms_mps2 [m/s²]",
+    ),
+    (
+        "pitch_acc_we_rms_radps2",
+        "pitch: We-weighted pitch acceleration RMS",
+        "pitch_acc_we_rms_radps2 [rad/s²]",
+    ),
+    (
+        "front_dynamic_tyre_load_rms_n",
+        "road holding: front dynamic tyre load RMS",
+        "front_dynamic_tyre_load_rms_n [N]",
+    ),
+    (
+        "rear_dynamic_tyre_load_rms_n",
+        "road holding: rear dynamic tyre load RMS",
+        "rear_dynamic_tyre_load_rms_n [N]",
+    ),
+    (
+        "actuator_power_mean_w",
+        "actuators' mean mechanical power",
+        "actuator_power_mean_w [W]",
     ),
 ];
 
@@ -112,12 +143,14 @@ struct Figure {
 /// Reads `dir/runs.csv` and writes `dir/distribution.svg` and `dir/distribution.png`;
 /// returns the files written.
 pub fn write(dir: &Path) -> Result<Vec<PathBuf>, ExperimentError> {
-    let metrics: Vec<String> = COMPACT.iter().map(|m| m.to_string()).collect();
     let runs = dir.join(RUNS);
-    let values = values_of_runs(&runs, &metrics).map_err(|e| ExperimentError::Plot {
+    let plot_error = |e: kangaroo_study::StudyError| ExperimentError::Plot {
         name: runs.display().to_string(),
         message: e.to_string(),
-    })?;
+    };
+    let metrics = select_metrics("--metric", &[], &run_metrics(&runs).map_err(plot_error)?)
+        .map_err(plot_error)?;
+    let values = values_of_runs(&runs, &metrics).map_err(plot_error)?;
     font()?;
     let fig = figure(&values)?;
     let size = fig.size();

@@ -101,6 +101,24 @@ impl Default for Model {
     }
 }
 
+/// The model file `(name, text)` that [`Model::resolve`] reads as the half car: the file with an
+/// empty `[vehicle]` section added where it has no `vehicle` key, or, without a file, that
+/// section alone (named `--vehicle half-car`). A file that does not parse is kept as it is, for
+/// its own error. So a command that resolves its models from a file and overrides (a study,
+/// each point anew) resolves each over the embedded half car, as
+/// [`Model::resolve_vehicle`] with `half_car` set does.
+pub fn half_car_file(file: Option<(&str, &str)>) -> (String, String) {
+    let Some((name, text)) = file else {
+        return ("--vehicle half-car".into(), "[vehicle]\n".into());
+    };
+    let has_vehicle =
+        toml::from_str::<toml::Table>(text).map_or(true, |t| t.contains_key("vehicle"));
+    match has_vehicle {
+        true => (name.into(), text.into()),
+        false => (name.into(), format!("{text}\n[vehicle]\n")),
+    }
+}
+
 impl Model {
     /// Resolves a model from the embedded default, an optional model file's text and
     /// `key=value` overrides, then validates it. A file with a `[vehicle]` section or an

@@ -22,6 +22,29 @@ pub const MAX_VEHICLE_DISPLACEMENT_M: f64 = 0.5;
 /// car's body pitches a few degrees).
 pub const MAX_VEHICLE_PITCH_RAD: f64 = 0.5;
 
+/// The metrics an active half-car run adds after the ride metrics
+/// ([`VehicleAccumulator::finish`]): the actuators' force (RMS over actuators and samples, and
+/// peak) [N], the share of samples with any command clipped to its range [-], and the mean
+/// mechanical power `Σ |f l̇|` they exchange with the legs [W].
+pub const VEHICLE_ACTUATOR_METRICS: [&str; 4] = [
+    "actuator_force_rms_n",
+    "actuator_force_peak_n",
+    ACTUATOR_CLIPPED,
+    "actuator_power_mean_w",
+];
+
+/// The share of an active half-car run's samples with any actuator's command clipped [-].
+pub const ACTUATOR_CLIPPED: &str = "actuator_clipped_fraction";
+
+/// The metric names of a half-car run, in order: the ride metrics, then
+/// [`VEHICLE_ACTUATOR_METRICS`] (which a passive run does not have).
+pub fn vehicle_metric_names() -> Vec<String> {
+    let ride = VehicleAccumulator::new(1e-3, [1.0, 1.0])
+        .map(|m| m.finish().into_iter().map(|(k, _)| k).collect())
+        .unwrap_or_default();
+    [ride, VEHICLE_ACTUATOR_METRICS.map(String::from).to_vec()].concat()
+}
+
 /// One recorded instant of a half-car run.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct VehicleRow {
@@ -359,15 +382,17 @@ impl Actuators {
     fn finish(&self, samples: u64) -> Vec<(String, f64)> {
         let s = samples.max(1) as f64;
         let m = self.m.max(1) as f64;
-        vec![
-            (
-                "actuator_force_rms_n".into(),
-                (self.force_sq / (s * m)).sqrt(),
-            ),
-            ("actuator_force_peak_n".into(), self.force_peak),
-            ("actuator_clipped_fraction".into(), self.clipped as f64 / s),
-            ("actuator_power_mean_w".into(), self.power / s),
-        ]
+        let values = [
+            (self.force_sq / (s * m)).sqrt(),
+            self.force_peak,
+            self.clipped as f64 / s,
+            self.power / s,
+        ];
+        VEHICLE_ACTUATOR_METRICS
+            .iter()
+            .zip(values)
+            .map(|(k, v)| (k.to_string(), v))
+            .collect()
     }
 }
 

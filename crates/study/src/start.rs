@@ -1,0 +1,18 @@
+//! Whether a run of a model starts from a stable static equilibrium: the leg's or a half car's.
+
+use kangaroo_sim::{Model, ModelError, StartCheck};
+
+/// `Ok` when `model` starts from an exact and stable static equilibrium, or when `allow` is
+/// set and it starts at all: the leg's [`StartCheck`], or a half car's balance and its modes
+/// there ([`kangaroo_sim::VehicleBuild::unstable`]).
+pub fn require_stable_start(model: &Model, allow: bool) -> Result<(), ModelError> {
+    if model.vehicle.is_none() {
+        return StartCheck::of(model)?.require(allow);
+    }
+    match kangaroo_sim::build_vehicle(model)?.unstable()? {
+        Some(why) if !allow => Err(ModelError::UnstableStart(format!(
+            "{why}; pass --allow-unstable to run it anyway"
+        ))),
+        _ => Ok(()),
+    }
+}
