@@ -199,9 +199,16 @@ fn killed_ensemble_leaves_complete_files_and_resumes_to_the_same_results() {
         "--quiet",
     ];
     let args = command(&BASE, &cut, &["--threads", "1"]);
-    let partial = cut.join(".runs.csv.partial");
-    kill_when(spawn(&args), "the first chunk of rows", || {
-        std::fs::read(&partial).is_ok_and(|b| b.iter().filter(|&&c| c == b'\n').count() >= 2)
+    // A row is kept once both files hold it (`runs.csv`'s row is flushed before
+    // `timing.csv`'s): the kill waits for a complete row in each.
+    let partials = [
+        cut.join(".runs.csv.partial"),
+        cut.join(".timing.csv.partial"),
+    ];
+    kill_when(spawn(&args), "the first complete row", || {
+        partials
+            .iter()
+            .all(|p| std::fs::read(p).is_ok_and(|b| b.iter().filter(|&&c| c == b'\n').count() >= 2))
     });
     assert!(
         !cut.join("runs.csv").exists() && !cut.join("distribution.csv").exists(),
@@ -270,11 +277,21 @@ fn an_interrupted_ensemble_keeps_every_run_it_finished() {
         "passive",
         "--quiet",
     ];
-    let partial = cut.join(".runs.csv.partial");
+    // The rows both files hold (`runs.csv`'s row is flushed before `timing.csv`'s).
+    let partials = [
+        cut.join(".runs.csv.partial"),
+        cut.join(".timing.csv.partial"),
+    ];
     let rows = || {
-        std::fs::read(&partial)
-            .map_or(0, |b| b.iter().filter(|&&c| c == b'\n').count())
-            .saturating_sub(1)
+        partials
+            .iter()
+            .map(|p| {
+                std::fs::read(p)
+                    .map_or(0, |b| b.iter().filter(|&&c| c == b'\n').count())
+                    .saturating_sub(1)
+            })
+            .min()
+            .unwrap_or(0)
     };
     kill_when(
         spawn(&command(&BASE, &cut, &["--threads", "2"])),
