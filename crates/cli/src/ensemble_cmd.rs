@@ -102,6 +102,11 @@ pub fn run(g: &Global, a: &EnsembleArgs) -> Result<(), Failure> {
     )?;
     let model = crate::global::resolve(g)?;
     plan.require_stable_starts(a.allow_unstable)?;
+    if let Some(w) = plan.points.first().and_then(|p| {
+        kangaroo_study::uneven_start_warning(&p.model, &plan.scenario(plan.seed_start))
+    }) {
+        eprintln!("warning: {w}");
+    }
     let known: Vec<String> = metric_columns(&plan)
         .into_iter()
         .filter(|c| !is_text_metric(c))

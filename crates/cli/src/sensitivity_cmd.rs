@@ -81,6 +81,9 @@ pub fn run(g: &Global, a: &SensitivityCmdArgs) -> Result<(), Failure> {
         allow_unstable: a.allow_unstable,
     };
     let plan = SensitivityPlan::new(&args, crate::global::model_file(g)?, &g.sets)?;
+    if let Some(w) = plan.start_warning() {
+        eprintln!("warning: {w}");
+    }
     crate::out_path::out_dir("--out", &a.out)?;
     let points = plan.points().len();
     let bar = Bar::new((points * plan.seeds.len()) as u64, !a.quiet);

@@ -140,7 +140,7 @@ fn simulate_vehicle(
     model: &kangaroo_sim::Model,
     scenario: &Scenario,
 ) -> Result<(), Failure> {
-    let mode = kangaroo_sim::VehicleMode::of(Mode::parse(&a.mode)?)?;
+    let mode = kangaroo_sim::VehicleMode::for_model(Mode::parse(&a.mode)?, model)?;
     if a.plot {
         return Err(Failure::Input(anyhow!(
             "--plot: not for a half car (its plot is the quarter leg's), so leave it out"

@@ -70,7 +70,7 @@ pub fn run(g: &Global, a: &TuneCmdArgs) -> Result<(), Failure> {
     let file = crate::global::model_file(g)?;
     let file = file.as_ref().map(|(n, t)| (n.as_str(), t.as_str()));
     // The model's errors and the notes on its `--set` values first, as every command has them.
-    crate::global::resolve(g)?;
+    let base = crate::global::resolve(g)?;
     let args = TuneArgs {
         mode: a.mode.clone(),
         params: a.param.clone(),
@@ -88,6 +88,12 @@ pub fn run(g: &Global, a: &TuneCmdArgs) -> Result<(), Failure> {
     let TunePlan { spec, sweep, runs } =
         TunePlan::new(&args, file, &g.sets, &mut |note| eprintln!("{note}"))?;
     let train = &spec.train;
+    if let Some(w) = train
+        .first()
+        .and_then(|s| kangaroo_study::uneven_start_warning(&base, s))
+    {
+        eprintln!("warning: {w}");
+    }
     crate::out_path::out_dir("--out", &a.out)?;
     let _lock = kangaroo_sim::DirLock::acquire(&a.out)
         .map_err(|e| Failure::Input(anyhow::anyhow!("--out: {e}")))?;

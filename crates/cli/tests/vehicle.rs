@@ -328,6 +328,28 @@ fn bad_vehicle_input_is_refused_with_the_key_and_exit_code_2() {
         (
             vec![
                 "--set",
+                "vehicle.rear.kind=conventional",
+                "ensemble",
+                "--count",
+                "1",
+                "--modes",
+                "passive,pid",
+            ],
+            "vehicle.rear.kind",
+        ),
+        (
+            vec![
+                "ensemble",
+                "--count",
+                "1",
+                "--grid",
+                "vehicle.body_mass=900,950",
+            ],
+            "--vehicle half-car",
+        ),
+        (
+            vec![
+                "--set",
                 "vehicle.body_mass=1000",
                 "sensitivity",
                 "--param",
@@ -542,9 +564,9 @@ fn the_batch_commands_run_the_half_car() {
                 "{row:?} {name}: {cell} vs {v}"
             );
         }
-        let power = row[col("actuator_power_mean_w")];
+        let power: f64 = row[col("actuator_power_mean_w")].parse().unwrap();
         assert_eq!(
-            power.is_empty(),
+            power == 0.0,
             mode == kangaroo_sim::VehicleMode::Passive,
             "{row:?}"
         );
@@ -571,6 +593,8 @@ fn the_batch_commands_run_the_half_car() {
         "seat_vibration_total_mps2",
         "--constraint",
         "rear_dynamic_tyre_load_rms_n<=1.1*passive",
+        "--constraint",
+        "actuator_power_mean_w<=1000",
         "--train-seeds",
         "1",
         "--validate-seeds",
@@ -589,6 +613,45 @@ fn the_batch_commands_run_the_half_car() {
     let tuned = std::fs::read_to_string(tune.join("tuned.toml")).unwrap();
     let model = kangaroo_sim::Model::resolve(Some(("tuned.toml", &tuned)), &[]).unwrap();
     assert!(model.vehicle.is_some(), "the tuned model is a half car");
+
+    // Shards merge, but not over one of themselves.
+    for i in 0..2 {
+        let shard = format!("{i}/2");
+        let out = dir.join(format!("shard{i}"));
+        let o = kangaroo(&[
+            "--vehicle",
+            "half-car",
+            "ensemble",
+            "--count",
+            "2",
+            "--modes",
+            "passive",
+            "--duration",
+            "0.2",
+            "--shard",
+            &shard,
+            "--quiet",
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+    }
+    let (s0, s1) = (dir.join("shard0"), dir.join("shard1"));
+    let merge = |out: &std::path::Path| {
+        kangaroo(&[
+            "ensemble",
+            "--merge",
+            s0.to_str().unwrap(),
+            s1.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ])
+    };
+    let o = merge(&s0);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("overwrite"), "{}", stderr(&o));
+    let o = merge(&dir.join("merged"));
+    assert!(o.status.success(), "{}", stderr(&o));
 
     let sens = dir.join("sensitivity");
     let o = kangaroo(&[

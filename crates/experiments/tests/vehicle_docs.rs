@@ -207,7 +207,7 @@ fn the_passive_comparison_is_the_studys() {
     assert_quoted(
         &flat,
         &format!(
-            "seat `a_v` to {:.3} (fuzzy) and {:.3} (PID) and its pitch `We` to {:.3} and {:.3} rad/s² against {:.3} passive, its muscles clipped in {:.0} % and {:.0} % of the samples",
+            "seat `a_v` to {:.3} (fuzzy) and {:.3} (PID) and its pitch `We` to {:.3} and {:.3} rad/s² against {:.3} passive, its muscles at an end of their range in {:.0} % and {:.0} % of the samples",
             by(&format!("{k}, fuzzy"), "seat_vibration_total_mps2"),
             by(&format!("{k}, pid"), "seat_vibration_total_mps2"),
             by(&format!("{k}, fuzzy"), "pitch_acc_we_rms_radps2"),

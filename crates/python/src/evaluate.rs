@@ -111,7 +111,7 @@ pub fn evaluate<'py>(
             .map_err(|e| from_model(py, &e))?;
         if m.vehicle.is_some() {
             for &mode in &modes {
-                kangaroo_sim::VehicleMode::of(mode).map_err(|e| {
+                kangaroo_sim::VehicleMode::for_model(mode, m).map_err(|e| {
                     bad_arg(
                         py,
                         "modes",

@@ -148,7 +148,7 @@ def test_evaluate_of_a_half_car_is_simulate_of_it():
                          "rear_dynamic_tyre_load_rms_n"):
                 assert ev[name][0, j, k] == run.metrics[name], (seed, mode, name)
             if mode == "passive":
-                assert np.isnan(ev["actuator_power_mean_w"][0, j, k])
+                assert ev["actuator_power_mean_w"][0, j, k] == 0
             else:
                 assert ev["actuator_power_mean_w"][0, j, k] == run.metrics["actuator_power_mean_w"]
     with pytest.raises(kangaroo.ModelError, match="mode a half car runs"):

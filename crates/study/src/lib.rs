@@ -119,7 +119,7 @@ pub use shard::Shard;
 pub use sobol::{
     SOBOL_MAX_BASE_SAMPLES, SobolDesign, SobolEstimate, SobolIndex, SobolIndices, sobol_sequence,
 };
-pub use start::require_stable_start;
+pub use start::{require_stable_start, uneven_start_warning};
 pub use study_size::{MAX_RHS, MAX_RUNS};
 pub use summary::{
     COMPACT_METRICS, GroupValues, MetricBlock, SummaryRow, VEHICLE_COMPACT_METRICS, blocks_of_runs,

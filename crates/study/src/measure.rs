@@ -1,10 +1,14 @@
 //! What a study keeps of a run: its metrics and its work. The runs of a job are the leg's, in
 //! lanes ([`run_block`]), or a half car's ([`kangaroo_sim::run_vehicle`], one by one, at the
-//! model's default seat), in any mix; each output is the run's made alone.
+//! model's default seat, a passive one's actuator metrics 0), in any mix; each output is the
+//! run's made alone.
 
 use crate::batch::{BlockRun, RunFailure, run_block};
 use kangaroo_analysis::{Metrics, comfort_band};
-use kangaroo_sim::{ACTUATOR_CLIPPED, RoadTables, RunOutput, Seat, VehicleMode, run_vehicle};
+use kangaroo_sim::{
+    ACTUATOR_CLIPPED, RoadTables, RunOutput, Seat, VEHICLE_ACTUATOR_METRICS, VehicleMode,
+    run_vehicle,
+};
 
 /// The metric a half car's comfort band is read from: the ISO 2631-1 point vibration total
 /// value at the seat (§6.5, Annex C), as the leg's is read from its body's Wk RMS.
@@ -59,15 +63,23 @@ pub(crate) fn measured(out: RunOutput) -> Measured {
 
 /// A half car's run in the study's mode, at the default seat.
 fn measure_vehicle(r: &BlockRun<'_>) -> Result<Measured, RunFailure> {
-    let mode = VehicleMode::of(r.mode).map_err(RunFailure::Controller)?;
+    let mode = VehicleMode::for_model(r.mode, r.model).map_err(RunFailure::Controller)?;
     let seat = Seat::on(r.model, None, None).map_err(RunFailure::Controller)?;
     let run = run_vehicle(r.model, r.scenario, seat, mode).map_err(RunFailure::Run)?;
     let band = comfort_band(run.metric(VEHICLE_COMFORT_METRIC).unwrap_or(f64::NAN));
+    let saturated_fraction = run.metric(ACTUATOR_CLIPPED).unwrap_or(0.0);
+    let mut values = run.metrics;
+    if mode == VehicleMode::Passive {
+        // A passive car's actuators exert no force, draw no power and clip nothing: its
+        // actuator metrics are 0, so that a bound relative to passive, or a passive reference,
+        // has a value.
+        values.extend(VEHICLE_ACTUATOR_METRICS.map(|k| (k.to_string(), 0.0)));
+    }
     Ok(Measured {
-        saturated_fraction: run.metric(ACTUATOR_CLIPPED).unwrap_or(0.0),
+        saturated_fraction,
         rhs_evaluations: run.stats.rhs_evaluations,
         metrics: Metrics {
-            values: run.metrics,
+            values,
             comfort_band: band,
         },
     })

@@ -85,7 +85,25 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<Merged, StudyError> {
         });
     }
     let total = base["total_runs"].as_u64().unwrap_or(0);
+    // The merged study is written over `out`: not over one of the shards it is made of.
+    let same = |a: &Path, b: &Path| match (fs::canonicalize(a), fs::canonicalize(b)) {
+        (Ok(a), Ok(b)) => a == b,
+        _ => a == b,
+    };
+    if let Some(d) = dirs.iter().find(|d| same(d, out)) {
+        return Err(StudyError::input(
+            "--out",
+            out.display(),
+            format!(
+                "a directory other than the shard {} it merges, which it would overwrite",
+                d.display()
+            ),
+        ));
+    }
     fs::create_dir_all(out).map_err(StudyError::writing(out))?;
+    // Locked for the merge, as a study locks it: a study running there is not overwritten.
+    let _lock = kangaroo_sim::DirLock::acquire(out)
+        .map_err(|e| StudyError::input("--out", out.display(), e))?;
     for name in [RUNS_CSV, TIMING_CSV] {
         let written = merge_table(dirs, name, &out.join(name))?;
         if written != total {

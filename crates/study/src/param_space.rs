@@ -114,6 +114,7 @@ impl ParamSpace {
                     "this key is already a parameter",
                 ));
             }
+            refuse_vehicle_key("--param", spec, &p.key, model_file, sets)?;
             let ends: Vec<String> = match &p.axis {
                 Axis::Choice(c) => c.clone(),
                 Axis::Range { .. } => vec![p.value(0.0), p.value(1.0)],
@@ -157,6 +158,27 @@ impl ParamSpace {
         Model::resolve(model_file, &all)
             .map_err(|e| StudyError::input("--param", point.join(" "), e))
     }
+}
+
+/// A `vehicle.` key as a study's parameter or grid axis (`flag`, as given in `spec`) when the
+/// base model (`model_file`, `sets`) is the quarter leg is an error: its points would be half
+/// cars, while the study's metrics and modes are checked against the leg's.
+pub(crate) fn refuse_vehicle_key(
+    flag: &str,
+    spec: &str,
+    key: &str,
+    model_file: Option<(&str, &str)>,
+    sets: &[String],
+) -> Result<(), StudyError> {
+    let vehicle_key = key == "vehicle" || key.starts_with("vehicle.");
+    if vehicle_key && Model::resolve(model_file, sets).is_ok_and(|m| m.vehicle.is_none()) {
+        return Err(StudyError::input(
+            flag,
+            spec,
+            "a key of the half car on the quarter leg: give --vehicle half-car (or a model file with a [vehicle] section, or a --set vehicle.…) to study the half car, whose metrics and modes are its own",
+        ));
+    }
+    Ok(())
 }
 
 fn parse_one(spec: &str) -> Result<Param, StudyError> {

@@ -162,12 +162,6 @@ impl Plan {
             ));
         }
         let modes = parse_modes(&args.modes)?;
-        if base.vehicle.is_some() {
-            for &m in &modes {
-                kangaroo_sim::VehicleMode::of(m)
-                    .map_err(|e| StudyError::input("--modes", &args.modes, e))?;
-            }
-        }
         let grid = parse_grid(&args.grid)?;
         let grid_len = grid
             .iter()
@@ -185,6 +179,20 @@ impl Plan {
              --seed-start",
         )?;
         let points = grid_points(&grid, model_file, sets)?;
+        for point in points.iter().filter(|p| p.model.vehicle.is_some()) {
+            for &m in &modes {
+                kangaroo_sim::VehicleMode::for_model(m, &point.model).map_err(|e| match e {
+                    ModelError::Invalid {
+                        key,
+                        value,
+                        allowed,
+                    } if key == "--mode" => {
+                        StudyError::input("--modes", &args.modes, format!("`{value}`: {allowed}"))
+                    }
+                    e => StudyError::input("--modes", &args.modes, e),
+                })?;
+            }
+        }
         let shard = args.shard.as_deref().map(Shard::parse).transpose()?;
         let plan = Self {
             road,
@@ -351,6 +359,13 @@ fn grid_points(
 ) -> Result<Vec<GridPoint>, StudyError> {
     // Resolve each value on its own first, so that an error names the axis at fault.
     for axis in grid {
+        crate::param_space::refuse_vehicle_key(
+            "--grid",
+            &format!("{}={}", axis.key, axis.values.join(",")),
+            &axis.key,
+            model_file,
+            sets,
+        )?;
         for v in &axis.values {
             let set = format!("{}={v}", axis.key);
             let refused = |e: kangaroo_sim::ModelError| {

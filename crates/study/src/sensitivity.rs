@@ -115,7 +115,7 @@ impl SensitivityPlan {
         let mode =
             Mode::parse(&args.mode).map_err(|e| StudyError::input("--mode", &args.mode, e))?;
         if base.vehicle.is_some() {
-            kangaroo_sim::VehicleMode::of(mode)?;
+            kangaroo_sim::VehicleMode::for_model(mode, &base)?;
         }
         let space = parse_space(&args.params, file, sets, &args.road)?;
         let known = crate::metrics::model_metric_columns(&base);
@@ -263,6 +263,12 @@ impl SensitivityPlan {
     }
 
     /// The model and the scenarios (one per seed) of the point at `u`.
+    /// [`crate::uneven_start_warning`] of the study's first run.
+    pub fn start_warning(&self) -> Option<String> {
+        let (model, scenarios) = self.prepare(self.points().first()?).ok()?;
+        crate::uneven_start_warning(&model, scenarios.first()?)
+    }
+
     fn prepare(&self, u: &[f64]) -> Result<(Model, Vec<Scenario>), String> {
         let (road_sets, model_sets): (Vec<String>, Vec<String>) = self
             .space

@@ -16,3 +16,15 @@ pub fn require_stable_start(model: &Model, allow: bool) -> Result<(), ModelError
         _ => Ok(()),
     }
 }
+
+/// For a study of a half car, the warning that its first run's road does not start level
+/// ([`kangaroo_sim::vehicle_start_warning`]: the car meets a step at t = 0), with a note that
+/// the other seeds' roads start at their own heights; `None` for the leg, whose body is held on
+/// its guide, or a road that starts level.
+pub fn uneven_start_warning(model: &Model, scenario: &kangaroo_sim::Scenario) -> Option<String> {
+    model.vehicle.as_ref()?;
+    let w = kangaroo_sim::vehicle_start_warning(model, scenario).ok()??;
+    Some(format!(
+        "{w}; the study's first road, each seed's at its own height"
+    ))
+}

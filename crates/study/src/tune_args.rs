@@ -68,7 +68,7 @@ impl<'a> TunePlan<'a> {
         let model = Model::resolve(model_file, sets)?;
         let mode = Mode::parse(&args.mode)?;
         if model.vehicle.is_some() {
-            kangaroo_sim::VehicleMode::of(mode)?;
+            kangaroo_sim::VehicleMode::for_model(mode, &model)?;
         }
         let space = ParamSpace::parse(&args.params, model_file, sets)?;
         for (key, x) in start_outside(&space, &model) {

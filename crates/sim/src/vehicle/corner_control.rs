@@ -51,14 +51,7 @@ impl CornerControllers {
             .zip([&build.params.front, &build.params.rear])
         {
             let Corner::Kangaroo(k) = corner else {
-                return Err(ModelError::Invalid {
-                    key: format!("vehicle.{}.kind", axle.name()),
-                    value: "conventional".into(),
-                    allowed: format!(
-                        "kangaroo corners for --mode {}: a quarter mode commands a leg's three muscles, one corner each; a conventional corner runs under passive, lqr or preview-lqr",
-                        mode.name()
-                    ),
-                });
+                return Err(crate::vehicle::regulator::strut_refused(axle.name(), mode));
             };
             let mut leg_model = model.clone();
             leg_model.vehicle = None;
@@ -113,7 +106,7 @@ impl CornerControllers {
 
     /// At the sample at `t`, the half car evaluated into `ws` with the actuator forces
     /// `forces`: each corner's commands into `out`, clipped to `range`; returns whether any
-    /// was clipped.
+    /// was at or beyond an end of it.
     pub fn commands(
         &mut self,
         car: &HalfCar,
@@ -155,7 +148,9 @@ impl CornerControllers {
             for i in 0..3 {
                 let [lo, hi] = range[a0 + i];
                 delivered[i] = u[i].clamp(lo, hi);
-                clipped |= delivered[i] != u[i];
+                // At or beyond an end: clipped here, or saturated by a controller that limits
+                // its own output to the same range (PID's `limits_from_pam`).
+                clipped |= u[i] <= lo || u[i] >= hi;
                 out[a0 + i] = delivered[i];
             }
             c.observe_delivered(&delivered);

@@ -1,6 +1,7 @@
 //! What `kangaroo simulate` writes of a half-car run: `trajectory.csv`, one row per recorded
 //! instant in the columns of [`VEHICLE_COLUMNS`], and `summary.json` ([`VehicleSummary`]).
 
+use crate::error::ModelError;
 use crate::model::model_file::Model;
 use crate::model::scenario::Scenario;
 use crate::results::provenance::Provenance;
@@ -84,6 +85,27 @@ pub fn write_vehicle_csv(run: &VehicleRun, w: impl Write) -> std::io::Result<()>
 /// A road height under a tyre at the start beyond which the summary warns [m].
 pub const START_HEIGHT_M: f64 = 1e-3;
 
+/// The warning for a half car whose road starts at the height `z` [m], if beyond
+/// [`START_HEIGHT_M`]: the vehicle starts at rest on level ground, both tyres on the road's
+/// start, so a road that does not start at 0 is a step it meets at once.
+pub fn uneven_start(z: f64) -> Option<String> {
+    (z.abs() > START_HEIGHT_M).then(|| {
+        format!(
+            "the road starts at {} m, not level: the car starts at rest and meets it as a step at t = 0 under both tyres (a fade-in, `fade=…`, or an event that starts later avoids it)",
+            crate::io::output::number(z)
+        )
+    })
+}
+
+/// The warning of [`uneven_start`] for the half car of `model` on `scenario`'s road.
+pub fn vehicle_start_warning(
+    model: &Model,
+    scenario: &Scenario,
+) -> Result<Option<String>, ModelError> {
+    let road = crate::vehicle::assemble::build_vehicle_road(model, scenario)?;
+    Ok(uneven_start(road.sample(0.0).z))
+}
+
 /// `summary.json` of a half-car run.
 #[derive(Debug, Clone, Serialize)]
 pub struct VehicleSummary {
@@ -125,15 +147,7 @@ impl VehicleSummary {
     ) -> Self {
         let mut warnings: Vec<String> = unstable.into_iter().collect();
         if let Some(first) = run.rows.first() {
-            // The vehicle starts at rest on level ground, both tyres on the road's start: a
-            // road that does not start at 0 is a step it meets at once.
-            let z = first.road_z_m[0];
-            if z.abs() > START_HEIGHT_M {
-                warnings.push(format!(
-                    "the road starts at {} m, not level: the car starts at rest and meets it as a step at t = 0 under both tyres (a fade-in, `fade=…`, or an event that starts later avoids it)",
-                    crate::io::output::number(z)
-                ));
-            }
+            warnings.extend(uneven_start(first.road_z_m[0]));
         }
         let rows: Vec<Vec<f64>> = (0..run.rows.len()).map(|i| run.row_values(i)).collect();
         let resolved = crate::results::summary::STOP_PENETRATION_RESOLVED_DEG;

@@ -96,6 +96,20 @@ impl VehicleMode {
         }
     }
 
+    /// As [`VehicleMode::of`], for the half car of `model`: a mode at each corner needs both
+    /// corners kangaroo legs (else an error naming `vehicle.<axle>.kind`).
+    pub fn for_model(mode: Mode, model: &Model) -> Result<Self, ModelError> {
+        let m = Self::of(mode)?;
+        if let (Self::Corners(q), Some(v)) = (m, &model.vehicle) {
+            for (axle, corner) in [("front", &v.front), ("rear", &v.rear)] {
+                if corner.kind == crate::model::vehicle_settings::CornerKind::Conventional {
+                    return Err(strut_refused(axle, q));
+                }
+            }
+        }
+        Ok(m)
+    }
+
     /// The mode's name, as `--mode` takes it.
     pub fn name(self) -> &'static str {
         match self {
@@ -104,6 +118,19 @@ impl VehicleMode {
             Self::PreviewLqr => "preview-lqr",
             Self::Corners(m) => m.name(),
         }
+    }
+}
+
+/// The error for the quarter mode `mode` at each corner of a half car whose `axle` corner is a
+/// strut.
+pub(crate) fn strut_refused(axle: &str, mode: Mode) -> ModelError {
+    ModelError::Invalid {
+        key: format!("vehicle.{axle}.kind"),
+        value: "conventional".into(),
+        allowed: format!(
+            "kangaroo corners for --mode {}: a quarter mode commands a leg's three muscles, one corner each; a conventional corner runs under passive, lqr or preview-lqr",
+            mode.name()
+        ),
     }
 }
 

@@ -24,7 +24,8 @@ pub const MAX_VEHICLE_PITCH_RAD: f64 = 0.5;
 
 /// The metrics an active half-car run adds after the ride metrics
 /// ([`VehicleAccumulator::finish`]): the actuators' force (RMS over actuators and samples, and
-/// peak) [N], the share of samples with any command clipped to its range [-], and the mean
+/// peak) [N], the share of samples with any command at or beyond an end of its range (clipped
+/// there, or saturated there by its controller) [-], and the mean
 /// mechanical power `Σ |f l̇|` they exchange with the legs [W].
 pub const VEHICLE_ACTUATOR_METRICS: [&str; 4] = [
     "actuator_force_rms_n",
@@ -33,7 +34,8 @@ pub const VEHICLE_ACTUATOR_METRICS: [&str; 4] = [
     "actuator_power_mean_w",
 ];
 
-/// The share of an active half-car run's samples with any actuator's command clipped [-].
+/// The share of an active half-car run's samples with any actuator's command at or beyond an
+/// end of its range [-].
 pub const ACTUATOR_CLIPPED: &str = "actuator_clipped_fraction";
 
 /// The metric names of a half-car run, in order: the ride metrics, then
