@@ -101,6 +101,8 @@ pub fn run(g: &Global, a: &SensitivityCmdArgs) -> Result<(), Failure> {
     for s in spans(&plan, &done.results) {
         println!("{}: {} … {} over the points", s.metric, s.min, s.max);
     }
+    println!();
+    print!("{}", ranking(&keys, &done.indices));
     println!(
         "{points} points × {} seeds ({} failed{kept}) in {:.1} s; wrote {}",
         plan.seeds.len(),
@@ -109,4 +111,53 @@ pub fn run(g: &Global, a: &SensitivityCmdArgs) -> Result<(), Failure> {
         done.dir.display()
     );
     Ok(())
+}
+
+/// The answer on the console: per metric, the parameters from the most to the least
+/// influential, by Morris μ* (with μ and σ) or Sobol' ST (with S1 and ST's 95 % interval).
+fn ranking(keys: &[String], indices: &[(String, kangaroo_study::Indices)]) -> String {
+    use kangaroo_study::{Indices, short_number as n};
+    use std::fmt::Write;
+    let width = keys
+        .iter()
+        .chain(indices.iter().map(|(m, _)| m))
+        .map(|k| k.chars().count())
+        .max()
+        .unwrap_or(0);
+    let mut out = String::new();
+    for (metric, ix) in indices {
+        let rows: Vec<(f64, [String; 3])> = match ix {
+            Indices::Morris(m) => m
+                .iter()
+                .map(|i| (i.mu_star, [n(i.mu_star), n(i.mu), n(i.sigma)]))
+                .collect(),
+            Indices::Sobol(s) => s
+                .params
+                .iter()
+                .map(|i| {
+                    let ci = format!("{} … {}", n(i.st.lo), n(i.st.hi));
+                    (i.st.value, [n(i.st.value), n(i.s1.value), ci])
+                })
+                .collect(),
+        };
+        let head = match ix {
+            Indices::Morris(_) => ["mu*", "mu", "sigma"],
+            Indices::Sobol(_) => ["ST", "S1", "ST 95 %"],
+        };
+        let mut order: Vec<usize> = (0..rows.len()).collect();
+        // Most influential first; a parameter without an index (NaN) last.
+        order.sort_by(|&a, &b| rows[b].0.total_cmp(&rows[a].0).then(a.cmp(&b)));
+        order.sort_by_key(|&i| rows[i].0.is_nan());
+        let _ = writeln!(
+            out,
+            "{metric:<width$}  {:>10} {:>10} {:>21}",
+            head[0], head[1], head[2]
+        );
+        for i in order {
+            let [a, b, c] = &rows[i].1;
+            let _ = writeln!(out, "{:<width$}  {a:>10} {b:>10} {c:>21}", keys[i]);
+        }
+        out.push('\n');
+    }
+    out
 }

@@ -677,5 +677,26 @@ fn the_batch_commands_run_the_half_car() {
     assert!(o.status.success(), "{}", stderr(&o));
     let indices = std::fs::read_to_string(sens.join("indices.csv")).unwrap();
     assert!(indices.contains("vehicle.pitch_inertia"), "{indices}");
+    // The answer on the console: both parameters, the larger μ* first.
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    let ranked: Vec<(String, f64)> = stdout
+        .lines()
+        .skip_while(|l| !(l.starts_with("pitch_acc_we_rms_radps2 ") && l.contains("mu*")))
+        .skip(1)
+        .take(2)
+        .map(|l| {
+            let mut f = l.split_whitespace();
+            (
+                f.next().unwrap().to_string(),
+                f.next().unwrap().parse().unwrap(),
+            )
+        })
+        .collect();
+    assert_eq!(ranked.len(), 2, "{stdout}");
+    assert!(ranked[0].1 >= ranked[1].1, "{stdout}");
+    assert!(
+        ranked.iter().any(|(k, _)| k == "vehicle.pitch_inertia"),
+        "{stdout}"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }

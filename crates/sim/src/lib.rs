@@ -151,8 +151,8 @@ pub use solver::work::planned_rhs;
 pub use solver::work_limits::MAX_RHS_PER_RUN;
 pub use vehicle::assemble::{VehicleBuild, build_vehicle, build_vehicle_road, wheelbase_lead};
 pub use vehicle::output::{
-    START_HEIGHT_M, VEHICLE_COLUMNS, VehicleSummary, uneven_start, vehicle_start_warning,
-    write_vehicle_csv,
+    START_HEIGHT_M, VEHICLE_COLUMNS, VEHICLE_COMFORT_METRIC, VehicleSummary, uneven_start,
+    vehicle_start_warning, write_vehicle_csv,
 };
 pub use vehicle::plant::{MAX_VEHICLE_ACTUATORS, VehiclePlant};
 pub use vehicle::probe::Seat;

@@ -170,9 +170,10 @@ impl Batch<'_> {
 
 /// Why `model`'s start is refused, if it is.
 fn start_problem(model: &Model) -> Option<String> {
-    crate::start::require_stable_start(model, false)
-        .err()
-        .map(|e| e.to_string())
+    match crate::start::start_warning(model) {
+        Err(e) => Some(e.to_string()),
+        Ok(w) => w,
+    }
 }
 
 /// The metric every evaluated run has beside its run metrics: the fraction of controller

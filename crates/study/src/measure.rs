@@ -10,9 +10,7 @@ use kangaroo_sim::{
     run_vehicle,
 };
 
-/// The metric a half car's comfort band is read from: the ISO 2631-1 point vibration total
-/// value at the seat (§6.5, Annex C), as the leg's is read from its body's Wk RMS.
-pub const VEHICLE_COMFORT_METRIC: &str = "seat_vibration_total_mps2";
+pub use kangaroo_sim::VEHICLE_COMFORT_METRIC;
 
 /// One run's metrics and work.
 #[derive(Debug, Clone)]

@@ -2,14 +2,21 @@
 
 use kangaroo_sim::{Model, ModelError, StartCheck};
 
-/// `Ok` when `model` starts from an exact and stable static equilibrium, or when `allow` is
-/// set and it starts at all: the leg's [`StartCheck`], or a half car's balance and its modes
-/// there ([`kangaroo_sim::VehicleBuild::unstable`]).
-pub fn require_stable_start(model: &Model, allow: bool) -> Result<(), ModelError> {
-    if model.vehicle.is_none() {
-        return StartCheck::of(model)?.require(allow);
+/// What is wrong with `model`'s start, in one sentence, or `None`: the leg's
+/// [`StartCheck::warning`], or a half car's whose legs fold under the body
+/// ([`kangaroo_sim::VehicleBuild::unstable`]). An error when it does not start at all (no
+/// static balance).
+pub fn start_warning(model: &Model) -> Result<Option<String>, ModelError> {
+    match model.vehicle {
+        None => Ok(StartCheck::of(model)?.warning()),
+        Some(_) => kangaroo_sim::build_vehicle(model)?.unstable(),
     }
-    match kangaroo_sim::build_vehicle(model)?.unstable()? {
+}
+
+/// `Ok` when `model` starts from an exact and stable static equilibrium ([`start_warning`]),
+/// or when `allow` is set and it starts at all.
+pub fn require_stable_start(model: &Model, allow: bool) -> Result<(), ModelError> {
+    match start_warning(model)? {
         Some(why) if !allow => Err(ModelError::UnstableStart(format!(
             "{why}; pass --allow-unstable to run it anyway"
         ))),

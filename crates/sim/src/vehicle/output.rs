@@ -82,6 +82,10 @@ pub fn write_vehicle_csv(run: &VehicleRun, w: impl Write) -> std::io::Result<()>
     crate::io::trajectory::write_csv_rows(w, &run.channels(), values.iter().map(|r| &r[..]))
 }
 
+/// The metric a half car's comfort band is read from: the ISO 2631-1 point vibration total
+/// value at the seat (§6.5, Annex C), as the leg's is read from its body's Wk RMS.
+pub const VEHICLE_COMFORT_METRIC: &str = "seat_vibration_total_mps2";
+
 /// A road height under a tyre at the start beyond which the summary warns [m].
 pub const START_HEIGHT_M: f64 = 1e-3;
 
@@ -126,8 +130,9 @@ pub struct VehicleSummary {
     pub equilibrium: HalfCarPreloads,
     /// Min, max, mean and RMS of every recorded channel, by channel name (in trajectory order).
     pub channels: serde_json::Map<String, serde_json::Value>,
-    /// The half vehicle's metrics ([`kangaroo_analysis::VehicleAccumulator`]), by name; one a
-    /// run does not have is `null`.
+    /// The half vehicle's metrics ([`kangaroo_analysis::VehicleAccumulator`]), by name, and
+    /// `comfort_band`, the ISO 2631-1 Annex C band of [`VEHICLE_COMFORT_METRIC`]; one a run does
+    /// not have is `null`.
     pub metrics: serde_json::Map<String, serde_json::Value>,
     /// Solver work.
     pub solver: SolverReport,
@@ -180,6 +185,10 @@ impl VehicleSummary {
                 .metrics
                 .iter()
                 .map(|(k, v)| (k.clone(), serde_json::Value::from(*v)))
+                .chain(run.metric(VEHICLE_COMFORT_METRIC).map(|a_v| {
+                    let band = kangaroo_analysis::comfort_band(a_v);
+                    (kangaroo_analysis::COMFORT_BAND.to_string(), band.into())
+                }))
                 .collect(),
             solver: SolverReport {
                 method: format!("{:?}", model.solver.method).to_lowercase(),
