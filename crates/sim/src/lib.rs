@@ -150,6 +150,7 @@ pub use solver::integrator::{
 pub use solver::work::planned_rhs;
 pub use solver::work_limits::MAX_RHS_PER_RUN;
 pub use vehicle::assemble::{VehicleBuild, build_vehicle, build_vehicle_road, wheelbase_lead};
+pub use vehicle::cosim::{VehicleCoSim, VehicleCoSimState};
 pub use vehicle::output::{
     START_HEIGHT_M, VEHICLE_COLUMNS, VEHICLE_COMFORT_METRIC, VehicleSummary, uneven_start,
     vehicle_start_warning, write_vehicle_csv,

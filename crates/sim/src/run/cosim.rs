@@ -39,10 +39,28 @@ use std::sync::Arc;
 /// The road over one step: the Taylor polynomial of the inputs set at `t0` and the estimated
 /// jerk.
 #[derive(Debug, Clone, Copy, Default)]
-struct RoadInput {
-    t0: f64,
-    now: RoadSample,
-    jerk: f64,
+pub(crate) struct RoadInput {
+    pub(crate) t0: f64,
+    pub(crate) now: RoadSample,
+    pub(crate) jerk: f64,
+}
+
+impl RoadInput {
+    /// The road set to `now` at `t0`, with no jerk until the next step estimates one.
+    pub(crate) fn at(t0: f64, now: RoadSample) -> Self {
+        Self { t0, now, jerk: 0.0 }
+    }
+
+    /// Before a step from `t`: the jerk, the backward difference of the acceleration inputs at
+    /// `t` and at the last step's start `last` (0 at the first step), and `last` moved to `t`.
+    pub(crate) fn start_step(&mut self, t: f64, last: &mut Option<(f64, f64)>) {
+        let az = self.now.az;
+        self.jerk = match *last {
+            Some((t_prev, az_prev)) if t > t_prev => (az - az_prev) / (t - t_prev),
+            _ => 0.0,
+        };
+        *last = Some((t, az));
+    }
 }
 
 impl Road for RoadInput {
@@ -195,11 +213,7 @@ impl CoSim {
     /// Sets the road under the tyre at the current time: displacement [m], velocity [m/s] and
     /// acceleration [m/s²]. The outputs follow (the tyre force depends on the road).
     pub fn set_road(&mut self, road: RoadSample) {
-        self.road = RoadInput {
-            t0: self.t,
-            now: road,
-            jerk: 0.0,
-        };
+        self.road = RoadInput::at(self.t, road);
         self.stale = true;
     }
 
@@ -270,12 +284,7 @@ impl CoSim {
         // The adaptive method's count of right-hand sides is bounded per communication step.
         self.integrator.stats = Default::default();
         let (t, t_next) = (self.t, self.t + h);
-        let az = self.road.now.az;
-        self.road.jerk = match self.last_acc {
-            Some((t_prev, az_prev)) if t > t_prev => (az - az_prev) / (t - t_prev),
-            _ => 0.0,
-        };
-        self.last_acc = Some((t, az));
+        self.road.start_step(t, &mut self.last_acc);
         let parts = self.parts.take().expect("parts are put back");
         let road = road_of(&self.given, &self.road);
         let mut plant = Plant::from_parts(&self.rec.leg.system, road, parts);

@@ -26,6 +26,9 @@ pub struct VehiclePlant<'a> {
     pub road: &'a dyn Road,
     /// How far ahead in time the front wheel drives [s].
     pub lead_s: f64,
+    /// The rear tyre's own road ([`VehiclePlant::with_rear_road`]), instead of the front's a
+    /// wheelbase behind.
+    pub rear: Option<&'a dyn Road>,
     /// The force commands held since the last sample, by actuator index [N].
     pub commands: [f64; MAX_VEHICLE_ACTUATORS],
     /// Actuated lines (0: passive).
@@ -43,11 +46,19 @@ impl<'a> VehiclePlant<'a> {
             ws: car.system.workspace(),
             road,
             lead_s,
+            rear: None,
             commands: [0.0; MAX_VEHICLE_ACTUATORS],
             actuators: 0,
             lag_s: 0.0,
             dof: car.system.dof(),
         }
+    }
+
+    /// The plant with the rear tyre on `rear` at the same time as the front on its road: two
+    /// roads of their own (a co-simulation's inputs, one per wheel).
+    pub fn with_rear_road(mut self, rear: &'a dyn Road) -> Self {
+        self.rear = Some(rear);
+        self
     }
 
     /// The plant with a force actuator on every actuated line of `car`, lagged by `lag_s`.
@@ -94,6 +105,10 @@ impl<'a> VehiclePlant<'a> {
     /// The road under the rear tyre at `t`: what the front met `lead_s` earlier, and the road's
     /// start, still, before the rear gets there.
     pub fn rear_road(&self, t: f64) -> (f64, f64) {
+        if let Some(rear) = self.rear {
+            let r = rear.sample(t);
+            return (r.z, r.vz);
+        }
         let s = t - self.lead_s;
         if s < 0.0 {
             (self.road.sample(0.0).z, 0.0)

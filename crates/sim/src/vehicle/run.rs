@@ -79,6 +79,18 @@ pub struct VehicleSampleRow {
     pub deflection_m: [f64; 2],
 }
 
+impl From<&kangaroo_analysis::VehicleSample> for VehicleSampleRow {
+    fn from(s: &kangaroo_analysis::VehicleSample) -> Self {
+        Self {
+            cg_acc_mps2: s.cg_acc_mps2,
+            seat_acc_mps2: s.seat_acc_mps2,
+            pitch_acc_radps2: s.pitch_acc_radps2,
+            tyre_force_n: s.tyre_force_n,
+            deflection_m: s.deflection_m,
+        }
+    }
+}
+
 /// What a half-car run gives.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct VehicleRun {
@@ -197,13 +209,7 @@ pub fn run_vehicle(
                 road_z_m: road_z,
                 body_z_m: y[0],
                 pitch_rad: y[1],
-                sample: VehicleSampleRow {
-                    cg_acc_mps2: s.cg_acc_mps2,
-                    seat_acc_mps2: s.seat_acc_mps2,
-                    pitch_acc_radps2: s.pitch_acc_radps2,
-                    tyre_force_n: s.tyre_force_n,
-                    deflection_m: s.deflection_m,
-                },
+                sample: VehicleSampleRow::from(&s),
                 actuator_force_n: plant.forces(&y),
             });
         }
@@ -274,7 +280,7 @@ pub const MIN_LAG_STEPS: f64 = 3.0;
 
 /// An actuator lag the run can integrate and its regulator can be designed for: 0 (instant)
 /// or at least [`MIN_LAG_STEPS`] of `solver.step` (`rk4`'s step, `dopri5`'s first).
-fn check_lag(model: &Model, tau: f64) -> Result<(), RunError> {
+pub(crate) fn check_lag(model: &Model, tau: f64) -> Result<(), RunError> {
     let step = model.solver.step;
     let least = MIN_LAG_STEPS * step;
     if tau > 0.0 && tau < least * (1.0 - 1e-9) {
@@ -403,7 +409,7 @@ impl Actuators {
 /// ([`crate::run::guard::MAX_DISPLACEMENT`]) or pitched past [`MAX_VEHICLE_PITCH_RAD`], a
 /// leg's rod turned more than half a turn, or a rate past [`crate::run::guard::MAX_RATE`],
 /// stops the run.
-fn check_state(
+pub(crate) fn check_state(
     car: &kangaroo_mechanics::HalfCar,
     y: &[f64],
     n: usize,
