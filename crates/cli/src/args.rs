@@ -39,7 +39,8 @@ pub enum Command {
     /// Run the leg in each controller mode and the quarter car on the same road; one table of
     /// metrics with ratios to the first system (DIR/compare.csv, .json, .md, overlaid plots).
     Compare(crate::compare_cmd::CompareArgs),
-    /// Export the leg plant as a Functional Mock-up Unit (FMI 3.0 or 2.0 co-simulation).
+    /// Export the leg plant, or the half car with --vehicle half-car, as a Functional Mock-up Unit
+    /// (FMI 3.0 or 2.0 co-simulation).
     Fmu(crate::fmu_cmd::FmuArgs),
     /// The LQR frontier of body acceleration against tyre load on the linearised leg, with every
     /// mode's linear point and a compare run's measured points (DIR/frontier.csv, points.csv,

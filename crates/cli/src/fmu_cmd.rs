@@ -1,6 +1,7 @@
-//! `kangaroo fmu`: the leg of the resolved model as a Functional Mock-up Unit (FMI 3.0 or 2.0
-//! co-simulation): `modelDescription.xml`, `resources/model.toml` and the shared library
-//! `kangaroo_fmu.so` (built beside this executable) in one zip file.
+//! `kangaroo fmu`: the leg of the resolved model, or its half car (`--vehicle half-car`, a
+//! `[vehicle]` section), as a Functional Mock-up Unit (FMI 3.0 or 2.0 co-simulation):
+//! `modelDescription.xml`, `resources/model.toml` and the shared library `kangaroo_fmu.so`
+//! (built beside this executable) in one zip file.
 
 use crate::failure::Failure;
 use crate::global::Global;
@@ -66,6 +67,14 @@ pub fn run(g: &Global, a: &FmuArgs) -> Result<(), Failure> {
         FmiVersion::V3
     };
     let model = resolve(g)?;
+    if model.vehicle.is_some() {
+        // A plant that folds is still one to export: the host's controller may be what holds it.
+        if let Some(why) = kangaroo_sim::build_vehicle(&model)?.unstable()? {
+            eprintln!(
+                "warning: {why}; the FMU is written as it stands: its outputs leave the balance unless the host's controller holds the legs"
+            );
+        }
+    }
     let text = model.to_toml();
     let xml = model_description(version, &text)?;
     let lib = library()?;

@@ -18,7 +18,7 @@ pub struct Global {
     pub sets: Vec<String>,
     /// The vehicle the legs are corners of: `half-car` is the embedded half vehicle (two legs
     /// under a pitching body; `simulate`, `response`, `modes`, `ensemble`, `tune`,
-    /// `sensitivity` and `model` take it, `kangaroo vehicle-study` runs it whether given or
+    /// `sensitivity`, `fmu` and `model` take it, `kangaroo vehicle-study` runs it whether given or
     /// not). Without it, the quarter leg, unless the
     /// model file has a [vehicle] section or a --set names a vehicle key.
     #[arg(long, global = true, value_enum, value_name = "VEHICLE")]

@@ -95,6 +95,7 @@ fn run(mut cli: args::Cli) -> Result<(), Failure> {
             | args::Command::Ensemble(_)
             | args::Command::Tune(_)
             | args::Command::Sensitivity(_)
+            | args::Command::Fmu(_)
     );
     if cli.global.vehicle.is_some() && !runs_a_vehicle {
         let instead = match cli.command {
@@ -104,7 +105,7 @@ fn run(mut cli: args::Cli) -> Result<(), Failure> {
             _ => "",
         };
         return Err(Failure::Input(anyhow::anyhow!(
-            "--vehicle half-car: this command runs one leg; the half car runs in `kangaroo simulate` (passive, lqr, preview-lqr, or fuzzy, pid, skyhook, groundhook, hybrid at each corner), `response`, `modes`, `ensemble`, `tune`, `sensitivity`, `vehicle-study` and `model`, so leave out --vehicle here{instead}"
+            "--vehicle half-car: this command runs one leg; the half car runs in `kangaroo simulate` (passive, lqr, preview-lqr, or fuzzy, pid, skyhook, groundhook, hybrid at each corner), `response`, `modes`, `ensemble`, `tune`, `sensitivity`, `fmu`, `vehicle-study` and `model`, so leave out --vehicle here{instead}"
         )));
     }
     let reads_no_model = matches!(
@@ -122,7 +123,7 @@ fn run(mut cli: args::Cli) -> Result<(), Failure> {
         && m.vehicle.is_some()
     {
         return Err(Failure::Input(anyhow::anyhow!(
-            "the model has a [vehicle] section (or a --set of a vehicle key): this command runs one leg; the half car runs in `kangaroo simulate` (passive, lqr, preview-lqr, or fuzzy, pid, skyhook, groundhook, hybrid at each corner), `response`, `modes`, `ensemble`, `tune`, `sensitivity`, `vehicle-study` and `model`, so leave out [vehicle] here"
+            "the model has a [vehicle] section (or a --set of a vehicle key): this command runs one leg; the half car runs in `kangaroo simulate` (passive, lqr, preview-lqr, or fuzzy, pid, skyhook, groundhook, hybrid at each corner), `response`, `modes`, `ensemble`, `tune`, `sensitivity`, `fmu`, `vehicle-study` and `model`, so leave out [vehicle] here"
         )));
     }
     match &cli.command {

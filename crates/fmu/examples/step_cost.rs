@@ -19,7 +19,7 @@ fn main() {
     std::fs::create_dir_all(&dir).expect("temporary directory");
     let text = Model::default().to_toml();
     std::fs::write(dir.join("model.toml"), &text).expect("resources/model.toml");
-    let vars = variables(&Model::default());
+    let vars = variables(&Model::default()).expect("the paper model's variables");
     let vr = |n: &str| vars.list.iter().find(|v| v.name == n).expect(n).vr;
     let road = [vr("road_z_m"), vr("road_vz_mps"), vr("road_acc_mps2")];
     let outs = [vr("body_z_m"), vr("body_acc_mps2")];

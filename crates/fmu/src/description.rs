@@ -40,6 +40,7 @@ const BASE_UNITS: &[(&str, [i32; 4], f64)] = &[
     ("m/s", [0, 1, -1, 0], 1.0),
     ("m/s2", [0, 1, -2, 0], 1.0),
     ("deg", [0, 0, 0, 1], std::f64::consts::PI / 180.0),
+    ("rad/s2", [0, 0, -2, 1], 1.0),
     ("bar", [1, -1, -2, 0], 1.0e5),
     ("Pa", [1, -1, -2, 0], 1.0),
     ("%", [0, 0, 0, 0], 0.01),
@@ -183,8 +184,10 @@ fn experiment(model: &Model) -> String {
 /// The `modelDescription.xml` of the FMU whose `resources/model.toml` is `model_text`.
 pub fn model_description(version: FmiVersion, model_text: &str) -> Result<String, ModelError> {
     let model = Model::resolve(Some((MODEL_FILE, model_text)), &[])?;
-    let vars = variables(&model);
+    let vars = variables(&model)?;
     let token = instantiation_token(model_text);
+    // The actuation and the muscle dynamics are the leg's: a half car has neither variable.
+    let enumerations = vars.vehicle.is_none();
     let outputs: Vec<&Variable> = vars
         .list
         .iter()
@@ -199,11 +202,13 @@ pub fn model_description(version: FmiVersion, model_text: &str) -> Result<String
                 "  <CoSimulation modelIdentifier=\"{MODEL_IDENTIFIER}\" canHandleVariableCommunicationStepSize=\"true\" canGetAndSetFMUState=\"true\" canSerializeFMUState=\"true\" hasEventMode=\"false\"/>"
             );
             x += &unit_definitions(&vars);
-            x += "  <TypeDefinitions>\n    <EnumerationType name=\"Actuation\">\n";
-            x += &actuation_items("Item");
-            x += "    </EnumerationType>\n    <EnumerationType name=\"PamDynamics\">\n";
-            x += &dynamics_items("Item");
-            x += "    </EnumerationType>\n  </TypeDefinitions>\n";
+            if enumerations {
+                x += "  <TypeDefinitions>\n    <EnumerationType name=\"Actuation\">\n";
+                x += &actuation_items("Item");
+                x += "    </EnumerationType>\n    <EnumerationType name=\"PamDynamics\">\n";
+                x += &dynamics_items("Item");
+                x += "    </EnumerationType>\n  </TypeDefinitions>\n";
+            }
             x += &experiment(&model);
             x += "  <ModelVariables>\n";
             for v in &vars.list {
@@ -230,11 +235,13 @@ pub fn model_description(version: FmiVersion, model_text: &str) -> Result<String
                 "  <CoSimulation modelIdentifier=\"{MODEL_IDENTIFIER}\" canHandleVariableCommunicationStepSize=\"true\" canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\"/>"
             );
             x += &unit_definitions(&vars);
-            x += "  <TypeDefinitions>\n    <SimpleType name=\"Actuation\">\n     <Enumeration>\n";
-            x += &actuation_items("Item");
-            x += "     </Enumeration>\n    </SimpleType>\n    <SimpleType name=\"PamDynamics\">\n     <Enumeration>\n";
-            x += &dynamics_items("Item");
-            x += "     </Enumeration>\n    </SimpleType>\n  </TypeDefinitions>\n";
+            if enumerations {
+                x += "  <TypeDefinitions>\n    <SimpleType name=\"Actuation\">\n     <Enumeration>\n";
+                x += &actuation_items("Item");
+                x += "     </Enumeration>\n    </SimpleType>\n    <SimpleType name=\"PamDynamics\">\n     <Enumeration>\n";
+                x += &dynamics_items("Item");
+                x += "     </Enumeration>\n    </SimpleType>\n  </TypeDefinitions>\n";
+            }
             x += &experiment(&model);
             x += "  <ModelVariables>\n";
             for v in &vars.list {

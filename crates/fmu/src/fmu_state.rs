@@ -6,12 +6,13 @@
 //! co-simulation itself, cloned ([`kangaroo_sim::CoSim`]: the leg's state vector with its
 //! pressures, lags or valve-fed chambers and reservoir, the road polynomial and the jerk's
 //! history, the last evaluation, the recorded outputs, the integrator's step size and
-//! counters, the current time). The model text and the variables are the instance's and do not
+//! counters, the current time; or a half car's [`kangaroo_sim::VehicleCoSim`], the same per
+//! wheel). The model text and the variables are the instance's and do not
 //! change, so they are not in it. Restoring a state puts the instance back exactly where it
 //! was: it goes on bit for bit as it did after the state was taken.
 
-use crate::instance::{FmuError, Instance, State, err};
-use kangaroo_sim::{Actuation, CoSim};
+use crate::instance::{COMMAND_SLOTS, FmuError, Instance, ROAD_SLOTS, State, Stepper, err};
+use kangaroo_sim::Actuation;
 
 /// A saved FMU state of an [`Instance`] ([`Instance::save_state`]).
 #[derive(Clone)]
@@ -20,11 +21,11 @@ pub struct FmuState {
     pub(crate) params: Vec<f64>,
     pub(crate) actuation: Actuation,
     pub(crate) dynamics: &'static str,
-    pub(crate) road: [f64; 3],
-    pub(crate) commands: [f64; 3],
+    pub(crate) road: [f64; ROAD_SLOTS],
+    pub(crate) commands: [f64; COMMAND_SLOTS],
     pub(crate) pressures_bar: [f64; 3],
     pub(crate) start_time: f64,
-    pub(crate) sim: Option<CoSim>,
+    pub(crate) sim: Option<Stepper>,
 }
 
 impl FmuState {
@@ -35,7 +36,7 @@ impl FmuState {
 
     /// The time the instance had reached when this state was taken [s].
     pub fn time(&self) -> f64 {
-        self.sim.as_ref().map_or(self.start_time, CoSim::time)
+        self.sim.as_ref().map_or(self.start_time, Stepper::time)
     }
 }
 

@@ -9,8 +9,73 @@ use crate::variables::{DYNAMICS, Variables, variables};
 use kangaroo_actuators::BAR;
 use kangaroo_road::RoadSample;
 use kangaroo_sim::Model;
-use kangaroo_sim::{Actuation, CoSim};
+use kangaroo_sim::{Actuation, CoSim, RunError, VehicleCoSim};
 use std::path::Path;
+
+/// What an instance steps: the leg's co-simulation or a half car's.
+#[derive(Clone)]
+pub(crate) enum Stepper {
+    /// The leg ([`CoSim`]); both boxed, their sizes far apart.
+    Leg(Box<CoSim>),
+    /// A half car ([`VehicleCoSim`]).
+    Vehicle(Box<VehicleCoSim>),
+}
+
+impl Stepper {
+    /// The current time [s].
+    pub(crate) fn time(&self) -> f64 {
+        match self {
+            Stepper::Leg(s) => s.time(),
+            Stepper::Vehicle(s) => s.time(),
+        }
+    }
+
+    /// Advances by `h` [s].
+    pub(crate) fn step(&mut self, h: f64) -> Result<(), RunError> {
+        match self {
+            Stepper::Leg(s) => s.step(h),
+            Stepper::Vehicle(s) => s.step(h),
+        }
+    }
+
+    /// Output channel `c` at the current time and inputs.
+    pub(crate) fn output(&mut self, c: usize) -> Result<f64, RunError> {
+        match self {
+            Stepper::Leg(s) => Ok(s.outputs()?[c]),
+            Stepper::Vehicle(s) => Ok(s.outputs()?[c]),
+        }
+    }
+
+    /// Whether bump stop `i` is in contact at the current time.
+    pub(crate) fn stop_contact(&mut self, i: usize) -> Result<bool, RunError> {
+        match self {
+            Stepper::Leg(s) => Ok(s.stop_contacts().nth(i).unwrap_or(false)),
+            Stepper::Vehicle(s) => Ok(s.stop_contacts()?.get(i).copied().unwrap_or(false)),
+        }
+    }
+
+    /// The road inputs `road` (the leg's first three, a half car's six) set at the current
+    /// time.
+    pub(crate) fn set_roads(&mut self, road: &[f64; ROAD_SLOTS]) {
+        let sample = |i: usize| RoadSample {
+            z: road[i],
+            vz: road[i + 1],
+            az: road[i + 2],
+        };
+        match self {
+            Stepper::Leg(s) => s.set_road(sample(0)),
+            Stepper::Vehicle(s) => {
+                s.set_road(0, sample(0));
+                s.set_road(1, sample(3));
+            }
+        }
+    }
+}
+
+/// Road inputs an instance holds: a half car's six (the leg uses the first three).
+pub(crate) const ROAD_SLOTS: usize = 6;
+/// Command inputs an instance holds: a half car's six actuators (the leg uses three).
+pub(crate) const COMMAND_SLOTS: usize = kangaroo_sim::MAX_VEHICLE_ACTUATORS;
 
 /// Where an instance is in the FMI state machine.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -55,13 +120,13 @@ pub struct Instance {
     pub(crate) dynamics: &'static str,
     /// The model file's `pam.dynamics` level.
     pub(crate) file_dynamics: &'static str,
-    pub(crate) road: [f64; 3],
-    pub(crate) commands: [f64; 3],
+    pub(crate) road: [f64; ROAD_SLOTS],
+    pub(crate) commands: [f64; COMMAND_SLOTS],
     pub(crate) pressures_bar: [f64; 3],
     /// The bias pressure, the pressure inputs' start [bar].
     pub(crate) bias_bar: f64,
     pub(crate) start_time: f64,
-    pub(crate) sim: Option<CoSim>,
+    pub(crate) sim: Option<Stepper>,
     /// The FMI state.
     pub state: State,
 }
@@ -84,7 +149,8 @@ impl Instance {
         }
         let model = Model::resolve(Some((MODEL_FILE, &text)), &[])
             .map_err(|e| FmuError(format!("resources/{MODEL_FILE}: {e}")))?;
-        let vars = variables(&model);
+        let vars =
+            variables(&model).map_err(|e| FmuError(format!("resources/{MODEL_FILE}: {e}")))?;
         let params = vars.parameters.iter().map(|(_, v)| *v).collect();
         let bias = model.pam.bias_pressure / BAR;
         let dynamics = model.pam.dynamics.name();
@@ -95,8 +161,8 @@ impl Instance {
             actuation: Actuation::PamForce,
             dynamics,
             file_dynamics: dynamics,
-            road: [0.0; 3],
-            commands: [0.0; 3],
+            road: [0.0; ROAD_SLOTS],
+            commands: [0.0; COMMAND_SLOTS],
             pressures_bar: [bias; 3],
             bias_bar: bias,
             start_time: 0.0,
@@ -111,8 +177,8 @@ impl Instance {
         self.params = fresh;
         self.actuation = Actuation::PamForce;
         self.dynamics = self.file_dynamics;
-        self.road = [0.0; 3];
-        self.commands = [0.0; 3];
+        self.road = [0.0; ROAD_SLOTS];
+        self.commands = [0.0; COMMAND_SLOTS];
         self.pressures_bar = [self.bias_bar; 3];
         self.sim = None;
         self.state = State::Instantiated;
@@ -120,7 +186,7 @@ impl Instance {
 
     /// The time the instance has reached [s].
     pub fn time(&self) -> f64 {
-        self.sim.as_ref().map_or(self.start_time, CoSim::time)
+        self.sim.as_ref().map_or(self.start_time, Stepper::time)
     }
 
     /// The start time of the experiment [s] (0 until set).
@@ -203,24 +269,47 @@ impl Instance {
     }
 
     /// The stepper, built from the parameters on first use.
-    pub(crate) fn sim(&mut self) -> Result<&mut CoSim, FmuError> {
+    pub(crate) fn sim(&mut self) -> Result<&mut Stepper, FmuError> {
         if self.sim.is_none() {
             let model = self.model()?;
-            let mut sim = CoSim::new(&model, self.actuation, self.start_time)
-                .map_err(|e| FmuError(e.to_string()))?;
-            let [z, vz, az] = self.road;
-            sim.set_road(RoadSample { z, vz, az });
-            sim.set_commands(self.held_commands());
+            let mut sim = self.stepper(&model)?;
+            sim.set_roads(&self.road);
             self.sim = Some(sim);
+            self.push_commands();
         }
         Ok(self.sim.as_mut().expect("just built"))
     }
 
-    /// The commands for the stepper in its units: N, or Pa for pressures.
+    /// A stepper of `model` at the start time: the leg's or the half car's, commands 0.
+    pub(crate) fn stepper(&self, model: &Model) -> Result<Stepper, FmuError> {
+        let leg = model.vehicle.is_none();
+        Ok(match leg {
+            true => Stepper::Leg(Box::new(
+                CoSim::new(model, self.actuation, self.start_time)
+                    .map_err(|e| FmuError(e.to_string()))?,
+            )),
+            false => Stepper::Vehicle(Box::new(
+                VehicleCoSim::new(model, self.start_time).map_err(|e| FmuError(e.to_string()))?,
+            )),
+        })
+    }
+
+    /// Hands the command inputs to the stepper, if built: the leg's in its units (N, or Pa
+    /// for pressures), a half car's forces [N].
+    pub(crate) fn push_commands(&mut self) {
+        let held = self.held_commands();
+        match &mut self.sim {
+            Some(Stepper::Leg(s)) => s.set_commands(held),
+            Some(Stepper::Vehicle(s)) => s.set_commands(&self.commands),
+            None => {}
+        }
+    }
+
+    /// The leg's commands in its stepper's units: N, or Pa for pressures.
     pub(crate) fn held_commands(&self) -> [f64; 3] {
         match self.actuation {
             Actuation::PamPressure => self.pressures_bar.map(|p| p * BAR),
-            _ => self.commands,
+            _ => [self.commands[0], self.commands[1], self.commands[2]],
         }
     }
 

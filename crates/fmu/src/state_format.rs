@@ -18,16 +18,24 @@
 //! saved one, bit for bit. Every refusal names what differs.
 
 use crate::fmu_state::FmuState;
-use crate::instance::{FmuError, Instance, State, err};
+use crate::instance::{COMMAND_SLOTS, FmuError, Instance, ROAD_SLOTS, State, Stepper, err};
 use crate::variables::{DYNAMICS, DYNAMICS_LEVELS, actuation_value};
-use kangaroo_sim::{Actuation, CoSim, CoSimState};
+use kangaroo_sim::{Actuation, CoSimState, VehicleCoSimState};
 use serde::{Deserialize, Serialize};
 
 /// The first bytes of a serialized state.
 const MAGIC: &[u8; 8] = b"kangaroo";
 
-/// The version of the layout this crate writes and reads.
-pub const FORMAT_VERSION: u32 = 1;
+/// The version of the layout this crate writes and reads (2: the half car's co-simulation, six
+/// road and command inputs).
+pub const FORMAT_VERSION: u32 = 2;
+
+/// A co-simulation's state as data: the leg's or a half car's.
+#[derive(Serialize, Deserialize)]
+enum SimState {
+    Leg(Box<CoSimState>),
+    Vehicle(Box<VehicleCoSimState>),
+}
 
 /// What the payload holds: an [`FmuState`] with its co-simulation as data.
 #[derive(Serialize, Deserialize)]
@@ -36,11 +44,11 @@ struct Payload {
     params: Vec<f64>,
     actuation: i64,
     dynamics: String,
-    road: [f64; 3],
-    commands: [f64; 3],
+    road: [f64; ROAD_SLOTS],
+    commands: [f64; COMMAND_SLOTS],
     pressures_bar: [f64; 3],
     start_time: f64,
-    sim: Option<CoSimState>,
+    sim: Option<SimState>,
 }
 
 impl Instance {
@@ -55,7 +63,10 @@ impl Instance {
             commands: saved.commands,
             pressures_bar: saved.pressures_bar,
             start_time: saved.start_time,
-            sim: saved.sim.as_ref().map(CoSim::state),
+            sim: saved.sim.as_ref().map(|s| match s {
+                Stepper::Leg(s) => SimState::Leg(Box::new(s.state())),
+                Stepper::Vehicle(s) => SimState::Vehicle(Box::new(s.state())),
+            }),
         };
         let body = postcard::to_allocvec(&payload)
             .map_err(|e| FmuError(format!("FMUState: cannot be serialized ({e})")))?;
@@ -160,11 +171,27 @@ impl Instance {
             None => None,
             Some(state) => {
                 let model = self.model_with(&p.params, dynamics)?;
-                let mut sim = CoSim::new(&model, actuation, p.start_time)
-                    .map_err(|e| FmuError(format!("serialized state: {e}")))?;
-                sim.set_state(state)
-                    .map_err(|e| FmuError(format!("serialized state: {e}")))?;
-                Some(sim)
+                let built =
+                    |e: kangaroo_sim::ModelError| FmuError(format!("serialized state: {e}"));
+                Some(match (state, model.vehicle.is_some()) {
+                    (SimState::Leg(state), false) => {
+                        let mut sim = kangaroo_sim::CoSim::new(&model, actuation, p.start_time)
+                            .map_err(built)?;
+                        sim.set_state(*state).map_err(built)?;
+                        Stepper::Leg(Box::new(sim))
+                    }
+                    (SimState::Vehicle(state), true) => {
+                        let mut sim =
+                            kangaroo_sim::VehicleCoSim::new(&model, p.start_time).map_err(built)?;
+                        sim.set_state(*state).map_err(built)?;
+                        Stepper::Vehicle(Box::new(sim))
+                    }
+                    (SimState::Leg(_), true) | (SimState::Vehicle(_), false) => {
+                        return err(
+                            "serialized state: a co-simulation of another system (the leg's or a half car's) than this FMU's; deserialize it into an instance of the FMU that serialized it",
+                        );
+                    }
+                })
             }
         };
         Ok(FmuState {

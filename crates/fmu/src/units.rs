@@ -3,12 +3,13 @@
 use kangaroo_sim::Model;
 
 /// The model sections whose numbers are parameters (the others configure the built-in
-/// controllers, which the host replaces).
-pub const PARAMETER_SECTIONS: [&str; 3] = ["leg", "pam", "solver"];
+/// controllers, which the host replaces); a half car's `vehicle` too.
+pub const PARAMETER_SECTIONS: [&str; 4] = ["leg", "pam", "solver", "vehicle"];
 
 /// The unit of a channel, from its name's suffix.
 pub fn channel_unit(name: &str) -> Option<&'static str> {
     let suffixes = [
+        ("_radps2", "rad/s2"),
         ("_mps2", "m/s2"),
         ("_mps", "m/s"),
         ("_deg", "deg"),

@@ -4,9 +4,7 @@
 
 use crate::instance::{FmuError, Instance, State, err};
 use crate::variables::{DYNAMICS, DYNAMICS_LEVELS, Slot, actuation_value, dynamics_value};
-use kangaroo_road::RoadSample;
 use kangaroo_sim::Actuation;
-use kangaroo_sim::COLUMNS;
 
 impl Instance {
     /// Sets the float variable `vr` to `value`.
@@ -21,16 +19,12 @@ impl Instance {
             Some(Slot::Road(i)) => {
                 self.road[i] = value;
                 if let Some(sim) = &mut self.sim {
-                    let [z, vz, az] = self.road;
-                    sim.set_road(RoadSample { z, vz, az });
+                    sim.set_roads(&self.road);
                 }
             }
             Some(Slot::Command(i)) => {
                 self.commands[i] = value;
-                let c = self.held_commands();
-                if let Some(sim) = &mut self.sim {
-                    sim.set_commands(c);
-                }
+                self.push_commands();
             }
             Some(Slot::Pressure(i)) => {
                 if value < 0.0 {
@@ -40,10 +34,7 @@ impl Instance {
                     ));
                 }
                 self.pressures_bar[i] = value;
-                let c = self.held_commands();
-                if let Some(sim) = &mut self.sim {
-                    sim.set_commands(c);
-                }
+                self.push_commands();
             }
             Some(Slot::Parameter(i)) => {
                 self.settable_parameter(vr)?;
@@ -77,12 +68,11 @@ impl Instance {
                 if self.state == State::Instantiated {
                     return err(format!(
                         "{}: outputs are known from initialization mode on",
-                        COLUMNS[c]
+                        self.vars.name(vr)
                     ));
                 }
                 let sim = self.sim()?;
-                let row = sim.outputs().map_err(|e| FmuError(e.to_string()))?;
-                Ok(row[c])
+                sim.output(c).map_err(|e| FmuError(e.to_string()))
             }
             _ => err(format!("{}: not a Float64 variable", self.vars.name(vr))),
         }
@@ -98,7 +88,9 @@ impl Instance {
                         self.vars.name(vr)
                     ));
                 }
-                Ok(self.sim()?.stop_contacts().nth(i).unwrap_or(false))
+                self.sim()?
+                    .stop_contact(i)
+                    .map_err(|e| FmuError(e.to_string()))
             }
             _ => err(format!("{}: not a Boolean variable", self.vars.name(vr))),
         }

@@ -2,10 +2,15 @@
 //! model description written by `kangaroo fmu` and the shared library reading
 //! `resources/model.toml` agree.
 //!
-//! Value references: 0 `time`; 1–3 the road inputs; 4–6 the line-force commands; 7–9 the
-//! pressure commands; 100 + column index the channels of `trajectory.csv` (those that are not
-//! inputs); 200 + index the bump stops' contact flags; 300 the actuation; 301 the muscles'
-//! dynamics (`pam.dynamics`); 1000 + index the numeric model keys, in key order.
+//! Value references of the leg: 0 `time`; 1–3 the road inputs; 4–6 the line-force commands;
+//! 7–9 the pressure commands; 100 + column index the channels of `trajectory.csv` (those that
+//! are not inputs); 200 + index the bump stops' contact flags; 300 the actuation; 301 the
+//! muscles' dynamics (`pam.dynamics`); 1000 + index the numeric model keys, in key order.
+//!
+//! Of a half car ([`VehicleLayout`]): 0 `time`; 1–6 the front and the rear wheel's road inputs
+//! ([`VEHICLE_ROAD_INPUTS`]); 10 + index each actuator's force command; 100 + index the
+//! channels of its co-simulation ([`kangaroo_sim::VehicleCoSim::channels`], those that are not
+//! inputs); 200 + index the bump stops' contact flags; 1000 + index the numeric model keys.
 
 use kangaroo_actuators::BAR;
 use kangaroo_sim::Actuation;
@@ -29,6 +34,19 @@ pub const PRESSURE_INPUTS: [&str; 3] = [
     "calf_pam_pressure_command_bar",
     "thigh_pam_pressure_command_bar",
 ];
+/// A half car's road inputs: each wheel's displacement, velocity and acceleration, front then
+/// rear.
+pub const VEHICLE_ROAD_INPUTS: [&str; 6] = [
+    "front_road_z_m",
+    "front_road_vz_mps",
+    "front_road_acc_mps2",
+    "rear_road_z_m",
+    "rear_road_vz_mps",
+    "rear_road_acc_mps2",
+];
+/// Value reference of a half car's first actuator command.
+pub const VEHICLE_COMMAND_VR: u32 = 10;
+
 /// The actuation parameter's name.
 pub const ACTUATION: &str = "actuation";
 /// The muscle-dynamics parameter's name: the model key it sets.
@@ -61,9 +79,22 @@ pub const DYNAMICS_VR: u32 = 301;
 /// Value reference of the first model-key parameter.
 pub const PARAMETER_VR: u32 = 1000;
 
-/// The variables of `model`.
-pub fn variables(model: &Model) -> Variables {
-    Variables::of(model, kangaroo_sim::stop_names(model))
+/// The variables of `model`: the leg's, or a half car's. A half car that cannot be built is
+/// an error naming the key at fault.
+pub fn variables(model: &Model) -> Result<Variables, kangaroo_sim::ModelError> {
+    if model.vehicle.is_some() {
+        return Variables::of_vehicle(model);
+    }
+    Ok(Variables::of(model, kangaroo_sim::stop_names(model)))
+}
+
+/// What a half car's FMU has that the leg's has not: its channels and its actuators.
+#[derive(Debug, Clone, PartialEq)]
+pub struct VehicleLayout {
+    /// The co-simulation's channels ([`kangaroo_sim::VehicleCoSim::channels`]).
+    pub channels: Vec<String>,
+    /// Each actuator's command input name (`front_foot_command_n`, …, `rear_strut_command_n`).
+    pub commands: Vec<String>,
 }
 
 /// The enumeration value of an actuation in the model description (1-based).
@@ -155,6 +186,13 @@ pub struct Variables {
     pub parameters: Vec<(String, f64)>,
     /// The bump stops' names.
     pub stops: Vec<String>,
+    /// A half car's channels and actuators; `None` for the leg.
+    pub vehicle: Option<VehicleLayout>,
+}
+
+/// Whether a half car's channel `name` is time or an input (the road heights).
+fn is_vehicle_input(name: &str) -> bool {
+    name == "t_s" || VEHICLE_ROAD_INPUTS.contains(&name)
 }
 
 /// Whether column `name` is an output (not time and not an input).
@@ -295,10 +333,19 @@ fn model_parameters(model: &Model, parameters: &[(String, f64)], list: &mut Vec<
         None,
         "how the muscles' pressures follow their commanded pressures".into(),
     ));
+    model_key_parameters(parameters, list);
+}
+
+/// The model keys `parameters` as parameters, with their descriptions and units from the
+/// model's key comments.
+fn model_key_parameters(parameters: &[(String, f64)], list: &mut Vec<Variable>) {
     let comments = key_comments();
     for (i, (key, value)) in parameters.iter().enumerate() {
         let section = key.rsplit_once('.').map_or("", |(s, _)| s);
-        let description = [comments.get(section), comments.get(key.as_str())]
+        // The rear corner's keys are commented once, at the front's.
+        let front = key.replacen("vehicle.rear.", "vehicle.front.", 1);
+        let own = comments.get(key.as_str()).or_else(|| comments.get(&front));
+        let description = [comments.get(section), own]
             .into_iter()
             .flatten()
             .cloned()
@@ -330,12 +377,113 @@ impl Variables {
             list,
             parameters,
             stops,
+            vehicle: None,
         }
+    }
+
+    /// The variables of the half car of `model`: the roads under both wheels and the
+    /// actuators' force commands in, its co-simulation's channels and stop contacts out, the
+    /// numeric model keys as parameters.
+    pub fn of_vehicle(model: &Model) -> Result<Self, kangaroo_sim::ModelError> {
+        let sim = kangaroo_sim::VehicleCoSim::new(model, 0.0)?;
+        let channels = sim.channels().to_vec();
+        let stops: Vec<String> = sim.stop_names().map(str::to_string).collect();
+        let mut list = vec![var(
+            "time",
+            0,
+            Causality::Independent,
+            Kind::Float64(None),
+            Some("s"),
+            "simulated time".into(),
+        )];
+        let what = ["displacement", "velocity", "acceleration"];
+        for (i, name) in VEHICLE_ROAD_INPUTS.iter().enumerate() {
+            let wheel = if i < 3 { "front" } else { "rear" };
+            list.push(var(
+                name,
+                1 + i as u32,
+                Causality::Input,
+                Kind::Float64(Some(0.0)),
+                channel_unit(name),
+                format!(
+                    "road {} under the {wheel} tyre at the communication point (extrapolated over the step with the wheel's other two)",
+                    what[i % 3]
+                ),
+            ));
+        }
+        let forces = &channels[kangaroo_sim::VEHICLE_COLUMNS.len()..];
+        let commands: Vec<String> = forces
+            .iter()
+            .map(|f| f.replace("_force_n", "_command_n"))
+            .collect();
+        for (i, (name, force)) in commands.iter().zip(forces).enumerate() {
+            list.push(var(
+                name,
+                VEHICLE_COMMAND_VR + i as u32,
+                Causality::Input,
+                Kind::Float64(Some(0.0)),
+                Some("N"),
+                format!(
+                    "force command of the actuator on that line, held over the step; the force ({force}) follows it through the lag pam.pressure_time_constant, clipped to the corner's muscles' range at rest (a strut's is unlimited)"
+                ),
+            ));
+        }
+        for (c, name) in channels.iter().enumerate() {
+            if !is_vehicle_input(name) {
+                list.push(var(
+                    name,
+                    CHANNEL_VR + c as u32,
+                    Causality::Output,
+                    Kind::Float64(None),
+                    channel_unit(name),
+                    format!("half-car channel {name} (trajectory.csv of kangaroo --vehicle half-car simulate)"),
+                ));
+            }
+        }
+        for (i, s) in stops.iter().enumerate() {
+            list.push(var(
+                &format!("{s}_stop_contact"),
+                STOP_VR + i as u32,
+                Causality::Output,
+                Kind::Boolean,
+                None,
+                format!("bump stop {s} in contact"),
+            ));
+        }
+        let parameters = parameter_keys(model);
+        model_key_parameters(&parameters, &mut list);
+        Ok(Self {
+            list,
+            parameters,
+            stops,
+            vehicle: Some(VehicleLayout { channels, commands }),
+        })
     }
 
     /// What value reference `vr` stands for.
     pub fn slot(&self, vr: u32) -> Option<Slot> {
         let i = |base: u32| (vr - base) as usize;
+        if let Some(v) = &self.vehicle {
+            let (channels, commands) = (v.channels.len() as u32, v.commands.len() as u32);
+            return match vr {
+                0 => Some(Slot::Time),
+                1..=6 => Some(Slot::Road(i(1))),
+                VEHICLE_COMMAND_VR.. if vr < VEHICLE_COMMAND_VR + commands => {
+                    Some(Slot::Command(i(VEHICLE_COMMAND_VR)))
+                }
+                CHANNEL_VR.. if vr < CHANNEL_VR + channels => {
+                    let c = i(CHANNEL_VR);
+                    (!is_vehicle_input(&v.channels[c])).then_some(Slot::Channel(c))
+                }
+                STOP_VR.. if vr < STOP_VR + self.stops.len() as u32 => {
+                    Some(Slot::StopContact(i(STOP_VR)))
+                }
+                PARAMETER_VR.. if vr < PARAMETER_VR + self.parameters.len() as u32 => {
+                    Some(Slot::Parameter(i(PARAMETER_VR)))
+                }
+                _ => None,
+            };
+        }
         match vr {
             0 => Some(Slot::Time),
             1..=3 => Some(Slot::Road(i(1))),

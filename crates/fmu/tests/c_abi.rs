@@ -49,7 +49,7 @@ unsafe extern "C" fn log2(
 }
 
 fn vr(name: &str) -> u32 {
-    let vars = variables(&Model::default());
+    let vars = variables(&Model::default()).unwrap();
     vars.list.iter().find(|v| v.name == name).unwrap().vr
 }
 

@@ -114,7 +114,7 @@ pub fn build_leg(model: &Model) -> Result<(Leg, EquilibriumReport), ModelError> 
         return Err(ModelError::Invalid {
             key: "vehicle".into(),
             value: "a half car".into(),
-            allowed: "the quarter leg here: this runs one leg, and the half car (a [vehicle] section or --vehicle half-car) runs in `kangaroo simulate` (and Python's `simulate`), `response` (Python's `vehicle_response`), `modes`, `ensemble`, `tune`, `sensitivity` and `vehicle-study`; leave out [vehicle] to run the leg".into(),
+            allowed: "the quarter leg here: this runs one leg, and the half car (a [vehicle] section or --vehicle half-car) runs in `kangaroo simulate` (and Python's `simulate`), `response` (Python's `vehicle_response`), `modes`, `ensemble`, `tune`, `sensitivity`, `fmu` and `vehicle-study`; leave out [vehicle] to run the leg".into(),
         });
     }
     let (leg, balance) = equilibrium_leg(&model.leg, model.variant, model.preload)?;
