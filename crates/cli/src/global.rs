@@ -28,7 +28,7 @@ pub struct Global {
 /// A vehicle of `--vehicle`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum Vehicle {
-    /// Two kangaroo legs under a body with heave and pitch (`models/half-car.toml`).
+    /// Two kangaroo legs under a body with heave and pitch (`crates/sim/models/half-car.toml`, shown by `kangaroo --vehicle half-car model`).
     HalfCar,
 }
 

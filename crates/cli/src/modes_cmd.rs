@@ -229,8 +229,8 @@ fn vehicle_modes(model: &kangaroo_sim::Model, a: &ModesArgs) -> Result<(), Failu
     let params = model
         .vehicle
         .as_ref()
-        .map(|v| v.params(&model.leg))
-        .ok_or_else(|| Failure::Run(anyhow::anyhow!("no vehicle")))?;
+        .ok_or_else(|| Failure::Run(anyhow::anyhow!("no vehicle")))?
+        .params(&model.leg)?;
     kangaroo_sim::build_vehicle(model)?;
     let cases: Vec<(String, kangaroo_mechanics::HalfCarParams)> = if a.all {
         CORNER_VARIANTS

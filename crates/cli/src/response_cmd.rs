@@ -243,7 +243,7 @@ fn vehicle(a: &ResponseArgs, model: &Model) -> Result<(), Failure> {
     }
     let speed_kmh = a.speed.unwrap_or(60.0);
     let seat = kangaroo_sim::Seat::on(model, a.seat_x, a.seat_z)?;
-    let wheelbase = model.vehicle.map_or(0.0, |v| v.wheelbase_m);
+    let wheelbase = model.vehicle.as_ref().map_or(0.0, |v| v.wheelbase_m);
     let rows = kangaroo_sim::vehicle_response(model, speed_kmh / 3.6, seat, &freqs)?;
     crate::out_path::out_dir("--out", &a.out)?;
     let _lock = kangaroo_sim::DirLock::acquire(&a.out)

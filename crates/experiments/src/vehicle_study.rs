@@ -440,7 +440,7 @@ pub fn vehicle_study(
                     .into(),
         })
     })?;
-    let params = settings.params(&model.leg);
+    let params = settings.params(&model.leg)?;
     let own = verdict(&params, corners_label(&params))?;
     if !own.stable {
         let folding: Vec<&str> = own

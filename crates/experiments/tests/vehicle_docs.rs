@@ -20,7 +20,7 @@ fn assert_quoted(doc: &str, text: &str) {
 fn the_modes_and_the_holding_stiffnesses_are_the_codes() {
     let doc = docs();
     let model = Model::resolve_vehicle(None, &[], true).unwrap();
-    let params = model.vehicle.unwrap().params(&model.leg);
+    let params = model.vehicle.clone().unwrap().params(&model.leg).unwrap();
     let v: Vec<_> = CORNER_VARIANTS
         .iter()
         .map(|&c| verdict(&with_corner_variant(&params, c), variant_label(c)).unwrap())

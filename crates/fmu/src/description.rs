@@ -137,9 +137,19 @@ fn start_attr(kind: Kind) -> String {
     }
 }
 
-fn header(version: &str, token_attr: &str, token: &str) -> String {
+fn header(version: &str, token_attr: &str, token: &str, vehicle: bool) -> String {
+    let (name, description) = match vehicle {
+        false => (
+            "kangaroo_leg",
+            "The PAM bionic kangaroo-leg suspension (quarter vehicle): road and line commands in, trajectory.csv channels out",
+        ),
+        true => (
+            "kangaroo_half_car",
+            "A half vehicle (body heave and pitch) on a front and a rear suspension, kangaroo legs or struts: both wheels' roads and the actuators' force commands in, the half car's trajectory.csv channels out",
+        ),
+    };
     format!(
-        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<fmiModelDescription fmiVersion=\"{version}\" modelName=\"kangaroo_leg\" {token_attr}=\"{token}\" description=\"The PAM bionic kangaroo-leg suspension (quarter vehicle): road and line commands in, trajectory.csv channels out\" generationTool=\"kangaroo {}\" variableNamingConvention=\"structured\">\n",
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<fmiModelDescription fmiVersion=\"{version}\" modelName=\"{name}\" {token_attr}=\"{token}\" description=\"{description}\" generationTool=\"kangaroo {}\" variableNamingConvention=\"structured\">\n",
         env!("CARGO_PKG_VERSION")
     )
 }
@@ -196,7 +206,7 @@ pub fn model_description(version: FmiVersion, model_text: &str) -> Result<String
     let mut x = String::new();
     match version {
         FmiVersion::V3 => {
-            x += &header("3.0", "instantiationToken", &token);
+            x += &header("3.0", "instantiationToken", &token, !enumerations);
             let _ = writeln!(
                 x,
                 "  <CoSimulation modelIdentifier=\"{MODEL_IDENTIFIER}\" canHandleVariableCommunicationStepSize=\"true\" canGetAndSetFMUState=\"true\" canSerializeFMUState=\"true\" hasEventMode=\"false\"/>"
@@ -229,7 +239,7 @@ pub fn model_description(version: FmiVersion, model_text: &str) -> Result<String
             }
         }
         FmiVersion::V2 => {
-            x += &header("2.0", "guid", &token);
+            x += &header("2.0", "guid", &token, !enumerations);
             let _ = writeln!(
                 x,
                 "  <CoSimulation modelIdentifier=\"{MODEL_IDENTIFIER}\" canHandleVariableCommunicationStepSize=\"true\" canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\"/>"

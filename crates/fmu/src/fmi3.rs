@@ -220,7 +220,7 @@ macro_rules! unsupported {
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $name(instance: *mut c_void, $(_: $arg),*) -> Status {
             call(instance, stringify!($name), |_| Err(FmuError(
-                "not supported: this FMU is co-simulation only, with Float64 variables, Boolean stop-contact outputs and the Int64 enumerations actuation and pam.dynamics".into()
+                "not supported: this FMU is co-simulation only, with Float64 variables, Boolean stop-contact outputs and (the leg's) the Int64 enumerations actuation and pam.dynamics".into()
             )));
             ERROR
         }

@@ -215,7 +215,9 @@ impl Instance {
         Ok(())
     }
 
-    /// Leaves initialisation mode: builds the leg at its static equilibrium.
+    /// Leaves initialisation mode: builds the leg or the half car at its static equilibrium,
+    /// checking the parameters' values together (an error names the key at fault; the
+    /// instance stays in initialisation mode for the host to set it again).
     pub fn exit_initialization(&mut self) -> Result<(), FmuError> {
         self.expect(&[State::Initialization], "exit initialization mode")?;
         self.sim()?;

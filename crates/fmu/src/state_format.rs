@@ -118,7 +118,7 @@ impl Instance {
         if rest != body_len {
             return err(format!(
                 "serialized state: the header says {body_len} bytes of state follow it, the buffer holds {rest} ({size} bytes in all, {} expected): {}; pass the whole buffer fmi3SerializeFMUState wrote, with the size fmi3SerializedFMUStateSize gave",
-                r.at as u64 + body_len,
+                (r.at as u64).saturating_add(body_len),
                 if rest < body_len {
                     "truncated"
                 } else {
@@ -133,11 +133,17 @@ impl Instance {
                 "serialized state: the state's CRC-32 is {sum:#010x}, the header's {checksum:#010x}: the bytes changed after serialization (corrupt); serialize the state again"
             ));
         }
-        let p: Payload = postcard::from_bytes(body).map_err(|e| {
+        let (p, left): (Payload, &[u8]) = postcard::take_from_bytes(body).map_err(|e| {
             FmuError(format!(
                 "serialized state: the state does not decode ({e}); serialize it again with this FMU"
             ))
         })?;
+        if !left.is_empty() {
+            return err(format!(
+                "serialized state: {} bytes after the state inside its payload (the state was made otherwise than by fmi3SerializeFMUState); serialize the state again",
+                left.len()
+            ));
+        }
         self.load_payload(p)
     }
 

@@ -1,6 +1,6 @@
 //! Getting and setting an instance's variables by value reference, with the checks that name
-//! the variable: finite inputs, parameters only before initialisation ends, a parameter value
-//! the model accepts.
+//! the variable: finite inputs, parameters only before initialisation ends (their values are
+//! checked together when the model is built).
 
 use crate::instance::{FmuError, Instance, State, err};
 use crate::variables::{DYNAMICS, DYNAMICS_LEVELS, Slot, actuation_value, dynamics_value};
@@ -37,13 +37,11 @@ impl Instance {
                 self.push_commands();
             }
             Some(Slot::Parameter(i)) => {
+                // Checked with the others when the model is built (at the end of
+                // initialisation): a host sets parameters in its own order, and a value may be
+                // valid only with another's new value (a CG behind the old wheelbase).
                 self.settable_parameter(vr)?;
-                let old = self.params[i];
                 self.params[i] = value;
-                if let Err(e) = self.model() {
-                    self.params[i] = old;
-                    return Err(e);
-                }
                 self.sim = None;
             }
             _ => {

@@ -190,6 +190,37 @@ pub struct Variables {
     pub vehicle: Option<VehicleLayout>,
 }
 
+/// What a half car's output channel `name` is (`trajectory.csv` of `kangaroo --vehicle
+/// half-car simulate`, [`kangaroo_sim::VEHICLE_COLUMNS`]).
+fn vehicle_channel_description(name: &str, seat: kangaroo_sim::Seat) -> String {
+    let at = format!(
+        "the seat {} m forward of the CG and {} m above it",
+        seat.x_m, seat.z_m
+    );
+    let axle = |n: &str| n.split_once('_').map_or("", |(a, _)| a).to_string();
+    match name {
+        "body_z_m" => "the body's heave at the CG from its static balance, up positive".into(),
+        "pitch_deg" => "the body's pitch from its static balance, nose up positive".into(),
+        "body_acc_mps2" => "the body's vertical acceleration at the CG".into(),
+        "seat_acc_x_mps2" => format!("the seat's fore-aft acceleration, forward positive ({at})"),
+        "seat_acc_z_mps2" => format!("the seat's vertical acceleration ({at})"),
+        "pitch_acc_radps2" => "the body's pitch acceleration, nose up positive".into(),
+        n if n.ends_with("_tyre_force_n") => format!(
+            "the {} tyre's force on the road, its static load included (0 when the wheel is off the road)",
+            axle(n)
+        ),
+        n if n.ends_with("_deflection_m") => format!(
+            "the {} suspension's deflection from its static balance: the body's drop towards the wheel at that axle, compression positive",
+            axle(n)
+        ),
+        n if n.ends_with("_force_n") => format!(
+            "the force the actuator of {} delivers, a tension (positive pulls the line's ends together)",
+            n.trim_end_matches("_force_n")
+        ),
+        n => format!("half-car channel {n}"),
+    }
+}
+
 /// Whether a half car's channel `name` is time or an input (the road heights).
 fn is_vehicle_input(name: &str) -> bool {
     name == "t_s" || VEHICLE_ROAD_INPUTS.contains(&name)
@@ -341,10 +372,16 @@ fn model_parameters(model: &Model, parameters: &[(String, f64)], list: &mut Vec<
 fn model_key_parameters(parameters: &[(String, f64)], list: &mut Vec<Variable>) {
     let comments = key_comments();
     for (i, (key, value)) in parameters.iter().enumerate() {
-        let section = key.rsplit_once('.').map_or("", |(s, _)| s);
-        // The rear corner's keys are commented once, at the front's.
-        let front = key.replacen("vehicle.rear.", "vehicle.front.", 1);
-        let own = comments.get(key.as_str()).or_else(|| comments.get(&front));
+        // The rear corner's keys are commented once, at the front's; a corner's own leg's
+        // keys at `[leg]`'s.
+        let commented = ["vehicle.front.leg.", "vehicle.rear.leg."]
+            .iter()
+            .find_map(|p| key.strip_prefix(p).map(|rest| format!("leg.{rest}")))
+            .unwrap_or_else(|| key.replacen("vehicle.rear.", "vehicle.front.", 1));
+        let section = commented.rsplit_once('.').map_or("", |(s, _)| s);
+        let own = comments
+            .get(key.as_str())
+            .or_else(|| comments.get(&commented));
         let description = [comments.get(section), own]
             .into_iter()
             .flatten()
@@ -356,7 +393,7 @@ fn model_key_parameters(parameters: &[(String, f64)], list: &mut Vec<Variable>) 
             vr: PARAMETER_VR + i as u32,
             causality: Causality::Parameter,
             kind: Kind::Float64(Some(*value)),
-            unit: key_unit(&comments, key).and_then(|u| ascii_unit(&u)),
+            unit: key_unit(&comments, &commented).and_then(|u| ascii_unit(&u)),
             description: if description.is_empty() {
                 format!("model key {key}")
             } else {
@@ -386,6 +423,7 @@ impl Variables {
     /// numeric model keys as parameters.
     pub fn of_vehicle(model: &Model) -> Result<Self, kangaroo_sim::ModelError> {
         let sim = kangaroo_sim::VehicleCoSim::new(model, 0.0)?;
+        let seat = kangaroo_sim::Seat::on(model, None, None)?;
         let channels = sim.channels().to_vec();
         let stops: Vec<String> = sim.stop_names().map(str::to_string).collect();
         let mut list = vec![var(
@@ -416,7 +454,21 @@ impl Variables {
             .iter()
             .map(|f| f.replace("_force_n", "_command_n"))
             .collect();
+        let follows = match model.pam.dynamics.name() {
+            "ideal" => "at once (pam.dynamics = ideal)".to_string(),
+            _ => format!(
+                "through the lag pam.pressure_time_constant ({} s at export)",
+                model.pam.pressure_time_constant
+            ),
+        };
         for (i, (name, force)) in commands.iter().zip(forces).enumerate() {
+            let [lo, hi] = sim.command_range()[i];
+            let range = match lo.is_finite() && hi.is_finite() {
+                true => format!(
+                    "clipped to [{lo:.0}, {hi:.0}] N, the corner's muscle's range at rest with the parameters at export"
+                ),
+                false => "unlimited (a strut)".to_string(),
+            };
             list.push(var(
                 name,
                 VEHICLE_COMMAND_VR + i as u32,
@@ -424,7 +476,7 @@ impl Variables {
                 Kind::Float64(Some(0.0)),
                 Some("N"),
                 format!(
-                    "force command of the actuator on that line, held over the step; the force ({force}) follows it through the lag pam.pressure_time_constant, clipped to the corner's muscles' range at rest (a strut's is unlimited)"
+                    "force command of the actuator on that line, a tension (positive pulls the line's ends together; on a strut, body and wheel), held over the step; the delivered force {force} follows it {follows}, {range}"
                 ),
             ));
         }
@@ -436,7 +488,7 @@ impl Variables {
                     Causality::Output,
                     Kind::Float64(None),
                     channel_unit(name),
-                    format!("half-car channel {name} (trajectory.csv of kangaroo --vehicle half-car simulate)"),
+                    vehicle_channel_description(name, seat),
                 ));
             }
         }
@@ -450,7 +502,18 @@ impl Variables {
                 format!("bump stop {s} in contact"),
             ));
         }
-        let parameters = parameter_keys(model);
+        // The keys a half car ignores are no parameters of it: each takes its default only.
+        let ignored = model.ignored_keys();
+        let parameters: Vec<(String, f64)> = parameter_keys(model)
+            .into_iter()
+            .filter(|(k, _)| {
+                !ignored.iter().any(|i| {
+                    k == i
+                        || k.strip_prefix(i.as_str())
+                            .is_some_and(|r| r.starts_with('.'))
+                })
+            })
+            .collect();
         model_key_parameters(&parameters, &mut list);
         Ok(Self {
             list,

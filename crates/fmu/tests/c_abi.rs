@@ -172,21 +172,40 @@ fn fmi3_nan_input_is_an_error_naming_the_variable() {
 }
 
 #[test]
-fn fmi3_out_of_range_parameter_is_an_error_naming_the_key() {
+fn fmi3_out_of_range_parameter_is_an_error_naming_the_key_when_initialization_ends() {
     let f = Fmu3::new("param");
-    assert_eq!(f.set("leg.tyre.stiffness", -5.0), ERROR);
+    // Kept when set (a value may be valid only with another's new value), checked with the
+    // others when initialisation ends: the error names the key, and the host may set it again.
+    assert_eq!(f.set("leg.tyre.stiffness", -5.0), OK);
+    assert_eq!(f.get("leg.tyre.stiffness"), -5.0);
+    unsafe {
+        assert_eq!(
+            fmi3::fmi3EnterInitializationMode(f.inst, false, 0.0, 0.0, false, 0.0),
+            OK
+        );
+        assert_eq!(fmi3::fmi3ExitInitializationMode(f.inst), ERROR);
+    }
     assert!(
-        f.log.iter().any(|m| m.contains("leg.tyre.stiffness")),
+        f.log
+            .last()
+            .is_some_and(|m| m.contains("fmi3ExitInitializationMode")
+                && m.contains("leg.tyre.stiffness")
+                && m.contains("-5")),
         "{:?}",
         f.log
     );
     assert_eq!(
-        f.get("leg.tyre.stiffness"),
-        200000.0,
-        "the bad value is not kept"
+        f.set("leg.tyre.stiffness", f64::NAN),
+        ERROR,
+        "never a number"
     );
     assert_eq!(f.set("leg.tyre.stiffness", 250000.0), OK);
-    f.init();
+    assert_eq!(
+        unsafe { fmi3::fmi3ExitInitializationMode(f.inst) },
+        OK,
+        "{:?}",
+        f.log
+    );
     assert_eq!(
         f.set("leg.tyre.stiffness", 300000.0),
         ERROR,

@@ -364,6 +364,19 @@ fn fmi3_another_fmus_or_an_altered_serialized_state_is_refused_naming_what_diffe
     let mut version = good.clone();
     version[8] = 9;
     cases.push((version, "format version 9"));
+    // The length field: after the magic, the version and the token.
+    let at = 8 + 4 + 1 + usize::from(good[12]);
+    let mut huge = good.clone();
+    huge[at..at + 8].copy_from_slice(&u64::MAX.to_le_bytes());
+    cases.push((huge, "truncated"));
+    // A byte more inside a payload whose length and CRC say so: not what serialization wrote.
+    let mut padded = good.clone();
+    padded.push(0);
+    let body_len = (padded.len() - at - 12) as u64;
+    padded[at..at + 8].copy_from_slice(&body_len.to_le_bytes());
+    let crc = crc32fast::hash(&padded[at + 12..]);
+    padded[at + 8..at + 12].copy_from_slice(&crc.to_le_bytes());
+    cases.push((padded, "bytes after the state inside its payload"));
     for (bytes, says) in cases {
         let (status, t) = f.deserialize(&bytes);
         assert_eq!(status, ERROR, "{says}");

@@ -350,19 +350,41 @@ fn a_conventional_rear_has_one_strut_command_and_a_bad_vehicle_key_is_named() {
     }
     let force = f.get("rear_strut_force_n");
     assert!((force - 1000.0).abs() < 2.0, "{force} N");
-    // A negative wheelbase, or a CG behind the rear axle, is refused where it is set, naming
-    // the key; the value stays.
-    let g = Fmu3::new("bad-key", &half_car(&[]));
-    for (key, bad) in [
-        ("vehicle.wheelbase_m", -1.0),
-        ("vehicle.cg_to_front_m", 3.0),
-    ] {
-        let before = g.get(key);
-        assert_eq!(g.set(key, bad), ERROR, "{key} = {bad}");
-        assert!(g.last_log().contains(key), "{:?}", g.log);
-        assert_eq!(g.get(key), before);
+    // 100 kN pulls the wheel up into the body: the run stops once the strut has closed past
+    // where its model holds, rather than turn it inside out.
+    assert_eq!(f.set("rear_strut_command_n", 1e5), OK);
+    let mut status = OK;
+    for _ in 0..2000 {
+        status = f.step();
+        if status != OK {
+            break;
+        }
     }
-    assert_eq!(g.init(), OK);
+    assert_eq!(status, ERROR, "{:?}", f.log);
+    assert!(f.last_log().contains("closed the strut"), "{:?}", f.log);
+    // The parameters are checked together when initialisation ends, so a host may set them
+    // in any order: a CG behind the old wheelbase, then the longer wheelbase, is a car.
+    let g = Fmu3::new("order", &half_car(&[]));
+    assert_eq!(g.set("vehicle.cg_to_front_m", 3.0), OK);
+    assert_eq!(g.set("vehicle.wheelbase_m", 4.0), OK);
+    assert_eq!(g.init(), OK, "{:?}", g.log);
+    assert!(g.get("rear_tyre_force_n") > g.get("front_tyre_force_n"));
+    // A negative wheelbase is an error there, naming the key.
+    let h = Fmu3::new("bad-key", &half_car(&[]));
+    assert_eq!(h.set("vehicle.wheelbase_m", -1.0), OK);
+    assert_eq!(h.init(), ERROR);
+    assert!(h.last_log().contains("vehicle.wheelbase_m"), "{:?}", h.log);
+    // The keys a half car ignores are no parameters of it.
+    let names: Vec<String> = variables(&half_car(&[]))
+        .unwrap()
+        .list
+        .into_iter()
+        .map(|v| v.name)
+        .collect();
+    for ignored in ["leg.body.mass", "pam.valve.", "vehicle.front.stiffness"] {
+        assert!(!names.iter().any(|n| n.starts_with(ignored)), "{ignored}");
+    }
+    assert!(names.iter().any(|n| n == "vehicle.wheelbase_m"));
 }
 
 /// The size of `model`'s serialized state after initialisation [kB], as docs/fmu.md quotes it.
@@ -380,7 +402,7 @@ fn state_kb(tag: &str, model: &Model) -> String {
 }
 
 #[test]
-fn docs_fmu_md_quotes_the_serialized_states_sizes() {
+fn docs_fmu_md_quotes_the_serialized_states_sizes_and_a_command_range() {
     let valve = Model::resolve(None, &["pam.dynamics=\"valve\"".to_string()]).unwrap();
     let text = format!(
         "the state ({} for the paper model after initialisation, {} under `valve`, {} for the embedded half car)",
@@ -393,5 +415,13 @@ fn docs_fmu_md_quotes_the_serialized_states_sizes() {
     assert!(
         doc.contains(&text),
         "docs/fmu.md should quote `{text}` (what the FMU serializes now)"
+    );
+    let [lo, hi] = VehicleCoSim::new(&half_car(&[]), 0.0)
+        .unwrap()
+        .command_range()[0];
+    let range = format!("(−{:.0} to {:.0} N on the paper's foot)", -lo, hi);
+    assert!(
+        doc.contains(&range),
+        "docs/fmu.md should quote `{range}` (the front foot's command range now)"
     );
 }

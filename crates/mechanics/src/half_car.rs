@@ -258,9 +258,9 @@ impl HalfCarPreloads {
     }
 }
 
-/// Strut length of a conventional corner at rest [m] (only its direction matters), the quarter
-/// car's.
-const STRUT_LENGTH: f64 = 0.3;
+/// Strut length of a conventional corner at rest [m] (only its direction matters while it is
+/// positive), the quarter car's.
+pub const STRUT_LENGTH: f64 = 0.3;
 
 /// Builds the half car with the given preloads. With `balance`, every kangaroo corner is built
 /// with its carrier free fore and aft and rod 1 pinned, the variant whose joints all carry the

@@ -96,7 +96,7 @@ pub use equilibrium::{Balance, solve_balance, static_force};
 pub use error::MechError;
 pub use half_car::{
     Axle, ConventionalCorner, Corner, CornerIndex, HalfCar, HalfCarParams, HalfCarPreloads,
-    KangarooCorner, build_half_car, equilibrium_half_car,
+    KangarooCorner, STRUT_LENGTH, build_half_car, equilibrium_half_car,
 };
 pub use half_car_modes::{ModeKind, RideFigures, mode_kinds, ride_figures};
 pub use kangaroo::{Leg, LegIndex, Preloads, build_leg, equilibrium_leg};

@@ -13,8 +13,8 @@ fn half_car(sets: &[&str]) -> Result<Model, kangaroo_sim::ModelError> {
 #[test]
 fn the_embedded_half_car_is_the_mechanics_default_and_balances_level() {
     let model = half_car(&[]).unwrap();
-    let v = model.vehicle.unwrap();
-    let p = v.params(&model.leg);
+    let v = model.vehicle.clone().unwrap();
+    let p = v.params(&model.leg).unwrap();
     let d = kangaroo_mechanics::HalfCarParams::kangaroo();
     assert_eq!(
         p, d,
@@ -32,7 +32,7 @@ fn the_embedded_half_car_is_the_mechanics_default_and_balances_level() {
 #[test]
 fn a_model_file_with_a_vehicle_section_selects_the_half_car_and_the_leg_refuses_it() {
     let m = Model::resolve(Some(("car.toml", "[vehicle]\nbody_mass = 1000.0\n")), &[]).unwrap();
-    assert_eq!(m.vehicle.unwrap().body_mass, 1000.0);
+    assert_eq!(m.vehicle.as_ref().unwrap().body_mass, 1000.0);
     let e = build_leg(&m).unwrap_err().to_string();
     assert!(e.contains("vehicle") && e.contains("vehicle-study"), "{e}");
     // Without one, the quarter leg as before.
@@ -437,4 +437,101 @@ fn a_half_car_that_runs_away_or_a_lag_too_short_to_integrate_is_an_error() {
         VehicleMode::PreviewLqr,
     )
     .unwrap();
+}
+
+/// The leg of a kangaroo corner of `model`.
+fn corner_leg(model: &Model, rear: bool) -> kangaroo_mechanics::LegParams {
+    let p = model.vehicle.as_ref().unwrap().params(&model.leg).unwrap();
+    match if rear { p.rear } else { p.front } {
+        kangaroo_mechanics::Corner::Kangaroo(k) => k.leg,
+        c => panic!("not a kangaroo corner: {c:?}"),
+    }
+}
+
+#[test]
+fn a_corners_own_leg_keys_change_that_corner_alone_over_the_legs_of_leg() {
+    let plain = half_car(&[]).unwrap();
+    // A corner's key at [leg]'s value is the half car without it.
+    let same = half_car(&["vehicle.front.leg.tyre.stiffness=200000"]).unwrap();
+    assert_eq!(corner_leg(&same, false), corner_leg(&plain, false));
+    assert_eq!(
+        build_vehicle(&same).unwrap().preloads,
+        build_vehicle(&plain).unwrap().preloads
+    );
+    // The rear's own foot damper; the tyre of [leg] under both.
+    let m = half_car(&[
+        "leg.tyre.stiffness=250000",
+        "vehicle.rear.leg.foot.damping=2000",
+    ])
+    .unwrap();
+    let (front, rear) = (corner_leg(&m, false), corner_leg(&m, true));
+    assert_eq!(rear.foot.damping, 2000.0);
+    assert_eq!(front.foot.damping, plain.leg.foot.damping);
+    assert_eq!(
+        (front.tyre.stiffness, rear.tyre.stiffness),
+        (250000.0, 250000.0)
+    );
+    // A stiffer rear tyre raises the rear wheel hop and leaves the front's.
+    let stiff = half_car(&["vehicle.rear.leg.tyre.stiffness=300000"]).unwrap();
+    let hop = |m: &Model| {
+        let b = build_vehicle(m).unwrap();
+        let modes = kangaroo_mechanics::modes(&b.car.system).unwrap();
+        let kinds = kangaroo_mechanics::mode_kinds(&b.car, &b.params, &modes);
+        let f = |k: kangaroo_mechanics::ModeKind| {
+            modes
+                .modes
+                .iter()
+                .zip(&kinds)
+                .find(|(_, kind)| **kind == k)
+                .map(|(m, _)| m.frequency_hz)
+                .unwrap()
+        };
+        use kangaroo_mechanics::{Axle, ModeKind};
+        (
+            f(ModeKind::WheelHop(Axle::Front)),
+            f(ModeKind::WheelHop(Axle::Rear)),
+        )
+    };
+    let (base, stiffer) = (hop(&plain), hop(&stiff));
+    assert!(
+        (stiffer.0 - base.0).abs() < 0.01 * base.0,
+        "front hop {base:?} → {stiffer:?}"
+    );
+    assert!(stiffer.1 > 1.1 * base.1, "rear hop {base:?} → {stiffer:?}");
+    // Written out, the model reads back the same.
+    let text = stiff.to_toml();
+    assert!(text.contains("[vehicle.rear.leg.tyre]"), "{text}");
+    let back = Model::resolve(Some(("written", &text)), &[]).unwrap();
+    assert_eq!(corner_leg(&back, true), corner_leg(&stiff, true));
+    assert_eq!(back.to_toml(), text);
+}
+
+#[test]
+fn a_corners_own_leg_key_that_is_bad_or_ignored_is_refused_naming_it() {
+    for (set, names) in [
+        (
+            "vehicle.rear.leg.tyre.stiffness=-5",
+            "`vehicle.rear.leg.tyre.stiffness` = -5",
+        ),
+        ("vehicle.front.leg.body.mass=500", "vehicle.body_mass"),
+        ("vehicle.front.leg.gravity=9", "leg.gravity"),
+        ("vehicle.rear.leg.tyer.stiffness=1", "vehicle.rear.leg.tyre"),
+        (
+            "vehicle.front.leg.stops.theta1.min_deg=200",
+            "vehicle.front.leg.stops.theta1.max_deg",
+        ),
+    ] {
+        let e = half_car(&[set]).unwrap_err().to_string();
+        assert!(e.contains(names), "{set}: {e}");
+    }
+    let e = half_car(&[
+        "vehicle.rear.kind=\"conventional\"",
+        "vehicle.rear.leg.tyre.stiffness=300000",
+    ])
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("vehicle.rear.leg.tyre.stiffness") && e.contains("kangaroo corner's key"),
+        "{e}"
+    );
 }

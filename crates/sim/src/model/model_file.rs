@@ -157,6 +157,17 @@ impl Model {
             d.extend(v);
         }
         let mut merged = default.clone();
+        // A kangaroo corner's `[vehicle.<axle>.leg]` takes the keys of `[leg]`: the schema has
+        // them all, the merged model only those given (the rest are `[leg]`'s).
+        if let Some(leg) = default.get("leg").cloned()
+            && let Some(Value::Table(vehicle)) = default.get_mut("vehicle")
+        {
+            for axle in ["front", "rear"] {
+                if let Some(Value::Table(corner)) = vehicle.get_mut(axle) {
+                    corner.insert("leg".into(), leg.clone());
+                }
+            }
+        }
         if let Some(mut user) = user {
             if let Value::Table(t) = &mut user {
                 // `kangaroo model --resolved` adds the solved static balance: an output,
@@ -195,31 +206,13 @@ fn at<'a>(v: &'a Value, path: &str) -> Option<&'a Value> {
     path.split('.').try_fold(v, |v, part| v.get(part))
 }
 
-/// A half car reads keys that have no effect on it (the quarter leg's body and variant, a
-/// corner's keys of the other kind); one changed from its default in `merged` is an error that
-/// names it and the key to set instead, rather than a run that silently ignores it.
-fn refuse_ignored_keys(merged: &Value, default: &Value) -> Result<(), ModelError> {
-    // The first key at or under `path` whose value differs from the default, and its value.
-    fn first_change(m: &Value, d: Option<&Value>, path: &str) -> Option<(String, String)> {
-        if Some(m) == d {
-            return None;
-        }
-        match (m, d) {
-            (Value::Table(t), Some(Value::Table(dt))) => t
-                .iter()
-                .find_map(|(k, v)| first_change(v, dt.get(k), &format!("{path}.{k}"))),
-            _ => Some((path.to_string(), m.to_string())),
-        }
-    }
-    let changed_key =
-        |path: &str| at(merged, path).and_then(|m| first_change(m, at(default, path), path));
-    let changed = |path: &str| changed_key(path).map(|(_, v)| v);
-    let refuse = |key: &str, value: String, instead: &str| ModelError::Invalid {
-        key: key.into(),
-        value,
-        allowed: format!("its default only: a half car ignores this key ({instead})"),
-    };
-    for (key, instead) in [
+/// The keys a half car reads that have no effect on it, each with what to set instead: the
+/// quarter leg's body and variant, the leg's controllers' keys a half car has no use for, the
+/// valve-fed pneumatics, each corner's keys of the other kind and what of `[leg]` a corner's
+/// own leg cannot change (its body, gravity). `merged` is the model as TOML; a key is a path
+/// whose every key under it is meant.
+fn half_car_ignored_keys(merged: &Value) -> Vec<(String, String)> {
+    let mut keys: Vec<(String, String)> = [
         ("leg.body.mass", "the body's mass is vehicle.body_mass"),
         (
             "leg.body.inertia",
@@ -286,23 +279,15 @@ fn refuse_ignored_keys(merged: &Value, default: &Value) -> Result<(), ModelError
             "pam.muscle.friction_velocity",
             "the half car's actuators are forces lagged by pam.pressure_time_constant within the muscles' range at rest; the valve-fed pneumatics and the muscles' friction are the leg's",
         ),
-    ] {
-        if let Some((key, v)) = changed_key(key) {
-            return Err(refuse(&key, v, instead));
-        }
-    }
-    if at(merged, "pam.dynamics").and_then(Value::as_str) == Some("valve") {
-        return Err(refuse(
-            "pam.dynamics",
-            "\"valve\"".into(),
-            "give \"lag\" or \"ideal\": the half car's actuators are forces lagged by pam.pressure_time_constant within the muscles' range at rest; the valve-fed pneumatics and the muscles' friction are the leg's",
-        ));
-    }
+    ]
+    .into_iter()
+    .map(|(k, i)| (k.to_string(), i.to_string()))
+    .collect();
     for axle in ["front", "rear"] {
         let kangaroo = at(merged, &format!("vehicle.{axle}.kind"))
             .and_then(Value::as_str)
             .is_none_or(|k| k == "kangaroo");
-        let (other, keys): (&str, &[&str]) = if kangaroo {
+        let (other, others): (&str, &[&str]) = if kangaroo {
             (
                 "conventional",
                 &[
@@ -314,22 +299,88 @@ fn refuse_ignored_keys(merged: &Value, default: &Value) -> Result<(), ModelError
                 ],
             )
         } else {
-            ("kangaroo", &["wheel", "metatarsal"])
+            ("kangaroo", &["wheel", "metatarsal", "leg"])
         };
-        for k in keys {
-            let key = format!("vehicle.{axle}.{k}");
-            if let Some(v) = changed(&key) {
-                return Err(refuse(
-                    &key,
-                    v,
-                    &format!(
-                        "it is a {other} corner's key; set vehicle.{axle}.kind = \"{other}\" to use it"
-                    ),
-                ));
+        for k in others {
+            keys.push((
+                format!("vehicle.{axle}.{k}"),
+                format!(
+                    "it is a {other} corner's key; set vehicle.{axle}.kind = \"{other}\" to use it"
+                ),
+            ));
+        }
+        if kangaroo {
+            for (k, instead) in [
+                ("body.mass", "the body's mass is vehicle.body_mass"),
+                (
+                    "body.inertia",
+                    "the body's pitch inertia is vehicle.pitch_inertia",
+                ),
+                (
+                    "gravity",
+                    "one gravity acts on the whole vehicle: leg.gravity",
+                ),
+            ] {
+                keys.push((format!("vehicle.{axle}.leg.{k}"), instead.to_string()));
             }
         }
     }
+    keys
+}
+
+/// A half car's keys that have no effect on it ([`half_car_ignored_keys`]): one changed from
+/// its default in `merged` is an error that names it and the key to set instead, rather than a
+/// run that silently ignores it.
+fn refuse_ignored_keys(merged: &Value, default: &Value) -> Result<(), ModelError> {
+    // The first key at or under `path` whose value differs from the default, and its value.
+    fn first_change(m: &Value, d: Option<&Value>, path: &str) -> Option<(String, String)> {
+        if Some(m) == d {
+            return None;
+        }
+        match (m, d) {
+            (Value::Table(t), Some(Value::Table(dt))) => t
+                .iter()
+                .find_map(|(k, v)| first_change(v, dt.get(k), &format!("{path}.{k}"))),
+            _ => Some((path.to_string(), m.to_string())),
+        }
+    }
+    let changed_key =
+        |path: &str| at(merged, path).and_then(|m| first_change(m, at(default, path), path));
+    let refuse = |key: &str, value: String, instead: &str| ModelError::Invalid {
+        key: key.into(),
+        value,
+        allowed: format!("its default only: a half car ignores this key ({instead})"),
+    };
+    for (key, instead) in half_car_ignored_keys(merged) {
+        if let Some((key, v)) = changed_key(&key) {
+            return Err(refuse(&key, v, &instead));
+        }
+    }
+    if at(merged, "pam.dynamics").and_then(Value::as_str) == Some("valve") {
+        return Err(ModelError::Invalid {
+            key: "pam.dynamics".into(),
+            value: "\"valve\"".into(),
+            allowed: "\"lag\" or \"ideal\": the half car's actuators are forces lagged by pam.pressure_time_constant within the muscles' range at rest; the valve-fed pneumatics and the muscles' friction are the leg's".into(),
+        });
+    }
     Ok(())
+}
+
+impl Model {
+    /// The model keys a half car reads that have no effect on it (the paths of
+    /// [`half_car_ignored_keys`]: a path stands for every key under it); none for the leg.
+    pub fn ignored_keys(&self) -> Vec<String> {
+        if self.vehicle.is_none() {
+            return Vec::new();
+        }
+        let Ok(merged) = Value::try_from(self) else {
+            return Vec::new();
+        };
+        half_car_ignored_keys(&merged)
+            .into_iter()
+            .map(|(k, _)| k)
+            .collect()
+    }
 }
 
 /// The deserializer's message, reworded where a key takes one of a few names: serde says
@@ -556,12 +607,11 @@ fn merge(into: &mut Value, schema: &Value, patch: Value, path: &str) -> Result<(
         let v = match (expected, v) {
             (Value::Float(_), Value::Integer(i)) => Value::Float(i as f64),
             (Value::Table(_), v @ Value::Table(_)) => {
-                merge(
-                    into_t.get_mut(&k).expect("schema and merged share keys"),
-                    expected,
-                    v,
-                    &full,
-                )?;
+                // A table the schema has and the merged model has not yet (a corner's leg).
+                let into = into_t
+                    .entry(k)
+                    .or_insert_with(|| Value::Table(toml::map::Map::new()));
+                merge(into, expected, v, &full)?;
                 continue;
             }
             (e, v) if std::mem::discriminant(e) == std::mem::discriminant(&v) => v,

@@ -5,6 +5,7 @@ use crate::error::ModelError;
 use crate::model::model_file::Model;
 use crate::solver::integrator::Method;
 use kangaroo_control::MAX_RESOLUTION;
+use kangaroo_mechanics::LegParams;
 
 /// Longest rod a leg may have [m] (the paper's are 0.21–0.42 m).
 pub const MAX_ROD_LENGTH: f64 = 5.0;
@@ -42,7 +43,18 @@ impl Model {
     /// Checks every key's range and the keys' consistency; returns the first violation.
     pub fn validate(&self) -> Result<(), ModelError> {
         let mut c = Check(Vec::new());
-        check_leg(&mut c, self);
+        check_leg(&mut c, "leg", &self.leg);
+        if let Some(v) = &self.vehicle {
+            for (axle, corner) in [("front", &v.front), ("rear", &v.rear)] {
+                if corner.leg.as_ref().is_some_and(|t| !t.is_empty()) {
+                    check_leg(
+                        &mut c,
+                        &format!("vehicle.{axle}.leg"),
+                        &corner.leg_of(axle, &self.leg)?,
+                    );
+                }
+            }
+        }
         check_control_and_solver(&mut c, self);
         check_fuzzy(&mut c, self);
         check_pid(&mut c, self);
@@ -63,77 +75,81 @@ impl Model {
     }
 }
 
-/// The `[leg]` keys: rods, lines, tyre, bump stops and gravity.
-fn check_leg(c: &mut Check, model: &Model) {
-    let l = &model.leg;
+/// The keys of a leg `l` under `p` (`leg`, or a half car's corner's `vehicle.front.leg`):
+/// rods, lines, tyre, bump stops and gravity.
+fn check_leg(c: &mut Check, p: &str, l: &LegParams) {
     for (name, rod) in [
         ("metatarsal", &l.metatarsal),
         ("tibia", &l.tibia),
         ("femur", &l.femur),
         ("body", &l.body),
     ] {
-        c.positive(&format!("leg.{name}.length"), rod.length, "m");
+        c.positive(&format!("{p}.{name}.length"), rod.length, "m");
         c.rule(
             rod.length <= MAX_ROD_LENGTH,
-            &format!("leg.{name}.length"),
+            &format!("{p}.{name}.length"),
             rod.length,
             &format!(
                 "a rod length of at most {MAX_ROD_LENGTH} [m] (lengths are in metres: 280 mm is 0.28)"
             ),
         );
-        c.positive(&format!("leg.{name}.mass"), rod.mass, "kg");
+        c.positive(&format!("{p}.{name}.mass"), rod.mass, "kg");
         c.rule(
             rod.mass <= MAX_MASS,
-            &format!("leg.{name}.mass"),
+            &format!("{p}.{name}.mass"),
             rod.mass,
             &format!("a mass of at most {MAX_MASS} [kg] (a quarter vehicle)"),
         );
-        c.non_negative(&format!("leg.{name}.inertia"), rod.inertia, "kg·m²");
+        c.non_negative(&format!("{p}.{name}.inertia"), rod.inertia, "kg·m²");
         c.rule(
             rod.angle_deg.abs() <= 360.0,
-            &format!("leg.{name}.angle_deg"),
+            &format!("{p}.{name}.angle_deg"),
             rod.angle_deg,
             "an angle within ±360 [deg]",
         );
     }
     c.rule(
         l.ankle_ratio > 0.0 && l.ankle_ratio <= 1.0,
-        "leg.ankle_ratio",
+        &format!("{p}.ankle_ratio"),
         l.ankle_ratio,
         "a fraction of rod 1 in (0, 1] [-]",
     );
     for (name, line) in [("foot", &l.foot), ("calf", &l.calf), ("thigh", &l.thigh)] {
-        c.non_negative(&format!("leg.{name}.stiffness"), line.stiffness, "N/m");
-        c.non_negative(&format!("leg.{name}.damping"), line.damping, "N·s/m");
+        c.non_negative(&format!("{p}.{name}.stiffness"), line.stiffness, "N/m");
+        c.non_negative(&format!("{p}.{name}.damping"), line.damping, "N·s/m");
     }
-    c.positive("leg.tyre.mass", l.tyre.mass, "kg");
-    c.positive("leg.tyre.stiffness", l.tyre.stiffness, "N/m");
+    c.positive(&format!("{p}.tyre.mass"), l.tyre.mass, "kg");
+    c.positive(&format!("{p}.tyre.stiffness"), l.tyre.stiffness, "N/m");
     c.rule(
         l.tyre.stiffness <= MAX_TYRE_STIFFNESS,
-        "leg.tyre.stiffness",
+        &format!("{p}.tyre.stiffness"),
         l.tyre.stiffness,
         &format!(
             "a tyre stiffness of at most {MAX_TYRE_STIFFNESS:e} [N/m] (a stiffer tyre is a rigid wheel, and its mode is beyond any integrator step)"
         ),
     );
-    c.non_negative("leg.tyre.damping", l.tyre.damping, "N·s/m");
-    c.non_negative("leg.stops.stiffness", l.stops.stiffness, "N·m/rad");
-    c.non_negative("leg.stops.damping", l.stops.damping, "N·m·s/rad");
+    c.non_negative(&format!("{p}.tyre.damping"), l.tyre.damping, "N·s/m");
+    c.non_negative(
+        &format!("{p}.stops.stiffness"),
+        l.stops.stiffness,
+        "N·m/rad",
+    );
+    c.non_negative(&format!("{p}.stops.damping"), l.stops.damping, "N·m·s/rad");
     c.rule(
         (1.0..=5.0).contains(&l.stops.exponent),
-        "leg.stops.exponent",
+        &format!("{p}.stops.exponent"),
         l.stops.exponent,
         "an exponent in [1, 5] (1 is linear; Adams's contact default is 2.2; below 1 the stop is infinitely stiff at first touch)",
     );
     c.rule(
         l.stops.reference_deg > 0.0 && l.stops.reference_deg <= 10.0,
-        "leg.stops.reference_deg",
+        &format!("{p}.stops.reference_deg"),
         l.stops.reference_deg,
         "a penetration in (0, 10] [deg]",
     );
     c.rule(
         l.stops.full_damping_deg > 0.0 && l.stops.full_damping_deg <= 10.0,
-        "leg.stops.full_damping_deg",
+        &format!("{p}.stops.full_damping_deg"),
         l.stops.full_damping_deg,
         "a penetration in (0, 10] [deg]",
     );
@@ -142,7 +158,7 @@ fn check_leg(c: &mut Check, model: &Model) {
         ("theta2", &l.stops.theta2, &l.tibia),
         ("theta3", &l.stops.theta3, &l.femur),
     ] {
-        let key = format!("leg.stops.{name}");
+        let key = format!("{p}.stops.{name}");
         c.rule(
             t.min_deg < t.max_deg,
             &format!("{key}.min_deg"),
@@ -167,7 +183,7 @@ fn check_leg(c: &mut Check, model: &Model) {
             &contains,
         );
     }
-    c.positive("leg.gravity", l.gravity, "m/s²");
+    c.positive(&format!("{p}.gravity"), l.gravity, "m/s²");
 }
 
 /// The `[control]` and `[solver]` keys: the sample period, the sensors and the steps.

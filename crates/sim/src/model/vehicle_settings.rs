@@ -39,7 +39,7 @@ pub enum CornerKind {
 }
 
 /// One axle's suspension (`[vehicle.front]`, `[vehicle.rear]`).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct CornerSettings {
     /// `kangaroo` or `conventional`.
@@ -58,10 +58,43 @@ pub struct CornerSettings {
     pub tyre_stiffness: f64,
     /// Conventional: tyre damping [N·s/m].
     pub tyre_damping: f64,
+    /// Kangaroo: the `[leg]` keys this corner's leg has otherwise (`[vehicle.front.leg]`), the
+    /// rest being `[leg]`'s; `None` (or empty) for the leg of `[leg]`. Checked against `[leg]`
+    /// when the model is resolved.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub leg: Option<toml::Table>,
+}
+
+impl CornerSettings {
+    /// This corner's leg: `leg` with the corner's `[vehicle.<axle>.leg]` keys over it (`axle`
+    /// names the corner in an error).
+    pub fn leg_of(&self, axle: &str, leg: &LegParams) -> Result<LegParams, ModelError> {
+        let Some(over) = self.leg.as_ref().filter(|t| !t.is_empty()) else {
+            return Ok(*leg);
+        };
+        fn overlay(into: &mut toml::Table, over: &toml::Table) {
+            for (k, v) in over {
+                match (into.get_mut(k), v) {
+                    (Some(toml::Value::Table(i)), toml::Value::Table(o)) => overlay(i, o),
+                    (_, v) => {
+                        into.insert(k.clone(), v.clone());
+                    }
+                }
+            }
+        }
+        let invalid = |e: String| ModelError::Invalid {
+            key: format!("vehicle.{axle}.leg"),
+            value: toml::Value::Table(over.clone()).to_string(),
+            allowed: format!("keys of [leg] with their values ({e})"),
+        };
+        let mut table = toml::Table::try_from(leg).map_err(|e| invalid(e.to_string()))?;
+        overlay(&mut table, over);
+        table.try_into().map_err(|e| invalid(e.to_string()))
+    }
 }
 
 /// The `[vehicle]` section.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct VehicleSettings {
     /// Body mass [kg].
@@ -81,32 +114,35 @@ pub struct VehicleSettings {
 }
 
 impl VehicleSettings {
-    /// The half car of these settings with the kangaroo legs of `leg`.
-    pub fn params(&self, leg: &LegParams) -> HalfCarParams {
-        let corner = |c: &CornerSettings| match c.kind {
-            CornerKind::Kangaroo => Corner::Kangaroo(KangarooCorner {
-                leg: *leg,
-                wheel: c.wheel,
-                metatarsal: c.metatarsal,
-            }),
-            CornerKind::Conventional => Corner::Conventional(ConventionalCorner {
-                unsprung_mass: c.unsprung_mass,
-                stiffness: c.stiffness,
-                damping: c.damping,
-                tyre_stiffness: c.tyre_stiffness,
-                tyre_damping: c.tyre_damping,
-            }),
+    /// The half car of these settings with the kangaroo legs of `leg`, each corner's with its
+    /// own `[vehicle.<axle>.leg]` keys over it.
+    pub fn params(&self, leg: &LegParams) -> Result<HalfCarParams, ModelError> {
+        let corner = |axle: &str, c: &CornerSettings| -> Result<Corner, ModelError> {
+            Ok(match c.kind {
+                CornerKind::Kangaroo => Corner::Kangaroo(KangarooCorner {
+                    leg: c.leg_of(axle, leg)?,
+                    wheel: c.wheel,
+                    metatarsal: c.metatarsal,
+                }),
+                CornerKind::Conventional => Corner::Conventional(ConventionalCorner {
+                    unsprung_mass: c.unsprung_mass,
+                    stiffness: c.stiffness,
+                    damping: c.damping,
+                    tyre_stiffness: c.tyre_stiffness,
+                    tyre_damping: c.tyre_damping,
+                }),
+            })
         };
-        HalfCarParams {
+        Ok(HalfCarParams {
             body_mass: self.body_mass,
             pitch_inertia: self.pitch_inertia,
             wheelbase: self.wheelbase_m,
             cg_to_front: self.cg_to_front_m,
             cg_height: self.cg_height_m,
-            front: corner(&self.front),
-            rear: corner(&self.rear),
+            front: corner("front", &self.front)?,
+            rear: corner("rear", &self.rear)?,
             gravity: leg.gravity,
-        }
+        })
     }
 
     /// Checks every key: a body that can be carried, a CG between the axles, conventional

@@ -49,7 +49,7 @@ pub fn build_vehicle(model: &Model) -> Result<VehicleBuild, ModelError> {
         allowed: "a half vehicle: give --vehicle half-car or a model file with a [vehicle] section"
             .into(),
     })?;
-    let params = settings.params(&model.leg);
+    let params = settings.params(&model.leg)?;
     let (car, preloads, balance) = equilibrium_half_car(&params).map_err(|e| match e {
         MechError::Singular { .. } => ModelError::Invalid {
             key: "vehicle".into(),

@@ -27,7 +27,7 @@ impl Seat {
     ) -> Result<Self, crate::error::ModelError> {
         let default = Self::default();
         let (x, z) = (x.unwrap_or(default.x_m), z.unwrap_or(default.z_m));
-        let wheelbase = model.vehicle.map_or(0.0, |v| v.wheelbase_m);
+        let wheelbase = model.vehicle.as_ref().map_or(0.0, |v| v.wheelbase_m);
         for (key, v) in [("--seat-x", x), ("--seat-z", z)] {
             if !(v.is_finite() && v.abs() <= wheelbase) {
                 return Err(crate::error::ModelError::Invalid {

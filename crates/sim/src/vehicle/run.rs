@@ -18,6 +18,10 @@ use serde::Serialize;
 /// diverged [m].
 pub const MAX_VEHICLE_DISPLACEMENT_M: f64 = 0.5;
 
+/// Most a conventional corner's wheel may rise towards the body from rest [m]: 80 % of its
+/// strut's length ([`kangaroo_mechanics::STRUT_LENGTH`]), where the strut model still holds.
+pub const STRUT_TRAVEL_M: f64 = 0.8 * kangaroo_mechanics::STRUT_LENGTH;
+
 /// Largest body pitch a run may reach before it is stopped as diverged [rad] (about 29°; a
 /// car's body pitches a few degrees).
 pub const MAX_VEHICLE_PITCH_RAD: f64 = 0.5;
@@ -435,6 +439,27 @@ pub(crate) fn check_state(
         };
         let from = if rate { 0.0 } else { c.reference };
         let far = (v - from).abs() > limit;
+        // A strut's wheel carrier closing on its body point (the strut at zero length, its
+        // force's direction lost): a real strut is on its bump stop long before.
+        let strut_closed = !rate
+            && (v - from) > STRUT_TRAVEL_M
+            && car
+                .corners
+                .iter()
+                .zip(["front", "rear"])
+                .any(|(corner, axle)| corner.rods.is_none() && c.name == format!("z_wheel_{axle}"));
+        if strut_closed {
+            return Err(RunError::Diverged {
+                t,
+                sample,
+                coord: name,
+                value: v,
+                why: format!(
+                    "closed the strut by more than {STRUT_TRAVEL_M} m of its {} m: a strut that far from rest is on its bump stop, which the conventional corner does not model (a road too rough for it, or a force command that drives it there)",
+                    kangaroo_mechanics::STRUT_LENGTH
+                ),
+            });
+        }
         if !v.is_finite() || far {
             return Err(RunError::Diverged {
                 t,
