@@ -73,6 +73,7 @@ pub use token::instantiation_token;
 pub use units::{PARAMETER_SECTIONS, ascii_unit, channel_unit, parameter_keys};
 pub use variables::{
     ACTUATION, ACTUATION_VR, CHANNEL_VR, COMMAND_INPUTS, Causality, DYNAMICS, DYNAMICS_LEVELS,
-    DYNAMICS_VR, Kind, PARAMETER_VR, PRESSURE_INPUTS, ROAD_INPUTS, STOP_VR, Slot, Variable,
-    Variables, actuation_value, dynamics_value, variables,
+    DYNAMICS_VR, Kind, PARAMETER_VR, PRESSURE_INPUTS, ROAD_INPUTS, STOP_VR, Slot,
+    VEHICLE_COMMAND_VR, VEHICLE_ROAD_INPUTS, Variable, Variables, VehicleLayout, actuation_value,
+    dynamics_value, variables,
 };

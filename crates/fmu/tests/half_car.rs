@@ -362,6 +362,22 @@ fn a_conventional_rear_has_one_strut_command_and_a_bad_vehicle_key_is_named() {
     }
     assert_eq!(status, ERROR, "{:?}", f.log);
     assert!(f.last_log().contains("closed the strut"), "{:?}", f.log);
+    // So within one long communication step: the state is checked every sample period.
+    let long = Fmu3::new("strut-long", &model);
+    assert_eq!(long.init(), OK);
+    assert_eq!(long.set("rear_strut_command_n", 5000.0), OK);
+    let (mut e, mut term, mut early, mut last) = (false, false, false, 0.0);
+    let status = unsafe {
+        fmi3::fmi3DoStep(
+            long.inst, 0.0, 0.5, true, &mut e, &mut term, &mut early, &mut last,
+        )
+    };
+    assert_eq!(status, ERROR, "{:?}", long.log);
+    assert!(
+        long.last_log().contains("closed the strut"),
+        "{:?}",
+        long.log
+    );
     // The parameters are checked together when initialisation ends, so a host may set them
     // in any order: a CG behind the old wheelbase, then the longer wheelbase, is a car.
     let g = Fmu3::new("order", &half_car(&[]));

@@ -72,7 +72,16 @@ fn bad_vehicle_data_is_an_error_naming_the_key() {
     let m = half_car(&["leg.tyre.stiffness=30000"]).unwrap();
     let e = build_vehicle(&m).unwrap_err().to_string();
     assert!(
-        e.contains("vehicle.front") && e.contains("tyre stiffness"),
+        e.contains("`leg.tyre.stiffness`")
+            && e.contains("front tyre")
+            && e.contains("tyre stiffness"),
+        "{e}"
+    );
+    // A corner's own tyre is named as such.
+    let m = half_car(&["vehicle.rear.leg.tyre.stiffness=30000"]).unwrap();
+    let e = build_vehicle(&m).unwrap_err().to_string();
+    assert!(
+        e.contains("`vehicle.rear.leg.tyre.stiffness`") && e.contains("rear tyre"),
         "{e}"
     );
 }
@@ -524,6 +533,32 @@ fn a_corners_own_leg_key_that_is_bad_or_ignored_is_refused_naming_it() {
         let e = half_car(&[set]).unwrap_err().to_string();
         assert!(e.contains(names), "{set}: {e}");
     }
+    // A corner's leg has no gravity of its own, whatever its value; a strut has no leg.
+    let e = half_car(&["leg.gravity=9.5", "vehicle.rear.leg.gravity=9.81"])
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("`vehicle.rear.leg.gravity`") && e.contains("leg.gravity"),
+        "{e}"
+    );
+    let e = half_car(&[
+        "vehicle.front.kind=\"conventional\"",
+        "vehicle.front.leg.tyre.stiffness=200000",
+    ])
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("vehicle.front.leg"), "{e}");
+    // A unit suffix is read in the [leg] key's unit.
+    let m = half_car(&["vehicle.rear.leg.tyre.stiffness=300kN/m"]).unwrap();
+    assert_eq!(corner_leg(&m, true).tyre.stiffness, 300000.0);
+    // A corner geometry that its muscles (one [pam] for both corners) do not fit names the
+    // corner.
+    let m = half_car(&["vehicle.rear.leg.tibia.length=0.6"]).unwrap();
+    let e = kangaroo_sim::VehicleCoSim::new(&m, 0.0)
+        .err()
+        .expect("the rear's muscles do not fit")
+        .to_string();
+    assert!(e.contains("at the rear corner"), "{e}");
     let e = half_car(&[
         "vehicle.rear.kind=\"conventional\"",
         "vehicle.rear.leg.tyre.stiffness=300000",
@@ -531,7 +566,7 @@ fn a_corners_own_leg_key_that_is_bad_or_ignored_is_refused_naming_it() {
     .unwrap_err()
     .to_string();
     assert!(
-        e.contains("vehicle.rear.leg.tyre.stiffness") && e.contains("kangaroo corner's key"),
+        e.contains("`vehicle.rear.leg`") && e.contains("a strut corner has no leg"),
         "{e}"
     );
 }

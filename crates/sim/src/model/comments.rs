@@ -36,8 +36,15 @@ pub fn key_comments() -> HashMap<String, String> {
 
 /// The unit of `key` in its comment (the first `[...]`), or that of the same key in a sibling
 /// section (`leg.calf.stiffness` takes `leg.foot.stiffness`'s `N/m`), or one read from the key's
-/// suffix (`_deg`); `None` if no comment gives one.
+/// suffix (`_deg`); `None` if no comment gives one. A half car's corner's own leg key
+/// (`vehicle.rear.leg.tyre.stiffness`) has the unit of the `[leg]` key it stands for.
 pub fn key_unit(comments: &HashMap<String, String>, key: &str) -> Option<String> {
+    if let Some(rest) = ["vehicle.front.leg.", "vehicle.rear.leg."]
+        .iter()
+        .find_map(|p| key.strip_prefix(p))
+    {
+        return key_unit(comments, &format!("leg.{rest}"));
+    }
     let bracket = |c: &str| {
         let start = c.find('[')?;
         let end = start + c[start..].find(']')?;

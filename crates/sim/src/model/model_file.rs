@@ -352,8 +352,27 @@ fn refuse_ignored_keys(merged: &Value, default: &Value) -> Result<(), ModelError
         allowed: format!("its default only: a half car ignores this key ({instead})"),
     };
     for (key, instead) in half_car_ignored_keys(merged) {
-        if let Some((key, v)) = changed_key(&key) {
-            return Err(refuse(&key, v, &instead));
+        // A corner's own leg holds only what was given: a key there is refused whatever its
+        // value (the paper's gravity under a model's other `leg.gravity` is a change too).
+        let corner_leg = key.starts_with("vehicle.") && key.split('.').nth(2) == Some("leg");
+        let found = match corner_leg {
+            true => at(merged, &key).map(|v| (key.clone(), v.to_string())),
+            false => changed_key(&key),
+        };
+        match found {
+            Some((key, value)) if corner_leg => {
+                let allowed = match key.split('.').count() {
+                    3 => format!("a strut corner has no leg of its own ({instead})"),
+                    _ => format!("no such key on a corner's own leg ({instead})"),
+                };
+                return Err(ModelError::Invalid {
+                    key,
+                    value,
+                    allowed,
+                });
+            }
+            Some((key, v)) => return Err(refuse(&key, v, &instead)),
+            None => {}
         }
     }
     if at(merged, "pam.dynamics").and_then(Value::as_str) == Some("valve") {

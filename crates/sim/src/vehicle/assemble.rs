@@ -38,6 +38,35 @@ impl VehicleBuild {
     }
 }
 
+/// The quarter-leg model of a kangaroo corner: `model` with the corner's leg `leg` and no
+/// vehicle, which its muscles are fitted to and its controller is built from.
+pub(crate) fn corner_model(model: &Model, leg: &kangaroo_mechanics::LegParams) -> Model {
+    let mut m = model.clone();
+    m.vehicle = None;
+    m.leg = *leg;
+    m
+}
+
+/// `e`, raised building the `axle` corner's leg alone ([`corner_model`]), said of that corner:
+/// one `[pam]` serves both corners, so a key that suits one corner's geometry may not suit the
+/// other's.
+pub(crate) fn at_corner(e: ModelError, axle: &str) -> ModelError {
+    match e {
+        ModelError::Invalid {
+            key,
+            value,
+            allowed,
+        } => ModelError::Invalid {
+            key,
+            value,
+            allowed: format!(
+                "{allowed}, at the {axle} corner (its leg: [leg] with the corner's own vehicle.{axle}.leg keys over it; one [pam] serves both corners, so each corner's geometry must suit its muscles)"
+            ),
+        },
+        e => e,
+    }
+}
+
 /// Builds the half car of `model` at its static balance: both legs' preloads and tyre forces
 /// solved for the body at rest level. A model without `[vehicle]` is an error naming the key;
 /// a vehicle whose legs cannot carry the body (no balance, a tyre that would not press on the
@@ -76,9 +105,28 @@ pub fn build_vehicle(model: &Model) -> Result<VehicleBuild, ModelError> {
             });
         }
         if force / k > MAX_STATIC_TYRE_DEFLECTION {
+            // The key that gave this tyre its stiffness.
+            let own_leg = |c: &crate::model::vehicle_settings::CornerSettings| {
+                c.leg
+                    .as_ref()
+                    .and_then(|t| t.get("tyre"))
+                    .and_then(|t| t.get("stiffness"))
+                    .is_some()
+            };
+            let corner_settings = match axle {
+                "front" => &settings.front,
+                _ => &settings.rear,
+            };
+            let key = match corner {
+                Corner::Conventional(_) => format!("vehicle.{axle}.tyre_stiffness"),
+                Corner::Kangaroo(_) if own_leg(corner_settings) => {
+                    format!("vehicle.{axle}.leg.tyre.stiffness")
+                }
+                Corner::Kangaroo(_) => "leg.tyre.stiffness".to_string(),
+            };
             return Err(ModelError::Invalid {
-                key: format!("vehicle.{axle}"),
-                value: format!("a static tyre force of {force:.0} N on {k} N/m"),
+                key,
+                value: format!("a static force of {force:.0} N on the {axle} tyre of {k} N/m"),
                 allowed: format!(
                     "a tyre stiffness of at least {:.0} N/m (a static deflection of at most {MAX_STATIC_TYRE_DEFLECTION} m), or a lighter body",
                     force / MAX_STATIC_TYRE_DEFLECTION

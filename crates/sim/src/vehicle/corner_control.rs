@@ -53,10 +53,11 @@ impl CornerControllers {
             let Corner::Kangaroo(k) = corner else {
                 return Err(crate::vehicle::regulator::strut_refused(axle.name(), mode));
             };
-            let mut leg_model = model.clone();
-            leg_model.vehicle = None;
-            leg_model.leg = k.leg;
-            controllers.push(mode.controller(&leg_model)?);
+            let leg_model = crate::vehicle::assemble::corner_model(model, &k.leg);
+            controllers.push(
+                mode.controller(&leg_model)
+                    .map_err(|e| crate::vehicle::assemble::at_corner(e, axle.name()))?,
+            );
         }
         let s = &car.system;
         let rest = {

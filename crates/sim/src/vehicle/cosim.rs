@@ -50,6 +50,9 @@ pub struct VehicleCoSim {
     /// An input changed since `row` was evaluated.
     stale: bool,
     channels: Vec<String>,
+    /// The longest stretch a step integrates before it checks the state
+    /// (`control.sample_period`, as a run checks it at every sample) [s].
+    check_every: f64,
 }
 
 /// What of a [`VehicleCoSim`] evolves ([`VehicleCoSim::state`], [`VehicleCoSim::set_state`]).
@@ -130,6 +133,7 @@ impl VehicleCoSim {
             t: t0,
             stale: true,
             channels,
+            check_every: model.control.sample_period,
         };
         me.refresh().map_err(|e| ModelError::Invalid {
             key: "vehicle".into(),
@@ -223,10 +227,22 @@ impl VehicleCoSim {
             .with_actuators(self.lag_s);
         plant.commands = self.commands;
         let mut y = self.y.clone();
-        self.integrator
-            .advance(&mut plant, t, t_next, &mut y)
-            .map_err(|e| e.into_run_error(t, 0))?;
-        check_state(&self.build.car, &y, plant.dof(), t_next, 0)?;
+        // A long step is integrated a sample period at a time, the state checked after each
+        // as a run checks it, so that a strut closed or a car run away within it is caught
+        // there (a step of one sample period is one stretch).
+        let stretches = (h / self.check_every - 1e-9).ceil().max(1.0);
+        let mut from = t;
+        for k in 1..=stretches as u64 {
+            let to = match k == stretches as u64 {
+                true => t_next,
+                false => t + h * k as f64 / stretches,
+            };
+            self.integrator
+                .advance(&mut plant, from, to, &mut y)
+                .map_err(|e| e.into_run_error(from, 0))?;
+            check_state(&self.build.car, &y, plant.dof(), to, 0)?;
+            from = to;
+        }
         self.y = y;
         self.t = t_next;
         self.refresh()

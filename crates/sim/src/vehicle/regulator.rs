@@ -391,15 +391,15 @@ pub fn command_ranges(
     build: &VehicleBuild,
 ) -> Result<[[f64; 2]; MAX_VEHICLE_ACTUATORS], ModelError> {
     let mut range = [[f64::NEG_INFINITY, f64::INFINITY]; MAX_VEHICLE_ACTUATORS];
-    for (corner, index) in [&build.params.front, &build.params.rear]
+    for ((corner, index), axle) in [&build.params.front, &build.params.rear]
         .into_iter()
         .zip(&build.car.corners)
+        .zip(["front", "rear"])
     {
         if let Corner::Kangaroo(k) = corner {
-            let mut leg_model = model.clone();
-            leg_model.vehicle = None;
-            leg_model.leg = k.leg;
-            let r = crate::modes::mode::pam_command_range(&leg_model)?;
+            let leg_model = crate::vehicle::assemble::corner_model(model, &k.leg);
+            let r = crate::modes::mode::pam_command_range(&leg_model)
+                .map_err(|e| crate::vehicle::assemble::at_corner(e, axle))?;
             let first = build.car.system.lines[index.first_line]
                 .actuator
                 .unwrap_or(0);
