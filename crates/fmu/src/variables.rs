@@ -252,14 +252,7 @@ fn var(
 
 /// Time and the inputs: the road, the line commands and the pressure commands.
 fn inputs(model: &Model) -> Vec<Variable> {
-    let mut list = vec![var(
-        "time",
-        0,
-        Causality::Independent,
-        Kind::Float64(None),
-        Some("s"),
-        "simulated time".into(),
-    )];
+    let mut list = vec![time_variable()];
     let road_what = ["displacement", "velocity", "acceleration"];
     for (i, name) in ROAD_INPUTS.iter().enumerate() {
         list.push(var(
@@ -320,6 +313,11 @@ fn outputs(stops: &[String], list: &mut Vec<Variable>) {
             ));
         }
     }
+    stop_outputs(stops, list);
+}
+
+/// Each bump stop's contact flag of `stops`, an output.
+fn stop_outputs(stops: &[String], list: &mut Vec<Variable>) {
     for (i, s) in stops.iter().enumerate() {
         list.push(var(
             &format!("{s}_stop_contact"),
@@ -330,6 +328,18 @@ fn outputs(stops: &[String], list: &mut Vec<Variable>) {
             format!("bump stop {s} in contact"),
         ));
     }
+}
+
+/// The independent variable.
+fn time_variable() -> Variable {
+    var(
+        "time",
+        0,
+        Causality::Independent,
+        Kind::Float64(None),
+        Some("s"),
+        "simulated time".into(),
+    )
 }
 
 /// The description of the output channel `name`: what the pressures are, or the channel's name.
@@ -426,14 +436,7 @@ impl Variables {
         let seat = kangaroo_sim::Seat::on(model, None, None)?;
         let channels = sim.channels().to_vec();
         let stops: Vec<String> = sim.stop_names().map(str::to_string).collect();
-        let mut list = vec![var(
-            "time",
-            0,
-            Causality::Independent,
-            Kind::Float64(None),
-            Some("s"),
-            "simulated time".into(),
-        )];
+        let mut list = vec![time_variable()];
         let what = ["displacement", "velocity", "acceleration"];
         for (i, name) in VEHICLE_ROAD_INPUTS.iter().enumerate() {
             let wheel = if i < 3 { "front" } else { "rear" };
@@ -492,16 +495,7 @@ impl Variables {
                 ));
             }
         }
-        for (i, s) in stops.iter().enumerate() {
-            list.push(var(
-                &format!("{s}_stop_contact"),
-                STOP_VR + i as u32,
-                Causality::Output,
-                Kind::Boolean,
-                None,
-                format!("bump stop {s} in contact"),
-            ));
-        }
+        stop_outputs(&stops, &mut list);
         // The keys a half car ignores are no parameters of it: each takes its default only.
         let ignored = model.ignored_keys();
         let parameters: Vec<(String, f64)> = parameter_keys(model)

@@ -3,34 +3,17 @@
 //! altered buffer, and a freed, foreign or made-up state pointer are errors with a logged
 //! message, never a crash; a failed instance goes on from a state saved before the failure.
 
+mod common;
+
 use kangaroo_fmu::fmi2::{self, CallbackFunctions};
 use kangaroo_fmu::fmi3;
-use kangaroo_fmu::{Instance, State, instantiation_token, variables};
+use kangaroo_fmu::{Instance, State, variables};
 use kangaroo_sim::Model;
 use std::ffi::{CStr, CString, c_char, c_void};
-use std::path::PathBuf;
 
 const OK: i32 = 0;
 const ERROR: i32 = 3;
 const H: f64 = 1e-3;
-
-/// A resources folder holding `model`'s file; returns it and the model's token.
-fn resources(tag: &str, model: &Model) -> (PathBuf, String) {
-    let dir = std::env::temp_dir().join(format!("kangaroo-state-{tag}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let text = model.to_toml();
-    std::fs::write(dir.join("model.toml"), &text).unwrap();
-    (dir, instantiation_token(&text))
-}
-
-unsafe extern "C" fn log3(env: *mut c_void, _: i32, _: *const c_char, msg: *const c_char) {
-    let log = unsafe { &mut *env.cast::<Vec<String>>() };
-    log.push(
-        unsafe { CStr::from_ptr(msg) }
-            .to_string_lossy()
-            .into_owned(),
-    );
-}
 
 /// The FMI 2.0 logger without its variadic part (see `c_abi.rs`).
 unsafe extern "C" fn log2(
@@ -72,28 +55,8 @@ struct Fmu3 {
 
 impl Fmu3 {
     fn new(tag: &str, model: &Model) -> Self {
-        let (dir, token) = resources(tag, model);
         let mut log = Box::new(Vec::new());
-        let path = CString::new(dir.display().to_string()).unwrap();
-        let token = CString::new(token).unwrap();
-        let env: *mut Vec<String> = &mut *log;
-        let inst = unsafe {
-            fmi3::fmi3InstantiateCoSimulation(
-                c"leg".as_ptr(),
-                token.as_ptr(),
-                path.as_ptr(),
-                false,
-                false,
-                false,
-                false,
-                std::ptr::null(),
-                0,
-                env.cast(),
-                Some(log3),
-                std::ptr::null_mut(),
-            )
-        };
-        assert!(!inst.is_null(), "{log:?}");
+        let inst = common::instantiate3(c"leg", &format!("state-{tag}"), model, &mut log);
         Self { inst, log }
     }
 
@@ -443,7 +406,7 @@ fn fmi3_a_failed_instance_goes_on_from_a_state_saved_before_the_failure() {
 
 /// An FMI 2.0 instance of the paper model, with its log.
 fn fmi2_instance(tag: &str, log: &mut Vec<String>) -> (*mut c_void, Box<CallbackFunctions>) {
-    let (dir, token) = resources(tag, &Model::default());
+    let (dir, token) = common::resources(&format!("state-{tag}"), &Model::default());
     let callbacks = Box::new(CallbackFunctions {
         // SAFETY: see `log2`.
         logger: Some(unsafe {
@@ -564,7 +527,7 @@ fn the_valve_fed_muscles_state_is_saved_and_serialized_with_the_rest() {
         ],
     )
     .unwrap();
-    let (dir, token) = resources("valve", &model);
+    let (dir, token) = common::resources("state-valve", &model);
     let mut a = Instance::new(&dir, &token).unwrap();
     let actuation = a
         .vars

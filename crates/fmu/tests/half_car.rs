@@ -4,11 +4,13 @@
 //! set back or serialized into another instance goes on bit for bit, a leg's state is
 //! refused, and a bad vehicle key is an error naming it.
 
+mod common;
+
 use kangaroo_fmu::fmi3;
-use kangaroo_fmu::{instantiation_token, variables};
+use kangaroo_fmu::variables;
 use kangaroo_road::RoadSample;
 use kangaroo_sim::{Model, VehicleCoSim};
-use std::ffi::{CStr, CString, c_char, c_void};
+use std::ffi::c_void;
 
 const OK: i32 = 0;
 const ERROR: i32 = 3;
@@ -17,15 +19,6 @@ const H: f64 = 1e-3;
 fn half_car(sets: &[&str]) -> Model {
     let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
     Model::resolve_vehicle(None, &sets, true).unwrap()
-}
-
-unsafe extern "C" fn log3(env: *mut c_void, _: i32, _: *const c_char, msg: *const c_char) {
-    let log = unsafe { &mut *env.cast::<Vec<String>>() };
-    log.push(
-        unsafe { CStr::from_ptr(msg) }
-            .to_string_lossy()
-            .into_owned(),
-    );
 }
 
 /// An FMI 3.0 instance of `model` with its log.
@@ -39,32 +32,8 @@ struct Fmu3 {
 
 impl Fmu3 {
     fn new(tag: &str, model: &Model) -> Self {
-        let dir =
-            std::env::temp_dir().join(format!("kangaroo-half-car-{tag}-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        let text = model.to_toml();
-        std::fs::write(dir.join("model.toml"), &text).unwrap();
         let mut log = Box::new(Vec::new());
-        let path = CString::new(dir.display().to_string()).unwrap();
-        let token = CString::new(instantiation_token(&text)).unwrap();
-        let env: *mut Vec<String> = &mut *log;
-        let inst = unsafe {
-            fmi3::fmi3InstantiateCoSimulation(
-                c"car".as_ptr(),
-                token.as_ptr(),
-                path.as_ptr(),
-                false,
-                false,
-                false,
-                false,
-                std::ptr::null(),
-                0,
-                env.cast(),
-                Some(log3),
-                std::ptr::null_mut(),
-            )
-        };
-        assert!(!inst.is_null(), "{log:?}");
+        let inst = common::instantiate3(c"car", &format!("half-car-{tag}"), model, &mut log);
         Self {
             inst,
             model: model.clone(),

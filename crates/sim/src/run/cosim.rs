@@ -271,18 +271,7 @@ impl CoSim {
     /// Advances from the current time by `h` [s], landing exactly on `time() + h`, with the
     /// commands held and the road extrapolated from its inputs.
     pub fn step(&mut self, h: f64) -> Result<(), RunError> {
-        if !(h.is_finite() && h > 0.0) {
-            return Err(ModelError::Invalid {
-                key: "communicationStepSize".into(),
-                value: kangaroo_analysis::in_message(h),
-                allowed: "a finite step > 0 [s]".into(),
-            }
-            .into());
-        }
-        let solver = self.integrator.params();
-        crate::solver::work::check_run(&solver, h, h, "communicationStepSize")?;
-        // The adaptive method's count of right-hand sides is bounded per communication step.
-        self.integrator.stats = Default::default();
+        check_communication_step(&mut self.integrator, h)?;
         let (t, t_next) = (self.t, self.t + h);
         self.road.start_step(t, &mut self.last_acc);
         let parts = self.parts.take().expect("parts are put back");
@@ -380,4 +369,25 @@ fn advance(
             sample: 0,
             source,
         })
+}
+
+/// A communication step `h` [s] a co-simulation may take with `integrator`: finite, positive
+/// and within the work limit of one run; the adaptive method's count of right-hand sides is
+/// then bounded per communication step (its counters start again).
+pub(crate) fn check_communication_step(
+    integrator: &mut Integrator,
+    h: f64,
+) -> Result<(), RunError> {
+    if !(h.is_finite() && h > 0.0) {
+        return Err(ModelError::Invalid {
+            key: "communicationStepSize".into(),
+            value: kangaroo_analysis::in_message(h),
+            allowed: "a finite step > 0 [s]".into(),
+        }
+        .into());
+    }
+    let solver = integrator.params();
+    crate::solver::work::check_run(&solver, h, h, "communicationStepSize")?;
+    integrator.stats = Default::default();
+    Ok(())
 }

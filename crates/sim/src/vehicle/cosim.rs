@@ -207,17 +207,7 @@ impl VehicleCoSim {
     /// commands held and each wheel's road extrapolated from its inputs. A half car that
     /// leaves its equilibrium is an error, as in a run.
     pub fn step(&mut self, h: f64) -> Result<(), RunError> {
-        if !(h.is_finite() && h > 0.0) {
-            return Err(ModelError::Invalid {
-                key: "communicationStepSize".into(),
-                value: kangaroo_analysis::in_message(h),
-                allowed: "a finite step > 0 [s]".into(),
-            }
-            .into());
-        }
-        let solver = self.integrator.params();
-        crate::solver::work::check_run(&solver, h, h, "communicationStepSize")?;
-        self.integrator.stats = Default::default();
+        crate::run::cosim::check_communication_step(&mut self.integrator, h)?;
         let (t, t_next) = (self.t, self.t + h);
         for (road, last) in self.roads.iter_mut().zip(&mut self.last_acc) {
             road.start_step(t, last);
