@@ -364,7 +364,13 @@ fn struts_for(
         rear_rate_n_per_m: series[1],
         ..RideFigures::default()
     };
-    let q = kangaroo_mechanics::QuarterCarParams::default();
+    // Each strut on the tyre of the kangaroo half car's corner at its axle, so that a corner
+    // with its own tyre (`vehicle.rear.leg.tyre`) is matched like for like.
+    let tyre = |c: &Corner| match c {
+        Corner::Kangaroo(k) => (k.leg.tyre.stiffness, k.leg.tyre.damping),
+        Corner::Conventional(c) => (c.tyre_stiffness, c.tyre_damping),
+    };
+    let tyres = [tyre(&kangaroo.front), tyre(&kangaroo.rear)];
     let (a, b, l) = (
         kangaroo.cg_to_front,
         kangaroo.cg_to_rear(),
@@ -378,17 +384,23 @@ fn struts_for(
     .into_iter()
     .enumerate()
     {
-        if !(rate > 0.0 && rate < q.tyre_stiffness) {
+        let kt = tyres[i].0;
+        if !(rate > 0.0 && rate < kt) {
             return Err(ExperimentError::Baseline(format!(
-                "the kangaroo half car's ride rate at the {} axle is {rate} N/m: no strut in series with a {} N/m tyre gives it",
+                "the kangaroo half car's ride rate at the {} axle is {rate} N/m: no strut in series with a {kt} N/m tyre gives it",
                 ["front", "rear"][i],
-                q.tyre_stiffness
             )));
         }
-        let k = rate * q.tyre_stiffness / (q.tyre_stiffness - rate);
+        let k = rate * kt / (kt - rate);
         struts[i] = (k, damping_scale * 2.0 * zeta * (k * share).sqrt());
     }
     let mut p = HalfCarParams::conventional([struts[0].0, struts[1].0], [struts[0].1, struts[1].1]);
+    for (corner, (kt, ct)) in [&mut p.front, &mut p.rear].into_iter().zip(tyres) {
+        if let Corner::Conventional(c) = corner {
+            c.tyre_stiffness = kt;
+            c.tyre_damping = ct;
+        }
+    }
     p.body_mass = kangaroo.body_mass;
     p.pitch_inertia = kangaroo.pitch_inertia;
     p.wheelbase = kangaroo.wheelbase;

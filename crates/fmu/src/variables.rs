@@ -384,9 +384,13 @@ fn model_key_parameters(parameters: &[(String, f64)], list: &mut Vec<Variable>) 
     for (i, (key, value)) in parameters.iter().enumerate() {
         // The rear corner's keys are commented once, at the front's; a corner's own leg's
         // keys at `[leg]`'s.
-        let commented = ["vehicle.front.leg.", "vehicle.rear.leg."]
-            .iter()
-            .find_map(|p| key.strip_prefix(p).map(|rest| format!("leg.{rest}")))
+        let corner_leg = ["front", "rear"].iter().find_map(|axle| {
+            key.strip_prefix(&format!("vehicle.{axle}.leg."))
+                .map(|rest| (*axle, format!("leg.{rest}")))
+        });
+        let commented = corner_leg
+            .as_ref()
+            .map(|(_, k)| k.clone())
             .unwrap_or_else(|| key.replacen("vehicle.rear.", "vehicle.front.", 1));
         let section = commented.rsplit_once('.').map_or("", |(s, _)| s);
         let own = comments
@@ -404,10 +408,13 @@ fn model_key_parameters(parameters: &[(String, f64)], list: &mut Vec<Variable>) 
             causality: Causality::Parameter,
             kind: Kind::Float64(Some(*value)),
             unit: key_unit(&comments, &commented).and_then(|u| ascii_unit(&u)),
-            description: if description.is_empty() {
-                format!("model key {key}")
-            } else {
-                description
+            description: match (&corner_leg, description.is_empty()) {
+                (Some((axle, k)), _) => format!(
+                    "the {axle} corner's own {k}, over [leg]'s{}{description}",
+                    if description.is_empty() { "" } else { ": " }
+                ),
+                (None, true) => format!("model key {key}"),
+                (None, false) => description,
             },
         });
     }

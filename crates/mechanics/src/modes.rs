@@ -8,7 +8,7 @@
 
 use crate::error::MechError;
 use crate::system::{External, System};
-use nalgebra::{DMatrix, Dyn, SymmetricEigen};
+use nalgebra::{Complex, DMatrix, DVector, Dyn, SymmetricEigen};
 
 /// One mode.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
@@ -65,7 +65,7 @@ pub fn modes(system: &System) -> Result<Modes, MechError> {
     stiffness_eigenvalues.sort_by(f64::total_cmp);
     let (linv, eig) = undamped(&mass, &ksym)?;
     let (eigenvalues, stable) = state_eigenvalues(&mass, &k, &c)?;
-    let out = pair_modes(&linv, &eig, &eigenvalues);
+    let out = pair_modes(&linv, &eig, &eigenvalues, [&mass, &k, &c]);
     let coords = system
         .independent()
         .iter()
@@ -170,55 +170,148 @@ fn state_eigenvalues(
     Ok((eigenvalues, stable))
 }
 
-/// The modes by ascending undamped frequency, each with the damped frequency and ratio of its
-/// state eigenvalue.
+/// How near a state eigenvalue's `|λ|` must be to a mode's undamped frequency, as a fraction of
+/// it, for the two to be paired by their shapes.
+const PAIR_WINDOW: f64 = 0.25;
+
+/// The displacement part of the state eigenvector of `lambda`: the null vector of
+/// `λ² M + λ C + K`, the right singular vector of its least singular value.
+fn state_mode(lambda: Complex<f64>, [m, k, c]: [&DMatrix<f64>; 3]) -> DVector<Complex<f64>> {
+    let n = m.nrows();
+    let a = DMatrix::from_fn(n, n, |i, j| {
+        lambda * lambda * m[(i, j)] + lambda * c[(i, j)] + Complex::from(k[(i, j)])
+    });
+    let svd = a.svd(false, true);
+    let least = svd
+        .singular_values
+        .iter()
+        .enumerate()
+        .min_by(|a, b| a.1.total_cmp(b.1))
+        .map_or(0, |(i, _)| i);
+    svd.v_t
+        .map(|vt| vt.row(least).adjoint())
+        .unwrap_or_else(|| DVector::zeros(n))
+}
+
+/// The modal assurance criterion of the real shape `phi` and the complex one `v`, weighted by
+/// the mass `m`: `|φᵀ M v|² / (φᵀ M φ · vᴴ M v)`, 1 for one shape, 0 for M-orthogonal ones
+/// (Allemang, *The modal assurance criterion – twenty years of use and abuse*, 2003).
+fn mac(phi: &DVector<f64>, v: &DVector<Complex<f64>>, m: &DMatrix<f64>) -> f64 {
+    let mphi = m * phi;
+    let cross: Complex<f64> = mphi.iter().zip(v.iter()).map(|(a, b)| b * *a).sum();
+    let vv: f64 = (0..v.len())
+        .map(|i| {
+            (0..v.len())
+                .map(|j| (v[i].conj() * v[j] * m[(i, j)]).re)
+                .sum::<f64>()
+        })
+        .sum();
+    let pp = phi.dot(&mphi);
+    let d = pp * vv;
+    if d > 0.0 { cross.norm_sqr() / d } else { 0.0 }
+}
+
+/// The modes by ascending undamped frequency, each with the damped frequency and ratio of a
+/// state eigenvalue. Among the eigenvalues within [`PAIR_WINDOW`] of a mode's undamped
+/// frequency, the pairs are taken by the modal assurance criterion of the undamped shape and
+/// the state eigenvector's displacements, the closest first, so that two wheel hops of near
+/// frequencies and different damping keep their own (by frequency alone they crossed); a mode
+/// with none there takes the unused eigenvalue nearest its frequency (upper half-plane or
+/// real), which is exact for light, proportional damping and a fair label otherwise.
 fn pair_modes(
     linv: &DMatrix<f64>,
     eig: &SymmetricEigen<f64, Dyn>,
     eigenvalues: &[(f64, f64)],
+    mkc: [&DMatrix<f64>; 3],
 ) -> Vec<Mode> {
     let n = linv.nrows();
     let mut order: Vec<usize> = (0..n).collect();
     order.sort_by(|&x, &y| eig.eigenvalues[x].total_cmp(&eig.eigenvalues[y]));
-    // Pair each undamped mode with the state eigenvalue nearest its frequency (upper half-plane
-    // or real), which is exact for light, proportional damping and a fair label otherwise.
-    let mut used = vec![false; eigenvalues.len()];
-    let mut out = Vec::with_capacity(n);
-    for &i in &order {
-        let w2 = eig.eigenvalues[i];
-        let undamped = if w2 >= 0.0 { w2.sqrt() } else { f64::NAN };
-        let psi = eig.eigenvectors.column(i);
-        let phi = linv.transpose() * psi;
-        let big = phi
-            .iter()
-            .copied()
-            .fold(0.0, |m: f64, x| if x.abs() > m.abs() { x } else { m });
-        let shape = phi.iter().map(|x| x / big).collect();
-        let target = if undamped.is_nan() { 0.0 } else { undamped };
-        let best = (0..eigenvalues.len())
-            .filter(|&e| !used[e] && eigenvalues[e].1 >= 0.0)
-            .min_by(|&x, &y| {
-                let d = |e: usize| (eigenvalues[e].0.hypot(eigenvalues[e].1) - target).abs();
-                d(x).total_cmp(&d(y))
-            });
-        let (freq, zeta) = match best {
-            Some(e) => {
-                used[e] = true;
-                let (re, im) = eigenvalues[e];
-                let r = re.hypot(im);
-                (
-                    r / (2.0 * std::f64::consts::PI),
-                    if r > 0.0 { -re / r } else { 0.0 },
-                )
-            }
-            None => (f64::NAN, f64::NAN),
+    let undamped: Vec<f64> = order
+        .iter()
+        .map(|&i| {
+            let w2 = eig.eigenvalues[i];
+            if w2 >= 0.0 { w2.sqrt() } else { f64::NAN }
+        })
+        .collect();
+    let phis: Vec<DVector<f64>> = order
+        .iter()
+        .map(|&i| linv.transpose() * eig.eigenvectors.column(i))
+        .collect();
+    // The candidates: upper half-plane or real eigenvalues, each with its mode.
+    let candidates: Vec<(usize, DVector<Complex<f64>>)> = (0..eigenvalues.len())
+        .filter(|&e| eigenvalues[e].1 >= 0.0)
+        .map(|e| {
+            let (re, im) = eigenvalues[e];
+            (e, state_mode(Complex::new(re, im), mkc))
+        })
+        .collect();
+    let distance = |u: usize, e: usize| {
+        let target = if undamped[u].is_nan() {
+            0.0
+        } else {
+            undamped[u]
         };
-        out.push(Mode {
-            frequency_hz: freq,
-            damping_ratio: zeta,
-            undamped_hz: undamped / (2.0 * std::f64::consts::PI),
-            shape,
-        });
+        (eigenvalues[e].0.hypot(eigenvalues[e].1) - target).abs()
+    };
+    let mut pairs: Vec<(f64, f64, usize, usize)> = Vec::new();
+    for (u, phi) in phis.iter().enumerate() {
+        for (c, (e, v)) in candidates.iter().enumerate() {
+            let d = distance(u, *e);
+            if undamped[u].is_nan() || d > PAIR_WINDOW * undamped[u] {
+                continue;
+            }
+            // MAC rounded so that frequency decides among shapes alike (degenerate modes).
+            let score = (mac(phi, v, mkc[0]) * 1e6).round() / 1e6;
+            pairs.push((score, d, u, c));
+        }
     }
-    out
+    pairs.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.total_cmp(&b.1)));
+    let mut chosen: Vec<Option<usize>> = vec![None; n];
+    let mut taken = vec![false; candidates.len()];
+    for &(_, _, u, c) in &pairs {
+        if chosen[u].is_none() && !taken[c] {
+            chosen[u] = Some(candidates[c].0);
+            taken[c] = true;
+        }
+    }
+    for u in 0..n {
+        if chosen[u].is_some() {
+            continue;
+        }
+        let nearest = (0..candidates.len())
+            .filter(|&c| !taken[c])
+            .min_by(|&x, &y| distance(u, candidates[x].0).total_cmp(&distance(u, candidates[y].0)));
+        if let Some(c) = nearest {
+            chosen[u] = Some(candidates[c].0);
+            taken[c] = true;
+        }
+    }
+    (0..n)
+        .map(|u| {
+            let phi = &phis[u];
+            let big = phi
+                .iter()
+                .copied()
+                .fold(0.0, |m: f64, x| if x.abs() > m.abs() { x } else { m });
+            let shape = phi.iter().map(|x| x / big).collect();
+            let (freq, zeta) = match chosen[u] {
+                Some(e) => {
+                    let (re, im) = eigenvalues[e];
+                    let r = re.hypot(im);
+                    (
+                        r / (2.0 * std::f64::consts::PI),
+                        if r > 0.0 { -re / r } else { 0.0 },
+                    )
+                }
+                None => (f64::NAN, f64::NAN),
+            };
+            Mode {
+                frequency_hz: freq,
+                damping_ratio: zeta,
+                undamped_hz: undamped[u] / (2.0 * std::f64::consts::PI),
+                shape,
+            }
+        })
+        .collect()
 }

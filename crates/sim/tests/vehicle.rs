@@ -570,3 +570,36 @@ fn a_corners_own_leg_key_that_is_bad_or_ignored_is_refused_naming_it() {
         "{e}"
     );
 }
+
+#[test]
+fn a_wheel_hops_damping_is_its_own_corners_when_the_two_hops_are_near() {
+    // The hops are 0.04 Hz apart: paired by frequency alone, the damped modes crossed, and a
+    // damper at one corner showed at the other's hop.
+    use kangaroo_mechanics::{Axle, ModeKind};
+    let zeta = |sets: &[&str]| {
+        let b = build_vehicle(&half_car(sets).unwrap()).unwrap();
+        let modes = kangaroo_mechanics::modes(&b.car.system).unwrap();
+        let kinds = kangaroo_mechanics::mode_kinds(&b.car, &b.params, &modes);
+        let of = |axle| {
+            modes
+                .modes
+                .iter()
+                .zip(&kinds)
+                .find(|(_, k)| **k == ModeKind::WheelHop(axle))
+                .map(|(m, _)| m.damping_ratio)
+                .unwrap()
+        };
+        (of(Axle::Front), of(Axle::Rear))
+    };
+    let base = zeta(&[]);
+    let rear = zeta(&["vehicle.rear.leg.tyre.damping=3000"]);
+    let front = zeta(&["vehicle.front.leg.tyre.damping=3000"]);
+    assert!(
+        (rear.0 - base.0).abs() < 0.01 && rear.1 > base.1 + 0.2,
+        "{base:?} → {rear:?}"
+    );
+    assert!(
+        (front.1 - base.1).abs() < 0.01 && front.0 > base.0 + 0.2,
+        "{base:?} → {front:?}"
+    );
+}

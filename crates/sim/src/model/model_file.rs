@@ -302,10 +302,20 @@ fn half_car_ignored_keys(merged: &Value) -> Vec<(String, String)> {
             ("kangaroo", &["wheel", "metatarsal", "leg"])
         };
         for k in others {
+            // A kangaroo corner's own tyre is its leg's.
+            let own = match (kangaroo, *k) {
+                (true, "tyre_stiffness") => format!(
+                    ", or give this corner's leg its own: vehicle.{axle}.leg.tyre.stiffness"
+                ),
+                (true, "tyre_damping") => {
+                    format!(", or give this corner's leg its own: vehicle.{axle}.leg.tyre.damping")
+                }
+                _ => String::new(),
+            };
             keys.push((
                 format!("vehicle.{axle}.{k}"),
                 format!(
-                    "it is a {other} corner's key; set vehicle.{axle}.kind = \"{other}\" to use it"
+                    "it is a {other} corner's key; set vehicle.{axle}.kind = \"{other}\" to use it{own}"
                 ),
             ));
         }
