@@ -175,22 +175,28 @@ fn state_eigenvalues(
 const PAIR_WINDOW: f64 = 0.25;
 
 /// The displacement part of the state eigenvector of `lambda`: the null vector of
-/// `λ² M + λ C + K`, the right singular vector of its least singular value.
-fn state_mode(lambda: Complex<f64>, [m, k, c]: [&DMatrix<f64>; 3]) -> DVector<Complex<f64>> {
+/// `λ² M + λ C + K`, the right singular vector of its least singular value; `None` where the
+/// matrix is not finite or its decomposition does not converge (no shape to pair by).
+fn state_mode(
+    lambda: Complex<f64>,
+    [m, k, c]: [&DMatrix<f64>; 3],
+) -> Option<DVector<Complex<f64>>> {
     let n = m.nrows();
     let a = DMatrix::from_fn(n, n, |i, j| {
         lambda * lambda * m[(i, j)] + lambda * c[(i, j)] + Complex::from(k[(i, j)])
     });
-    let svd = a.svd(false, true);
+    if !a.iter().all(|z| z.re.is_finite() && z.im.is_finite()) {
+        return None;
+    }
+    // Unordered: the sorted decomposition panics on a NaN singular value.
+    let svd = a.try_svd_unordered(false, true, f64::EPSILON, 10_000)?;
     let least = svd
         .singular_values
         .iter()
         .enumerate()
         .min_by(|a, b| a.1.total_cmp(b.1))
-        .map_or(0, |(i, _)| i);
-    svd.v_t
-        .map(|vt| vt.row(least).adjoint())
-        .unwrap_or_else(|| DVector::zeros(n))
+        .map(|(i, _)| i)?;
+    svd.v_t.map(|vt| vt.row(least).adjoint())
 }
 
 /// The modal assurance criterion of the real shape `phi` and the complex one `v`, weighted by
@@ -208,7 +214,9 @@ fn mac(phi: &DVector<f64>, v: &DVector<Complex<f64>>, m: &DMatrix<f64>) -> f64 {
         .sum();
     let pp = phi.dot(&mphi);
     let d = pp * vv;
-    if d > 0.0 { cross.norm_sqr() / d } else { 0.0 }
+    let mac = cross.norm_sqr() / d;
+    // Not a number where the shapes are not (a decomposition of huge entries): no likeness.
+    if d > 0.0 && mac.is_finite() { mac } else { 0.0 }
 }
 
 /// The modes by ascending undamped frequency, each with the damped frequency and ratio of a
@@ -239,7 +247,7 @@ fn pair_modes(
         .map(|&i| linv.transpose() * eig.eigenvectors.column(i))
         .collect();
     // The candidates: upper half-plane or real eigenvalues, each with its mode.
-    let candidates: Vec<(usize, DVector<Complex<f64>>)> = (0..eigenvalues.len())
+    let candidates: Vec<(usize, Option<DVector<Complex<f64>>>)> = (0..eigenvalues.len())
         .filter(|&e| eigenvalues[e].1 >= 0.0)
         .map(|e| {
             let (re, im) = eigenvalues[e];
@@ -262,7 +270,9 @@ fn pair_modes(
                 continue;
             }
             // MAC rounded so that frequency decides among shapes alike (degenerate modes).
-            let score = (mac(phi, v, mkc[0]) * 1e6).round() / 1e6;
+            let score = v
+                .as_ref()
+                .map_or(0.0, |v| (mac(phi, v, mkc[0]) * 1e6).round() / 1e6);
             pairs.push((score, d, u, c));
         }
     }
