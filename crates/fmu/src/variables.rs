@@ -384,10 +384,7 @@ fn model_key_parameters(parameters: &[(String, f64)], list: &mut Vec<Variable>) 
     for (i, (key, value)) in parameters.iter().enumerate() {
         // The rear corner's keys are commented once, at the front's; a corner's own leg's
         // keys at `[leg]`'s.
-        let corner_leg = ["front", "rear"].iter().find_map(|axle| {
-            key.strip_prefix(&format!("vehicle.{axle}.leg."))
-                .map(|rest| (*axle, format!("leg.{rest}")))
-        });
+        let corner_leg = kangaroo_sim::corner_leg_key(key);
         let commented = corner_leg
             .as_ref()
             .map(|(_, k)| k.clone())

@@ -116,7 +116,7 @@ pub use linear::preview_design::{
 pub use linear::sampled_design::{SampledDesign, sampled_design};
 pub use linear::sampled_loop::{MAX_RESPONSE_SAMPLES, SampledRoad, sampled_rms};
 pub use linear::start_check::{RESIDUAL_TOLERANCE, StartCheck};
-pub use model::comments::{key_comments, key_unit};
+pub use model::comments::{corner_leg_key, key_comments, key_unit};
 pub use model::controller_settings::{AntiWindupKind, FuzzySettings, PidSettings};
 pub use model::lqr_settings::{AccWeighting, LqrSettings};
 pub use model::model_file::{ControlSettings, Model, half_car_file, nearest, set_notes};

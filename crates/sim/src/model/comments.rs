@@ -34,16 +34,22 @@ pub fn key_comments() -> HashMap<String, String> {
     comments
 }
 
+/// A half car's corner's own leg key (`vehicle.rear.leg.tyre.stiffness`) as its axle and the
+/// `[leg]` key it stands for (`rear`, `leg.tyre.stiffness`); `None` for another key.
+pub fn corner_leg_key(key: &str) -> Option<(&'static str, String)> {
+    ["front", "rear"].into_iter().find_map(|axle| {
+        key.strip_prefix(&format!("vehicle.{axle}.leg."))
+            .map(|rest| (axle, format!("leg.{rest}")))
+    })
+}
+
 /// The unit of `key` in its comment (the first `[...]`), or that of the same key in a sibling
 /// section (`leg.calf.stiffness` takes `leg.foot.stiffness`'s `N/m`), or one read from the key's
 /// suffix (`_deg`); `None` if no comment gives one. A half car's corner's own leg key
 /// (`vehicle.rear.leg.tyre.stiffness`) has the unit of the `[leg]` key it stands for.
 pub fn key_unit(comments: &HashMap<String, String>, key: &str) -> Option<String> {
-    if let Some(rest) = ["vehicle.front.leg.", "vehicle.rear.leg."]
-        .iter()
-        .find_map(|p| key.strip_prefix(p))
-    {
-        return key_unit(comments, &format!("leg.{rest}"));
+    if let Some((_, leg_key)) = corner_leg_key(key) {
+        return key_unit(comments, &leg_key);
     }
     let bracket = |c: &str| {
         let start = c.find('[')?;

@@ -24,7 +24,9 @@ use crate::vehicle::output::VEHICLE_COLUMNS;
 use crate::vehicle::plant::{MAX_VEHICLE_ACTUATORS, VehiclePlant, vehicle_actuators};
 use crate::vehicle::probe::{Probes, Seat, sample};
 use crate::vehicle::regulator::command_ranges;
-use crate::vehicle::run::{VehicleRow, VehicleSampleRow, check_lag, check_state};
+use crate::vehicle::run::{
+    VehicleRow, VehicleSampleRow, actuator_channels, check_lag, check_state,
+};
 use kangaroo_road::RoadSample;
 use serde::{Deserialize, Serialize};
 
@@ -98,15 +100,7 @@ impl VehicleCoSim {
         let seat = Seat::on(model, None, None)?;
         let actuators = vehicle_actuators(&build.car);
         let mut channels: Vec<String> = VEHICLE_COLUMNS.iter().map(|c| c.to_string()).collect();
-        let mut names = vec![String::new(); actuators];
-        for l in &build.car.system.lines {
-            if let Some(a) = l.actuator.filter(|a| *a < actuators) {
-                // Line names are `{line}_{axle}`: the channel is `{axle}_{line}_force_n`.
-                let (line, axle) = l.name.rsplit_once('_').unwrap_or((&l.name, ""));
-                names[a] = format!("{axle}_{line}_force_n");
-            }
-        }
-        channels.extend(names);
+        channels.extend(actuator_channels(&build.car, actuators));
         let roads = [RoadInput::at(t0, RoadSample::default()); 2];
         let (y, dim) = {
             let plant = VehiclePlant::new(&build.car, &roads[0], 0.0)

@@ -232,14 +232,7 @@ pub fn run_vehicle(
     if let Some(act) = &actuation {
         metrics.extend(act.finish(samples + 1));
     }
-    let mut actuator_channels = vec![String::new(); plant.actuators()];
-    for l in &car.system.lines {
-        if let Some(a) = l.actuator.filter(|a| *a < actuator_channels.len()) {
-            // Line names are `{line}_{axle}`: the channel is `{axle}_{line}_force_n`.
-            let (line, axle) = l.name.rsplit_once('_').unwrap_or((&l.name, ""));
-            actuator_channels[a] = format!("{axle}_{line}_force_n");
-        }
-    }
+    let actuator_channels = actuator_channels(car, plant.actuators());
     Ok(VehicleRun {
         mode,
         actuator_channels,
@@ -408,8 +401,25 @@ impl Actuators {
     }
 }
 
+/// The channel of each of the first `actuators` actuators of `car`, by actuator:
+/// `{axle}_{line}_force_n` (`front_foot_force_n`, `rear_strut_force_n`).
+pub(crate) fn actuator_channels(
+    car: &kangaroo_mechanics::HalfCar,
+    actuators: usize,
+) -> Vec<String> {
+    let mut names = vec![String::new(); actuators];
+    for l in &car.system.lines {
+        if let Some(a) = l.actuator.filter(|a| *a < actuators) {
+            // Line names are `{line}_{axle}`.
+            let (line, axle) = l.name.rsplit_once('_').unwrap_or((&l.name, ""));
+            names[a] = format!("{axle}_{line}_force_n");
+        }
+    }
+    names
+}
+
 /// A state that is not finite, a wheel carrier that has slid further on the body than a
-/// suspension can, a body that has risen or fallen further than the quarter leg's may
+/// suspension can (or closed its strut past [`STRUT_TRAVEL_M`]), a body that has risen or fallen further than the quarter leg's may
 /// ([`crate::run::guard::MAX_DISPLACEMENT`]) or pitched past [`MAX_VEHICLE_PITCH_RAD`], a
 /// leg's rod turned more than half a turn, or a rate past [`crate::run::guard::MAX_RATE`],
 /// stops the run.
